@@ -47,4 +47,25 @@ TEST(Rng, UniformMomentsMatch) {
   EXPECT_NEAR(var, 1.0 / 12, 5 * std::sqrt(1.0 / 180 / n));
 }
 
+// Lag-1 correlation within one stream, and between the first draws of neighbouring indices
+// (photons i and i+1): both 0 for independent draws; 5σ bounds, σ = 1/√n (false alarm < 1e-6).
+TEST(Rng, SuccessiveDrawsAndNeighbouringStreamsAreUncorrelated) {
+  const int n = 1000000;
+  auto correlation = [n](auto&& draw) {
+    double prev = draw(), sxy = 0, sx = 0, sx2 = 0;
+    for (int i = 0; i < n; ++i) {
+      const double x = draw();
+      sxy += (prev - 0.5) * (x - 0.5);
+      sx += x - 0.5;
+      sx2 += (x - 0.5) * (x - 0.5);
+      prev = x;
+    }
+    return (sxy / n) / (sx2 / n - (sx / n) * (sx / n));
+  };
+  Rng one(3, 1, 0);
+  EXPECT_LT(std::abs(correlation([&] { return one.uniform(); })), 5 / std::sqrt(double(n)));
+  uint64_t index = 0;
+  EXPECT_LT(std::abs(correlation([&] { return Rng(3, 1, index++).uniform(); })), 5 / std::sqrt(double(n)));
+}
+
 }  // namespace lampyris

@@ -41,11 +41,11 @@ Distribution1D::Distribution1D(std::span<const double> weights)
     total_ = double(weights_.size());
   }
   for (double& c : cdf_) c /= total_;
+  cdfSearch_ = GuidedSearch(cdf_);
 }
 
 double Distribution1D::sample(double u, double* pdf, int* cell) const {
-  const auto it = std::upper_bound(cdf_.begin(), cdf_.end(), u);
-  const int i = std::clamp(int(it - cdf_.begin()) - 1, 0, int(weights_.size()) - 1);
+  const int i = std::clamp(int(cdfSearch_.lastNotAbove(cdf_, u)), 0, int(weights_.size()) - 1);
   const double width = cdf_[size_t(i) + 1] - cdf_[size_t(i)];
   const double du = width > 0 ? (u - cdf_[size_t(i)]) / width : 0.5;
   const double n = double(weights_.size());

@@ -11,6 +11,7 @@ namespace lampyris {
 Spectrum::Spectrum(std::vector<double> nm, std::vector<double> values, Outside outside)
     : nm_(std::move(nm)), v_(std::move(values)), outside_(outside) {
   if (nm_.size() == 1) constant_ = v_[0];
+  nmSearch_ = GuidedSearch(nm_);
 }
 
 Spectrum Spectrum::constant(double v) { return Spectrum({550.0}, {v}, Outside::Clamp); }
@@ -40,10 +41,10 @@ Spectrum Spectrum::blackbody(double kelvin) {
 
 double Spectrum::operator()(double l) const {
   if (nm_.size() <= 1) return constant_;
+  if (std::isnan(l)) return l;
   if (l < nm_.front()) return outside_ == Outside::Clamp ? v_.front() : 0.0;
   if (l > nm_.back()) return outside_ == Outside::Clamp ? v_.back() : 0.0;
-  const auto it = std::upper_bound(nm_.begin(), nm_.end(), l);
-  const size_t i = std::min(size_t(it - nm_.begin()), nm_.size() - 1);
+  const size_t i = std::min(size_t(nmSearch_.lastNotAbove(nm_, l) + 1), nm_.size() - 1);
   const size_t i0 = i - 1;
   const double t = (l - nm_[i0]) / (nm_[i] - nm_[i0]);
   return v_[i0] + t * (v_[i] - v_[i0]);

@@ -2,6 +2,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -51,6 +52,53 @@ bool isZeroArea(const Vec3f& a, const Vec3f& b, const Vec3f& c) {
   return n.x == 0 && n.y == 0 && n.z == 0;
 }
 
+// Bound on the rounding error of a hit point in float, per component, in units of the float
+// epsilon times the largest coordinate of the triangle: pbrt-v4 uses γ7 for the barycentric
+// sum; Embree's watertight test adds a few ulps more. The error grows with the magnitude of all
+// the coordinates involved, not only the one along the normal: a cap at z = 0 exactly has no
+// error in z, yet a ray leaving it must still start clear of it.
+constexpr double kErrorUlps = 16.0;
+constexpr double kFloatEps = 0x1.0p-24;
+constexpr double kMaxMargin = 1.0 / 6;
+
+TriangleRecord makeRecord(const Vec3f& a, const Vec3f& b, const Vec3f& c, uint32_t material) {
+  TriangleRecord r;
+  r.v0 = a; r.v1 = b; r.v2 = c;
+  r.material = material;
+  const Vec3d v0(a), v1(b), v2(c);
+  const Vec3d n = cross(v1 - v0, v2 - v0);
+  const double len = length(n);
+  r.ng = len > 0 ? n / len : Vec3d{0, 0, 1};  // zero area: never hit (see isZeroArea)
+  const double magnitude = std::max({maxComponent(vabs(v0)), maxComponent(vabs(v1)), maxComponent(vabs(v2))});
+  // Rounded up to the next float so the bound stays a bound.
+  r.errorMm = std::nextafter(float(magnitude * (kErrorUlps * kFloatEps)), INFINITY);
+  // A hit point at barycentric b_i lies b_i·h_i from the edge opposite vertex i (h_i its
+  // altitude): hits with b_i < 2·error/h_i are moved to that distance, perpendicular to the
+  // edge, so a ray leaving near a solid's edge or corner starts inside the solid. At most h_i/6
+  // from each edge, so the margins fit in any triangle; a sliver narrower than the error itself
+  // gets less.
+  const Vec3d corner[3] = {v0, v1, v2};
+  for (int i = 0; i < 3; ++i) {
+    const double opposite = length(corner[(i + 2) % 3] - corner[(i + 1) % 3]);
+    const double altitude = opposite > 0 ? len / opposite : 0;
+    r.margin[i] = altitude > 0 ? float(std::min(kMaxMargin, 2 * double(r.errorMm) / altitude)) : 0.0f;
+  }
+  return r;
+}
+
+// Called by Embree for each candidate hit while it still traverses: start loading that
+// triangle's record, so the miss overlaps the rest of the traversal instead of following it
+// (a dependent miss after every hit was a quarter of the tracer's time on 10⁶ triangles; the
+// prefetch gained ~8 % there, and costs ~3 % of the time on a 1.6·10⁵-triangle lamp).
+void prefetchRecord(const RTCFilterFunctionNArguments* args) {
+  const auto* records = static_cast<const TriangleRecord*>(args->geometryUserPtr);
+  for (unsigned i = 0; i < args->N; ++i) {
+    const TriangleRecord* r = records + RTCHitN_primID(args->hit, args->N, i);
+    __builtin_prefetch(r);
+    __builtin_prefetch(reinterpret_cast<const char*>(r) + 64);
+  }
+}
+
 }  // namespace
 
 Result<std::unique_ptr<EmbreeScene>> EmbreeScene::build(const Scene& scene) {
@@ -66,7 +114,6 @@ Result<std::unique_ptr<EmbreeScene>> EmbreeScene::build(const Scene& scene) {
   rtcSetSceneBuildQuality(im.scene, RTC_BUILD_QUALITY_HIGH);
   out->vertices_.resize(scene.parts.size());
   out->triangles_.resize(scene.parts.size());
-  out->normals_.resize(scene.parts.size());
   for (size_t pi = 0; pi < scene.parts.size(); ++pi) {
     const Part& part = scene.parts[pi];
     RTCGeometry geom = rtcNewGeometry(im.device, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -87,17 +134,22 @@ Result<std::unique_ptr<EmbreeScene>> EmbreeScene::build(const Scene& scene) {
     }
     auto& records = out->triangles_[pi];
     records.reserve(part.triangles.size());
-    if (!part.normals.empty()) out->normals_[pi].reserve(part.triangles.size());
     for (size_t t = 0; t < part.triangles.size(); ++t) {
       const auto& tri = part.triangles[t];
-      records.push_back({verts[tri[0]], verts[tri[1]], verts[tri[2]], part.triangleMaterial[t]});
-      if (!part.normals.empty()) out->normals_[pi].push_back({part.normals[tri[0]], part.normals[tri[1]], part.normals[tri[2]]});
+      records.push_back(makeRecord(verts[tri[0]], verts[tri[1]], verts[tri[2]], part.triangleMaterial[t]));
+      if (!part.normals.empty()) {
+        TriangleRecord& r = records.back();
+        r.smooth = true;
+        r.n0 = Vec3f(part.normals[tri[0]]); r.n1 = Vec3f(part.normals[tri[1]]); r.n2 = Vec3f(part.normals[tri[2]]);
+      }
       // A triangle of zero area in float has no plane (its normal would be 0/0), yet Embree
       // can report hits on it: give it an out-of-range index, which Embree's builder skips
       // while keeping every other triangle's primID.
       const bool flat = isZeroArea(verts[tri[0]], verts[tri[1]], verts[tri[2]]);
       for (int k = 0; k < 3; ++k) idx[3 * t + size_t(k)] = flat ? RTC_INVALID_GEOMETRY_ID : tri[size_t(k)];
     }
+    rtcSetGeometryUserData(geom, records.data());
+    rtcSetGeometryIntersectFilterFunction(geom, prefetchRecord);
     rtcCommitGeometry(geom);
     rtcAttachGeometryByID(im.scene, geom, unsigned(pi));
     rtcReleaseGeometry(geom);

@@ -9,40 +9,54 @@
 namespace lampyris {
 
 namespace {
-// Bound on the rounding error of the barycentric sum in float, and of Embree's own float
-// intersection arithmetic, in units of the float epsilon times the coordinates' magnitude.
-// pbrt-v4 uses γ7 for the sum; Embree's watertight test adds a few ulps more.
-constexpr double kErrorUlps = 16.0;
-constexpr double kFloatEps = 0x1.0p-24;
-
 // std::nextafter(x, +∞) for finite x, inline (the libm call showed in the tracer's profile).
 float nextFloatUp(float x) {
   if (x == 0) return std::numeric_limits<float>::denorm_min();
   const auto bits = std::bit_cast<uint32_t>(x);
   return std::bit_cast<float>(x > 0 ? bits + 1 : bits - 1);
 }
+
+// Moves p, at barycentrics b of `tri`, perpendicular to each edge it is closer to than that
+// edge's margin, until it is that far inside (within the plane; rare: only hits within a few
+// error bounds of an edge get here).
+Vec3d keepClearOfEdges(Vec3d p, const double (&b)[3], const TriangleRecord& tri) {
+  const Vec3d v[3] = {Vec3d(tri.v0), Vec3d(tri.v1), Vec3d(tri.v2)};
+  const double twiceArea = length(cross(v[1] - v[0], v[2] - v[0]));
+  for (int i = 0; i < 3; ++i) {
+    if (!(b[i] < double(tri.margin[i]))) continue;
+    const Vec3d a = v[(i + 1) % 3], edge = v[(i + 2) % 3] - a;
+    const double edgeLength = length(edge);
+    if (!(edgeLength > 0) || !(twiceArea > 0)) continue;
+    Vec3d inward = cross(tri.ng, edge) * (1 / edgeLength);
+    if (dot(inward, v[i] - a) < 0) inward = -inward;
+    const double altitude = twiceArea / edgeLength;  // distance from vertex i to this edge
+    p += inward * ((double(tri.margin[i]) - b[i]) * altitude);
+  }
+  return p;
+}
 }  // namespace
 
 SurfaceHit makeSurfaceHit(const Scene&, const EmbreeScene& embree, const RayHit& h) {
   const TriangleRecord& tri = embree.triangle(h.part, h.triangle);
-  const Vec3d v0(tri.v0), v1(tri.v1), v2(tri.v2);
-  const double b1 = h.u, b2 = h.v, b0 = 1 - b1 - b2;
+  // Embree's float barycentrics can put the point just outside its triangle (7e-7 mm past a
+  // box's edge was seen, and the reflected ray left the closed box): clamp them into it, then
+  // keep it its margin inside every edge (TriangleRecord::margin).
+  const double u = std::clamp(double(h.u), 0.0, 1.0), v = std::clamp(double(h.v), 0.0, 1.0 - u);
+  const double b[3] = {1 - u - v, u, v};
+  const double b0 = b[0], b1 = b[1], b2 = b[2];
   SurfaceHit s;
   s.part = h.part;
   s.triangle = h.triangle;
   s.material = tri.material;
-  s.p = v0 * b0 + v1 * b1 + v2 * b2;
-  // The error of Embree's float intersection grows with the magnitude of all the coordinates
-  // involved, not only the one along the normal: a cap at z = 0 exactly has no error in z, yet a
-  // ray leaving it must still start clear of it. Bound every component by the largest one.
-  const double magnitude = std::max({maxComponent(vabs(v0)), maxComponent(vabs(v1)), maxComponent(vabs(v2))});
-  const double e = magnitude * (kErrorUlps * kFloatEps);
+  s.p = Vec3d(tri.v0) * b0 + Vec3d(tri.v1) * b1 + Vec3d(tri.v2) * b2;
+  if (b0 < double(tri.margin[0]) || b1 < double(tri.margin[1]) || b2 < double(tri.margin[2])) s.p = keepClearOfEdges(s.p, b, tri);
+  const double e = tri.errorMm;
   s.pError = Vec3d{e, e, e};
-  s.ng = normalize(cross(v1 - v0, v2 - v0));
-  if (const TriangleNormals* tn = embree.normals(h.part, h.triangle)) {
-    Vec3d n = tn->n0 * b0 + tn->n1 * b1 + tn->n2 * b2;
+  s.ng = tri.ng;
+  if (tri.smooth) {
+    const Vec3d n = Vec3d(tri.n0) * b0 + Vec3d(tri.n1) * b1 + Vec3d(tri.n2) * b2;
     const double len = length(n);
-    s.ns = len > 0 ? n / len : s.ng;
+    s.ns = len > 0 ? n * (1 / len) : s.ng;
     if (dot(s.ns, s.ng) < 0) s.ns = -s.ns;  // CAD normals on the side the winding says
   } else {
     s.ns = s.ng;

@@ -9,10 +9,10 @@
 // Run: bench_scaling [MAX_TRIANGLES (1e7)] [PHOTONS (100000)] [profile]
 // (`profile`: the tracer alone on one thread at MAX_TRIANGLES, for perf or callgrind.)
 // Ranks (1 and 2 under mpirun) are measured through the `lampyris` binary by bench_ranks.sh.
-#include <embree3/rtcore.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -28,14 +28,13 @@
 #include "lampyris/trace/forward_tracer.h"
 #include "lampyris/trace/photon_walk.h"
 #include "lampyris/trace/visibility_points.h"
+#include "../support/raw_embree.h"
 
 using namespace lampyris;
 
 namespace {
 
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+using namespace lampyris::bench;
 
 // A UV sphere of radius r with about `triangles` triangles, outward winding, smooth normals.
 void tessellateSphere(Part& part, double r, long triangles) {
@@ -65,86 +64,7 @@ void tessellateSphere(Part& part, double r, long triangles) {
   part.triangleMaterial.assign(part.triangles.size(), part.triangleMaterial.empty() ? 0 : part.triangleMaterial[0]);
 }
 
-struct RecordedRay {
-  Vec3f o, d;
-};
-
-// The same float triangles in a scene of its own, built as EmbreeScene builds its own.
-struct RawEmbree {
-  RTCDevice device = rtcNewDevice(nullptr);
-  RTCScene scene = rtcNewScene(device);
-  explicit RawEmbree(const Part& p) {
-    rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
-    RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, p.positions.size()));
-    auto* i = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, p.triangles.size()));
-    for (size_t k = 0; k < p.positions.size(); ++k) {
-      v[3 * k] = float(p.positions[k].x); v[3 * k + 1] = float(p.positions[k].y); v[3 * k + 2] = float(p.positions[k].z);
-    }
-    for (size_t k = 0; k < p.triangles.size(); ++k)
-      for (int c = 0; c < 3; ++c) i[3 * k + size_t(c)] = p.triangles[k][size_t(c)];
-    rtcCommitGeometry(g);
-    rtcAttachGeometry(scene, g);
-    rtcReleaseGeometry(g);
-    rtcCommitScene(scene);
-  }
-  ~RawEmbree() { rtcReleaseScene(scene); rtcReleaseDevice(device); }
-  RawEmbree(const RawEmbree&) = delete;
-  RawEmbree& operator=(const RawEmbree&) = delete;
-
-  // Casts every recorded ray once (starting just clear of the vertex it leaves); returns hits.
-  [[nodiscard]] long cast(const std::vector<RecordedRay>& rays) const {
-    std::atomic<long> hits{0};
-    const long n = long(rays.size());
-    tbb::parallel_for(0L, (n + 4095) / 4096, [&](long chunk) {
-      long local = 0;
-      RTCIntersectContext ctx;
-      rtcInitIntersectContext(&ctx);
-      for (long k = chunk * 4096; k < std::min(n, (chunk + 1) * 4096); ++k) {
-        const RecordedRay& r = rays[size_t(k)];
-        RTCRayHit rh{};
-        rh.ray.org_x = r.o.x; rh.ray.org_y = r.o.y; rh.ray.org_z = r.o.z;
-        rh.ray.dir_x = r.d.x; rh.ray.dir_y = r.d.y; rh.ray.dir_z = r.d.z;
-        rh.ray.tnear = 1e-3f; rh.ray.tfar = INFINITY; rh.ray.mask = ~0u;
-        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        rtcIntersect1(scene, &ctx, &rh);
-        local += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
-      }
-      hits += local;
-    });
-    return hits;
-  }
-};
-
-// Records the segments of photon paths: from the emission point or a surface vertex to the
-// next vertex (or off to infinity when the photon escapes).
-struct RayRecorder {
-  std::vector<RecordedRay>& rays;
-  Vec3d last;
-  void onEscape(const Vec3d& dir, double) { rays.push_back({Vec3f(last), Vec3f(dir)}); }
-  void onSurface(const SurfaceHit& h, const Vec3d&, double, int) {
-    rays.push_back({Vec3f(last), Vec3f(normalize(h.p - last))});
-    last = h.p;
-  }
-  void onMediumScatter(const Vec3d&, const Vec3d&, double, uint32_t) {}
-  void onEnd(PhotonEnd, double) {}
-};
-
-// The rays of photons 0 … photons−1 of pass `pass`, as ForwardTracer::tracePass walks them.
-std::vector<RecordedRay> recordRays(const Scene& scene, const EmbreeScene& embree, long pass, long photons) {
-  const Emitter emitter(scene);
-  WalkSettings ws;
-  ws.maxBounces = scene.trace.maxBounces;
-  std::vector<RecordedRay> rays;
-  for (long i = 0; i < photons; ++i) {
-    Rng rng(1, kForwardStream, uint64_t(pass) * uint64_t(photons) + uint64_t(i));
-    const EmittedPhoton ph = emitter.emit(rng, double(photons));
-    RayRecorder rec{rays, ph.origin};
-    walkPhoton(scene, embree, rng, ph.origin, ph.direction, ph.nm, ws, rec);
-  }
-  return rays;
-}
+constexpr int kRepeats = 5;
 
 const char* kScene =
     "version: 1\ngeometry:\n  - {name: shell, shape: {type: sphere, center: [0, 0, 0], radius: 50}, material: al}\n"
@@ -177,29 +97,22 @@ int main(int argc, char** argv) {
     return 0;
   }
   std::printf("bytes per visibility point: sizeof(VisibilityPoint) = %zu\n", sizeof(VisibilityPoint));
-  std::printf("closed mirror sphere (rho 0.9), %ld photons per measurement\n", photons);
+  std::printf("closed mirror sphere (rho 0.9), %ld photons per measurement, median of %d alternating repeats\n", photons, kRepeats);
   std::printf("%12s %8s %18s %18s %8s %14s\n", "triangles", "threads", "tracer segments/s", "raw Embree rays/s", "ratio", "segs/photon");
   for (long n = 1000; n <= maxTriangles; n *= 10) {
     tessellateSphere(scene.parts[0], 50, n);
     auto embree = EmbreeScene::build(scene);
     if (!embree) { std::fprintf(stderr, "%s\n", embree.error().toString().c_str()); return 2; }
-    const RawEmbree raw(scene.parts[0]);
+    const RawEmbree raw(scene);
     FarFieldAccumulator acc(*scene.intensity);
     const ForwardTracer tracer(scene, **embree, acc);
     const std::vector<RecordedRay> rays = recordRays(scene, **embree, 1, photons);
     for (int threads : {1, 2}) {
       tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
-      (void)tracer.tracePass(1, 0, photons / 10);  // warm up (caches, TBB workers)
-      auto t0 = std::chrono::steady_clock::now();
-      const ForwardPass pass = tracer.tracePass(1, 1, photons);
-      const double tracerRate = double(pass.energy.segments) / secondsSince(t0);
-      (void)raw.cast(rays);  // warm up
-      t0 = std::chrono::steady_clock::now();
-      const long hits = raw.cast(rays);
-      const double rawRate = double(rays.size()) / secondsSince(t0);
+      const Throughput t = measureThroughput(tracer, raw, rays, photons, kRepeats);
       std::printf("%12zu %8d %18.4g %18.4g %8.3f %14.2f  (%zu rays replayed, %.3f hit, tracer counted %ld)\n",
-                  scene.parts[0].triangles.size(), threads, tracerRate, rawRate, tracerRate / rawRate,
-                  double(pass.energy.segments) / double(photons), rays.size(), double(hits) / double(rays.size()), pass.energy.segments);
+                  scene.parts[0].triangles.size(), threads, t.tracer, t.raw, t.tracer / t.raw,
+                  double(t.segments) / double(photons), rays.size(), double(t.hits) / double(rays.size()), t.segments);
       std::fflush(stdout);
     }
   }

@@ -5,6 +5,7 @@
 #include <span>
 #include <vector>
 
+#include "lampyris/core/guided_search.h"
 #include "lampyris/core/vec.h"
 
 namespace lampyris {
@@ -33,6 +34,7 @@ class Distribution1D {
  private:
   std::vector<double> weights_;
   std::vector<double> cdf_;  // size n + 1
+  GuidedSearch cdfSearch_;
   double total_ = 0;
 };
 

@@ -32,6 +32,7 @@ class Spectrum {
 
  private:
   std::vector<double> nm_, v_;
+  GuidedSearch nmSearch_;
   Outside outside_ = Outside::Zero;
   double constant_ = 0;
 };

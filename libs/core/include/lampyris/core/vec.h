@@ -39,7 +39,8 @@ template <typename T> constexpr Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 template <typename T> T length(const Vec3<T>& v) { return std::sqrt(dot(v, v)); }
-template <typename T> Vec3<T> normalize(const Vec3<T>& v) { return v / length(v); }
+// One division, not three: the tracer normalises several times per bounce.
+template <typename T> Vec3<T> normalize(const Vec3<T>& v) { return v * (T(1) / length(v)); }
 template <typename T> constexpr Vec3<T> mul(const Vec3<T>& a, const Vec3<T>& b) {
   return {a.x * b.x, a.y * b.y, a.z * b.z};
 }

@@ -18,16 +18,21 @@ struct RayHit {
   bool hit = false;
 };
 
-// What a hit needs of its triangle, in one record per triangle: a hit reads one or two cache
-// lines instead of the index, three vertices, the material and three normals from separate
-// arrays (those misses were a quarter of the tracer's time on a 10⁵-triangle mesh).
-struct TriangleRecord {
+// What a hit needs of its triangle, in one 128-byte record per triangle (two adjacent cache
+// lines, which the L2 prefetcher fetches as a pair): the hit reads nothing else. Separate
+// arrays for the index, vertices, material and normals cost a cache miss each, a quarter of
+// the tracer's time on a 10⁵-triangle mesh; the geometric normal and the error bound are
+// computed once here instead of at every hit.
+struct alignas(128) TriangleRecord {
   Vec3f v0, v1, v2;          // float vertices exactly as Embree sees them
   uint32_t material = 0;     // index into Scene::materials
+  Vec3d ng;                  // unit geometric normal by the winding (double, from the floats)
+  float errorMm = 0;         // bound on a hit point's float error, per component (surface_hit)
+  float margin[3] = {0, 0, 0};  // hits with barycentric b_i below it are moved inside edge i (surface_hit)
+  bool smooth = false;       // has shading normals n0..n2; otherwise flat (ns = ng)
+  Vec3f n0, n1, n2;          // the part's unit shading normals at the three vertices
 };
-struct TriangleNormals {
-  Vec3d n0, n1, n2;          // the part's shading normals at the three vertices
-};
+static_assert(sizeof(TriangleRecord) == 128);
 
 class EmbreeScene final {
  public:
@@ -44,10 +49,6 @@ class EmbreeScene final {
   // Float vertices exactly as Embree sees them.
   [[nodiscard]] const std::vector<Vec3f>& vertices(uint32_t part) const { return vertices_[part]; }
   [[nodiscard]] const TriangleRecord& triangle(uint32_t part, uint32_t tri) const { return triangles_[part][tri]; }
-  // Null for a part without shading normals (flat).
-  [[nodiscard]] const TriangleNormals* normals(uint32_t part, uint32_t tri) const {
-    return normals_[part].empty() ? nullptr : &normals_[part][tri];
-  }
   [[nodiscard]] size_t triangleCount() const;
   [[nodiscard]] static std::string embreeVersion();
 
@@ -58,7 +59,6 @@ class EmbreeScene final {
   std::unique_ptr<Impl> impl_;
   std::vector<std::vector<Vec3f>> vertices_;
   std::vector<std::vector<TriangleRecord>> triangles_;
-  std::vector<std::vector<TriangleNormals>> normals_;
 };
 
 }  // namespace lampyris

@@ -1,0 +1,145 @@
+#pragma once
+// The baseline of the throughput benchmarks: raw Embree on the very rays the tracer's photon
+// paths are made of. The rays are recorded from the same photons first (origin at each
+// vertex, direction to the next, or off to infinity when the photon escapes); the raw side
+// then casts each with rtcIntersect1 on its own scene of the same float triangles, built with
+// the same flags, and does nothing else. Tracer and raw do the same BVH work, so their ratio
+// is the tracer's overhead alone.
+#include <embree3/rtcore.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <vector>
+
+#include "lampyris/core/rng.h"
+#include "lampyris/trace/emitter.h"
+#include "lampyris/trace/forward_tracer.h"
+#include "lampyris/trace/photon_walk.h"
+
+namespace lampyris::bench {
+
+inline double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+inline double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+struct RecordedRay {
+  Vec3f o, d;
+};
+
+class RawEmbree final {
+ public:
+  explicit RawEmbree(const Scene& s) {
+    rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+    for (const Part& p : s.parts) {
+      RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, p.positions.size()));
+      auto* i = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, p.triangles.size()));
+      for (size_t k = 0; k < p.positions.size(); ++k) {
+        v[3 * k] = float(p.positions[k].x); v[3 * k + 1] = float(p.positions[k].y); v[3 * k + 2] = float(p.positions[k].z);
+      }
+      for (size_t k = 0; k < p.triangles.size(); ++k)
+        for (int c = 0; c < 3; ++c) i[3 * k + size_t(c)] = p.triangles[k][size_t(c)];
+      rtcCommitGeometry(g);
+      rtcAttachGeometry(scene_, g);
+      rtcReleaseGeometry(g);
+    }
+    rtcCommitScene(scene_);
+  }
+  ~RawEmbree() { rtcReleaseScene(scene_); rtcReleaseDevice(device_); }
+  RawEmbree(const RawEmbree&) = delete;
+  RawEmbree& operator=(const RawEmbree&) = delete;
+
+  // Casts every recorded ray once (starting just clear of the vertex it leaves), in chunks of
+  // 4096 over the TBB threads as the tracer splits its photons; returns the hits.
+  [[nodiscard]] long cast(const std::vector<RecordedRay>& rays) const {
+    std::atomic<long> hits{0};
+    const long n = long(rays.size());
+    tbb::parallel_for(0L, (n + 4095) / 4096, [&](long chunk) {
+      long local = 0;
+      RTCIntersectContext ctx;
+      rtcInitIntersectContext(&ctx);
+      for (long k = chunk * 4096; k < std::min(n, (chunk + 1) * 4096); ++k) {
+        const RecordedRay& r = rays[size_t(k)];
+        RTCRayHit rh{};
+        rh.ray.org_x = r.o.x; rh.ray.org_y = r.o.y; rh.ray.org_z = r.o.z;
+        rh.ray.dir_x = r.d.x; rh.ray.dir_y = r.d.y; rh.ray.dir_z = r.d.z;
+        rh.ray.tnear = 1e-3f; rh.ray.tfar = INFINITY; rh.ray.mask = ~0u;
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(scene_, &ctx, &rh);
+        local += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+      }
+      hits += local;
+    });
+    return hits;
+  }
+
+ private:
+  RTCDevice device_ = rtcNewDevice(nullptr);
+  RTCScene scene_ = rtcNewScene(device_);
+};
+
+// Records the segments of photon paths.
+struct RayRecorder {
+  std::vector<RecordedRay>& rays;
+  Vec3d last;
+  void onEscape(const Vec3d& dir, double) { rays.push_back({Vec3f(last), Vec3f(dir)}); }
+  void onSurface(const SurfaceHit& h, const Vec3d&, double, int) {
+    rays.push_back({Vec3f(last), Vec3f(normalize(h.p - last))});
+    last = h.p;
+  }
+  void onMediumScatter(const Vec3d& p, const Vec3d&, double, uint32_t) { last = p; }
+  void onEnd(PhotonEnd, double) {}
+};
+
+// The rays of photons 0 … photons−1 of pass `pass` with seed 1, as ForwardTracer::tracePass
+// walks them.
+inline std::vector<RecordedRay> recordRays(const Scene& scene, const EmbreeScene& embree, long pass, long photons) {
+  const Emitter emitter(scene);
+  WalkSettings ws;
+  ws.maxBounces = scene.trace.maxBounces;
+  std::vector<RecordedRay> rays;
+  for (long i = 0; i < photons; ++i) {
+    Rng rng(1, kForwardStream, uint64_t(pass) * uint64_t(photons) + uint64_t(i));
+    const EmittedPhoton ph = emitter.emit(rng, double(photons));
+    RayRecorder rec{rays, ph.origin};
+    walkPhoton(scene, embree, rng, ph.origin, ph.direction, ph.nm, ws, rec);
+  }
+  return rays;
+}
+
+struct Throughput {
+  double tracer = 0, raw = 0;  // segments (rays) per second, medians
+  long segments = 0, hits = 0;
+};
+
+// Tracer and raw alternate, `repeats` times each, on the TBB threads allowed now; the median
+// of each is reported, so a burst of load on the machine shifts one repeat, not the ratio.
+inline Throughput measureThroughput(const ForwardTracer& tracer, const RawEmbree& raw,
+                                    const std::vector<RecordedRay>& rays, long photons, int repeats) {
+  (void)tracer.tracePass(1, 0, photons / 10);  // warm up (caches, TBB workers)
+  (void)raw.cast(rays);
+  std::vector<double> tracerRates, rawRates;
+  Throughput out;
+  for (int r = 0; r < repeats; ++r) {
+    auto t0 = std::chrono::steady_clock::now();
+    const ForwardPass pass = tracer.tracePass(1, 1, photons);
+    tracerRates.push_back(double(pass.energy.segments) / secondsSince(t0));
+    out.segments = pass.energy.segments;
+    t0 = std::chrono::steady_clock::now();
+    out.hits = raw.cast(rays);
+    rawRates.push_back(double(rays.size()) / secondsSince(t0));
+  }
+  out.tracer = median(tracerRates);
+  out.raw = median(rawRates);
+  return out;
+}
+
+}  // namespace lampyris::bench
