@@ -168,14 +168,15 @@ void CameraTracer::tracePath(uint32_t pixel, Rng& rng, std::vector<VisibilityPoi
       if (cs.storePoints) {
         VisibilityPoint vp;
         vp.p = x;
-        vp.wo = Vec3f(-dir);
+        vp.wo = PackedUnitVector::pack(-dir);
         vp.radius = float(cs.radiusScale * integrationRadius(camera_.footprintMm(pathMm), 1.0));
         // Photon tracks fill only the part of the sphere inside the medium: near a surface the
         // estimate divides by that part's volume (folded into the throughput), not the sphere's.
-        vp.throughput = T;
+        SpectralValues t = T;
         const double filled = insideFraction(x, vp.radius, rng);
         if (filled < 1)
-          for (auto& t : vp.throughput) t = float(double(t) / std::max(filled, 1e-3));
+          for (auto& v : t) v = float(double(v) / std::max(filled, 1e-3));
+        vp.throughput = PackedSpectrum::pack(t);
         vp.pixel = pixel;
         vp.material = media.top();
         vp.volume = true;
@@ -210,17 +211,17 @@ void CameraTracer::tracePath(uint32_t pixel, Rng& rng, std::vector<VisibilityPoi
       if (cs.storePoints) {
         VisibilityPoint vp;
         vp.p = last.p;
-        vp.frameX = Vec3f(f.x);
-        vp.frameZ = Vec3f(f.z);
-        vp.ng = Vec3f(last.ng);
-        vp.wo = Vec3f(woLocal);
+        vp.setFrame(f);
+        vp.ng = PackedUnitVector::pack(last.ng);
+        vp.wo = PackedUnitVector::pack(woLocal);
         vp.radius = float(cs.radiusScale * integrationRadius(camera_.footprintMm(pathMm), woLocal.z));
         // Photons land only on the part of the disc that is surface: at an edge the estimate
         // divides by that part's area (folded into the throughput), not the disc's.
-        vp.throughput = T;
+        SpectralValues t = T;
         const double onSurface = surfaceFraction(last, f, vp.radius, rng);
         if (onSurface < 1)
-          for (auto& t : vp.throughput) t = float(double(t) / onSurface);
+          for (auto& v : t) v = float(double(v) / onSurface);
+        vp.throughput = PackedSpectrum::pack(t);
         vp.pixel = pixel;
         vp.material = last.material;
         vp.last = isLast;

@@ -35,10 +35,10 @@ struct GatherVisitor {
     const XYZ flux = carried * throughput;
     in.surfaceGrid->forEachContaining(hit.p, [&](const VisibilityPoint& vp) {
       if (!vp.last && !allDelta) return;
-      if (dot(Vec3d(vp.ng), hit.ng) < 0.5) return;   // another face (a corner, a plate's back)
+      if (dot(vp.ng.unpack(), hit.ng) < 0.5) return;   // another face (a corner, a plate's back)
       const Frame f = vp.frame();
       const Vec3d wiLocal = f.toLocal(wo);
-      const double fr = scene.materials[vp.material]->bsdf->eval(Vec3d(vp.wo), wiLocal, nm, TransportMode::Radiance);
+      const double fr = scene.materials[vp.material]->bsdf->eval(vp.wo.unpack(), wiLocal, nm, TransportMode::Radiance);
       if (!(fr > 0)) return;
       const double r = double(vp.radius);
       const double k = fr * nodes.interpolate(vp.throughput, nm) * kMm2PerM2 / (kPi * r * r);
@@ -52,7 +52,7 @@ struct GatherVisitor {
     in.volumeGrid->forEachCrossed(from, dir, len, [&](const VisibilityPoint& vp, double t0, double t1) {
       if (vp.material != medium || (!vp.last && !allDelta)) return;
       const double r = double(vp.radius);
-      const double phase = henyeyGreenstein(dot(dir, Vec3d(vp.wo)), m.g);
+      const double phase = henyeyGreenstein(dot(dir, vp.wo.unpack()), m.g);
       const double att = std::exp(-sigmaA * 0.5 * (t0 + t1));
       const double k = phase * (t1 - t0) * att * throughput * nodes.interpolate(vp.throughput, nm) * kMm2PerM2 /
                        (4.0 / 3.0 * kPi * r * r * r);

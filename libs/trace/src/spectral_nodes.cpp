@@ -36,13 +36,4 @@ SpectralNodes::SpectralNodes(const Scene& scene) {
   for (int k = 1; k < kSpectralNodes; ++k) nm_[size_t(k)] = std::max(nm_[size_t(k)], nm_[size_t(k - 1)] + 1e-3);
 }
 
-double SpectralNodes::interpolate(const SpectralValues& v, double l) const {
-  if (l <= nm_.front()) return v.front();
-  if (l >= nm_.back()) return v.back();
-  const auto it = std::upper_bound(nm_.begin(), nm_.end(), l);
-  const size_t k = size_t(it - nm_.begin()) - 1;
-  const double t = (l - nm_[k]) / (nm_[k + 1] - nm_[k]);
-  return double(v[k]) * (1 - t) + double(v[k + 1]) * t;
-}
-
 }  // namespace lampyris

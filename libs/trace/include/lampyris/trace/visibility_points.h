@@ -11,24 +11,32 @@
 #include <vector>
 
 #include "lampyris/core/frame.h"
+#include "lampyris/trace/packed_spectrum.h"
+#include "lampyris/trace/packed_unit_vector.h"
 #include "lampyris/trace/spectral_nodes.h"
 
 namespace lampyris {
 
+// 88 bytes (152 with float vectors and throughputs): packed unit vectors and a log-coded
+// throughput, since a camera pass keeps millions and every photon hit reads several.
 struct VisibilityPoint {
   Vec3d p;                    // mm
-  Vec3f frameX, frameZ;       // BSDF frame (y = z × x); volume points: unused
-  Vec3f ng;                   // geometric normal (surface)
-  Vec3f wo;                   // to the camera: local (surface) or world (volume)
-  SpectralValues throughput;
+  PackedUnitVector frameX, frameZ;  // BSDF frame (y = z × x); volume points: unused
+  PackedUnitVector ng;        // geometric normal (surface)
+  PackedUnitVector wo;        // to the camera: local (surface) or world (volume)
+  PackedSpectrum throughput;
   float radius = 0;           // mm
   uint32_t pixel = 0;
-  uint32_t material = 0;      // the surface's material, or the medium's dielectric
-  bool volume = false;
-  bool last = true;           // gathers every photon; otherwise only purely specular ones
+  uint32_t material : 30 = 0;  // the surface's material, or the medium's dielectric
+  uint32_t volume : 1 = 0;
+  uint32_t last : 1 = 1;       // gathers every photon; otherwise only purely specular ones
+  void setFrame(const Frame& f) { frameX = PackedUnitVector::pack(f.x); frameZ = PackedUnitVector::pack(f.z); }
+  // The stored frame, made orthonormal again (x re-projected off z after unpacking).
   [[nodiscard]] Frame frame() const {
     Frame f;
-    f.x = Vec3d(frameX); f.z = Vec3d(frameZ); f.y = cross(f.z, f.x);
+    f.z = frameZ.unpack();
+    f.x = normalize(frameX.unpack() - f.z * dot(frameX.unpack(), f.z));
+    f.y = cross(f.z, f.x);
     return f;
   }
 };
