@@ -134,6 +134,9 @@ std::string ChiSquareResult::toString() const {
   return s.str();
 }
 
+// How far below 1 the quadrature of a pdf with jumps (patch boundaries inside cells) can land.
+constexpr double kQuadratureReach = 1e-3;
+
 ChiSquareResult chiSquareSamplingTest(const Bsdf& bsdf, const Vec3d& wo, const ChiSquareOptions& o) {
   const Grid grid{o.thetaCells, o.phiCells};
   const int cells = grid.nt * grid.np;
@@ -183,7 +186,10 @@ ChiSquareResult chiSquareSamplingTest(const Bsdf& bsdf, const Vec3d& wo, const C
   result.specularOrFailed = int64_t(observed[size_t(cells)]);
   const double n = double(o.samples);
   for (double& e : expected) e *= n;
-  expected.push_back(std::max(0.0, n * (1 - result.integratedPdf)));
+  // The missing mass is a prediction of failed or specular samples only when it exceeds what
+  // quadrature error makes of a discontinuous pdf (see testing.h).
+  const bool missingMassIsReal = result.specularOrFailed > 0 || 1 - result.integratedPdf > kQuadratureReach;
+  expected.push_back(missingMassIsReal ? std::max(0.0, n * (1 - result.integratedPdf)) : 0.0);
 
   // Pool low-expectation cells, then Pearson's statistic.
   double pooledObs = 0, pooledExp = 0, chi2 = 0;

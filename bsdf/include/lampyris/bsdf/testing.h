@@ -7,7 +7,10 @@
 // (uniform in cos θ and φ); the expected count of each cell is N times the integral of pdf()
 // over it (adaptive 3×3 Simpson in θ and φ, refined until
 // a quarter split changes it by less than 1e-7 absolute or 1e-5 relative, depth ≤ 6); sampled directions are binned; specular
-// samples and failed samples share one extra cell whose expectation is N(1 − ∫pdf); cells
+// samples and failed samples share one extra cell whose expectation is N(1 − ∫pdf), unless no
+// sample failed and 1 − ∫pdf is within the quadrature's reach (below 1e-3): a piecewise-constant
+// pdf (Klems patches) integrates to 1 − 7e-5 there by quadrature error alone, and that cell
+// alone then added 139 to χ² at 2·10⁶ samples of a sampler that never fails; cells
 // expecting fewer than 5 samples are pooled; Pearson's statistic gives a p-value with
 // (cells − 1) degrees of freedom. Each sample is also checked for consistency:
 // sample.pdf == pdf(wo, wi) and weight == f·|cos|/pdf (relative 1e-6).
