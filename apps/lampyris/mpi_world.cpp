@@ -1,5 +1,6 @@
 #include "mpi_world.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -87,6 +88,13 @@ int MpiWorld::broadcast(int value) const {
   return value;
 }
 
+double MpiWorld::broadcast(double value) const {
+#ifdef LAMPYRIS_HAVE_MPI
+  if (size_ > 1) MPI_Bcast(&value, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+#endif
+  return value;
+}
+
 std::string MpiWorld::broadcast(const std::string& value) const {
 #ifdef LAMPYRIS_HAVE_MPI
   if (size_ > 1) {
@@ -112,6 +120,29 @@ std::vector<long> MpiWorld::gather(long value) const {
   }
 #endif
   if (rank_ == 0) all[0] = value;
+  return all;
+}
+
+std::vector<std::vector<double>> MpiWorld::allGather(const std::vector<double>& mine) const {
+  std::vector<std::vector<double>> all(static_cast<size_t>(size_));
+#ifdef LAMPYRIS_HAVE_MPI
+  if (size_ > 1) {
+    // In pieces of at most 2^27 doubles: MPI counts are int.
+    constexpr size_t kPiece = size_t(1) << 27;
+    std::vector<double> piece;
+    for (auto& v : all) v.resize(mine.size());
+    size_t at = 0;
+    do {
+      const size_t n = std::min(kPiece, mine.size() - at);
+      piece.resize(n * size_t(size_));
+      MPI_Allgather(mine.data() + at, int(n), MPI_DOUBLE, piece.data(), int(n), MPI_DOUBLE, MPI_COMM_WORLD);
+      for (size_t r = 0; r < all.size(); ++r) std::copy_n(piece.data() + r * n, n, all[r].data() + at);
+      at += n;
+    } while (at < mine.size());
+    return all;
+  }
+#endif
+  all[0] = mine;
   return all;
 }
 

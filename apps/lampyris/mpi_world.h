@@ -3,8 +3,9 @@
 // rank r traces its own contiguous range of the pass's photon chunks (photon i of pass p keeps
 // its random stream p·N + i, so the union over ranks is exactly the one-process set), and the
 // partial tallies are summed rank after rank in chunk order, which is the order one process
-// sums them in: the result is bit-identical for any rank count. Rank 0 takes the stop
-// decisions and writes the files. Launched without mpirun, the run is one rank and MPI is not
+// sums them in: the result is bit-identical for any rank count. Images share out their passes
+// instead (rank r traces passes r, r + N, …; every rank adds all of them in pass order).
+// Rank 0 takes the stop decisions and writes the files. Launched without mpirun, the run is one rank and MPI is not
 // touched. MPI itself stays inside mpi_world.cpp.
 #include <string>
 #include <vector>
@@ -24,9 +25,13 @@ class MpiWorld final {
 
   // Rank 0's value, on every rank (collective: every rank must call it).
   [[nodiscard]] int broadcast(int value) const;
+  [[nodiscard]] double broadcast(double value) const;
   [[nodiscard]] std::string broadcast(const std::string& value) const;
   // Every rank's value, in rank order, on rank 0 (empty elsewhere; collective).
   [[nodiscard]] std::vector<long> gather(long value) const;
+  // Every rank's vector, in rank order, on every rank; all vectors of one call have the same
+  // length (collective).
+  [[nodiscard]] std::vector<std::vector<double>> allGather(const std::vector<double>& mine) const;
 
   // This rank's share of a pass, summed over all ranks: every rank returns the same bits, the
   // bits ForwardTracer::tracePass gives on one process (collective). Adds the ray segments this

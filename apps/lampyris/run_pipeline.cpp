@@ -212,18 +212,23 @@ Result<RunOutcome> runScene(const RunOptions& o, Scene scene) {
     auto far = traceFarField(r, o, **embree, share);
     if (!far) return far.error();
   }
-  // Images stay on rank 0 for now: the camera pass is not shared out across ranks.
-  for (size_t i = 0; r.writesOutputs && i < r.scene.images.size(); ++i) {
+  // Images share out their passes over the ranks (ImageOptions::allGather); rank 0 writes.
+  const MpiWorld& world = MpiWorld::instance();
+  for (size_t i = 0; i < r.scene.images.size(); ++i) {
     ImageOptions io = imageOptionsFromScene(r.scene);
     io.seed = o.seed.value_or(r.scene.trace.seed);
     io.streamSalt = i;
-    io.maxSeconds = std::max(1.0, secondsLeft() / double(r.scene.images.size() - i));
+    // Rank 0's time budget on every rank: the ranks' stop decisions must agree.
+    io.maxSeconds = world.broadcast(std::max(1.0, secondsLeft() / double(r.scene.images.size() - i)));
     if (o.targetNoise) io.targetNoise = *o.targetNoise;
     io.interrupted = [] { return gStopRequested.load(); };
-    io.showProgress = showProgress();
+    io.showProgress = showProgress() && world.isRoot();
+    io.rank = world.rank();
+    io.ranks = world.size();
+    io.allGather = [&world](const std::vector<double>& mine) { return world.allGather(mine); };
     auto img = renderImage(r.scene, **embree, r.scene.images[i], frame, io);
     if (!img) return img.error();
-    LAMPYRIS_TRY(writeImageFiles(*img, o.outDir));
+    if (r.writesOutputs) LAMPYRIS_TRY(writeImageFiles(*img, o.outDir));
     r.imagePngs.push_back((std::filesystem::path(o.outDir) / ("image_" + img->name + ".png")).string());
     r.images.push_back(std::move(*img));
   }

@@ -209,4 +209,33 @@ TEST(Mpi, TwoRanksAreBitReproducibleAndEqualOneProcess) {
 }
 #endif
 
+#ifdef LAMPYRIS_MPIEXEC
+// Images share out their passes: rank r traces passes r, r + 2, …, and every rank adds all of
+// them in pass order, so with the pass count fixed two ranks write the one-process image bit for
+// bit (the independent answer: the one-process run), and again on a second run.
+TEST(Mpi, TwoRanksShareImagePassesAndWriteTheOneProcessImage) {
+  const auto dir = testing::testDir("mpi_two_ranks_image");
+  std::string yaml = cupScene(20000, 4);
+  // A white back plate, so the image needs the photon pass as well as the camera pass.
+  yaml.replace(yaml.find("material: black"), 15, "material: white");
+  yaml.replace(yaml.find("  black: {type: absorber}"), 25, "  white: {type: lambert, reflectance: 0.7}");
+  yaml.replace(yaml.find("trace:"), 6, "  images:\n    - {name: front, view: {h_deg: 0, v_deg: 0}, center: [0, 0, 10], pixels: [12, 12], pixel_mm: 4}\ntrace:");
+  const std::string scene = testing::writeText(dir / "scene.yaml", yaml);
+  const std::string args = "run " + scene + " --seed 23 --threads 1 --out ";
+  const auto one = testing::runLampyris(args + (dir / "one").string(), dir);
+  ASSERT_EQ(one.exitCode, 0) << one.err;
+  const std::string reference = testing::slurp(dir / "one" / "image_front.exr");
+  ASSERT_GT(reference.size(), 500u);
+  EXPECT_NE(testing::slurp(dir / "one" / "run.json").find("bidirectional"), std::string::npos) << "expected a photon pass";
+  for (const char* name : {"two_a", "two_b"}) {
+    const auto r = runUnderMpi(2, args + (dir / name).string(), dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(testing::slurp(dir / name / "image_front.exr"), reference) << name << ": two ranks differ from one process";
+    // Shared out: each rank traced two of the four passes.
+    EXPECT_EQ(jsonLongs(testing::slurp(dir / name / "run.json"), "passes_per_rank"), (std::vector<long>{2, 2}));
+  }
+  EXPECT_EQ(jsonLongs(testing::slurp(dir / "one" / "run.json"), "passes_per_rank"), (std::vector<long>{4}));
+}
+#endif
+
 }  // namespace lampyris

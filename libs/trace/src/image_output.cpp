@@ -194,6 +194,9 @@ void writeImageJson(JsonWriter& j, const ImageResult& r) {
   j.field("name", r.name).field("method", toString(r.plan.method)).field("photon_pass", r.plan.photonPass);
   j.field("width", r.width).field("height", r.height).field("pixel_mm", r.pixelMm);
   j.field("passes", r.passes).field("photons", r.photons).field("visibility_points", r.visibilityPoints);
+  j.key("passes_per_rank").beginArray();
+  for (long n : r.passesPerRank) j.value(n);
+  j.endArray();
   j.field("noise", r.noise).field("seconds", r.seconds).field("stop_reason", toString(r.reason));
   j.field("mean_cd_m2", r.stats.meanCdM2).field("max_cd_m2", r.stats.maxCdM2);
   j.field("uniformity_min_max", r.stats.uniformityMinMax).field("uniformity_min_mean", r.stats.uniformityMinMean);

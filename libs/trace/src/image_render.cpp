@@ -341,24 +341,53 @@ Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, c
   PassRunner runner(scene, embree, *camera, opt, out.plan);
   const size_t pixels = size_t(out.width) * size_t(out.height);
   ImageAccumulator acc(pixels, camera->pixelAreaM2());
-  double passSeconds = 0;
+  const bool shared = opt.ranks > 1 && opt.allGather;
+  out.passesPerRank.assign(size_t(shared ? opt.ranks : 1), 0);
+  double roundSeconds = 0, elapsed = 0;  // elapsed: the slowest rank's, so all decide alike
   while (true) {
     if (acc.passes() >= opt.maxPasses) { out.reason = StopReason::PassLimit; break; }
-    if (opt.interrupted && opt.interrupted()) { out.reason = StopReason::Interrupted; break; }
-    if (acc.passes() >= opt.minPasses && seconds(t0) + passSeconds > opt.maxSeconds) { out.reason = StopReason::TimeLimit; break; }
-    const double start = seconds(t0);
+    if (!shared && opt.interrupted && opt.interrupted()) { out.reason = StopReason::Interrupted; break; }
+    if (!shared) elapsed = seconds(t0);
+    if (acc.passes() >= opt.minPasses && elapsed + roundSeconds > opt.maxSeconds) { out.reason = StopReason::TimeLimit; break; }
+    const double start = elapsed;
+    const long mine = acc.passes() + (shared ? opt.rank : 0);
     std::vector<XYZ> pass(pixels);
-    out.photons += runner.run(acc.passes(), pass);
-    acc.add(pass);
-    passSeconds = seconds(t0) - start;
+    const long photons = mine < opt.maxPasses ? runner.run(mine, pass) : -1;  // −1: no pass this round
+    bool interrupted = false;
+    if (!shared) {
+      acc.add(pass);
+      out.photons += photons;
+      ++out.passesPerRank[0];
+      elapsed = seconds(t0);
+    } else {
+      // Each rank's pass as X, Y, Z per pixel, then its photons, its clock and its stop flag.
+      std::vector<double> packed(3 * pixels + 3);
+      for (size_t i = 0; i < pixels; ++i) { packed[3 * i] = pass[i].X; packed[3 * i + 1] = pass[i].Y; packed[3 * i + 2] = pass[i].Z; }
+      packed[3 * pixels] = double(photons);
+      packed[3 * pixels + 1] = seconds(t0);
+      packed[3 * pixels + 2] = opt.interrupted && opt.interrupted() ? 1 : 0;
+      const auto all = opt.allGather(packed);
+      for (size_t r = 0; r < all.size(); ++r) {
+        const std::vector<double>& theirs = all[r];
+        elapsed = std::max(elapsed, theirs[3 * pixels + 1]);
+        interrupted = interrupted || theirs[3 * pixels + 2] != 0;
+        if (theirs[3 * pixels] < 0) continue;
+        ++out.passesPerRank[r];
+        for (size_t i = 0; i < pixels; ++i) pass[i] = XYZ{theirs[3 * i], theirs[3 * i + 1], theirs[3 * i + 2]};
+        acc.add(pass);
+        out.photons += long(theirs[3 * pixels]);
+      }
+    }
+    roundSeconds = elapsed - start;
     const std::vector<double> meanY = acc.meanY();
     out.noise = acc.passes() > 1 ? imageNoise(meanY, acc.relNoise()) : double(INFINITY);
-    if (opt.afterPass) opt.afterPass(acc.passes(), seconds(t0), meanY);
+    if (opt.afterPass) opt.afterPass(acc.passes(), elapsed, meanY);
     if (opt.showProgress) {
       std::fprintf(stderr, "\r\033[Kimage %s: pass %ld, noise %.2f%% (target %.2f%%), %.0f s", image.name.c_str(),
-                   acc.passes(), out.noise * 100, opt.targetNoise * 100, seconds(t0));
+                   acc.passes(), out.noise * 100, opt.targetNoise * 100, elapsed);
       std::fflush(stderr);
     }
+    if (interrupted) { out.reason = StopReason::Interrupted; break; }
     if (acc.passes() >= opt.minPasses && out.noise <= opt.targetNoise) { out.reason = StopReason::NoiseTarget; break; }
   }
   if (opt.showProgress) std::fprintf(stderr, "\n");

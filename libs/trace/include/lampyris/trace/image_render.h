@@ -56,6 +56,12 @@ struct ImageOptions {
   // Called after every pass with the pass count, the seconds so far and the current mean Y.
   std::function<void(long passes, double seconds, const std::vector<double>& meanY)> afterPass;
   bool showProgress = false;
+  // Several processes (MPI): rank r of `ranks` traces passes r, r + ranks, …; after each round
+  // allGather (collective) gives every rank all ranks' vectors in rank order, and every rank
+  // adds every pass in pass order, so all take the same stop decision and, for a given number
+  // of passes, hold the one-process result bit for bit. Null: one process.
+  int rank = 0, ranks = 1;
+  std::function<std::vector<std::vector<double>>(const std::vector<double>&)> allGather;
 };
 // The scene's trace settings as image options (method, noise, time, seed, depth, caps).
 ImageOptions imageOptionsFromScene(const Scene& scene);
@@ -76,6 +82,7 @@ struct ImageResult {
   ImagePlan plan;
   ImageStats stats;
   long passes = 0, photons = 0, visibilityPoints = 0;   // visibility points: largest group
+  std::vector<long> passesPerRank;  // how the passes were shared out (one entry per MPI rank)
   double noise = INFINITY, seconds = 0;
   StopReason reason = StopReason::PassLimit;
   ImageIntensity intensity;         // orthographic images only
