@@ -8,6 +8,7 @@ namespace lampyris::app {
 
 namespace {
 constexpr char kMagic[8] = {'L', 'M', 'P', 'Y', 'C', 'K', 'P', '2'};
+constexpr char kImageMagic[8] = {'L', 'M', 'P', 'Y', 'I', 'M', 'G', '1'};
 
 template <typename T> void put(std::string& out, const T& v) { out.append(reinterpret_cast<const char*>(&v), sizeof v); }
 void putVector(std::string& out, const std::vector<double>& v) {
@@ -89,6 +90,39 @@ Result<Checkpoint> parseCheckpoint(const std::string& bytes, const std::string& 
   for (auto* v : {&cp.far.sumX, &cp.far.sumY, &cp.far.sumZ, &cp.far.sumYY})
     if (!r.getVector(*v, bins)) return Error{path, 0, 0, "byte " + std::to_string(r.offset()) + ": checkpoint truncated or of another grid"};
   return cp;
+}
+
+Status writeImageCheckpoint(const std::string& path, const ImageCheckpointKey& key, const ImageTallies& t) {
+  std::string out(kImageMagic, sizeof kImageMagic);
+  put(out, key.sceneHash); put(out, key.seed); put(out, int64_t(key.photonsPerPass)); put(out, uint64_t(key.pixels));
+  put(out, fingerprint(key.image));
+  put(out, int64_t(t.passes)); put(out, int64_t(t.photons));
+  for (double v : {t.sumI.X, t.sumI.Y, t.sumI.Z, t.sumII.X, t.sumII.Y, t.sumII.Z}) put(out, v);
+  for (const auto* v : {&t.sumX, &t.sumY, &t.sumZ, &t.sumYY}) putVector(out, *v);
+  return writeFileAtomically(path, out);
+}
+
+Result<ImageTallies> parseImageCheckpoint(const std::string& bytes, const std::string& path, const ImageCheckpointKey& key) {
+  if (bytes.size() < sizeof kImageMagic || std::memcmp(bytes.data(), kImageMagic, sizeof kImageMagic) != 0)
+    return Error{path, 0, 0, "byte 0: found no Lampyris image checkpoint signature, expected LMPYIMG1"};
+  Reader r(bytes, path);
+  char magic[8];
+  (void)r.get(magic);
+  uint64_t hash = 0, seed = 0, pixels = 0, image = 0;
+  int64_t ppp = 0, passes = 0, photons = 0;
+  if (!r.get(hash) || !r.get(seed) || !r.get(ppp) || !r.get(pixels) || !r.get(image) || !r.get(passes) || !r.get(photons))
+    return Error{path, 0, 0, "byte " + std::to_string(r.offset()) + ": image checkpoint truncated in its header"};
+  if (hash != key.sceneHash) return Error{path, 0, 0, "image checkpoint is of another version of the scene file, expected the same scene to resume"};
+  if (seed != key.seed || ppp != key.photonsPerPass || pixels != key.pixels || image != fingerprint(key.image))
+    return Error{path, 0, 0, "image checkpoint has other settings (seed, photons per pass, pixels or image), expected the same to resume"};
+  ImageTallies t;
+  t.passes = long(passes);
+  t.photons = long(photons);
+  for (double* v : {&t.sumI.X, &t.sumI.Y, &t.sumI.Z, &t.sumII.X, &t.sumII.Y, &t.sumII.Z})
+    if (!r.get(*v)) return Error{path, 0, 0, "byte " + std::to_string(r.offset()) + ": image checkpoint truncated"};
+  for (auto* v : {&t.sumX, &t.sumY, &t.sumZ, &t.sumYY})
+    if (!r.getVector(*v, pixels)) return Error{path, 0, 0, "byte " + std::to_string(r.offset()) + ": image checkpoint truncated or of another size"};
+  return t;
 }
 
 }  // namespace lampyris::app

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "lampyris/trace/far_field.h"
+#include "lampyris/trace/image_render.h"
 
 namespace lampyris::app {
 
@@ -27,5 +28,16 @@ Status writeCheckpoint(const std::string& path, const CheckpointKey& key, const 
 Result<Checkpoint> readCheckpoint(const std::string& path, const CheckpointKey& key);
 // The same from the file's bytes (under MPI rank 0 reads the file and sends the bytes to all).
 Result<Checkpoint> parseCheckpoint(const std::string& bytes, const std::string& path, const CheckpointKey& key);
+
+// One image's checkpoint (checkpoint_image_<name>.lampyris): its key names the image and its
+// pixel count besides the scene and settings.
+struct ImageCheckpointKey {
+  uint64_t sceneHash = 0, seed = 0;
+  long photonsPerPass = 0;
+  size_t pixels = 0;
+  std::string image;
+};
+Status writeImageCheckpoint(const std::string& path, const ImageCheckpointKey& key, const ImageTallies& t);
+Result<ImageTallies> parseImageCheckpoint(const std::string& bytes, const std::string& path, const ImageCheckpointKey& key);
 
 }  // namespace lampyris::app

@@ -84,9 +84,9 @@ std::string runJson(const RunOutcome& r, const RunOptions& o, int threads) {
   return j.str() + "\n";
 }
 
-// Rank 0 reads the checkpoint and sends its bytes (or why it could not) to every rank, so all
-// resume from the same tallies, or all fail with the same message.
-Result<Checkpoint> readCheckpointOnRoot(const std::string& path, const CheckpointKey& key, const MpiWorld& world) {
+// Rank 0 reads a checkpoint file and sends its bytes (or why it could not) to every rank, so
+// all resume from the same tallies, or all fail with the same message.
+Result<std::string> readBytesOnRoot(const std::string& path, const MpiWorld& world) {
   std::string payload;
   if (world.isRoot()) {
     auto bytes = readWholeFile(path);
@@ -94,7 +94,40 @@ Result<Checkpoint> readCheckpointOnRoot(const std::string& path, const Checkpoin
   }
   payload = world.broadcast(payload);
   if (payload.empty() || payload[0] != '1') return Error{path, 0, 0, payload.empty() ? "--resume: no checkpoint" : payload.substr(1)};
-  return parseCheckpoint(payload.substr(1), path, key);
+  return payload.substr(1);
+}
+
+Result<Checkpoint> readCheckpointOnRoot(const std::string& path, const CheckpointKey& key, const MpiWorld& world) {
+  auto bytes = readBytesOnRoot(path, world);
+  if (!bytes) return bytes.error();
+  return parseCheckpoint(*bytes, path, key);
+}
+
+// One image, checkpointed after every round in checkpoint_image_<name>.lampyris. With --resume
+// it continues from that file; an image the stopped run had not begun starts from pass 0.
+Result<ImageResult> traceImage(RunOutcome& r, const RunOptions& o, const EmbreeScene& embree, size_t index,
+                               ImageOptions io) {
+  const ImageDetector& image = r.scene.images[index];
+  const IntensityDetector* frame = r.scene.intensity ? &*r.scene.intensity : nullptr;
+  const MpiWorld& world = MpiWorld::instance();
+  auto sceneText = readWholeFile(o.scenePath);
+  if (!sceneText) return sceneText.error();
+  const ImageCheckpointKey key{fingerprint(*sceneText), io.seed, io.photonsPerPass,
+                               size_t(image.width) * size_t(image.height), image.name};
+  const std::string path = (std::filesystem::path(o.outDir) / ("checkpoint_image_" + image.name + ".lampyris")).string();
+  ImageTallies restored;
+  if (o.resume && world.broadcast(world.isRoot() && std::filesystem::exists(path) ? 1 : 0) == 1) {
+    auto bytes = readBytesOnRoot(path, world);
+    if (!bytes) return bytes.error();
+    auto t = parseImageCheckpoint(*bytes, path, key);
+    if (!t) return t.error();
+    restored = std::move(*t);
+    io.resumeFrom = &restored;
+  }
+  io.checkpoint = [&](const ImageTallies& t) {
+    if (world.isRoot()) (void)writeImageCheckpoint(path, key, t);  // atomic: a killed run keeps its last round
+  };
+  return renderImage(r.scene, embree, image, frame, io);
 }
 
 // The far field: forward photons pass after pass, checkpointed after each one.
@@ -226,7 +259,7 @@ Result<RunOutcome> runScene(const RunOptions& o, Scene scene) {
     io.rank = world.rank();
     io.ranks = world.size();
     io.allGather = [&world](const std::vector<double>& mine) { return world.allGather(mine); };
-    auto img = renderImage(r.scene, **embree, r.scene.images[i], frame, io);
+    auto img = traceImage(r, o, **embree, i, io);
     if (!img) return img.error();
     if (r.writesOutputs) LAMPYRIS_TRY(writeImageFiles(*img, o.outDir));
     r.imagePngs.push_back((std::filesystem::path(o.outDir) / ("image_" + img->name + ".png")).string());

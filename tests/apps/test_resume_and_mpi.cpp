@@ -40,6 +40,17 @@ std::string cupScene(long photons, long passes) {
          ", max_passes: " + std::to_string(passes) + ", target_noise: 0.0001, max_seconds: 1000}\n";
 }
 
+// The cup with a white back plate (so an image needs the photon pass too) and a front image.
+std::string cupImageScene(long photons, long passes, int pixels) {
+  std::string yaml = cupScene(photons, passes);
+  yaml.replace(yaml.find("material: black"), 15, "material: white");
+  yaml.replace(yaml.find("  black: {type: absorber}"), 25, "  white: {type: lambert, reflectance: 0.7}");
+  const std::string n = std::to_string(pixels), mm = std::to_string(48.0 / pixels);
+  yaml.replace(yaml.find("trace:"), 6, "  images:\n    - {name: front, view: {h_deg: 0, v_deg: 0}, center: [0, 0, 10], pixels: [" + n +
+               ", " + n + "], pixel_mm: " + mm + "}\ntrace:");
+  return yaml;
+}
+
 // Starts `lampyris args...` in the background (output to files in `logDir`); returns its pid.
 pid_t spawnLampyris(const std::vector<std::string>& args, const fs::path& logDir) {
   const std::string out = (logDir / "bg_stdout.txt").string(), err = (logDir / "bg_stderr.txt").string();
@@ -180,6 +191,41 @@ TEST(Resume, SigintAndSigtermFinishThePassWriteAndExit130) {
   }
 }
 
+// Images are checkpointed too: a run killed while it traces its image resumes there (the far
+// field, already finished, is taken whole from its checkpoint) and writes the image of an
+// uninterrupted run, bit for bit.
+TEST(Resume, SigkillDuringTheImageThenResumeEqualsAnUninterruptedRun) {
+  const auto dir = testing::testDir("resume_sigkill_image");
+  const long passes = 30;
+  const std::string scene = testing::writeText(dir / "scene.yaml", cupImageScene(20000, passes, 48));
+  const auto ref = testing::runLampyris("run " + scene + " --seed 13 --threads 1 --out " + (dir / "ref").string(), dir);
+  ASSERT_EQ(ref.exitCode, 0) << ref.err;
+  const fs::path cut = dir / "cut";
+  const pid_t pid = spawnLampyris({"run", scene, "--seed", "13", "--threads", "1", "--out", cut.string()}, dir);
+  ASSERT_GT(pid, 0);
+  const bool checkpointed = waitForFile(cut / "checkpoint_image_front.lampyris");
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(checkpointed) << testing::slurp(dir / "bg_stderr.txt");
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  ASSERT_FALSE(fs::exists(cut / "image_front.exr")) << "the image was finished before the run was killed";
+
+  const auto resumed = testing::runLampyris("run " + scene + " --seed 13 --threads 1 --out " + cut.string() + " --resume", dir);
+  ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
+  const std::string json = testing::slurp(cut / "run.json");
+  const size_t image = json.find("\"images\":");
+  ASSERT_NE(image, std::string::npos);
+  const long from = jsonLong(json.substr(image), "resumed_from_pass");
+  EXPECT_GE(from, 1);
+  EXPECT_LT(from, passes);
+  EXPECT_EQ(jsonLong(json.substr(image), "passes"), passes);
+  const std::string expected = testing::slurp(dir / "ref" / "image_front.exr");
+  EXPECT_GT(expected.size(), 5000u);
+  EXPECT_EQ(testing::slurp(cut / "image_front.exr"), expected) << "resumed image differs from the uninterrupted one";
+  EXPECT_EQ(testing::slurp(cut / "intensity.csv"), testing::slurp(dir / "ref" / "intensity.csv"));
+}
+
 #ifdef LAMPYRIS_MPIEXEC
 TEST(Mpi, TwoRanksAreBitReproducibleAndEqualOneProcess) {
   const auto dir = testing::testDir("mpi_two_ranks");
@@ -215,12 +261,7 @@ TEST(Mpi, TwoRanksAreBitReproducibleAndEqualOneProcess) {
 // bit (the independent answer: the one-process run), and again on a second run.
 TEST(Mpi, TwoRanksShareImagePassesAndWriteTheOneProcessImage) {
   const auto dir = testing::testDir("mpi_two_ranks_image");
-  std::string yaml = cupScene(20000, 4);
-  // A white back plate, so the image needs the photon pass as well as the camera pass.
-  yaml.replace(yaml.find("material: black"), 15, "material: white");
-  yaml.replace(yaml.find("  black: {type: absorber}"), 25, "  white: {type: lambert, reflectance: 0.7}");
-  yaml.replace(yaml.find("trace:"), 6, "  images:\n    - {name: front, view: {h_deg: 0, v_deg: 0}, center: [0, 0, 10], pixels: [12, 12], pixel_mm: 4}\ntrace:");
-  const std::string scene = testing::writeText(dir / "scene.yaml", yaml);
+  const std::string scene = testing::writeText(dir / "scene.yaml", cupImageScene(20000, 4, 12));
   const std::string args = "run " + scene + " --seed 23 --threads 1 --out ";
   const auto one = testing::runLampyris(args + (dir / "one").string(), dir);
   ASSERT_EQ(one.exitCode, 0) << one.err;

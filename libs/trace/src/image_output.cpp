@@ -194,6 +194,7 @@ void writeImageJson(JsonWriter& j, const ImageResult& r) {
   j.field("name", r.name).field("method", toString(r.plan.method)).field("photon_pass", r.plan.photonPass);
   j.field("width", r.width).field("height", r.height).field("pixel_mm", r.pixelMm);
   j.field("passes", r.passes).field("photons", r.photons).field("visibility_points", r.visibilityPoints);
+  j.field("resumed_from_pass", r.resumedFromPass);
   j.key("passes_per_rank").beginArray();
   for (long n : r.passesPerRank) j.value(n);
   j.endArray();

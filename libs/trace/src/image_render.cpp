@@ -22,6 +22,10 @@ class ImageAccumulator {
  public:
   ImageAccumulator(size_t pixels, double pixelAreaM2)
       : sumX_(pixels, 0), sumY_(pixels, 0), sumZ_(pixels, 0), sumYY_(pixels, 0), areaM2_(pixelAreaM2) {}
+  [[nodiscard]] ImageTallies tallies(long photons) const { return {passes_, photons, sumX_, sumY_, sumZ_, sumYY_, sumI_, sumII_}; }
+  void restore(const ImageTallies& t) {
+    passes_ = t.passes; sumX_ = t.sumX; sumY_ = t.sumY; sumZ_ = t.sumZ; sumYY_ = t.sumYY; sumI_ = t.sumI; sumII_ = t.sumII;
+  }
   void add(const std::vector<XYZ>& pass) {
     XYZ total;
     for (size_t i = 0; i < pass.size(); ++i) {
@@ -343,6 +347,13 @@ Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, c
   ImageAccumulator acc(pixels, camera->pixelAreaM2());
   const bool shared = opt.ranks > 1 && opt.allGather;
   out.passesPerRank.assign(size_t(shared ? opt.ranks : 1), 0);
+  if (opt.resumeFrom) {
+    if (opt.resumeFrom->sumY.size() != pixels)
+      return Error{"", 0, 0, "image '" + image.name + "': the checkpoint holds another pixel count, expected " + std::to_string(pixels)};
+    acc.restore(*opt.resumeFrom);
+    out.photons = opt.resumeFrom->photons;
+    out.resumedFromPass = acc.passes();
+  }
   double roundSeconds = 0, elapsed = 0;  // elapsed: the slowest rank's, so all decide alike
   while (true) {
     if (acc.passes() >= opt.maxPasses) { out.reason = StopReason::PassLimit; break; }
@@ -379,6 +390,7 @@ Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, c
       }
     }
     roundSeconds = elapsed - start;
+    if (opt.checkpoint) opt.checkpoint(acc.tallies(out.photons));
     const std::vector<double> meanY = acc.meanY();
     out.noise = acc.passes() > 1 ? imageNoise(meanY, acc.relNoise()) : double(INFINITY);
     if (opt.afterPass) opt.afterPass(acc.passes(), elapsed, meanY);

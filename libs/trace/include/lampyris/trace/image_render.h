@@ -39,6 +39,14 @@ struct ImagePlan {
   std::vector<std::string> notes;   // one line each, for the console and run.json
 };
 
+// An image's accumulated tallies after whole passes (what a checkpoint holds): per-pixel sums
+// of X, Y, Z (cd/m²) and of Y², the per-pass image totals Σ L·A (cd) and their squares.
+struct ImageTallies {
+  long passes = 0, photons = 0;
+  std::vector<double> sumX, sumY, sumZ, sumYY;
+  XYZ sumI, sumII;
+};
+
 struct ImageOptions {
   ImageMethod method = ImageMethod::Auto;
   uint64_t seed = 1;
@@ -62,6 +70,10 @@ struct ImageOptions {
   // of passes, hold the one-process result bit for bit. Null: one process.
   int rank = 0, ranks = 1;
   std::function<std::vector<std::vector<double>>(const std::vector<double>&)> allGather;
+  // Checkpoints: called after every round with the tallies so far (every rank holds the same);
+  // resumeFrom continues a stopped image at its next pass (same scene and settings).
+  std::function<void(const ImageTallies&)> checkpoint;
+  const ImageTallies* resumeFrom = nullptr;
 };
 // The scene's trace settings as image options (method, noise, time, seed, depth, caps).
 ImageOptions imageOptionsFromScene(const Scene& scene);
@@ -83,6 +95,7 @@ struct ImageResult {
   ImageStats stats;
   long passes = 0, photons = 0, visibilityPoints = 0;   // visibility points: largest group
   std::vector<long> passesPerRank;  // how the passes were shared out (one entry per MPI rank)
+  long resumedFromPass = 0;         // passes taken from a checkpoint
   double noise = INFINITY, seconds = 0;
   StopReason reason = StopReason::PassLimit;
   ImageIntensity intensity;         // orthographic images only
