@@ -16,7 +16,8 @@
 // carry it), so onEnd(Roulette) is not a loss; onEnd(Absorbed) is the full throughput.
 // Interactions: each surface samples its BSDF once (reflect, transmit or absorb by its
 // weights); inside a dielectric Beer–Lambert absorption weights the path, and a scattering
-// medium samples free flights with a Henyey–Greenstein phase function.
+// medium samples free flights with a Henyey–Greenstein phase function. A photon emitted inside
+// a dielectric solid starts inside it (found from its first hit: the innermost solid only).
 #include <array>
 #include <cmath>
 #include <limits>
@@ -71,6 +72,12 @@ void walkPhoton(const Scene& scene, const EmbreeScene& embree, Rng& rng, Vec3d o
     if (bounce >= ws.maxBounces) { visitor.onEnd(PhotonEnd::BounceLimit, throughput); return; }
     if (fromSurface) o = spawnOrigin(last, dir);
     const RayHit h = embree.intersect(o, Vec3f(dir));
+    // A source inside a solid (an overmoulded LED): the first ray leaves a dielectric through its
+    // surface (along the outward normal), so the photon started inside it.
+    if (bounce == 0 && media.empty() && h.hit) {
+      const TriangleRecord& first = embree.triangle(h.part, h.triangle);
+      if (scene.materials[first.material]->isDielectric && dot(dir, first.ng) > 0) media.push(first.material);
+    }
     // Inside a dielectric: absorption along the segment, and free flights in a scattering medium.
     if (!media.empty()) {
       const Material& inside = *scene.materials[media.top()];
