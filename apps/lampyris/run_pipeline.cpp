@@ -105,14 +105,12 @@ Result<Checkpoint> readCheckpointOnRoot(const std::string& path, const Checkpoin
 
 // One image, checkpointed after every round in checkpoint_image_<name>.lampyris. With --resume
 // it continues from that file; an image the stopped run had not begun starts from pass 0.
-Result<ImageResult> traceImage(RunOutcome& r, const RunOptions& o, const EmbreeScene& embree, size_t index,
-                               ImageOptions io) {
+Result<ImageResult> traceImage(RunOutcome& r, const RunOptions& o, const EmbreeScene& embree, uint64_t sceneHash,
+                               size_t index, ImageOptions io) {
   const ImageDetector& image = r.scene.images[index];
   const IntensityDetector* frame = r.scene.intensity ? &*r.scene.intensity : nullptr;
   const MpiWorld& world = MpiWorld::instance();
-  auto sceneText = readWholeFile(o.scenePath);
-  if (!sceneText) return sceneText.error();
-  const ImageCheckpointKey key{fingerprint(*sceneText), io.seed, io.photonsPerPass,
+  const ImageCheckpointKey key{sceneHash, io.seed, io.photonsPerPass,
                                size_t(image.width) * size_t(image.height), image.name};
   const std::string path = (std::filesystem::path(o.outDir) / ("checkpoint_image_" + image.name + ".lampyris")).string();
   ImageTallies restored;
@@ -131,7 +129,7 @@ Result<ImageResult> traceImage(RunOutcome& r, const RunOptions& o, const EmbreeS
 }
 
 // The far field: forward photons pass after pass, checkpointed after each one.
-Status traceFarField(RunOutcome& r, const RunOptions& o, const EmbreeScene& embree, double maxSeconds) {
+Status traceFarField(RunOutcome& r, const RunOptions& o, const EmbreeScene& embree, uint64_t sceneHash, double maxSeconds) {
   FarFieldAccumulator acc(*r.scene.intensity);
   ForwardTracer tracer(r.scene, embree, acc);
   ProgressiveOptions po;
@@ -145,9 +143,7 @@ Status traceFarField(RunOutcome& r, const RunOptions& o, const EmbreeScene& embr
   po.stopRule = o.stopRule;
   po.showProgress = showProgress();
   const std::string checkpointPath = (std::filesystem::path(o.outDir) / "checkpoint.lampyris").string();
-  auto sceneText = readWholeFile(o.scenePath);
-  if (!sceneText) return sceneText.error();
-  const CheckpointKey key{fingerprint(*sceneText), po.seed, po.photonsPerPass, acc.binCount()};
+  const CheckpointKey key{sceneHash, po.seed, po.photonsPerPass, acc.binCount()};
   const MpiWorld& world = MpiWorld::instance();
   EnergyBalance start;
   if (o.resume) {
@@ -239,10 +235,14 @@ Result<RunOutcome> runScene(const RunOptions& o, Scene scene) {
   const auto runStart = std::chrono::steady_clock::now();
   auto secondsLeft = [&] { return maxSeconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - runStart).count(); };
   const double share = maxSeconds / double((r.plan.farField ? 1 : 0) + r.scene.images.size());
+  // The scene file's fingerprint keys every checkpoint of this run (read once).
+  auto sceneText = readWholeFile(o.scenePath);
+  if (!sceneText) return sceneText.error();
+  const uint64_t sceneHash = fingerprint(*sceneText);
   std::signal(SIGINT, onStopSignal);
   std::signal(SIGTERM, onStopSignal);
   if (r.plan.farField) {
-    auto far = traceFarField(r, o, **embree, share);
+    auto far = traceFarField(r, o, **embree, sceneHash, share);
     if (!far) return far.error();
   }
   // Images share out their passes over the ranks (ImageOptions::allGather); rank 0 writes.
@@ -259,7 +259,7 @@ Result<RunOutcome> runScene(const RunOptions& o, Scene scene) {
     io.rank = world.rank();
     io.ranks = world.size();
     io.allGather = [&world](const std::vector<double>& mine) { return world.allGather(mine); };
-    auto img = traceImage(r, o, **embree, i, io);
+    auto img = traceImage(r, o, **embree, sceneHash, i, io);
     if (!img) return img.error();
     if (r.writesOutputs) LAMPYRIS_TRY(writeImageFiles(*img, o.outDir));
     r.imagePngs.push_back((std::filesystem::path(o.outDir) / ("image_" + img->name + ".png")).string());

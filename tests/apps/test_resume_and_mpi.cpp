@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "cli.h"
+#include "cup_scene.h"
 #include "trace_harness.h"
 
 namespace lampyris {
@@ -26,19 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // The analytic cup lamp of the determinism test: a paraboloid mirror, black back, PMMA lens.
-std::string cupScene(long photons, long passes) {
-  return "version: 1\nunits: mm\ngeometry:\n"
-         "  - {name: Reflector, shape: {type: paraboloid, vertex: [0, 0, -5], axis: [0, 0, 1], focal_mm: 5, aperture_radius: 20}, material: al}\n"
-         "  - {name: Back, shape: {type: rectangle, center: [0, 0, -6], normal: [0, 0, 1], up: [0, 1, 0], size: [60, 60]}, material: black}\n"
-         "  - {name: Lens, shape: {type: box, min: [-25, -25, 18], max: [25, 25, 21]}, material: pmma}\n"
-         "materials:\n  al: {type: mirror, reflectance: 0.88}\n  black: {type: absorber}\n"
-         "  pmma: {type: dielectric, ior: 1.49, internal_transmittance: {value: 0.85, thickness_mm: 3}}\n"
-         "sources:\n  - {name: led, position: [0, 0, 0], axis: [0, 0, 1], emitter_mm: [1, 1], flux_lm: 30, distribution: lambertian,\n"
-         "     spectrum: {peak_nm: 625, fwhm_nm: 18}}\n"
-         "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], h_deg: [-30, 30, 2], v_deg: [-20, 20, 2]}\n"
-         "trace: {photons_per_pass: " + std::to_string(photons) + ", min_passes: " + std::to_string(passes) +
-         ", max_passes: " + std::to_string(passes) + ", target_noise: 0.0001, max_seconds: 1000}\n";
-}
+std::string cupScene(long photons, long passes) { return testing::cupScene("mm", 1, photons, passes); }
 
 // The cup with a white back plate (so an image needs the photon pass too) and a front image.
 std::string cupImageScene(long photons, long passes, int pixels) {
@@ -75,6 +64,21 @@ bool waitForFile(const fs::path& path) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   return false;
+}
+
+// Starts `lampyris run SCENE --seed SEED --threads 1 --out OUT`, waits until OUT/checkpointName
+// exists, and kills the run with SIGKILL; a fatal failure when no checkpoint came or the run
+// was not killed by the signal.
+void killOnceCheckpointed(const std::string& scene, const std::string& seed, const fs::path& out,
+                          const std::string& checkpointName, const fs::path& logDir) {
+  const pid_t pid = spawnLampyris({"run", scene, "--seed", seed, "--threads", "1", "--out", out.string()}, logDir);
+  ASSERT_GT(pid, 0);
+  const bool checkpointed = waitForFile(out / checkpointName);
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(checkpointed) << testing::slurp(logDir / "bg_stderr.txt");
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
 }
 
 // A whole number field of run.json (the file is one line of JSON the test reads by pattern).
@@ -127,14 +131,7 @@ TEST(Resume, SigkillMidwayThenResumeEqualsAnUninterruptedRun) {
   ASSERT_EQ(ref.exitCode, 0) << ref.err;
 
   const fs::path cut = dir / "cut";
-  const pid_t pid = spawnLampyris({"run", scene, "--seed", "11", "--threads", "1", "--out", cut.string()}, dir);
-  ASSERT_GT(pid, 0);
-  const bool checkpointed = waitForFile(cut / "checkpoint.lampyris");
-  ::kill(pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(checkpointed) << testing::slurp(dir / "bg_stderr.txt");
-  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  ASSERT_NO_FATAL_FAILURE(killOnceCheckpointed(scene, "11", cut, "checkpoint.lampyris", dir));
   ASSERT_FALSE(fs::exists(cut / "intensity.csv")) << "the run finished before it was killed: nothing was resumed";
 #ifdef LAMPYRIS_MPIEXEC
   fs::copy(cut, dir / "cut_mpi");  // the same checkpoint, resumed by two ranks below
@@ -201,14 +198,7 @@ TEST(Resume, SigkillDuringTheImageThenResumeEqualsAnUninterruptedRun) {
   const auto ref = testing::runLampyris("run " + scene + " --seed 13 --threads 1 --out " + (dir / "ref").string(), dir);
   ASSERT_EQ(ref.exitCode, 0) << ref.err;
   const fs::path cut = dir / "cut";
-  const pid_t pid = spawnLampyris({"run", scene, "--seed", "13", "--threads", "1", "--out", cut.string()}, dir);
-  ASSERT_GT(pid, 0);
-  const bool checkpointed = waitForFile(cut / "checkpoint_image_front.lampyris");
-  ::kill(pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(checkpointed) << testing::slurp(dir / "bg_stderr.txt");
-  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  ASSERT_NO_FATAL_FAILURE(killOnceCheckpointed(scene, "13", cut, "checkpoint_image_front.lampyris", dir));
   ASSERT_FALSE(fs::exists(cut / "image_front.exr")) << "the image was finished before the run was killed";
 
   const auto resumed = testing::runLampyris("run " + scene + " --seed 13 --threads 1 --out " + cut.string() + " --resume", dir);

@@ -10,6 +10,7 @@
 #include "lampyris/bsdf/measured.h"
 #include "lampyris/bsdf/models.h"
 #include "lampyris/photometry/ray_file.h"
+#include "grid_compare.h"
 #include "stats.h"
 #include "trace_harness.h"
 
@@ -36,16 +37,7 @@ TEST(MeasuredMaterial, LambertianTableTracesLikeLambert) {
   const long passes = 10;
   auto analytic = testing::traceScene(dir, plateScene("{type: lambert, reflectance: 0.6}"), 200000, passes, 11);
   auto measured = testing::traceScene(dir, plateScene("{type: measured, file: lambert.csv}"), 200000, passes, 12);
-  const IntensityGrid &a = analytic.grid, &b = measured.grid;
-  int compared = 0;
-  for (size_t i = 0; i < a.Y.size(); ++i) compared += a.Y[i] > 0 && b.Y[i] > 0;
-  ASSERT_GT(compared, 150);
-  const double t = testing::familyThreshold(compared, passes - 1);
-  for (size_t i = 0; i < a.Y.size(); ++i) {
-    if (!(a.Y[i] > 0 && b.Y[i] > 0)) continue;
-    EXPECT_LE(std::abs(a.Y[i] - b.Y[i]), t * std::hypot(a.relNoise[i] * a.Y[i], b.relNoise[i] * b.Y[i]))
-        << "bin " << i << ": lambert " << a.Y[i] << " cd, measured " << b.Y[i] << " cd";
-  }
+  EXPECT_GT(testing::expectGridsAgreeWithinNoise(analytic.grid, measured.grid, passes, "lambert", "measured"), 150);
   // Both reflect ρ of what reaches the plate (all of it, nearly): ρ·Φ within noise.
   const double total = analytic.summary.energy.escaped / passes, totalMeasured = measured.summary.energy.escaped / passes;
   EXPECT_NEAR(totalMeasured / total, 1.0, 0.01);

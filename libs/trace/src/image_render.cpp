@@ -17,66 +17,67 @@ namespace {
 constexpr uint64_t kCameraStream = 2;
 constexpr int kRowsPerBlock = 8;
 
-// Per-pixel sums over passes, and the per-pass intensity totals.
+// Per-pixel sums over passes, and the per-pass intensity totals: the ImageTallies a
+// checkpoint holds, so saving and restoring is a copy.
 class ImageAccumulator {
  public:
-  ImageAccumulator(size_t pixels, double pixelAreaM2)
-      : sumX_(pixels, 0), sumY_(pixels, 0), sumZ_(pixels, 0), sumYY_(pixels, 0), areaM2_(pixelAreaM2) {}
-  [[nodiscard]] ImageTallies tallies(long photons) const { return {passes_, photons, sumX_, sumY_, sumZ_, sumYY_, sumI_, sumII_}; }
-  void restore(const ImageTallies& t) {
-    passes_ = t.passes; sumX_ = t.sumX; sumY_ = t.sumY; sumZ_ = t.sumZ; sumYY_ = t.sumYY; sumI_ = t.sumI; sumII_ = t.sumII;
+  ImageAccumulator(size_t pixels, double pixelAreaM2) : areaM2_(pixelAreaM2) {
+    t_.sumX.assign(pixels, 0); t_.sumY = t_.sumZ = t_.sumYY = t_.sumX;
   }
-  void add(const std::vector<XYZ>& pass) {
+  [[nodiscard]] const ImageTallies& tallies() const { return t_; }
+  void restore(const ImageTallies& t) { t_ = t; }
+  void add(const std::vector<XYZ>& pass, long photons) {
     XYZ total;
     for (size_t i = 0; i < pass.size(); ++i) {
-      sumX_[i] += pass[i].X; sumY_[i] += pass[i].Y; sumZ_[i] += pass[i].Z;
-      sumYY_[i] += pass[i].Y * pass[i].Y;
+      t_.sumX[i] += pass[i].X; t_.sumY[i] += pass[i].Y; t_.sumZ[i] += pass[i].Z;
+      t_.sumYY[i] += pass[i].Y * pass[i].Y;
       total += pass[i];
     }
     total = total * areaM2_;
-    sumI_ += total;
-    sumII_ += XYZ{total.X * total.X, total.Y * total.Y, total.Z * total.Z};
-    ++passes_;
+    t_.sumI += total;
+    t_.sumII += XYZ{total.X * total.X, total.Y * total.Y, total.Z * total.Z};
+    t_.photons += photons;
+    ++t_.passes;
   }
-  [[nodiscard]] long passes() const { return passes_; }
+  [[nodiscard]] long passes() const { return t_.passes; }
+  [[nodiscard]] long photons() const { return t_.photons; }
   [[nodiscard]] std::vector<double> mean(const std::vector<double>& sum) const {
     std::vector<double> m(sum.size());
-    for (size_t i = 0; i < sum.size(); ++i) m[i] = sum[i] / double(std::max(1L, passes_));
+    for (size_t i = 0; i < sum.size(); ++i) m[i] = sum[i] / double(std::max(1L, t_.passes));
     return m;
   }
-  [[nodiscard]] std::vector<double> meanY() const { return mean(sumY_); }
+  [[nodiscard]] std::vector<double> meanY() const { return mean(t_.sumY); }
   [[nodiscard]] std::vector<double> relNoise() const {
-    std::vector<double> r(sumY_.size(), 0.0);
-    if (passes_ < 2) return r;
-    const double n = double(passes_);
+    std::vector<double> r(t_.sumY.size(), 0.0);
+    if (t_.passes < 2) return r;
+    const double n = double(t_.passes);
     for (size_t i = 0; i < r.size(); ++i) {
-      const double m = sumY_[i] / n;
+      const double m = t_.sumY[i] / n;
       if (!(m > 0)) continue;
-      const double var = std::max(0.0, (sumYY_[i] - n * m * m) / (n - 1));
+      const double var = std::max(0.0, (t_.sumYY[i] - n * m * m) / (n - 1));
       r[i] = std::sqrt(var / n) / m;
     }
     return r;
   }
   void fill(ImageResult& out) const {
-    out.X = mean(sumX_);
-    out.Y = mean(sumY_);
-    out.Z = mean(sumZ_);
+    out.X = mean(t_.sumX);
+    out.Y = mean(t_.sumY);
+    out.Z = mean(t_.sumZ);
     out.relNoise = relNoise();
-    const double n = double(std::max(1L, passes_));
+    out.photons = t_.photons;
+    const double n = double(std::max(1L, t_.passes));
     auto meanAndError = [&](double sum, double sum2, double* mean, double* sigma) {
       *mean = sum / n;
-      *sigma = passes_ > 1 ? std::sqrt(std::max(0.0, (sum2 - n * *mean * *mean) / (n - 1)) / n) : 0.0;
+      *sigma = t_.passes > 1 ? std::sqrt(std::max(0.0, (sum2 - n * *mean * *mean) / (n - 1)) / n) : 0.0;
     };
-    meanAndError(sumI_.Y, sumII_.Y, &out.intensity.cd, &out.intensity.sigma);
-    meanAndError(sumI_.X, sumII_.X, &out.intensity.X, &out.intensity.sigmaX);
-    meanAndError(sumI_.Z, sumII_.Z, &out.intensity.Z, &out.intensity.sigmaZ);
+    meanAndError(t_.sumI.Y, t_.sumII.Y, &out.intensity.cd, &out.intensity.sigma);
+    meanAndError(t_.sumI.X, t_.sumII.X, &out.intensity.X, &out.intensity.sigmaX);
+    meanAndError(t_.sumI.Z, t_.sumII.Z, &out.intensity.Z, &out.intensity.sigmaZ);
   }
 
  private:
-  std::vector<double> sumX_, sumY_, sumZ_, sumYY_;
+  ImageTallies t_;
   double areaM2_ = 0;
-  XYZ sumI_, sumII_;   // per-pass image totals Σ L·A and their squares
-  long passes_ = 0;
 };
 
 bool anyScatteringMedium(const Scene& scene) {
@@ -351,7 +352,6 @@ Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, c
     if (opt.resumeFrom->sumY.size() != pixels)
       return Error{"", 0, 0, "image '" + image.name + "': the checkpoint holds another pixel count, expected " + std::to_string(pixels)};
     acc.restore(*opt.resumeFrom);
-    out.photons = opt.resumeFrom->photons;
     out.resumedFromPass = acc.passes();
   }
   double roundSeconds = 0, elapsed = 0;  // elapsed: the slowest rank's, so all decide alike
@@ -366,8 +366,7 @@ Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, c
     const long photons = mine < opt.maxPasses ? runner.run(mine, pass) : -1;  // −1: no pass this round
     bool interrupted = false;
     if (!shared) {
-      acc.add(pass);
-      out.photons += photons;
+      acc.add(pass, photons);
       ++out.passesPerRank[0];
       elapsed = seconds(t0);
     } else {
@@ -385,12 +384,11 @@ Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, c
         if (theirs[3 * pixels] < 0) continue;
         ++out.passesPerRank[r];
         for (size_t i = 0; i < pixels; ++i) pass[i] = XYZ{theirs[3 * i], theirs[3 * i + 1], theirs[3 * i + 2]};
-        acc.add(pass);
-        out.photons += long(theirs[3 * pixels]);
+        acc.add(pass, long(theirs[3 * pixels]));
       }
     }
     roundSeconds = elapsed - start;
-    if (opt.checkpoint) opt.checkpoint(acc.tallies(out.photons));
+    if (opt.checkpoint) opt.checkpoint(acc.tallies());
     const std::vector<double> meanY = acc.meanY();
     out.noise = acc.passes() > 1 ? imageNoise(meanY, acc.relNoise()) : double(INFINITY);
     if (opt.afterPass) opt.afterPass(acc.passes(), elapsed, meanY);

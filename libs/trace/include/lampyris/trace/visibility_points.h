@@ -35,7 +35,8 @@ struct VisibilityPoint {
   [[nodiscard]] Frame frame() const {
     Frame f;
     f.z = frameZ.unpack();
-    f.x = normalize(frameX.unpack() - f.z * dot(frameX.unpack(), f.z));
+    const Vec3d x = frameX.unpack();
+    f.x = normalize(x - f.z * dot(x, f.z));
     f.y = cross(f.z, f.x);
     return f;
   }
