@@ -10,10 +10,7 @@
 // (`profile`: the tracer alone on one thread at MAX_TRIANGLES, for perf or callgrind.)
 // Ranks (1 and 2 under mpirun) are measured through the `lampyris` binary by bench_ranks.sh.
 #include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
 
-#include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -22,11 +19,7 @@
 #include <fstream>
 #include <numbers>
 
-#include "lampyris/core/rng.h"
-#include "lampyris/core/sampling.h"
-#include "lampyris/trace/emitter.h"
 #include "lampyris/trace/forward_tracer.h"
-#include "lampyris/trace/photon_walk.h"
 #include "lampyris/trace/visibility_points.h"
 #include "../support/raw_embree.h"
 
