@@ -9,6 +9,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Nothing reads errno after a math call: without this, every sqrt carries a check and a libm
+# call for negative arguments (it sat on the tracer's hot path, after each normalisation).
+add_compile_options(-fno-math-errno)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
 option(LAMPYRIS_TESTS "Build the tests" ON)

@@ -20,6 +20,18 @@ TEST(Philox, MatchesRandom123KnownAnswers) {
   EXPECT_EQ(ones[3], 0x6d5451fdu);
 }
 
+// The stream is Philox of counters 0, 1, 2, … in word 0 (index and stream in words 1–3),
+// whatever the generator computes ahead: block i's four words come out in order.
+TEST(Rng, StreamIsPhiloxOfSuccessiveCounters) {
+  const uint64_t seed = 0x123456789abcdefULL, stream = 5, index = 0xfedcba987ULL;
+  Rng r(seed, stream, index);
+  for (uint32_t block = 0; block < 9; ++block) {
+    const auto expected = philox4x32({block, uint32_t(index), uint32_t(index >> 32), uint32_t(stream)},
+                                     {uint32_t(seed), uint32_t(seed >> 32)});
+    for (int w = 0; w < 4; ++w) EXPECT_EQ(r.next32(), expected[size_t(w)]) << "block " << block << " word " << w;
+  }
+}
+
 TEST(Rng, SameKeyGivesSameStreamAndDifferentKeysDiffer) {
   Rng a(7, 3, 12345), b(7, 3, 12345), c(7, 3, 12346), d(8, 3, 12345);
   for (int i = 0; i < 100; ++i) {

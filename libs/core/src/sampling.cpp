@@ -42,16 +42,18 @@ Distribution1D::Distribution1D(std::span<const double> weights)
   }
   for (double& c : cdf_) c /= total_;
   cdfSearch_ = GuidedSearch(cdf_);
+  invCells_ = 1 / double(weights_.size());
+  pdfScale_ = double(weights_.size()) / total_;
 }
 
 double Distribution1D::sample(double u, double* pdf, int* cell) const {
   const int i = std::clamp(int(cdfSearch_.lastNotAbove(cdf_, u)), 0, int(weights_.size()) - 1);
   const double width = cdf_[size_t(i) + 1] - cdf_[size_t(i)];
   const double du = width > 0 ? (u - cdf_[size_t(i)]) / width : 0.5;
-  const double n = double(weights_.size());
-  if (pdf) *pdf = weights_[size_t(i)] / total_ * n;
+  if (pdf) *pdf = weights_[size_t(i)] * pdfScale_;
   if (cell) *cell = i;
-  return std::min((double(i) + du) / n, std::nextafter(1.0, 0.0));
+  constexpr double kBelowOne = 0x1.fffffffffffffp-1;  // nextafter(1, 0), without the libm call
+  return std::min((double(i) + du) * invCells_, kBelowOne);
 }
 
 double Distribution1D::pdf(double x) const {

@@ -11,9 +11,9 @@ namespace lampyris {
 namespace {
 // std::nextafter(x, +∞) for finite x, inline (the libm call showed in the tracer's profile).
 float nextFloatUp(float x) {
-  if (x == 0) return std::numeric_limits<float>::denorm_min();
   const auto bits = std::bit_cast<uint32_t>(x);
-  return std::bit_cast<float>(x > 0 ? bits + 1 : bits - 1);
+  const float up = std::bit_cast<float>(x > 0 ? bits + 1 : bits - 1);
+  return x == 0 ? std::numeric_limits<float>::denorm_min() : up;
 }
 
 // Moves p, at barycentrics b of `tri`, perpendicular to each edge it is closer to than that
@@ -66,14 +66,15 @@ SurfaceHit makeSurfaceHit(const Scene&, const EmbreeScene& embree, const RayHit&
 
 Vec3f spawnOrigin(const SurfaceHit& h, const Vec3d& dir) {
   const double d = dot(vabs(h.ng), h.pError);
-  Vec3d offset = h.ng * d;
-  if (dot(dir, h.ng) < 0) offset = -offset;
+  const Vec3d offset = h.ng * (dot(dir, h.ng) < 0 ? -d : d);
   const Vec3d po = h.p + offset;
-  // Round away from the surface so the float origin stays on the offset side.
+  // Round away from the surface so the float origin stays on the offset side. Selects, not
+  // branches: the rounding goes either way at random, so a branch would mispredict half the time.
   Vec3f o(po);
   for (int i = 0; i < 3; ++i) {
-    if (offset[i] > 0 && double(o[i]) < po[i]) o[i] = nextFloatUp(o[i]);
-    else if (offset[i] < 0 && double(o[i]) > po[i]) o[i] = -nextFloatUp(-o[i]);
+    const float f = o[i], up = nextFloatUp(f), down = -nextFloatUp(-f);
+    const float raised = offset[i] > 0 && double(f) < po[i] ? up : f;
+    o[i] = offset[i] < 0 && double(f) > po[i] ? down : raised;
   }
   return o;
 }

@@ -18,16 +18,16 @@ using namespace lampyris;
 using namespace lampyris::bench;
 
 int main(int argc, char** argv) {
-  const std::string path = argc > 1 ? argv[1] : std::string(LAMPYRIS_SOURCE_DIR) + "/data/samples/red-lens-cup/scene.yaml";
+  const std::string path = benchScenePath(argc, argv, LAMPYRIS_SOURCE_DIR);
   const long photons = argc > 2 ? std::atol(argv[2]) : 400000;
   const int repeats = argc > 3 ? std::atoi(argv[3]) : 5;
-  auto scene = loadScene(path);
-  if (!scene) { std::fprintf(stderr, "%s\n", scene.error().toString().c_str()); return 2; }
-  auto embree = EmbreeScene::build(*scene);
-  if (!embree) { std::fprintf(stderr, "%s\n", embree.error().toString().c_str()); return 2; }
+  auto loaded = loadBenchScene(path);
+  if (!loaded) return 2;
+  const Scene* scene = &loaded->scene;
+  const EmbreeScene* embree = loaded->embree.get();
   if (argc > 4 && std::string(argv[4]) == "profile") {
     FarFieldAccumulator acc(*scene->intensity);
-    const ForwardTracer tracer(*scene, **embree, acc);
+    const ForwardTracer tracer(*scene, *embree, acc);
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
     const auto t0 = std::chrono::steady_clock::now();
     long segments = 0;
@@ -39,8 +39,8 @@ int main(int argc, char** argv) {
   size_t triangles = 0;
   for (const auto& p : scene->parts) triangles += p.triangles.size();
   FarFieldAccumulator acc(*scene->intensity);
-  const ForwardTracer tracer(*scene, **embree, acc);
-  const std::vector<RecordedRay> rays = recordRays(*scene, **embree, 1, photons);
+  const ForwardTracer tracer(*scene, *embree, acc);
+  const std::vector<RecordedRay> rays = recordRays(*scene, *embree, 1, photons);
   std::printf("scene %s: %zu triangles, %ld photons per measurement, median of %d alternating repeats\n", path.c_str(),
               triangles, photons, repeats);
   std::printf("%-8s %18s %18s %8s\n", "threads", "tracer segments/s", "raw Embree rays/s", "ratio");

@@ -11,6 +11,11 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+#include <type_traits>
 #include <vector>
 
 #include "lampyris/core/rng.h"
@@ -29,8 +34,27 @@ inline double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// A bench's scene and its Embree scene, or a message on stderr and nothing.
+struct BenchScene {
+  Scene scene;
+  std::unique_ptr<EmbreeScene> embree;
+};
+inline std::optional<BenchScene> loadBenchScene(const std::string& path) {
+  auto scene = loadScene(path);
+  if (!scene) { std::fprintf(stderr, "%s\n", scene.error().toString().c_str()); return std::nullopt; }
+  auto embree = EmbreeScene::build(*scene);
+  if (!embree) { std::fprintf(stderr, "%s\n", embree.error().toString().c_str()); return std::nullopt; }
+  return BenchScene{std::move(*scene), std::move(*embree)};
+}
+
+// The scene named by a bench's first argument, the red-lens-cup sample by default.
+inline std::string benchScenePath(int argc, char** argv, const char* sourceDir) {
+  return argc > 1 ? argv[1] : std::string(sourceDir) + "/data/samples/red-lens-cup/scene.yaml";
+}
+
 struct RecordedRay {
   Vec3f o, d;
+  uint32_t photon = 0, segment = 0;  // which path, and its how-manieth ray
 };
 
 class RawEmbree final {
@@ -59,6 +83,32 @@ class RawEmbree final {
 
   // Casts every recorded ray once (starting just clear of the vertex it leaves), in chunks of
   // 4096 over the TBB threads as the tracer splits its photons; returns the hits.
+  // The same rays in packets of K (8 or 16, rtcIntersect8/16) on one thread, in the order
+  // given: what packet tracing would gain if the tracer fed Embree K paths at a time.
+  template <int K>
+  [[nodiscard]] long castPackets(const std::vector<RecordedRay>& rays) const {
+    using Packet = std::conditional_t<K == 8, RTCRayHit8, RTCRayHit16>;
+    long hits = 0;
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    for (size_t k = 0; k < rays.size(); k += K) {
+      alignas(64) int valid[K];
+      Packet rh;
+      for (int j = 0; j < K; ++j) {
+        const size_t i = std::min(k + size_t(j), rays.size() - 1);
+        valid[j] = k + size_t(j) < rays.size() ? -1 : 0;
+        rh.ray.org_x[j] = rays[i].o.x; rh.ray.org_y[j] = rays[i].o.y; rh.ray.org_z[j] = rays[i].o.z;
+        rh.ray.dir_x[j] = rays[i].d.x; rh.ray.dir_y[j] = rays[i].d.y; rh.ray.dir_z[j] = rays[i].d.z;
+        rh.ray.tnear[j] = 1e-3f; rh.ray.tfar[j] = INFINITY; rh.ray.mask[j] = ~0u; rh.ray.time[j] = 0; rh.ray.flags[j] = 0;
+        rh.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID; rh.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
+      }
+      if constexpr (K == 8) rtcIntersect8(valid, scene_, &ctx, &rh);
+      else rtcIntersect16(valid, scene_, &ctx, &rh);
+      for (int j = 0; j < K; ++j) hits += valid[j] && rh.hit.geomID[j] != RTC_INVALID_GEOMETRY_ID;
+    }
+    return hits;
+  }
+
   [[nodiscard]] long cast(const std::vector<RecordedRay>& rays) const {
     std::atomic<long> hits{0};
     const long n = long(rays.size());
@@ -90,9 +140,10 @@ class RawEmbree final {
 struct RayRecorder {
   std::vector<RecordedRay>& rays;
   Vec3d last;
-  void onEscape(const Vec3d& dir, double) { rays.push_back({Vec3f(last), Vec3f(dir)}); }
+  uint32_t photon = 0, segment = 0;
+  void onEscape(const Vec3d& dir, double) { rays.push_back({Vec3f(last), Vec3f(dir), photon, segment++}); }
   void onSurface(const SurfaceHit& h, const Vec3d&, double, int) {
-    rays.push_back({Vec3f(last), Vec3f(normalize(h.p - last))});
+    rays.push_back({Vec3f(last), Vec3f(normalize(h.p - last)), photon, segment++});
     last = h.p;
   }
   void onMediumScatter(const Vec3d& p, const Vec3d&, double, uint32_t) { last = p; }
@@ -109,9 +160,19 @@ inline std::vector<RecordedRay> recordRays(const Scene& scene, const EmbreeScene
   for (long i = 0; i < photons; ++i) {
     Rng rng(1, kForwardStream, uint64_t(pass) * uint64_t(photons) + uint64_t(i));
     const EmittedPhoton ph = emitter.emit(rng, double(photons));
-    RayRecorder rec{rays, ph.origin};
+    RayRecorder rec{rays, ph.origin, uint32_t(i)};
     walkPhoton(scene, embree, rng, ph.origin, ph.direction, ph.nm, ws, rec);
   }
+  return rays;
+}
+
+// The rays as a wavefront tracer would cast them: `width` paths at a time, all their first
+// segments, then all their second ones, and so on.
+inline std::vector<RecordedRay> wavefrontOrder(std::vector<RecordedRay> rays, uint32_t width) {
+  std::stable_sort(rays.begin(), rays.end(), [width](const RecordedRay& a, const RecordedRay& b) {
+    const uint32_t ga = a.photon / width, gb = b.photon / width;
+    return ga != gb ? ga < gb : a.segment < b.segment;
+  });
   return rays;
 }
 

@@ -36,6 +36,7 @@ class Distribution1D {
   std::vector<double> cdf_;  // size n + 1
   GuidedSearch cdfSearch_;
   double total_ = 0;
+  double invCells_ = 1, pdfScale_ = 0;  // 1/n and n/total, so sampling divides once
 };
 
 // Piecewise-constant density on [0,1)^2 (rows over y, columns over x), marginal in y.
