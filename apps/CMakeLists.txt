@@ -1,7 +1,7 @@
 # The `lampyris` command: one cmd_<name>.cpp per subcommand, globbed, each self-registering.
 file(GLOB LAMPYRIS_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lampyris/*.cpp)
 add_executable(lampyris ${LAMPYRIS_APP_SOURCES})
-target_link_libraries(lampyris PRIVATE lampyris::warnings lampyris::core lampyris::photometry lampyris::bsdf)
+target_link_libraries(lampyris PRIVATE lampyris::warnings lampyris::core lampyris::photometry lampyris::bsdf yaml-cpp)  # yaml-cpp: run.json is JSON, a YAML subset
 if(MPI_CXX_FOUND)  # the same binary runs as one process without mpirun
   target_link_libraries(lampyris PRIVATE MPI::MPI_CXX)
   target_compile_definitions(lampyris PRIVATE LAMPYRIS_HAVE_MPI=1)

@@ -7,7 +7,7 @@
 namespace lampyris::app {
 
 namespace {
-constexpr char kMagic[8] = {'L', 'M', 'P', 'Y', 'C', 'K', 'P', '2'};
+constexpr char kMagic[8] = {'L', 'M', 'P', 'Y', 'C', 'K', 'P', '3'};  // 3: with the pass totals
 constexpr char kImageMagic[8] = {'L', 'M', 'P', 'Y', 'I', 'M', 'G', '1'};
 
 template <typename T> void put(std::string& out, const T& v) { out.append(reinterpret_cast<const char*>(&v), sizeof v); }
@@ -56,6 +56,7 @@ Status writeCheckpoint(const std::string& path, const CheckpointKey& key, const 
   for (double v : {e.emitted, e.escaped, e.escapedInGrid, e.absorbed, e.bounceLimit, e.leaked}) put(out, v);
   put(out, int64_t(e.segments));
   for (const auto* v : {&far.sumX, &far.sumY, &far.sumZ, &far.sumYY}) putVector(out, *v);
+  for (double v : far.totals) put(out, v);
   return writeFileAtomically(path, out);
 }
 
@@ -67,7 +68,7 @@ Result<Checkpoint> readCheckpoint(const std::string& path, const CheckpointKey& 
 
 Result<Checkpoint> parseCheckpoint(const std::string& bytes, const std::string& path, const CheckpointKey& key) {
   if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
-    return Error{path, 0, 0, "byte 0: found no Lampyris checkpoint signature, expected LMPYCKP2"};
+    return Error{path, 0, 0, "byte 0: found no Lampyris checkpoint signature of this version, expected LMPYCKP3"};
   Reader r(bytes, path);
   char magic[8];
   (void)r.get(magic);
@@ -89,6 +90,8 @@ Result<Checkpoint> parseCheckpoint(const std::string& bytes, const std::string& 
   e.segments = long(segments);
   for (auto* v : {&cp.far.sumX, &cp.far.sumY, &cp.far.sumZ, &cp.far.sumYY})
     if (!r.getVector(*v, bins)) return Error{path, 0, 0, "byte " + std::to_string(r.offset()) + ": checkpoint truncated or of another grid"};
+  for (double& v : cp.far.totals)
+    if (!r.get(v)) return Error{path, 0, 0, "byte " + std::to_string(r.offset()) + ": checkpoint truncated in its pass totals"};
   return cp;
 }
 

@@ -12,6 +12,8 @@
 // outboard: right = +H), --marked-d, --confidence P (default 0.95), --convention of the CSV.
 // Regulation data: the compiled-in data/regulations, or $LAMPYRIS_DATA_DIR/regulations.
 // Exit codes: 0 every point passes, 1 a check fails or is undecided, 2 bad input.
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -112,6 +114,18 @@ std::string nowUtc() {
   return buf;
 }
 
+// The chromaticity's standard error the run wrote in DIR/run.json; 0 (unknown) when the file or
+// the field is missing or unreadable (results from elsewhere, or from before it was written).
+double runChromaticitySigma(const std::string& dir) {
+  try {
+    const YAML::Node sigma = YAML::LoadFile(dir + "/run.json")["intensity"]["chromaticity_sigma"];
+    const double v = sigma ? sigma.as<double>() : 0.0;
+    return std::isfinite(v) && v > 0 ? v : 0.0;
+  } catch (const YAML::Exception&) {
+    return 0.0;
+  }
+}
+
 Result<IntensityGrid> measuredGrid(const Args& a, const Regulation& reg) {
   const bool ies = a.has("--ies");
   const std::string path = ies ? a.get("--ies") : a.get("--ldt");
@@ -182,6 +196,9 @@ int runCheck(const std::vector<std::string>& args) {
     if (!g) return fail(g.error());
     grid = std::move(*g);
     ctx.info.emplace_back("results", a.get("--results") + "/intensity.csv");
+    grid.chromaticitySigma = runChromaticitySigma(a.get("--results"));
+    if (grid.chromaticitySigma == 0)
+      ctx.info.emplace_back("colour noise", "unknown (no intensity.chromaticity_sigma in run.json): colour judged without uncertainty");
   }
   auto verdicts = check(*reg, grid, *options);
   if (!verdicts) return fail(verdicts.error());

@@ -77,8 +77,9 @@ std::string runJson(const RunOutcome& r, const RunOptions& o, int threads) {
   if (r.intensity) {
     double peak = 0;
     for (double y : r.intensity->Y) peak = std::max(peak, y);
+    // intensity.csv has no place for it: `check --results` reads it back from here.
     j.key("intensity").beginObject().field("convention", toString(r.intensity->convention))
-        .field("max_cd", peak).endObject();
+        .field("max_cd", peak).field("chromaticity_sigma", r.intensity->chromaticitySigma).endObject();
   }
   j.endObject();
   return j.str() + "\n";

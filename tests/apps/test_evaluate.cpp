@@ -78,6 +78,15 @@ TEST(EvaluateSampleLamp, EarlyStopGivesTheVerdictsOfTheFullRun) {
   ASSERT_EQ(a["points"].size(), b["points"].size());
   for (size_t i = 0; i < a["points"].size(); ++i)
     EXPECT_EQ(a["points"][i]["verdict"].as<std::string>(), b["points"][i]["verdict"].as<std::string>()) << a["points"][i]["name"].as<std::string>();
+  // The colour is judged with the run's own chromaticity noise, in evaluate and when re-checked
+  // from the results (read back from run.json); the longer run's is smaller.
+  const double earlySigma = earlyRun["intensity"]["chromaticity_sigma"].as<double>();
+  const double fullSigma = fullRun["intensity"]["chromaticity_sigma"].as<double>();
+  EXPECT_GT(earlySigma, 0);
+  EXPECT_LT(fullSigma, earlySigma);
+  EXPECT_DOUBLE_EQ(a["color"]["sigma"].as<double>(), earlySigma);
+  EXPECT_DOUBLE_EQ(b["color"]["sigma"].as<double>(), fullSigma);
+  EXPECT_EQ(a["color"]["verdict"].as<std::string>(), b["color"]["verdict"].as<std::string>());
 }
 
 }  // namespace lampyris

@@ -97,6 +97,36 @@ TEST_P(EveryColour, JustInsideAndJustOutsideEachLine) {
 
 INSTANTIATE_TEST_SUITE_P(R48, EveryColour, ::testing::Values("red", "amber", "white"));
 
+// The grid's own chromaticity noise (a run's) judges the colour when the caller gives none, and
+// a caller's σ overrides it: 0.001 inside the red line, σ 0.01 cannot tell, σ 1e-4 can.
+TEST(ColourNoise, TheGridsOwnSigmaDecidesWhenTheCallerGivesNone) {
+  const Regulation reg = regulationIn("red");
+  const HalfPlane& line = reg.color.lines.front();
+  const double n = std::hypot(line.coefX, line.coefY), s = line.lessEqual ? -1 : 1;
+  const double nx = s * line.coefX / n, ny = s * line.coefY / n;
+  double x = 0, y = 0;  // the middle of the line's printed edge
+  int ends = 0;
+  for (const auto& c : reg.color.corners)
+    if (std::abs(line.insideDistance(c.first, c.second)) < kOnLine) { x += c.first / 2; y += c.second / 2; ++ends; }
+  ASSERT_EQ(ends, 2);
+  const double d = line.insideDistance(x, y) - 1e-3;
+  x -= d * nx; y -= d * ny;  // now 0.001 inside
+  auto verdictWith = [&](double gridSigma, double callerSigma) {
+    IntensityGrid g = testing::passingGrid(reg, x, y);
+    g.chromaticitySigma = gridSigma;
+    CheckOptions o;
+    o.colorSigma = callerSigma;
+    auto v = check(reg, g, o);
+    EXPECT_TRUE(v.ok());
+    EXPECT_DOUBLE_EQ(v->color.sigma, callerSigma > 0 ? callerSigma : gridSigma);
+    return v->color.verdict;
+  };
+  EXPECT_EQ(verdictWith(0.01, 0), Verdict::Undecided);
+  EXPECT_EQ(verdictWith(1e-4, 0), Verdict::Pass);
+  EXPECT_EQ(verdictWith(0.01, 1e-4), Verdict::Pass);
+  EXPECT_EQ(verdictWith(1e-4, 0.01), Verdict::Undecided);
+}
+
 // White is not convex (corner W5 is reflex): the literal intersection of its six lines would
 // exclude W1 and W6 and the area between them. A point there is white.
 TEST(WhiteArea, NotchBetweenW1W5W6IsInside) {

@@ -29,6 +29,7 @@ struct TraceRun {
   Scene scene;
   IntensityGrid grid;
   ProgressiveSummary summary;
+  FarFieldAccumulator::ChromaticityNoise colourNoise{};
 };
 
 // Loads `yaml` (written to dir/scene.yaml) and traces exactly `passes` passes of `photons`.
@@ -50,6 +51,7 @@ inline TraceRun traceScene(const std::filesystem::path& dir, const std::string& 
   o.maxSeconds = 1e9;
   r.summary = runForwardProgressive(tracer, acc, o);
   r.grid = acc.result();
+  r.colourNoise = acc.chromaticityNoise();
   return r;
 }
 

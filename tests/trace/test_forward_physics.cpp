@@ -219,6 +219,47 @@ TEST(ForwardPhysics, FarFieldChromaticityEqualsSpectrum) {
   }
 }
 
+
+// The chromaticity's standard error from the spread of passes (delta method on the pass totals)
+// equals the spread of x and y between independent runs. 40 runs of 8 passes of a 3000 K LED
+// (each photon has its own wavelength, so x, y are noisy): the runs' sample variance over the
+// mean predicted variance is χ²₃₉/39-distributed, inside [0.45, 1.8] with 99.9 % probability
+// (the predicted variance itself is the mean of 40 eight-pass estimates, ±8 %). A missing 1/n
+// or a wrong Jacobian is off by a factor 2 or more.
+TEST(ForwardPhysics, ChromaticityNoiseEqualsTheSpreadBetweenIndependentRuns) {
+  std::string yaml = lambertianScene(10, "", "h_deg: [-175, 175, 10], v_deg: [-85, 85, 10]");
+  yaml.replace(yaml.find("{peak_nm: 590, fwhm_nm: 20}"), 27, "{blackbody_k: 3000}");
+  const int runs = 40;
+  std::vector<double> xs, ys;
+  double predictedX2 = 0, predictedY2 = 0;
+  for (int run = 0; run < runs; ++run) {
+    const auto r = traceScene(testDir("colour_noise"), yaml, 4000, 8, uint64_t(100 + run));
+    XYZ total;
+    for (int iv = 0; iv < r.grid.v.count(); ++iv)
+      for (int ih = 0; ih < r.grid.h.count(); ++ih) {
+        const size_t i = r.grid.index(ih, iv);
+        total += XYZ{r.grid.X[i], r.grid.Y[i], r.grid.Z[i]} * r.grid.binSolidAngle(ih, iv);
+      }
+    xs.push_back(total.x());
+    ys.push_back(total.y());
+    const auto& noise = r.colourNoise;
+    predictedX2 += noise.sigmaX * noise.sigmaX / runs;
+    predictedY2 += noise.sigmaY * noise.sigmaY / runs;
+    EXPECT_GE(noise.worst, std::max(noise.sigmaX, noise.sigmaY) * (1 - 1e-12));
+    EXPECT_EQ(r.grid.chromaticitySigma, noise.worst);
+  }
+  auto sampleVariance = [](const std::vector<double>& v) {
+    double mean = 0, s2 = 0;
+    for (double a : v) mean += a / double(v.size());
+    for (double a : v) s2 += (a - mean) * (a - mean) / double(v.size() - 1);
+    return s2;
+  };
+  const double ratioX = sampleVariance(xs) / predictedX2, ratioY = sampleVariance(ys) / predictedY2;
+  std::printf("chromaticity: sigma x predicted %.3g, between runs %.3g; y %.3g, %.3g\n", std::sqrt(predictedX2),
+              std::sqrt(sampleVariance(xs)), std::sqrt(predictedY2), std::sqrt(sampleVariance(ys)));
+  EXPECT_GT(ratioX, 0.45); EXPECT_LT(ratioX, 1.8);
+  EXPECT_GT(ratioY, 0.45); EXPECT_LT(ratioY, 1.8);
+}
 }  // namespace lampyris
 
 namespace lampyris {

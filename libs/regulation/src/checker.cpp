@@ -233,7 +233,7 @@ ColorResult checkColor(const Regulation& reg, const IntensityGrid& g, const Chec
   c.known = true;
   c.x = X / (X + Y + Z);
   c.y = Y / (X + Y + Z);
-  c.sigma = o.colorSigma;
+  c.sigma = o.colorSigma > 0 ? o.colorSigma : g.chromaticitySigma;  // the caller's, else the grid's own
   c.verdict = Verdict::Pass;
   for (const auto& cond : reg.color.evaluate(c.x, c.y)) {
     // A distance to a line is a unit-normal projection, so its σ is colorSigma.

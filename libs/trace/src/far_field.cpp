@@ -31,6 +31,10 @@ int FarFieldAccumulator::binOf(const Vec3d& dir) const {
 }
 
 void FarFieldAccumulator::addPass(const std::vector<XYZ>& lm) {
+  XYZ t;
+  for (const XYZ& c : lm) t = t + c;
+  const double products[9] = {t.X, t.Y, t.Z, t.X * t.X, t.Y * t.Y, t.Z * t.Z, t.X * t.Y, t.X * t.Z, t.Y * t.Z};
+  for (size_t k = 0; k < 9; ++k) totals_[k] += products[k];
   for (size_t i = 0; i < lm.size(); ++i) {
     const double k = 1.0 / solidAngle_[i];
     const double y = lm[i].Y * k;
@@ -45,6 +49,8 @@ void FarFieldAccumulator::addPass(const std::vector<XYZ>& lm) {
 IntensityGrid FarFieldAccumulator::result() const {
   IntensityGrid g = detector_.grid;
   const double n = double(std::max(1L, passes_));
+  const double worst = chromaticityNoise().worst;
+  g.chromaticitySigma = std::isfinite(worst) ? worst : 0.0;
   for (size_t i = 0; i < g.Y.size(); ++i) {
     g.X[i] = sumX_[i] / n;
     g.Y[i] = sumY_[i] / n;
@@ -74,7 +80,32 @@ double FarFieldAccumulator::noiseAtBrightest() const {
 }
 
 void FarFieldAccumulator::restore(const State& s) {
-  passes_ = s.passes; sumX_ = s.sumX; sumY_ = s.sumY; sumZ_ = s.sumZ; sumYY_ = s.sumYY;
+  passes_ = s.passes; sumX_ = s.sumX; sumY_ = s.sumY; sumZ_ = s.sumZ; sumYY_ = s.sumYY; totals_ = s.totals;
+}
+
+// x = X/S, y = Y/S with S = X + Y + Z, of the mean totals; their covariance is J C Jᵀ / n with C
+// the covariance of one pass's totals and J the Jacobian of (x, y) in (X, Y, Z).
+FarFieldAccumulator::ChromaticityNoise FarFieldAccumulator::chromaticityNoise() const {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  const double n = double(passes_);
+  const double X = totals_[0] / std::max(1.0, n), Y = totals_[1] / std::max(1.0, n), Z = totals_[2] / std::max(1.0, n);
+  const double S = X + Y + Z;
+  if (passes_ < 2 || !(S > 0) || !(Y > 0)) return {inf, inf, 0, inf};
+  auto cov = [&](size_t sumAB, double a, double b) { return (totals_[sumAB] - n * a * b) / (n - 1); };
+  const double C[3][3] = {{cov(3, X, X), cov(6, X, Y), cov(7, X, Z)},
+                          {cov(6, X, Y), cov(4, Y, Y), cov(8, Y, Z)},
+                          {cov(7, X, Z), cov(8, Y, Z), cov(5, Z, Z)}};
+  const double s2 = S * S;
+  const double jx[3] = {(Y + Z) / s2, -X / s2, -X / s2}, jy[3] = {-Y / s2, (X + Z) / s2, -Y / s2};
+  auto quad = [&](const double* a, const double* b) {
+    double q = 0;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) q += a[i] * C[i][j] * b[j];
+    return q / n;
+  };
+  const double vx = std::max(0.0, quad(jx, jx)), vy = std::max(0.0, quad(jy, jy)), cxy = quad(jx, jy);
+  const double half = 0.5 * (vx + vy), spread = std::sqrt(0.25 * (vx - vy) * (vx - vy) + cxy * cxy);
+  return {std::sqrt(vx), std::sqrt(vy), cxy, std::sqrt(half + spread)};
 }
 
 }  // namespace lampyris

@@ -25,6 +25,9 @@ struct IntensityGrid {
   AngleConvention convention = AngleConvention::VerticalPolar;
   std::vector<double> X, Y, Z;  // cd, index v * h.count() + h
   std::vector<double> relNoise; // relative standard error of Y per bin (0 when unknown)
+  // Standard error of the lamp's chromaticity (x, y of all light in the grid) in its worst
+  // direction of the xy plane, so a bound for its distance to any line; 0 when unknown.
+  double chromaticitySigma = 0;
 
   void resize();
   [[nodiscard]] size_t index(int ih, int iv) const { return size_t(iv) * size_t(h.count()) + size_t(ih); }

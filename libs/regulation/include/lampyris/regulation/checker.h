@@ -33,7 +33,8 @@ std::string toString(Verdict v);  // "pass", "fail", "undecided", "not_checked"
 struct CheckOptions {
   double confidence = 0.95;  // two-sided, of each interval
   // Standard error of the lamp's chromaticity x and y (same for both), when the caller has one;
-  // 0 = unknown, the colour is then judged without uncertainty.
+  // 0 = take the grid's own (IntensityGrid::chromaticitySigma); when that is 0 too the colour is
+  // judged without uncertainty (a measured file).
   double colorSigma = 0;
 };
 

@@ -2,6 +2,7 @@
 // Far-field tallies: photons leaving the lamp binned by direction in the intensity grid.
 // I = ΣY / ΔΩ per bin per pass (lumens per steradian = cd). Passes are independent estimates;
 // their mean is the result and their spread the noise (standard error of the mean).
+#include <array>
 #include <vector>
 
 #include "lampyris/core/cie.h"
@@ -39,15 +40,23 @@ class FarFieldAccumulator {
   [[nodiscard]] int binOf(const Vec3d& dirWorld) const;
   [[nodiscard]] size_t binCount() const { return solidAngle_.size(); }
 
+  // Standard errors of the lamp's chromaticity (x, y of all light in the grid) from the spread
+  // of the passes' grid totals (delta method); infinite before two passes or without light.
+  struct ChromaticityNoise { double sigmaX, sigmaY, covXY, worst; };  // worst: √(largest eigenvalue)
+  [[nodiscard]] ChromaticityNoise chromaticityNoise() const;
+
+  // Per-pass grid totals (lumens X, Y, Z) summed, and their products XX, YY, ZZ, XY, XZ, YZ.
+  using TotalSums = std::array<double, 9>;
   // Raw sums, for checkpoints.
-  struct State { long passes; std::vector<double> sumX, sumY, sumZ, sumYY; };
-  [[nodiscard]] State state() const { return {passes_, sumX_, sumY_, sumZ_, sumYY_}; }
+  struct State { long passes; std::vector<double> sumX, sumY, sumZ, sumYY; TotalSums totals{}; };
+  [[nodiscard]] State state() const { return {passes_, sumX_, sumY_, sumZ_, sumYY_, totals_}; }
   void restore(const State& s);
 
  private:
   IntensityDetector detector_;
   std::vector<double> solidAngle_;
   std::vector<double> sumX_, sumY_, sumZ_, sumYY_;  // per-pass intensities and their squares
+  TotalSums totals_{};
   long passes_ = 0;
 };
 
