@@ -148,6 +148,7 @@ void CameraTracer::tracePath(uint32_t pixel, Rng& rng, std::vector<VisibilityPoi
   for (int bounce = 0; bounce < cs.maxBounces; ++bounce) {
     const Vec3f of = fromSurface ? spawnOrigin(last, dir) : Vec3f(o);
     const RayHit h = embree_.intersect(of, Vec3f(dir));
+    if (bounce == 0) enterSolidLeftByFirstRay(scene_, embree_, h, dir, media);  // a camera inside a lens
     double segment = h.hit ? h.t : double(INFINITY);
     bool scattered = false;
     const Material* inside = media.empty() ? nullptr : scene_.materials[media.top()].get();

@@ -17,7 +17,7 @@
 // Interactions: each surface samples its BSDF once (reflect, transmit or absorb by its
 // weights); inside a dielectric Beer–Lambert absorption weights the path, and a scattering
 // medium samples free flights with a Henyey–Greenstein phase function. A photon emitted inside
-// a dielectric solid starts inside it (found from its first hit: the innermost solid only).
+// a dielectric solid starts inside it (enterSolidLeftByFirstRay).
 #include <array>
 #include <cmath>
 #include <limits>
@@ -56,6 +56,16 @@ struct WalkSettings {
   double rouletteBelow = 0.25;    // throughput under which it does
 };
 
+// A path that starts in free space (an LED, a camera) and whose first ray `h` leaves a
+// dielectric solid through its surface (along its outward normal) started inside that solid: an
+// overmoulded LED, a camera inside a lens. Pushes it (the innermost solid only).
+inline void enterSolidLeftByFirstRay(const Scene& scene, const EmbreeScene& embree, const RayHit& h, const Vec3d& dir,
+                                     MediumStack& media) {
+  if (!h.hit || !media.empty()) return;
+  const TriangleRecord& first = embree.triangle(h.part, h.triangle);
+  if (scene.materials[first.material]->isDielectric && dot(dir, first.ng) > 0) media.push(first.material);
+}
+
 // Chooses the BSDF frame: shading normal, unless it disagrees with the geometric one about
 // which side wo is on (grazing hits on coarse meshes); z faces the material's front.
 Frame interactionFrame(const SurfaceHit& hit, const Vec3d& woWorld, bool twoSided, bool* flipped);
@@ -72,12 +82,7 @@ void walkPhoton(const Scene& scene, const EmbreeScene& embree, Rng& rng, Vec3d o
     if (bounce >= ws.maxBounces) { visitor.onEnd(PhotonEnd::BounceLimit, throughput); return; }
     if (fromSurface) o = spawnOrigin(last, dir);
     const RayHit h = embree.intersect(o, Vec3f(dir));
-    // A source inside a solid (an overmoulded LED): the first ray leaves a dielectric through its
-    // surface (along the outward normal), so the photon started inside it.
-    if (bounce == 0 && media.empty() && h.hit) {
-      const TriangleRecord& first = embree.triangle(h.part, h.triangle);
-      if (scene.materials[first.material]->isDielectric && dot(dir, first.ng) > 0) media.push(first.material);
-    }
+    if (bounce == 0) enterSolidLeftByFirstRay(scene, embree, h, dir, media);
     // Inside a dielectric: absorption along the segment, and free flights in a scattering medium.
     if (!media.empty()) {
       const Material& inside = *scene.materials[media.top()];
