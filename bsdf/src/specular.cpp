@@ -20,6 +20,7 @@ class Mirror final : public Bsdf {
   double pdf(const Vec3d&, const Vec3d&, double, TransportMode) const override { return 0; }
   unsigned flags() const override { return kReflection | kSpecular; }
   std::string toString() const override { return "Mirror{" + r_.toString() + "}"; }
+  std::optional<SpecularInterface> specularInterface() const override { return SpecularInterface{SpecularInterface::Kind::Mirror, &r_}; }
 
  private:
   Spectrum r_;
@@ -51,6 +52,9 @@ class SmoothDielectric final : public Bsdf {
   }
   unsigned flags() const override { return kReflection | kTransmission | kSpecular; }
   std::string toString() const override { return "SmoothDielectric{ior " + ior_.toString() + "}"; }
+  std::optional<SpecularInterface> specularInterface() const override {
+    return SpecularInterface{SpecularInterface::Kind::Dielectric, &ior_};
+  }
 
  private:
   Spectrum ior_;

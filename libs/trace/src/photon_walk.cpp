@@ -2,6 +2,8 @@
 
 #include <numbers>
 
+#include "lampyris/bsdf/fresnel.h"
+
 namespace lampyris {
 
 double sampleHenyeyGreensteinCos(double g, double u) {
@@ -13,6 +15,65 @@ double sampleHenyeyGreensteinCos(double g, double u) {
 double henyeyGreenstein(double cosTheta, double g) {
   const double d = 1 + g * g - 2 * g * cosTheta;
   return (1 - g * g) / (4 * std::numbers::pi * d * std::sqrt(d));
+}
+
+namespace {
+
+// The interaction normal of interactionFrame, without the frame: shading, unless it disagrees
+// with the geometric normal about wo's side.
+Vec3d interactionNormal(const SurfaceHit& hit, const Vec3d& wo) {
+  return dot(wo, hit.ns) * dot(wo, hit.ng) <= 0 ? hit.ng : hit.ns;
+}
+
+// The lobes of SmoothDielectric::sample and Mirror::sample (importance transport), in world
+// space about the normal n.
+std::optional<Scattered> followSpecular(const SpecularInterface& si, const Vec3d& wo, const Vec3d& n, double nm, double uLobe) {
+  const double c = dot(wo, n);
+  if (c == 0) return std::nullopt;
+  const Vec3d mirrored = n * (2 * c) - wo;
+  if (si.kind == SpecularInterface::Kind::Mirror) return Scattered{mirrored, (*si.spectrum)(nm), kReflection | kSpecular};
+  const bool entering = c > 0;
+  const double ior = (*si.spectrum)(nm), eta = entering ? ior : 1 / ior;  // n_transmitted / n_incident
+  const double cosI = std::abs(c);
+  if (uLobe < fresnelDielectric(cosI, eta)) return Scattered{mirrored, 1.0, kReflection | kSpecular};
+  const double sin2T = (1 - cosI * cosI) / (eta * eta), cosT = std::sqrt(std::max(0.0, 1 - sin2T));
+  const Vec3d side = entering ? n : -n;  // n on wo's side
+  return Scattered{normalize(-wo / eta + side * (cosI / eta - cosT)), 1.0, kTransmission | kSpecular};
+}
+
+// Any BSDF, sampled in the interaction frame about hit's normals.
+std::optional<Scattered> sampleInFrame(const SurfaceHit& hit, const Material& mat, const Vec3d& wo, double nm, double uLobe,
+                                       double u1, double u2) {
+  bool flipped = false;
+  const Frame f = interactionFrame(hit, wo, !mat.isDielectric, &flipped);
+  const auto s = mat.bsdf->sample(f.toLocal(wo), nm, uLobe, u1, u2, TransportMode::Importance);
+  if (!s) return std::nullopt;
+  return Scattered{f.fromLocal(s->wi), s->weight, s->flags};
+}
+
+bool onTheRightSide(const Scattered& s, const Vec3d& wo, const Vec3d& ng) {
+  return (dot(s.wi, ng) * dot(wo, ng) < 0) == ((s.flags & kTransmission) != 0);
+}
+
+}  // namespace
+
+std::optional<Scattered> scatterAtSurface(const SurfaceHit& hit, const Material& mat, const Vec3d& wo, double nm, Rng& rng) {
+  if (const auto si = mat.bsdf->specularInterface()) {
+    const double uLobe = si->kind == SpecularInterface::Kind::Dielectric ? rng.uniform() : 0.0;
+    auto s = followSpecular(*si, wo, interactionNormal(hit, wo), nm, uLobe);
+    if (s && s->weight > 0 && !onTheRightSide(*s, wo, hit.ng)) s = followSpecular(*si, wo, hit.ng, nm, uLobe);
+    if (!s || !(s->weight > 0)) return std::nullopt;
+    return s;
+  }
+  const double uLobe = rng.uniform(), u1 = rng.uniform(), u2 = rng.uniform();
+  auto s = sampleInFrame(hit, mat, wo, nm, uLobe, u1, u2);
+  if (s && s->weight > 0 && !onTheRightSide(*s, wo, hit.ng)) {
+    SurfaceHit flat = hit;
+    flat.ns = hit.ng;
+    s = sampleInFrame(flat, mat, wo, nm, uLobe, u1, u2);
+  }
+  if (!s || !(s->weight > 0)) return std::nullopt;
+  return s;
 }
 
 Frame interactionFrame(const SurfaceHit& hit, const Vec3d& wo, bool twoSided, bool* flipped) {

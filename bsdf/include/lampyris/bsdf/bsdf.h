@@ -33,9 +33,21 @@ struct BsdfSample {
   double eta = 1;      // relative index crossed (n_to / n_from) for transmission, else 1
 };
 
+class Spectrum;
+
+// A smooth interface whose one or two delta lobes a tracer may follow in world space, without a
+// local frame or random numbers it does not need: a mirror (reflectance spectrum) or a smooth
+// dielectric (index spectrum, Fresnel choice between reflection and refraction).
+struct SpecularInterface {
+  enum class Kind { Mirror, Dielectric } kind;
+  const Spectrum* spectrum;  // reflectance (Mirror) or index of refraction (Dielectric)
+};
+
 class Bsdf {
  public:
   virtual ~Bsdf() = default;
+  // Set only by the models that are exactly one SpecularInterface; sample() gives the same lobes.
+  [[nodiscard]] virtual std::optional<SpecularInterface> specularInterface() const { return std::nullopt; }
   [[nodiscard]] virtual double eval(const Vec3d& wo, const Vec3d& wi, double nm, TransportMode mode) const = 0;
   // uLobe chooses the lobe, u1/u2 the direction.
   [[nodiscard]] virtual std::optional<BsdfSample> sample(const Vec3d& wo, double nm, double uLobe, double u1,

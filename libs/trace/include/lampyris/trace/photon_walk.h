@@ -21,6 +21,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "lampyris/core/frame.h"
 #include "lampyris/core/rng.h"
@@ -65,6 +66,19 @@ inline void enterSolidLeftByFirstRay(const Scene& scene, const EmbreeScene& embr
   const TriangleRecord& first = embree.triangle(h.part, h.triangle);
   if (scene.materials[first.material]->isDielectric && dot(dir, first.ng) > 0) media.push(first.material);
 }
+
+// What a surface does to a photon (importance transport): the new direction (world), the
+// weight (the lobe's f·cos/pdf) and the lobe; nothing when it absorbs it. Mirrors and smooth
+// dielectrics are followed in world space (no frame; a dielectric draws one number, a mirror
+// none); other BSDFs sample in the interaction frame with three numbers. Either way the
+// geometric surface decides the side: a reflection must stay on wo's side of the triangle, a
+// transmission cross it, or the interaction is redone on the flat normal with the same numbers.
+struct Scattered {
+  Vec3d wi;
+  double weight;
+  unsigned flags;
+};
+std::optional<Scattered> scatterAtSurface(const SurfaceHit& hit, const Material& mat, const Vec3d& wo, double nm, Rng& rng);
 
 // Chooses the BSDF frame: shading normal, unless it disagrees with the geometric one about
 // which side wo is on (grazing hits on coarse meshes); z faces the material's front.
@@ -122,24 +136,8 @@ void walkPhoton(const Scene& scene, const EmbreeScene& embree, Rng& rng, Vec3d o
     const Vec3d wo = -dir;
     visitor.onSurface(last, wo, throughput, bounce);
     if (mat.absorbs()) { visitor.onEnd(PhotonEnd::Absorbed, throughput); return; }
-    bool flipped = false;
-    const Frame f = interactionFrame(last, wo, !mat.isDielectric, &flipped);
-    const Vec3d woLocal = f.toLocal(wo);
-    const double uLobe = rng.uniform(), u1 = rng.uniform(), u2 = rng.uniform();
-    auto s = mat.bsdf->sample(woLocal, nm, uLobe, u1, u2, TransportMode::Importance);
-    if (!s || !(s->weight > 0)) { visitor.onEnd(PhotonEnd::Absorbed, throughput); return; }
-    Vec3d wi = f.fromLocal(s->wi);
-    // The geometric surface decides the side: a reflection must stay on wo's side of the
-    // triangle, a transmission cross it. Otherwise redo the interaction with the flat normal.
-    const bool transmitted = (s->flags & kTransmission) != 0;
-    if ((dot(wi, last.ng) * dot(wo, last.ng) < 0) != transmitted) {
-      SurfaceHit flat = last;
-      flat.ns = last.ng;
-      const Frame g = interactionFrame(flat, wo, !mat.isDielectric, &flipped);
-      s = mat.bsdf->sample(g.toLocal(wo), nm, uLobe, u1, u2, TransportMode::Importance);
-      if (!s || !(s->weight > 0)) { visitor.onEnd(PhotonEnd::Absorbed, throughput); return; }
-      wi = g.fromLocal(s->wi);
-    }
+    const auto s = scatterAtSurface(last, mat, wo, nm, rng);
+    if (!s) { visitor.onEnd(PhotonEnd::Absorbed, throughput); return; }
     if constexpr (requires { visitor.onBsdfSample(0u); }) visitor.onBsdfSample(s->flags);
     if constexpr (requires { visitor.onAbsorbed(0.0); }) visitor.onAbsorbed(throughput * (1 - s->weight));
     throughput *= s->weight;
@@ -152,7 +150,7 @@ void walkPhoton(const Scene& scene, const EmbreeScene& embree, Rng& rng, Vec3d o
       if (rng.uniform() >= survive) { visitor.onEnd(PhotonEnd::Roulette, throughput); return; }
       throughput = ws.rouletteBelow;
     }
-    dir = normalize(wi);
+    dir = normalize(s->wi);
     fromSurface = true;
   }
 }
