@@ -7,6 +7,14 @@
 
 namespace lampyris {
 
+namespace {
+// The outer nodes sit at these emission quantiles: outside them a throughput is held at the end
+// node's value. At the quantiles (k + ½)/16 used before, 3 % of the light at each end was held,
+// and a red lens's cut-on (transmittance falling by tens of % below the first node) gave the
+// image 0.2 % more intensity at the beam's peak than the forward tracer.
+constexpr double kTail = 1e-3;
+}  // namespace
+
 SpectralNodes::SpectralNodes(const Scene& scene) {
   // Emission weight on a 0.5 nm grid over the CIE range, normalised per source to its flux.
   const double step = 0.5;
@@ -26,7 +34,7 @@ SpectralNodes::SpectralNodes(const Scene& scene) {
   const double total = cdf.back();
   for (int k = 0; k < kSpectralNodes; ++k) {
     if (!(total > 0)) { nm_[size_t(k)] = kCieMinNm + (k + 0.5) * (kCieMaxNm - kCieMinNm) / kSpectralNodes; continue; }
-    const double target = (k + 0.5) / kSpectralNodes * total;
+    const double target = (kTail + (1 - 2 * kTail) * k / (kSpectralNodes - 1)) * total;
     const auto it = std::lower_bound(cdf.begin(), cdf.end(), target);
     const int i = std::clamp(int(it - cdf.begin()) - 1, 0, n - 1);
     const double w = weight[size_t(i)] > 0 ? (target - cdf[size_t(i)]) / weight[size_t(i)] : 0.5;
