@@ -51,7 +51,7 @@ EmittedPhoton Emitter::emitRay(const Source& s, const PerSource& ps, const RaySo
 
 EmittedPhoton Emitter::emit(Rng& rng, double photonsInPass) const {
   int index = 0;
-  pick_.sample(rng.uniform(), nullptr, &index);
+  if (per_.size() > 1) pick_.sample(rng.uniform(), nullptr, &index);  // one source: no number spent
   const Source& s = scene_.sources[size_t(index)];
   const PerSource& ps = per_[size_t(index)];
   EmittedPhoton ph;

@@ -89,6 +89,10 @@ void walkPhoton(const Scene& scene, const EmbreeScene& embree, Rng& rng, Vec3d o
                 const WalkSettings& ws, Visitor& visitor) {
   double throughput = 1.0;
   MediumStack media;
+  // The absorption coefficient of the medium the photon is in, at its wavelength: looked up
+  // when the photon enters another medium, not at every segment inside one.
+  uint32_t absorptionOf = UINT32_MAX;
+  double absorptionPerMm = 0;
   Vec3f o(origin);
   bool fromSurface = false;
   SurfaceHit last;
@@ -100,13 +104,14 @@ void walkPhoton(const Scene& scene, const EmbreeScene& embree, Rng& rng, Vec3d o
     // Inside a dielectric: absorption along the segment, and free flights in a scattering medium.
     if (!media.empty()) {
       const Material& inside = *scene.materials[media.top()];
+      if (absorptionOf != media.top()) { absorptionOf = media.top(); absorptionPerMm = inside.medium.absorptionPerMm(nm); }
       const double segment = h.hit ? h.t : double(INFINITY);
       if (inside.medium.scatters()) {
         const double flight = -std::log(1 - rng.uniform()) / inside.medium.scatteringPerMm;
         if constexpr (requires { visitor.onMediumSegment(origin, dir, 0.0, 0.0, 0u, 0); })
           visitor.onMediumSegment(Vec3d(o), dir, std::min(flight, segment), throughput, media.top(), bounce);
         if (flight < segment) {
-          const double kept = std::exp(-inside.medium.absorptionPerMm(nm) * flight);
+          const double kept = std::exp(-absorptionPerMm * flight);
           if constexpr (requires { visitor.onAbsorbed(0.0); }) visitor.onAbsorbed(throughput * (1 - kept));
           throughput *= kept;
           origin = Vec3d(o) + dir * flight;
@@ -121,7 +126,7 @@ void walkPhoton(const Scene& scene, const EmbreeScene& embree, Rng& rng, Vec3d o
         }
       }
       if (h.hit) {
-        const double kept = std::exp(-inside.medium.absorptionPerMm(nm) * h.t);
+        const double kept = std::exp(-absorptionPerMm * h.t);
         if constexpr (requires { visitor.onAbsorbed(0.0); }) visitor.onAbsorbed(throughput * (1 - kept));
         throughput *= kept;
       }
