@@ -114,13 +114,16 @@ std::string nowUtc() {
   return buf;
 }
 
-// The chromaticity's standard error the run wrote in DIR/run.json; 0 (unknown) when the file or
-// the field is missing or unreadable (results from elsewhere, or from before it was written).
+// The chromaticity's standard error the run wrote in DIR/run.json (null: infinite, the run had
+// one pass); 0 (none) when the file or the field is missing or unreadable (results from
+// elsewhere, or from before it was written).
 double runChromaticitySigma(const std::string& dir) {
   try {
     const YAML::Node sigma = YAML::LoadFile(dir + "/run.json")["intensity"]["chromaticity_sigma"];
-    const double v = sigma ? sigma.as<double>() : 0.0;
-    return std::isfinite(v) && v > 0 ? v : 0.0;
+    if (!sigma) return 0.0;
+    if (sigma.IsNull()) return INFINITY;
+    const double v = sigma.as<double>();
+    return v > 0 ? v : 0.0;
   } catch (const YAML::Exception&) {
     return 0.0;
   }

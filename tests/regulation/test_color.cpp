@@ -125,6 +125,12 @@ TEST(ColourNoise, TheGridsOwnSigmaDecidesWhenTheCallerGivesNone) {
   EXPECT_EQ(verdictWith(1e-4, 0), Verdict::Pass);
   EXPECT_EQ(verdictWith(0.01, 1e-4), Verdict::Pass);
   EXPECT_EQ(verdictWith(1e-4, 0.01), Verdict::Undecided);
+  // A run's first pass cannot tell its noise yet (σ infinite): the colour is undecided.
+  IntensityGrid g = testing::passingGrid(reg, x, y);
+  g.chromaticitySigma = INFINITY;
+  auto v = check(reg, g, CheckOptions{});
+  ASSERT_TRUE(v.ok());
+  EXPECT_EQ(v->color.verdict, Verdict::Undecided);
 }
 
 // White is not convex (corner W5 is reflex): the literal intersection of its six lines would

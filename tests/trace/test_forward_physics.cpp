@@ -260,6 +260,12 @@ TEST(ForwardPhysics, ChromaticityNoiseEqualsTheSpreadBetweenIndependentRuns) {
   EXPECT_GT(ratioX, 0.45); EXPECT_LT(ratioX, 1.8);
   EXPECT_GT(ratioY, 0.45); EXPECT_LT(ratioY, 1.8);
 }
+
+// After one pass the spread between passes is not known yet: neither is the colour's noise.
+TEST(ForwardPhysics, ChromaticityNoiseIsUnknownAfterOnePass) {
+  const auto r = traceScene(testDir("colour_noise_one_pass"), lambertianScene(10, "", "h_deg: [-175, 175, 10], v_deg: [-85, 85, 10]"), 4000, 1);
+  EXPECT_TRUE(std::isinf(r.grid.chromaticitySigma));
+}
 }  // namespace lampyris
 
 namespace lampyris {

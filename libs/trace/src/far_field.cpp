@@ -49,8 +49,7 @@ void FarFieldAccumulator::addPass(const std::vector<XYZ>& lm) {
 IntensityGrid FarFieldAccumulator::result() const {
   IntensityGrid g = detector_.grid;
   const double n = double(std::max(1L, passes_));
-  const double worst = chromaticityNoise().worst;
-  g.chromaticitySigma = std::isfinite(worst) ? worst : 0.0;
+  g.chromaticitySigma = chromaticityNoise().worst;  // infinite before two passes: not yet known
   for (size_t i = 0; i < g.Y.size(); ++i) {
     g.X[i] = sumX_[i] / n;
     g.Y[i] = sumY_[i] / n;
