@@ -30,6 +30,9 @@ add_subdirectory(${LAMPYRIS_ROOT} lampyris EXCLUDE_FROM_ALL)
 # clang's NAN and INFINITY are float constants, so every `double x = INFINITY` (core/vec.h)
 # warns under the project's -Wdouble-promotion with clang only; GCC builds keep the warning.
 target_compile_options(lampyris_warnings INTERFACE -Wno-double-promotion)
+# Analytic shapes tessellated coarsely (1 % chord instead of 2e-5): the same loader paths, ~10³
+# triangles per shape instead of ~10⁵, so the scene target runs far more inputs in its time.
+target_compile_definitions(lampyris_scene PRIVATE LAMPYRIS_SHAPE_REL_CHORD=1e-2)
 
 # fuzz_NAME from fuzz_NAME.cpp, linked with libFuzzer's main.
 function(lampyris_fuzz_target name)

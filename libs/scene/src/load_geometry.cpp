@@ -11,8 +11,13 @@ namespace lampyris::detail {
 namespace {
 
 // Relative chord error of analytic shapes: fine enough that tessellation is below the noise of
-// any practical run (2e-5 of the radius: 0.2 µm on a 10 mm sphere).
-constexpr double kShapeRelChord = 2e-5;
+// any practical run (2e-5 of the radius: 0.2 µm on a 10 mm sphere). The fuzz build sets it
+// coarse (tests/fuzz/CMakeLists.txt): the reader's paths are the same, and the ~10⁵ triangles
+// of each shape no longer take most of every input's time under the sanitizers.
+#ifndef LAMPYRIS_SHAPE_REL_CHORD
+#define LAMPYRIS_SHAPE_REL_CHORD 2e-5
+#endif
+constexpr double kShapeRelChord = LAMPYRIS_SHAPE_REL_CHORD;
 
 Result<Transform> loadTransform(LoadState& s, const YAML::Node& n) {
   auto m = YamlMap::from(n, s.ctx, "'transform'");
