@@ -2,10 +2,11 @@
 // how much does that change what a steep colour filter passes? Against the exact luminous
 // transmittance ∫ S ȳ T dλ / ∫ S ȳ dλ (midpoint rule, 0.05 nm) of the red PMMA lens of the
 // samples (logistic cut-on at 600 nm, 3 mm), the node-interpolated T gives the same within the
-// bounds below. Linear interpolation with T held constant over the outer 3 % of the emission (the
-// nodes' old placement) gave +0.26 % for the red LED: the bias the orthographic image showed
-// against the forward tracer at the red cup's peak (z = 3.7 with 4.8·10⁷ photons); linear with
-// the new placement −0.11 %; monotone cubic −0.035 %.
+// bounds below, for red LEDs and for white light (the filter's edge then lies in the emission's
+// tail), through 3 mm and 9 mm of it. History: linear interpolation with T held over the outer
+// 3 % of the emission gave +0.26 % for the red LED (the bias the orthographic image showed
+// against the forward tracer at the red cup's peak, z = 3.7 with 4.8·10⁷ photons); nodes spaced
+// ∝ the emission gave −2.6 % for 6500 K behind 9 mm.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,24 +21,23 @@ namespace lampyris {
 
 namespace {
 
-// Relative error of the node-interpolated luminous transmittance of `filter` for `source`.
-double interpolationError(const Spectrum& source, const Spectrum& filter) {
+// Relative error of the node-interpolated luminous transmittance of `filter`^(mm/3) for `source`.
+double interpolationError(const Spectrum& source, const Spectrum& filter, double mm) {
   Scene scene;
   Source s;
   s.spectrum = source;
   s.fluxLm = 1;
   scene.sources.push_back(s);
   const SpectralNodes nodes(scene);
+  auto T = [&](double l) { return std::pow(filter(l), mm / 3); };
   SpectralValues atNodes;
-  for (int k = 0; k < kSpectralNodes; ++k) atNodes[size_t(k)] = float(filter(nodes.nm(k)));
-  double exact = 0, interpolated = 0, light = 0;
+  for (int k = 0; k < kSpectralNodes; ++k) atNodes[size_t(k)] = float(T(nodes.nm(k)));
+  double exact = 0, interpolated = 0;
   for (double l = kCieMinNm + 0.025; l < kCieMaxNm; l += 0.05) {
     const double w = source(l) * photopicV(l);
-    light += w;
-    exact += w * filter(l);
+    exact += w * T(l);
     interpolated += w * nodes.interpolate(atNodes, l);
   }
-  (void)light;
   return interpolated / exact - 1;
 }
 
@@ -50,12 +50,22 @@ Spectrum redLens() {
 }  // namespace
 
 TEST(SpectralNodes, RedLensTransmittanceThroughTheNodesEqualsTheExactIntegral) {
-  const double led = interpolationError(Spectrum::gaussian(625, 18), redLens());
-  const double white = interpolationError(Spectrum::blackbody(5000), redLens());
-  std::printf("luminous transmittance of the red lens through %d nodes: red LED %+.3f %%, 5000 K %+.3f %%\n",
-              kSpectralNodes, 100 * led, 100 * white);
-  EXPECT_LT(std::abs(led), 1e-3);
-  EXPECT_LT(std::abs(white), 3e-3);
+  const Spectrum lens = redLens();
+  double worstLed = 0, worstWhite = 0;
+  for (const double mm : {3.0, 9.0}) {
+    for (const double peak : {615.0, 625.0, 635.0}) {
+      const double e = interpolationError(Spectrum::gaussian(peak, 18), lens, mm);
+      std::printf("red LED %.0f nm, %.0f mm: %+.3f %%\n", peak, mm, 100 * e);
+      worstLed = std::max(worstLed, std::abs(e));
+    }
+    for (const double kelvin : {3000.0, 5000.0, 6500.0}) {
+      const double e = interpolationError(Spectrum::blackbody(kelvin), lens, mm);
+      std::printf("%.0f K, %.0f mm: %+.3f %%\n", kelvin, mm, 100 * e);
+      worstWhite = std::max(worstWhite, std::abs(e));
+    }
+  }
+  EXPECT_LT(worstLed, 1.5e-3);
+  EXPECT_LT(worstWhite, 3e-3);
 }
 
 // The interpolation never leaves the range of the two nodes around λ (so a throughput stays

@@ -2,7 +2,7 @@
 // Camera-path throughput per wavelength. A camera path is traced with one wavelength for its
 // geometry, but the photons and shadow rays that reach its visibility points carry their own
 // wavelengths, so each visibility point keeps its throughput at a few nodes and interpolates.
-// The nodes are placed at equal quantiles of the scene's emission (Σ Φ·S(λ)·(x̄+ȳ+z̄)), so a
+// The nodes span the scene's emission (Σ Φ·S(λ)·(x̄+ȳ+z̄)) with a density ∝ its square root, so a
 // narrow LED line gets nodes a few nm apart. The geometry of a camera path ignores dispersion
 // (one ior per path).
 #include <algorithm>
