@@ -1,4 +1,5 @@
 // report.json (layout in report.h).
+#include <cmath>
 #include <string>
 
 #include "lampyris/regulation/report.h"
@@ -58,8 +59,11 @@ std::string colorJson(const ColorResult& c) {
   std::string list = "[";
   for (size_t i = 0; i < lines.size(); ++i) list += (i ? ", " : "") + lines[i];
   list += "]";
+  // sigma null: no noise known (a measured file, results without their run.json) or not known
+  // yet (one pass); never a 0 that would read as "exact".
+  const bool sigmaKnown = c.known && c.sigma > 0 && std::isfinite(c.sigma);
   return object({field("x", c.known ? jsonNumber(c.x) : "null"), field("y", c.known ? jsonNumber(c.y) : "null"),
-                 field("sigma", c.known ? jsonNumber(c.sigma) : "null"), field("region", jsonString(c.region)),
+                 field("sigma", sigmaKnown ? jsonNumber(c.sigma) : "null"), field("region", jsonString(c.region)),
                  field("verdict", jsonString(toString(c.verdict))), field("lines", list)});
 }
 
