@@ -261,6 +261,48 @@ TEST(ForwardPhysics, ChromaticityNoiseEqualsTheSpreadBetweenIndependentRuns) {
   EXPECT_GT(ratioY, 0.45); EXPECT_LT(ratioY, 1.8);
 }
 
+// A bin's rel_noise (the standard error from the spread between passes) equals the spread of
+// the bin between independent runs, on the red cup (mirror and lens: photon weights vary), at
+// its peak and at two bins on the beam's flank. 60 runs of 6 passes: the runs' sample variance
+// over the mean predicted variance is χ²₅₉/59-distributed, inside [0.55, 1.6] with 99.9 %
+// probability each (the mean predicted variance itself is ±6 %).
+TEST(ForwardPhysics, RelNoiseEqualsTheSpreadBetweenIndependentRuns) {
+  auto scene = loadScene(std::string(LAMPYRIS_SOURCE_DIR) + "/data/samples/red-lens-cup/scene.yaml");
+  ASSERT_TRUE(scene) << scene.error().toString();
+  auto embree = EmbreeScene::build(*scene);
+  ASSERT_TRUE(embree) << embree.error().toString();
+  struct Bin { double h, v; std::vector<double> values; double predicted2 = 0; };
+  std::vector<Bin> bins = {{0, 0, {}}, {3, -2, {}}, {-6, 4, {}}};
+  const int runs = 60;
+  for (int run = 0; run < runs; ++run) {
+    FarFieldAccumulator acc(*scene->intensity);
+    const ForwardTracer tracer(*scene, **embree, acc);
+    ProgressiveOptions o;
+    o.seed = uint64_t(1000 + run);
+    o.photonsPerPass = 20000;
+    o.minPasses = o.maxPasses = 6;
+    o.targetNoise = 1e-9;
+    o.maxSeconds = 1e9;
+    runForwardProgressive(tracer, acc, o);
+    const IntensityGrid g = acc.result();
+    for (Bin& b : bins) {
+      const size_t i = g.index(g.h.binOf(b.h), g.v.binOf(b.v));
+      b.values.push_back(g.Y[i]);
+      b.predicted2 += std::pow(g.relNoise[i] * g.Y[i], 2) / runs;
+    }
+  }
+  for (const Bin& b : bins) {
+    double mean = 0, s2 = 0;
+    for (double y : b.values) mean += y / runs;
+    for (double y : b.values) s2 += (y - mean) * (y - mean) / (runs - 1);
+    const double ratio = s2 / b.predicted2;
+    std::printf("H %.0f V %.0f: %.4g cd, sigma predicted %.3g, between runs %.3g (variance ratio %.2f)\n", b.h, b.v, mean,
+                std::sqrt(b.predicted2), std::sqrt(s2), ratio);
+    EXPECT_GT(ratio, 0.55);
+    EXPECT_LT(ratio, 1.6);
+  }
+}
+
 // After one pass the spread between passes is not known yet: neither is the colour's noise.
 TEST(ForwardPhysics, ChromaticityNoiseIsUnknownAfterOnePass) {
   const auto r = traceScene(testDir("colour_noise_one_pass"), lambertianScene(10, "", "h_deg: [-175, 175, 10], v_deg: [-85, 85, 10]"), 4000, 1);
