@@ -34,6 +34,14 @@ class Reader {
     return true;
   }
   [[nodiscard]] size_t offset() const { return pos_; }
+  // What is wrong at the current byte.
+  [[nodiscard]] Error error(const std::string& what) const { return Error{path_, 0, 0, "byte " + std::to_string(pos_) + ": " + what}; }
+  // Past the 8-byte signature, or false when the bytes do not start with it.
+  bool skipSignature(const char (&magic)[8]) {
+    if (d_.size() < sizeof magic || std::memcmp(d_.data(), magic, sizeof magic) != 0) return false;
+    pos_ = sizeof magic;
+    return true;
+  }
 
  private:
   const std::string& d_;
@@ -56,7 +64,9 @@ Status writeCheckpoint(const std::string& path, const CheckpointKey& key, const 
   for (double v : {e.emitted, e.escaped, e.escapedInGrid, e.absorbed, e.bounceLimit, e.leaked}) put(out, v);
   put(out, int64_t(e.segments));
   for (const auto* v : {&far.sumX, &far.sumY, &far.sumZ, &far.sumYY}) putVector(out, *v);
-  for (double v : far.totals) put(out, v);
+  for (double v : far.totals.sum) put(out, v);
+  for (const auto& row : far.totals.products)
+    for (double v : row) put(out, v);
   return writeFileAtomically(path, out);
 }
 
@@ -67,16 +77,13 @@ Result<Checkpoint> readCheckpoint(const std::string& path, const CheckpointKey& 
 }
 
 Result<Checkpoint> parseCheckpoint(const std::string& bytes, const std::string& path, const CheckpointKey& key) {
-  if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
-    return Error{path, 0, 0, "byte 0: found no Lampyris checkpoint signature of this version, expected LMPYCKP3"};
   Reader r(bytes, path);
-  char magic[8];
-  (void)r.get(magic);
+  if (!r.skipSignature(kMagic)) return Error{path, 0, 0, "byte 0: found no Lampyris checkpoint signature of this version, expected LMPYCKP3"};
   CheckpointKey k;
   int64_t ppp = 0, passes = 0;
   uint64_t bins = 0;
   if (!r.get(k.sceneHash) || !r.get(k.seed) || !r.get(ppp) || !r.get(bins) || !r.get(passes))
-    return Error{path, 0, 0, "byte " + std::to_string(r.offset()) + ": checkpoint truncated in its header"};
+    return r.error("checkpoint truncated in its header");
   if (k.sceneHash != key.sceneHash) return Error{path, 0, 0, "checkpoint is of another version of the scene file, expected the same scene to resume"};
   if (k.seed != key.seed || ppp != key.photonsPerPass || bins != key.bins)
     return Error{path, 0, 0, "checkpoint has other settings (seed, photons per pass or grid), expected the same to resume"};
@@ -85,13 +92,16 @@ Result<Checkpoint> parseCheckpoint(const std::string& bytes, const std::string& 
   EnergyBalance& e = cp.energy;
   int64_t segments = 0;
   for (double* v : {&e.emitted, &e.escaped, &e.escapedInGrid, &e.absorbed, &e.bounceLimit, &e.leaked})
-    if (!r.get(*v)) return Error{path, 0, 0, "byte " + std::to_string(r.offset()) + ": checkpoint truncated"};
-  if (!r.get(segments)) return Error{path, 0, 0, "byte " + std::to_string(r.offset()) + ": checkpoint truncated"};
+    if (!r.get(*v)) return r.error("checkpoint truncated");
+  if (!r.get(segments)) return r.error("checkpoint truncated");
   e.segments = long(segments);
   for (auto* v : {&cp.far.sumX, &cp.far.sumY, &cp.far.sumZ, &cp.far.sumYY})
-    if (!r.getVector(*v, bins)) return Error{path, 0, 0, "byte " + std::to_string(r.offset()) + ": checkpoint truncated or of another grid"};
-  for (double& v : cp.far.totals)
-    if (!r.get(v)) return Error{path, 0, 0, "byte " + std::to_string(r.offset()) + ": checkpoint truncated in its pass totals"};
+    if (!r.getVector(*v, bins)) return r.error("checkpoint truncated or of another grid");
+  for (double& v : cp.far.totals.sum)
+    if (!r.get(v)) return r.error("checkpoint truncated in its pass totals");
+  for (auto& row : cp.far.totals.products)
+    for (double& v : row)
+      if (!r.get(v)) return r.error("checkpoint truncated in its pass totals");
   return cp;
 }
 
@@ -106,15 +116,12 @@ Status writeImageCheckpoint(const std::string& path, const ImageCheckpointKey& k
 }
 
 Result<ImageTallies> parseImageCheckpoint(const std::string& bytes, const std::string& path, const ImageCheckpointKey& key) {
-  if (bytes.size() < sizeof kImageMagic || std::memcmp(bytes.data(), kImageMagic, sizeof kImageMagic) != 0)
-    return Error{path, 0, 0, "byte 0: found no Lampyris image checkpoint signature, expected LMPYIMG1"};
   Reader r(bytes, path);
-  char magic[8];
-  (void)r.get(magic);
+  if (!r.skipSignature(kImageMagic)) return Error{path, 0, 0, "byte 0: found no Lampyris image checkpoint signature, expected LMPYIMG1"};
   uint64_t hash = 0, seed = 0, pixels = 0, image = 0;
   int64_t ppp = 0, passes = 0, photons = 0;
   if (!r.get(hash) || !r.get(seed) || !r.get(ppp) || !r.get(pixels) || !r.get(image) || !r.get(passes) || !r.get(photons))
-    return Error{path, 0, 0, "byte " + std::to_string(r.offset()) + ": image checkpoint truncated in its header"};
+    return r.error("image checkpoint truncated in its header");
   if (hash != key.sceneHash) return Error{path, 0, 0, "image checkpoint is of another version of the scene file, expected the same scene to resume"};
   if (seed != key.seed || ppp != key.photonsPerPass || pixels != key.pixels || image != fingerprint(key.image))
     return Error{path, 0, 0, "image checkpoint has other settings (seed, photons per pass, pixels or image), expected the same to resume"};
@@ -122,9 +129,9 @@ Result<ImageTallies> parseImageCheckpoint(const std::string& bytes, const std::s
   t.passes = long(passes);
   t.photons = long(photons);
   for (double* v : {&t.sumI.X, &t.sumI.Y, &t.sumI.Z, &t.sumII.X, &t.sumII.Y, &t.sumII.Z})
-    if (!r.get(*v)) return Error{path, 0, 0, "byte " + std::to_string(r.offset()) + ": image checkpoint truncated"};
+    if (!r.get(*v)) return r.error("image checkpoint truncated");
   for (auto* v : {&t.sumX, &t.sumY, &t.sumZ, &t.sumYY})
-    if (!r.getVector(*v, pixels)) return Error{path, 0, 0, "byte " + std::to_string(r.offset()) + ": image checkpoint truncated or of another size"};
+    if (!r.getVector(*v, pixels)) return r.error("image checkpoint truncated or of another size");
   return t;
 }
 

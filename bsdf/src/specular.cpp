@@ -1,4 +1,5 @@
 // Delta-lobe models: the mirror and the smooth dielectric interface.
+#include <algorithm>
 #include <cmath>
 
 #include "lampyris/bsdf/fresnel.h"
@@ -8,14 +9,15 @@ namespace lampyris {
 
 namespace {
 
+constexpr Vec3d kFrameZ{0, 0, 1};
+
 class Mirror final : public Bsdf {
  public:
   explicit Mirror(Spectrum r) : r_(std::move(r)) {}
   double eval(const Vec3d&, const Vec3d&, double, TransportMode) const override { return 0; }
   std::optional<BsdfSample> sample(const Vec3d& wo, double nm, double, double, double,
-                                   TransportMode) const override {
-    if (wo.z == 0) return std::nullopt;
-    return BsdfSample{{-wo.x, -wo.y, wo.z}, r_(nm), 0, kReflection | kSpecular, 1};
+                                   TransportMode mode) const override {
+    return sampleSpecularInterface(*specularInterface(), wo, kFrameZ, nm, 0, mode);
   }
   double pdf(const Vec3d&, const Vec3d&, double, TransportMode) const override { return 0; }
   unsigned flags() const override { return kReflection | kSpecular; }
@@ -32,23 +34,9 @@ class SmoothDielectric final : public Bsdf {
   double eval(const Vec3d&, const Vec3d&, double, TransportMode) const override { return 0; }
   double pdf(const Vec3d&, const Vec3d&, double, TransportMode) const override { return 0; }
 
-  // Chooses reflection with probability F, so the weight of either branch is 1 (radiance
-  // paths: 1/η² on refraction).
   std::optional<BsdfSample> sample(const Vec3d& wo, double nm, double uLobe, double, double,
                                    TransportMode mode) const override {
-    if (wo.z == 0) return std::nullopt;
-    const bool entering = wo.z > 0;
-    const double eta = entering ? ior_(nm) : 1.0 / ior_(nm);  // n_transmitted / n_incident
-    const double cosI = std::abs(wo.z);
-    const double F = fresnelDielectric(cosI, eta);
-    if (uLobe < F) return BsdfSample{{-wo.x, -wo.y, wo.z}, 1.0, 0, kReflection | kSpecular, 1};
-    const double sin2T = (1 - cosI * cosI) / (eta * eta);
-    const double cosT = std::sqrt(std::max(0.0, 1 - sin2T));
-    // wi = -wo/η + (cosI/η − cosT)·n, with n on wo's side.
-    const Vec3d n{0, 0, entering ? 1.0 : -1.0};
-    const Vec3d wi = normalize(-wo / eta + n * (cosI / eta - cosT));
-    const double weight = mode == TransportMode::Radiance ? 1.0 / (eta * eta) : 1.0;
-    return BsdfSample{wi, weight, 0, kTransmission | kSpecular, eta};
+    return sampleSpecularInterface(*specularInterface(), wo, kFrameZ, nm, uLobe, mode);
   }
   unsigned flags() const override { return kReflection | kTransmission | kSpecular; }
   std::string toString() const override { return "SmoothDielectric{ior " + ior_.toString() + "}"; }
@@ -61,6 +49,26 @@ class SmoothDielectric final : public Bsdf {
 };
 
 }  // namespace
+
+std::optional<BsdfSample> sampleSpecularInterface(const SpecularInterface& si, const Vec3d& wo, const Vec3d& n, double nm,
+                                                  double uLobe, TransportMode mode) {
+  const double c = dot(wo, n);
+  if (c == 0) return std::nullopt;
+  const Vec3d mirrored = n * (2 * c) - wo;
+  if (si.kind == SpecularInterface::Kind::Mirror) return BsdfSample{mirrored, (*si.spectrum)(nm), 0, kReflection | kSpecular, 1};
+  // Reflection with probability F, so the weight of either branch is 1.
+  const bool entering = c > 0;
+  const double ior = (*si.spectrum)(nm), eta = entering ? ior : 1.0 / ior;  // n_transmitted / n_incident
+  const double cosI = std::abs(c);
+  if (uLobe < fresnelDielectric(cosI, eta)) return BsdfSample{mirrored, 1.0, 0, kReflection | kSpecular, 1};
+  const double sin2T = (1 - cosI * cosI) / (eta * eta);
+  const double cosT = std::sqrt(std::max(0.0, 1 - sin2T));
+  // wi = -wo/η + (cosI/η − cosT)·n, with n on wo's side.
+  const Vec3d side = entering ? n : -n;
+  const Vec3d wi = normalize(-wo / eta + side * (cosI / eta - cosT));
+  const double weight = mode == TransportMode::Radiance ? 1.0 / (eta * eta) : 1.0;
+  return BsdfSample{wi, weight, 0, kTransmission | kSpecular, eta};
+}
 
 std::unique_ptr<Bsdf> makeMirror(Spectrum r) { return std::make_unique<Mirror>(std::move(r)); }
 std::unique_ptr<Bsdf> makeSmoothDielectric(Spectrum ior) { return std::make_unique<SmoothDielectric>(std::move(ior)); }

@@ -4,6 +4,7 @@
 // t distribution with P − 1 degrees of freedom), fails with probability α overall when every
 // |z| is within familyThreshold(N, P − 1, α) (Bonferroni; conservative for correlated bins).
 #include <cmath>
+#include <vector>
 
 namespace lampyris::testing {
 
@@ -36,6 +37,14 @@ inline double incompleteBeta(double a, double b, double x) {
 // P(|T| > t) for Student's t with `dof` degrees of freedom.
 inline double studentTwoSidedTail(double t, double dof) {
   return incompleteBeta(dof / 2, 0.5, dof / (dof + t * t));
+}
+
+// Unbiased sample variance (n − 1 in the denominator) of values from independent runs.
+inline double sampleVariance(const std::vector<double>& v) {
+  double mean = 0, s2 = 0;
+  for (double a : v) mean += a / double(v.size());
+  for (double a : v) s2 += (a - mean) * (a - mean) / double(v.size() - 1);
+  return s2;
 }
 
 // Smallest t with P(|T| > t) ≤ α / comparisons.

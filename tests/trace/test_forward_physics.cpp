@@ -248,12 +248,7 @@ TEST(ForwardPhysics, ChromaticityNoiseEqualsTheSpreadBetweenIndependentRuns) {
     EXPECT_GE(noise.worst, std::max(noise.sigmaX, noise.sigmaY) * (1 - 1e-12));
     EXPECT_EQ(r.grid.chromaticitySigma, noise.worst);
   }
-  auto sampleVariance = [](const std::vector<double>& v) {
-    double mean = 0, s2 = 0;
-    for (double a : v) mean += a / double(v.size());
-    for (double a : v) s2 += (a - mean) * (a - mean) / double(v.size() - 1);
-    return s2;
-  };
+  using testing::sampleVariance;
   const double ratioX = sampleVariance(xs) / predictedX2, ratioY = sampleVariance(ys) / predictedY2;
   std::printf("chromaticity: sigma x predicted %.3g, between runs %.3g; y %.3g, %.3g\n", std::sqrt(predictedX2),
               std::sqrt(sampleVariance(xs)), std::sqrt(predictedY2), std::sqrt(sampleVariance(ys)));
@@ -292,9 +287,9 @@ TEST(ForwardPhysics, RelNoiseEqualsTheSpreadBetweenIndependentRuns) {
     }
   }
   for (const Bin& b : bins) {
-    double mean = 0, s2 = 0;
+    double mean = 0;
     for (double y : b.values) mean += y / runs;
-    for (double y : b.values) s2 += (y - mean) * (y - mean) / (runs - 1);
+    const double s2 = testing::sampleVariance(b.values);
     const double ratio = s2 / b.predicted2;
     std::printf("H %.0f V %.0f: %.4g cd, sigma predicted %.3g, between runs %.3g (variance ratio %.2f)\n", b.h, b.v, mean,
                 std::sqrt(b.predicted2), std::sqrt(s2), ratio);

@@ -31,10 +31,13 @@ int FarFieldAccumulator::binOf(const Vec3d& dir) const {
 }
 
 void FarFieldAccumulator::addPass(const std::vector<XYZ>& lm) {
-  XYZ t;
-  for (const XYZ& c : lm) t = t + c;
-  const double products[9] = {t.X, t.Y, t.Z, t.X * t.X, t.Y * t.Y, t.Z * t.Z, t.X * t.Y, t.X * t.Z, t.Y * t.Z};
-  for (size_t k = 0; k < 9; ++k) totals_[k] += products[k];
+  XYZ total;
+  for (const XYZ& c : lm) total += c;
+  const std::array<double, 3> t{total.X, total.Y, total.Z};
+  for (size_t a = 0; a < 3; ++a) {
+    totals_.sum[a] += t[a];
+    for (size_t b = 0; b < 3; ++b) totals_.products[a][b] += t[a] * t[b];
+  }
   for (size_t i = 0; i < lm.size(); ++i) {
     const double k = 1.0 / solidAngle_[i];
     const double y = lm[i].Y * k;
@@ -87,13 +90,13 @@ void FarFieldAccumulator::restore(const State& s) {
 FarFieldAccumulator::ChromaticityNoise FarFieldAccumulator::chromaticityNoise() const {
   constexpr double inf = std::numeric_limits<double>::infinity();
   const double n = double(passes_);
-  const double X = totals_[0] / std::max(1.0, n), Y = totals_[1] / std::max(1.0, n), Z = totals_[2] / std::max(1.0, n);
-  const double S = X + Y + Z;
+  std::array<double, 3> m{};  // mean totals X, Y, Z
+  for (size_t a = 0; a < 3; ++a) m[a] = totals_.sum[a] / std::max(1.0, n);
+  const double X = m[0], Y = m[1], Z = m[2], S = X + Y + Z;
   if (passes_ < 2 || !(S > 0) || !(Y > 0)) return {inf, inf, 0, inf};
-  auto cov = [&](size_t sumAB, double a, double b) { return (totals_[sumAB] - n * a * b) / (n - 1); };
-  const double C[3][3] = {{cov(3, X, X), cov(6, X, Y), cov(7, X, Z)},
-                          {cov(6, X, Y), cov(4, Y, Y), cov(8, Y, Z)},
-                          {cov(7, X, Z), cov(8, Y, Z), cov(5, Z, Z)}};
+  double C[3][3];  // covariance of one pass's totals
+  for (size_t a = 0; a < 3; ++a)
+    for (size_t b = 0; b < 3; ++b) C[a][b] = (totals_.products[a][b] - n * m[a] * m[b]) / (n - 1);
   const double s2 = S * S;
   const double jx[3] = {(Y + Z) / s2, -X / s2, -X / s2}, jy[3] = {-Y / s2, (X + Z) / s2, -Y / s2};
   auto quad = [&](const double* a, const double* b) {

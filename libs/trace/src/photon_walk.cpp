@@ -2,8 +2,6 @@
 
 #include <numbers>
 
-#include "lampyris/bsdf/fresnel.h"
-
 namespace lampyris {
 
 double sampleHenyeyGreensteinCos(double g, double u) {
@@ -19,26 +17,10 @@ double henyeyGreenstein(double cosTheta, double g) {
 
 namespace {
 
-// The interaction normal of interactionFrame, without the frame: shading, unless it disagrees
-// with the geometric normal about wo's side.
+// The interaction normal: shading, unless it disagrees with the geometric normal about wo's
+// side (or the BSDF would see the wrong side).
 Vec3d interactionNormal(const SurfaceHit& hit, const Vec3d& wo) {
   return dot(wo, hit.ns) * dot(wo, hit.ng) <= 0 ? hit.ng : hit.ns;
-}
-
-// The lobes of SmoothDielectric::sample and Mirror::sample (importance transport), in world
-// space about the normal n.
-std::optional<Scattered> followSpecular(const SpecularInterface& si, const Vec3d& wo, const Vec3d& n, double nm, double uLobe) {
-  const double c = dot(wo, n);
-  if (c == 0) return std::nullopt;
-  const Vec3d mirrored = n * (2 * c) - wo;
-  if (si.kind == SpecularInterface::Kind::Mirror) return Scattered{mirrored, (*si.spectrum)(nm), kReflection | kSpecular};
-  const bool entering = c > 0;
-  const double ior = (*si.spectrum)(nm), eta = entering ? ior : 1 / ior;  // n_transmitted / n_incident
-  const double cosI = std::abs(c);
-  if (uLobe < fresnelDielectric(cosI, eta)) return Scattered{mirrored, 1.0, kReflection | kSpecular};
-  const double sin2T = (1 - cosI * cosI) / (eta * eta), cosT = std::sqrt(std::max(0.0, 1 - sin2T));
-  const Vec3d side = entering ? n : -n;  // n on wo's side
-  return Scattered{normalize(-wo / eta + side * (cosI / eta - cosT)), 1.0, kTransmission | kSpecular};
 }
 
 // Any BSDF, sampled in the interaction frame about hit's normals.
@@ -60,8 +42,13 @@ bool onTheRightSide(const Scattered& s, const Vec3d& wo, const Vec3d& ng) {
 std::optional<Scattered> scatterAtSurface(const SurfaceHit& hit, const Material& mat, const Vec3d& wo, double nm, Rng& rng) {
   if (const auto si = mat.bsdf->specularInterface()) {
     const double uLobe = si->kind == SpecularInterface::Kind::Dielectric ? rng.uniform() : 0.0;
-    auto s = followSpecular(*si, wo, interactionNormal(hit, wo), nm, uLobe);
-    if (s && s->weight > 0 && !onTheRightSide(*s, wo, hit.ng)) s = followSpecular(*si, wo, hit.ng, nm, uLobe);
+    auto follow = [&](const Vec3d& n) -> std::optional<Scattered> {
+      const auto b = sampleSpecularInterface(*si, wo, n, nm, uLobe, TransportMode::Importance);
+      if (!b) return std::nullopt;
+      return Scattered{b->wi, b->weight, b->flags};
+    };
+    auto s = follow(interactionNormal(hit, wo));
+    if (s && s->weight > 0 && !onTheRightSide(*s, wo, hit.ng)) s = follow(hit.ng);
     if (!s || !(s->weight > 0)) return std::nullopt;
     return s;
   }
@@ -77,9 +64,7 @@ std::optional<Scattered> scatterAtSurface(const SurfaceHit& hit, const Material&
 }
 
 Frame interactionFrame(const SurfaceHit& hit, const Vec3d& wo, bool twoSided, bool* flipped) {
-  Vec3d n = hit.ns;
-  // Shading and geometric normals must agree on wo's side, or the BSDF sees the wrong side.
-  if (dot(wo, hit.ns) * dot(wo, hit.ng) <= 0) n = hit.ng;
+  Vec3d n = interactionNormal(hit, wo);
   *flipped = false;
   if (twoSided && dot(wo, n) < 0) {  // surfaces reflect on both sides: face wo
     n = -n;

@@ -43,6 +43,14 @@ struct SpecularInterface {
   const Spectrum* spectrum;  // reflectance (Mirror) or index of refraction (Dielectric)
 };
 
+// The lobes of a SpecularInterface about the unit normal n, in any frame (wo and the sampled
+// direction point away from the surface; n on either side): a mirror reflects with its
+// reflectance; a dielectric reflects with probability F (uLobe < F, weight 1) and refracts
+// otherwise (weight 1; 1/η² for radiance). Mirror::sample and SmoothDielectric::sample are this
+// about their frame's z; the photon walk calls it in world space. Nothing when wo lies in the surface.
+std::optional<BsdfSample> sampleSpecularInterface(const SpecularInterface& si, const Vec3d& wo, const Vec3d& n, double nm,
+                                                  double uLobe, TransportMode mode);
+
 class Bsdf {
  public:
   virtual ~Bsdf() = default;

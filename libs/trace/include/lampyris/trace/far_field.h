@@ -45,8 +45,11 @@ class FarFieldAccumulator {
   struct ChromaticityNoise { double sigmaX, sigmaY, covXY, worst; };  // worst: √(largest eigenvalue)
   [[nodiscard]] ChromaticityNoise chromaticityNoise() const;
 
-  // Per-pass grid totals (lumens X, Y, Z) summed, and their products XX, YY, ZZ, XY, XZ, YZ.
-  using TotalSums = std::array<double, 9>;
+  // The passes' grid totals t = (X, Y, Z) in lumens: Σ t and Σ t tᵀ over passes.
+  struct TotalSums {
+    std::array<double, 3> sum{};
+    std::array<std::array<double, 3>, 3> products{};
+  };
   // Raw sums, for checkpoints.
   struct State { long passes; std::vector<double> sumX, sumY, sumZ, sumYY; TotalSums totals{}; };
   [[nodiscard]] State state() const { return {passes_, sumX_, sumY_, sumZ_, sumYY_, totals_}; }
