@@ -227,7 +227,7 @@ Result<RunOutcome> runScene(const RunOptions& o, Scene scene) {
   const IntensityDetector* frame = r.scene.intensity ? &*r.scene.intensity : nullptr;
   for (const auto& img : r.scene.images) {
     const ImagePlan ip = planImage(r.scene, **embree, img, frame, ImageMethod::Auto);
-    for (const auto& n : ip.notes) r.plan.notes.push_back("image '" + img.name + "': " + n);
+    r.plan.notes.insert(r.plan.notes.end(), ip.notes.begin(), ip.notes.end());  // each names its image
   }
   if (showProgress() || std::getenv("LAMPYRIS_PRINT_PLAN")) std::fprintf(stderr, "%s", describe(r.plan).c_str());
   // The time limit covers the whole run: the far field and each image get an equal share, and

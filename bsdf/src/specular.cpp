@@ -13,7 +13,9 @@ constexpr Vec3d kFrameZ{0, 0, 1};
 
 class Mirror final : public Bsdf {
  public:
-  explicit Mirror(Spectrum r) : r_(std::move(r)) {}
+  explicit Mirror(Spectrum r) : r_(std::move(r)) { specular_ = SpecularInterface{SpecularInterface::Kind::Mirror, &r_}; }
+  Mirror(const Mirror&) = delete;  // specular_ points at r_
+  Mirror& operator=(const Mirror&) = delete;
   double eval(const Vec3d&, const Vec3d&, double, TransportMode) const override { return 0; }
   std::optional<BsdfSample> sample(const Vec3d& wo, double nm, double, double, double,
                                    TransportMode mode) const override {
@@ -22,7 +24,6 @@ class Mirror final : public Bsdf {
   double pdf(const Vec3d&, const Vec3d&, double, TransportMode) const override { return 0; }
   unsigned flags() const override { return kReflection | kSpecular; }
   std::string toString() const override { return "Mirror{" + r_.toString() + "}"; }
-  std::optional<SpecularInterface> specularInterface() const override { return SpecularInterface{SpecularInterface::Kind::Mirror, &r_}; }
 
  private:
   Spectrum r_;
@@ -30,7 +31,11 @@ class Mirror final : public Bsdf {
 
 class SmoothDielectric final : public Bsdf {
  public:
-  explicit SmoothDielectric(Spectrum ior) : ior_(std::move(ior)) {}
+  explicit SmoothDielectric(Spectrum ior) : ior_(std::move(ior)) {
+    specular_ = SpecularInterface{SpecularInterface::Kind::Dielectric, &ior_};
+  }
+  SmoothDielectric(const SmoothDielectric&) = delete;  // specular_ points at ior_
+  SmoothDielectric& operator=(const SmoothDielectric&) = delete;
   double eval(const Vec3d&, const Vec3d&, double, TransportMode) const override { return 0; }
   double pdf(const Vec3d&, const Vec3d&, double, TransportMode) const override { return 0; }
 
@@ -40,9 +45,6 @@ class SmoothDielectric final : public Bsdf {
   }
   unsigned flags() const override { return kReflection | kTransmission | kSpecular; }
   std::string toString() const override { return "SmoothDielectric{ior " + ior_.toString() + "}"; }
-  std::optional<SpecularInterface> specularInterface() const override {
-    return SpecularInterface{SpecularInterface::Kind::Dielectric, &ior_};
-  }
 
  private:
   Spectrum ior_;
@@ -59,14 +61,16 @@ std::optional<BsdfSample> sampleSpecularInterface(const SpecularInterface& si, c
   // Reflection with probability F, so the weight of either branch is 1.
   const bool entering = c > 0;
   const double ior = (*si.spectrum)(nm), eta = entering ? ior : 1.0 / ior;  // n_transmitted / n_incident
-  const double cosI = std::abs(c);
-  if (uLobe < fresnelDielectric(cosI, eta)) return BsdfSample{mirrored, 1.0, 0, kReflection | kSpecular, 1};
+  const double cosI = std::min(std::abs(c), 1.0);
   const double sin2T = (1 - cosI * cosI) / (eta * eta);
-  const double cosT = std::sqrt(std::max(0.0, 1 - sin2T));
+  if (sin2T >= 1) return BsdfSample{mirrored, 1.0, 0, kReflection | kSpecular, 1};  // total internal reflection
+  const double cosT = std::sqrt(1 - sin2T);
+  if (uLobe < fresnelDielectricFromCosines(cosI, cosT, eta)) return BsdfSample{mirrored, 1.0, 0, kReflection | kSpecular, 1};
   // wi = -wo/η + (cosI/η − cosT)·n, with n on wo's side.
   const Vec3d side = entering ? n : -n;
-  const Vec3d wi = normalize(-wo / eta + side * (cosI / eta - cosT));
-  const double weight = mode == TransportMode::Radiance ? 1.0 / (eta * eta) : 1.0;
+  const double invEta = 1 / eta;
+  const Vec3d wi = normalize(wo * -invEta + side * (cosI * invEta - cosT));
+  const double weight = mode == TransportMode::Radiance ? invEta * invEta : 1.0;
   return BsdfSample{wi, weight, 0, kTransmission | kSpecular, eta};
 }
 

@@ -9,11 +9,13 @@
 namespace lampyris {
 
 namespace {
-// std::nextafter(x, +∞) for finite x, inline (the libm call showed in the tracer's profile).
-float nextFloatUp(float x) {
-  const auto bits = std::bit_cast<uint32_t>(x);
-  const float up = std::bit_cast<float>(x > 0 ? bits + 1 : bits - 1);
-  return x == 0 ? std::numeric_limits<float>::denorm_min() : up;
+// The float next to f toward +∞ (up) or −∞: std::nextafter inline, for finite f (the libm call
+// showed in the tracer's profile). Branch-free but for zero: the direction is random per hit.
+float nextFloat(float f, bool up) {
+  const auto bits = std::bit_cast<uint32_t>(f);
+  const float next = std::bit_cast<float>((f > 0) == up ? bits + 1 : bits - 1);
+  const float smallest = std::numeric_limits<float>::denorm_min();
+  return f == 0 ? (up ? smallest : -smallest) : next;
 }
 
 // Moves p, at barycentrics b of `tri`, perpendicular to each edge it is closer to than that
@@ -50,8 +52,7 @@ SurfaceHit makeSurfaceHit(const Scene&, const EmbreeScene& embree, const RayHit&
   s.material = tri.material;
   s.p = Vec3d(tri.v0) * b0 + Vec3d(tri.v1) * b1 + Vec3d(tri.v2) * b2;
   if (b0 < double(tri.margin[0]) || b1 < double(tri.margin[1]) || b2 < double(tri.margin[2])) s.p = keepClearOfEdges(s.p, b, tri);
-  const double e = tri.errorMm;
-  s.pError = Vec3d{e, e, e};
+  s.pErrorMm = tri.errorMm;
   s.ng = tri.ng;
   if (tri.smooth) {
     const Vec3d n = Vec3d(tri.n0) * b0 + Vec3d(tri.n1) * b1 + Vec3d(tri.n2) * b2;
@@ -65,16 +66,18 @@ SurfaceHit makeSurfaceHit(const Scene&, const EmbreeScene& embree, const RayHit&
 }
 
 Vec3f spawnOrigin(const SurfaceHit& h, const Vec3d& dir) {
-  const double d = dot(vabs(h.ng), h.pError);
+  const double e = h.pErrorMm;
+  const double d = std::abs(h.ng.x) * e + std::abs(h.ng.y) * e + std::abs(h.ng.z) * e;
   const Vec3d offset = h.ng * (dot(dir, h.ng) < 0 ? -d : d);
   const Vec3d po = h.p + offset;
   // Round away from the surface so the float origin stays on the offset side. Selects, not
   // branches: the rounding goes either way at random, so a branch would mispredict half the time.
   Vec3f o(po);
   for (int i = 0; i < 3; ++i) {
-    const float f = o[i], up = nextFloatUp(f), down = -nextFloatUp(-f);
-    const float raised = offset[i] > 0 && double(f) < po[i] ? up : f;
-    o[i] = offset[i] < 0 && double(f) > po[i] ? down : raised;
+    const bool up = offset[i] > 0;
+    const bool shortOfOffset = up ? double(o[i]) < po[i] : offset[i] < 0 && double(o[i]) > po[i];
+    const float away = nextFloat(o[i], up);
+    o[i] = shortOfOffset ? away : o[i];
   }
   return o;
 }

@@ -55,7 +55,8 @@ class Bsdf {
  public:
   virtual ~Bsdf() = default;
   // Set only by the models that are exactly one SpecularInterface; sample() gives the same lobes.
-  [[nodiscard]] virtual std::optional<SpecularInterface> specularInterface() const { return std::nullopt; }
+  // A member, not a virtual call: the photon walk asks at every hit.
+  [[nodiscard]] const SpecularInterface* specularInterface() const { return specular_ ? &*specular_ : nullptr; }
   [[nodiscard]] virtual double eval(const Vec3d& wo, const Vec3d& wi, double nm, TransportMode mode) const = 0;
   // uLobe chooses the lobe, u1/u2 the direction.
   [[nodiscard]] virtual std::optional<BsdfSample> sample(const Vec3d& wo, double nm, double uLobe, double u1,
@@ -65,6 +66,9 @@ class Bsdf {
   [[nodiscard]] virtual unsigned flags() const = 0;
   [[nodiscard]] virtual std::string toString() const = 0;
   [[nodiscard]] bool isSpecularOnly() const { return (flags() & (kDiffuse | kGlossy)) == 0; }
+
+ protected:
+  std::optional<SpecularInterface> specular_;  // its spectrum is the model's own member
 };
 
 inline double cosTheta(const Vec3d& w) { return w.z; }

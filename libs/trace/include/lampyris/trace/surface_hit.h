@@ -10,7 +10,7 @@ namespace lampyris {
 
 struct SurfaceHit {
   Vec3d p;           // hit point
-  Vec3d pError;      // |error| bound per component of p as a float ray origin would see it
+  double pErrorMm = 0;  // |error| bound of each component of p as a float ray origin would see it
   Vec3d ng;          // unit geometric normal, by the triangle's winding (outward for solids)
   Vec3d ns;          // unit shading normal (interpolated CAD/analytic normals), on ng's side
   uint32_t part = 0, triangle = 0, material = 0;
