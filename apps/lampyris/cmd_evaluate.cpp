@@ -1,6 +1,7 @@
 // lampyris evaluate SCENE --out DIR [run options]: run, then check against the scene's
 // regulation, then write report.json and report.html. Tracing may stop early, as soon as every
-// verdict is decided at the stated confidence. Exit 0 pass, 1 fail or undecided, 2 error.
+// verdict is decided at the stated confidence. Exit 0 pass, 1 fail or undecided, 2 error, 130
+// interrupted (no report then).
 #include <cstdio>
 #include <filesystem>
 
@@ -54,6 +55,8 @@ int evaluateCommand(const std::vector<std::string>& args) {
   options->stopRule = makeStopRule(*reg);
   auto outcome = runScene(*options, std::move(*scene));
   if (!outcome) return fail(outcome.error());
+  // No verdict on an unfinished run: --resume finishes it and writes the report.
+  if (outcome->interrupted()) return reportInterrupted(*outcome);
   auto verdicts = check(*reg, *outcome->intensity);
   if (!verdicts) return fail(verdicts.error());
 

@@ -16,10 +16,7 @@ int runCommand(const std::vector<std::string>& args) {
   const auto& s = outcome->summary;
   std::printf("%ld passes, %.4g photons, noise %.3g%% at the brightest bins, %.1f s (%s)\n", s.passes,
               double(s.photons), s.noise * 100, s.seconds, toString(s.reason).c_str());
-  if (s.reason == StopReason::Interrupted) {
-    std::fprintf(stderr, "lampyris: interrupted after pass %ld; results so far written; continue with --resume\n", s.passes);
-    return 130;  // the shell's convention for SIGINT; not a check verdict
-  }
+  if (outcome->interrupted()) return reportInterrupted(*outcome);
   return kExitOk;
 }
 

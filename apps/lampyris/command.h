@@ -11,6 +11,7 @@
 namespace lampyris::app {
 
 constexpr int kExitOk = 0, kExitCheckFailed = 1, kExitBadInput = 2;
+constexpr int kExitInterrupted = 130;  // the shell's convention for SIGINT; not a check verdict
 
 struct Command {
   std::string name;

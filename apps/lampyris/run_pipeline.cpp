@@ -247,8 +247,14 @@ Result<RunOutcome> runScene(const RunOptions& o, Scene scene) {
     if (!far) return far.error();
   }
   // Images share out their passes over the ranks (ImageOptions::allGather); rank 0 writes.
+  // After a SIGINT/SIGTERM no stage starts (rank 0's signal decides, so all ranks agree): the
+  // images not begun keep their checkpoints for --resume, and no empty image is written.
   const MpiWorld& world = MpiWorld::instance();
-  for (size_t i = 0; i < r.scene.images.size(); ++i) {
+  if (r.plan.farField && r.summary.reason == StopReason::Interrupted)
+    r.interruptedIn = "the far field after pass " + std::to_string(r.summary.passes);
+  for (size_t i = 0; i < r.scene.images.size() && !r.interrupted(); ++i) {
+    const std::string& name = r.scene.images[i].name;
+    if (world.broadcast(gStopRequested.load() ? 1 : 0) != 0) { r.interruptedIn = "before image '" + name + "'"; break; }
     ImageOptions io = imageOptionsFromScene(r.scene);
     io.seed = o.seed.value_or(r.scene.trace.seed);
     io.streamSalt = i;
@@ -262,6 +268,8 @@ Result<RunOutcome> runScene(const RunOptions& o, Scene scene) {
     io.allGather = [&world](const std::vector<double>& mine) { return world.allGather(mine); };
     auto img = traceImage(r, o, **embree, sceneHash, i, io);
     if (!img) return img.error();
+    if (img->reason == StopReason::Interrupted) r.interruptedIn = "image '" + name + "' after pass " + std::to_string(img->passes);
+    if (r.interrupted() && img->passes == 0) break;  // stopped before its first pass: nothing to write
     if (r.writesOutputs) LAMPYRIS_TRY(writeImageFiles(*img, o.outDir));
     r.imagePngs.push_back((std::filesystem::path(o.outDir) / ("image_" + img->name + ".png")).string());
     r.images.push_back(std::move(*img));
@@ -277,6 +285,12 @@ Result<RunOutcome> runScene(const RunOptions& o, Scene scene) {
   }
   LAMPYRIS_TRY(writeFileAtomically((out / "run.json").string(), runJson(r, o, threads)));
   return r;
+}
+
+int reportInterrupted(const RunOutcome& r) {
+  if (r.writesOutputs)  // rank 0 alone under mpirun
+    std::fprintf(stderr, "lampyris: interrupted in %s; results so far written; continue with --resume\n", r.interruptedIn.c_str());
+  return kExitInterrupted;
 }
 
 }  // namespace lampyris::app

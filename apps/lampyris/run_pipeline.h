@@ -28,6 +28,10 @@ struct RunOutcome {
   RunPlan plan;
   std::optional<IntensityGrid> intensity;
   ProgressiveSummary summary;
+  // Where a SIGINT/SIGTERM stopped the run ("" when it finished): the far field, an image or
+  // between stages.
+  std::string interruptedIn;
+  [[nodiscard]] bool interrupted() const { return !interruptedIn.empty(); }
   std::vector<ImageResult> images;
   std::vector<std::string> imagePngs;  // written image_<name>.png paths, for the report
   // This process writes the files: always, but under MPI only rank 0 (the others hold the same
@@ -46,5 +50,8 @@ Result<RunOptions> parseRunOptions(const std::vector<std::string>& args);
 Result<RunOutcome> runScene(const RunOptions& options, Scene scene);
 // Loads options.scenePath, then as above.
 Result<RunOutcome> runScene(const RunOptions& options);
+
+// For an interrupted run: says on stderr where it stopped and how to go on; returns 130.
+int reportInterrupted(const RunOutcome& outcome);
 
 }  // namespace lampyris::app

@@ -1,6 +1,7 @@
 // Issue 7 acceptance 1 and 2: a run killed with SIGKILL mid-way and resumed ends with the
 // intensity.csv of an uninterrupted run, bit for bit (also resumed under mpirun); SIGINT and
-// SIGTERM finish the pass, write the results and exit 130; `mpirun -n 2` is bit-reproducible
+// SIGTERM finish the pass, write the results and exit 130, in the far field or an image; a
+// finished run resumed traces nothing more; `mpirun -n 2` is bit-reproducible
 // for a fixed seed and gives the one-process result (the ranks' partial sums are added in the
 // one-process order, so the agreement is exact, not only within noise), with the photons
 // really shared out (each rank traced part of the segments, together all of them).
@@ -40,6 +41,15 @@ std::string cupImageScene(long photons, long passes, int pixels) {
   return yaml;
 }
 
+// The cup with its image, both stopped by a noise target rather than a pass count: the runs
+// whose resume must see that the checkpoint had already finished.
+std::string cupImageSceneToNoise(double target) {
+  std::string yaml = cupImageScene(20000, 2, 24);
+  yaml.erase(yaml.find("trace:"));
+  return yaml + "trace: {photons_per_pass: 20000, min_passes: 2, max_passes: 100000, target_noise: " + std::to_string(target) +
+         ", max_seconds: 1000}\n";
+}
+
 // Starts `lampyris args...` in the background (output to files in `logDir`); returns its pid.
 pid_t spawnLampyris(const std::vector<std::string>& args, const fs::path& logDir) {
   const std::string out = (logDir / "bg_stdout.txt").string(), err = (logDir / "bg_stderr.txt").string();
@@ -66,19 +76,32 @@ bool waitForFile(const fs::path& path) {
   return false;
 }
 
+// Starts `lampyris args...`, waits until `file` exists (a pass wrote its checkpoint), sends `sig`
+// and waits for the end: whether the file came, and the wait status.
+struct Stopped {
+  bool fileCame = false;
+  int status = 0;
+  [[nodiscard]] int exitCode() const { return WIFEXITED(status) ? WEXITSTATUS(status) : -1; }
+};
+Stopped signalOnceWritten(const std::vector<std::string>& args, const fs::path& file, int sig, const fs::path& logDir) {
+  Stopped s;
+  const pid_t pid = spawnLampyris(args, logDir);
+  if (pid <= 0) return s;
+  s.fileCame = waitForFile(file);
+  ::kill(pid, sig);
+  ::waitpid(pid, &s.status, 0);
+  return s;
+}
+
 // Starts `lampyris run SCENE --seed SEED --threads 1 --out OUT`, waits until OUT/checkpointName
 // exists, and kills the run with SIGKILL; a fatal failure when no checkpoint came or the run
 // was not killed by the signal.
 void killOnceCheckpointed(const std::string& scene, const std::string& seed, const fs::path& out,
                           const std::string& checkpointName, const fs::path& logDir) {
-  const pid_t pid = spawnLampyris({"run", scene, "--seed", seed, "--threads", "1", "--out", out.string()}, logDir);
-  ASSERT_GT(pid, 0);
-  const bool checkpointed = waitForFile(out / checkpointName);
-  ::kill(pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(checkpointed) << testing::slurp(logDir / "bg_stderr.txt");
-  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  const Stopped s = signalOnceWritten({"run", scene, "--seed", seed, "--threads", "1", "--out", out.string()},
+                                      out / checkpointName, SIGKILL, logDir);
+  ASSERT_TRUE(s.fileCame) << testing::slurp(logDir / "bg_stderr.txt");
+  ASSERT_TRUE(WIFSIGNALED(s.status) && WTERMSIG(s.status) == SIGKILL);
 }
 
 // A whole number field of run.json (the file is one line of JSON the test reads by pattern).
@@ -165,15 +188,11 @@ TEST(Resume, SigintAndSigtermFinishThePassWriteAndExit130) {
   const std::string scene = testing::writeText(dir / "scene.yaml", cupScene(20000, maxPasses));
   for (int sig : {SIGINT, SIGTERM}) {
     const fs::path out = dir / ("out" + std::to_string(sig));
-    const pid_t pid = spawnLampyris({"run", scene, "--seed", "5", "--threads", "1", "--out", out.string()}, dir);
-    ASSERT_GT(pid, 0);
-    const bool checkpointed = waitForFile(out / "checkpoint.lampyris");
-    ::kill(pid, sig);
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    ASSERT_TRUE(checkpointed);
-    ASSERT_TRUE(WIFEXITED(status)) << "signal " << sig << " killed the run instead of stopping it";
-    EXPECT_EQ(WEXITSTATUS(status), 130) << testing::slurp(dir / "bg_stderr.txt");
+    const Stopped s = signalOnceWritten({"run", scene, "--seed", "5", "--threads", "1", "--out", out.string()},
+                                        out / "checkpoint.lampyris", sig, dir);
+    ASSERT_TRUE(s.fileCame);
+    ASSERT_TRUE(WIFEXITED(s.status)) << "signal " << sig << " killed the run instead of stopping it";
+    EXPECT_EQ(s.exitCode(), 130) << testing::slurp(dir / "bg_stderr.txt");
     const std::string json = testing::slurp(out / "run.json");
     EXPECT_EQ(jsonString(json, "stopped_by"), "interrupted");
     const long passes = jsonLong(json, "passes");
@@ -214,6 +233,94 @@ TEST(Resume, SigkillDuringTheImageThenResumeEqualsAnUninterruptedRun) {
   EXPECT_GT(expected.size(), 5000u);
   EXPECT_EQ(testing::slurp(cut / "image_front.exr"), expected) << "resumed image differs from the uninterrupted one";
   EXPECT_EQ(testing::slurp(cut / "intensity.csv"), testing::slurp(dir / "ref" / "intensity.csv"));
+}
+
+// A run that reached its targets, resumed, traces nothing more: same passes, same files (before,
+// it traced one pass more in the far field and in the image, so a run killed after its last
+// checkpoint did not resume to the uninterrupted result).
+TEST(Resume, AFinishedRunResumesWithoutAnotherPass) {
+  const auto dir = testing::testDir("resume_finished");
+  const std::string scene = testing::writeText(dir / "scene.yaml", cupImageSceneToNoise(0.1));
+  const std::string args = "run " + scene + " --seed 17 --threads 1 --out " + (dir / "out").string();
+  const auto first = testing::runLampyris(args, dir);
+  ASSERT_EQ(first.exitCode, 0) << first.err;
+  const std::string json = testing::slurp(dir / "out" / "run.json"), image = json.substr(json.find("\"images\":"));
+  ASSERT_EQ(jsonString(json, "stopped_by"), "noise_target_reached");
+  ASSERT_EQ(jsonString(image, "stop_reason"), "noise_target_reached");
+  const long passes = jsonLong(json, "passes"), imagePasses = jsonLong(image, "passes");
+  ASSERT_GT(passes, 2);  // more than the minimum: the noise target decided
+  ASSERT_GT(imagePasses, 2);
+  const std::string csv = testing::slurp(dir / "out" / "intensity.csv"), exr = testing::slurp(dir / "out" / "image_front.exr");
+
+  const auto resumed = testing::runLampyris(args + " --resume", dir);
+  ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
+  const std::string again = testing::slurp(dir / "out" / "run.json"), againImage = again.substr(again.find("\"images\":"));
+  EXPECT_EQ(jsonLong(again, "resumed_from_pass"), passes);
+  EXPECT_EQ(jsonLong(again, "passes"), passes);
+  EXPECT_EQ(jsonLong(againImage, "resumed_from_pass"), imagePasses);
+  EXPECT_EQ(jsonLong(againImage, "passes"), imagePasses);
+  EXPECT_EQ(testing::slurp(dir / "out" / "intensity.csv"), csv);
+  EXPECT_EQ(testing::slurp(dir / "out" / "image_front.exr"), exr);
+}
+
+// SIGTERM while the image is traced: the run exits 130 naming the image (it exited 0, as if
+// done), and --resume ends with the files of an uninterrupted run, bit for bit.
+TEST(Resume, SigtermDuringTheImageExits130AndResumesToTheUninterruptedResult) {
+  const auto dir = testing::testDir("resume_sigterm_image");
+  const std::string scene = testing::writeText(dir / "scene.yaml", cupImageSceneToNoise(0.1));
+  const auto ref = testing::runLampyris("run " + scene + " --seed 19 --threads 1 --out " + (dir / "ref").string(), dir);
+  ASSERT_EQ(ref.exitCode, 0) << ref.err;
+  const fs::path cut = dir / "cut";
+  const Stopped s = signalOnceWritten({"run", scene, "--seed", "19", "--threads", "1", "--out", cut.string()},
+                                      cut / "checkpoint_image_front.lampyris", SIGTERM, dir);
+  ASSERT_TRUE(s.fileCame) << testing::slurp(dir / "bg_stderr.txt");
+  EXPECT_EQ(s.exitCode(), 130);
+  EXPECT_NE(testing::slurp(dir / "bg_stderr.txt").find("interrupted in image 'front'"), std::string::npos)
+      << testing::slurp(dir / "bg_stderr.txt");
+
+  const auto resumed = testing::runLampyris("run " + scene + " --seed 19 --threads 1 --out " + cut.string() + " --resume", dir);
+  ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
+  EXPECT_EQ(testing::slurp(cut / "image_front.exr"), testing::slurp(dir / "ref" / "image_front.exr"));
+  EXPECT_EQ(testing::slurp(cut / "intensity.csv"), testing::slurp(dir / "ref" / "intensity.csv"));
+}
+
+// SIGTERM in the far field: no image is started (an image of no pass was written before), the
+// image has no checkpoint yet, and the exit code is 130.
+TEST(Resume, SigtermDuringTheFarFieldStartsNoImage) {
+  const auto dir = testing::testDir("resume_sigterm_far_field");
+  const std::string scene = testing::writeText(dir / "scene.yaml", cupImageSceneToNoise(1e-5));  // never reached
+  const fs::path out = dir / "out";
+  const Stopped s = signalOnceWritten({"run", scene, "--seed", "3", "--threads", "1", "--out", out.string()},
+                                      out / "checkpoint.lampyris", SIGTERM, dir);
+  ASSERT_TRUE(s.fileCame) << testing::slurp(dir / "bg_stderr.txt");
+  EXPECT_EQ(s.exitCode(), 130);
+  EXPECT_NE(testing::slurp(dir / "bg_stderr.txt").find("interrupted in the far field"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "intensity.csv"));
+  EXPECT_FALSE(fs::exists(out / "image_front.exr"));
+  EXPECT_FALSE(fs::exists(out / "image_front.png"));
+  EXPECT_FALSE(fs::exists(out / "checkpoint_image_front.lampyris"));
+}
+
+// `evaluate` stopped by SIGTERM gives no verdict on the unfinished run (it wrote a report and
+// exited 0); resumed, it finishes and reports, its far field, decided before, not traced again.
+TEST(Resume, AnInterruptedEvaluateWritesNoReportAndItsResumeDoes) {
+  const auto dir = testing::testDir("resume_evaluate");
+  const std::string lamp = (fs::path(LAMPYRIS_SOURCE_DIR) / "data/lamps/rear-lamp/lamp.yaml").string();
+  const fs::path out = dir / "out";
+  const Stopped s = signalOnceWritten({"evaluate", lamp, "--max-seconds", "60", "--out", out.string()},
+                                      out / "checkpoint_image_hv.lampyris", SIGTERM, dir);
+  ASSERT_TRUE(s.fileCame) << testing::slurp(dir / "bg_stderr.txt");
+  EXPECT_EQ(s.exitCode(), 130) << testing::slurp(dir / "bg_stderr.txt");
+  EXPECT_FALSE(fs::exists(out / "report.json"));
+  EXPECT_FALSE(fs::exists(out / "report.html"));
+
+  const auto resumed = testing::runLampyris("evaluate " + lamp + " --max-seconds 6 --out " + out.string() + " --resume", dir);
+  EXPECT_EQ(resumed.exitCode, 0) << resumed.out << resumed.err;  // the sample lamp passes
+  EXPECT_TRUE(fs::exists(out / "report.json"));
+  EXPECT_TRUE(fs::exists(out / "report.html"));
+  const std::string json = testing::slurp(out / "run.json");
+  EXPECT_EQ(jsonString(json, "stopped_by"), "verdicts_decided");
+  EXPECT_EQ(jsonLong(json, "resumed_from_pass"), jsonLong(json, "passes"));
 }
 
 #ifdef LAMPYRIS_MPIEXEC

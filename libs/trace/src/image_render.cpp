@@ -355,7 +355,11 @@ Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, c
     out.resumedFromPass = acc.passes();
   }
   double roundSeconds = 0, elapsed = 0;  // elapsed: the slowest rank's, so all decide alike
+  // A resumed image that had reached its target when it was saved traces no pass more.
+  out.noise = acc.passes() > 1 ? imageNoise(acc.meanY(), acc.relNoise()) : double(INFINITY);
+  auto reachedTarget = [&] { return acc.passes() >= std::max(1L, opt.minPasses) && out.noise <= opt.targetNoise; };
   while (true) {
+    if (reachedTarget()) { out.reason = StopReason::NoiseTarget; break; }
     if (acc.passes() >= opt.maxPasses) { out.reason = StopReason::PassLimit; break; }
     if (!shared && opt.interrupted && opt.interrupted()) { out.reason = StopReason::Interrupted; break; }
     if (!shared) elapsed = seconds(t0);
@@ -397,8 +401,7 @@ Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, c
                    acc.passes(), out.noise * 100, opt.targetNoise * 100, elapsed);
       std::fflush(stderr);
     }
-    if (interrupted) { out.reason = StopReason::Interrupted; break; }
-    if (acc.passes() >= opt.minPasses && out.noise <= opt.targetNoise) { out.reason = StopReason::NoiseTarget; break; }
+    if (interrupted && !reachedTarget()) { out.reason = StopReason::Interrupted; break; }
   }
   if (opt.showProgress) std::fprintf(stderr, "\n");
   out.passes = acc.passes();

@@ -43,13 +43,21 @@ ProgressiveSummary runForwardProgressive(const ForwardTracer& tracer, FarFieldAc
     if (code < 0) return std::nullopt;
     return StopReason(code);
   };
-  while (true) {
-    std::optional<StopReason> before;
-    if (s.passes >= opt.maxPasses) before = StopReason::PassLimit;
-    else if (opt.interrupted && opt.interrupted()) before = StopReason::Interrupted;
+  // Done: reached after the last pass, or already in a resumed run's checkpoint (a run killed
+  // after its final pass was saved resumes to the same result, not one pass more).
+  auto whyStopNow = [&]() -> std::optional<StopReason> {
+    if (s.passes >= std::max(1L, opt.minPasses)) {
+      if (s.noise <= opt.targetNoise) return StopReason::NoiseTarget;
+      if (opt.stopRule && opt.stopRule(acc.result())) return StopReason::VerdictsDecided;
+    }
+    if (s.passes >= opt.maxPasses) return StopReason::PassLimit;
+    if (opt.interrupted && opt.interrupted()) return StopReason::Interrupted;
     // Do not start a pass that would end past the time limit (after the minimum passes).
-    else if (s.passes >= opt.minPasses && elapsed() + passSeconds > opt.maxSeconds) before = StopReason::TimeLimit;
-    if ((before = decide(before))) { s.reason = *before; break; }
+    if (s.passes >= opt.minPasses && elapsed() + passSeconds > opt.maxSeconds) return StopReason::TimeLimit;
+    return std::nullopt;
+  };
+  while (true) {
+    if (const auto stop = decide(whyStopNow())) { s.reason = *stop; break; }
     const double start = elapsed();
     ForwardPass pass = opt.tracePass ? opt.tracePass(opt.seed, s.passes, opt.photonsPerPass)
                                      : tracer.tracePass(opt.seed, s.passes, opt.photonsPerPass);
@@ -63,12 +71,6 @@ ProgressiveSummary runForwardProgressive(const ForwardTracer& tracer, FarFieldAc
     const double ratio = s.noise / opt.targetNoise;
     const double left = std::max(0.0, (ratio * ratio - 1) * elapsed());
     if (opt.showProgress) printProgress(s.passes, s.photons, s.noise, opt.targetNoise, elapsed(), left);
-    std::optional<StopReason> after;
-    if (s.passes >= opt.minPasses) {
-      if (s.noise <= opt.targetNoise) after = StopReason::NoiseTarget;
-      else if (opt.stopRule && opt.stopRule(acc.result())) after = StopReason::VerdictsDecided;
-    }
-    if ((after = decide(after))) { s.reason = *after; break; }
   }
   if (opt.showProgress) std::fprintf(stderr, "\n");
   s.seconds = elapsed();
