@@ -397,8 +397,12 @@ Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, c
     out.noise = acc.passes() > 1 ? imageNoise(meanY, acc.relNoise()) : double(INFINITY);
     if (opt.afterPass) opt.afterPass(acc.passes(), elapsed, meanY);
     if (opt.showProgress) {
-      std::fprintf(stderr, "\r\033[Kimage %s: pass %ld, noise %.2f%% (target %.2f%%), %.0f s", image.name.c_str(),
-                   acc.passes(), out.noise * 100, opt.targetNoise * 100, elapsed);
+      // Time left to the target if the noise falls as 1/√passes, within the time limit.
+      const double ratio = out.noise / opt.targetNoise;
+      const double left = std::clamp((ratio * ratio - 1) * elapsed, 0.0, std::max(0.0, opt.maxSeconds - elapsed));
+      std::fprintf(stderr, "\r\033[Kimage %s: pass %ld, %.3g photons, noise %.2f%% (target %.2f%%), %.0f s, ~%.0f s left",
+                   image.name.c_str(), acc.passes(), double(acc.photons()), out.noise * 100, opt.targetNoise * 100, elapsed,
+                   std::isfinite(left) ? left : std::max(0.0, opt.maxSeconds - elapsed));
       std::fflush(stderr);
     }
     if (interrupted && !reachedTarget()) { out.reason = StopReason::Interrupted; break; }

@@ -69,7 +69,10 @@ ProgressiveSummary runForwardProgressive(const ForwardTracer& tracer, FarFieldAc
     s.noise = acc.noiseAtBrightest();
     if (opt.afterPass) opt.afterPass(s);
     const double ratio = s.noise / opt.targetNoise;
-    const double left = std::max(0.0, (ratio * ratio - 1) * elapsed());
+    // Time left to the target if the noise falls as 1/√passes, within the time limit.
+    const double limitLeft = std::max(0.0, opt.maxSeconds - elapsed());
+    const double toTarget = std::max(0.0, (ratio * ratio - 1) * elapsed());
+    const double left = std::isfinite(toTarget) ? std::min(toTarget, limitLeft) : limitLeft;
     if (opt.showProgress) printProgress(s.passes, s.photons, s.noise, opt.targetNoise, elapsed(), left);
   }
   if (opt.showProgress) std::fprintf(stderr, "\n");
