@@ -1,5 +1,6 @@
 #include "lampyris/trace/camera_pass.h"
 
+#include <cassert>
 #include <cmath>
 #include <numbers>
 
@@ -38,6 +39,12 @@ void lobeWeights(const Bsdf& bsdf, const Vec3d& woLocal, const BsdfSample& s, do
     }
     w[size_t(k)] = std::isfinite(v) ? float(v) : 0.0f;
   }
+}
+
+// Every direct-light deposit is checked in debug builds (assert): no NaN or Inf reaches a pixel.
+void addDirect(XYZ& primary, const XYZ& c) {
+  assert(isFinite(c) && "camera pass: a NaN or Inf reached a direct-light deposit");
+  primary += c;
 }
 
 }  // namespace
@@ -116,7 +123,7 @@ void CameraTracer::directAtSurface(const SurfaceHit& hit, const Frame& f, const 
   if (embree_.occluded(spawnOrigin(hit, ls.wiWorld), Vec3f(ls.wiWorld), float(ls.distanceMm * (1 - 1e-6)))) return;
   // An unoccluded source seen from inside a medium lies inside it too: attenuate by extinction.
   const double tr = extinction > 0 ? std::exp(-extinction * ls.distanceMm) : 1.0;
-  primary += cmf(ls.nm) * (ls.factor * fr * absCosTheta(wiLocal) * tr * nodes_.interpolate(T, ls.nm));
+  addDirect(primary, cmf(ls.nm) * (ls.factor * fr * absCosTheta(wiLocal) * tr * nodes_.interpolate(T, ls.nm)));
 }
 
 void CameraTracer::directInMedium(const Vec3d& x, const Vec3d& toCamera, const Material& inside, const SpectralValues& T,
@@ -127,7 +134,7 @@ void CameraTracer::directInMedium(const Vec3d& x, const Vec3d& toCamera, const M
   const double extinction = inside.medium.absorptionPerMm(ls.nm) + inside.medium.scatteringPerMm;
   // Light travels along −wi and leaves toward the camera: the phase angle is between them.
   const double phase = henyeyGreenstein(dot(-ls.wiWorld, toCamera), inside.medium.g);
-  primary += cmf(ls.nm) * (ls.factor * phase * std::exp(-extinction * ls.distanceMm) * nodes_.interpolate(T, ls.nm));
+  addDirect(primary, cmf(ls.nm) * (ls.factor * phase * std::exp(-extinction * ls.distanceMm) * nodes_.interpolate(T, ls.nm)));
 }
 
 void CameraTracer::tracePath(uint32_t pixel, Rng& rng, std::vector<VisibilityPoint>& points, XYZ& primary) const {
@@ -159,7 +166,7 @@ void CameraTracer::tracePath(uint32_t pixel, Rng& rng, std::vector<VisibilityPoi
       }
       absorb(T, inside->medium, segment, nodes_);
     }
-    if (diesCount()) primary += light_.emittedAlong(Vec3d(of), dir, segment, nodes_, T, rng);
+    if (diesCount()) addDirect(primary, light_.emittedAlong(Vec3d(of), dir, segment, nodes_, T, rng));
     if (std::isfinite(segment)) pathMm += segment;
 
     if (scattered) {  // a volume vertex: always non-delta

@@ -9,11 +9,9 @@ namespace lampyris {
 
 namespace {
 
-// Debug builds check every deposit: a NaN or Inf must never reach a tally. Release builds
-// (NDEBUG) compile it away, out of the hot loop.
-[[maybe_unused]] bool finite(const XYZ& c) { return std::isfinite(c.X) && std::isfinite(c.Y) && std::isfinite(c.Z); }
-
 // Collects what happens to one photon for the far field.
+// Debug builds check every deposit (assert): a NaN or Inf must never reach a tally. Release
+// builds (NDEBUG) compile it away, out of the hot loop.
 struct FarFieldVisitor {
   const FarFieldAccumulator& binning;
   std::vector<FarFieldDeposit>& out;
@@ -23,7 +21,7 @@ struct FarFieldVisitor {
     ++energy.segments;
     const int bin = binning.binOf(dir);
     const XYZ c = carried * throughput;
-    assert(finite(c) && "forward tracer: a NaN or Inf photon weight reached the far-field tally");
+    assert(isFinite(c) && "forward tracer: a NaN or Inf photon weight reached the far-field tally");
     energy.escaped += c.Y;
     if (bin >= 0) {
       energy.escapedInGrid += c.Y;

@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -29,6 +30,7 @@ class ImageAccumulator {
   void add(const std::vector<XYZ>& pass, long photons) {
     XYZ total;
     for (size_t i = 0; i < pass.size(); ++i) {
+      assert(isFinite(pass[i]) && "image: a NaN or Inf reached a pixel of a pass (camera or photon pass)");
       t_.sumX[i] += pass[i].X; t_.sumY[i] += pass[i].Y; t_.sumZ[i] += pass[i].Z;
       t_.sumYY[i] += pass[i].Y * pass[i].Y;
       total += pass[i];

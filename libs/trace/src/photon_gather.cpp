@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <cassert>
 #include <cmath>
 #include <numbers>
 
@@ -43,6 +44,7 @@ struct GatherVisitor {
       const double r = double(vp.radius);
       const double k = fr * nodes.interpolate(vp.throughput, nm) * kMm2PerM2 / (kPi * r * r);
       out.push_back({vp.pixel, flux * k});
+      assert(isFinite(out.back().xyz) && "photon pass: a NaN or Inf reached an image deposit");
     });
   }
   void onMediumSegment(const Vec3d& from, const Vec3d& dir, double len, double throughput, uint32_t medium, int bounce) {
@@ -57,6 +59,7 @@ struct GatherVisitor {
       const double k = phase * (t1 - t0) * att * throughput * nodes.interpolate(vp.throughput, nm) * kMm2PerM2 /
                        (4.0 / 3.0 * kPi * r * r * r);
       out.push_back({vp.pixel, carried * k});
+      assert(isFinite(out.back().xyz) && "photon pass: a NaN or Inf reached a volume deposit");
     });
   }
   void onBsdfSample(unsigned flags) { allDelta = allDelta && (flags & kSpecular) != 0; }
@@ -79,6 +82,7 @@ struct BinVisitor {
     camera.project(lastPoint, &x, &y);
     if (!(x >= 0 && y >= 0 && x < camera.width() && y < camera.height())) return;
     out.push_back({uint32_t(int(y) * camera.width() + int(x)), carried * (throughput * scale)});
+    assert(isFinite(out.back().xyz) && "forward image: a NaN or Inf reached a pixel deposit");
   }
   void onEnd(PhotonEnd, double) {}
 };

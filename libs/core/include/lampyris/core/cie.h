@@ -1,6 +1,7 @@
 #pragma once
 // CIE 1931 2° colorimetry. The colour-matching functions are the CIE 1 nm table in
 // data/cie/, embedded at build time. ȳ is V(λ). Km = 683 lm/W.
+#include <cmath>
 #include <string>
 
 #include "lampyris/core/spectrum.h"
@@ -21,6 +22,7 @@ struct XYZ {
   [[nodiscard]] double y() const { return sum() > 0 ? Y / sum() : 0; }
   [[nodiscard]] std::string toString() const;
 };
+inline bool isFinite(const XYZ& c) { return std::isfinite(c.X) && std::isfinite(c.Y) && std::isfinite(c.Z); }
 
 // Colour-matching functions at λ (nm), linearly interpolated; zero outside 360–830 nm.
 XYZ cmf(double nm);
