@@ -34,7 +34,11 @@ bool showProgress() { return ::isatty(2) && std::getenv("CI") == nullptr; }
 
 Result<double> parseNumber(const std::string& flag, const std::string& text, double lo) {
   auto v = parseDouble(text);
-  if (!v || !std::isfinite(*v) || *v < lo) return Error{"", 0, 0, "option " + flag + ": found '" + text + "', expected a number ≥ " + std::to_string(lo)};
+  if (!v || !std::isfinite(*v) || *v < lo) {
+    char bound[32];
+    std::snprintf(bound, sizeof bound, "%g", lo);
+    return Error{"", 0, 0, "option " + flag + ": found '" + text + "', expected a number ≥ " + bound};
+  }
   return *v;
 }
 
@@ -181,13 +185,13 @@ Result<RunOptions> parseRunOptions(const std::vector<std::string>& args) {
   if (!a->has("--out")) return Error{"", 0, 0, "missing --out DIR"};
   o.outDir = a->get("--out");
   if (a->has("--threads")) {
-    auto v = parseNumber("--threads", a->get("--threads"), 1);
-    if (!v) return v.error();
+    auto v = parseInt(a->get("--threads"));
+    if (!v || *v < 1 || *v > 65536) return Error{"", 0, 0, "option --threads: found '" + a->get("--threads") + "', expected a whole number 1 … 65536"};
     o.threads = int(*v);
   }
   if (a->has("--seed")) {
     auto v = parseInt(a->get("--seed"));
-    if (!v || *v < 0) return Error{"", 0, 0, "option --seed: found '" + a->get("--seed") + "', expected a whole number ≥ 0"};
+    if (!v || *v < 0) return Error{"", 0, 0, "option --seed: found '" + a->get("--seed") + "', expected a whole number 0 … 9223372036854775807"};
     o.seed = uint64_t(*v);
   }
   if (a->has("--max-seconds")) {
