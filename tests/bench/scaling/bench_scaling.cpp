@@ -103,9 +103,11 @@ int main(int argc, char** argv) {
     for (int threads : {1, 2}) {
       tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
       const Throughput t = measureThroughput(tracer, raw, rays, photons, kRepeats);
-      std::printf("%12zu %8d %18.4g %18.4g %8.3f %14.2f  (%zu rays replayed, %.3f hit, tracer counted %ld)\n",
+      std::printf("%12zu %8d %18.4g %18.4g %8.3f %14.2f  (%zu rays replayed, %.3f hit, tracer counted %ld; besides Embree "
+                  "%.0f ns/segment, 70 %% allows %.0f)\n",
                   scene.parts[0].triangles.size(), threads, t.tracer, t.raw, t.tracer / t.raw,
-                  double(t.segments) / double(photons), rays.size(), double(t.hits) / double(rays.size()), t.segments);
+                  double(t.segments) / double(photons), rays.size(), double(t.hits) / double(rays.size()), t.segments,
+                  t.besidesEmbreeNs(threads), t.allowedAt70Ns(threads));
       std::fflush(stdout);
     }
   }

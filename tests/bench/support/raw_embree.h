@@ -179,6 +179,10 @@ inline std::vector<RecordedRay> wavefrontOrder(std::vector<RecordedRay> rays, ui
 struct Throughput {
   double tracer = 0, raw = 0;  // segments (rays) per second, medians
   long segments = 0, hits = 0;
+  // Time per segment the tracer spends besides Embree's, and what the 70 % target leaves for
+  // it, in ns of one thread (threads: how many ran).
+  [[nodiscard]] double besidesEmbreeNs(int threads) const { return (1 / tracer - 1 / raw) * 1e9 * threads; }
+  [[nodiscard]] double allowedAt70Ns(int threads) const { return (1 / (0.7 * raw) - 1 / raw) * 1e9 * threads; }
 };
 
 // Tracer and raw alternate, `repeats` times each, on the TBB threads allowed now; the median
