@@ -7,13 +7,30 @@
 namespace lampyris::app {
 
 namespace {
-constexpr char kMagic[8] = {'L', 'M', 'P', 'Y', 'C', 'K', 'P', '3'};  // 3: with the pass totals
-constexpr char kImageMagic[8] = {'L', 'M', 'P', 'Y', 'I', 'M', 'G', '1'};
+// 3: with the pass totals; 4 (and image 2): a checksum closes the file.
+constexpr char kMagic[8] = {'L', 'M', 'P', 'Y', 'C', 'K', 'P', '4'};
+constexpr char kImageMagic[8] = {'L', 'M', 'P', 'Y', 'I', 'M', 'G', '2'};
 
 template <typename T> void put(std::string& out, const T& v) { out.append(reinterpret_cast<const char*>(&v), sizeof v); }
 void putVector(std::string& out, const std::vector<double>& v) {
   put(out, uint64_t(v.size()));
   out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+}
+
+// The last 8 bytes are the fingerprint of all before them: a damaged file (a flipped byte on a
+// disk, a partial copy) is refused instead of resuming from wrong tallies.
+void appendChecksum(std::string& out) {
+  const uint64_t sum = fingerprint(out);
+  out.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+}
+bool checksumHolds(const std::string& bytes) {
+  if (bytes.size() < 8) return false;
+  uint64_t stored = 0;
+  std::memcpy(&stored, bytes.data() + bytes.size() - 8, 8);
+  return stored == fingerprint(std::string_view(bytes).substr(0, bytes.size() - 8));
+}
+Error damaged(const std::string& path) {
+  return Error{path, 0, 0, "checkpoint damaged: its checksum does not match its contents, expected an intact file (remove it to start over)"};
 }
 
 class Reader {
@@ -50,7 +67,7 @@ class Reader {
 };
 }  // namespace
 
-uint64_t fingerprint(const std::string& text) {
+uint64_t fingerprint(std::string_view text) {
   uint64_t h = 0xcbf29ce484222325ull;
   for (unsigned char c : text) { h ^= c; h *= 0x100000001b3ull; }
   return h;
@@ -67,6 +84,7 @@ Status writeCheckpoint(const std::string& path, const CheckpointKey& key, const 
   for (double v : far.totals.sum) put(out, v);
   for (const auto& row : far.totals.products)
     for (double v : row) put(out, v);
+  appendChecksum(out);
   return writeFileAtomically(path, out);
 }
 
@@ -78,7 +96,8 @@ Result<Checkpoint> readCheckpoint(const std::string& path, const CheckpointKey& 
 
 Result<Checkpoint> parseCheckpoint(const std::string& bytes, const std::string& path, const CheckpointKey& key) {
   Reader r(bytes, path);
-  if (!r.skipSignature(kMagic)) return Error{path, 0, 0, "byte 0: found no Lampyris checkpoint signature of this version, expected LMPYCKP3"};
+  if (!r.skipSignature(kMagic)) return Error{path, 0, 0, "byte 0: found no Lampyris checkpoint signature of this version, expected LMPYCKP4"};
+  if (!checksumHolds(bytes)) return damaged(path);
   CheckpointKey k;
   int64_t ppp = 0, passes = 0;
   uint64_t bins = 0;
@@ -112,12 +131,14 @@ Status writeImageCheckpoint(const std::string& path, const ImageCheckpointKey& k
   put(out, int64_t(t.passes)); put(out, int64_t(t.photons));
   for (double v : {t.sumI.X, t.sumI.Y, t.sumI.Z, t.sumII.X, t.sumII.Y, t.sumII.Z}) put(out, v);
   for (const auto* v : {&t.sumX, &t.sumY, &t.sumZ, &t.sumYY}) putVector(out, *v);
+  appendChecksum(out);
   return writeFileAtomically(path, out);
 }
 
 Result<ImageTallies> parseImageCheckpoint(const std::string& bytes, const std::string& path, const ImageCheckpointKey& key) {
   Reader r(bytes, path);
-  if (!r.skipSignature(kImageMagic)) return Error{path, 0, 0, "byte 0: found no Lampyris image checkpoint signature, expected LMPYIMG1"};
+  if (!r.skipSignature(kImageMagic)) return Error{path, 0, 0, "byte 0: found no Lampyris image checkpoint signature of this version, expected LMPYIMG2"};
+  if (!checksumHolds(bytes)) return damaged(path);
   uint64_t hash = 0, seed = 0, pixels = 0, image = 0;
   int64_t ppp = 0, passes = 0, photons = 0;
   if (!r.get(hash) || !r.get(seed) || !r.get(ppp) || !r.get(pixels) || !r.get(image) || !r.get(passes) || !r.get(photons))

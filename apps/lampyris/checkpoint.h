@@ -4,6 +4,7 @@
 // every photon's random numbers are keyed by its pass and index, it ends bit-identical to an
 // uninterrupted run. The key refuses a checkpoint from another scene or other settings.
 #include <string>
+#include <string_view>
 
 #include "lampyris/trace/far_field.h"
 #include "lampyris/trace/image_render.h"
@@ -22,7 +23,7 @@ struct Checkpoint {
   EnergyBalance energy;
 };
 
-uint64_t fingerprint(const std::string& text);  // FNV-1a 64
+uint64_t fingerprint(std::string_view text);  // FNV-1a 64
 Status writeCheckpoint(const std::string& path, const CheckpointKey& key, const FarFieldAccumulator::State& far,
                        const EnergyBalance& energy);
 Result<Checkpoint> readCheckpoint(const std::string& path, const CheckpointKey& key);

@@ -323,6 +323,29 @@ TEST(Resume, AnInterruptedEvaluateWritesNoReportAndItsResumeDoes) {
   EXPECT_EQ(jsonLong(json, "resumed_from_pass"), jsonLong(json, "passes"));
 }
 
+// A checkpoint with one byte changed inside its tallies (a disk error, a bad copy) is refused
+// with one line and exit 2; it resumed silently from wrong sums before it carried a checksum.
+TEST(Resume, ADamagedCheckpointIsRefusedWithOneLine) {
+  const auto dir = testing::testDir("resume_damaged");
+  const std::string scene = testing::writeText(dir / "scene.yaml", cupImageScene(5000, 3, 12));
+  const fs::path out = dir / "out";
+  const std::string args = "run " + scene + " --seed 29 --threads 1 --out " + out.string();
+  ASSERT_EQ(testing::runLampyris(args, dir).exitCode, 0);
+  for (const char* name : {"checkpoint.lampyris", "checkpoint_image_front.lampyris"}) {
+    const std::string good = testing::slurp(out / name);
+    ASSERT_GT(good.size(), 400u);
+    std::string bad = good;
+    bad[bad.size() / 2] = char(bad[bad.size() / 2] ^ 0x10);  // a bit of a tally, past every header field
+    testing::writeText(out / name, bad);
+    const auto r = testing::runLampyris(args + " --resume", dir);
+    EXPECT_EQ(r.exitCode, 2) << name << ": " << r.out;
+    EXPECT_NE(r.err.find("checkpoint damaged"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    testing::writeText(out / name, good);
+  }
+  EXPECT_EQ(testing::runLampyris(args + " --resume", dir).exitCode, 0);  // intact again: resumes
+}
+
 #ifdef LAMPYRIS_MPIEXEC
 TEST(Mpi, TwoRanksAreBitReproducibleAndEqualOneProcess) {
   const auto dir = testing::testDir("mpi_two_ranks");
