@@ -50,7 +50,6 @@ class Reader {
     pos_ += n * sizeof(double);
     return true;
   }
-  [[nodiscard]] size_t offset() const { return pos_; }
   // What is wrong at the current byte.
   [[nodiscard]] Error error(const std::string& what) const { return Error{path_, 0, 0, "byte " + std::to_string(pos_) + ": " + what}; }
   // Past the 8-byte signature, or false when the bytes do not start with it.

@@ -14,8 +14,6 @@ constexpr Vec3d kFrameZ{0, 0, 1};
 class Mirror final : public Bsdf {
  public:
   explicit Mirror(Spectrum r) : r_(std::move(r)) { specular_ = SpecularInterface{SpecularInterface::Kind::Mirror, &r_}; }
-  Mirror(const Mirror&) = delete;  // specular_ points at r_
-  Mirror& operator=(const Mirror&) = delete;
   double eval(const Vec3d&, const Vec3d&, double, TransportMode) const override { return 0; }
   std::optional<BsdfSample> sample(const Vec3d& wo, double nm, double, double, double,
                                    TransportMode mode) const override {
@@ -34,8 +32,6 @@ class SmoothDielectric final : public Bsdf {
   explicit SmoothDielectric(Spectrum ior) : ior_(std::move(ior)) {
     specular_ = SpecularInterface{SpecularInterface::Kind::Dielectric, &ior_};
   }
-  SmoothDielectric(const SmoothDielectric&) = delete;  // specular_ points at ior_
-  SmoothDielectric& operator=(const SmoothDielectric&) = delete;
   double eval(const Vec3d&, const Vec3d&, double, TransportMode) const override { return 0; }
   double pdf(const Vec3d&, const Vec3d&, double, TransportMode) const override { return 0; }
 

@@ -358,7 +358,8 @@ Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, c
   }
   double roundSeconds = 0, elapsed = 0;  // elapsed: the slowest rank's, so all decide alike
   // A resumed image that had reached its target when it was saved traces no pass more.
-  out.noise = acc.passes() > 1 ? imageNoise(acc.meanY(), acc.relNoise()) : double(INFINITY);
+  auto noiseOf = [&](const std::vector<double>& meanY) { return acc.passes() > 1 ? imageNoise(meanY, acc.relNoise()) : double(INFINITY); };
+  out.noise = noiseOf(acc.meanY());
   auto reachedTarget = [&] { return acc.passes() >= std::max(1L, opt.minPasses) && out.noise <= opt.targetNoise; };
   while (true) {
     if (reachedTarget()) { out.reason = StopReason::NoiseTarget; break; }
@@ -396,15 +397,12 @@ Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, c
     roundSeconds = elapsed - start;
     if (opt.checkpoint) opt.checkpoint(acc.tallies());
     const std::vector<double> meanY = acc.meanY();
-    out.noise = acc.passes() > 1 ? imageNoise(meanY, acc.relNoise()) : double(INFINITY);
+    out.noise = noiseOf(meanY);
     if (opt.afterPass) opt.afterPass(acc.passes(), elapsed, meanY);
     if (opt.showProgress) {
-      // Time left to the target if the noise falls as 1/√passes, within the time limit.
-      const double ratio = out.noise / opt.targetNoise;
-      const double left = std::clamp((ratio * ratio - 1) * elapsed, 0.0, std::max(0.0, opt.maxSeconds - elapsed));
       std::fprintf(stderr, "\r\033[Kimage %s: pass %ld, %.3g photons, noise %.2f%% (target %.2f%%), %.0f s, ~%.0f s left",
                    image.name.c_str(), acc.passes(), double(acc.photons()), out.noise * 100, opt.targetNoise * 100, elapsed,
-                   std::isfinite(left) ? left : std::max(0.0, opt.maxSeconds - elapsed));
+                   secondsLeftToTarget(out.noise, opt.targetNoise, elapsed, opt.maxSeconds));
       std::fflush(stderr);
     }
     if (interrupted && !reachedTarget()) { out.reason = StopReason::Interrupted; break; }

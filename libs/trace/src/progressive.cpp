@@ -25,6 +25,14 @@ void printProgress(long pass, long photons, double noise, double target, double 
 }
 }  // namespace
 
+double secondsLeftToTarget(double noise, double targetNoise, double elapsed, double maxSeconds) {
+  const double limitLeft = std::max(0.0, maxSeconds - elapsed);
+  const double ratio = noise / targetNoise;
+  const double toTarget = (ratio * ratio - 1) * elapsed;
+  if (!(toTarget < limitLeft)) return limitLeft;  // also an infinite or unknown (NaN) noise
+  return std::max(0.0, toTarget);
+}
+
 ProgressiveSummary runForwardProgressive(const ForwardTracer& tracer, FarFieldAccumulator& acc,
                                          const ProgressiveOptions& opt, EnergyBalance startEnergy) {
   using Clock = std::chrono::steady_clock;
@@ -68,12 +76,9 @@ ProgressiveSummary runForwardProgressive(const ForwardTracer& tracer, FarFieldAc
     passSeconds = elapsed() - start;
     s.noise = acc.noiseAtBrightest();
     if (opt.afterPass) opt.afterPass(s);
-    const double ratio = s.noise / opt.targetNoise;
-    // Time left to the target if the noise falls as 1/√passes, within the time limit.
-    const double limitLeft = std::max(0.0, opt.maxSeconds - elapsed());
-    const double toTarget = std::max(0.0, (ratio * ratio - 1) * elapsed());
-    const double left = std::isfinite(toTarget) ? std::min(toTarget, limitLeft) : limitLeft;
-    if (opt.showProgress) printProgress(s.passes, s.photons, s.noise, opt.targetNoise, elapsed(), left);
+    if (opt.showProgress)
+      printProgress(s.passes, s.photons, s.noise, opt.targetNoise, elapsed(),
+                    secondsLeftToTarget(s.noise, opt.targetNoise, elapsed(), opt.maxSeconds));
   }
   if (opt.showProgress) std::fprintf(stderr, "\n");
   s.seconds = elapsed();

@@ -53,6 +53,9 @@ std::optional<BsdfSample> sampleSpecularInterface(const SpecularInterface& si, c
 
 class Bsdf {
  public:
+  Bsdf() = default;
+  Bsdf(const Bsdf&) = delete;  // specular_ points into the model's own members
+  Bsdf& operator=(const Bsdf&) = delete;
   virtual ~Bsdf() = default;
   // Set only by the models that are exactly one SpecularInterface; sample() gives the same lobes.
   // A member, not a virtual call: the photon walk asks at every hit.

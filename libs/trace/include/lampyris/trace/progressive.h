@@ -42,6 +42,10 @@ struct ProgressiveSummary {
   double secondsToTarget = 0;
 };
 
+// For progress lines: seconds until the noise target if the noise falls as 1/√time, at most
+// what the time limit leaves.
+double secondsLeftToTarget(double noise, double targetNoise, double elapsed, double maxSeconds);
+
 ProgressiveSummary runForwardProgressive(const ForwardTracer& tracer, FarFieldAccumulator& acc,
                                          const ProgressiveOptions& opt, EnergyBalance startEnergy = {});
 
