@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <type_traits>
 #include <vector>
 
 #ifdef LAMPYRIS_HAVE_MPI
@@ -33,22 +32,6 @@ extern "C" void finalizeMpi() {
   if (!finalized) MPI_Finalize();
 }
 
-// A pass's tallies as one flat buffer of bytes: the per-bin XYZ, then the energy balance, both
-// plain structs of numbers (so a field added to EnergyBalance travels without a change here).
-static_assert(std::is_trivially_copyable_v<XYZ> && std::is_trivially_copyable_v<EnergyBalance>);
-
-void pack(const ForwardPass& p, std::vector<char>& buf) {
-  const size_t bins = p.binLumens.size() * sizeof(XYZ);
-  buf.resize(bins + sizeof(EnergyBalance));
-  std::memcpy(buf.data(), p.binLumens.data(), bins);
-  std::memcpy(buf.data() + bins, &p.energy, sizeof(EnergyBalance));
-}
-
-void unpack(const std::vector<char>& buf, ForwardPass& p) {
-  const size_t bins = p.binLumens.size() * sizeof(XYZ);
-  std::memcpy(p.binLumens.data(), buf.data(), bins);
-  std::memcpy(&p.energy, buf.data() + bins, sizeof(EnergyBalance));
-}
 #endif
 
 }  // namespace
@@ -146,38 +129,28 @@ std::vector<std::vector<double>> MpiWorld::allGather(const std::vector<double>& 
   return all;
 }
 
-ForwardPass MpiWorld::tracePass(const ForwardTracer& tracer, uint64_t seed, long pass, long photons,
-                                long* ownSegments) const {
-  const long chunks = forwardChunkCount(photons);
-  const long first = chunks * rank_ / size_, end = chunks * (rank_ + 1) / size_;
-  const ForwardChunks mine = tracer.traceChunks(seed, pass, photons, first, end);
-  if (ownSegments)
-    for (const EnergyBalance& e : mine.energies) *ownSegments += e.segments;
-  ForwardPass sum;
-  sum.photons = photons;
-  sum.binLumens.assign(tracer.binCount(), XYZ{});
-  if (size_ == 1) {
-    mine.addTo(sum);
-    return sum;
+std::vector<RoundShare> MpiExchange::allGather(const RoundShare& mine) const {
+  constexpr size_t kHeader = 5;  // traced, seconds, interrupted, photons, value count
+  double longest = double(mine.pass.values.size());
+  for (const auto& v : world_.allGather({longest})) longest = std::max(longest, v[0]);
+  std::vector<double> packed(kHeader + size_t(longest), 0.0);
+  packed[0] = mine.traced ? 1 : 0;
+  packed[1] = mine.seconds;
+  packed[2] = mine.interrupted ? 1 : 0;
+  packed[3] = double(mine.pass.photons);
+  packed[4] = double(mine.pass.values.size());
+  std::copy(mine.pass.values.begin(), mine.pass.values.end(), packed.begin() + kHeader);
+  std::vector<RoundShare> all;
+  for (const auto& theirs : world_.allGather(packed)) {
+    RoundShare r;
+    r.traced = theirs[0] != 0;
+    r.seconds = theirs[1];
+    r.interrupted = theirs[2] != 0;
+    r.pass.photons = long(theirs[3]);
+    r.pass.values.assign(theirs.begin() + kHeader, theirs.begin() + long(kHeader + size_t(theirs[4])));
+    all.push_back(std::move(r));
   }
-#ifdef LAMPYRIS_HAVE_MPI
-  // The running sum travels rank 0 → 1 → … → N−1, each adding its chunks in order (the
-  // tracing above ran in parallel; only this cheap summation is sequential), then the last rank
-  // gives the total to all.
-  std::vector<char> buf;
-  pack(sum, buf);
-  const int count = int(buf.size());
-  if (rank_ > 0) {
-    MPI_Recv(buf.data(), count, MPI_BYTE, rank_ - 1, 0, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    unpack(buf, sum);
-  }
-  mine.addTo(sum);
-  pack(sum, buf);
-  if (rank_ < size_ - 1) MPI_Send(buf.data(), count, MPI_BYTE, rank_ + 1, 0, MPI_COMM_WORLD);
-  MPI_Bcast(buf.data(), count, MPI_BYTE, size_ - 1, MPI_COMM_WORLD);
-  unpack(buf, sum);
-#endif
-  return sum;
+  return all;
 }
 
 }  // namespace lampyris::app

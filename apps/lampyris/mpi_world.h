@@ -1,16 +1,13 @@
 #pragma once
-// The processes of one run. Under `mpirun -n N` the N ranks share every pass of the far field:
-// rank r traces its own contiguous range of the pass's photon chunks (photon i of pass p keeps
-// its random stream p·N + i, so the union over ranks is exactly the one-process set), and the
-// partial tallies are summed rank after rank in chunk order, which is the order one process
-// sums them in: the result is bit-identical for any rank count. Images share out their passes
-// instead (rank r traces passes r, r + N, …; every rank adds all of them in pass order).
-// Rank 0 takes the stop decisions and writes the files. Launched without mpirun, the run is one rank and MPI is not
-// touched. MPI itself stays inside mpi_world.cpp.
+// The processes of one run. Under `mpirun -n N` the N ranks share out the passes of every
+// estimate (far field and images alike): in each round rank r traces one pass, and MpiExchange
+// gives every rank all of them, added in pass order (the progressive driver, progressive.h), so
+// the result is bit-identical for any rank count. Rank 0 writes the files. Launched without
+// mpirun, the run is one rank and MPI is not touched. MPI itself stays inside mpi_world.cpp.
 #include <string>
 #include <vector>
 
-#include "lampyris/trace/forward_tracer.h"
+#include "lampyris/trace/progressive.h"
 
 namespace lampyris::app {
 
@@ -33,15 +30,22 @@ class MpiWorld final {
   // length (collective).
   [[nodiscard]] std::vector<std::vector<double>> allGather(const std::vector<double>& mine) const;
 
-  // This rank's share of a pass, summed over all ranks: every rank returns the same bits, the
-  // bits ForwardTracer::tracePass gives on one process (collective). Adds the ray segments this
-  // rank traced itself to *ownSegments when given (run.json shows the split).
-  [[nodiscard]] ForwardPass tracePass(const ForwardTracer& tracer, uint64_t seed, long pass, long photons,
-                                      long* ownSegments = nullptr) const;
-
  private:
   MpiWorld();
   int rank_ = 0, size_ = 1;
+};
+
+// The driver's PassExchange over the MPI world: each rank's RoundShare as one vector of
+// numbers (its flags, clock, photons, then the pass's values, padded to the longest).
+class MpiExchange final : public PassExchange {
+ public:
+  explicit MpiExchange(const MpiWorld& world) : world_(world) {}
+  [[nodiscard]] int rank() const override { return world_.rank(); }
+  [[nodiscard]] int ranks() const override { return world_.size(); }
+  [[nodiscard]] std::vector<RoundShare> allGather(const RoundShare& mine) const override;
+
+ private:
+  const MpiWorld& world_;
 };
 
 }  // namespace lampyris::app

@@ -20,6 +20,7 @@
 #include "lampyris/photometry/ies.h"
 #include "lampyris/trace/embree_scene.h"
 #include "lampyris/trace/image_output.h"
+#include "lampyris/trace/light.h"
 #include "version.h"
 
 namespace lampyris::app {
@@ -31,6 +32,20 @@ extern "C" void onStopSignal(int) { gStopRequested = true; }
 
 // Progress goes to a terminal only, never into CI logs.
 bool showProgress() { return ::isatty(2) && std::getenv("CI") == nullptr; }
+
+// One updating line on stderr per stage ("far field", "image 'hv'"), ended when the stage ends.
+std::function<void(const DriverProgress&)> progressLine(const std::string& stage) {
+  if (!showProgress() || !MpiWorld::instance().isRoot()) return {};
+  return [stage](const DriverProgress& p) {
+    std::fprintf(stderr, "\r\033[K%s: pass %ld, %.3g photons, noise %.2f%% (target %.2f%%), %.0f s, ~%.0f s left",
+                 stage.c_str(), p.passes, double(p.photons), p.noise * 100, p.targetNoise * 100, p.seconds, p.secondsLeft);
+    std::fflush(stderr);
+  };
+}
+
+void endProgressLine(const std::function<void(const DriverProgress&)>& line) {
+  if (line) std::fprintf(stderr, "\n");
+}
 
 Result<double> parseNumber(const std::string& flag, const std::string& text, double lo) {
   auto v = parseDouble(text);
@@ -130,25 +145,20 @@ Result<ImageResult> traceImage(RunOutcome& r, const RunOptions& o, const EmbreeS
   io.checkpoint = [&](const ImageTallies& t) {
     if (world.isRoot()) (void)writeImageCheckpoint(path, key, t);  // atomic: a killed run keeps its last round
   };
-  return renderImage(r.scene, embree, image, frame, io);
+  io.progress = progressLine("image '" + image.name + "'");
+  auto result = renderImage(r.scene, embree, image, frame, io);
+  endProgressLine(io.progress);
+  return result;
 }
 
-// The far field: forward photons pass after pass, checkpointed after each one.
+// The far field: forward photons pass after pass, checkpointed after each round.
 Status traceFarField(RunOutcome& r, const RunOptions& o, const EmbreeScene& embree, uint64_t sceneHash, double maxSeconds) {
   FarFieldAccumulator acc(*r.scene.intensity);
   ForwardTracer tracer(r.scene, embree, acc);
-  ProgressiveOptions po;
   const TraceSettings& t = r.scene.trace;
-  po.seed = o.seed.value_or(t.seed);
-  po.photonsPerPass = t.photonsPerPass;
-  po.minPasses = t.minPasses;
-  po.maxPasses = t.maxPasses;
-  po.targetNoise = o.targetNoise.value_or(t.targetNoise);
-  po.maxSeconds = maxSeconds;
-  po.stopRule = o.stopRule;
-  po.showProgress = showProgress();
+  const uint64_t seed = o.seed.value_or(t.seed);
   const std::string checkpointPath = (std::filesystem::path(o.outDir) / "checkpoint.lampyris").string();
-  const CheckpointKey key{sceneHash, po.seed, po.photonsPerPass, acc.binCount()};
+  const CheckpointKey key{sceneHash, seed, t.photonsPerPass, acc.binCount()};
   const MpiWorld& world = MpiWorld::instance();
   EnergyBalance start;
   if (o.resume) {
@@ -156,21 +166,29 @@ Status traceFarField(RunOutcome& r, const RunOptions& o, const EmbreeScene& embr
     if (!cp) return cp.error();
     acc.restore(cp->far);
     start = cp->energy;
-    r.resumedFromPass = cp->far.passes;
   }
-  po.afterPass = [&](const ProgressiveSummary& sofar) {
-    // Written after every pass, atomically: a killed run resumes from its last finished pass.
-    if (world.isRoot()) (void)writeCheckpoint(checkpointPath, key, acc.state(), sofar.energy);
+  FarFieldEstimate estimate(tracer, acc, seed, t.photonsPerPass, start);
+  DriverOptions d;
+  d.minPasses = t.minPasses;
+  d.maxPasses = t.maxPasses;
+  d.targetNoise = o.targetNoise.value_or(t.targetNoise);
+  d.maxSeconds = maxSeconds;
+  if (o.stopRule) d.stopRule = [&] { return o.stopRule(acc.result()); };
+  // Written after every round, atomically: a killed run resumes from its last finished pass.
+  d.afterRound = [&] {
+    if (world.isRoot()) (void)writeCheckpoint(checkpointPath, key, acc.state(), estimate.energy());
   };
-  long ownSegments = 0;
-  if (world.size() > 1) {
-    po.tracePass = [&](uint64_t seed, long pass, long photons) { return world.tracePass(tracer, seed, pass, photons, &ownSegments); };
-    po.agree = [&](int decision) { return world.broadcast(decision); };
-  }
-  po.interrupted = [] { return gStopRequested.load(); };
-  r.summary = runForwardProgressive(tracer, acc, po, start);
+  d.progress = progressLine("far field");
+  d.interrupted = [] { return gStopRequested.load(); };
+  const MpiExchange exchange(world);
+  if (world.size() > 1) d.exchange = &exchange;
+  LAMPYRIS_TRY(d.validate());
+  const DriverSummary s = runProgressive(estimate, d);
+  endProgressLine(d.progress);
+  r.summary = {s.passes, s.photons, s.noise, s.seconds, s.reason, estimate.energy(), s.secondsToTarget};
+  r.resumedFromPass = s.resumedFromPass;
   r.intensity = acc.result();
-  r.segmentsPerRank = world.gather(world.size() > 1 ? ownSegments : r.summary.energy.segments - start.segments);
+  r.segmentsPerRank = world.gather(estimate.ownSegments());
   return {};
 }
 
@@ -229,6 +247,8 @@ Result<RunOutcome> runScene(const RunOptions& o, Scene scene) {
   auto embree = EmbreeScene::build(r.scene);
   if (!embree) return embree.error();
   const IntensityDetector* frame = r.scene.intensity ? &*r.scene.intensity : nullptr;
+  const LightSampler lights(r.scene);
+  for (size_t i = 0; i < lights.size(); ++i) r.plan.notes.push_back(lights.light(i).describe());
   for (const auto& img : r.scene.images) {
     const ImagePlan ip = planImage(r.scene, **embree, img, frame, ImageMethod::Auto);
     r.plan.notes.insert(r.plan.notes.end(), ip.notes.begin(), ip.notes.end());  // each names its image
@@ -266,10 +286,8 @@ Result<RunOutcome> runScene(const RunOptions& o, Scene scene) {
     io.maxSeconds = world.broadcast(std::max(1.0, secondsLeft() / double(r.scene.images.size() - i)));
     if (o.targetNoise) io.targetNoise = *o.targetNoise;
     io.interrupted = [] { return gStopRequested.load(); };
-    io.showProgress = showProgress() && world.isRoot();
-    io.rank = world.rank();
-    io.ranks = world.size();
-    io.allGather = [&world](const std::vector<double>& mine) { return world.allGather(mine); };
+    const MpiExchange exchange(world);
+    if (world.size() > 1) io.exchange = &exchange;
     auto img = traceImage(r, o, **embree, sceneHash, i, io);
     if (!img) return img.error();
     if (img->reason == StopReason::Interrupted) r.interruptedIn = "image '" + name + "' after pass " + std::to_string(img->passes);

@@ -9,7 +9,7 @@
 #include "lampyris/scene/run_plan.h"
 #include "lampyris/scene/scene.h"
 #include "lampyris/trace/image_render.h"
-#include "lampyris/trace/progressive.h"
+#include "lampyris/trace/far_field_estimate.h"
 
 namespace lampyris::app {
 

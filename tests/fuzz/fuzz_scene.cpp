@@ -27,7 +27,8 @@ void checkScene(const lampyris::Scene& scene) {
   }
   for (const auto& s : scene.sources) {
     if (!finite(s.position) || !(std::isfinite(s.fluxLm) && s.fluxLm >= 0)) contractBroken("source '" + s.name + "': non-finite position or flux");
-    if (!s.profile) contractBroken("source '" + s.name + "': no emission profile");
+    if (!s.profile && !s.rays) contractBroken("source '" + s.name + "': neither an emission profile nor rays");
+    if (!s.profile) continue;
     double weight = 0;
     const lampyris::Vec3d d = s.profile->sample(0.3, 0.7, &weight);
     if (!finite(d) || !(std::isfinite(weight) && weight >= 0)) contractBroken("source '" + s.name + "': a non-finite emitted direction or weight");

@@ -8,7 +8,7 @@
 
 #include "lampyris/scene/scene.h"
 #include "lampyris/trace/embree_scene.h"
-#include "lampyris/trace/progressive.h"
+#include "lampyris/trace/far_field_estimate.h"
 
 namespace lampyris::testing {
 

@@ -9,11 +9,17 @@
 
 #include "lampyris/bsdf/models.h"
 #include "lampyris/core/sampling.h"
-#include "lampyris/trace/photon_walk.h"
+#include "lampyris/trace/path_vertex.h"
 
 namespace lampyris {
 
 namespace {
+
+struct Scattered {
+  Vec3d wi;
+  double weight;
+  unsigned flags;
+};
 
 // The frame-based step as the walk took it before: sample in the interaction frame, redo on the
 // flat normal when the lobe lands on the wrong side of the triangle.
@@ -55,15 +61,16 @@ TEST(SpecularStep, WorldSpaceStepEqualsTheBsdfsOwnSampleInItsFrame) {
     for (const Material* m : {&mirror, &glass}) {
       Rng rng(5, 1, uint64_t(i)), copy = rng;
       const double uLobe = m->isDielectric ? copy.uniform() : 0.0;  // what the step will draw
-      const auto world = scatterAtSurface(hit, *m, wo, nm, rng);
+      SurfaceScatter world;
+      const bool scattered = scatterAtSurface(hit, *m, wo, nm, TransportMode::Importance, rng, world);
       const auto frame = inFrame(hit, *m, wo, nm, uLobe);
-      ASSERT_EQ(world.has_value(), frame.has_value()) << "case " << i;
-      if (!world) continue;
+      ASSERT_EQ(scattered, frame.has_value()) << "case " << i;
+      if (!scattered) continue;
       ++compared;
-      transmitted += (world->flags & kTransmission) != 0;
-      EXPECT_EQ(world->flags, frame->flags) << "case " << i;
-      EXPECT_NEAR(world->weight, frame->weight, 1e-12) << "case " << i;
-      EXPECT_LT(length(world->wi - frame->wi), 1e-12) << "case " << i;
+      transmitted += (world.flags & kTransmission) != 0;
+      EXPECT_EQ(world.flags, frame->flags) << "case " << i;
+      EXPECT_NEAR(world.weight, frame->weight, 1e-12) << "case " << i;
+      EXPECT_LT(length(world.wi - frame->wi), 1e-12) << "case " << i;
     }
   }
   EXPECT_GT(compared, 30000);

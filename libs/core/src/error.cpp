@@ -1,5 +1,7 @@
 #include "lampyris/core/error.h"
 
+#include <cstdio>
+
 namespace lampyris {
 
 std::string Error::toString() const {
@@ -23,6 +25,12 @@ Error Error::withContext(const std::string& context) const {
 
 Error makeError(std::string file, int line, std::string message) {
   return Error{std::move(file), line, 0, std::move(message)};
+}
+
+Error optionOutOfRange(const std::string& field, double value, const std::string& bound) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return Error{"", 0, 0, "found " + field + " " + text + ", expected " + bound};
 }
 
 }  // namespace lampyris

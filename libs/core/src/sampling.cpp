@@ -31,6 +31,36 @@ Vec2d invertUniformSphere(const Vec3d& w) {
   return {(1 - w.z) / 2, wrapUnit(std::atan2(w.y, w.x) / (2 * kPi))};
 }
 
+namespace {
+// cos θ of Henyey–Greenstein for a number u, and back.
+double henyeyGreensteinCos(double g, double u) {
+  if (std::abs(g) < 1e-4) return 1 - 2 * u;
+  const double s = (1 - g * g) / (1 - g + 2 * g * u);
+  return std::clamp((1 + g * g - s * s) / (2 * g), -1.0, 1.0);
+}
+double invertHenyeyGreensteinCos(double g, double cosTheta) {
+  if (std::abs(g) < 1e-4) return (1 - cosTheta) / 2;
+  const double s = std::sqrt(std::max(0.0, 1 + g * g - 2 * g * cosTheta));
+  return ((1 - g * g) / s - 1 + g) / (2 * g);
+}
+}  // namespace
+
+Vec3d sampleHenyeyGreenstein(double g, double u1, double u2) {
+  const double cosT = henyeyGreensteinCos(g, u1), sinT = std::sqrt(std::max(0.0, 1 - cosT * cosT));
+  const double phi = 2 * kPi * u2;
+  return {sinT * std::cos(phi), sinT * std::sin(phi), cosT};
+}
+double henyeyGreensteinPdf(double cosTheta, double g) {
+  const double d = 1 + g * g - 2 * g * cosTheta;
+  return (1 - g * g) / (4 * kPi * d * std::sqrt(d));
+}
+Vec2d invertHenyeyGreenstein(double g, const Vec3d& w) {
+  return {std::clamp(invertHenyeyGreensteinCos(g, w.z), 0.0, 1.0), wrapUnit(std::atan2(w.y, w.x) / (2 * kPi))};
+}
+
+double sampleExponential(double sigma, double u) { return -std::log1p(-u) / sigma; }
+double exponentialPdf(double sigma, double t) { return t >= 0 ? sigma * std::exp(-sigma * t) : 0.0; }
+
 Distribution1D::Distribution1D(std::span<const double> weights)
     : weights_(weights.begin(), weights.end()), cdf_(weights.size() + 1, 0.0) {
   for (size_t i = 0; i < weights_.size(); ++i) cdf_[i + 1] = cdf_[i] + std::max(0.0, weights_[i]);

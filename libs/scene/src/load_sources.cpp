@@ -1,5 +1,6 @@
 // sources: a list of LEDs {name, type: led, position, axis, emitter_mm, flux_lm, distribution,
 // spectrum}.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -49,6 +50,22 @@ Result<Spectrum> loadSourceSpectrum(LoadState& s, const YAML::Node& n, std::stri
   return out;
 }
 
+// The relative spectral power of rays that carry their own wavelengths: their flux per 1 nm
+// bin, so the camera pass's spectral nodes and the plan see the source's spectrum.
+Spectrum spectrumOfRays(const RaySet& set) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const Ray& r : set.rays) {
+    lo = std::min(lo, r.wavelengthNm);
+    hi = std::max(hi, r.wavelengthNm);
+  }
+  lo = std::floor(lo) - 1;
+  hi = std::ceil(hi) + 1;
+  std::vector<double> nm, power(size_t(hi - lo) + 1, 0.0);
+  for (const Ray& r : set.rays) power[size_t(std::lround(r.wavelengthNm - lo))] += std::max(0.0, r.flux);
+  for (size_t i = 0; i < power.size(); ++i) nm.push_back(lo + double(i));
+  return Spectrum(std::move(nm), std::move(power));
+}
+
 // {rayfile: FILE}: the rays as measured, in the source's frame (x, y = the die, z = axis).
 Result<std::shared_ptr<const RaySource>> loadRaySource(LoadState& s, const YAML::Node& n, Source& src,
                                                         std::optional<double>& fileLumens) {
@@ -84,6 +101,7 @@ Result<std::shared_ptr<const RaySource>> loadRaySource(LoadState& s, const YAML:
   else if (!set->fluxIsRadiometric) fileLumens = set->totalFlux;
   else if (set->hasWavelengths) fileLumens = 683.0 * yWeighted * (set->totalFlux / total);
   if (set->spectrum) src.spectrum = *set->spectrum;
+  else if (set->hasWavelengths) src.spectrum = spectrumOfRays(*set);
   rs->description = "rayfile " + std::filesystem::path(*file).filename().string() + " (" + set->format + ", " +
                     std::to_string(set->rays.size()) + " rays)";
   return std::shared_ptr<const RaySource>(rs);

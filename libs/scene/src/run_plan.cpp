@@ -1,5 +1,7 @@
 #include "lampyris/scene/run_plan.h"
 
+#include <cstdio>
+
 namespace lampyris {
 
 RunPlan planRun(const Scene& scene) {
@@ -13,8 +15,10 @@ RunPlan planRun(const Scene& scene) {
   p.method = scene.trace.method == "auto" ? "forward" : scene.trace.method;
   size_t triangles = 0;
   for (const auto& part : scene.parts) triangles += part.triangles.size();
+  char flux[32];
+  std::snprintf(flux, sizeof flux, "%.6g lm", scene.totalFluxLm());
   p.notes.push_back(std::to_string(scene.parts.size()) + " parts, " + std::to_string(triangles) + " triangles, " +
-                    std::to_string(scene.sources.size()) + " sources, " + std::to_string(scene.totalFluxLm()) + " lm");
+                    std::to_string(scene.sources.size()) + " sources, " + flux);
   if (p.farField) {
     const auto& g = scene.intensity->grid;
     p.notes.push_back("far field: forward photon tracing into " + std::to_string(g.h.count()) + " x " +

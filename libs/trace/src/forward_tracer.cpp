@@ -49,7 +49,7 @@ struct FarFieldVisitor {
 }  // namespace
 
 ForwardTracer::ForwardTracer(const Scene& scene, const EmbreeScene& embree, const FarFieldAccumulator& binning)
-    : scene_(scene), embree_(embree), binning_(binning), emitter_(scene) {
+    : scene_(scene), embree_(embree), binning_(binning), lights_(scene) {
   walk_.maxBounces = scene.trace.maxBounces;
 }
 
@@ -57,39 +57,30 @@ void ForwardTracer::traceChunk(uint64_t seed, uint64_t first, long count, double
                                std::vector<FarFieldDeposit>& out, EnergyBalance& energy) const {
   for (long i = 0; i < count; ++i) {
     Rng rng(seed, kForwardStream, first + uint64_t(i));
-    const EmittedPhoton ph = emitter_.emit(rng, photonsInPass);
+    const PhotonSample ph = lights_.sampleLe(rng, photonsInPass);
     FarFieldVisitor v{binning_, out, energy, cmf(ph.nm) * ph.lumens};
     energy.emitted += v.carried.Y;
     walkPhoton(scene_, embree_, rng, ph.origin, ph.direction, ph.nm, walk_, v);
   }
 }
 
-ForwardChunks ForwardTracer::traceChunks(uint64_t seed, long pass, long photons, long firstChunk, long endChunk) const {
-  ForwardChunks out;
-  const long n = std::max(0L, endChunk - firstChunk);
-  out.deposits.resize(size_t(n));
-  out.energies.resize(size_t(n));
-  tbb::parallel_for(0L, n, [&](long k) {
-    const long first = (firstChunk + k) * kForwardChunk, count = std::min(kForwardChunk, photons - first);
-    out.deposits[size_t(k)].reserve(size_t(count));
-    traceChunk(seed, uint64_t(pass) * uint64_t(photons) + uint64_t(first), count, double(photons),
-               out.deposits[size_t(k)], out.energies[size_t(k)]);
-  });
-  return out;
-}
-
-void ForwardChunks::addTo(ForwardPass& sum) const {
-  for (size_t c = 0; c < deposits.size(); ++c) {  // fixed order: the sums do not depend on the threads
-    for (const auto& d : deposits[c]) sum.binLumens[size_t(d.bin)] += XYZ{d.X, d.Y, d.Z};
-    sum.energy += energies[c];
-  }
-}
-
 ForwardPass ForwardTracer::tracePass(uint64_t seed, long pass, long photons) const {
+  const long chunks = (photons + kForwardChunk - 1) / kForwardChunk;
+  std::vector<std::vector<FarFieldDeposit>> deposits(static_cast<size_t>(chunks));
+  std::vector<EnergyBalance> energies(static_cast<size_t>(chunks));
+  tbb::parallel_for(0L, chunks, [&](long c) {
+    const long first = c * kForwardChunk, count = std::min(kForwardChunk, photons - first);
+    deposits[size_t(c)].reserve(size_t(count));
+    traceChunk(seed, uint64_t(pass) * uint64_t(photons) + uint64_t(first), count, double(photons),
+               deposits[size_t(c)], energies[size_t(c)]);
+  });
   ForwardPass out;
   out.photons = photons;
   out.binLumens.assign(binning_.binCount(), XYZ{});
-  traceChunks(seed, pass, photons, 0, forwardChunkCount(photons)).addTo(out);
+  for (size_t c = 0; c < deposits.size(); ++c) {  // fixed order: the sums do not depend on the threads
+    for (const auto& d : deposits[c]) out.binLumens[size_t(d.bin)] += XYZ{d.X, d.Y, d.Z};
+    out.energy += energies[c];
+  }
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "lampyris/core/cie.h"
+#include "lampyris/core/sampling.h"
 
 namespace lampyris {
 
@@ -54,7 +55,7 @@ struct GatherVisitor {
     in.volumeGrid->forEachCrossed(from, dir, len, [&](const VisibilityPoint& vp, double t0, double t1) {
       if (vp.material != medium || (!vp.last && !allDelta)) return;
       const double r = double(vp.radius);
-      const double phase = henyeyGreenstein(dot(dir, vp.wo.unpack()), m.g);
+      const double phase = henyeyGreensteinPdf(dot(dir, vp.wo.unpack()), m.g);
       const double att = std::exp(-sigmaA * 0.5 * (t0 + t1));
       const double k = phase * (t1 - t0) * att * throughput * nodes.interpolate(vp.throughput, nm) * kMm2PerM2 /
                        (4.0 / 3.0 * kPi * r * r * r);
@@ -109,25 +110,25 @@ void runChunks(long photons, std::vector<XYZ>& pixelXyz, MakeAndWalk&& traceOne)
 
 }  // namespace
 
-void gatherPhotons(const Scene& scene, const EmbreeScene& embree, const Emitter& emitter, const SpectralNodes& nodes,
+void gatherPhotons(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights, const SpectralNodes& nodes,
                    const PhotonGatherInput& in, uint64_t seed, long pass, long photons, const WalkSettings& walk,
                    std::vector<XYZ>& pixelXyz) {
   runChunks(photons, pixelXyz, [&](uint64_t i, std::vector<PixelDeposit>& out) {
     Rng rng(seed, kImagePhotonStream, uint64_t(pass) * uint64_t(photons) + i);
-    const EmittedPhoton ph = emitter.emit(rng, double(photons));
+    const PhotonSample ph = lights.sampleLe(rng, double(photons));
     GatherVisitor v{scene, nodes, in, out, cmf(ph.nm) * ph.lumens, ph.nm};
     walkPhoton(scene, embree, rng, ph.origin, ph.direction, ph.nm, walk, v);
   });
 }
 
-void binPhotonsIntoImage(const Scene& scene, const EmbreeScene& embree, const Emitter& emitter, const ImageCamera& camera,
+void binPhotonsIntoImage(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights, const ImageCamera& camera,
                          double coneDeg, uint64_t seed, long pass, long photons, const WalkSettings& walk,
                          std::vector<XYZ>& pixelXyz) {
   const double cosCone = std::cos(coneDeg * kPi / 180);
   const double scale = 1.0 / (camera.pixelAreaM2() * 2 * kPi * (1 - cosCone));
   runChunks(photons, pixelXyz, [&](uint64_t i, std::vector<PixelDeposit>& out) {
     Rng rng(seed, kImagePhotonStream, uint64_t(pass) * uint64_t(photons) + i);
-    const EmittedPhoton ph = emitter.emit(rng, double(photons));
+    const PhotonSample ph = lights.sampleLe(rng, double(photons));
     BinVisitor v{camera, cosCone, scale, out, cmf(ph.nm) * ph.lumens, ph.origin};
     walkPhoton(scene, embree, rng, ph.origin, ph.direction, ph.nm, walk, v);
   });

@@ -1,5 +1,6 @@
 #include "lampyris/trace/progressive.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <optional>
@@ -17,14 +18,6 @@ std::string toString(StopReason r) {
   return "unknown";
 }
 
-namespace {
-void printProgress(long pass, long photons, double noise, double target, double elapsed, double left) {
-  std::fprintf(stderr, "\r\033[Kpass %ld, %.3g photons, noise %.2f%% (target %.2f%%), %.0f s, ~%.0f s left",
-               pass, double(photons), noise * 100, target * 100, elapsed, left);
-  std::fflush(stderr);
-}
-}  // namespace
-
 double secondsLeftToTarget(double noise, double targetNoise, double elapsed, double maxSeconds) {
   const double limitLeft = std::max(0.0, maxSeconds - elapsed);
   const double ratio = noise / targetNoise;
@@ -33,58 +26,118 @@ double secondsLeftToTarget(double noise, double targetNoise, double elapsed, dou
   return std::max(0.0, toTarget);
 }
 
-ProgressiveSummary runForwardProgressive(const ForwardTracer& tracer, FarFieldAccumulator& acc,
-                                         const ProgressiveOptions& opt, EnergyBalance startEnergy) {
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
-  ProgressiveSummary s;
-  s.energy = startEnergy;
-  s.passes = acc.passes();
-  s.photons = s.passes * opt.photonsPerPass;
-  s.noise = acc.noiseAtBrightest();  // a resumed run starts from its checkpoint's noise
-  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-  double passSeconds = 0;
-  // A decision taken alone, or rank 0's under MPI.
-  auto decide = [&](std::optional<StopReason> mine) -> std::optional<StopReason> {
-    if (!opt.agree) return mine;
-    const int code = opt.agree(mine ? int(*mine) : -1);
-    if (code < 0) return std::nullopt;
-    return StopReason(code);
-  };
-  // Done: reached after the last pass, or already in a resumed run's checkpoint (a run killed
-  // after its final pass was saved resumes to the same result, not one pass more).
-  auto whyStopNow = [&]() -> std::optional<StopReason> {
-    if (s.passes >= std::max(1L, opt.minPasses)) {
-      if (s.noise <= opt.targetNoise) return StopReason::NoiseTarget;
-      if (opt.stopRule && opt.stopRule(acc.result())) return StopReason::VerdictsDecided;
-    }
-    if (s.passes >= opt.maxPasses) return StopReason::PassLimit;
-    if (opt.interrupted && opt.interrupted()) return StopReason::Interrupted;
-    // Do not start a pass that would end past the time limit (after the minimum passes).
-    if (s.passes >= opt.minPasses && elapsed() + passSeconds > opt.maxSeconds) return StopReason::TimeLimit;
-    return std::nullopt;
-  };
-  while (true) {
-    if (const auto stop = decide(whyStopNow())) { s.reason = *stop; break; }
-    const double start = elapsed();
-    ForwardPass pass = opt.tracePass ? opt.tracePass(opt.seed, s.passes, opt.photonsPerPass)
-                                     : tracer.tracePass(opt.seed, s.passes, opt.photonsPerPass);
-    acc.addPass(pass.binLumens);
-    s.energy += pass.energy;
-    ++s.passes;
-    s.photons += pass.photons;
-    passSeconds = elapsed() - start;
-    s.noise = acc.noiseAtBrightest();
-    if (opt.afterPass) opt.afterPass(s);
-    if (opt.showProgress)
-      printProgress(s.passes, s.photons, s.noise, opt.targetNoise, elapsed(),
-                    secondsLeftToTarget(s.noise, opt.targetNoise, elapsed(), opt.maxSeconds));
+Status DriverOptions::validate() const {
+  if (minPasses < 1) return optionOutOfRange("min_passes", double(minPasses), "≥ 1");
+  if (maxPasses < minPasses) return optionOutOfRange("max_passes", double(maxPasses), "≥ min_passes");
+  if (!(targetNoise >= 0)) return optionOutOfRange("target_noise", targetNoise, "≥ 0");
+  if (!(maxSeconds >= 0)) return optionOutOfRange("max_seconds", maxSeconds, "≥ 0");
+  return {};
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The loop's state and its one stop policy.
+class Run {
+ public:
+  Run(ProgressiveEstimate& e, const DriverOptions& o) : est_(e), opt_(o), t0_(Clock::now()) {
+    const int ranks = o.exchange ? o.exchange->ranks() : 1;
+    summary_.passesPerRank.assign(size_t(ranks), 0);
+    summary_.resumedFromPass = e.passes();
   }
-  if (opt.showProgress) std::fprintf(stderr, "\n");
-  s.seconds = elapsed();
-  const double ratio = std::isfinite(s.noise) ? s.noise / opt.targetNoise : 0;
-  s.secondsToTarget = ratio > 0 ? s.seconds * ratio * ratio : 0;
-  return s;
+  DriverSummary finish(StopReason why) {
+    summary_.reason = why;
+    summary_.passes = est_.passes();
+    summary_.photons = est_.photons();
+    summary_.noise = est_.noise();
+    summary_.seconds = seconds();
+    const double ratio = std::isfinite(summary_.noise) ? summary_.noise / opt_.targetNoise : 0;
+    summary_.secondsToTarget = ratio > 0 ? summary_.seconds * ratio * ratio : 0;
+    return summary_;
+  }
+  // Stops that depend on the tallies alone (every rank decides them alike, after any pass).
+  std::optional<StopReason> reached() const {
+    if (est_.passes() >= std::max(1L, opt_.minPasses)) {
+      if (est_.noise() <= opt_.targetNoise) return StopReason::NoiseTarget;
+      if (opt_.stopRule && opt_.stopRule()) return StopReason::VerdictsDecided;
+    }
+    if (est_.passes() >= opt_.maxPasses) return StopReason::PassLimit;
+    return std::nullopt;
+  }
+  // Before a round: the tallies' stops (a resumed run that had reached them traces nothing
+  // more), then an interrupt, then a round that would end past the time limit.
+  std::optional<StopReason> beforeRound() {
+    if (const auto r = reached()) return r;
+    if (!opt_.exchange) {
+      interrupted_ = opt_.interrupted && opt_.interrupted();
+      elapsed_ = seconds();
+    }
+    if (interrupted_) return StopReason::Interrupted;
+    if (est_.passes() >= opt_.minPasses && elapsed_ + roundSeconds_ > opt_.maxSeconds) return StopReason::TimeLimit;
+    return std::nullopt;
+  }
+  // One round: this rank's pass, everyone's shares, added in pass order until a stop.
+  std::optional<StopReason> round() {
+    const double start = elapsed_;
+    const int rank = opt_.exchange ? opt_.exchange->rank() : 0;
+    RoundShare mine;
+    const long pass = est_.passes() + rank;
+    if (pass < opt_.maxPasses) {
+      mine.pass = est_.trace(pass);
+      mine.traced = true;
+    }
+    std::optional<StopReason> stop;
+    if (!opt_.exchange) {
+      addShare(mine, 0, stop);
+      elapsed_ = seconds();
+    } else {
+      mine.seconds = seconds();
+      mine.interrupted = opt_.interrupted && opt_.interrupted();
+      const std::vector<RoundShare> all = opt_.exchange->allGather(mine);
+      for (size_t r = 0; r < all.size(); ++r) {
+        elapsed_ = std::max(elapsed_, all[r].seconds);
+        interrupted_ = interrupted_ || all[r].interrupted;
+        addShare(all[r], r, stop);
+      }
+    }
+    roundSeconds_ = elapsed_ - start;
+    if (opt_.afterRound) opt_.afterRound();
+    report();
+    return stop;
+  }
+
+ private:
+  void addShare(const RoundShare& share, size_t rank, std::optional<StopReason>& stop) {
+    if (!share.traced || stop) return;  // passes traced past a stop are dropped
+    est_.add(share.pass);
+    ++summary_.passesPerRank[rank];
+    stop = reached();
+  }
+  void report() const {
+    if (!opt_.progress) return;
+    DriverProgress p{est_.passes(), est_.photons(), est_.noise(), opt_.targetNoise, elapsed_, 0};
+    p.secondsLeft = secondsLeftToTarget(p.noise, p.targetNoise, p.seconds, opt_.maxSeconds);
+    opt_.progress(p);
+  }
+  [[nodiscard]] double seconds() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
+
+  ProgressiveEstimate& est_;
+  const DriverOptions& opt_;
+  Clock::time_point t0_;
+  DriverSummary summary_;
+  double elapsed_ = 0, roundSeconds_ = 0;  // under MPI, the slowest rank's clock
+  bool interrupted_ = false;
+};
+
+}  // namespace
+
+DriverSummary runProgressive(ProgressiveEstimate& estimate, const DriverOptions& options) {
+  Run run(estimate, options);
+  while (true) {
+    if (const auto stop = run.beforeRound()) return run.finish(*stop);
+    if (const auto stop = run.round()) return run.finish(*stop);
+  }
 }
 
 }  // namespace lampyris

@@ -11,7 +11,7 @@
 
 #include "lampyris/cad/step_writer.h"
 #include "lampyris/trace/forward_tracer.h"
-#include "lampyris/trace/progressive.h"
+#include "lampyris/trace/far_field_estimate.h"
 
 using namespace lampyris;
 

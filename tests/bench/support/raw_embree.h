@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "lampyris/core/rng.h"
-#include "lampyris/trace/emitter.h"
+#include "lampyris/trace/light.h"
 #include "lampyris/trace/forward_tracer.h"
 #include "lampyris/trace/photon_walk.h"
 
@@ -153,13 +153,13 @@ struct RayRecorder {
 // The rays of photons 0 … photons−1 of pass `pass` with seed 1, as ForwardTracer::tracePass
 // walks them.
 inline std::vector<RecordedRay> recordRays(const Scene& scene, const EmbreeScene& embree, long pass, long photons) {
-  const Emitter emitter(scene);
+  const LightSampler lights(scene);
   WalkSettings ws;
   ws.maxBounces = scene.trace.maxBounces;
   std::vector<RecordedRay> rays;
   for (long i = 0; i < photons; ++i) {
     Rng rng(1, kForwardStream, uint64_t(pass) * uint64_t(photons) + uint64_t(i));
-    const EmittedPhoton ph = emitter.emit(rng, double(photons));
+    const PhotonSample ph = lights.sampleLe(rng, double(photons));
     RayRecorder rec{rays, ph.origin, uint32_t(i)};
     walkPhoton(scene, embree, rng, ph.origin, ph.direction, ph.nm, ws, rec);
   }

@@ -22,6 +22,10 @@ struct Error {
 
 [[nodiscard]] Error makeError(std::string file, int line, std::string message);
 
+// An option out of range, for the options structs' validate(): "found <field> <value>,
+// expected <bound>".
+[[nodiscard]] Error optionOutOfRange(const std::string& field, double value, const std::string& bound);
+
 template <typename T>
 class [[nodiscard]] Result {
  public:

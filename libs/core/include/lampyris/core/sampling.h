@@ -18,6 +18,18 @@ Vec3d sampleUniformSphere(double u1, double u2);
 double uniformSpherePdf();
 Vec2d invertUniformSphere(const Vec3d& w);
 
+// Henyey–Greenstein phase function with asymmetry g ∈ (−1, 1): a direction about the axis z
+// (the travel direction before scattering), cos θ ∝ the phase function, φ uniform. The pdf is
+// the phase function itself (per sr), symmetric in the two directions.
+Vec3d sampleHenyeyGreenstein(double g, double u1, double u2);
+double henyeyGreensteinPdf(double cosTheta, double g);
+Vec2d invertHenyeyGreenstein(double g, const Vec3d& w);
+
+// Free flight in a homogeneous medium of coefficient sigma (per unit length): a distance with
+// pdf σ·exp(−σ t); the probability of flying past t is exp(−σ t).
+double sampleExponential(double sigma, double u);
+double exponentialPdf(double sigma, double t);
+
 // Piecewise-constant density on [0, 1) with n cells of equal width; weights need not sum to 1.
 class Distribution1D {
  public:

@@ -14,33 +14,49 @@
 // Plain backward mode (no photons) stores nothing and never stops at a depth.
 #include <vector>
 
+#include "lampyris/core/cie.h"
 #include "lampyris/trace/embree_scene.h"
-#include "lampyris/trace/surface_hit.h"
 #include "lampyris/trace/image_camera.h"
-#include "lampyris/trace/source_light.h"
+#include "lampyris/trace/light.h"
+#include "lampyris/trace/path_vertex.h"
+#include "lampyris/trace/surface_hit.h"
 #include "lampyris/trace/visibility_points.h"
 
 namespace lampyris {
 
 struct CameraSettings {
-  bool storePoints = true;    // bidirectional; false with `backward`
+  bool storePoints = true;    // bidirectional; never with `backward`
   bool backward = false;      // plain backward path tracing (dies found by the paths)
   int depth = 1;              // backward depth D ≥ 1
-  int maxBounces = 1000;
-  int samplesPerPixel = 1;
-  double radiusScale = 1;     // integration radius relative to the footprint's (less blur, more noise)
+  WalkSettings walk;          // bounce limit and roulette, as the photons'
+  int samplesPerPixel = 1;    // ≥ 1
+  double radiusScale = 1;     // integration radius relative to the footprint's (less blur, more noise), > 0
+  // The first setting out of range, named with its value and bound.
+  [[nodiscard]] Status validate() const;
 };
 
 class CameraTracer final {
  public:
+  // `settings` must be valid (CameraSettings::validate).
   CameraTracer(const Scene& scene, const EmbreeScene& embree, const ImageCamera& camera, const SpectralNodes& nodes,
-               const SourceLight& light, CameraSettings settings);
+               const LightSampler& lights, CameraSettings settings);
   // One path through a random point of `pixel`: points appended, primary luminance (XYZ,
   // cd/m², already divided by the samples per pixel) added to *primary.
   void tracePath(uint32_t pixel, Rng& rng, std::vector<VisibilityPoint>& points, XYZ& primary) const;
   [[nodiscard]] const CameraSettings& settings() const { return settings_; }
 
  private:
+  struct Path;
+  // One step of a path: false when it ends.
+  bool step(Path& path, int bounce, Rng& rng, std::vector<VisibilityPoint>& points, XYZ& primary) const;
+  bool volumeVertex(Path& path, const Vec3d& x, const Material& inside, Rng& rng, std::vector<VisibilityPoint>& points,
+                    XYZ& primary) const;
+  bool surfaceVertex(Path& path, int bounce, const Material* inside, Rng& rng, std::vector<VisibilityPoint>& points,
+                     XYZ& primary) const;
+  // Direct light and the visibility point at a non-specular surface vertex; true if the point
+  // is the path's last (its continuation only through delta lobes).
+  bool nonSpecularVertex(const Path& path, const Material& mat, const Material* inside, Rng& rng,
+                         std::vector<VisibilityPoint>& points, XYZ& primary) const;
   void directAtSurface(const SurfaceHit& hit, const Frame& f, const Vec3d& woLocal, const Material& mat,
                        const SpectralValues& T, double mediumExtinction, Rng& rng, XYZ& primary) const;
   // The fraction of the disc of `radius` about a surface point that lies on surfaces facing as
@@ -56,7 +72,7 @@ class CameraTracer final {
   const EmbreeScene& embree_;
   const ImageCamera& camera_;
   const SpectralNodes& nodes_;
-  const SourceLight& light_;
+  const LightSampler& lights_;
   CameraSettings settings_;
 };
 

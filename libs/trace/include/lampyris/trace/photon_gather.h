@@ -1,6 +1,6 @@
 #pragma once
 // The photon pass of the bidirectional tracer, and the forward-only image estimate.
-// Photons come from the same Emitter as the far-field tracer and walk with walkPhoton. A photon
+// Photons come from the same LightSampler as the far-field tracer and walk with walkPhoton. A photon
 // that has had at least one interaction (so the primary luminance is not counted again) adds,
 // at every surface visibility point whose sphere holds its hit point (same side, same facing),
 //   ΔXYZ_pixel = T_cam(λ)·f(wo_cam, wi_photon, λ)·ΔΦ·cmf(λ) / (πR²)        [cd/m² with R in m]
@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "lampyris/core/cie.h"
-#include "lampyris/trace/emitter.h"
 #include "lampyris/trace/image_camera.h"
+#include "lampyris/trace/light.h"
 #include "lampyris/trace/photon_walk.h"
 #include "lampyris/trace/visibility_points.h"
 
@@ -28,13 +28,13 @@ struct PhotonGatherInput {
 };
 
 // Adds the photon pass of `photons` photons (pass `pass`) to `pixelXyz` (one per pixel).
-void gatherPhotons(const Scene& scene, const EmbreeScene& embree, const Emitter& emitter, const SpectralNodes& nodes,
+void gatherPhotons(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights, const SpectralNodes& nodes,
                    const PhotonGatherInput& in, uint64_t seed, long pass, long photons, const WalkSettings& walk,
                    std::vector<XYZ>& pixelXyz);
 
 // Forward only (orthographic): photons leaving the lamp within `coneDeg` of the view direction
 // are binned at the pixel their last vertex projects to: L = ΣΦ·cmf / (A_pixel·Ω_cone).
-void binPhotonsIntoImage(const Scene& scene, const EmbreeScene& embree, const Emitter& emitter, const ImageCamera& camera,
+void binPhotonsIntoImage(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights, const ImageCamera& camera,
                          double coneDeg, uint64_t seed, long pass, long photons, const WalkSettings& walk,
                          std::vector<XYZ>& pixelXyz);
 

@@ -1,0 +1,34 @@
+#pragma once
+// What an image needs (the run plan's part for one image): which method traces it, and
+// whether it needs a photon pass and volume estimates.
+//
+//   method  Bidirectional : camera pass with visibility points + photon pass
+//           BackwardOnly  : plain backward path tracing (shadow rays, dies hit by the paths)
+//           ForwardOnly   : photons binned into pixels (orthographic images only)
+//           Auto          : planImage chooses
+#include <string>
+#include <vector>
+
+#include "lampyris/core/error.h"
+#include "lampyris/trace/embree_scene.h"
+
+namespace lampyris {
+
+enum class ImageMethod { Auto, Bidirectional, BackwardOnly, ForwardOnly };
+std::string toString(ImageMethod m);
+// "auto" | "bidirectional" | "backward" | "forward" (the trace: method key).
+Result<ImageMethod> imageMethodFromString(const std::string& s);
+
+struct ImagePlan {
+  ImageMethod method = ImageMethod::Bidirectional;
+  bool photonPass = false, media = false;
+  std::vector<std::string> notes;   // one line each, for the console and run.json
+};
+
+// No photon pass when the camera sees only specular surfaces or when no light can reach what it
+// sees after an interaction (then plain backward tracing finishes alone); no volume estimate
+// without media.
+ImagePlan planImage(const Scene& scene, const EmbreeScene& embree, const ImageDetector& image,
+                    const IntensityDetector* frame, ImageMethod requested);
+
+}  // namespace lampyris

@@ -1,0 +1,133 @@
+#pragma once
+// The sources as the tracer sees them: one interface for the photons and for the camera pass's
+// direct light (after pbrt-v4's Light). Lengths in mm, flux in lm, luminance in cd/m².
+//
+// Every estimate carries one wavelength and a luminous weight w: the XYZ it adds is w·cmf(nm).
+//  - sampleLe: a photon leaving the light. E[w·cmf(nm)] over photons is the light's XYZ flux
+//    (lm), so a pass of N photons gives each photon w/N (the LightSampler divides by N and by
+//    the probability of having picked this light).
+//  - sampleLi: a point y of the light seen from x, for a shadow ray. w is such that the XYZ
+//    luminance a surface at x reflects toward the camera is w·f(ωo, ωi)·|cos θx|·cmf(nm) per
+//    unit BSDF f (1/sr): E[w·|cos θx|·cmf] is the illuminance at x (lx) when nothing occludes.
+//    w is zero when the light does not shine toward x.
+//  - pdfLi: the solid-angle density (1/sr) at x of the direction sampleLi draws; 0 for a
+//    light that sampleLi reaches by a discrete choice (a point die, the origins of a ray file).
+//  - emittedAlong: the luminance (w: cd/m² per cmf) of the light's emitting area crossed by the
+//    open segment [o, o + tMax·dir), seen along −dir: LED dies are not geometry, rays cross
+//    them. Nothing when the segment misses it.
+// Lights are immutable after construction and safe to share between threads.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lampyris/core/rng.h"
+#include "lampyris/core/sampling.h"
+#include "lampyris/core/spectrum.h"
+#include "lampyris/scene/scene.h"
+
+namespace lampyris {
+
+struct PhotonSample {
+  Vec3d origin, direction;
+  double nm = 0;
+  double lumens = 0;   // luminous weight: the photon carries lumens·cmf(nm)
+  uint32_t light = 0;  // index of the light in the sampler (= the scene's source index)
+};
+
+struct LightSample {
+  Vec3d wiWorld;            // from x toward the light point, unit
+  double distanceMm = 0;
+  double nm = 0;
+  double weight = 0;        // see the header comment; zero: no light toward x
+};
+
+struct Emission {
+  double nm = 0;
+  double weight = 0;        // luminance = weight·cmf(nm), cd/m²
+};
+
+// A source's spectrum as a wavelength sampler whose weights give, per lumen, the XYZ the
+// light carries: E[weight·cmf(nm)] = XYZ of one lumen of that spectrum.
+class SpectralEmission {
+ public:
+  SpectralEmission() = default;
+  explicit SpectralEmission(const Spectrum& spectrum);
+  double sample(double u, double* weightPerLumen) const;
+
+ private:
+  WavelengthSampler sampler_;
+  double inverseYIntegral_ = 0;  // 1 / ∫ S ȳ dλ
+};
+
+class Light {
+ public:
+  virtual ~Light() = default;
+  [[nodiscard]] virtual double fluxLm() const = 0;
+  [[nodiscard]] virtual PhotonSample sampleLe(Rng& rng) const = 0;
+  [[nodiscard]] virtual LightSample sampleLi(const Vec3d& x, Rng& rng) const = 0;
+  [[nodiscard]] virtual double pdfLi(const Vec3d& x, const Vec3d& wiWorld) const = 0;
+  [[nodiscard]] virtual std::optional<Emission> emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax,
+                                                             Rng& rng) const = 0;
+  // Does emittedAlong ever find anything (an emitting area a camera ray can cross)?
+  [[nodiscard]] virtual bool hasArea() const = 0;
+  // For the run plan: how photons and direct light sample this light.
+  [[nodiscard]] virtual std::string describe() const = 0;
+};
+
+// The light for a scene source, by its kind (LED with a profile, ray file, …).
+std::unique_ptr<Light> makeLight(const Source& source);
+
+// Picks lights in proportion to their flux, for photons and shadow rays alike. A scene with one
+// light spends no random number on the choice.
+class LightSampler final {
+ public:
+  explicit LightSampler(const Scene& scene);
+  [[nodiscard]] double totalFluxLm() const { return totalFlux_; }
+  [[nodiscard]] size_t size() const { return lights_.size(); }
+  [[nodiscard]] const Light& light(size_t i) const { return *lights_[i]; }
+  // A photon of a pass of `photonsInPass`: its lumens already divided by the pass size and the
+  // choice's probability, so a pass sums to the total flux.
+  [[nodiscard]] PhotonSample sampleLe(Rng& rng, double photonsInPass) const {
+    double p = 1;
+    const size_t i = pick(rng, &p);
+    PhotonSample ph = lights_[i]->sampleLe(rng);
+    ph.lumens /= p * photonsInPass;
+    ph.light = uint32_t(i);
+    return ph;
+  }
+  // A shadow-ray sample toward x from a light chosen by flux, its weight divided by the
+  // choice's probability.
+  [[nodiscard]] LightSample sampleLi(const Vec3d& x, Rng& rng) const;
+  // The density in solid angle of sampleLi's direction at x, over all lights.
+  [[nodiscard]] double pdfLi(const Vec3d& x, const Vec3d& wiWorld) const;
+  // f(const Emission&) for every light whose emitting area the segment crosses, each with a
+  // wavelength of its own.
+  template <typename F>
+  void forEachEmission(const Vec3d& o, const Vec3d& dir, double tMax, Rng& rng, F&& f) const {
+    if (!anyArea_) return;
+    for (const auto& l : lights_)
+      if (l->hasArea())
+        if (const auto e = l->emittedAlong(o, dir, tMax, rng)) f(*e);
+  }
+  [[nodiscard]] bool anyArea() const { return anyArea_; }
+
+ private:
+  [[nodiscard]] size_t pick(Rng& rng, double* probability) const {
+    if (lights_.size() == 1) {
+      *probability = 1;
+      return 0;
+    }
+    int index = 0;
+    pick_.sample(rng.uniform(), nullptr, &index);
+    *probability = probability_[size_t(index)];
+    return size_t(index);
+  }
+  std::vector<std::unique_ptr<Light>> lights_;
+  Distribution1D pick_;
+  std::vector<double> probability_;
+  double totalFlux_ = 0;
+  bool anyArea_ = false;
+};
+
+}  // namespace lampyris

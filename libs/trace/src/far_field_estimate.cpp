@@ -1,0 +1,69 @@
+#include "lampyris/trace/far_field_estimate.h"
+
+#include <cassert>
+
+namespace lampyris {
+
+namespace {
+constexpr size_t kEnergyFields = 7;
+
+void packEnergy(const EnergyBalance& e, std::vector<double>& v) {
+  v.insert(v.end(), {e.emitted, e.escaped, e.escapedInGrid, e.absorbed, e.bounceLimit, e.leaked, double(e.segments)});
+}
+
+EnergyBalance unpackEnergy(const double* v) {
+  EnergyBalance e;
+  e.emitted = v[0];
+  e.escaped = v[1];
+  e.escapedInGrid = v[2];
+  e.absorbed = v[3];
+  e.bounceLimit = v[4];
+  e.leaked = v[5];
+  e.segments = long(v[6]);
+  return e;
+}
+}  // namespace
+
+FarFieldEstimate::FarFieldEstimate(const ForwardTracer& tracer, FarFieldAccumulator& acc, uint64_t seed,
+                                   long photonsPerPass, EnergyBalance start)
+    : tracer_(tracer), acc_(acc), seed_(seed), photonsPerPass_(photonsPerPass), energy_(start) {
+  photons_ = acc.passes() * photonsPerPass;
+  noise_ = acc.noiseAtBrightest();
+}
+
+PassTally FarFieldEstimate::trace(long pass) {
+  const ForwardPass p = tracer_.tracePass(seed_, pass, photonsPerPass_);
+  ownSegments_ += p.energy.segments;
+  PassTally t;
+  t.photons = p.photons;
+  t.values.reserve(3 * p.binLumens.size() + kEnergyFields);
+  for (const XYZ& b : p.binLumens) t.values.insert(t.values.end(), {b.X, b.Y, b.Z});
+  packEnergy(p.energy, t.values);
+  return t;
+}
+
+void FarFieldEstimate::add(const PassTally& pass) {
+  const size_t bins = acc_.binCount();
+  assert(pass.values.size() == 3 * bins + kEnergyFields && "far field: a pass of another grid");
+  std::vector<XYZ> lumens(bins);
+  for (size_t i = 0; i < bins; ++i) lumens[i] = XYZ{pass.values[3 * i], pass.values[3 * i + 1], pass.values[3 * i + 2]};
+  acc_.addPass(lumens);
+  energy_ += unpackEnergy(pass.values.data() + 3 * bins);
+  photons_ += pass.photons;
+  noise_ = acc_.noiseAtBrightest();
+}
+
+ProgressiveSummary runForwardProgressive(const ForwardTracer& tracer, FarFieldAccumulator& acc,
+                                         const ProgressiveOptions& o) {
+  FarFieldEstimate estimate(tracer, acc, o.seed, o.photonsPerPass);
+  DriverOptions d;
+  d.minPasses = o.minPasses;
+  d.maxPasses = o.maxPasses;
+  d.targetNoise = o.targetNoise;
+  d.maxSeconds = o.maxSeconds;
+  if (o.stopRule) d.stopRule = [&] { return o.stopRule(acc.result()); };
+  const DriverSummary s = runProgressive(estimate, d);
+  return {s.passes, s.photons, s.noise, s.seconds, s.reason, estimate.energy(), s.secondsToTarget};
+}
+
+}  // namespace lampyris

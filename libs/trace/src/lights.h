@@ -1,0 +1,74 @@
+#pragma once
+// The light kinds behind makeLight (light.h). Each is built from a scene Source.
+#include "lampyris/trace/light.h"
+
+namespace lampyris::lights {
+
+// A flat emitting rectangle (a die) that rays cross without being stopped: centre, frame (z
+// the normal), width along x and height along y, in world mm.
+struct EmitterRect {
+  Vec3d center;
+  Frame frame;
+  double width = 0, height = 0;
+  [[nodiscard]] double area() const { return width * height; }
+  // Where the open segment [o, o + tMax·dir) crosses it: the distance t and cos θ between dir
+  // and the normal; nothing when it misses.
+  struct Crossing { double t, cosE; };
+  [[nodiscard]] std::optional<Crossing> cross(const Vec3d& o, const Vec3d& dir, double tMax) const;
+};
+
+// An LED: a rectangular die (a point when its size is zero) in the source's frame, every point
+// of which emits with the source's angular profile. Radiance L(ω) = Φ·density(ω)/(A·cos θe).
+class LedLight final : public Light {
+ public:
+  explicit LedLight(const Source& source);
+  double fluxLm() const override { return source_.fluxLm; }
+  PhotonSample sampleLe(Rng& rng) const override;
+  LightSample sampleLi(const Vec3d& x, Rng& rng) const override;
+  double pdfLi(const Vec3d& x, const Vec3d& wiWorld) const override;
+  std::optional<Emission> emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax, Rng& rng) const override;
+  bool hasArea() const override { return die_.area() > 0; }
+  std::string describe() const override;
+
+ private:
+  const Source& source_;
+  SpectralEmission spectrum_;
+  EmitterRect die_;
+};
+
+// A ray file (TM-25, LightTools, Zemax, Speos). Photons are its rays as measured, picked in
+// proportion to their flux. Direct light uses a model built from the same rays, separable in
+// position and direction: L(y, ω) = Φ·p(y)·p(ω), with p(y) the rays' origins (picked by flux)
+// and p(ω) their direction histogram (bins of equal solid angle about the source axis,
+// interpolated between bin centres). It has the rays' positions and, to the histogram's
+// resolution, their intensity distribution; it differs from the rays only where a point sees
+// the source from closer than the source's size. A camera sees the rays' footprint across the
+// axis (or `emitter_mm` when given) as a uniform die.
+class RayFileLight final : public Light {
+ public:
+  explicit RayFileLight(const Source& source);
+  double fluxLm() const override { return source_.fluxLm; }
+  PhotonSample sampleLe(Rng& rng) const override;
+  LightSample sampleLi(const Vec3d& x, Rng& rng) const override;
+  double pdfLi(const Vec3d&, const Vec3d&) const override { return 0; }
+  std::optional<Emission> emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax, Rng& rng) const override;
+  bool hasArea() const override { return footprint_.area() > 0; }
+  std::string describe() const override;
+  // Relative intensity of the direction histogram (per sr, integrates to 1), source frame.
+  [[nodiscard]] double directionDensity(const Vec3d& dirLocal) const;
+
+ private:
+  [[nodiscard]] int binOf(const Vec3d& dirLocal) const;
+  [[nodiscard]] double interpolated(const Vec3d& dirLocal) const;
+  void normalizeInterpolation();
+  double wavelength(int ray, Rng& rng, double* weightPerLumen) const;
+  const Source& source_;
+  const RaySource& rays_;
+  SpectralEmission spectrum_;
+  int thetaBins_ = 0, phiBins_ = 0;
+  std::vector<double> density_;       // per bin, per sr
+  double scale_ = 1;                  // normalises the interpolated histogram
+  EmitterRect footprint_;
+};
+
+}  // namespace lampyris::lights

@@ -1,0 +1,136 @@
+#include "lampyris/trace/path_vertex.h"
+
+#include <cmath>
+
+#include "lampyris/core/sampling.h"
+
+namespace lampyris {
+
+namespace {
+
+// The interaction normal: shading, unless it disagrees with the geometric normal about wo's
+// side (or the BSDF would see the wrong side).
+Vec3d interactionNormal(const SurfaceHit& hit, const Vec3d& wo) {
+  return dot(wo, hit.ns) * dot(wo, hit.ng) <= 0 ? hit.ng : hit.ns;
+}
+
+bool onTheRightSide(const SurfaceScatter& s, const Vec3d& wo, const Vec3d& ng) {
+  return (dot(s.wi, ng) * dot(wo, ng) < 0) == ((s.flags & kTransmission) != 0);
+}
+
+bool followSpecular(const SpecularInterface& si, const Vec3d& wo, const Vec3d& n, double nm, double uLobe,
+                    TransportMode mode, SurfaceScatter& out) {
+  const auto b = sampleSpecularInterface(si, wo, n, nm, uLobe, mode);
+  if (!b) return false;
+  out = {b->wi, b->weight, b->flags};
+  return true;
+}
+
+// Any BSDF, sampled in the interaction frame about hit's normals with the numbers u.
+template <bool kRecord>
+bool sampleInFrame(const SurfaceHit& hit, const Material& mat, const Vec3d& wo, double nm, TransportMode mode,
+                   const double u[3], SurfaceScatter& out, ScatterRecord* record) {
+  bool flipped = false;
+  const Frame f = interactionFrame(hit, wo, !mat.isDielectric, &flipped);
+  const Vec3d woLocal = f.toLocal(wo);
+  const auto s = mat.bsdf->sample(woLocal, nm, u[0], u[1], u[2], mode);
+  if (!s) return false;
+  out = {f.fromLocal(s->wi), s->weight, s->flags};
+  if constexpr (kRecord) {
+    record->frame = f;
+    record->woLocal = woLocal;
+    record->wiLocal = s->wi;
+    record->pdf = s->pdf;
+  }
+  return true;
+}
+
+}  // namespace
+
+void enterSolidLeftByFirstRay(const Scene& scene, const EmbreeScene& embree, const RayHit& h, const Vec3d& dir,
+                              MediumStack& media) {
+  if (!h.hit || !media.empty()) return;
+  const TriangleRecord& first = embree.triangle(h.part, h.triangle);
+  if (scene.materials[first.material]->isDielectric && dot(dir, first.ng) > 0) media.push(first.material);
+}
+
+Vec3d scatterInMedium(const Vec3d& dir, double g, Rng& rng) {
+  const double u1 = rng.uniform(), u2 = rng.uniform();
+  return normalize(Frame::fromZ(dir).fromLocal(sampleHenyeyGreenstein(g, u1, u2)));
+}
+
+namespace {
+
+// The scatter, with the record filled in or not (the photon walk needs none: no cost for it).
+template <bool kRecord>
+bool scatter(const SurfaceHit& hit, const Material& mat, const Vec3d& wo, double nm, TransportMode mode, Rng& rng,
+             SurfaceScatter& out, ScatterRecord* record) {
+  if (const auto si = mat.bsdf->specularInterface()) {
+    const double uLobe = si->kind == SpecularInterface::Kind::Dielectric ? rng.uniform() : 0.0;
+    Vec3d n = interactionNormal(hit, wo);
+    bool ok = followSpecular(*si, wo, n, nm, uLobe, mode, out);
+    if (ok && out.weight > 0 && !onTheRightSide(out, wo, hit.ng)) {
+      n = hit.ng;
+      ok = followSpecular(*si, wo, n, nm, uLobe, mode, out);
+    }
+    if constexpr (kRecord) {
+      record->specularInterface = true;
+      record->wo = wo;
+      record->n = n;
+      record->uLobe = uLobe;
+    }
+    return ok && out.weight > 0;
+  }
+  const double u[3] = {rng.uniform(), rng.uniform(), rng.uniform()};
+  bool ok = sampleInFrame<kRecord>(hit, mat, wo, nm, mode, u, out, record);
+  if (ok && out.weight > 0 && !onTheRightSide(out, wo, hit.ng)) {
+    SurfaceHit flat = hit;
+    flat.ns = hit.ng;
+    ok = sampleInFrame<kRecord>(flat, mat, wo, nm, mode, u, out, record);
+  }
+  if constexpr (kRecord) {
+    record->specularInterface = false;
+    record->uLobe = u[0];
+    record->u1 = u[1];
+    record->u2 = u[2];
+  }
+  return ok && out.weight > 0;
+}
+
+}  // namespace
+
+bool scatterAtSurface(const SurfaceHit& hit, const Material& mat, const Vec3d& wo, double nm, TransportMode mode,
+                      Rng& rng, SurfaceScatter& out, ScatterRecord* record) {
+  return record ? scatter<true>(hit, mat, wo, nm, mode, rng, out, record)
+                : scatter<false>(hit, mat, wo, nm, mode, rng, out, nullptr);
+}
+
+double lobeWeightAt(const SurfaceScatter& s, const ScatterRecord& how, const Material& mat, double nm,
+                    TransportMode mode) {
+  double v = 0;
+  if (!(s.flags & kSpecular)) {
+    v = mat.bsdf->eval(how.woLocal, how.wiLocal, nm, mode) * absCosTheta(how.wiLocal) / how.pdf;
+  } else if (how.specularInterface) {
+    const auto b = sampleSpecularInterface(*mat.bsdf->specularInterface(), how.wo, how.n, nm, how.uLobe, mode);
+    if (b && b->flags == s.flags) v = b->weight;
+  } else {
+    const auto b = mat.bsdf->sample(how.woLocal, nm, how.uLobe, how.u1, how.u2, mode);
+    // Same lobe at this wavelength: its weight counts even if dispersion turns the direction a
+    // little (the path follows the sampled wavelength's direction); zeroing it instead would
+    // drop the light of every dispersive lens.
+    if (b && b->flags == s.flags) v = b->weight;
+  }
+  return std::isfinite(v) ? v : 0.0;
+}
+
+Frame interactionFrame(const SurfaceHit& hit, const Vec3d& wo, bool twoSided, bool* flipped) {
+  Vec3d n = interactionNormal(hit, wo);
+  *flipped = false;
+  if (twoSided && dot(wo, n) < 0) {  // surfaces reflect on both sides: face wo
+    n = -n;
+    *flipped = true;
+  }
+  return Frame::fromZ(n);
+}
+
+}  // namespace lampyris
