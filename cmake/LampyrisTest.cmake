@@ -9,7 +9,7 @@ function(lampyris_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main lampyris::warnings)
   target_compile_definitions(${name} PRIVATE
     LAMPYRIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    LAMPYRIS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    LAMPYRIS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"  # real files and their SOURCES.md
     LAMPYRIS_BINARY_DIR="${PROJECT_BINARY_DIR}")
   if(ARG_ONE_PROCESS)
     add_test(NAME ${name} COMMAND ${name})

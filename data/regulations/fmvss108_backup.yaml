@@ -1,13 +1,13 @@
-# Backup (reversing) lamps, FMVSS No. 108 Table XII. Values from shared/reference/regulations.md
+# Backup (reversing) lamps, FMVSS No. 108 Table XII. Values from SOURCES.md
 # section 3.6; [S] = CUT-FMVSS. Point names as in sae-j585_tail.yaml (L = negative H). The
-# values for each lamp of a two-lamp system equal UN R148 Figure A3-V (regulations.md 2.4).
+# values for each lamp of a two-lamp system equal UN R148 Figure A3-V (SOURCES.md 2.4).
 kind: requirements
 standard: FMVSS-108
 functions: [backup, reversing]
 source: "49 CFR 571.108 (FMVSS 108) Table XII, p. 472 of the 10-1-25 edition"
-reference: "regulations.md section 3.6"
+reference: "data/regulations/SOURCES.md section 3.6"
 status: S
-convention: vertical_polar   # [U]: FMVSS does not say screen or sphere (regulations.md 5.2)
+convention: vertical_polar   # [U]: FMVSS does not say screen or sphere (SOURCES.md 5.2)
 colour_file: un-r48_colours.yaml
 point_rule: group_alternative
 maximum_applies: test_points

@@ -1,13 +1,13 @@
 # Parking lamps, FMVSS No. 108 Table XIV (one lighted section). Values from
-# shared/reference/regulations.md sections 3.2-3.4; [S] = CUT-FMVSS. Point names as in
+# SOURCES.md sections 3.2-3.4; [S] = CUT-FMVSS. Point names as in
 # sae-j585_tail.yaml (L = negative H).
 kind: requirements
 standard: FMVSS-108
 functions: [parking]
 source: "49 CFR 571.108 (FMVSS 108) Table XIV, p. 475 of the 10-1-25 edition"
-reference: "regulations.md sections 3.2-3.4"
+reference: "data/regulations/SOURCES.md sections 3.2-3.4"
 status: S
-convention: vertical_polar   # [U]: FMVSS does not say screen or sphere (regulations.md 5.2)
+convention: vertical_polar   # [U]: FMVSS does not say screen or sphere (SOURCES.md 5.2)
 colour_file: un-r48_colours.yaml
 point_rule: group_alternative
 maximum_applies: test_points

@@ -1,7 +1,7 @@
 # Taillamps (SAE J585) as FMVSS No. 108 Table VIII. The SAE J585 text itself was not at hand
-# (regulations.md sections 3.1, 3.7): the 2007 FMVSS 108 rewrite wrote the SAE requirements
+# (SOURCES.md sections 3.1, 3.7): the 2007 FMVSS 108 rewrite wrote the SAE requirements
 # into the standard's text (FR-2007 [P]), so the CFR table stands in for J585. Values from
-# shared/reference/regulations.md sections 3.2-3.4; [S] = CUT-FMVSS (CFR 10-1-25 page images).
+# SOURCES.md sections 3.2-3.4; [S] = CUT-FMVSS (CFR 10-1-25 page images).
 # Point names: vertical then horizontal; U/R positive, L = negative H (R/L as seen by an
 # observer behind the lamp looking along its beam, S14.2.1.4 = the lamp frame's `right`).
 kind: requirements
@@ -9,11 +9,11 @@ standard: SAE-J585
 standard_aliases: [FMVSS-108]
 functions: [tail, rear_position]
 source: "49 CFR 571.108 (FMVSS 108) Table VIII, p. 468 of the 10-1-25 edition, standing in for SAE J585"
-reference: "regulations.md sections 3.1-3.4, 3.7"
-sae_text: "The SAE J585 text itself was not at hand (regulations.md 3.7); FMVSS 108 Table VIII is used."
+reference: "data/regulations/SOURCES.md sections 3.1-3.4, 3.7"
+sae_text: "The SAE J585 text itself was not at hand (data/regulations/SOURCES.md 3.7); FMVSS 108 Table VIII is used."
 status: S
-convention: vertical_polar   # [U]: FMVSS does not say screen or sphere (regulations.md 5.2)
-colour_file: un-r48_colours.yaml   # J578 shares the R48 red lines (TNLAB-J578 [S], regulations.md 4.2)
+convention: vertical_polar   # [U]: FMVSS does not say screen or sphere (SOURCES.md 5.2)
+colour_file: un-r48_colours.yaml   # J578 shares the R48 red lines (TNLAB-J578 [S], SOURCES.md 4.2)
 point_rule: group_alternative      # Table VIII: a group meeting its total excuses its points (no floor)
 maximum_applies: test_points
 low_mount_rule: met_at_5d          # reference axis below 750 mm: requirements below 5 D may be met at 5 D

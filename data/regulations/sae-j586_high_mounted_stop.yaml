@@ -1,15 +1,15 @@
 # High-mounted stop lamp as FMVSS No. 108 Table XV (filed under SAE-J586 / FMVSS-108: the SAE
-# text was not at hand, regulations.md 3.7). Values: shared/reference/regulations.md section 3.5;
+# text was not at hand, SOURCES.md 3.7). Values: SOURCES.md section 3.5;
 # [S] = CUT-FMVSS. Point names as in sae-j585_tail.yaml (L = negative H).
 kind: requirements
 standard: SAE-J586
 standard_aliases: [FMVSS-108]
 functions: [high_mounted_stop, chmsl]
 source: "49 CFR 571.108 (FMVSS 108) Table XV, p. 476 of the 10-1-25 edition"
-reference: "regulations.md section 3.5"
-sae_text: "The SAE text itself was not at hand (regulations.md 3.7); FMVSS 108 Table XV is used."
+reference: "data/regulations/SOURCES.md section 3.5"
+sae_text: "The SAE text itself was not at hand (data/regulations/SOURCES.md 3.7); FMVSS 108 Table XV is used."
 status: S
-convention: vertical_polar   # [U]: FMVSS does not say screen or sphere (regulations.md 5.2)
+convention: vertical_polar   # [U]: FMVSS does not say screen or sphere (SOURCES.md 5.2)
 colour_file: un-r48_colours.yaml
 point_rule: floor_60
 maximum_applies: test_points   # all test points lie in the rectangle 10U-10L ... 5D-10R

@@ -1,16 +1,16 @@
 # Stop lamps (SAE J586) as FMVSS No. 108 Table IX. The SAE J586 text itself was not at hand
-# (regulations.md sections 3.1, 3.7): FMVSS 108 Table IX stands in for it. Values from
-# shared/reference/regulations.md sections 3.2-3.4; [S] = CUT-FMVSS. Point names as in
+# (SOURCES.md sections 3.1, 3.7): FMVSS 108 Table IX stands in for it. Values from
+# SOURCES.md sections 3.2-3.4; [S] = CUT-FMVSS. Point names as in
 # sae-j585_tail.yaml (L = negative H).
 kind: requirements
 standard: SAE-J586
 standard_aliases: [FMVSS-108]
 functions: [stop]
 source: "49 CFR 571.108 (FMVSS 108) Table IX, pp. 469-470 of the 10-1-25 edition, standing in for SAE J586"
-reference: "regulations.md sections 3.1-3.4, 3.7"
-sae_text: "The SAE J586 text itself was not at hand (regulations.md 3.7); FMVSS 108 Table IX is used."
+reference: "data/regulations/SOURCES.md sections 3.1-3.4, 3.7"
+sae_text: "The SAE J586 text itself was not at hand (data/regulations/SOURCES.md 3.7); FMVSS 108 Table IX is used."
 status: S
-convention: vertical_polar   # [U]: FMVSS does not say screen or sphere (regulations.md 5.2)
+convention: vertical_polar   # [U]: FMVSS does not say screen or sphere (SOURCES.md 5.2)
 colour_file: un-r48_colours.yaml   # J578 shares the R48 red lines (TNLAB-J578 [S])
 point_rule: floor_60               # every point at least 60 % of its minimum; each group total met
 maximum_applies: test_points

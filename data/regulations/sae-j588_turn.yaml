@@ -1,16 +1,16 @@
 # Turn signal lamps (SAE J588) as FMVSS No. 108 Table VI-a (front) and Table VII (rear). The SAE
-# J588 text itself was not at hand (regulations.md sections 3.1, 3.7): the CFR tables stand in
-# for it. Values from shared/reference/regulations.md sections 3.2-3.4; [S] = CUT-FMVSS. Point
+# J588 text itself was not at hand (SOURCES.md sections 3.1, 3.7): the CFR tables stand in
+# for it. Values from SOURCES.md sections 3.2-3.4; [S] = CUT-FMVSS. Point
 # names as in sae-j585_tail.yaml (L = negative H).
 kind: requirements
 standard: SAE-J588
 standard_aliases: [FMVSS-108]
 functions: [turn, direction_indicator]
 source: "49 CFR 571.108 (FMVSS 108) Table VI-a p. 465 (front) and Table VII p. 467 (rear), standing in for SAE J588"
-reference: "regulations.md sections 3.1-3.4, 3.7"
-sae_text: "The SAE J588 text itself was not at hand (regulations.md 3.7); FMVSS 108 Tables VI-a and VII are used."
+reference: "data/regulations/SOURCES.md sections 3.1-3.4, 3.7"
+sae_text: "The SAE J588 text itself was not at hand (data/regulations/SOURCES.md 3.7); FMVSS 108 Tables VI-a and VII are used."
 status: S
-convention: vertical_polar   # [U]: FMVSS does not say screen or sphere (regulations.md 5.2)
+convention: vertical_polar   # [U]: FMVSS does not say screen or sphere (SOURCES.md 5.2)
 colour_file: un-r48_colours.yaml   # J578 shares the R48 red and yellow lines (TNLAB-J578 [S])
 point_rule: floor_60
 maximum_applies: test_points

@@ -1,13 +1,13 @@
 # UN R148 direction indicators: front 1, 1a, 1b; rear 2a, 2b; side 5, 6; L-category 11, 11a,
-# 11b, 11c, 12. Values: shared/reference/regulations.md sections 1, 1.1, 1.2 and 2.3 (Table 8 as
+# 11b, 11c, 12. Values: SOURCES.md sections 1, 1.1, 1.2 and 2.3 (Table 8 as
 # replaced by Supplement 2); [S] = CUT-R148; [U] marked where the reference marks it.
 kind: requirements
 standard: UN-R148
 functions: [direction_indicator, turn]
 source: "UN R148 01 series: Table 8 (Supplement 2); section 5.6.7; Figures A3-I p. 40, A3-IV p. 41; Annex 2 Tables A2-1 p. 35, A2-2"
-reference: "regulations.md sections 1, 1.1, 1.2, 2.3"
+reference: "data/regulations/SOURCES.md sections 1, 1.1, 1.2, 2.3"
 status: S
-convention: vertical_polar   # [U] for R148 signal lamps (regulations.md 5.1)
+convention: vertical_polar   # [U] for R148 signal lamps (SOURCES.md 5.1)
 figures: un-r148_figures.yaml
 colour_file: un-r48_colours.yaml
 point_rule: full

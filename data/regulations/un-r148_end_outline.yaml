@@ -1,12 +1,12 @@
 # UN R148 end-outline marker lamps: front AM, rear RM1 (steady) and RM2 (variable).
-# Values: shared/reference/regulations.md sections 1, 1.1, 1.2 and 2.1; [S] = CUT-R148.
+# Values: SOURCES.md sections 1, 1.1, 1.2 and 2.1; [S] = CUT-R148.
 kind: requirements
 standard: UN-R148
 functions: [end_outline]
 source: "UN R148 01 series: Tables 3 and 4 pp. 19-20; section 5.2.4; Figure A3-I p. 40; Annex 2 Table A2-1 p. 35"
-reference: "regulations.md sections 1, 1.1, 1.2, 2.1"
+reference: "data/regulations/SOURCES.md sections 1, 1.1, 1.2, 2.1"
 status: S
-convention: vertical_polar   # [U] for R148 signal lamps (regulations.md 5.1)
+convention: vertical_polar   # [U] for R148 signal lamps (SOURCES.md 5.1)
 figures: un-r148_figures.yaml
 colour_file: un-r48_colours.yaml
 point_rule: full

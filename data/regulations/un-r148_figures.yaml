@@ -1,5 +1,5 @@
 # UN R148 Annex 3 standard light distributions, shared by the function files of this folder.
-# Every value is from shared/reference/regulations.md (section given per figure). Points are
+# Every value is from SOURCES.md (section given per figure). Points are
 # [H, V, value] in degrees of the project's (H, V) (vertical_polar, DESIGN.md section 3):
 # V > 0 up, H > 0 toward `right` of the lamp frame. `unit` says whether a value is a percent of
 # the function's H-V minimum or an absolute minimum in cd.
@@ -7,7 +7,7 @@ kind: figures
 standard: UN-R148
 figures:
   A3-I:
-    cite: "R148 01 series Figure A3-I, p. 40 (00 series p. 42); regulations.md section 1.1"
+    cite: "R148 01 series Figure A3-I, p. 40 (00 series p. 42); data/regulations/SOURCES.md section 1.1"
     status: S
     unit: percent_of_hv_min
     points:
@@ -31,7 +31,7 @@ figures:
       - [-5, -10, 20]
       - [5, -10, 20]
   A3-III:
-    cite: "R148 01 series Figure A3-III, p. 41 (S3, S4); regulations.md section 2.2; cross-checked by ALT-APP"
+    cite: "R148 01 series Figure A3-III, p. 41 (S3, S4); data/regulations/SOURCES.md section 2.2; cross-checked by ALT-APP"
     status: S
     unit: percent_of_hv_min
     points:
@@ -57,7 +57,7 @@ figures:
     # Side direction indicator category 6. H is measured outwards from the rearward direction
     # parallel to the vehicle side: set the lamp frame's axis rearward along the side and its
     # `right` outward. 100 % is at H = 5, V = 0 (Annex 3 section 2.4). Not symmetric.
-    cite: "R148 01 series Figure A3-IV, p. 41; Annex 3 section 2.4; regulations.md section 2.3"
+    cite: "R148 01 series Figure A3-IV, p. 41; Annex 3 section 2.4; data/regulations/SOURCES.md section 2.3"
     status: S
     unit: percent_of_hv_min
     points:
@@ -78,7 +78,7 @@ figures:
       - [30, -5, 20]
       - [60, -5, 20]
   A3-V:
-    cite: "R148 01 series Figure A3-V, p. 42 (reversing lamp, minimum values in cd); regulations.md section 2.4"
+    cite: "R148 01 series Figure A3-V, p. 42 (reversing lamp, minimum values in cd); data/regulations/SOURCES.md section 2.4"
     status: S
     unit: cd
     points:
@@ -107,7 +107,7 @@ figures:
   A3-VI:
     # Rear fog lamp: at least 150 cd along H from 10 L to 10 R and along V from 5 D to 5 U.
     # The requirement holds along the whole line; it is checked at every 0.5 degrees.
-    cite: "R148 01 series Table 11, p. 26 and Figure A3-VI, p. 42; regulations.md section 2.5"
+    cite: "R148 01 series Table 11, p. 26 and Figure A3-VI, p. 42; data/regulations/SOURCES.md section 2.5"
     status: S
     unit: cd
     lines:

@@ -1,12 +1,12 @@
-# UN R148 rear fog lamps F1 (steady) and F2 (variable). Values: shared/reference/regulations.md
+# UN R148 rear fog lamps F1 (steady) and F2 (variable). Values: SOURCES.md
 # section 2.5; [S] = CUT-R148.
 kind: requirements
 standard: UN-R148
 functions: [rear_fog]
 source: "UN R148 01 series: Table 11 p. 26; section 5.9.7; Figure A3-VI p. 42"
-reference: "regulations.md sections 1, 2.5"
+reference: "data/regulations/SOURCES.md sections 1, 2.5"
 status: S
-convention: vertical_polar   # [U] for R148 signal lamps (regulations.md 5.1)
+convention: vertical_polar   # [U] for R148 signal lamps (SOURCES.md 5.1)
 figures: un-r148_figures.yaml
 colour_file: un-r48_colours.yaml
 point_rule: full

@@ -1,13 +1,13 @@
 # UN R148 rear position lamps R1 (steady), R2 (variable), MR (L-category).
-# Values: shared/reference/regulations.md sections 1, 1.1, 1.2 and 2.1. Status marks as there:
+# Values: SOURCES.md sections 1, 1.1, 1.2 and 2.1. Status marks as there:
 # [S] = secondary source (CUT-R148 transcription, page-cited); verify against the official text.
 kind: requirements
 standard: UN-R148
 functions: [rear_position]
 source: "UN R148 01 series (ECE/TRANS/WP.29/2022/92): Table 4 p. 20; section 5.2.7; Figure A3-I p. 40; Annex 2 Table A2-1 p. 35"
-reference: "regulations.md sections 1, 1.1, 1.2, 2.1"
+reference: "data/regulations/SOURCES.md sections 1, 1.1, 1.2, 2.1"
 status: S
-convention: vertical_polar   # [U] for R148 signal lamps (regulations.md 5.1)
+convention: vertical_polar   # [U] for R148 signal lamps (SOURCES.md 5.1)
 figures: un-r148_figures.yaml
 colour_file: un-r48_colours.yaml
 point_rule: full             # section 4.8.3.1(a), (c): every point at least min x percentage

@@ -1,12 +1,12 @@
-# UN R148 reversing lamp (formerly R23). Values: shared/reference/regulations.md section 2.4;
+# UN R148 reversing lamp (formerly R23). Values: SOURCES.md section 2.4;
 # [S] = CUT-R148. Figure A3-V gives minimum values in cd, not percentages.
 kind: requirements
 standard: UN-R148
 functions: [reversing, backup]
 source: "UN R148 01 series: Table 10 p. 25; section 5.8.7; Figure A3-V p. 42"
-reference: "regulations.md section 2.4"
+reference: "data/regulations/SOURCES.md section 2.4"
 status: S
-convention: vertical_polar   # [U] for R148 signal lamps (regulations.md 5.1)
+convention: vertical_polar   # [U] for R148 signal lamps (SOURCES.md 5.1)
 figures: un-r148_figures.yaml
 colour_file: un-r48_colours.yaml
 point_rule: full

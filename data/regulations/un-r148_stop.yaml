@@ -1,12 +1,12 @@
 # UN R148 stop lamps S1, S2, S3, S4 (centre high-mounted), MS (L-category).
-# Values: shared/reference/regulations.md sections 1, 1.1, 1.2 and 2.2; [S] = CUT-R148.
+# Values: SOURCES.md sections 1, 1.1, 1.2 and 2.2; [S] = CUT-R148.
 kind: requirements
 standard: UN-R148
 functions: [stop]
 source: "UN R148 01 series: Table 7 p. 22; section 5.5.7; Figures A3-I p. 40, A3-III p. 41; Annex 2 Table A2-1 p. 35"
-reference: "regulations.md sections 1, 1.1, 1.2, 2.2"
+reference: "data/regulations/SOURCES.md sections 1, 1.1, 1.2, 2.2"
 status: S
-convention: vertical_polar   # [U] for R148 signal lamps (regulations.md 5.1)
+convention: vertical_polar   # [U] for R148 signal lamps (SOURCES.md 5.1)
 figures: un-r148_figures.yaml
 colour_file: un-r48_colours.yaml
 point_rule: full

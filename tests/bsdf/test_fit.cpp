@@ -19,7 +19,7 @@ namespace lampyris {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
-const std::string kReal = std::string(LAMPYRIS_SHARED_DIR) + "/data/real/bsdf/";
+const std::string kReal = std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/bsdf/";
 
 // A synthetic goniometric table of f on θi × θs × φs, each value times (1 + 0.02 z), z ~ N(0, 1)
 // (Box–Muller on the counter RNG, fixed seed).

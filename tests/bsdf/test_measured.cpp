@@ -18,7 +18,7 @@
 namespace lampyris {
 namespace {
 
-const std::string kReal = std::string(LAMPYRIS_SHARED_DIR) + "/data/real/bsdf/";
+const std::string kReal = std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/bsdf/";
 
 std::string tempFile(const std::string& name, const std::string& content) {
   const auto dir = std::filesystem::temp_directory_path() / "lampyris_bsdf_tests";

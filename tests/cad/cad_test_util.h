@@ -10,7 +10,7 @@
 namespace lampyris::cad::testing {
 
 inline std::string sampleLampPath() { return std::string(LAMPYRIS_SOURCE_DIR) + "/data/lamps/rear-lamp/lamp.step"; }
-inline std::string realStepDir() { return std::string(LAMPYRIS_SHARED_DIR) + "/data/real/step"; }
+inline std::string realStepDir() { return std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/step"; }
 
 // A fresh directory under the build tree for one test.
 inline std::string scratchDir(const std::string& name) {

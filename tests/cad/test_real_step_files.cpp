@@ -1,8 +1,8 @@
-// Acceptance 4: every file in shared/data/real/step imports or fails with a clear error; none
+// Acceptance 4: every file in tests/data/real/step imports or fails with a clear error; none
 // crashes or hangs. Each import runs in a child process (cad_import_probe) with a time limit,
 // at a coarse tessellation (0.5 mm, 20 deg) to keep the suite fast; the fine setting is tested
 // on the sample lamp. The table says what each file must give, from what the file is
-// (shared/data/real/SOURCES.md) rather than from what the importer happened to print.
+// (tests/data/real/SOURCES.md) rather than from what the importer happened to print.
 #include <filesystem>
 #include <set>
 

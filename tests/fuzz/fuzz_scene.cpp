@@ -1,4 +1,4 @@
-// Scene files (DESIGN.md section 3, YAML): loadScene either refuses the text or returns a
+// Scene files (docs/scene-file.md, YAML): loadScene either refuses the text or returns a
 // scene whose parts, materials and sources are consistent. The input is written beside a few
 // small files (scene_assets/: an IES and a EULUMDAT file, a spectrum, an OBJ and an STL mesh)
 // so that inputs naming them reach the file-reading paths of the loader.

@@ -8,7 +8,7 @@ namespace lampyris {
 
 namespace {
 
-const std::string kSample = std::string(LAMPYRIS_SHARED_DIR) + "/data/real/photometry/sample_11.ldt";
+const std::string kSample = std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/photometry/sample_11.ldt";
 
 std::vector<std::string> sampleLines() {
   const std::string text = readWholeFile(kSample).value();

@@ -36,8 +36,8 @@ TEST(Goniometer, HandWorkedDirections) {
   }
 }
 
-// DESIGN.md: the conventions agree on the H = 0 and V = 0 lines and differ by about 0.6° at
-// H = 20°, V = 10°.
+// docs/scene-file.md (detectors): the conventions agree on the H = 0 and V = 0 lines and
+// differ by about 0.6° at H = 20°, V = 10°.
 TEST(Goniometer, ConventionsAgreeOnAxesAndDifferOffThem) {
   const auto vp = rearLamp(AngleConvention::VerticalPolar);
   const auto hp = rearLamp(AngleConvention::HorizontalPolar);

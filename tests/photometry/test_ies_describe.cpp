@@ -10,7 +10,7 @@
 namespace lampyris {
 
 namespace {
-const std::string kFolder = std::string(LAMPYRIS_SHARED_DIR) + "/data/real/photometry/";
+const std::string kFolder = std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/photometry/";
 
 // The number after `"key": ` in a JSON text (enough for this flat test).
 double jsonNumber(const std::string& json, const std::string& key) {

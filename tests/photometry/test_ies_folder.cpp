@@ -1,4 +1,4 @@
-// Every file in shared/data/real/photometry/ is read (or refused with its reason), with the
+// Every file in tests/data/real/photometry/ is read (or refused with its reason), with the
 // counts, version and quirks seen by reading the files by eye; and the flux each file states
 // equals the integral of its candela table within the file's own rounding, or is a listed
 // exception with its reason.
@@ -17,7 +17,7 @@ namespace lampyris {
 
 namespace {
 
-const std::string kFolder = std::string(LAMPYRIS_SHARED_DIR) + "/data/real/photometry/";
+const std::string kFolder = std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/photometry/";
 
 struct Expect {
   std::string format;

@@ -16,7 +16,7 @@ namespace lampyris {
 
 namespace {
 
-const std::string kFolder = std::string(LAMPYRIS_SHARED_DIR) + "/data/real/photometry/";
+const std::string kFolder = std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/photometry/";
 
 IntensityGrid makeGrid(AngleConvention c) {
   IntensityGrid g;

@@ -18,7 +18,7 @@ namespace lampyris {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kDir = std::string(LAMPYRIS_SHARED_DIR) + "/data/real/rayfiles/";
+const std::string kDir = std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/rayfiles/";
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -1,4 +1,4 @@
-// Ray files: every real file in shared/data/real/rayfiles is read or refused for a listed
+// Ray files: every real file in tests/data/real/rayfiles is read or refused for a listed
 // reason; the small ones decode to the values in the ansys/optical-automation oracle; files
 // holding the same rays in different formats agree ray by ray; the real OSRAM LED's header is
 // consistent with its rays and its spectrum.
@@ -17,7 +17,7 @@
 namespace lampyris {
 namespace {
 
-const std::string kDir = std::string(LAMPYRIS_SHARED_DIR) + "/data/real/rayfiles/";
+const std::string kDir = std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/rayfiles/";
 const std::string kOsram = kDir + "rayfile_LERTDUW_S2WP_green_100k_20161013_IES_TM25.TM25RAY";
 
 RaySet mustRead(const std::string& path) {
@@ -207,7 +207,7 @@ TEST(RayFiles, RelativeRayWeightsAreReported) {
 TEST(RayFiles, RayFilesAreToldFromSpectra) {
   for (const auto& [name, e] : expectations())
     EXPECT_EQ(looksLikeRayFile(kDir + name), name.find(".json") == std::string::npos) << name;
-  const std::string spectra = std::string(LAMPYRIS_SHARED_DIR) + "/data/real/spectra/";
+  const std::string spectra = std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/spectra/";
   for (const auto& entry : std::filesystem::directory_iterator(spectra))
     EXPECT_FALSE(looksLikeRayFile(entry.path().string())) << entry.path();
 }

@@ -1,4 +1,4 @@
-// Spectrum files: the real files in shared/data/real/spectra read in their layouts; the CIE
+// Spectrum files: the real files in tests/data/real/spectra read in their layouts; the CIE
 // LED illuminants' chromaticities computed with lampyris/core/cie.h match CIE 015:2018; the
 // CIE tables read back their published checksums; malformed files are refused with a line.
 #include <gtest/gtest.h>
@@ -16,7 +16,7 @@
 namespace lampyris {
 namespace {
 
-const std::string kDir = std::string(LAMPYRIS_SHARED_DIR) + "/data/real/spectra/";
+const std::string kDir = std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/spectra/";
 
 SpectrumTable mustRead(const std::string& path) {
   auto t = readSpectrumTable(path);

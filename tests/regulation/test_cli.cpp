@@ -102,8 +102,7 @@ TEST(CheckCommand, IesAndResultsGiveTheSameVerdicts) {
 // table sampled here by hand at the regulation's directions, (cos V sin H, sin V, cos V cos H),
 // then checked as a simulation result: same verdicts.
 TEST(CheckCommand, RealIesFileAgreesWithItsOwnSampling) {
-  const std::string path = std::string(LAMPYRIS_SHARED_DIR) + "/data/real/photometry/ASA_15M_R2.ies";
-  if (!fs::exists(path)) GTEST_SKIP() << path << " is missing";
+  const std::string path = std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/photometry/ASA_15M_R2.ies";
   auto table = readIes(path);
   ASSERT_TRUE(table.ok()) << table.error().toString();
   const auto reg = loadRegulation({"UN-R148", "rear_position", "R1", "red"}, testing::dataDir()).value();

@@ -1,4 +1,5 @@
-// report.json carries every field of the contract (DESIGN.md section 6) and parses as JSON;
+// report.json carries every field of the contract (docs/scene-file.md, output files) and
+// parses as JSON;
 // report.html is self-contained and shows the verdict, every test point, the plots and the
 // context; both are written whole.
 #include <gtest/gtest.h>

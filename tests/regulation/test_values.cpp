@@ -1,6 +1,7 @@
-// The loaded limits against the published figures, typed from shared/reference/regulations.md
-// (an independent reading of the same tables): percentages and the Supplement 6 rounding, the
-// FMVSS 60 % floor, maxima by band, variants (low mounting, D lamps, left-hand lamps).
+// The loaded limits against the published figures, typed in again from the regulation tables
+// cited in data/regulations/SOURCES.md (an independent reading of the same tables): percentages
+// and the Supplement 6 rounding, the FMVSS 60 % floor, maxima by band, variants (low mounting,
+// D lamps, left-hand lamps).
 #include <gtest/gtest.h>
 
 #include <cmath>

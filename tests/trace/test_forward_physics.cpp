@@ -310,7 +310,7 @@ namespace lampyris {
 // 5. An IES distribution used as a source, traced with no geometry, comes back in the far
 // field within noise: every bin against the table's own intensity averaged over the bin.
 TEST(ForwardPhysics, IesSourceComesBackInTheFarField) {
-  const std::string ies = std::string(LAMPYRIS_SHARED_DIR) + "/data/real/photometry/comet.ies";
+  const std::string ies = std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/photometry/comet.ies";
   const std::string yaml = "version: 1\n"
       "sources:\n  - {name: lum, position: [0, 0, 0], axis: [0, 0, 1], up: [0, 1, 0], emitter_mm: [0, 0],\n"
       "     distribution: {ies: " + ies + "}, spectrum: {blackbody_k: 3000}}\n"

@@ -44,7 +44,7 @@ TEST(MeasuredMaterial, LambertianTableTracesLikeLambert) {
 }
 
 TEST(RayFileSource, RealTm25LedFarFieldEqualsItsRays) {
-  const std::string file = std::string(LAMPYRIS_SHARED_DIR) + "/data/real/rayfiles/rayfile_LERTDUW_S2WP_green_100k_20161013_IES_TM25.TM25RAY";
+  const std::string file = std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/rayfiles/rayfile_LERTDUW_S2WP_green_100k_20161013_IES_TM25.TM25RAY";
   auto rays = readRayFile(file);
   ASSERT_TRUE(rays.ok()) << rays.error().toString();
   const std::string yaml = "version: 1\n"

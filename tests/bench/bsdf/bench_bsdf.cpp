@@ -16,7 +16,7 @@
 namespace lampyris {
 namespace {
 
-const std::string kReal = std::string(LAMPYRIS_SHARED_DIR) + "/data/real/bsdf/";
+const std::string kReal = std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/bsdf/";
 
 std::unique_ptr<Bsdf> measured(const std::string& name) {
   auto b = loadMeasuredBsdf(kReal + name);

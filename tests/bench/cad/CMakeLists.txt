@@ -4,5 +4,5 @@ if(TARGET lampyris_cad)
   add_executable(bench_cad_import bench_cad_import.cpp)
   target_link_libraries(bench_cad_import PRIVATE lampyris::cad lampyris::warnings)
   target_compile_definitions(bench_cad_import PRIVATE
-    LAMPYRIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LAMPYRIS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+    LAMPYRIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LAMPYRIS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 endif()

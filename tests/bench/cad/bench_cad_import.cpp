@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> files(argv + 1, argv + argc);
   if (files.empty()) {
     files = {std::string(LAMPYRIS_SOURCE_DIR) + "/data/lamps/rear-lamp/lamp.step",
-             std::string(LAMPYRIS_SHARED_DIR) + "/data/real/step/as1-oc-214.stp"};
+             std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/step/as1-oc-214.stp"};
   }
   const std::string cacheRoot = (std::filesystem::temp_directory_path() / "lampyris-bench-cad").string();
   constexpr int kRuns = 3;

@@ -4,7 +4,7 @@
 // sharing an `either` name, satisfied when any of them is (R48 white has a reflex corner, W5,
 // where W45 and W56 meet: the literal intersection of its six lines would cut off W1 and W6).
 // The spectral-locus and purple-line edges are not tested: no real light lies outside them
-// (reference/regulations.md section 4.1).
+// (data/regulations/SOURCES.md section 4.1).
 #include <string>
 #include <vector>
 
