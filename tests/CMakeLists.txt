@@ -17,7 +17,7 @@ endif()
 add_test(NAME RepositoryNamesNoPathOutsideIt
   COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/self_contained.cmake)
 set(outside_fixture ${CMAKE_CURRENT_BINARY_DIR}/self-contained-fixture)
-file(WRITE ${outside_fixture}/tests/CMakeLists.txt "# fixture\nset(data \"\${PROJECT_SOURCE_DIR}/..\/shared/data\")\n")
+file(WRITE ${outside_fixture}/tests/CMakeLists.txt "# fixture\nset(lamp \"\${PROJECT_SOURCE_DIR}/..\/shared/lamp.step\")\n")
 add_test(NAME RepositoryCheckFindsAnOutsidePath
   COMMAND ${CMAKE_COMMAND} -DROOT=${outside_fixture} -P ${CMAKE_CURRENT_SOURCE_DIR}/self_contained.cmake)
 set_tests_properties(RepositoryCheckFindsAnOutsidePath PROPERTIES

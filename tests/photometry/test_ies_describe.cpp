@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "lampyris/core/text.h"
 #include "lampyris/photometry/describe.h"
 #include "lampyris/photometry/ies.h"
 
@@ -48,8 +49,16 @@ TEST(IesDescribe, JsonCarriesTheTableFigures) {
   }
 }
 
+// The refusal goes by the extension, so the test first reads each file and checks it is what it
+// claims to refuse, a UGR table of 19 rows × 10 values: without the file it fails, naming it.
 TEST(IesDescribe, RefusesWhatIsNotAPhotometricFile) {
   for (const char* name : {"ugr_table_01_Dialux.csv", "ugr_table_01_Relux.csv", "ugr_table_11_Relux.csv", "ugr_table_11_cie190.csv"}) {
+    auto text = readWholeFile(kFolder + name);
+    ASSERT_TRUE(text.ok()) << text.error().toString();
+    size_t rows = 0;
+    for (auto line : splitLines(*text))
+      if (!trim(line).empty()) { ++rows; EXPECT_EQ(splitAny(line, ",", false).size(), 10u) << name << ": " << line; }
+    EXPECT_EQ(rows, 19u) << name;
     auto d = describePhotometricFile(kFolder + name, false);
     ASSERT_FALSE(d.ok()) << name;
     EXPECT_NE(d.error().message.find("found extension '.csv', expected .ies or .ldt"), std::string::npos) << d.error().toString();

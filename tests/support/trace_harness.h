@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 
 #include "lampyris/scene/scene.h"
@@ -36,11 +37,13 @@ struct TraceRun {
 inline TraceRun traceScene(const std::filesystem::path& dir, const std::string& yaml, long photons, long passes,
                            uint64_t seed = 1) {
   const std::string path = writeText(dir / "scene.yaml", yaml);
+  // A scene that does not load (a missing input file) ends the test with its message: tracing
+  // on would dereference the error.
   auto scene = loadScene(path);
-  if (!scene) ADD_FAILURE() << scene.error().toString();
+  if (!scene) throw std::runtime_error(scene.error().toString());
   TraceRun r{std::move(*scene), {}, {}};
   auto embree = EmbreeScene::build(r.scene);
-  if (!embree) ADD_FAILURE() << embree.error().toString();
+  if (!embree) throw std::runtime_error(embree.error().toString());
   FarFieldAccumulator acc(*r.scene.intensity);
   ForwardTracer tracer(r.scene, **embree, acc);
   ProgressiveOptions o;
