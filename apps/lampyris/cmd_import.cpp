@@ -1,11 +1,12 @@
-// `lampyris import FILE.step [--json] [--chordal MM] [--angular DEG] [--no-cache]`: the part
-// table of a STEP file (DESIGN.md section 6).
+// `lampyris import FILE.step [--json] [--chordal MM] [--angular DEG] [--no-cache] [--scene SCENE]`:
+// the part table of a STEP file (docs/cli.md); with --scene, what the scene's assign rules make
+// of it: the material of each part's triangles and which rule matched how many faces.
 #include <cstdio>
+#include <filesystem>
+#include <map>
 
 #include "command.h"
 #include "lampyris/cad/import.h"
-#include <map>
-
 #include "lampyris/core/json_writer.h"
 #include "lampyris/core/text.h"
 #include "lampyris/scene/scene.h"
@@ -21,32 +22,63 @@ Result<double> numberOption(const Args& args, const std::string& flag, double fa
   return *v;
 }
 
-// With --scene: the material each part's faces get from the scene's assign rules, and how many
-// triangles each (the scene's own tessellation settings apply).
-Result<std::map<std::string, std::map<std::string, size_t>>> materialsFromScene(const std::string& scenePath) {
+// What the scene makes of the STEP file (its own tessellation settings apply): the material of
+// each part's triangles (part → material → triangles), and the assign rules that matched.
+struct SceneAssignment {
+  std::map<std::string, std::map<std::string, size_t>> materials;
+  std::vector<AssignRuleUse> rules;  // of the scene's `step:` items that read the file
+};
+
+bool sameFile(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  return std::filesystem::equivalent(a, b, ec);
+}
+
+Result<SceneAssignment> assignmentFromScene(const std::string& scenePath, const std::string& stepPath) {
   auto scene = loadScene(scenePath);
   if (!scene) return scene.error();
-  std::map<std::string, std::map<std::string, size_t>> out;
+  SceneAssignment out;
   for (const Part& p : scene->parts)
-    for (uint32_t m : p.triangleMaterial) ++out[p.name][scene->materials[m]->name];
+    for (uint32_t m : p.triangleMaterial) ++out.materials[p.name][scene->materials[m]->name];
+  bool readsFile = false;
+  for (const AssignRuleUse& u : scene->assignRuleUses) {
+    if (!sameFile(u.stepFile, stepPath)) continue;
+    readsFile = true;
+    out.rules.push_back(u);
+  }
+  if (!readsFile)
+    return Error{scenePath, 0, 0, "found no 'step:' item reading " + stepPath + " (or none of its faces), expected the scene whose assign rules apply to it"};
   return out;
 }
 
-std::string materialsText(const std::map<std::string, std::map<std::string, size_t>>& m, bool json) {
-  if (json) {
-    JsonWriter j;
-    j.beginObject();
-    for (const auto& [part, mats] : m) {
-      j.key(part).beginObject();
-      for (const auto& [name, n] : mats) j.field(name, long(n));
-      j.endObject();
-    }
+std::string assignmentJson(const SceneAssignment& a) {
+  JsonWriter j;
+  j.beginObject().key("materials").beginObject();
+  for (const auto& [part, mats] : a.materials) {
+    j.key(part).beginObject();
+    for (const auto& [name, n] : mats) j.field(name, long(n));
     j.endObject();
-    return j.str();
   }
+  j.endObject().key("rules").beginObject();  // part → the rules that matched its faces, in rule order
+  for (size_t i = 0; i < a.rules.size(); ++i) {
+    if (i == 0 || a.rules[i].part != a.rules[i - 1].part) j.key(a.rules[i].part).beginArray();
+    const AssignRuleUse& u = a.rules[i];
+    j.beginObject().field("line", long(u.ruleLine)).field("rule", u.rule).field("material", u.material);
+    j.field("faces", long(u.faces)).field("triangles", long(u.triangles)).endObject();
+    if (i + 1 == a.rules.size() || a.rules[i + 1].part != u.part) j.endArray();
+  }
+  j.endObject().endObject();
+  return j.str();
+}
+
+std::string assignmentText(const SceneAssignment& a) {
   std::string t = "\nmaterials from the scene (part: material, triangles):\n";
-  for (const auto& [part, mats] : m)
+  for (const auto& [part, mats] : a.materials)
     for (const auto& [name, n] : mats) t += "  " + part + ": " + name + ", " + std::to_string(n) + "\n";
+  t += "\nassign rules that matched (part: rule at its line -> material, faces, triangles):\n";
+  for (const AssignRuleUse& u : a.rules)
+    t += "  " + u.part + ": " + u.rule + " (line " + std::to_string(u.ruleLine) + ") -> " + u.material + ", " +
+         std::to_string(u.faces) + (u.faces == 1 ? " face, " : " faces, ") + std::to_string(u.triangles) + " triangles\n";
   return t;
 }
 
@@ -61,15 +93,16 @@ int runImport(const std::vector<std::string>& argv) {
   if (!angular) return fail(angular.error());
   options.tessellation = {*chordal, *angular};
   options.useCache = !args->has("--no-cache");
-  auto model = cad::importStep(args->positional()[0], options);
+  const std::string step = args->positional()[0];
+  auto model = cad::importStep(step, options);
   if (!model) return fail(model.error());
   const bool json = args->has("--json");
   std::string out = json ? cad::formatPartJson(*model) : cad::formatPartTable(*model);
   if (args->has("--scene")) {
-    auto mats = materialsFromScene(args->get("--scene"));
-    if (!mats) return fail(mats.error());
-    // JSON with --scene: {"parts": [the contract's list], "materials": {part: {material: triangles}}}.
-    out = json ? "{\"parts\":" + out + ",\"materials\":" + materialsText(*mats, true) + "}\n" : out + materialsText(*mats, false);
+    auto assignment = assignmentFromScene(args->get("--scene"), step);
+    if (!assignment) return fail(assignment.error());
+    // JSON with --scene: {"parts": [the contract's list], "materials": {...}, "rules": {...}}.
+    out = json ? "{\"parts\":" + out + "," + assignmentJson(*assignment).substr(1) + "\n" : out + assignmentText(*assignment);
   }
   std::fwrite(out.data(), 1, out.size(), stdout);
   return kExitOk;

@@ -31,6 +31,31 @@ std::string num(double v) {
 
 std::string jsonPoint(const Vec3d& p) { return "[" + num(p.x) + "," + num(p.y) + "," + num(p.z) + "]"; }
 
+std::string jsonOptional(const std::optional<std::string>& s) { return s ? jsonString(*s) : "null"; }
+
+// [{"color": "#C8C8C8", "faces": 12, "triangles": 3400}, ...]; `key` is "color" or "layer".
+std::string jsonFaceCounts(const std::vector<FaceAttributeCount>& counts, const char* key) {
+  std::string out = "[";
+  for (size_t i = 0; i < counts.size(); ++i)
+    out += std::string(i ? "," : "") + "{\"" + key + "\":" + jsonOptional(counts[i].value) +
+           ",\"faces\":" + std::to_string(counts[i].faces) + ",\"triangles\":" + std::to_string(counts[i].triangles) + "}";
+  return out + "]";
+}
+
+// "#C8C8C8 (12 faces, 3400 triangles), none (1 face, 20 triangles)".
+std::string textFaceCounts(const std::vector<FaceAttributeCount>& counts) {
+  std::string out;
+  for (const FaceAttributeCount& c : counts)
+    out += (out.empty() ? "" : ", ") + c.value.value_or("none") + " (" + std::to_string(c.faces) +
+           (c.faces == 1 ? " face, " : " faces, ") + std::to_string(c.triangles) + " triangles)";
+  return out;
+}
+
+// The colour / layer column: the part's (or its faces' single one), "several", or "-".
+std::string column(const std::optional<std::string>& reported, const std::vector<FaceAttributeCount>& counts) {
+  return reported ? *reported : counts.size() > 1 ? "several" : "-";
+}
+
 size_t triangleTotal(const Model& m) {
   size_t n = 0;
   for (const Part& p : m.parts) n += p.triangles.size();
@@ -52,10 +77,11 @@ std::string formatPartJson(const Model& model) {
     const Bounds3d b = p.bounds();
     out += i ? ",\n " : "\n ";
     out += "{\"name\":" + jsonString(p.name) + ",\"path\":" + jsonString(p.path) +
-           ",\"color\":" + (p.color ? jsonString(toHex(*p.color)) : "null") +
-           ",\"layer\":" + (p.layer ? jsonString(*p.layer) : "null") +
+           ",\"color\":" + jsonOptional(reportedColor(p)) + ",\"layer\":" + jsonOptional(reportedLayer(p)) +
            ",\"triangles\":" + std::to_string(p.triangles.size()) + ",\"closed\":" + (p.closed() ? "true" : "false") +
-           ",\"bbox_mm\":[" + jsonPoint(b.lo) + "," + jsonPoint(b.hi) + "]}";
+           ",\"bbox_mm\":[" + jsonPoint(b.lo) + "," + jsonPoint(b.hi) + "]" +
+           ",\"face_colors\":" + jsonFaceCounts(faceColors(p), "color") +
+           ",\"face_layers\":" + jsonFaceCounts(faceLayers(p), "layer") + "}";
   }
   return out + "\n]\n";
 }
@@ -68,10 +94,13 @@ std::string formatPartTable(const Model& model) {
   out << line;
   for (const Part& p : model.parts) {
     const Bounds3d b = p.bounds();
+    const auto colors = faceColors(p), layers = faceLayers(p);
     std::snprintf(line, sizeof line, "%-28s %-8s %-14s %10zu %-6s [%.2f %.2f %.2f] [%.2f %.2f %.2f]\n", p.name.c_str(),
-                  p.color ? toHex(*p.color).c_str() : "-", p.layer ? p.layer->c_str() : "-", p.triangles.size(),
+                  column(reportedColor(p), colors).c_str(), column(reportedLayer(p), layers).c_str(), p.triangles.size(),
                   p.closed() ? "yes" : "no", b.lo.x, b.lo.y, b.lo.z, b.hi.x, b.hi.y, b.hi.z);
     out << line;
+    if (colors.size() > 1) out << "    face colours: " << textFaceCounts(colors) << "\n";
+    if (layers.size() > 1) out << "    face layers: " << textFaceCounts(layers) << "\n";
     if (!p.closed() && p.isSolid) out << "    (solid, but " << p.checks.toString() << ")\n";
   }
   out << model.parts.size() << " parts, " << triangleTotal(model) << " triangles, source unit "

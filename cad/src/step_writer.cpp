@@ -49,6 +49,7 @@ Status writeUnguarded(const std::string& path, const std::string& rootName, cons
       if (sub.IsNull()) return makeError(path, 0, "face of part '" + part.name + "' is not a sub-shape of it");
       if (!f.name.empty()) TDataStd_Name::Set(sub, f.name.c_str());
       if (f.color) colors->SetColor(sub, toOcct(*f.color), XCAFDoc_ColorSurf);
+      if (f.layer) layers->SetLayer(sub, f.layer->c_str());
     }
     const TDF_Label component = shapes->AddComponent(root, label, TopLoc_Location(part.placement));
     TDataStd_Name::Set(component, part.name.c_str());

@@ -5,7 +5,7 @@ target_link_libraries(cad_import_probe PRIVATE lampyris::cad lampyris::warnings)
 
 file(GLOB CAD_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 list(APPEND CAD_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/child_process.cpp)
-lampyris_test(test_cad SOURCES ${CAD_TESTS} LIBS lampyris::cad Eigen3::Eigen)
+lampyris_test(test_cad SOURCES ${CAD_TESTS} LIBS lampyris::cad Eigen3::Eigen yaml-cpp)
 target_compile_definitions(test_cad PRIVATE
   CAD_IMPORT_PROBE="$<TARGET_FILE:cad_import_probe>"
   LAMPYRIS_CLI="$<TARGET_FILE:lampyris>")

@@ -4,6 +4,8 @@
 // else its part's) or `layer`; `{default: MATERIAL}` matches everything.
 #include <fnmatch.h>
 
+#include <algorithm>
+
 #include "lampyris/core/text.h"
 #include "loader_detail.h"
 
@@ -22,6 +24,17 @@ struct AssignRule {
   uint32_t material = 0;
   int line = 0;
 };
+
+// What the rule matches, as `import --scene` shows it: "name 'Lens*' and layer 'OPTICS'".
+std::string describe(const AssignRule& r) {
+  if (r.isDefault) return "default";
+  std::string s;
+  auto add = [&](const std::string& part) { s += (s.empty() ? "" : " and ") + part; };
+  if (r.name) add("name '" + *r.name + "'");
+  if (r.color) add("color " + *r.color);
+  if (r.layer) add("layer '" + *r.layer + "'");
+  return s;
+}
 
 bool globMatch(const std::string& pattern, const std::string& text) {
   return !text.empty() && fnmatch(pattern.c_str(), text.c_str(), 0) == 0;
@@ -72,6 +85,40 @@ Result<std::vector<AssignRule>> loadRules(LoadState& s, const YAML::Node& list) 
   return rules;
 }
 
+// The rule that gives each face of `part` its material: the first that matches it.
+Result<std::vector<size_t>> ruleOfEachFace(LoadState& s, const YAML::Node& assign, const std::vector<AssignRule>& rules,
+                                           const cad::Part& part, const std::string& partName) {
+  std::vector<size_t> faceRule;
+  for (const cad::Face& face : part.faces) {
+    const auto rule = std::find_if(rules.begin(), rules.end(), [&](const AssignRule& r) { return matches(r, part, face); });
+    if (rule == rules.end())
+      return s.ctx.error(assign, "face '" + (face.name.empty() ? std::string("(unnamed)") : face.name) + "' of part '" + partName +
+                                     "' (colour " + (face.color ? cad::toHex(*face.color) : "none") + ", layer " + face.layer.value_or("none") +
+                                     ") matches no assign rule, expected a rule for it or {default: MATERIAL}");
+    faceRule.push_back(size_t(rule - rules.begin()));
+  }
+  return faceRule;
+}
+
+// Which rule gave how many faces (and triangles) of `part` their material, for `import --scene`.
+void recordRuleUses(LoadState& s, const std::vector<AssignRule>& rules, const cad::Part& part,
+                    const std::vector<size_t>& faceRule, const std::string& partName, const std::string& stepFile) {
+  std::vector<AssignRuleUse> uses(rules.size());
+  for (size_t f = 0; f < part.faces.size(); ++f) {
+    ++uses[faceRule[f]].faces;
+    uses[faceRule[f]].triangles += part.faces[f].triangleCount;
+  }
+  for (size_t r = 0; r < rules.size(); ++r) {
+    if (uses[r].faces == 0) continue;
+    uses[r].stepFile = stepFile;
+    uses[r].part = partName;
+    uses[r].ruleLine = rules[r].line;
+    uses[r].rule = describe(rules[r]);
+    uses[r].material = s.scene.materials[rules[r].material]->name;
+    s.scene.assignRuleUses.push_back(std::move(uses[r]));
+  }
+}
+
 }  // namespace
 
 Status loadStepItem(LoadState& s, YamlMap& m, const std::optional<Transform>& worldFromPart) {
@@ -106,26 +153,20 @@ Status loadStepItem(LoadState& s, YamlMap& m, const std::optional<Transform>& wo
   for (cad::Part& cp : model->parts) {
     Part p;
     p.name = cp.path.empty() ? cp.name : cp.path;
-    std::vector<uint32_t> faceMaterial;
+    auto faceRule = ruleOfEachFace(s, m.node("assign"), *rules, cp, p.name);
+    if (!faceRule) return faceRule.error();
+    auto materialOfFace = [&](size_t f) { return (*rules)[(*faceRule)[f]].material; };
     bool dielectric = false;
-    for (const cad::Face& face : cp.faces) {
-      const AssignRule* rule = nullptr;
-      for (const auto& r : *rules) if (matches(r, cp, face)) { rule = &r; break; }
-      if (!rule)
-        return s.ctx.error(m.node("assign"), "face '" + (face.name.empty() ? std::string("(unnamed)") : face.name) + "' of part '" + p.name +
-                                                 "' (colour " + (face.color ? cad::toHex(*face.color) : "none") + ", layer " + face.layer.value_or("none") +
-                                                 ") matches no assign rule, expected a rule for it or {default: MATERIAL}");
-      dielectric = dielectric || s.scene.materials[rule->material]->isDielectric;
-      faceMaterial.push_back(rule->material);
-    }
+    for (size_t f = 0; f < cp.faces.size(); ++f) dielectric = dielectric || s.scene.materials[materialOfFace(f)]->isDielectric;
     if (dielectric) {  // repair keeps the faces' triangle ranges up to date
       Status closed = cad::requireClosed(cp);
       if (!closed) return closed.error().withContext("part '" + p.name + "' has a dielectric material");
     }
-    p.triangleMaterial.assign(cp.triangles.size(), faceMaterial.empty() ? 0 : faceMaterial[0]);
+    recordRuleUses(s, *rules, cp, *faceRule, p.name, *path);
+    p.triangleMaterial.assign(cp.triangles.size(), cp.faces.empty() ? 0 : materialOfFace(0));
     for (size_t f = 0; f < cp.faces.size(); ++f)
       for (uint32_t t = cp.faces[f].firstTriangle; t < cp.faces[f].firstTriangle + cp.faces[f].triangleCount; ++t)
-        p.triangleMaterial[t] = faceMaterial[f];
+        p.triangleMaterial[t] = materialOfFace(f);
     p.closed = cp.closed();
     p.positions = std::move(cp.positions);
     if (*cadNormals) p.normals = std::move(cp.normals);

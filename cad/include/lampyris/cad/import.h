@@ -41,7 +41,9 @@ Result<Model> importStep(const std::string& path, const ImportOptions& options);
 // dielectric.
 Status requireClosed(Part& part);
 
-// The part table (`lampyris import`) as readable text or JSON (DESIGN.md section 6).
+// The part table (`lampyris import`, docs/cli.md) as readable text or JSON: per part its name,
+// path, colour, layer, triangles, closed, bbox, and its faces' colours and layers with their
+// face and triangle counts (faceColors / faceLayers).
 std::string formatPartTable(const Model& model);
 std::string formatPartJson(const Model& model);
 

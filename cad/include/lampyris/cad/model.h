@@ -62,6 +62,22 @@ struct Part {
   [[nodiscard]] Bounds3d bounds() const;
 };
 
+// How many faces of a part, and how many of its triangles, carry one colour or one layer as
+// the scene's `assign` rules see them (each Face's colour / layer: its own, else its part's).
+struct FaceAttributeCount {
+  std::optional<std::string> value;  // "#RRGGBB" or the layer name; nullopt: none
+  size_t faces = 0, triangles = 0;
+};
+
+// One entry per distinct colour (layer) in the order the faces first show it.
+std::vector<FaceAttributeCount> faceColors(const Part& part);
+std::vector<FaceAttributeCount> faceLayers(const Part& part);
+
+// What `lampyris import` reports as the part's colour (layer): the part's own; else the one
+// every face carries (a CAD writer may put a single-face part's colour on the face); else none.
+std::optional<std::string> reportedColor(const Part& part);
+std::optional<std::string> reportedLayer(const Part& part);
+
 struct Model {
   std::vector<Part> parts;
   std::string sourceUnit;  // length unit(s) the file declares ("millimetre", "INCH,CENTI METRE", ...)

@@ -21,6 +21,7 @@ struct StepFaceStyle {
   TopoDS_Face face;  // a face of the part's shape, in the part's frame
   std::string name;
   std::optional<Rgb8> color;
+  std::optional<std::string> layer;
 };
 
 struct StepPartSpec {

@@ -111,6 +111,17 @@ struct TraceSettings {
   long maxVisibilityPoints = 10'000'000;   // per camera pass (memory bound)
 };
 
+// Which `assign` rule of a `step:` item gave how many faces of a CAD part their material (what
+// `lampyris import --scene` prints): one entry per part and rule that matched, in rule order.
+struct AssignRuleUse {
+  std::string stepFile;   // the item's STEP file, resolved from the scene's folder
+  std::string part;       // the part's name in the scene (its assembly path)
+  int ruleLine = 0;       // line of the rule in the scene file
+  std::string rule;       // what it matches: "name 'Lens*'", "color #C8C8C8", "default", ...
+  std::string material;
+  size_t faces = 0, triangles = 0;
+};
+
 struct Scene {
   std::string path;                // the scene file
   std::vector<std::unique_ptr<Material>> materials;
@@ -121,6 +132,7 @@ struct Scene {
   std::optional<RegulationRequest> regulation;
   TraceSettings trace;
   double fileUnitMm = 1.0;         // 1 for mm, 1000 for m: what the file's lengths were scaled by
+  std::vector<AssignRuleUse> assignRuleUses;  // of every `step:` item
 
   [[nodiscard]] Bounds3d bounds() const;
   [[nodiscard]] double totalFluxLm() const;
