@@ -58,9 +58,9 @@ TEST_P(SourceKind, RunsAndEvaluatesWithAnImage) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, SourceKind,
     ::testing::Values(Kind{"lambertian", "lambertian", "direct light from the same die"},
-                      Kind{"ies", "{ies: " LAMPYRIS_SHARED_DIR "/data/real/photometry/comet.ies}", "direct light from the same die"},
-                      Kind{"rayfile", "{rayfile: " LAMPYRIS_SHARED_DIR
-                                      "/data/real/rayfiles/rayfile_LERTDUW_S2WP_green_100k_20161013_IES_TM25.TM25RAY}",
+                      Kind{"ies", "{ies: " LAMPYRIS_TEST_DATA_DIR "/real/photometry/comet.ies}", "direct light from the same die"},
+                      Kind{"rayfile", "{rayfile: " LAMPYRIS_TEST_DATA_DIR
+                                      "/real/rayfiles/rayfile_LERTDUW_S2WP_green_100k_20161013_IES_TM25.TM25RAY}",
                            "direct light from their origins with their direction histogram"}),
     [](const ::testing::TestParamInfo<Kind>& kind) { return std::string(kind.param.name); });
 

@@ -140,7 +140,7 @@ TEST(Lights, DirectIlluminanceOfALambertianDieIsLambertsPolygonFormula) {
 
 TEST(Lights, ARayFilesDirectLightMatchesItsRaysBinnedStraight) {
   const std::string file =
-      std::string(LAMPYRIS_SHARED_DIR) + "/data/real/rayfiles/rayfile_LERTDUW_S2WP_green_100k_20161013_IES_TM25.TM25RAY";
+      std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/rayfiles/rayfile_LERTDUW_S2WP_green_100k_20161013_IES_TM25.TM25RAY";
   auto rays = readRayFile(file);
   ASSERT_TRUE(rays.ok()) << rays.error().toString();
   const auto dir = testing::testDir("ray-light");

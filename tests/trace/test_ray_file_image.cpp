@@ -32,7 +32,7 @@ double binAverageOverCentre(double h0, double v0, double step) {
 
 TEST(RayFileImage, ImageOfADiffuserLitByARayFileEqualsTheFarField) {
   const std::string file =
-      std::string(LAMPYRIS_SHARED_DIR) + "/data/real/rayfiles/rayfile_LERTDUW_S2WP_green_100k_20161013_IES_TM25.TM25RAY";
+      std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/rayfiles/rayfile_LERTDUW_S2WP_green_100k_20161013_IES_TM25.TM25RAY";
   const auto dir = testing::testDir("ray-file-image");
   const auto s = testing::loadInline(dir,
       "version: 1\n"
