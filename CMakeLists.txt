@@ -36,6 +36,7 @@ endif()
 include(LampyrisWarnings)
 
 add_subdirectory(libs/core)
+add_subdirectory(libs/yaml)
 add_subdirectory(libs/photometry)
 add_subdirectory(bsdf)
 if(LAMPYRIS_CAD)

@@ -6,32 +6,24 @@
 #include <cmath>
 #include <iomanip>
 #include <numbers>
-#include <set>
 #include <sstream>
 
 #include "lampyris/bsdf/fit.h"
 #include "lampyris/core/text.h"
+#include "lampyris/yaml/yaml_reader.h"
 
 namespace lampyris {
 
 namespace {
 
-const std::set<std::string>& parameterKeys(FitModel m) {
-  static const std::set<std::string> abg{"A", "B", "g"}, ggx{"alpha", "ior"}, labg{"reflectance", "A", "B", "g"},
-      lggx{"reflectance", "alpha", "ior"};
+YamlKeys parameterKeys(FitModel m) {
   switch (m) {
-    case FitModel::Abg: return abg;
-    case FitModel::Ggx: return ggx;
-    case FitModel::LambertAbg: return labg;
-    case FitModel::LambertGgx: return lggx;
+    case FitModel::Abg: return {"A", "B", "g"};
+    case FitModel::Ggx: return {"alpha", "ior"};
+    case FitModel::LambertAbg: return {"reflectance", "A", "B", "g"};
+    case FitModel::LambertGgx: return {"reflectance", "alpha", "ior"};
   }
-  return abg;
-}
-
-Error yamlError(const std::string& path, const YAML::Mark& mark, const std::string& message) {
-  Error e = makeError(path, mark.line + 1, message);
-  e.column = mark.column + 1;
-  return e;
+  return {};
 }
 
 }  // namespace
@@ -67,59 +59,77 @@ std::string fitToYaml(const FitResult& fit) {
   return std::string(out.c_str()) + "\n";
 }
 
+namespace {
+
+Status readParameters(YamlMap& root, FitResult& fit) {
+  YamlContext& ctx = root.context();
+  if (!root.has("parameters")) return ctx.error(root.self(), "found no 'parameters' mapping, expected the model's parameters");
+  const YamlKeys keys = parameterKeys(fit.model);
+  LAMPYRIS_ASSIGN_OR_RETURN(auto params, root.map("parameters", keys));
+  for (const auto& kv : params.self()) {
+    const std::string k = kv.first.Scalar();
+    if (std::find(keys.begin(), keys.end(), k) == keys.end()) continue;  // an unknown key, recorded
+    LAMPYRIS_ASSIGN_OR_RETURN(const double v, params.nonNegative(k));
+    fit.parameters.emplace_back(k, v);
+  }
+  for (std::string_view k : keys)
+    if (!params.has(k))
+      return ctx.error(params.self(), "found no parameter '" + std::string(k) + "', expected it for " + fitModelName(fit.model));
+  return {};
+}
+
+Status readIncidences(YamlMap& root, FitResult& fit) {
+  if (!root.has("incidences")) return {};
+  for (const auto& n : root.node("incidences")) {
+    LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, root.context(), "an incidence", {"theta_i_deg", "tis_measured", "tis_fitted"}));
+    FitIncidence i;
+    LAMPYRIS_ASSIGN_OR_RETURN(i.thetaIDeg, m.number("theta_i_deg"));
+    if (m.has("tis_measured") && m.node("tis_measured").IsNull()) i.tisMeasured = std::nan("");  // not measured
+    else { LAMPYRIS_ASSIGN_OR_RETURN(i.tisMeasured, m.number("tis_measured")); }
+    LAMPYRIS_ASSIGN_OR_RETURN(i.tisFitted, m.number("tis_fitted"));
+    m.finish();
+    fit.incidences.push_back(i);
+  }
+  return {};
+}
+
+Result<FitResult> readFit(YamlContext& ctx, const YAML::Node& node) {
+  LAMPYRIS_ASSIGN_OR_RETURN(auto root, YamlMap::from(node, ctx, "a .fit.yaml",
+                                                     {"model", "source", "wavelength_nm", "parameters", "rms_log", "rms_rel", "points",
+                                                      "starts", "incidences", "warnings"}));
+  FitResult fit;
+  if (!root.has("model")) return ctx.error(node, "found no 'model', expected one of lambert+abg, lambert+ggx, ggx, abg");
+  LAMPYRIS_ASSIGN_OR_RETURN(const std::string model, root.string("model"));
+  auto parsed = parseFitModel(model);
+  if (!parsed) return ctx.error(root.node("model"), parsed.error().message);
+  fit.model = *parsed;
+  LAMPYRIS_TRY(readParameters(root, fit));
+  LAMPYRIS_ASSIGN_OR_RETURN(fit.rmsLog, root.number("rms_log", fit.rmsLog));
+  LAMPYRIS_ASSIGN_OR_RETURN(fit.rmsRel, root.number("rms_rel", fit.rmsRel));
+  LAMPYRIS_ASSIGN_OR_RETURN(fit.wavelengthNm, root.number("wavelength_nm", fit.wavelengthNm));
+  LAMPYRIS_ASSIGN_OR_RETURN(fit.source, root.string("source", fit.source));
+  LAMPYRIS_ASSIGN_OR_RETURN(const long points, root.integer("points", fit.points));
+  LAMPYRIS_ASSIGN_OR_RETURN(const long starts, root.integer("starts", fit.starts));
+  fit.points = int(points);
+  fit.starts = int(starts);
+  if (root.has("warnings")) { LAMPYRIS_ASSIGN_OR_RETURN(fit.warnings, root.strings("warnings")); }
+  LAMPYRIS_TRY(readIncidences(root, fit));
+  root.finish();
+  return fit;
+}
+
+}  // namespace
+
 Result<FitResult> readFitYaml(const std::string& path) {
-  auto text = readWholeFile(path);
-  if (!text) return text.error();
-  YAML::Node root;
-  try {
-    root = YAML::Load(*text);
-  } catch (const YAML::ParserException& e) {
-    return yamlError(path, e.mark, "found invalid YAML (" + e.msg + "), expected a .fit.yaml written by lampyris fit");
-  }
-  if (!root.IsMap()) return makeError(path, 1, "found no mapping, expected the keys model, parameters, rms_log, rms_rel, incidences");
-  static const std::set<std::string> known{"model", "source", "wavelength_nm", "parameters", "rms_log", "rms_rel", "points", "starts", "incidences", "warnings"};
-  std::string unknown;
-  for (const auto& kv : root) {
-    const std::string k = kv.first.as<std::string>();
-    if (!known.count(k)) unknown += (unknown.empty() ? "" : ", ") + k + " (line " + std::to_string(kv.first.Mark().line + 1) + ")";
-  }
-  if (!unknown.empty()) return makeError(path, 0, "found unknown key(s) " + unknown + ", expected model, parameters, rms_log, rms_rel, incidences");
-  try {
-    FitResult fit;
-    if (!root["model"]) return makeError(path, 1, "found no 'model', expected one of lambert+abg, lambert+ggx, ggx, abg");
-    auto model = parseFitModel(root["model"].as<std::string>());
-    if (!model) return yamlError(path, root["model"].Mark(), model.error().message);
-    fit.model = *model;
-    const auto params = root["parameters"];
-    if (!params || !params.IsMap()) return makeError(path, 1, "found no 'parameters' mapping, expected the model's parameters");
-    const auto& keys = parameterKeys(fit.model);
-    for (const auto& kv : params) {
-      const std::string k = kv.first.as<std::string>();
-      if (!keys.count(k)) return yamlError(path, kv.first.Mark(), "found parameter '" + k + "', which " + fitModelName(fit.model) + " does not have");
-      const double v = kv.second.as<double>();
-      if (!std::isfinite(v) || v < 0) return yamlError(path, kv.second.Mark(), "found " + k + " = " + kv.second.as<std::string>() + ", expected a finite value ≥ 0");
-      fit.parameters.emplace_back(k, v);
-    }
-    for (const auto& k : keys)
-      if (!std::isfinite(fit.parameter(k))) return yamlError(path, params.Mark(), "found no parameter '" + k + "', expected it for " + fitModelName(fit.model));
-    if (root["rms_log"]) fit.rmsLog = root["rms_log"].as<double>();
-    if (root["rms_rel"]) fit.rmsRel = root["rms_rel"].as<double>();
-    if (root["wavelength_nm"]) fit.wavelengthNm = root["wavelength_nm"].as<double>();
-    if (root["source"]) fit.source = root["source"].as<std::string>();
-    if (root["incidences"])
-      for (const auto& i : root["incidences"])
-        fit.incidences.push_back({i["theta_i_deg"].as<double>(), i["tis_measured"].IsNull() ? std::nan("") : i["tis_measured"].as<double>(),
-                                  i["tis_fitted"].as<double>()});
-    return fit;
-  } catch (const YAML::Exception& e) {
-    return yamlError(path, e.mark, "found a value of the wrong type (" + e.msg + ")");
-  }
+  LAMPYRIS_ASSIGN_OR_RETURN(const YAML::Node root, parseYamlFile(path));
+  YamlContext ctx(path);
+  // Unknown keys first: a misspelt key is reported as itself, not as the error it leads to.
+  return ctx.check(readFit(ctx, root));
 }
 
 Result<std::unique_ptr<Bsdf>> loadFittedBsdf(const std::string& fitYamlPath) {
-  auto fit = readFitYaml(fitYamlPath);
-  if (!fit) return fit.error();
-  return makeFittedBsdf(*fit);
+  LAMPYRIS_ASSIGN_OR_RETURN(const FitResult fit, readFitYaml(fitYamlPath));
+  return makeFittedBsdf(fit);
 }
 
 std::string fitPlotSvg(const MeasuredTable& table, const FitResult& fit) {

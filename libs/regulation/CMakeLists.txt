@@ -3,7 +3,7 @@
 file(GLOB REGULATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(lampyris_regulation ${REGULATION_SOURCES})
 target_include_directories(lampyris_regulation PUBLIC include)
-target_link_libraries(lampyris_regulation PUBLIC lampyris::core lampyris::photometry PRIVATE yaml-cpp lampyris::warnings)
+target_link_libraries(lampyris_regulation PUBLIC lampyris::core lampyris::photometry PRIVATE lampyris::yaml lampyris::warnings)
 # The data files are found without being told: this source path, unless LAMPYRIS_DATA_DIR is set
 # at run time (then $LAMPYRIS_DATA_DIR/regulations). See defaultRegulationsDir().
 target_compile_definitions(lampyris_regulation PRIVATE

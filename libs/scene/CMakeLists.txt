@@ -1,7 +1,7 @@
 file(GLOB SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(lampyris_scene ${SCENE_SOURCES})
 target_include_directories(lampyris_scene PUBLIC include)
-target_link_libraries(lampyris_scene PUBLIC lampyris::core lampyris::photometry lampyris::bsdf yaml-cpp
+target_link_libraries(lampyris_scene PUBLIC lampyris::core lampyris::photometry lampyris::bsdf lampyris::yaml
                       PRIVATE lampyris::warnings)
 if(TARGET lampyris_cad)
   target_link_libraries(lampyris_scene PRIVATE lampyris_cad)

@@ -34,6 +34,11 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 
 const BadCase kCases[] = {
     {"unknown_key", [](std::string s) { return replace(s, "flux_lm: 10", "flux_lm: 10, colour: red"); }, "unknown key 'colour'", 3},
+    // A misspelt required key is reported as itself, with the key meant, not as a missing key.
+    {"misspelt_key", [](std::string s) { return replace(s, "flux_lm: 10", "flux_lumen: 10"); },
+     "scene.yaml:3:75: unknown key 'flux_lumen' (did you mean 'flux_lm'?)\n", 3},
+    {"min_above_max_passes", [](std::string s) { return replace(s, "min_passes: 2", "min_passes: 3"); },
+     "found min_passes = 3, expected at most 2 (= max_passes)", 7},
     {"wrong_type", [](std::string s) { return replace(s, "flux_lm: 10", "flux_lm: [10]"); }, "expected a number", 3},
     {"missing_file", [](std::string s) { return replace(s, "distribution: lambertian", "distribution: {ies: nowhere.ies}"); }, "file not found", 4},
     {"negative_flux", [](std::string s) { return replace(s, "flux_lm: 10", "flux_lm: -10"); }, "positive luminous flux", 3},

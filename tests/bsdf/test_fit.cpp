@@ -150,6 +150,24 @@ TEST(Fit, FittedMaterialRoundTripsAndPassesChecks) {
   const auto bad = loadFittedBsdf((dir / "bad.fit.yaml").string());
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().toString().find("found no parameter 'g'"), std::string::npos) << bad.error().toString();
+
+  // A misspelt key is reported as itself, at its line, with the key meant: before the missing
+  // parameter it leaves (the model's parameters are the valid keys of `parameters`).
+  struct Misspelt { const char* text; int line; const char* message; };
+  const Misspelt cases[] = {
+      {"model: abg\nparameters: {A: 0.1, B: 0.01, gg: 2}\nrms_log: 0.1\n", 2, "unknown key 'gg' (did you mean 'g'?)"},
+      {"model: abg\nparameters: {A: 0.1, B: 0.01, g: 2}\nrms_lg: 0.1\n", 3, "unknown key 'rms_lg' (did you mean 'rms_log'?)"},
+      {"modle: abg\nparameters: {A: 0.1, B: 0.01, g: 2}\n", 1, "unknown key 'modle' (did you mean 'model'?)"},
+      {"model: abg\nparameters: {A: 0.1, B: 0.01, g: 2}\nincidences:\n  - {theta_i_deg: 0, tis_fited: 0.5}\n", 4,
+       "unknown key 'tis_fited' (did you mean 'tis_fitted'?)"},
+  };
+  for (const auto& c : cases) {
+    std::ofstream(dir / "misspelt.fit.yaml") << c.text;
+    const auto r = readFitYaml((dir / "misspelt.fit.yaml").string());
+    ASSERT_FALSE(r.ok()) << c.text;
+    EXPECT_EQ(r.error().message, c.message) << r.error().toString();
+    EXPECT_EQ(r.error().line, c.line) << r.error().toString();
+  }
 }
 
 }  // namespace

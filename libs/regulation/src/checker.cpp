@@ -274,15 +274,12 @@ Result<Verdicts> check(const Regulation& reg, const IntensityGrid& g, const Chec
   v.regulation = reg;
   v.options = o;
   v.z = normalQuantile(0.5 + 0.5 * o.confidence);
-  auto points = checkPoints(reg, g, v.z);
-  if (!points) return points.error();
-  v.points = std::move(*points);
+  LAMPYRIS_ASSIGN_OR_RETURN(v.points, checkPoints(reg, g, v.z));
   v.groups = checkGroups(reg, v.points);
   applyGroupAlternative(reg, v.points, v.groups);
   if (reg.hasField) {
-    auto field = checkField(reg, g, v.z);
-    if (!field) return field.error();
-    v.rules.push_back(*field);
+    LAMPYRIS_ASSIGN_OR_RETURN(auto field, checkField(reg, g, v.z));
+    v.rules.push_back(field);
   }
   if (!reg.maxEverywhere.empty()) v.rules.push_back(checkMaxEverywhere(reg, g, v.z));
   v.color = checkColor(reg, g, o, v.z);

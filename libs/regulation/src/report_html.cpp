@@ -151,23 +151,21 @@ std::string contextSection(const Verdicts& v, const IntensityGrid& g, const Repo
 }  // namespace
 
 Result<std::string> reportHtml(const Verdicts& v, const IntensityGrid& g, const ReportContext& ctx) {
-  auto images = imagesSection(ctx);
-  if (!images) return images.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(auto images, imagesSection(ctx));
   std::string s = "<!DOCTYPE html>\n<html lang='en'>\n<head>\n<meta charset='utf-8'>\n<title>" + htmlEscape(ctx.title.empty() ? v.regulation.title() : ctx.title) +
                   " — " + toString(v.verdict) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
   s += summary(v, ctx);
   s += "<h2>Isocandela plot</h2>\n" + detail::isocandelaSvg(g, v) +
        "<p class='small'>log scale, 3 decades; white lines at 1-2-5 cd levels; circles: test points (green pass, red fail, orange undecided); crosses: "
        "the worst direction of each rule.</p>\n";
-  s += pointTable(v) + groupTable(v) + ruleTable(v) + colourSection(v) + *images + contextSection(v, g, ctx);
+  s += pointTable(v) + groupTable(v) + ruleTable(v) + colourSection(v) + images + contextSection(v, g, ctx);
   return s + "</body>\n</html>\n";
 }
 
 Status writeReports(const std::string& dir, const Verdicts& v, const IntensityGrid& g, const ReportContext& ctx) {
-  auto html = reportHtml(v, g, ctx);
-  if (!html) return html.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(auto html, reportHtml(v, g, ctx));
   LAMPYRIS_TRY(writeFileAtomically(dir + "/report.json", reportJson(v, ctx)));
-  return writeFileAtomically(dir + "/report.html", *html);
+  return writeFileAtomically(dir + "/report.html", html);
 }
 
 }  // namespace lampyris::regulation

@@ -13,18 +13,15 @@ Result<std::shared_ptr<const EmissionProfile>> loadTableDistribution(LoadState& 
   const bool ies = m.has("ies"), ldt = m.has("ldt");
   if (ies == ldt) return s.ctx.error(m.self(), "found a distribution mapping with " + std::string(ies ? "both 'ies' and 'ldt'" : "neither 'ies' nor 'ldt'") + ", expected exactly one");
   const std::string key = ies ? "ies" : "ldt";
-  auto file = m.string(key);
-  if (!file) return file.error();
-  auto path = existingFile(s, m.node(key), *file);
-  if (!path) return path.error();
-  auto table = ies ? readIes(*path) : readEulumdat(*path);
-  if (!table) return table.error();
-  auto shared = std::make_shared<PhotometricTable>(std::move(*table));
+  LAMPYRIS_ASSIGN_OR_RETURN(const std::string file, m.string(key));
+  LAMPYRIS_ASSIGN_OR_RETURN(const std::string path, existingFile(s, m.node(key), file));
+  LAMPYRIS_ASSIGN_OR_RETURN(PhotometricTable table, ies ? readIes(path) : readEulumdat(path));
+  auto shared = std::make_shared<PhotometricTable>(std::move(table));
   auto profile = std::make_shared<TabulatedProfile>(
       [shared](const Vec3d& d) { return shared->intensity(d); },
-      key + " " + std::filesystem::path(*file).filename().string() + " (type " + toString(shared->type) + ")",
+      key + " " + std::filesystem::path(file).filename().string() + " (type " + toString(shared->type) + ")",
       shared->integratedLumens());
-  if (!(profile->integral() > 0)) return s.ctx.error(m.node(key), "found an intensity table with no light in it: " + *path);
+  if (!(profile->integral() > 0)) return s.ctx.error(m.node(key), "found an intensity table with no light in it: " + path);
   return std::shared_ptr<const EmissionProfile>(profile);
 }
 

@@ -20,17 +20,13 @@ namespace {
 constexpr double kShapeRelChord = LAMPYRIS_SHAPE_REL_CHORD;
 
 Result<Transform> loadTransform(LoadState& s, const YAML::Node& n) {
-  auto m = YamlMap::from(n, s.ctx, "'transform'");
-  if (!m) return m.error();
-  auto t = m->vec3("translate", {0, 0, 0});
-  auto r = m->vec3("rotate_deg", {0, 0, 0});
-  auto k = m->number("scale", 1.0);
-  if (!t) return t.error();
-  if (!r) return r.error();
-  if (!k) return k.error();
-  if (!(*k > 0)) return s.ctx.error(m->node("scale"), "found scale " + std::to_string(*k) + ", expected a positive factor");
-  m->finish();
-  return Transform::translate(*t * s.unitMm) * Transform::rotateXYZDeg(*r) * Transform::scale(*k);
+  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "'transform'", {"translate", "rotate_deg", "scale"}));
+  LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d t, m.vec3("translate", {0, 0, 0}));
+  LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d r, m.vec3("rotate_deg", {0, 0, 0}));
+  LAMPYRIS_ASSIGN_OR_RETURN(const double k, m.number("scale", 1.0));
+  if (!(k > 0)) return s.ctx.error(m.node("scale"), "found scale " + std::to_string(k) + ", expected a positive factor");
+  m.finish();
+  return Transform::translate(t * s.unitMm) * Transform::rotateXYZDeg(r) * Transform::scale(k);
 }
 
 Result<uint32_t> materialOf(LoadState& s, YamlMap& m, const std::string& part) {
@@ -41,61 +37,68 @@ Result<uint32_t> materialOf(LoadState& s, YamlMap& m, const std::string& part) {
   return it->second;
 }
 
-Result<ShapeMesh> loadShape(LoadState& s, const YAML::Node& n, std::string& type) {
-  auto m = YamlMap::from(n, s.ctx, "'shape'");
-  if (!m) return m.error();
-  auto t = m->string("type");
-  if (!t) return t.error();
-  type = *t;
+// Every key of every shape type: finish() refuses the ones the type does not use.
+const YamlKeys kShapeKeys{"type", "center", "normal", "radius", "up", "size", "min", "max", "base", "axis", "vertex", "focal_mm", "aperture_radius"};
+
+// The keys of one shape type, tessellated in millimetres.
+Result<ShapeMesh> tessellate(LoadState& s, YamlMap& m, const std::string& type) {
   const double u = s.unitMm;
-  ShapeMesh mesh;
   auto positive = [&](const char* key) -> Result<double> {
-    auto v = m->positive(key);
-    if (!v) return v.error();
-    return *v * u;
+    LAMPYRIS_ASSIGN_OR_RETURN(const double v, m.positive(key));
+    return v * u;
   };
   auto direction = [&](const char* key) -> Result<Vec3d> {
-    auto v = m->vec3(key);
-    if (v && !(length(*v) > 0)) return s.ctx.error(m->node(key), std::string("found a zero vector for '") + key + "', expected a direction");
+    auto v = m.vec3(key);
+    if (v && !(length(*v) > 0)) return s.ctx.error(m.node(key), std::string("found a zero vector for '") + key + "', expected a direction");
     return v;
   };
   if (type == "disk") {
-    auto c = m->vec3("center"); if (!c) return c.error();
-    auto nrm = direction("normal"); if (!nrm) return nrm.error();
-    auto r = positive("radius"); if (!r) return r.error();
-    mesh = tessellateDisk(*c * u, *nrm, *r, kShapeRelChord);
-  } else if (type == "rectangle") {
-    auto c = m->vec3("center"); if (!c) return c.error();
-    auto nrm = direction("normal"); if (!nrm) return nrm.error();
-    auto up = direction("up"); if (!up) return up.error();
-    auto size = m->numbers("size", 2); if (!size) return size.error();
-    if (!((*size)[0] > 0 && (*size)[1] > 0)) return s.ctx.error(m->node("size"), "found a rectangle size that is not positive, expected [w, h] > 0");
-    if (length(cross(*nrm, *up)) < 1e-9 * length(*up)) return s.ctx.error(m->node("up"), "found 'up' parallel to 'normal', expected a direction across it");
-    mesh = tessellateRectangle(*c * u, *nrm, *up, (*size)[0] * u, (*size)[1] * u);
-  } else if (type == "box") {
-    auto lo = m->vec3("min"); if (!lo) return lo.error();
-    auto hi = m->vec3("max"); if (!hi) return hi.error();
-    if (!(hi->x > lo->x && hi->y > lo->y && hi->z > lo->z)) return s.ctx.error(m->node("max"), "found box max not above min on every axis, expected max > min");
-    mesh = tessellateBox(*lo * u, *hi * u);
-  } else if (type == "sphere") {
-    auto c = m->vec3("center"); if (!c) return c.error();
-    auto r = positive("radius"); if (!r) return r.error();
-    mesh = tessellateSphere(*c * u, *r, kShapeRelChord);
-  } else if (type == "cylinder") {
-    auto b = m->vec3("base"); if (!b) return b.error();
-    auto a = direction("axis"); if (!a) return a.error();
-    auto r = positive("radius"); if (!r) return r.error();
-    mesh = tessellateCylinder(*b * u, *a * u, *r, kShapeRelChord);
-  } else if (type == "paraboloid") {
-    auto v = m->vec3("vertex"); if (!v) return v.error();
-    auto a = direction("axis"); if (!a) return a.error();
-    auto f = m->positive("focal_mm"); if (!f) return f.error();
-    auto r = positive("aperture_radius"); if (!r) return r.error();
-    mesh = tessellateParaboloid(*v * u, *a, *f, *r, kShapeRelChord);
-  } else {
-    return s.ctx.error(m->node("type"), "found shape type '" + type + "', expected disk, rectangle, box, sphere, cylinder or paraboloid");
+    LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d c, m.vec3("center"));
+    LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d nrm, direction("normal"));
+    LAMPYRIS_ASSIGN_OR_RETURN(const double r, positive("radius"));
+    return tessellateDisk(c * u, nrm, r, kShapeRelChord);
   }
-  m->finish();
+  if (type == "rectangle") {
+    LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d c, m.vec3("center"));
+    LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d nrm, direction("normal"));
+    LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d up, direction("up"));
+    LAMPYRIS_ASSIGN_OR_RETURN(const auto size, m.numbers("size", 2));
+    if (!(size[0] > 0 && size[1] > 0)) return s.ctx.error(m.node("size"), "found a rectangle size that is not positive, expected [w, h] > 0");
+    if (length(cross(nrm, up)) < 1e-9 * length(up)) return s.ctx.error(m.node("up"), "found 'up' parallel to 'normal', expected a direction across it");
+    return tessellateRectangle(c * u, nrm, up, size[0] * u, size[1] * u);
+  }
+  if (type == "box") {
+    LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d lo, m.vec3("min"));
+    LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d hi, m.vec3("max"));
+    if (!(hi.x > lo.x && hi.y > lo.y && hi.z > lo.z)) return s.ctx.error(m.node("max"), "found box max not above min on every axis, expected max > min");
+    return tessellateBox(lo * u, hi * u);
+  }
+  if (type == "sphere") {
+    LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d c, m.vec3("center"));
+    LAMPYRIS_ASSIGN_OR_RETURN(const double r, positive("radius"));
+    return tessellateSphere(c * u, r, kShapeRelChord);
+  }
+  if (type == "cylinder") {
+    LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d b, m.vec3("base"));
+    LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d a, direction("axis"));
+    LAMPYRIS_ASSIGN_OR_RETURN(const double r, positive("radius"));
+    return tessellateCylinder(b * u, a * u, r, kShapeRelChord);
+  }
+  if (type == "paraboloid") {
+    LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d v, m.vec3("vertex"));
+    LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d a, direction("axis"));
+    LAMPYRIS_ASSIGN_OR_RETURN(const double f, m.positive("focal_mm"));
+    LAMPYRIS_ASSIGN_OR_RETURN(const double r, positive("aperture_radius"));
+    return tessellateParaboloid(v * u, a, f, r, kShapeRelChord);
+  }
+  return s.ctx.error(m.node("type"), "found shape type '" + type + "', expected disk, rectangle, box, sphere, cylinder or paraboloid");
+}
+
+Result<ShapeMesh> loadShape(LoadState& s, const YAML::Node& n, std::string& type) {
+  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "'shape'", kShapeKeys));
+  LAMPYRIS_ASSIGN_OR_RETURN(type, m.string("type"));
+  LAMPYRIS_ASSIGN_OR_RETURN(ShapeMesh mesh, tessellate(s, m, type));
+  m.finish();
   return mesh;
 }
 
@@ -134,42 +137,34 @@ Status addPart(LoadState& s, ShapeMesh mesh, const std::string& name, uint32_t m
 }
 
 Status loadItem(LoadState& s, const YAML::Node& n, size_t index) {
-  auto m = YamlMap::from(n, s.ctx, "a geometry item");
-  if (!m) return m.error();
-  auto given = m->string("name", "");
-  if (!given) return given.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "a geometry item",
+                                                  {"name", "shape", "mesh", "step", "material", "transform", "tessellation", "assign",
+                                                   "cad_normals", "cache"}));
+  LAMPYRIS_ASSIGN_OR_RETURN(const std::string given, m.string("name", ""));
   std::optional<Transform> worldFromPart;
-  if (m->has("transform")) {
-    auto t = loadTransform(s, m->node("transform"));
-    if (!t) return t.error();
-    worldFromPart = *t;
+  if (m.has("transform")) {
+    LAMPYRIS_ASSIGN_OR_RETURN(worldFromPart, loadTransform(s, m.node("transform")));
   }
-  if (m->has("shape")) {
+  if (m.has("shape")) {
     std::string type;
-    auto mesh = loadShape(s, m->node("shape"), type);
-    if (!mesh) return mesh.error();
-    const std::string name = given->empty() ? type + " #" + std::to_string(index + 1) : *given;
-    auto mat = materialOf(s, *m, name);
-    if (!mat) return mat.error();
-    LAMPYRIS_TRY(addPart(s, std::move(*mesh), name, *mat, worldFromPart, n));
-  } else if (m->has("mesh")) {
-    auto file = m->string("mesh");
-    if (!file) return file.error();
-    auto path = existingFile(s, m->node("mesh"), *file);
-    if (!path) return path.error();
-    auto mesh = readMeshFile(*path);
-    if (!mesh) return mesh.error();
-    for (auto& p : mesh->positions) p = p * s.unitMm;
-    const std::string name = given->empty() ? std::filesystem::path(*file).stem().string() : *given;
-    auto mat = materialOf(s, *m, name);
-    if (!mat) return mat.error();
-    LAMPYRIS_TRY(addPart(s, std::move(*mesh), name, *mat, worldFromPart, n));
-  } else if (m->has("step")) {
-    LAMPYRIS_TRY(loadStepItem(s, *m, worldFromPart));
+    LAMPYRIS_ASSIGN_OR_RETURN(ShapeMesh mesh, loadShape(s, m.node("shape"), type));
+    const std::string name = given.empty() ? type + " #" + std::to_string(index + 1) : given;
+    LAMPYRIS_ASSIGN_OR_RETURN(const uint32_t mat, materialOf(s, m, name));
+    LAMPYRIS_TRY(addPart(s, std::move(mesh), name, mat, worldFromPart, n));
+  } else if (m.has("mesh")) {
+    LAMPYRIS_ASSIGN_OR_RETURN(const std::string file, m.string("mesh"));
+    LAMPYRIS_ASSIGN_OR_RETURN(const std::string path, existingFile(s, m.node("mesh"), file));
+    LAMPYRIS_ASSIGN_OR_RETURN(auto mesh, readMeshFile(path));
+    for (auto& p : mesh.positions) p = p * s.unitMm;
+    const std::string name = given.empty() ? std::filesystem::path(file).stem().string() : given;
+    LAMPYRIS_ASSIGN_OR_RETURN(const uint32_t mat, materialOf(s, m, name));
+    LAMPYRIS_TRY(addPart(s, std::move(mesh), name, mat, worldFromPart, n));
+  } else if (m.has("step")) {
+    LAMPYRIS_TRY(loadStepItem(s, m, worldFromPart));
   } else {
     return s.ctx.error(n, "found a geometry item without 'shape', 'mesh' or 'step'");
   }
-  m->finish();
+  m.finish();
   return {};
 }
 

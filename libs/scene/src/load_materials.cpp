@@ -12,41 +12,34 @@ namespace {
 
 // The spectrum named by the mapping's `file` key (relative to the scene), held at its end values.
 Result<Spectrum> spectrumFromFileKey(LoadState& s, YamlMap& m) {
-  auto file = m.string("file");
-  if (!file) return file.error();
-  auto path = existingFile(s, m.node("file"), *file);
-  if (!path) return path.error();
-  return readSpectrumFile(*path, Spectrum::Outside::Clamp);
+  LAMPYRIS_ASSIGN_OR_RETURN(const std::string file, m.string("file"));
+  LAMPYRIS_ASSIGN_OR_RETURN(const std::string path, existingFile(s, m.node("file"), file));
+  return readSpectrumFile(path, Spectrum::Outside::Clamp);
 }
 
 // ior: a number, {cauchy: [A, B]} with n = A + B/λ² (λ in µm, B in µm²; a B above 1 is read as
 // nm², the other common form), or {file: ior.csv} (wavelength, n).
 Result<Spectrum> loadIor(LoadState& s, const YAML::Node& n) {
   if (n.IsScalar()) {
-    auto v = yamlNumber(n, s.ctx, "'ior'");
-    if (!v) return v.error();
-    if (!(*v >= 1.0)) return s.ctx.error(n, "found ior " + n.Scalar() + ", expected a refractive index ≥ 1");
-    return Spectrum::constant(*v);
+    LAMPYRIS_ASSIGN_OR_RETURN(const double v, yamlNumber(n, s.ctx, "'ior'"));
+    if (!(v >= 1.0)) return s.ctx.error(n, "found ior " + n.Scalar() + ", expected a refractive index ≥ 1");
+    return Spectrum::constant(v);
   }
-  auto m = YamlMap::from(n, s.ctx, "'ior'");
-  if (!m) return m.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "'ior'", {"cauchy", "file"}));
   Spectrum out;
-  if (m->has("cauchy")) {
-    auto ab = m->numbers("cauchy", 2);
-    if (!ab) return ab.error();
-    const double A = (*ab)[0], B = (*ab)[1];
+  if (m.has("cauchy")) {
+    LAMPYRIS_ASSIGN_OR_RETURN(const auto ab, m.numbers("cauchy", 2));
+    const double A = ab[0], B = ab[1];
     const double bUm2 = B > 1 ? B * 1e-6 : B;
     std::vector<double> nm, v;
     for (double l = 360; l <= 830; l += 1) { nm.push_back(l); v.push_back(A + bUm2 / ((l * 1e-3) * (l * 1e-3))); }
     out = Spectrum(nm, v, Spectrum::Outside::Clamp);
-  } else if (m->has("file")) {
-    auto spec = spectrumFromFileKey(s, *m);
-    if (!spec) return spec.error();
-    out = *spec;
+  } else if (m.has("file")) {
+    LAMPYRIS_ASSIGN_OR_RETURN(out, spectrumFromFileKey(s, m));
   } else {
     return s.ctx.error(n, "found an ior mapping without 'cauchy' or 'file', expected a number, {cauchy: [A, B]} or {file: ...}");
   }
-  m->finish();
+  m.finish();
   for (double v : out.values())
     if (!(v >= 1.0)) return s.ctx.error(n, "found a refractive index " + std::to_string(v) + " below 1, expected n ≥ 1");
   return out;
@@ -55,139 +48,132 @@ Result<Spectrum> loadIor(LoadState& s, const YAML::Node& n) {
 // internal_transmittance: {file | value, thickness_mm} → absorption coefficient per mm by
 // Beer–Lambert, α(λ) = −ln T(λ) / thickness.
 Result<Spectrum> loadInternalTransmittance(LoadState& s, const YAML::Node& n) {
-  auto m = YamlMap::from(n, s.ctx, "'internal_transmittance'");
-  if (!m) return m.error();
-  auto thickness = m->positive("thickness_mm");
-  if (!thickness) return thickness.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "'internal_transmittance'", {"file", "value", "thickness_mm"}));
+  LAMPYRIS_ASSIGN_OR_RETURN(const double thickness, m.positive("thickness_mm"));
   Spectrum t;
-  if (m->has("file")) {
-    auto spec = spectrumFromFileKey(s, *m);
-    if (!spec) return spec.error();
-    if (spec->maxValue() > 1 + 1e-9)
-      return s.ctx.error(m->node("file"), "found internal transmittance up to " + std::to_string(spec->maxValue()) + ", expected values in [0, 1]");
-    t = *spec;
+  if (m.has("file")) {
+    LAMPYRIS_ASSIGN_OR_RETURN(t, spectrumFromFileKey(s, m));
+    if (t.maxValue() > 1 + 1e-9)
+      return s.ctx.error(m.node("file"), "found internal transmittance up to " + std::to_string(t.maxValue()) + ", expected values in [0, 1]");
   } else {
-    auto v = m->number("value");
-    if (!v) return v.error();
-    if (!(*v > 0 && *v <= 1)) return s.ctx.error(m->node("value"), "found internal transmittance " + std::to_string(*v) + ", expected a value in (0, 1]");
-    t = Spectrum::constant(*v);
+    LAMPYRIS_ASSIGN_OR_RETURN(const double v, m.number("value"));
+    if (!(v > 0 && v <= 1)) return s.ctx.error(m.node("value"), "found internal transmittance " + std::to_string(v) + ", expected a value in (0, 1]");
+    t = Spectrum::constant(v);
   }
-  m->finish();
+  m.finish();
   std::vector<double> nm = t.wavelengths(), alpha;
-  if (nm.size() <= 1) return Spectrum::constant(-std::log(t(550)) / *thickness);
-  for (double l : nm) alpha.push_back(-std::log(std::max(t(l), 1e-300)) / *thickness);
+  if (nm.size() <= 1) return Spectrum::constant(-std::log(t(550)) / thickness);
+  for (double l : nm) alpha.push_back(-std::log(std::max(t(l), 1e-300)) / thickness);
   return Spectrum(nm, alpha, Spectrum::Outside::Clamp);
 }
 
 Status loadMedium(LoadState& s, const YAML::Node& n, Medium& medium) {
-  auto m = YamlMap::from(n, s.ctx, "'medium'");
-  if (!m) return m.error();
-  auto sc = m->nonNegative("scattering_per_mm", 0.0);
-  auto ab = m->nonNegative("absorption_per_mm", 0.0);
-  auto g = m->number("g", 0.0);
-  if (!sc) return sc.error();
-  if (!ab) return ab.error();
-  if (!g) return g.error();
-  if (!(*g > -1 && *g < 1)) return s.ctx.error(m->node("g"), "found g = " + std::to_string(*g) + ", expected an anisotropy in (−1, 1)");
-  medium.scatteringPerMm = *sc;
-  medium.g = *g;
-  if (*ab > 0) {
+  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "'medium'", {"scattering_per_mm", "absorption_per_mm", "g"}));
+  LAMPYRIS_ASSIGN_OR_RETURN(const double sc, m.nonNegative("scattering_per_mm", 0.0));
+  LAMPYRIS_ASSIGN_OR_RETURN(const double ab, m.nonNegative("absorption_per_mm", 0.0));
+  LAMPYRIS_ASSIGN_OR_RETURN(const double g, m.number("g", 0.0));
+  if (!(g > -1 && g < 1)) return s.ctx.error(m.node("g"), "found g = " + std::to_string(g) + ", expected an anisotropy in (−1, 1)");
+  medium.scatteringPerMm = sc;
+  medium.g = g;
+  if (ab > 0) {
     // Adds to the Beer–Lambert absorption of internal_transmittance.
     const Spectrum& a = medium.absorptionPerMm;
     std::vector<double> nm = a.wavelengths(), v;
-    if (nm.size() <= 1) medium.absorptionPerMm = Spectrum::constant(a(550) + *ab);
-    else { for (double l : nm) v.push_back(a(l) + *ab); medium.absorptionPerMm = Spectrum(nm, v, Spectrum::Outside::Clamp); }
+    if (nm.size() <= 1) medium.absorptionPerMm = Spectrum::constant(a(550) + ab);
+    else { for (double l : nm) v.push_back(a(l) + ab); medium.absorptionPerMm = Spectrum(nm, v, Spectrum::Outside::Clamp); }
   }
-  m->finish();
+  m.finish();
   return {};
 }
 
+// A reflectance (or transmittance) that the type requires.
+Result<Spectrum> requiredFactor(LoadState& s, YamlMap& m, const std::string& material, const char* key) {
+  if (!m.has(key)) return s.ctx.error(m.self(), "material '" + material + "': missing key '" + key + "'");
+  return factorSpectrum(s, m.node(key), std::string("'") + key + "'", true);
+}
+
+// lambert: reflectance, and optionally transmittance (a diffuser): f = ρ/π on the front, τ/π through.
+Result<std::unique_ptr<Bsdf>> lambertBsdf(LoadState& s, YamlMap& m, const std::string& name) {
+  if (!m.has("reflectance") && !m.has("transmittance")) return s.ctx.error(m.self(), "material '" + name + "': missing key 'reflectance'");
+  LAMPYRIS_ASSIGN_OR_RETURN(const Spectrum r, factorSpectrum(s, m.has("reflectance") ? m.node("reflectance") : YAML::Node(0), "'reflectance'", true));
+  if (!m.has("transmittance")) return makeLambertReflection(r);
+  LAMPYRIS_ASSIGN_OR_RETURN(const Spectrum t, factorSpectrum(s, m.node("transmittance"), "'transmittance'", true));
+  if (r.maxValue() + t.maxValue() > 1 + 1e-9) return s.ctx.error(m.self(), "material '" + name + "': reflectance + transmittance exceed 1, expected an energy-conserving diffuser");
+  std::vector<std::pair<double, std::unique_ptr<Bsdf>>> parts;
+  parts.emplace_back(1.0, makeLambertReflection(r));
+  parts.emplace_back(1.0, makeLambertTransmission(t));
+  return makeMixture(std::move(parts));
+}
+
+Result<std::unique_ptr<Bsdf>> abgBsdf(LoadState& s, YamlMap& m, const std::string& name) {
+  LAMPYRIS_ASSIGN_OR_RETURN(const double A, m.nonNegative("A"));
+  LAMPYRIS_ASSIGN_OR_RETURN(const double B, m.positive("B"));
+  LAMPYRIS_ASSIGN_OR_RETURN(const double g, m.nonNegative("g"));
+  LAMPYRIS_ASSIGN_OR_RETURN(const double spec, m.nonNegative("specular", 0.0));
+  if (spec > 1) return s.ctx.error(m.node("specular"), "material '" + name + "': found specular " + std::to_string(spec) + ", expected a fraction in [0, 1]");
+  return makeAbg(A, B, g, spec);
+}
+
+// dielectric: ior, optional roughness, Beer–Lambert absorption and a scattering medium inside.
+Status loadDielectric(LoadState& s, YamlMap& m, Material& mat) {
+  if (!m.has("ior")) return s.ctx.error(m.self(), "material '" + mat.name + "': missing key 'ior'");
+  LAMPYRIS_ASSIGN_OR_RETURN(mat.ior, loadIor(s, m.node("ior")));
+  mat.isDielectric = true;
+  LAMPYRIS_ASSIGN_OR_RETURN(const double alpha, m.nonNegative("alpha", 0.0));  // extension: a rough (frosted) interface, GGX
+  mat.bsdf = alpha > 0 ? makeRoughDielectric(alpha, mat.ior) : makeSmoothDielectric(mat.ior);
+  if (m.has("internal_transmittance")) {
+    LAMPYRIS_ASSIGN_OR_RETURN(mat.medium.absorptionPerMm, loadInternalTransmittance(s, m.node("internal_transmittance")));
+  }
+  if (m.has("medium")) LAMPYRIS_TRY(loadMedium(s, m.node("medium"), mat.medium));
+  return {};
+}
+
+// Every key of every material type: finish() refuses the ones the type does not use.
+const YamlKeys kMaterialKeys{"type", "reflectance", "transmittance", "ior", "alpha", "A", "B", "g", "specular", "file",
+                             "internal_transmittance", "medium"};
+
 Result<std::unique_ptr<Material>> loadMaterial(LoadState& s, const std::string& name, const YAML::Node& node) {
-  auto m = YamlMap::from(node, s.ctx, "material '" + name + "'");
-  if (!m) return m.error();
-  auto type = m->string("type");
-  if (!type) return type.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(node, s.ctx, "material '" + name + "'", kMaterialKeys));
+  LAMPYRIS_ASSIGN_OR_RETURN(const std::string type, m.string("type"));
   auto mat = std::make_unique<Material>();
   mat->name = name;
-  mat->type = *type;
-  if (*type == "absorber") {
-  } else if (*type == "lambert") {
-    // reflectance, and optionally transmittance (a diffuser): f = ρ/π on the front, τ/π through.
-    if (!m->has("reflectance") && !m->has("transmittance")) return s.ctx.error(node, "material '" + name + "': missing key 'reflectance'");
-    auto r = factorSpectrum(s, m->has("reflectance") ? m->node("reflectance") : YAML::Node(0), "'reflectance'", true);
-    if (!r) return r.error();
-    if (m->has("transmittance")) {
-      auto t = factorSpectrum(s, m->node("transmittance"), "'transmittance'", true);
-      if (!t) return t.error();
-      if (r->maxValue() + t->maxValue() > 1 + 1e-9) return s.ctx.error(node, "material '" + name + "': reflectance + transmittance exceed 1, expected an energy-conserving diffuser");
-      std::vector<std::pair<double, std::unique_ptr<Bsdf>>> parts;
-      parts.emplace_back(1.0, makeLambertReflection(*r));
-      parts.emplace_back(1.0, makeLambertTransmission(*t));
-      mat->bsdf = makeMixture(std::move(parts));
-    } else {
-      mat->bsdf = makeLambertReflection(*r);
-    }
-  } else if (*type == "mirror") {
-    if (!m->has("reflectance")) return s.ctx.error(node, "material '" + name + "': missing key 'reflectance'");
-    auto r = factorSpectrum(s, m->node("reflectance"), "'reflectance'", true);
-    if (!r) return r.error();
-    mat->bsdf = makeMirror(*r);
-  } else if (*type == "abg") {
-    auto A = m->nonNegative("A"), B = m->positive("B"), g = m->nonNegative("g"), spec = m->nonNegative("specular", 0.0);
-    for (auto* v : {&A, &B, &g, &spec}) if (!*v) return v->error();
-    if (*spec > 1) return s.ctx.error(m->node("specular"), "material '" + name + "': found specular " + std::to_string(*spec) + ", expected a fraction in [0, 1]");
-    mat->bsdf = makeAbg(*A, *B, *g, *spec);
-  } else if (*type == "ggx") {
-    auto alpha = m->positive("alpha");
-    if (!alpha) return alpha.error();
-    if (!m->has("reflectance")) return s.ctx.error(node, "material '" + name + "': missing key 'reflectance'");
-    auto r = factorSpectrum(s, m->node("reflectance"), "'reflectance'", true);
-    if (!r) return r.error();
-    mat->bsdf = makeGgxConductor(*alpha, *r);
-  } else if (*type == "measured" || *type == "fitted") {
-    auto file = m->string("file");
-    if (!file) return file.error();
-    auto path = existingFile(s, m->node("file"), *file);
-    if (!path) return path.error();
-    auto b = *type == "measured" ? loadMeasuredBsdf(*path) : loadFittedBsdf(*path);
-    if (!b) return b.error();
-    mat->bsdf = std::move(*b);
-  } else if (*type == "dielectric") {
-    if (!m->has("ior")) return s.ctx.error(node, "material '" + name + "': missing key 'ior'");
-    auto ior = loadIor(s, m->node("ior"));
-    if (!ior) return ior.error();
-    mat->isDielectric = true;
-    mat->ior = *ior;
-    auto alpha = m->nonNegative("alpha", 0.0);  // extension: a rough (frosted) interface, GGX
-    if (!alpha) return alpha.error();
-    mat->bsdf = *alpha > 0 ? makeRoughDielectric(*alpha, *ior) : makeSmoothDielectric(*ior);
-    if (m->has("internal_transmittance")) {
-      auto a = loadInternalTransmittance(s, m->node("internal_transmittance"));
-      if (!a) return a.error();
-      mat->medium.absorptionPerMm = *a;
-    }
-    if (m->has("medium")) LAMPYRIS_TRY(loadMedium(s, m->node("medium"), mat->medium));
+  mat->type = type;
+  if (type == "absorber") {
+  } else if (type == "lambert") {
+    LAMPYRIS_ASSIGN_OR_RETURN(mat->bsdf, lambertBsdf(s, m, name));
+  } else if (type == "mirror") {
+    LAMPYRIS_ASSIGN_OR_RETURN(const Spectrum r, requiredFactor(s, m, name, "reflectance"));
+    mat->bsdf = makeMirror(r);
+  } else if (type == "abg") {
+    LAMPYRIS_ASSIGN_OR_RETURN(mat->bsdf, abgBsdf(s, m, name));
+  } else if (type == "ggx") {
+    LAMPYRIS_ASSIGN_OR_RETURN(const double alpha, m.positive("alpha"));
+    LAMPYRIS_ASSIGN_OR_RETURN(const Spectrum r, requiredFactor(s, m, name, "reflectance"));
+    mat->bsdf = makeGgxConductor(alpha, r);
+  } else if (type == "measured" || type == "fitted") {
+    LAMPYRIS_ASSIGN_OR_RETURN(const std::string file, m.string("file"));
+    LAMPYRIS_ASSIGN_OR_RETURN(const std::string path, existingFile(s, m.node("file"), file));
+    LAMPYRIS_ASSIGN_OR_RETURN(mat->bsdf, type == "measured" ? loadMeasuredBsdf(path) : loadFittedBsdf(path));
+  } else if (type == "dielectric") {
+    LAMPYRIS_TRY(loadDielectric(s, m, *mat));
   } else {
-    return s.ctx.error(m->node("type"), "material '" + name + "': found type '" + *type +
-                                            "', expected absorber, lambert, mirror, dielectric, abg, ggx, measured or fitted");
+    return s.ctx.error(m.node("type"), "material '" + name + "': found type '" + type +
+                                           "', expected absorber, lambert, mirror, dielectric, abg, ggx, measured or fitted");
   }
-  m->finish();
+  m.finish();
   return mat;
 }
 
 }  // namespace
 
 Status loadMaterials(LoadState& s, const YAML::Node& node) {
-  auto m = YamlMap::from(node, s.ctx, "'materials'");
-  if (!m) return m.error();
+  LAMPYRIS_TRY(yamlDictionary(node, s.ctx, "'materials'"));
   for (const auto& kv : node) {
     const std::string name = kv.first.Scalar();
-    auto mat = loadMaterial(s, name, m->node(name));
-    if (!mat) return mat.error();
+    LAMPYRIS_ASSIGN_OR_RETURN(auto mat, loadMaterial(s, name, kv.second));
     s.materialIndex[name] = uint32_t(s.scene.materials.size());
-    s.scene.materials.push_back(std::move(*mat));
+    s.scene.materials.push_back(std::move(mat));
   }
-  m->finish();
   return {};
 }
 

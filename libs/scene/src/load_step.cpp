@@ -39,34 +39,26 @@ Result<std::vector<AssignRule>> loadRules(LoadState& s, const YAML::Node& list) 
   if (!list.IsSequence() || list.size() == 0) return s.ctx.error(list, "found 'assign' that is not a non-empty list, expected rules {name|color|layer|default, material}");
   std::vector<AssignRule> rules;
   for (size_t i = 0; i < list.size(); ++i) {
-    auto m = YamlMap::from(list[i], s.ctx, "an assign rule");
-    if (!m) return m.error();
+    LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(list[i], s.ctx, "an assign rule", {"name", "color", "layer", "material", "default"}));
     AssignRule r;
     r.line = list[i].Mark().line + 1;
     std::string material;
-    if (m->has("default")) {
-      auto d = m->string("default");
-      if (!d) return d.error();
+    if (m.has("default")) {
+      LAMPYRIS_ASSIGN_OR_RETURN(material, m.string("default"));
       r.isDefault = true;
-      material = *d;
     } else {
-      for (const char* key : {"name", "color", "layer"}) {
-        if (!m->has(key)) continue;
-        auto v = m->string(key);
-        if (!v) return v.error();
-        (std::string(key) == "name" ? r.name : std::string(key) == "color" ? r.color : r.layer) = *v;
-      }
+      if (m.has("name")) { LAMPYRIS_ASSIGN_OR_RETURN(r.name, m.string("name")); }
+      if (m.has("color")) { LAMPYRIS_ASSIGN_OR_RETURN(r.color, m.string("color")); }
+      if (m.has("layer")) { LAMPYRIS_ASSIGN_OR_RETURN(r.layer, m.string("layer")); }
       if (r.color && !(r.color->size() == 7 && (*r.color)[0] == '#'))
-        return s.ctx.error(m->node("color"), "found colour '" + *r.color + "', expected #RRGGBB");
-      auto mat = m->string("material");
-      if (!mat) return mat.error();
-      material = *mat;
+        return s.ctx.error(m.node("color"), "found colour '" + *r.color + "', expected #RRGGBB");
+      LAMPYRIS_ASSIGN_OR_RETURN(material, m.string("material"));
       if (!r.name && !r.color && !r.layer) return s.ctx.error(list[i], "found an assign rule with nothing to match, expected name, color, layer or default");
     }
     auto it = s.materialIndex.find(material);
     if (it == s.materialIndex.end()) return s.ctx.error(list[i], "found material '" + material + "', expected one defined under 'materials'");
     r.material = it->second;
-    m->finish();
+    m.finish();
     rules.push_back(r);
   }
   return rules;
@@ -75,42 +67,30 @@ Result<std::vector<AssignRule>> loadRules(LoadState& s, const YAML::Node& list) 
 }  // namespace
 
 Status loadStepItem(LoadState& s, YamlMap& m, const std::optional<Transform>& worldFromPart) {
-  auto file = m.string("step");
-  if (!file) return file.error();
-  auto path = existingFile(s, m.node("step"), *file);
-  if (!path) return path.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(const std::string file, m.string("step"));
+  LAMPYRIS_ASSIGN_OR_RETURN(const std::string path, existingFile(s, m.node("step"), file));
   cad::ImportOptions options;
   if (m.has("tessellation")) {
-    auto t = YamlMap::from(m.node("tessellation"), s.ctx, "'tessellation'");
-    if (!t) return t.error();
-    auto chord = t->positive("chordal_mm");
-    if (!chord) return chord.error();
-    auto angle = t->number("angular_deg", options.tessellation.angularDeg);
-    if (!angle) return angle.error();
-    options.tessellation.chordalMm = *chord;
-    options.tessellation.angularDeg = *angle;
-    t->finish();
+    LAMPYRIS_ASSIGN_OR_RETURN(auto t, m.map("tessellation", {"chordal_mm", "angular_deg"}));
+    LAMPYRIS_ASSIGN_OR_RETURN(options.tessellation.chordalMm, t.positive("chordal_mm"));
+    LAMPYRIS_ASSIGN_OR_RETURN(options.tessellation.angularDeg, t.number("angular_deg", options.tessellation.angularDeg));
+    t.finish();
   }
   // Extension: cad_normals: false traces the facets flat (no shading normals), for studies.
-  auto cadNormals = m.boolean("cad_normals", true);
-  if (!cadNormals) return cadNormals.error();
-  auto cache = m.boolean("cache", true);
-  if (!cache) return cache.error();
-  options.useCache = *cache;
+  LAMPYRIS_ASSIGN_OR_RETURN(const bool cadNormals, m.boolean("cad_normals", true));
+  LAMPYRIS_ASSIGN_OR_RETURN(options.useCache, m.boolean("cache", true));
   LAMPYRIS_TRY(options.validate());
-  if (!m.has("assign")) return s.ctx.error(m.self(), "STEP item '" + *file + "': missing key 'assign' (rules giving each face a material)");
-  auto rules = loadRules(s, m.node("assign"));
-  if (!rules) return rules.error();
-  auto model = cad::importStep(*path, options);
-  if (!model) return model.error();
-  for (cad::Part& cp : model->parts) {
+  if (!m.has("assign")) return s.ctx.error(m.self(), "STEP item '" + file + "': missing key 'assign' (rules giving each face a material)");
+  LAMPYRIS_ASSIGN_OR_RETURN(const auto rules, loadRules(s, m.node("assign")));
+  LAMPYRIS_ASSIGN_OR_RETURN(cad::Model model, cad::importStep(path, options));
+  for (cad::Part& cp : model.parts) {
     Part p;
     p.name = cp.path.empty() ? cp.name : cp.path;
     std::vector<uint32_t> faceMaterial;
     bool dielectric = false;
     for (const cad::Face& face : cp.faces) {
       const AssignRule* rule = nullptr;
-      for (const auto& r : *rules) if (matches(r, cp, face)) { rule = &r; break; }
+      for (const auto& r : rules) if (matches(r, cp, face)) { rule = &r; break; }
       if (!rule)
         return s.ctx.error(m.node("assign"), "face '" + (face.name.empty() ? std::string("(unnamed)") : face.name) + "' of part '" + p.name +
                                                  "' (colour " + (face.color ? cad::toHex(*face.color) : "none") + ", layer " + face.layer.value_or("none") +
@@ -128,7 +108,7 @@ Status loadStepItem(LoadState& s, YamlMap& m, const std::optional<Transform>& wo
         p.triangleMaterial[t] = faceMaterial[f];
     p.closed = cp.closed();
     p.positions = std::move(cp.positions);
-    if (*cadNormals) p.normals = std::move(cp.normals);
+    if (cadNormals) p.normals = std::move(cp.normals);
     p.triangles = std::move(cp.triangles);
     if (worldFromPart) {
       for (auto& x : p.positions) x = worldFromPart->point(x);

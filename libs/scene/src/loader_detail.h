@@ -5,7 +5,7 @@
 
 #include "lampyris/core/transform.h"
 #include "lampyris/scene/scene.h"
-#include "lampyris/scene/yaml_reader.h"
+#include "lampyris/yaml/yaml_reader.h"
 
 namespace lampyris::detail {
 

@@ -106,20 +106,19 @@ Result<ShapeMesh> readStlAscii(const std::string& path, const std::string& text)
 }  // namespace
 
 Result<ShapeMesh> readMeshFile(const std::string& path) {
-  auto data = readWholeFile(path);
-  if (!data) return data.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(auto data, readWholeFile(path));
   const std::string ext = toLower(path.substr(path.find_last_of('.') + 1));
-  if (ext == "obj") return readObj(path, *data);
+  if (ext == "obj") return readObj(path, data);
   if (ext == "stl") {
     // Binary when the size matches its triangle count; "solid" starts some binary files too.
-    if (data->size() >= 84) {
+    if (data.size() >= 84) {
       uint32_t count = 0;
-      std::memcpy(&count, data->data() + 80, 4);
-      if (84 + size_t(count) * 50 == data->size()) return readStlBinary(path, *data);
+      std::memcpy(&count, data.data() + 80, 4);
+      if (84 + size_t(count) * 50 == data.size()) return readStlBinary(path, data);
     }
-    if (data->rfind("solid", 0) == 0) return readStlAscii(path, *data);
-    if (data->size() >= 84) return readStlBinary(path, *data);
-    return Error{path, 0, 0, "found " + std::to_string(data->size()) + " bytes, expected an ASCII or binary STL"};
+    if (data.rfind("solid", 0) == 0) return readStlAscii(path, data);
+    if (data.size() >= 84) return readStlBinary(path, data);
+    return Error{path, 0, 0, "found " + std::to_string(data.size()) + " bytes, expected an ASCII or binary STL"};
   }
   return Error{path, 0, 0, "found extension '." + ext + "', expected .obj or .stl"};
 }

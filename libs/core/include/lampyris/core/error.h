@@ -64,3 +64,16 @@ class [[nodiscard]] Status {
     auto&& lampyris_try_ = (expr);                \
     if (!lampyris_try_.ok()) return lampyris_try_.error(); \
   } while (0)
+
+// Declare-and-assign from a Result<T>, or return its error:
+//   LAMPYRIS_ASSIGN_OR_RETURN(auto mesh, readMeshFile(path));   // mesh is the T, not the Result
+// `decl` is any declaration or lvalue (`auto x`, `const double v`, `field.x`); the expression may
+// hold commas. Expands to statements, so it cannot be the body of an unbraced `if`.
+#define LAMPYRIS_ASSIGN_OR_RETURN(decl, ...) \
+  LAMPYRIS_ASSIGN_OR_RETURN_IMPL_(LAMPYRIS_CONCAT_(lampyris_result_, __LINE__), decl, __VA_ARGS__)
+#define LAMPYRIS_ASSIGN_OR_RETURN_IMPL_(tmp, decl, ...) \
+  auto tmp = (__VA_ARGS__);                              \
+  if (!tmp.ok()) return tmp.error();                     \
+  decl = std::move(tmp).value()
+#define LAMPYRIS_CONCAT_(a, b) LAMPYRIS_CONCAT_INNER_(a, b)
+#define LAMPYRIS_CONCAT_INNER_(a, b) a##b

@@ -100,7 +100,8 @@ struct Regulation {
 
 // Loads the requirements for `request` from the data files in `regulationsDir`. The file is
 // found by its `standard` (or `standard_aliases`) and `functions` keys, not by its name.
-// Errors name the file and line ("un-r148_stop.yaml:12: found key 'maxcd', expected ...") or
+// Errors name the file and line ("un-r148_stop.yaml:12:5: unknown key 'maxcd' (did you mean
+// 'max_cd'?)"; misspelt keys come before any error they cause) or
 // list what exists ("found no category 'S9' for UN-R148 stop, expected one of S1, S2, ...").
 Result<Regulation> loadRegulation(const Request& request, const std::string& regulationsDir);
 

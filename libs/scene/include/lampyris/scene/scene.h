@@ -97,18 +97,31 @@ struct RegulationRequest {
   bool markedD = false;              // UN "D" lamp
 };
 
+// A setting outside its range: the scene-file key under `trace` and one line naming the field,
+// its value and the bound ("found backward_depth = 0, expected at least 1").
+struct InvalidSetting {
+  std::string key, message;
+};
+
 struct TraceSettings {
-  std::string method = "auto";
-  double targetNoise = 0.01;
-  double maxSeconds = 120;
+  std::string method = "auto";     // auto | forward | backward | bidirectional
+  double targetNoise = 0.01;       // in (0, 1)
+  double maxSeconds = 120;         // > 0
   uint64_t seed = 1;
   // Extensions of the contract (optional keys):
-  long photonsPerPass = 1'000'000;
-  long minPasses = 4;              // the noise estimate needs a few passes
-  long maxPasses = 1'000'000;
-  int maxBounces = 1000;
-  int backwardDepth = 1;           // non-specular vertices a camera path may sample through (≥ 1)
-  long maxVisibilityPoints = 10'000'000;   // per camera pass (memory bound)
+  long photonsPerPass = 1'000'000;         // ≥ 1
+  long minPasses = 4;                      // ≤ maxPasses and ≥ 2: the noise estimate needs two
+                                           // passes (1 only when maxPasses is 1)
+  long maxPasses = 1'000'000;              // ≥ 1
+  int maxBounces = 1000;                   // ≥ 1
+  int backwardDepth = 1;                   // non-specular vertices a camera path may sample
+                                           // through, in [1, 1000]
+  int samplesPerPixel = 1;                 // camera samples per pixel and pass, in [1, 65536]
+  long maxVisibilityPoints = 10'000'000;   // per camera pass (memory bound), ≥ 1000
+
+  // The first setting outside its range, or nothing when all are valid (as Ceres'
+  // Solver::Options::IsValid): settings are refused, never clamped.
+  [[nodiscard]] std::optional<InvalidSetting> invalid() const;
 };
 
 struct Scene {
