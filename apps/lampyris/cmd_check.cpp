@@ -76,16 +76,15 @@ Result<CheckInput> inputFromOptions(const Args& a) {
 // TODO(lead): the scene contract has no keys yet for the lamp variant (mounting, outboard side,
 // marked D); they come from the options until it grows them.
 Result<CheckInput> inputFromScene(const Args& a) {
-  auto scene = loadScene(a.get("--scene"));
-  if (!scene) return scene.error();
-  if (!scene->regulation) return Error{a.get("--scene"), 0, 0, "found no `regulation:` block, expected one for check --scene"};
-  const auto& block = *scene->regulation;
+  LAMPYRIS_ASSIGN_OR_RETURN(const Scene scene, loadScene(a.get("--scene")));
+  if (!scene.regulation) return Error{a.get("--scene"), 0, 0, "found no `regulation:` block, expected one for check --scene"};
+  const auto& block = *scene.regulation;
   auto pick = [&](const char* flag, const std::string& fromScene) { return a.has(flag) ? a.get(flag) : fromScene; };
   CheckInput in;
   in.request = {pick("--standard", block.standard), pick("--function", block.function), pick("--category", block.category),
                 pick("--color", block.color)};
   LAMPYRIS_TRY(readVariant(a, in.request));
-  if (scene->intensity) in.csvConvention = scene->intensity->grid.convention;
+  if (scene.intensity) in.csvConvention = scene.intensity->grid.convention;
   return in;
 }
 
@@ -132,16 +131,14 @@ double runChromaticitySigma(const std::string& dir) {
 Result<IntensityGrid> measuredGrid(const Args& a, const Regulation& reg) {
   const bool ies = a.has("--ies");
   const std::string path = ies ? a.get("--ies") : a.get("--ldt");
-  auto table = ies ? readIes(path) : readEulumdat(path);
-  if (!table) return table.error();
-  return gridFromTable(*table, reg);
+  LAMPYRIS_ASSIGN_OR_RETURN(auto table, ies ? readIes(path) : readEulumdat(path));
+  return gridFromTable(table, reg);
 }
 
 Status writeComparison(const Regulation& reg, const IntensityGrid& measured, const std::string& resultsDir, const std::string& outDir,
                        ReportContext& ctx) {
-  auto simulated = readIntensityCsv(resultsDir + "/intensity.csv", reg.convention);
-  if (!simulated) return simulated.error();
-  auto rows = comparePoints(reg, measured, *simulated);
+  LAMPYRIS_ASSIGN_OR_RETURN(const IntensityGrid simulated, readIntensityCsv(resultsDir + "/intensity.csv", reg.convention));
+  auto rows = comparePoints(reg, measured, simulated);
   if (!rows) return rows.error().withContext("comparing " + resultsDir + "/intensity.csv with the measurement");
   double worst = 0;
   for (const auto& r : *rows)

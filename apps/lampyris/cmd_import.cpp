@@ -24,11 +24,10 @@ Result<double> numberOption(const Args& args, const std::string& flag, double fa
 // With --scene: the material each part's faces get from the scene's assign rules, and how many
 // triangles each (the scene's own tessellation settings apply).
 Result<std::map<std::string, std::map<std::string, size_t>>> materialsFromScene(const std::string& scenePath) {
-  auto scene = loadScene(scenePath);
-  if (!scene) return scene.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(auto scene, loadScene(scenePath));
   std::map<std::string, std::map<std::string, size_t>> out;
-  for (const Part& p : scene->parts)
-    for (uint32_t m : p.triangleMaterial) ++out[p.name][scene->materials[m]->name];
+  for (const Part& p : scene.parts)
+    for (uint32_t m : p.triangleMaterial) ++out[p.name][scene.materials[m]->name];
   return out;
 }
 

@@ -24,19 +24,18 @@ namespace {
 
 // A scene: what it holds, or its first error.
 Result<std::string> describeSceneFile(const std::string& path, bool json) {
-  auto scene = loadScene(path);
-  if (!scene) return scene.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(const Scene scene, loadScene(path));
   size_t triangles = 0;
-  for (const auto& p : scene->parts) triangles += p.triangles.size();
+  for (const auto& p : scene.parts) triangles += p.triangles.size();
   if (json)
-    return "{\"scene\":\"" + path + "\",\"parts\":" + std::to_string(scene->parts.size()) + ",\"triangles\":" +
-           std::to_string(triangles) + ",\"materials\":" + std::to_string(scene->materials.size()) + ",\"sources\":" +
-           std::to_string(scene->sources.size()) + ",\"flux_lm\":" + std::to_string(scene->totalFluxLm()) + "}\n";
-  std::string out = path + ": scene, " + std::to_string(scene->parts.size()) + " parts (" + std::to_string(triangles) + " triangles), " +
-                    std::to_string(scene->materials.size()) + " materials, " + std::to_string(scene->sources.size()) + " sources, " +
-                    std::to_string(scene->totalFluxLm()) + " lm in all\n";
-  for (const auto& p : scene->parts) out += "  part " + p.name + ": " + std::to_string(p.triangles.size()) + " triangles" + (p.closed ? ", closed" : "") + "\n";
-  for (const auto& s : scene->sources) out += "  source " + s.name + ": " + std::to_string(s.fluxLm) + " lm, " + s.spectrumText + "\n";
+    return "{\"scene\":\"" + path + "\",\"parts\":" + std::to_string(scene.parts.size()) + ",\"triangles\":" +
+           std::to_string(triangles) + ",\"materials\":" + std::to_string(scene.materials.size()) + ",\"sources\":" +
+           std::to_string(scene.sources.size()) + ",\"flux_lm\":" + std::to_string(scene.totalFluxLm()) + "}\n";
+  std::string out = path + ": scene, " + std::to_string(scene.parts.size()) + " parts (" + std::to_string(triangles) + " triangles), " +
+                    std::to_string(scene.materials.size()) + " materials, " + std::to_string(scene.sources.size()) + " sources, " +
+                    std::to_string(scene.totalFluxLm()) + " lm in all\n";
+  for (const auto& p : scene.parts) out += "  part " + p.name + ": " + std::to_string(p.triangles.size()) + " triangles" + (p.closed ? ", closed" : "") + "\n";
+  for (const auto& s : scene.sources) out += "  source " + s.name + ": " + std::to_string(s.fluxLm) + " lm, " + s.spectrumText + "\n";
   return out;
 }
 

@@ -42,16 +42,15 @@ std::string describeBlock(const ScatterBlock& b) {
 }  // namespace
 
 Result<MeasuredTable> readMeasuredTable(const std::string& path) {
-  auto text = readWholeFile(path);
-  if (!text) return text.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(auto text, readWholeFile(path));
   Result<MeasuredTable> table = Error{};
-  switch (recognise(*text)) {
+  switch (recognise(text)) {
     case Kind::Zemax: table = readZemaxBsdf(path); break;
     case Kind::Csv: table = readBsdfCsv(path); break;
     case Kind::Goniometric: table = readGoniometricCsv(path); break;
     case Kind::Lbnl: table = readLbnlXml(path); break;
     case Kind::Unknown: {
-      const std::string head = text->substr(0, 64);
+      const std::string head = text.substr(0, 64);
       if (head.rfind("OPTIS", 0) == 0)
         return makeError(path, 1, "found an Ansys Speos '" + std::string(trim(splitLines(head)[0])) +
                                       "' file, expected a Zemax, CSV or LBNL XML table (Speos BSDF files are not supported; export them as Zemax .bsdf)");
@@ -79,18 +78,15 @@ Result<std::unique_ptr<Bsdf>> makeTabulatedBsdf(const MeasuredTable& table) {
 }
 
 Result<std::unique_ptr<Bsdf>> loadMeasuredBsdf(const std::string& path, std::vector<std::string>* warnings) {
-  auto table = readMeasuredTable(path);
-  if (!table) return table.error();
-  if (warnings) *warnings = table->warnings;
-  return makeTabulatedBsdf(*table);
+  LAMPYRIS_ASSIGN_OR_RETURN(auto table, readMeasuredTable(path));
+  if (warnings) *warnings = table.warnings;
+  return makeTabulatedBsdf(table);
 }
 
 Result<std::unique_ptr<Bsdf>> loadMeasuredBsdf(const std::string& path) { return loadMeasuredBsdf(path, nullptr); }
 
 Result<std::string> describeBsdfFile(const std::string& path, bool json) {
-  auto table = readMeasuredTable(path);
-  if (!table) return table.error();
-  const auto& t = *table;
+  LAMPYRIS_ASSIGN_OR_RETURN(const MeasuredTable t, readMeasuredTable(path));
   std::ostringstream s;
   s << std::setprecision(6);
   auto esc = [](const std::string& in) {

@@ -89,9 +89,8 @@ Result<ScatterBlock> gridOf(const std::vector<CsvRow>& rows, const std::string& 
 }  // namespace
 
 Result<MeasuredTable> readBsdfCsv(const std::string& path) {
-  auto text = readWholeFile(path);
-  if (!text) return text.error();
-  const auto lines = splitLines(*text);
+  LAMPYRIS_ASSIGN_OR_RETURN(auto text, readWholeFile(path));
+  const auto lines = splitLines(text);
   size_t li = 0;
   while (li < lines.size() && trim(lines[li]).empty()) ++li;
   if (li == lines.size()) return makeError(path, 1, "found an empty file, expected the header theta_i_deg,phi_i_deg,theta_s_deg,phi_s_deg,value[,wavelength_nm]");
@@ -114,9 +113,8 @@ Result<MeasuredTable> readBsdfCsv(const std::string& path) {
     double v[6] = {0, 0, 0, 0, 0, 0};
     const char* names[6] = {"theta_i_deg", "phi_i_deg", "theta_s_deg", "phi_s_deg", "value", "wavelength_nm"};
     for (size_t c = 0; c < columns; ++c) {
-      auto x = c == 4 ? detail::bsdfValue(fields[c], path, ln) : detail::finiteNumber(fields[c], path, ln, names[c]);
-      if (!x) return x.error();
-      v[c] = *x;
+      LAMPYRIS_ASSIGN_OR_RETURN(auto x, c == 4 ? detail::bsdfValue(fields[c], path, ln) : detail::finiteNumber(fields[c], path, ln, names[c]));
+      v[c] = x;
     }
     LAMPYRIS_TRY(detail::angleInRange(v[0], 0, 89.999, path, ln, "theta_i_deg"));
     LAMPYRIS_TRY(detail::angleInRange(v[1], -360, 360, path, ln, "phi_i_deg"));
@@ -133,13 +131,120 @@ Result<MeasuredTable> readBsdfCsv(const std::string& path) {
   t.format = "csv";
   t.notes.push_back("contract CSV: BSDF in 1/sr, azimuths relative to phi_i, no TIS normalisation");
   for (const auto& [k, rows] : groups) {
-    auto b = gridOf(rows, path);
-    if (!b) return b.error();
-    detail::appendBlockPoints(*b, &t.points);
-    t.blocks.push_back(std::move(*b));
+    LAMPYRIS_ASSIGN_OR_RETURN(auto b, gridOf(rows, path));
+    detail::appendBlockPoints(b, &t.points);
+    t.blocks.push_back(std::move(b));
   }
   return t;
 }
+
+namespace {
+
+// One incidence of a goniometric CSV: the signed measure angles and, per angle, a value per
+// wavelength (BSDF, 1/sr); `line` is where it starts.
+struct Profile {
+  std::vector<double> measure;
+  std::vector<std::vector<double>> values;
+  int line = 0;
+};
+
+// The wavelength columns of "Incident_angle,Measure_angle, 390nm , ...".
+Result<std::vector<double>> goniometricWavelengths(const std::string& path, std::string_view headerLine) {
+  const auto header = splitAny(headerLine, ",", false);
+  if (header.size() < 3 || toLower(trim(header[0])) != "incident_angle" || toLower(trim(header[1])) != "measure_angle")
+    return makeError(path, 1, "found header " + detail::quoted(trim(headerLine)) + ", expected Incident_angle,Measure_angle,<nm>nm,...");
+  std::vector<double> nms;
+  for (size_t c = 2; c < header.size(); ++c) {
+    std::string h = toLower(trim(header[c]));
+    if (h.size() > 2 && h.substr(h.size() - 2) == "nm") h = std::string(trim(h.substr(0, h.size() - 2)));
+    const auto nm = parseDouble(h);
+    if (!nm || !(*nm > 0)) return makeError(path, 1, "found column " + detail::quoted(trim(header[c])) + ", expected a wavelength like '550nm'");
+    nms.push_back(*nm);
+  }
+  return nms;
+}
+
+// The data rows, grouped by incidence.
+Result<std::map<double, Profile>> goniometricProfiles(const std::string& path, const std::vector<std::string_view>& lines, size_t fields) {
+  std::map<double, Profile> profiles;
+  for (size_t li = 1; li < lines.size(); ++li) {
+    const auto line = trim(lines[li]);
+    if (line.empty()) continue;
+    const int ln = int(li) + 1;
+    const auto f = splitAny(line, ",", false);
+    if (f.size() != fields) return makeError(path, ln, "found " + std::to_string(f.size()) + " fields, expected " + std::to_string(fields));
+    LAMPYRIS_ASSIGN_OR_RETURN(const double inc, detail::finiteNumber(f[0], path, ln, "Incident_angle"));
+    LAMPYRIS_ASSIGN_OR_RETURN(const double m, detail::finiteNumber(f[1], path, ln, "Measure_angle"));
+    LAMPYRIS_TRY(detail::angleInRange(inc, 0, 89.999, path, ln, "Incident_angle"));
+    LAMPYRIS_TRY(detail::angleInRange(m, -90, 90, path, ln, "Measure_angle"));
+    Profile& p = profiles[inc];
+    if (p.line == 0) p.line = ln;
+    if (!p.measure.empty() && !(m > p.measure.back()))
+      return makeError(path, ln, "found Measure_angle " + std::to_string(m) + " after " + std::to_string(p.measure.back()) + ", expected increasing angles per incidence");
+    p.measure.push_back(m);
+    std::vector<double> row;
+    for (size_t c = 2; c < f.size(); ++c) {
+      LAMPYRIS_ASSIGN_OR_RETURN(const double v, detail::bsdfValue(f[c], path, ln));
+      row.push_back(v / std::numbers::pi);  // reflectance factor → BSDF in 1/sr
+    }
+    p.values.push_back(std::move(row));
+  }
+  if (profiles.empty()) return makeError(path, int(lines.size()), "found no data rows, expected at least one incidence");
+  return profiles;
+}
+
+// Zeros flanked by non-zero values (the source arm's shadow) replaced by interpolation along
+// the profile; `measured[k]` is false where a value was filled. Returns how many were.
+size_t fillShadow(const std::vector<double>& measure, std::vector<double>& v, std::vector<bool>& measured) {
+  measured.assign(v.size(), true);
+  size_t filled = 0;
+  for (size_t k = 0; k < v.size(); ++k) {
+    if (v[k] > 0) continue;
+    size_t lo = k, hi = k;
+    while (lo > 0 && !(v[lo] > 0)) --lo;
+    while (hi + 1 < v.size() && !(v[hi] > 0)) ++hi;
+    if (!(v[lo] > 0) || !(v[hi] > 0)) continue;  // a zero at an end is a real zero
+    const double s = (measure[k] - measure[lo]) / (measure[hi] - measure[lo]);
+    v[k] = v[lo] * (1 - s) + v[hi] * s;
+    measured[k] = false;
+    ++filled;
+  }
+  return filled;
+}
+
+// The hemisphere about the specular direction from the two in-plane sides of one profile `v`.
+ScatterBlock specularBlock(double inc, const Profile& p, const std::vector<double>& v, double nm) {
+  auto profileAt = [&](double m, bool* inside) {
+    *inside = m >= p.measure.front() && m <= p.measure.back();
+    if (!*inside) return 0.0;
+    const auto it = std::lower_bound(p.measure.begin(), p.measure.end(), m);
+    const size_t hi = std::min(size_t(it - p.measure.begin()), p.measure.size() - 1);
+    if (hi == 0 || p.measure[hi] == m) return v[hi];
+    const double s = (m - p.measure[hi - 1]) / (p.measure[hi] - p.measure[hi - 1]);
+    return v[hi - 1] * (1 - s) + v[hi] * s;
+  };
+  ScatterBlock b;
+  b.thetaIDeg = inc;
+  b.nm = nm;
+  b.frame = GridFrame::Specular;
+  b.azimuthDeg = {0, 180};
+  b.planeSymmetric = true;
+  b.line = p.line;
+  std::set<double> radii;
+  for (double m : p.measure) radii.insert(key(std::abs(m - inc)));
+  for (double r : radii) {
+    bool in0, in1;
+    double toNormal = profileAt(inc - r, &in0), toGrazing = profileAt(inc + r, &in1);
+    if (!in0) toNormal = toGrazing;
+    if (!in1) toGrazing = toNormal;
+    b.polarDeg.push_back(r);
+    b.values.push_back(toNormal);
+    b.values.push_back(toGrazing);
+  }
+  return b;
+}
+
+}  // namespace
 
 // The goniometric in-plane CSV: "Incident_angle,Measure_angle, 390nm , ...". A measure angle
 // is signed: positive on the specular side (φs = 180°), negative on the incidence side. The
@@ -150,106 +255,29 @@ Result<MeasuredTable> readBsdfCsv(const std::string& path) {
 // converter does. Zeros flanked by non-zero values are the shadow of the source arm near
 // retro-reflection: they are filled by interpolation along the profile, with a warning.
 Result<MeasuredTable> readGoniometricCsv(const std::string& path) {
-  auto text = readWholeFile(path);
-  if (!text) return text.error();
-  const auto lines = splitLines(*text);
+  LAMPYRIS_ASSIGN_OR_RETURN(const std::string text, readWholeFile(path));
+  const auto lines = splitLines(text);
   if (lines.empty()) return makeError(path, 1, "found an empty file, expected the header Incident_angle,Measure_angle,<nm>nm,...");
-  const auto header = splitAny(lines[0], ",", false);
-  if (header.size() < 3 || toLower(trim(header[0])) != "incident_angle" || toLower(trim(header[1])) != "measure_angle")
-    return makeError(path, 1, "found header " + detail::quoted(trim(lines[0])) + ", expected Incident_angle,Measure_angle,<nm>nm,...");
-  std::vector<double> nms;
-  for (size_t c = 2; c < header.size(); ++c) {
-    std::string h = toLower(trim(header[c]));
-    if (h.size() > 2 && h.substr(h.size() - 2) == "nm") h = std::string(trim(h.substr(0, h.size() - 2)));
-    const auto nm = parseDouble(h);
-    if (!nm || !(*nm > 0)) return makeError(path, 1, "found column " + detail::quoted(trim(header[c])) + ", expected a wavelength like '550nm'");
-    nms.push_back(*nm);
-  }
-  struct Profile { std::vector<double> measure; std::vector<std::vector<double>> values; int line = 0; };
-  std::map<double, Profile> profiles;
-  for (size_t li = 1; li < lines.size(); ++li) {
-    const auto line = trim(lines[li]);
-    if (line.empty()) continue;
-    const int ln = int(li) + 1;
-    const auto f = splitAny(line, ",", false);
-    if (f.size() != header.size())
-      return makeError(path, ln, "found " + std::to_string(f.size()) + " fields, expected " + std::to_string(header.size()));
-    auto inc = detail::finiteNumber(f[0], path, ln, "Incident_angle");
-    if (!inc) return inc.error();
-    auto m = detail::finiteNumber(f[1], path, ln, "Measure_angle");
-    if (!m) return m.error();
-    LAMPYRIS_TRY(detail::angleInRange(*inc, 0, 89.999, path, ln, "Incident_angle"));
-    LAMPYRIS_TRY(detail::angleInRange(*m, -90, 90, path, ln, "Measure_angle"));
-    Profile& p = profiles[*inc];
-    if (p.line == 0) p.line = ln;
-    if (!p.measure.empty() && !(*m > p.measure.back()))
-      return makeError(path, ln, "found Measure_angle " + std::to_string(*m) + " after " + std::to_string(p.measure.back()) + ", expected increasing angles per incidence");
-    p.measure.push_back(*m);
-    std::vector<double> row;
-    for (size_t c = 2; c < f.size(); ++c) {
-      auto v = detail::bsdfValue(f[c], path, ln);
-      if (!v) return v.error();
-      row.push_back(*v / std::numbers::pi);  // reflectance factor → BSDF in 1/sr
-    }
-    p.values.push_back(std::move(row));
-  }
-  if (profiles.empty()) return makeError(path, int(lines.size()), "found no data rows, expected at least one incidence");
-
+  LAMPYRIS_ASSIGN_OR_RETURN(const std::vector<double> nms, goniometricWavelengths(path, lines[0]));
+  LAMPYRIS_ASSIGN_OR_RETURN(const auto profiles, goniometricProfiles(path, lines, nms.size() + 2));
   MeasuredTable t;
   t.file = path;
   t.format = "goniometric-csv";
   t.notes.push_back("in-plane goniometric CSV: values read as reflectance factors (π·BRDF); hemisphere built about the specular direction from the two in-plane sides");
-  for (auto& [inc, p] : profiles) {
+  for (const auto& [inc, p] : profiles) {
     if (p.measure.size() < 3) return makeError(path, p.line, "found " + std::to_string(p.measure.size()) + " angles at incidence " + std::to_string(inc) + "°, expected at least 3");
     for (size_t c = 0; c < nms.size(); ++c) {
       // The profile at this wavelength, gaps filled.
       std::vector<double> v(p.measure.size());
       for (size_t k = 0; k < v.size(); ++k) v[k] = p.values[k][c];
-      std::vector<bool> measured(v.size(), true);
-      size_t filled = 0;
-      for (size_t k = 0; k < v.size(); ++k) {
-        if (v[k] > 0) continue;
-        size_t lo = k, hi = k;
-        while (lo > 0 && !(v[lo] > 0)) --lo;
-        while (hi + 1 < v.size() && !(v[hi] > 0)) ++hi;
-        if (!(v[lo] > 0) || !(v[hi] > 0)) continue;  // a zero at an end is a real zero
-        const double s = (p.measure[k] - p.measure[lo]) / (p.measure[hi] - p.measure[lo]);
-        v[k] = v[lo] * (1 - s) + v[hi] * s;
-        measured[k] = false;
-        ++filled;
-      }
+      std::vector<bool> measured;
+      const size_t filled = fillShadow(p.measure, v, measured);
       if (filled > 0 && c == 0) {
         std::ostringstream w;
         w << path << ": incidence " << inc << "°: " << filled << " zero value(s) inside the profile taken as the source arm's shadow and filled by interpolation";
         t.warnings.push_back(w.str());
       }
-      auto profileAt = [&, &p = p](double m, bool* inside) {  // clang 14 cannot capture a structured binding
-        *inside = m >= p.measure.front() && m <= p.measure.back();
-        if (!*inside) return 0.0;
-        const auto it = std::lower_bound(p.measure.begin(), p.measure.end(), m);
-        const size_t hi = std::min(size_t(it - p.measure.begin()), p.measure.size() - 1);
-        if (hi == 0 || p.measure[hi] == m) return v[hi];
-        const double s = (m - p.measure[hi - 1]) / (p.measure[hi] - p.measure[hi - 1]);
-        return v[hi - 1] * (1 - s) + v[hi] * s;
-      };
-      ScatterBlock b;
-      b.thetaIDeg = inc;
-      b.nm = nms.size() > 1 ? nms[c] : 0.0;
-      b.frame = GridFrame::Specular;
-      b.azimuthDeg = {0, 180};
-      b.planeSymmetric = true;
-      b.line = p.line;
-      std::set<double> radii;
-      for (double m : p.measure) radii.insert(key(std::abs(m - inc)));
-      for (double r : radii) {
-        bool in0, in1;
-        double toNormal = profileAt(inc - r, &in0), toGrazing = profileAt(inc + r, &in1);
-        if (!in0) toNormal = toGrazing;
-        if (!in1) toGrazing = toNormal;
-        b.polarDeg.push_back(r);
-        b.values.push_back(toNormal);
-        b.values.push_back(toGrazing);
-      }
+      const ScatterBlock b = specularBlock(inc, p, v, nms.size() > 1 ? nms[c] : 0.0);
       t.blocks.push_back(b);
       for (size_t k = 0; k < v.size(); ++k)
         if (measured[k])

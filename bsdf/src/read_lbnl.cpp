@@ -80,16 +80,14 @@ Result<std::vector<KlemsRing>> readBasis(const XmlScanner& x, const Element& bas
   for (const auto& block : x.all("AngleBasisBlock", from, to)) {
     const size_t bf = block.offset, bt = block.offset + block.body.size();
     const int line = x.lineAt(bf);
-    auto lo = detail::finiteNumber(x.textOf("LowerTheta", bf, bt), x.file(), line, "LowerTheta");
-    if (!lo) return lo.error();
-    auto hi = detail::finiteNumber(x.textOf("UpperTheta", bf, bt), x.file(), line, "UpperTheta");
-    if (!hi) return hi.error();
+    LAMPYRIS_ASSIGN_OR_RETURN(auto lo, detail::finiteNumber(x.textOf("LowerTheta", bf, bt), x.file(), line, "LowerTheta"));
+    LAMPYRIS_ASSIGN_OR_RETURN(auto hi, detail::finiteNumber(x.textOf("UpperTheta", bf, bt), x.file(), line, "UpperTheta"));
     const auto n = parseInt(x.textOf("nPhis", bf, bt));
     if (!n || *n < 1) return makeError(x.file(), line, "found nPhis " + detail::quoted(x.textOf("nPhis", bf, bt)) + ", expected a count ≥ 1");
-    LAMPYRIS_TRY(detail::angleInRange(*hi, 0, 90, x.file(), line, "UpperTheta"));
-    if (!(*hi > *lo) || (!rings.empty() && std::abs(*lo - rings.back().thetaHiDeg) > 1e-6))
-      return makeError(x.file(), line, "found ThetaBounds [" + std::to_string(*lo) + ", " + std::to_string(*hi) + "], expected bounds continuing the previous block");
-    rings.push_back({*lo, *hi, int(*n), first});
+    LAMPYRIS_TRY(detail::angleInRange(hi, 0, 90, x.file(), line, "UpperTheta"));
+    if (!(hi > lo) || (!rings.empty() && std::abs(lo - rings.back().thetaHiDeg) > 1e-6))
+      return makeError(x.file(), line, "found ThetaBounds [" + std::to_string(lo) + ", " + std::to_string(hi) + "], expected bounds continuing the previous block");
+    rings.push_back({lo, hi, int(*n), first});
     first += int(*n);
   }
   if (rings.empty()) {
@@ -104,10 +102,66 @@ Result<std::vector<KlemsRing>> readBasis(const XmlScanner& x, const Element& bas
 
 std::vector<double> klemsEnergies(const KlemsTable& t, int matrix);
 
+namespace {
+
+// One WavelengthDataBlock: its direction picks the matrix (reflection/transmission, front/back);
+// IncidentDataStructure says whether text rows are outgoing (Columns) or incident (Rows) patches.
+Status readDataBlock(const XmlScanner& x, const Element& blk, const std::string& basisName, bool columns, KlemsTable& k) {
+  const std::string& path = x.file();
+  const size_t n = size_t(k.patches);
+  const size_t bf = blk.offset, bt = blk.offset + blk.body.size();
+  const int line = x.lineAt(bf);
+  const std::string dir = toLower(x.textOf("WavelengthDataDirection", bf, bt));
+  int m;
+  if (dir == "reflection front") m = 0;
+  else if (dir == "transmission front") m = 1;
+  else if (dir == "reflection back") m = 2;
+  else if (dir == "transmission back") m = 3;
+  else return makeError(path, line, "found WavelengthDataDirection " + detail::quoted(x.textOf("WavelengthDataDirection", bf, bt)) + ", expected Reflection/Transmission Front/Back");
+  for (const char* b : {"ColumnAngleBasis", "RowAngleBasis"}) {
+    const std::string name = x.textOf(b, bf, bt);
+    if (toLower(name) != basisName)
+      return makeError(path, line, "found " + std::string(b) + " " + detail::quoted(name) + ", expected the defined basis '" + basisName + "'");
+  }
+  const auto data = x.first("ScatteringData", bf, bt);
+  if (!data) return makeError(path, line, "found no ScatteringData, expected " + std::to_string(n * n) + " values");
+  const int dataLine = x.lineAt(data->offset);
+  const auto tokens = splitAny(data->body, " \t\r\n,", true);
+  if (tokens.size() != n * n)
+    return makeError(path, dataLine, "found " + std::to_string(tokens.size()) + " values in ScatteringData, expected " +
+                                         std::to_string(n * n) + " (" + std::to_string(n) + " × " + std::to_string(n) + " Klems patches)");
+  auto& mtx = k.matrices[size_t(m)];
+  mtx.assign(n * n, 0.0);
+  for (size_t i = 0; i < tokens.size(); ++i) {
+    LAMPYRIS_ASSIGN_OR_RETURN(const double v, detail::bsdfValue(tokens[i], path, dataLine));
+    const size_t row = i / n, col = i % n;  // text row, column
+    const size_t out = columns ? row : col, in = columns ? col : row;
+    mtx[out * n + in] = v;
+  }
+  return {};
+}
+
+// Energy per incident patch and side: reflection + transmission above 1 is warned about.
+void energyWarnings(const std::string& path, const KlemsTable& k, std::vector<std::string>& warnings) {
+  for (int side = 0; side < 2; ++side) {
+    const auto r = klemsEnergies(k, 2 * side), tr = klemsEnergies(k, 2 * side + 1);
+    double worst = 0;
+    int count = 0, worstPatch = 0;
+    for (int in = 0; in < k.patches; ++in) {
+      const double e = (r.empty() ? 0 : r[size_t(in)]) + (tr.empty() ? 0 : tr[size_t(in)]);
+      if (e > 1) { ++count; if (e > worst) { worst = e; worstPatch = in; } }
+    }
+    if (count > 0)
+      warnings.push_back(path + ": " + (side ? "back" : "front") + " side: " + std::to_string(count) + " incident patch(es) return more than they receive; worst patch " +
+                         std::to_string(worstPatch) + ": ∫ f cos dω = " + std::to_string(worst) + ", excess " + std::to_string(worst - 1));
+  }
+}
+
+}  // namespace
+
 Result<MeasuredTable> readLbnlXml(const std::string& path) {
-  auto text = readWholeFile(path);
-  if (!text) return text.error();
-  const XmlScanner x(path, std::move(*text));
+  LAMPYRIS_ASSIGN_OR_RETURN(std::string text, readWholeFile(path));
+  const XmlScanner x(path, std::move(text));
   const auto def = x.first("DataDefinition");
   if (!def) return makeError(path, 0, "found no DataDefinition element, expected an LBNL BSDF XML (WindowElement) file");
   const std::string structure = x.textOf("IncidentDataStructure");
@@ -119,18 +173,14 @@ Result<MeasuredTable> readLbnlXml(const std::string& path) {
     return makeError(path, def ? x.lineAt(def->offset) : 0, "found IncidentDataStructure " + detail::quoted(structure) + ", expected Columns or Rows");
   const auto basisEl = x.first("AngleBasis", def->offset, def->offset + def->body.size());
   if (!basisEl) return makeError(path, x.lineAt(def->offset), "found no AngleBasis in DataDefinition, expected a Klems basis");
-  auto rings = readBasis(x, *basisEl);
-  if (!rings) return rings.error();
+  KlemsTable k;
+  LAMPYRIS_ASSIGN_OR_RETURN(k.rings, readBasis(x, *basisEl));
   const std::string basisName = toLower(x.textOf("AngleBasisName", basisEl->offset, basisEl->offset + basisEl->body.size()));
-
   MeasuredTable t;
   t.file = path;
   t.format = "lbnl-klems";
-  KlemsTable k;
-  k.rings = std::move(*rings);
   k.patches = k.rings.back().first + k.rings.back().phiCount;
   k.material = x.textOf("Name");
-  const size_t n = size_t(k.patches);
   int blocks = 0;
   for (const auto& wd : x.all("WavelengthData")) {
     const size_t wf = wd.offset, wt = wd.offset + wd.body.size();
@@ -140,54 +190,13 @@ Result<MeasuredTable> readLbnlXml(const std::string& path) {
       continue;
     }
     for (const auto& blk : x.all("WavelengthDataBlock", wf, wt)) {
-      const size_t bf = blk.offset, bt = blk.offset + blk.body.size();
-      const int line = x.lineAt(bf);
-      const std::string dir = toLower(x.textOf("WavelengthDataDirection", bf, bt));
-      int m;
-      if (dir == "reflection front") m = 0;
-      else if (dir == "transmission front") m = 1;
-      else if (dir == "reflection back") m = 2;
-      else if (dir == "transmission back") m = 3;
-      else return makeError(path, line, "found WavelengthDataDirection " + detail::quoted(x.textOf("WavelengthDataDirection", bf, bt)) + ", expected Reflection/Transmission Front/Back");
-      for (const char* b : {"ColumnAngleBasis", "RowAngleBasis"}) {
-        const std::string name = x.textOf(b, bf, bt);
-        if (toLower(name) != basisName)
-          return makeError(path, line, "found " + std::string(b) + " " + detail::quoted(name) + ", expected the defined basis '" + basisName + "'");
-      }
-      const auto data = x.first("ScatteringData", bf, bt);
-      if (!data) return makeError(path, line, "found no ScatteringData, expected " + std::to_string(n * n) + " values");
-      const int dataLine = x.lineAt(data->offset);
-      const auto tokens = splitAny(data->body, " \t\r\n,", true);
-      if (tokens.size() != n * n)
-        return makeError(path, dataLine, "found " + std::to_string(tokens.size()) + " values in ScatteringData, expected " +
-                                             std::to_string(n * n) + " (" + std::to_string(n) + " × " + std::to_string(n) + " Klems patches)");
-      auto& mtx = k.matrices[size_t(m)];
-      mtx.assign(n * n, 0.0);
-      for (size_t i = 0; i < tokens.size(); ++i) {
-        auto v = detail::bsdfValue(tokens[i], path, dataLine);
-        if (!v) return v.error();
-        const size_t row = i / n, col = i % n;  // text row, column
-        const size_t out = lowStructure == "columns" ? row : col, in = lowStructure == "columns" ? col : row;
-        mtx[out * n + in] = *v;
-      }
+      LAMPYRIS_TRY(readDataBlock(x, blk, basisName, lowStructure == "columns", k));
       ++blocks;
     }
   }
   if (blocks == 0) return makeError(path, 0, "found no Visible WavelengthDataBlock, expected at least one Klems matrix");
   t.notes.push_back("LBNL Klems basis of " + std::to_string(k.patches) + " patches; material '" + k.material + "'");
-  // Energy per incident patch and side: reflection + transmission.
-  for (int side = 0; side < 2; ++side) {
-    const auto r = klemsEnergies(k, 2 * side), tr = klemsEnergies(k, 2 * side + 1);
-    double worst = 0;
-    int count = 0, worstPatch = 0;
-    for (int in = 0; in < k.patches; ++in) {
-      const double e = (r.empty() ? 0 : r[size_t(in)]) + (tr.empty() ? 0 : tr[size_t(in)]);
-      if (e > 1) { ++count; if (e > worst) { worst = e; worstPatch = in; } }
-    }
-    if (count > 0)
-      t.warnings.push_back(path + ": " + (side ? "back" : "front") + " side: " + std::to_string(count) + " incident patch(es) return more than they receive; worst patch " +
-                           std::to_string(worstPatch) + ": ∫ f cos dω = " + std::to_string(worst) + ", excess " + std::to_string(worst - 1));
-  }
+  energyWarnings(path, k, t.warnings);
   t.klems = std::move(k);
   return t;
 }

@@ -37,10 +37,9 @@ class ZemaxReader {
     t.notes.push_back("Zemax tabular " + h.scatterType + ", " + h.symmetry + ", " + h.spectral +
                       "; grid centred on the specular ray, values normalised to each block's TIS");
     for (size_t k = 0; k < h.incidences.size(); ++k) {
-      auto block = readBlock(h, h.incidences[k]);
-      if (!block) return block.error();
-      detail::appendBlockPoints(*block, &t.points);
-      t.blocks.push_back(std::move(*block));
+      LAMPYRIS_ASSIGN_OR_RETURN(auto block, readBlock(h, h.incidences[k]));
+      detail::appendBlockPoints(block, &t.points);
+      t.blocks.push_back(std::move(block));
     }
     const int end = nextContentLine();
     if (end < 0) return makeError(file_, int(lines_.size()), "found end of file, expected DataEnd");
@@ -97,11 +96,9 @@ class ZemaxReader {
         return size_t(*n);
       };
       auto list = [&](std::vector<double>* out, int* line, const char* what) -> Status {
-        auto n = count();
-        if (!n) return n.error();
-        auto v = numbers(*n, what, line);
-        if (!v) return v.error();
-        *out = std::move(*v);
+        LAMPYRIS_ASSIGN_OR_RETURN(auto n, count());
+        LAMPYRIS_ASSIGN_OR_RETURN(auto v, numbers(n, what, line));
+        *out = std::move(v);
         return {};
       };
       if (key == "source") continue;
@@ -160,10 +157,9 @@ class ZemaxReader {
       return makeError(file_, li + 1, "found DataEnd, expected 'TIS <value>' for " + where + " (fewer blocks than AngleOfIncidence lists)");
     if (toLower(words[0]) != "tis" || words.size() != 2)
       return makeError(file_, li + 1, "found " + detail::quoted(lines_[size_t(li)]) + ", expected 'TIS <value>' for " + where);
-    auto tis = detail::finiteNumber(words[1], file_, li + 1, "TIS");
-    if (!tis) return tis.error();
-    if (*tis < 0) return makeError(file_, li + 1, "found negative TIS " + std::string(words[1]) + ", expected a value ≥ 0");
-    b.tis = *tis;
+    LAMPYRIS_ASSIGN_OR_RETURN(auto tis, detail::finiteNumber(words[1], file_, li + 1, "TIS"));
+    if (tis < 0) return makeError(file_, li + 1, "found negative TIS " + std::string(words[1]) + ", expected a value ≥ 0");
+    b.tis = tis;
     b.line = li + 1;
     for (size_t j = 0; j < na; ++j) {
       const int row = nextContentLine();
@@ -173,9 +169,8 @@ class ZemaxReader {
         return makeError(file_, row + 1, "found " + std::to_string(tokens.size()) + " values, expected " + std::to_string(nr) +
                                              " (one per ScatterRadial) in row " + std::to_string(j + 1) + " of " + where);
       for (size_t i = 0; i < nr; ++i) {
-        auto v = detail::bsdfValue(tokens[i], file_, row + 1);
-        if (!v) return v.error();
-        b.values[i * na + j] = *v;
+        LAMPYRIS_ASSIGN_OR_RETURN(auto v, detail::bsdfValue(tokens[i], file_, row + 1));
+        b.values[i * na + j] = v;
       }
     }
     return b;
@@ -189,9 +184,8 @@ class ZemaxReader {
 }  // namespace
 
 Result<MeasuredTable> readZemaxBsdf(const std::string& path) {
-  auto text = readWholeFile(path);
-  if (!text) return text.error();
-  return ZemaxReader(path, std::move(*text)).read();
+  LAMPYRIS_ASSIGN_OR_RETURN(auto text, readWholeFile(path));
+  return ZemaxReader(path, std::move(text)).read();
 }
 
 }  // namespace lampyris

@@ -137,13 +137,11 @@ std::string ChiSquareResult::toString() const {
 // How far below 1 the quadrature of a pdf with jumps (patch boundaries inside cells) can land.
 constexpr double kQuadratureReach = 1e-3;
 
-ChiSquareResult chiSquareSamplingTest(const Bsdf& bsdf, const Vec3d& wo, const ChiSquareOptions& o) {
-  const Grid grid{o.thetaCells, o.phiCells};
-  const int cells = grid.nt * grid.np;
-  ChiSquareResult result;
+namespace {
 
-  // Expected fractions: ∫ pdf over each cell, adaptive Simpson in (θ, φ).
-  std::vector<double> expected(size_t(cells), 0.0);
+// Expected fractions: ∫ pdf over each cell, adaptive Simpson in (θ, φ).
+std::vector<double> expectedFractions(const Bsdf& bsdf, const Vec3d& wo, const ChiSquareOptions& o, const Grid& grid) {
+  std::vector<double> expected(size_t(grid.nt * grid.np), 0.0);
   auto density = [&](double theta, double phi) {
     return bsdf.pdf(wo, direction(std::cos(theta), phi), o.nm, o.mode) * std::sin(theta);
   };
@@ -161,6 +159,16 @@ ChiSquareResult chiSquareSamplingTest(const Bsdf& bsdf, const Vec3d& wo, const C
       expected[size_t(i * grid.np + j)] = sum;
     }
   }
+  return expected;
+}
+
+}  // namespace
+
+ChiSquareResult chiSquareSamplingTest(const Bsdf& bsdf, const Vec3d& wo, const ChiSquareOptions& o) {
+  const Grid grid{o.thetaCells, o.phiCells};
+  const int cells = grid.nt * grid.np;
+  ChiSquareResult result;
+  std::vector<double> expected = expectedFractions(bsdf, wo, o, grid);
   for (double e : expected) result.integratedPdf += e;
 
   // Observed counts; the last cell holds specular and failed samples.

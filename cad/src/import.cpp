@@ -29,14 +29,13 @@ Status positive(const std::string& field, double value, double lo, double hi) {
 }
 
 Result<Model> importUncached(const std::string& path, const ImportOptions& options, const detail::Part21Summary& header) {
-  auto content = detail::readXcaf(path);
-  if (!content) return content.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(auto content, detail::readXcaf(path));
   Model model;
-  model.sourceUnit = content->sourceUnit;
-  model.warnings = content->warnings;
-  model.externalFiles = content->externalFiles;
-  const double scale = content->mmPerShapeUnit * options.unitScale;
-  for (const detail::ShapeLeaf& leaf : content->leaves) {
+  model.sourceUnit = content.sourceUnit;
+  model.warnings = content.warnings;
+  model.externalFiles = content.externalFiles;
+  const double scale = content.mmPerShapeUnit * options.unitScale;
+  for (const detail::ShapeLeaf& leaf : content.leaves) {
     auto part = detail::tessellateLeaf(leaf, scale, options, model.warnings);
     if (!part) return part.error().withContext(path);
     if (part->triangles.empty()) {
@@ -69,19 +68,16 @@ Status ImportOptions::validate() const {
 
 Result<Model> importStep(const std::string& path, const ImportOptions& options) {
   LAMPYRIS_TRY(options.validate());
-  auto text = readWholeFile(path);
-  if (!text) return text.error();
-  auto header = detail::scanPart21(path, *text);
-  if (!header) return header.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(auto text, readWholeFile(path));
+  LAMPYRIS_ASSIGN_OR_RETURN(auto header, detail::scanPart21(path, text));
   const bool cached = options.useCache && !options.measureDeviation;
   detail::TessellationCache cache(options);
   if (cached) {
-    if (auto hit = cache.load(path, *text)) return std::move(*hit);
+    if (auto hit = cache.load(path, text)) return std::move(*hit);
   }
-  auto model = importUncached(path, options, *header);
-  if (!model) return model.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(Model model, importUncached(path, options, header));
   if (cached) {
-    if (Status s = cache.store(path, *text, *model); !s.ok()) model->warnings.push_back("cache not written: " + s.error().toString());
+    if (Status s = cache.store(path, text, model); !s.ok()) model.warnings.push_back("cache not written: " + s.error().toString());
   }
   return model;
 }

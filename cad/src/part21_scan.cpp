@@ -126,9 +126,7 @@ Result<Part21Summary> scanPart21(const std::string& file, std::string_view text)
   if (trim(text).empty()) return makeError(file, 0, "file is empty, expected an ISO 10303-21 STEP file");
   LAMPYRIS_TRY(checkText(file, text));
   std::string tail;
-  auto split = splitStatements(file, text, tail);
-  if (!split) return split.error();
-  const std::vector<Statement>& st = *split;
+  LAMPYRIS_ASSIGN_OR_RETURN(const std::vector<Statement> st, splitStatements(file, text, tail));
   auto expectAt = [&](size_t i, const std::string& keyword, const std::string& expected) -> Status {
     if (i >= st.size()) return makeError(file, 0, "file ends before " + expected + " (truncated file?)");
     if (upperKeyword(st[i].text) != keyword)

@@ -81,28 +81,25 @@ std::string formatPartTable(const Model& model) {
 }
 
 Result<std::string> describeStep(const std::string& path, bool json) {
-  auto text = readWholeFile(path);
-  if (!text) return text.error();
-  auto header = detail::scanPart21(path, *text);
-  if (!header) return header.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(auto text, readWholeFile(path));
+  LAMPYRIS_ASSIGN_OR_RETURN(auto header, detail::scanPart21(path, text));
   ImportOptions options;
   options.tessellation = {0.1, 10};
-  auto model = importStep(path, options);
-  if (!model) return model.error();
-  const std::string schema = header->schemas.empty() ? "" : header->schemas.front();
-  const size_t triangles = triangleTotal(*model);
+  LAMPYRIS_ASSIGN_OR_RETURN(auto model, importStep(path, options));
+  const std::string schema = header.schemas.empty() ? "" : header.schemas.front();
+  const size_t triangles = triangleTotal(model);
   Bounds3d b;
-  for (const Part& p : model->parts) b.extend(p.bounds());
+  for (const Part& p : model.parts) b.extend(p.bounds());
   if (json) {
-    return "{\"type\":\"step\",\"schema\":" + jsonString(schema) + ",\"unit\":" + jsonString(model->sourceUnit) +
-           ",\"entities\":" + std::to_string(header->entityCount) + ",\"parts\":" + std::to_string(model->parts.size()) +
-           ",\"closed_parts\":" + std::to_string(closedCount(*model)) + ",\"triangles_at_0.1mm\":" +
+    return "{\"type\":\"step\",\"schema\":" + jsonString(schema) + ",\"unit\":" + jsonString(model.sourceUnit) +
+           ",\"entities\":" + std::to_string(header.entityCount) + ",\"parts\":" + std::to_string(model.parts.size()) +
+           ",\"closed_parts\":" + std::to_string(closedCount(model)) + ",\"triangles_at_0.1mm\":" +
            std::to_string(triangles) + ",\"bbox_mm\":[" + jsonPoint(b.lo) + "," + jsonPoint(b.hi) + "]}\n";
   }
   std::ostringstream out;
   out << path << ": STEP " << (schema.empty() ? "(no schema)" : schema) << ", unit "
-      << (model->sourceUnit.empty() ? "not stated" : model->sourceUnit) << ", " << header->entityCount << " entities, "
-      << model->parts.size() << " parts (" << closedCount(*model) << " closed), " << triangles
+      << (model.sourceUnit.empty() ? "not stated" : model.sourceUnit) << ", " << header.entityCount << " entities, "
+      << model.parts.size() << " parts (" << closedCount(model) << " closed), " << triangles
       << " triangles at 0.1 mm, bbox [" << num(b.lo.x) << " " << num(b.lo.y) << " " << num(b.lo.z) << "] [" << num(b.hi.x)
       << " " << num(b.hi.y) << " " << num(b.hi.z) << "] mm\n";
   return out.str();

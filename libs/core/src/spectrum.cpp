@@ -61,12 +61,11 @@ std::string Spectrum::toString() const {
 }
 
 Result<Spectrum> readSpectrumFile(const std::string& path, Spectrum::Outside outside) {
-  auto text = readWholeFile(path);
-  if (!text) return text.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(auto text, readWholeFile(path));
   std::vector<double> nm, v;
   int lineNo = 0;
   bool sawData = false;
-  for (std::string_view line : splitLines(*text)) {
+  for (std::string_view line : splitLines(text)) {
     ++lineNo;
     line = trim(line);
     if (line.empty() || line[0] == '#') continue;

@@ -119,10 +119,9 @@ std::string describeTable(const PhotometricTable& t, const std::string& path, bo
 
 Result<std::string> describePhotometricFile(const std::string& path, bool json) {
   const std::string ext = toLower(std::filesystem::path(path).extension().string());
-  Result<PhotometricTable> t = ext == ".ldt" ? readEulumdat(path) : ext == ".ies" ? readIes(path)
-      : Result<PhotometricTable>(Error{path, 0, 0, "found extension '" + ext + "', expected .ies or .ldt"});
-  if (!t) return t.error();
-  return describeTable(*t, path, json);
+  LAMPYRIS_ASSIGN_OR_RETURN(const PhotometricTable t, ext == ".ldt" ? readEulumdat(path) : ext == ".ies" ? readIes(path)
+      : Result<PhotometricTable>(Error{path, 0, 0, "found extension '" + ext + "', expected .ies or .ldt"}));
+  return describeTable(t, path, json);
 }
 
 }  // namespace lampyris

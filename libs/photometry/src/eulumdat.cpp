@@ -103,73 +103,67 @@ Status readAngleList(Lines& in, int firstLine, long n, const char* what, std::ve
   return {};
 }
 
-}  // namespace
+// Where each part of the file starts (1-based lines), from the counts.
+struct Layout {
+  int lampLine = 0, drLine = 0, cLine = 0, gLine = 0, iLine = 0;
+  long lines = 0;  // the whole file
+};
 
-Result<PhotometricTable> parseEulumdat(const std::string& rawText, const std::string& name) {
-  PhotometricTable t;
-  t.type = PhotometricType::C;
-  t.format = "EULUMDAT";
-  const std::string text = cleanText(rawText, t.warnings);
-  std::vector<std::string_view> raw = splitLines(text);
-  while (!raw.empty() && trim(raw.back()).empty()) raw.pop_back();
-  if (raw.empty()) return makeError(name, 1, "found an empty file, expected an EULUMDAT header");
-  Lines in(raw, name, t.warnings);
-  auto counts = readCounts(in, name);
-  if (!counts) return counts.error();
-  const Counts c = *counts;
-  const StoredPlanes planes = storedPlanes(c.isym, c.mc);
-  const int lampLine = kHeaderLines + 1;
-  const int drLine = lampLine + kLinesPerLampSet * int(c.sets);
-  const int cLine = drLine + kDirectRatios;
-  const int gLine = cLine + int(c.mc);
-  const int iLine = gLine + int(c.ng);
-  const long expected = iLine - 1 + planes.count * c.ng;
-  if (long(in.size()) < expected)
-    return makeError(name, int(in.size()), "found end of file after " + std::to_string(in.size()) + " lines, expected " +
-                                               std::to_string(expected) + " lines (" + lineBudget(c, planes.count) + ")");
-  if (long(in.size()) > expected)
-    return makeError(name, int(expected + 1), "found '" + in.text(int(expected + 1)) + "', expected end of file after " +
-                                                   std::to_string(expected) + " lines (" + lineBudget(c, planes.count) + ")");
+Layout layoutOf(const Counts& c, const StoredPlanes& planes) {
+  Layout l;
+  l.lampLine = kHeaderLines + 1;
+  l.drLine = l.lampLine + kLinesPerLampSet * int(c.sets);
+  l.cLine = l.drLine + kDirectRatios;
+  l.gLine = l.cLine + int(c.mc);
+  l.iLine = l.gLine + int(c.ng);
+  l.lines = l.iLine - 1 + planes.count * c.ng;
+  return l;
+}
 
-  double lor = 0, conversion = 1, flux = 0, dff = 0;
+// Header numbers and lamp sets: the first set's flux (lm), the LOR (%) and the conversion factor.
+struct LampData {
+  double flux = 0, lorPercent = 0, conversion = 1;
+};
+
+Result<LampData> readLampData(Lines& in, const Counts& c, const Layout& l, std::vector<std::string>& warnings) {
+  LampData d;
+  double dff = 0;
   LAMPYRIS_TRY(in.number(22, "the downward flux fraction DFF (%)", dff));
-  LAMPYRIS_TRY(in.number(23, "the light output ratio LORL (%)", lor));
-  LAMPYRIS_TRY(in.number(24, "the conversion factor for luminous intensities", conversion));
-  LAMPYRIS_TRY(in.number(lampLine + 2, "the total luminous flux of lamp set 1 (lm)", flux));
-  if (!(flux > 0)) return makeError(name, lampLine + 2, "found " + in.text(lampLine + 2) + ", expected a positive lamp flux (lm)");
-  if (!(lor >= 0 && lor <= 100)) t.warnings.push_back("line 23: light output ratio " + in.text(23) + " % is outside 0-100");
-  if (!(conversion > 0)) {
-    t.warnings.push_back("line 24: conversion factor " + in.text(24) + " is not positive; 1 used");
-    conversion = 1;
+  LAMPYRIS_TRY(in.number(23, "the light output ratio LORL (%)", d.lorPercent));
+  LAMPYRIS_TRY(in.number(24, "the conversion factor for luminous intensities", d.conversion));
+  LAMPYRIS_TRY(in.number(l.lampLine + 2, "the total luminous flux of lamp set 1 (lm)", d.flux));
+  if (!(d.flux > 0)) return in.error(l.lampLine + 2, "found " + in.text(l.lampLine + 2) + ", expected a positive lamp flux (lm)");
+  if (!(d.lorPercent >= 0 && d.lorPercent <= 100)) warnings.push_back("line 23: light output ratio " + in.text(23) + " % is outside 0-100");
+  if (!(d.conversion > 0)) {
+    warnings.push_back("line 24: conversion factor " + in.text(24) + " is not positive; 1 used");
+    d.conversion = 1;
   }
-  if (c.sets > 1) t.warnings.push_back(std::to_string(c.sets) + " lamp sets; intensities scaled to set 1's flux");
+  if (c.sets > 1) warnings.push_back(std::to_string(c.sets) + " lamp sets; intensities scaled to set 1's flux");
   for (int s = 0; s < c.sets; ++s) {
     double v = 0;
-    LAMPYRIS_TRY(in.number(lampLine + 6 * s + 2, "the flux of lamp set " + std::to_string(s + 1), v));
-    LAMPYRIS_TRY(in.number(lampLine + 6 * s + 5, "the wattage of lamp set " + std::to_string(s + 1), v));
+    LAMPYRIS_TRY(in.number(l.lampLine + 6 * s + 2, "the flux of lamp set " + std::to_string(s + 1), v));
+    LAMPYRIS_TRY(in.number(l.lampLine + 6 * s + 5, "the wattage of lamp set " + std::to_string(s + 1), v));
   }
   for (int i = 0; i < kDirectRatios; ++i) {
     double dr = 0;
-    LAMPYRIS_TRY(in.number(drLine + i, "direct ratio " + std::to_string(i + 1) + " of 10", dr));
+    LAMPYRIS_TRY(in.number(l.drLine + i, "direct ratio " + std::to_string(i + 1) + " of 10", dr));
   }
-  std::vector<double> cAngles, gAngles;
-  LAMPYRIS_TRY(readAngleList(in, cLine, c.mc, "C-angle", cAngles));
-  LAMPYRIS_TRY(readAngleList(in, gLine, c.ng, "gamma angle", gAngles));
-  if (cAngles.front() != 0 || cAngles.back() >= 360)
-    return makeError(name, cLine, "found C-angles from " + formatShortest(cAngles.front()) + " to " +
-                                      formatShortest(cAngles.back()) + ", expected them to start at 0 and stay below 360");
+  return d;
+}
 
-  const double scale = (flux / 1000.0) * conversion;  // cd/klm → cd
-  t.verticalDeg = gAngles;
+// The stored planes' intensities in cd (`scale` from cd/klm) and their C-angles, turned so that
+// the angles increase.
+Status readIntensities(Lines& in, const Counts& c, const Layout& l, const StoredPlanes& planes, const std::vector<double>& cAngles,
+                       double scale, PhotometricTable& t) {
   const size_t ng = size_t(c.ng);
   t.candela.resize(size_t(planes.count) * ng);
   double quantum = 0;
   for (long p = 0; p < planes.count; ++p)
     for (long g = 0; g < c.ng; ++g) {
-      const int line = iLine + int(p * c.ng + g);
+      const int line = l.iLine + int(p * c.ng + g);
       double v = 0;
       LAMPYRIS_TRY(in.number(line, "an intensity (cd/klm)", v));
-      if (v < 0) return makeError(name, line, "found " + in.text(line) + ", expected an intensity >= 0");
+      if (v < 0) return in.error(line, "found " + in.text(line) + ", expected an intensity >= 0");
       if (v != 0) quantum = std::max(quantum, decimalQuantum(in.text(line)));
       t.candela[size_t(p) * ng + size_t(g)] = v * scale;
     }
@@ -187,8 +181,10 @@ Result<PhotometricTable> parseEulumdat(const std::string& rawText, const std::st
     t.candela = cd;
   }
   if (c.isym == 1) t.horizontalDeg = {0};
-  t.statedLumens = flux;
-  t.lightOutputRatio = lor / 100.0;
+  return {};
+}
+
+void addKeywords(const Lines& in, int lampLine, PhotometricTable& t) {
   const char* names[] = {"COMPANY", "ITYP", "ISYM", "MC", "DC", "NG", "DG", "REPORT", "LUMINAIRE", "LUMCAT", "FILENAME", "DATE"};
   for (int i = 0; i < 12; ++i) t.keywords.emplace_back(names[i], in.text(i + 1));
   t.keywords.emplace_back("DFF_PERCENT", in.text(22));
@@ -197,15 +193,48 @@ Result<PhotometricTable> parseEulumdat(const std::string& rawText, const std::st
   t.keywords.emplace_back("TILT_DEG", in.text(25));
   t.keywords.emplace_back("LAMPS", in.text(lampLine) + " x " + in.text(lampLine + 1) + ", " + in.text(lampLine + 2) + " lm, " +
                                       in.text(lampLine + 5) + " W");
+}
+
+}  // namespace
+
+Result<PhotometricTable> parseEulumdat(const std::string& rawText, const std::string& name) {
+  PhotometricTable t;
+  t.type = PhotometricType::C;
+  t.format = "EULUMDAT";
+  const std::string text = cleanText(rawText, t.warnings);
+  std::vector<std::string_view> raw = splitLines(text);
+  while (!raw.empty() && trim(raw.back()).empty()) raw.pop_back();
+  if (raw.empty()) return makeError(name, 1, "found an empty file, expected an EULUMDAT header");
+  Lines in(raw, name, t.warnings);
+  LAMPYRIS_ASSIGN_OR_RETURN(const Counts c, readCounts(in, name));
+  const StoredPlanes planes = storedPlanes(c.isym, c.mc);
+  const Layout l = layoutOf(c, planes);
+  if (long(in.size()) < l.lines)
+    return makeError(name, int(in.size()), "found end of file after " + std::to_string(in.size()) + " lines, expected " +
+                                               std::to_string(l.lines) + " lines (" + lineBudget(c, planes.count) + ")");
+  if (long(in.size()) > l.lines)
+    return makeError(name, int(l.lines + 1), "found '" + in.text(int(l.lines + 1)) + "', expected end of file after " +
+                                                  std::to_string(l.lines) + " lines (" + lineBudget(c, planes.count) + ")");
+  LAMPYRIS_ASSIGN_OR_RETURN(const LampData lamp, readLampData(in, c, l, t.warnings));
+  std::vector<double> cAngles, gAngles;
+  LAMPYRIS_TRY(readAngleList(in, l.cLine, c.mc, "C-angle", cAngles));
+  LAMPYRIS_TRY(readAngleList(in, l.gLine, c.ng, "gamma angle", gAngles));
+  if (cAngles.front() != 0 || cAngles.back() >= 360)
+    return makeError(name, l.cLine, "found C-angles from " + formatShortest(cAngles.front()) + " to " +
+                                        formatShortest(cAngles.back()) + ", expected them to start at 0 and stay below 360");
+  t.verticalDeg = gAngles;
+  LAMPYRIS_TRY(readIntensities(in, c, l, planes, cAngles, (lamp.flux / 1000.0) * lamp.conversion, t));  // cd/klm → cd
+  t.statedLumens = lamp.flux;
+  t.lightOutputRatio = lamp.lorPercent / 100.0;
+  addKeywords(in, l.lampLine, t);
   if (const std::string shape = checkTableShape(t); !shape.empty())
-    return makeError(name, cLine, shape + " (C-planes kept by Isym " + std::to_string(c.isym) + ")");
+    return makeError(name, l.cLine, shape + " (C-planes kept by Isym " + std::to_string(c.isym) + ")");
   return t;
 }
 
 Result<PhotometricTable> readEulumdat(const std::string& path) {
-  auto text = readWholeFile(path);
-  if (!text) return text.error();
-  return parseEulumdat(*text, path);
+  LAMPYRIS_ASSIGN_OR_RETURN(auto text, readWholeFile(path));
+  return parseEulumdat(text, path);
 }
 
 namespace {
@@ -279,9 +308,8 @@ Result<std::string> writeEulumdat(const PhotometricTable& t, const EulumdatWrite
   if (t.type != PhotometricType::C)
     return Error{"", 0, 0, "found a type " + toString(t.type) + " table, expected type C (EULUMDAT holds C-gamma tables only)"};
   if (const std::string shape = checkTableShape(t); !shape.empty()) return Error{"", 0, 0, shape};
-  auto circle = fullCircle(t);
-  if (!circle) return circle.error();
-  const auto& [full, isym] = *circle;
+  LAMPYRIS_ASSIGN_OR_RETURN(auto circle, fullCircle(t));
+  const auto& [full, isym] = circle;
   const long mc = long(full.size());
   const StoredPlanes planes = storedPlanes(isym, mc);
   // The stored planes must be exactly the table's planes (Isym 3: mirrored, see eulumdat.h).

@@ -157,16 +157,13 @@ Result<PhotometricTable> parseIes(const std::string& rawText, const std::string&
   PhotometricTable t;
   std::string text = cleanText(rawText, t.warnings);
   const std::vector<std::string_view> lines = splitLines(text);
-  auto header = readHeader(lines, name, t.warnings);
-  if (!header) return header.error();
-  t.format = header->version.format;
-  t.keywords = header->keywords;
-  LAMPYRIS_TRY(checkTilt(lines[header->tiltLine], int(header->tiltLine + 1), name));
+  LAMPYRIS_ASSIGN_OR_RETURN(auto header, readHeader(lines, name, t.warnings));
+  t.format = header.version.format;
+  t.keywords = header.keywords;
+  LAMPYRIS_TRY(checkTilt(lines[header.tiltLine], int(header.tiltLine + 1), name));
 
-  TokenStream in(lines, header->tiltLine + 1, name);
-  auto fields = readFields(in);
-  if (!fields) return fields.error();
-  const Fields& f = *fields;
+  TokenStream in(lines, header.tiltLine + 1, name);
+  LAMPYRIS_ASSIGN_OR_RETURN(const Fields f, readFields(in));
   const int countsLine = in.lastLine();
   t.type = PhotometricType(f.type);
   LAMPYRIS_TRY(readAngles(in, f.nv, "vertical", t.verticalDeg));
@@ -174,7 +171,7 @@ Result<PhotometricTable> parseIes(const std::string& rawText, const std::string&
   const int anglesLine = in.lastLine();
 
   double factor = f.multiplier * f.ballast;
-  if (header->version.lampFactor) factor *= f.futureUse;
+  if (header.version.lampFactor) factor *= f.futureUse;
   else if (f.futureUse != 1) t.warnings.push_back("the 'future use' factor is " + std::to_string(f.futureUse) + ", not 1; ignored");
   t.candela.resize(size_t(f.nv * f.nh));
   double quantum = 0;
@@ -205,9 +202,8 @@ Result<PhotometricTable> parseIes(const std::string& rawText, const std::string&
 }
 
 Result<PhotometricTable> readIes(const std::string& path) {
-  auto text = readWholeFile(path);
-  if (!text) return text.error();
-  return parseIes(*text, path);
+  LAMPYRIS_ASSIGN_OR_RETURN(auto text, readWholeFile(path));
+  return parseIes(text, path);
 }
 
 }  // namespace lampyris

@@ -49,9 +49,8 @@ std::string intensityCsv(const IntensityGrid& g) {
 }
 
 Result<IntensityGrid> readIntensityCsv(const std::string& path, AngleConvention convention) {
-  auto text = readWholeFile(path);
-  if (!text) return text.error();
-  auto lines = splitLines(*text);
+  LAMPYRIS_ASSIGN_OR_RETURN(auto text, readWholeFile(path));
+  auto lines = splitLines(text);
   if (lines.empty() || trim(lines[0]) != "h_deg,v_deg,intensity_cd,x,y,rel_noise")
     return makeError(path, 1, "found a header other than h_deg,v_deg,intensity_cd,x,y,rel_noise");
   struct Row { double h, v, cd, x, y, noise; };

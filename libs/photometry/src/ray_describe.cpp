@@ -114,10 +114,9 @@ std::string describeJson(const std::string& path, const RaySet& set, const RaySt
 }  // namespace
 
 Result<std::string> describeRayFile(const std::string& path, bool json) {
-  auto set = readRayFile(path);
-  if (!set) return set.error();
-  const RayStats s = statistics(*set);
-  return json ? describeJson(path, *set, s) : describeText(path, *set, s);
+  LAMPYRIS_ASSIGN_OR_RETURN(auto set, readRayFile(path));
+  const RayStats s = statistics(set);
+  return json ? describeJson(path, set, s) : describeText(path, set, s);
 }
 
 }  // namespace lampyris

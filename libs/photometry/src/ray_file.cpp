@@ -163,9 +163,8 @@ std::string RaySet::toString() const {
 
 Result<RaySet> readRayFile(const std::string& path) {
   using namespace rayfile;
-  auto content = readWholeFile(path);
-  if (!content) return content.error();
-  const std::string_view bytes = *content;
+  LAMPYRIS_ASSIGN_OR_RETURN(auto content, readWholeFile(path));
+  const std::string_view bytes = content;
   const BinaryView view(path, bytes);
   if (bytes.empty()) return Error{path, 0, 0, "found an empty file, expected a ray file"};
   if (startsWith(bytes, "TM25")) return readTm25(view);

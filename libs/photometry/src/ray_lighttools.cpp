@@ -170,17 +170,16 @@ Result<LtTextHeader> readLtTextHeader(const std::string& path, const std::vector
 Result<RaySet> readLightToolsText(const std::string& path, std::string_view text) {
   RaySet set;
   const std::vector<std::string_view> lines = splitLines(text);
-  auto h = readLtTextHeader(path, lines, set);
-  if (!h) return h.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(auto h, readLtTextHeader(path, lines, set));
   set.format = "LightTools ASCII 2.0";
-  set.fluxIsRadiometric = h->radiometric;
-  set.hasWavelengths = h->wavelength;
-  set.totalFlux = h->flux;
-  (set.fluxIsRadiometric ? set.statedWatts : set.statedLumens) = h->flux;
-  const int columns = h->wavelength ? 8 : 7;
+  set.fluxIsRadiometric = h.radiometric;
+  set.hasWavelengths = h.wavelength;
+  set.totalFlux = h.flux;
+  (set.fluxIsRadiometric ? set.statedWatts : set.statedLumens) = h.flux;
+  const int columns = h.wavelength ? 8 : 7;
   set.rays.reserve(lines.size());
   RayTally tally;
-  for (size_t i = size_t(h->dataLine - 1); i < lines.size(); ++i) {
+  for (size_t i = size_t(h.dataLine - 1); i < lines.size(); ++i) {
     const std::string_view line = trim(lines[i]);
     const int lineNo = int(i) + 1;
     if (line.empty()) continue;
@@ -194,9 +193,9 @@ Result<RaySet> readLightToolsText(const std::string& path, std::string_view text
     if (n != columns)
       return textError(path, lineNo, "found " + (n < 0 ? "'" + std::string(line.substr(0, 60)) + "'" : std::to_string(n) + " numbers") +
                                          ", expected a ray of " + std::to_string(columns) + " numbers (x y z kx ky kz flux" +
-                                         (h->wavelength ? " wavelength)" : ")") + " or lt_endofdata");
-    Ray r{Vec3d{v[0], v[1], v[2]} * h->scaleMm, {v[3], v[4], v[5]}, v[6], h->wavelength ? v[7] : 0.0};
-    if (std::string bad = checkRay(r, h->wavelength, set.rays.size(), tally); !bad.empty())
+                                         (h.wavelength ? " wavelength)" : ")") + " or lt_endofdata");
+    Ray r{Vec3d{v[0], v[1], v[2]} * h.scaleMm, {v[3], v[4], v[5]}, v[6], h.wavelength ? v[7] : 0.0};
+    if (std::string bad = checkRay(r, h.wavelength, set.rays.size(), tally); !bad.empty())
       return textError(path, lineNo, "ray " + std::to_string(set.rays.size() + 1) + ": " + bad);
     set.rays.push_back(r);
   }

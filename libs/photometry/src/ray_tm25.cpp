@@ -214,8 +214,7 @@ Result<RaySet> readTm25(const BinaryView& f) {
   const int32_t spectrumType = f.at<int32_t>(60);
   if (spectrumType == 4)
     return f.error(60, "found spectral data identifier 4 (a spectrum per ray), expected 0 to 3: per-ray spectra are not supported");
-  auto flags = readFlags(f, spectrumType);
-  if (!flags) return flags.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(auto flags, readFlags(f, spectrumType));
 
   RaySet set;
   set.format = "IES TM-25-13";
@@ -224,24 +223,23 @@ Result<RaySet> readTm25(const BinaryView& f) {
   if (!std::isnan(lumens)) set.statedLumens = double(lumens);
   if (!std::isnan(watts)) set.statedWatts = double(watts);
   // The project works in lumens; a file with luminous flux per ray is read in lm.
-  set.fluxIsRadiometric = !flags->luminous;
+  set.fluxIsRadiometric = !flags.luminous;
   set.totalFlux = set.fluxIsRadiometric ? set.statedWatts.value_or(0) : set.statedLumens.value_or(0);
-  set.hasWavelengths = flags->wavelength;
+  set.hasWavelengths = flags.wavelength;
   if (spectrumType == 1) set.singleWavelengthNm = double(f.at<float>(64));
   if (const int32_t m = f.at<int32_t>(8); m != 0 && m != 1)
     set.warnings.push_back("creation method " + std::to_string(m) + " is neither 0 (simulated) nor 1 (measured)");
 
   std::vector<Spectrum> tables;
-  auto off = readSpectralTables(f, f.at<int32_t>(76), tables);
-  if (!off) return off.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(auto off, readSpectralTables(f, f.at<int32_t>(76), tables));
   if (spectrumType == 3) set.spectrum = tables.front();
   if (tables.size() > 1) set.warnings.push_back(std::to_string(tables.size()) + " spectral tables; only the first is used");
 
   const int32_t extra = f.at<int32_t>(80), textBytes = f.at<int32_t>(84);
-  size_t at = *off + size_t(extra) * 512;
-  if (at > f.size()) return f.truncated(*off, size_t(extra) * 512, "the names of the " + std::to_string(extra) + " additional ray items (4.7.5)");
+  size_t at = off + size_t(extra) * 512;
+  if (at > f.size()) return f.truncated(off, size_t(extra) * 512, "the names of the " + std::to_string(extra) + " additional ray items (4.7.5)");
   for (int32_t i = 0; i < extra; ++i)
-    set.header.emplace_back("additional item " + std::to_string(i + 1), utf32ToUtf8(f.slice(*off + size_t(i) * 512, 512)));
+    set.header.emplace_back("additional item " + std::to_string(i + 1), utf32ToUtf8(f.slice(off + size_t(i) * 512, 512)));
   if (!f.has(at, size_t(textBytes))) return f.truncated(at, size_t(textBytes), "the additional text block (4.7.6)");
   if (textBytes > 0) set.header.emplace_back("additional text", utf32ToUtf8(f.slice(at, size_t(textBytes))));
   at += size_t(textBytes);
@@ -250,7 +248,7 @@ Result<RaySet> readTm25(const BinaryView& f) {
   if (count == 0) return f.error(20, "found ray count 0, expected at least one ray");
   if (count > (uint64_t(1) << 40))  // keeps count × item size from overflowing below
     return f.error(20, "found ray count " + std::to_string(count) + ", expected at most 2^40 rays");
-  LAMPYRIS_TRY(readRays(f, at, count, columnsFor(*flags, extra), set));
+  LAMPYRIS_TRY(readRays(f, at, count, columnsFor(flags, extra), set));
   return set;
 }
 

@@ -93,9 +93,8 @@ std::string describeJson(const std::string& path, const SpectrumTable& t) {
 }  // namespace
 
 Result<std::string> describeSpectrumFile(const std::string& path, bool json) {
-  auto t = readSpectrumTable(path);
-  if (!t) return t.error();
-  return json ? describeJson(path, *t) : describeText(path, *t);
+  LAMPYRIS_ASSIGN_OR_RETURN(auto t, readSpectrumTable(path));
+  return json ? describeJson(path, t) : describeText(path, t);
 }
 
 }  // namespace lampyris

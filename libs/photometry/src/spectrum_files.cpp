@@ -102,14 +102,13 @@ Status readSpeos(const std::string& path, const Lines& lines, size_t first, Spec
   if (!count || *count < 2)
     return makeError(path, int(first) + 3, "found '" + shortened(trim(lines[first + 2])) + "', expected the sample count (an integer >= 2)");
   t.header = {{"name", t.name}, {"samples", std::to_string(*count)}};
-  auto end = readRows(path, lines, first + 3, size_t(*count), t);
-  if (!end) return end.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(const size_t end, readRows(path, lines, first + 3, size_t(*count), t));
   if (t.nm.size() < size_t(*count))
     return makeError(path, int(lines.size()), "found the end of the file after " + std::to_string(t.nm.size()) + " samples, expected the " +
                                                   std::to_string(*count) + " the header states");
   if (t.values.size() != 1) return makeError(path, int(first) + 4, "found " + std::to_string(t.values.size() + 1) + " columns, expected 2");
   t.columns = {t.name.empty() ? "value" : t.name};
-  return expectEnd(path, lines, *end, "the " + std::to_string(*count) + " samples the header states");
+  return expectEnd(path, lines, end, "the " + std::to_string(*count) + " samples the header states");
 }
 
 // "dfat 1.0", then keyword lines (dataname:, continuous/discrete, radiometric/photometric).
@@ -133,8 +132,7 @@ Status readLightTools(const std::string& path, const Lines& lines, size_t first,
       t.warnings.push_back("line " + std::to_string(i + 1) + " '" + shortened(line) + "' is not a known dfat keyword");
     }
   }
-  auto end = readRows(path, lines, i, SIZE_MAX, t);
-  if (!end) return end.error();
+  LAMPYRIS_TRY(readRows(path, lines, i, SIZE_MAX, t));
   t.columns = {t.name.empty() ? "value" : t.name};
   return {};
 }
@@ -153,8 +151,7 @@ Status readGenericTable(const std::string& path, const Lines& lines, size_t firs
     names = line;
   }
   if (i == lines.size()) return makeError(path, 0, "found no rows of numbers, expected rows of wavelength and values");
-  auto end = readRows(path, lines, i, SIZE_MAX, t);
-  if (!end) return end.error();
+  LAMPYRIS_TRY(readRows(path, lines, i, SIZE_MAX, t));
   const std::vector<std::string_view> f = fieldsOf(names);
   for (size_t k = 0; k < t.values.size(); ++k)
     t.columns.push_back(f.size() == t.values.size() + 1 ? std::string(f[k + 1]) : "column " + std::to_string(k + 2));
@@ -166,9 +163,8 @@ Status readGenericTable(const std::string& path, const Lines& lines, size_t firs
 }  // namespace
 
 Result<SpectrumTable> readSpectrumTable(const std::string& path) {
-  auto text = readWholeFile(path);
-  if (!text) return text.error();
-  const Lines lines = splitLines(*text);
+  LAMPYRIS_ASSIGN_OR_RETURN(auto text, readWholeFile(path));
+  const Lines lines = splitLines(text);
   size_t first = 0;
   while (first < lines.size() && isBlankOrComment(trim(lines[first]))) ++first;
   if (first == lines.size()) return makeError(path, 0, "found no data, expected a spectrum table");
@@ -189,22 +185,20 @@ Result<SpectrumTable> readSpectrumTable(const std::string& path) {
 }
 
 Result<Spectrum> readSpectrum(const std::string& path, Spectrum::Outside outside) {
-  auto t = readSpectrumTable(path);
-  if (!t) return t.error();
-  if (t->format == "table" && t->columns.size() == 1) return readSpectrumFile(path, outside);
-  return t->column(0, outside);
+  LAMPYRIS_ASSIGN_OR_RETURN(auto t, readSpectrumTable(path));
+  if (t.format == "table" && t.columns.size() == 1) return readSpectrumFile(path, outside);
+  return t.column(0, outside);
 }
 
 Result<Spectrum> readSpectrumColumn(const std::string& path, const std::string& column, Spectrum::Outside outside) {
-  auto t = readSpectrumTable(path);
-  if (!t) return t.error();
-  for (size_t k = 0; k < t->columns.size(); ++k)
-    if (t->columns[k] == column) return t->column(k, outside);
+  LAMPYRIS_ASSIGN_OR_RETURN(auto t, readSpectrumTable(path));
+  for (size_t k = 0; k < t.columns.size(); ++k)
+    if (t.columns[k] == column) return t.column(k, outside);
   const std::string want = toLower(trim(column));
-  for (size_t k = 0; k < t->columns.size(); ++k)
-    if (toLower(trim(t->columns[k])) == want) return t->column(k, outside);
+  for (size_t k = 0; k < t.columns.size(); ++k)
+    if (toLower(trim(t.columns[k])) == want) return t.column(k, outside);
   std::string names;
-  for (const auto& c : t->columns) names += (names.empty() ? "'" : ", '") + c + "'";
+  for (const auto& c : t.columns) names += (names.empty() ? "'" : ", '") + c + "'";
   return makeError(path, 0, "found no column '" + column + "', expected one of " + names);
 }
 

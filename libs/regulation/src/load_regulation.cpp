@@ -155,14 +155,13 @@ Status applyRequirements(const std::string& dir, const RequirementFile& f, YamlC
 }  // namespace
 
 Result<Regulation> loadRegulation(const Request& request, const std::string& dir) {
-  auto files = requirementFiles(dir, toLower(request.standard));
-  if (!files) return files.error();
-  if (files->empty() || std::none_of(files->begin(), files->end(), [&](const auto& f) { return offers(f, request); }))
-    files = requirementFiles(dir);  // read them all, to list what exists
-  if (!files) return files.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(std::vector<RequirementFile> files, requirementFiles(dir, toLower(request.standard)));
+  if (files.empty() || std::none_of(files.begin(), files.end(), [&](const auto& f) { return offers(f, request); })) {
+    LAMPYRIS_ASSIGN_OR_RETURN(files, requirementFiles(dir));  // read them all, to list what exists
+  }
   std::vector<const RequirementFile*> matches;
   std::string offered;
-  for (const auto& f : *files) {
+  for (const auto& f : files) {
     if (offers(f, request)) matches.push_back(&f);
     for (const auto& fn : f.functions) offered += (offered.empty() ? "" : ", ") + f.standard + " " + fn;
   }
