@@ -35,13 +35,12 @@ bool sameFile(const std::string& a, const std::string& b) {
 }
 
 Result<SceneAssignment> assignmentFromScene(const std::string& scenePath, const std::string& stepPath) {
-  auto scene = loadScene(scenePath);
-  if (!scene) return scene.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(const Scene scene, loadScene(scenePath));
   SceneAssignment out;
-  for (const Part& p : scene->parts)
-    for (uint32_t m : p.triangleMaterial) ++out.materials[p.name][scene->materials[m]->name];
+  for (const Part& p : scene.parts)
+    for (uint32_t m : p.triangleMaterial) ++out.materials[p.name][scene.materials[m]->name];
   bool readsFile = false;
-  for (const AssignRuleUse& u : scene->assignRuleUses) {
+  for (const AssignRuleUse& u : scene.assignRuleUses) {
     if (!sameFile(u.stepFile, stepPath)) continue;
     readsFile = true;
     out.rules.push_back(u);

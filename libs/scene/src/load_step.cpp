@@ -52,34 +52,26 @@ Result<std::vector<AssignRule>> loadRules(LoadState& s, const YAML::Node& list) 
   if (!list.IsSequence() || list.size() == 0) return s.ctx.error(list, "found 'assign' that is not a non-empty list, expected rules {name|color|layer|default, material}");
   std::vector<AssignRule> rules;
   for (size_t i = 0; i < list.size(); ++i) {
-    auto m = YamlMap::from(list[i], s.ctx, "an assign rule");
-    if (!m) return m.error();
+    LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(list[i], s.ctx, "an assign rule", {"name", "color", "layer", "material", "default"}));
     AssignRule r;
     r.line = list[i].Mark().line + 1;
     std::string material;
-    if (m->has("default")) {
-      auto d = m->string("default");
-      if (!d) return d.error();
+    if (m.has("default")) {
+      LAMPYRIS_ASSIGN_OR_RETURN(material, m.string("default"));
       r.isDefault = true;
-      material = *d;
     } else {
-      for (const char* key : {"name", "color", "layer"}) {
-        if (!m->has(key)) continue;
-        auto v = m->string(key);
-        if (!v) return v.error();
-        (std::string(key) == "name" ? r.name : std::string(key) == "color" ? r.color : r.layer) = *v;
-      }
+      if (m.has("name")) { LAMPYRIS_ASSIGN_OR_RETURN(r.name, m.string("name")); }
+      if (m.has("color")) { LAMPYRIS_ASSIGN_OR_RETURN(r.color, m.string("color")); }
+      if (m.has("layer")) { LAMPYRIS_ASSIGN_OR_RETURN(r.layer, m.string("layer")); }
       if (r.color && !(r.color->size() == 7 && (*r.color)[0] == '#'))
-        return s.ctx.error(m->node("color"), "found colour '" + *r.color + "', expected #RRGGBB");
-      auto mat = m->string("material");
-      if (!mat) return mat.error();
-      material = *mat;
+        return s.ctx.error(m.node("color"), "found colour '" + *r.color + "', expected #RRGGBB");
+      LAMPYRIS_ASSIGN_OR_RETURN(material, m.string("material"));
       if (!r.name && !r.color && !r.layer) return s.ctx.error(list[i], "found an assign rule with nothing to match, expected name, color, layer or default");
     }
     auto it = s.materialIndex.find(material);
     if (it == s.materialIndex.end()) return s.ctx.error(list[i], "found material '" + material + "', expected one defined under 'materials'");
     r.material = it->second;
-    m->finish();
+    m.finish();
     rules.push_back(r);
   }
   return rules;
@@ -122,54 +114,41 @@ void recordRuleUses(LoadState& s, const std::vector<AssignRule>& rules, const ca
 }  // namespace
 
 Status loadStepItem(LoadState& s, YamlMap& m, const std::optional<Transform>& worldFromPart) {
-  auto file = m.string("step");
-  if (!file) return file.error();
-  auto path = existingFile(s, m.node("step"), *file);
-  if (!path) return path.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(const std::string file, m.string("step"));
+  LAMPYRIS_ASSIGN_OR_RETURN(const std::string path, existingFile(s, m.node("step"), file));
   cad::ImportOptions options;
   if (m.has("tessellation")) {
-    auto t = YamlMap::from(m.node("tessellation"), s.ctx, "'tessellation'");
-    if (!t) return t.error();
-    auto chord = t->positive("chordal_mm");
-    if (!chord) return chord.error();
-    auto angle = t->number("angular_deg", options.tessellation.angularDeg);
-    if (!angle) return angle.error();
-    options.tessellation.chordalMm = *chord;
-    options.tessellation.angularDeg = *angle;
-    t->finish();
+    LAMPYRIS_ASSIGN_OR_RETURN(auto t, m.map("tessellation", {"chordal_mm", "angular_deg"}));
+    LAMPYRIS_ASSIGN_OR_RETURN(options.tessellation.chordalMm, t.positive("chordal_mm"));
+    LAMPYRIS_ASSIGN_OR_RETURN(options.tessellation.angularDeg, t.number("angular_deg", options.tessellation.angularDeg));
+    t.finish();
   }
   // Extension: cad_normals: false traces the facets flat (no shading normals), for studies.
-  auto cadNormals = m.boolean("cad_normals", true);
-  if (!cadNormals) return cadNormals.error();
-  auto cache = m.boolean("cache", true);
-  if (!cache) return cache.error();
-  options.useCache = *cache;
+  LAMPYRIS_ASSIGN_OR_RETURN(const bool cadNormals, m.boolean("cad_normals", true));
+  LAMPYRIS_ASSIGN_OR_RETURN(options.useCache, m.boolean("cache", true));
   LAMPYRIS_TRY(options.validate());
-  if (!m.has("assign")) return s.ctx.error(m.self(), "STEP item '" + *file + "': missing key 'assign' (rules giving each face a material)");
-  auto rules = loadRules(s, m.node("assign"));
-  if (!rules) return rules.error();
-  auto model = cad::importStep(*path, options);
-  if (!model) return model.error();
-  for (cad::Part& cp : model->parts) {
+  if (!m.has("assign")) return s.ctx.error(m.self(), "STEP item '" + file + "': missing key 'assign' (rules giving each face a material)");
+  LAMPYRIS_ASSIGN_OR_RETURN(const auto rules, loadRules(s, m.node("assign")));
+  LAMPYRIS_ASSIGN_OR_RETURN(cad::Model model, cad::importStep(path, options));
+  for (cad::Part& cp : model.parts) {
     Part p;
     p.name = cp.path.empty() ? cp.name : cp.path;
-    auto faceRule = ruleOfEachFace(s, m.node("assign"), *rules, cp, p.name);
-    if (!faceRule) return faceRule.error();
-    auto materialOfFace = [&](size_t f) { return (*rules)[(*faceRule)[f]].material; };
+    LAMPYRIS_ASSIGN_OR_RETURN(const std::vector<size_t> faceRule, ruleOfEachFace(s, m.node("assign"), rules, cp, p.name));
+    auto materialOfFace = [&](size_t f) { return rules[faceRule[f]].material; };
     bool dielectric = false;
     for (size_t f = 0; f < cp.faces.size(); ++f) dielectric = dielectric || s.scene.materials[materialOfFace(f)]->isDielectric;
     if (dielectric) {  // repair keeps the faces' triangle ranges up to date
       Status closed = cad::requireClosed(cp);
       if (!closed) return closed.error().withContext("part '" + p.name + "' has a dielectric material");
     }
-    recordRuleUses(s, *rules, cp, *faceRule, p.name, *path);
+    recordRuleUses(s, rules, cp, faceRule, p.name, path);
     p.triangleMaterial.assign(cp.triangles.size(), cp.faces.empty() ? 0 : materialOfFace(0));
     for (size_t f = 0; f < cp.faces.size(); ++f)
       for (uint32_t t = cp.faces[f].firstTriangle; t < cp.faces[f].firstTriangle + cp.faces[f].triangleCount; ++t)
         p.triangleMaterial[t] = materialOfFace(f);
     p.closed = cp.closed();
     p.positions = std::move(cp.positions);
-    if (*cadNormals) p.normals = std::move(cp.normals);
+    if (cadNormals) p.normals = std::move(cp.normals);
     p.triangles = std::move(cp.triangles);
     if (worldFromPart) {
       for (auto& x : p.positions) x = worldFromPart->point(x);

@@ -171,6 +171,7 @@ ImageOptions imageOptionsFromScene(const Scene& scene) {
   o.backwardDepth = t.backwardDepth;
   o.maxVisibilityPoints = t.maxVisibilityPoints;
   o.maxBounces = t.maxBounces;
+  o.samplesPerPixel = int(t.samplesPerPixel);
   return o;
 }
 
