@@ -25,8 +25,10 @@ Vec3d sampleGgxVisibleNormal(const Vec3d& w, double alpha, double u1, double u2)
 
 double ggxVisibleNormalPdf(const Vec3d& w, const Vec3d& h, double alpha) {
   const double cosW = std::abs(w.z);
-  if (cosW == 0 || h.z <= 0) return 0;
-  return analytic::ggxG1(alpha, cosW) * std::abs(dot(w, h)) * analytic::ggxD(alpha, h.z) / cosW;
+  // The sampler turns w to the upper side; a normal facing away from it is never drawn.
+  const double cosWH = w.z < 0 ? -dot(w, h) : dot(w, h);
+  if (cosW == 0 || h.z <= 0 || cosWH <= 0) return 0;
+  return analytic::ggxG1(alpha, cosW) * cosWH * analytic::ggxD(alpha, h.z) / cosW;
 }
 
 }  // namespace lampyris

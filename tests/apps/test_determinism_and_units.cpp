@@ -8,7 +8,7 @@
 #include "cup_scene.h"
 #include "grid_compare.h"
 #include "lampyris/photometry/intensity_grid.h"
-#include "stats.h"
+#include "lampyris/core/statistics.h"
 #include "trace_harness.h"
 
 namespace lampyris {

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "lampyris/bsdf/testing.h"
+#include "lampyris/core/statistics.h"
 
 namespace lampyris {
 
@@ -24,14 +25,14 @@ struct BsdfCheckSpec {
   bool reciprocal = true;  // reflection models
   bool backSide = false;   // also test incidence from the back (−z)
   double familyAlpha = 0.01;
-  testing::ChiSquareOptions chi2{};
+  testing::BsdfChiSquareOptions chi2{};
 };
 
 inline void checkBsdf(const Bsdf& bsdf, const BsdfCheckSpec& spec = {}) {
   SCOPED_TRACE(bsdf.toString());
   const int sides = spec.backSide ? 2 : 1;
   const int tests = int(spec.incidencesDeg.size()) * sides;
-  const double threshold = testing::sidakThreshold(spec.familyAlpha, tests);
+  const double threshold = sidakThreshold(spec.familyAlpha, tests);
   for (int side = 0; side < sides; ++side)
     for (double theta : spec.incidencesDeg) {
       const Vec3d wo = testing::incidentDirection(theta, side == 1);

@@ -171,7 +171,7 @@ TEST(SmoothModels, DeltaLobesFollowFresnelAndSnell) {
   const double n = 1.5;
   const auto d = makeSmoothDielectric(Spectrum::constant(n));
   const auto mirror = makeMirror(Spectrum::constant(0.9));
-  const double threshold = testing::sidakThreshold(0.01, 5);
+  const double threshold = sidakThreshold(0.01, 5);
   for (double theta : {0.0, 30.0, 60.0, 85.0, 89.0}) {
     const double ti = theta * kPi / 180, tt = std::asin(std::sin(ti) / n);
     const double rs = std::sin(ti - tt) / std::sin(ti + tt), rp = std::tan(ti - tt) / std::tan(ti + tt);
@@ -208,13 +208,6 @@ TEST(ChiSquareHarness, DetectsAWrongSampler) {
   };
   const auto r = testing::chiSquareSamplingTest(Liar{}, {0, 0, 1});
   EXPECT_LT(r.pValue, 1e-6) << r.toString();
-}
-
-TEST(ChiSquareHarness, GammaQMatchesKnownValues) {
-  // Q(1, x) = e^{−x}; Q(1/2, x) = erfc(√x).
-  EXPECT_NEAR(testing::gammaQ(1, 2.5), std::exp(-2.5), 1e-13);
-  EXPECT_NEAR(testing::gammaQ(0.5, 3.0), std::erfc(std::sqrt(3.0)), 1e-13);
-  EXPECT_NEAR(testing::gammaQ(10, 4), 1 - 0.0081322428, 1e-9);  // P(10,4) from tables
 }
 
 }  // namespace

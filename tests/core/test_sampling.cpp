@@ -4,15 +4,156 @@
 #include <numbers>
 #include <vector>
 
+#include "lampyris/core/chi_square.h"
 #include "lampyris/core/frame.h"
 #include "lampyris/core/rng.h"
 #include "lampyris/core/sampling.h"
+#include "lampyris/core/statistics.h"
 
 namespace lampyris {
+namespace {
 
-// Every warp: sample then invert gives back the random numbers.
+using testing::ChiSquareDraw;
+using testing::ChiSquareOptions;
+using testing::SamplerUnderTest;
+
+// Family-wise significance of this file's chi-square tests: 1 %, Šidák-corrected over them.
+constexpr int kChiSquareTests = 5;
+const double kThreshold = sidakThreshold(0.01, kChiSquareTests);
+
+SamplerUnderTest cosineHemisphere() {
+  return {"cosine hemisphere", testing::sphereDomain(),
+          [](Rng& rng) -> std::optional<ChiSquareDraw> {
+            const Vec3d w = sampleCosineHemisphere(rng.uniform(), rng.uniform());
+            return ChiSquareDraw{w, cosineHemispherePdf(w.z)};
+          },
+          [](const Vec3d& w) { return cosineHemispherePdf(w.z); }, {}};
+}
+
+SamplerUnderTest uniformSphere() {
+  return {"uniform sphere", testing::sphereDomain(),
+          [](Rng& rng) -> std::optional<ChiSquareDraw> {
+            return ChiSquareDraw{sampleUniformSphere(rng.uniform(), rng.uniform()), uniformSpherePdf()};
+          },
+          [](const Vec3d&) { return uniformSpherePdf(); }, {}};
+}
+
+// Weights with empty cells, a dominant one and small ones: every branch of the CDF search.
+const std::vector<double> kWeights1D{0, 1, 3, 0.5, 0, 2, 0.01, 7};
+
+SamplerUnderTest distribution1D(const Distribution1D& d) {
+  return {"Distribution1D", testing::intervalDomain(0, 1),
+          [&d](Rng& rng) -> std::optional<ChiSquareDraw> {
+            double pdf = 0;
+            const double x = d.sample(rng.uniform(), &pdf);
+            return ChiSquareDraw{{x, 0, 0}, pdf};
+          },
+          [&d](const Vec3d& p) { return d.pdf(p.x); }, {}};
+}
+
+// Rows of different totals, an empty row and empty cells.
+std::vector<double> weights2D(int nx, int ny) {
+  std::vector<double> w(size_t(nx * ny));
+  for (int i = 0; i < nx * ny; ++i) w[size_t(i)] = (i * 7) % 5 + 0.1 * (i % 3);
+  for (int x = 0; x < nx; ++x) w[size_t(2 * nx + x)] = 0;  // row 2 empty
+  return w;
+}
+
+SamplerUnderTest distribution2D(const Distribution2D& d) {
+  return {"Distribution2D", testing::squareDomain(),
+          [&d](Rng& rng) -> std::optional<ChiSquareDraw> {
+            double pdf = 0;
+            const Vec2d p = d.sample(rng.uniform(), rng.uniform(), &pdf);
+            return ChiSquareDraw{{p.x, p.y, 0}, pdf};
+          },
+          [&d](const Vec3d& p) { return d.pdf({p.x, p.y}); }, {}};
+}
+
+TEST(Warps, CosineHemisphereAndUniformSphereMatchTheirPdfs) {
+  for (const SamplerUnderTest& s : {cosineHemisphere(), uniformSphere()}) {
+    const auto r = testing::chiSquareTest(s);
+    EXPECT_TRUE(r.passes(kThreshold)) << s.name << ": " << r.toString();
+    EXPECT_NEAR(r.integratedPdf, 1, 1e-6) << s.name;
+  }
+}
+
+TEST(Distribution1D, SamplesMatchItsPdf) {
+  const Distribution1D d(kWeights1D);
+  ChiSquareOptions o;
+  o.cellsX = 3 * int(kWeights1D.size()) + 1;  // cell edges off the distribution's: jumps inside cells
+  o.cellsY = 1;
+  const auto r = testing::chiSquareTest(distribution1D(d), o);
+  EXPECT_TRUE(r.passes(kThreshold)) << r.toString();
+  EXPECT_NEAR(r.integratedPdf, 1, 1e-3);  // the quadrature's reach across jumps (chi_square.h)
+}
+
+TEST(Distribution2D, SamplesMatchItsPdf) {
+  const int nx = 6, ny = 5;
+  const auto w = weights2D(nx, ny);
+  const Distribution2D d(w, nx, ny);
+  ChiSquareOptions o;
+  o.cellsX = 2 * nx + 1;
+  o.cellsY = 2 * ny + 1;
+  const auto r = testing::chiSquareTest(distribution2D(d), o);
+  EXPECT_TRUE(r.passes(kThreshold)) << r.toString();
+  EXPECT_NEAR(r.integratedPdf, 1, 1e-3);  // the quadrature's reach across jumps (chi_square.h)
+}
+
+// The sampler with its draws' own pdfs hidden, so that only their distribution can give it away.
+SamplerUnderTest withoutReportedPdf(SamplerUnderTest s) {
+  s.sample = [inner = s.sample](Rng& rng) -> std::optional<ChiSquareDraw> {
+    auto d = inner(rng);
+    if (d) d->pdf = testing::kNotReported;
+    return d;
+  };
+  return s;
+}
+
+// The harness's power: each sampler tested against a density slightly different from its own
+// fails (p below 1e-6), so a wrong sampler cannot pass by a weak test.
+TEST(ChiSquareHarness, RejectsSamplersAgainstANearbyDensity) {
+  constexpr double kPi = std::numbers::pi;
+  SamplerUnderTest cosine = withoutReportedPdf(cosineHemisphere());
+  cosine.pdf = [](const Vec3d& w) { return w.z > 0 ? 2.2 * std::pow(w.z, 1.2) / (2 * kPi) : 0; };  // cos^1.2
+  SamplerUnderTest sphere = withoutReportedPdf(uniformSphere());
+  sphere.pdf = [](const Vec3d& w) { return (1 + 0.05 * w.z) / (4 * kPi); };  // 5 % tilt
+  const Distribution1D d1(kWeights1D);
+  std::vector<double> heavier = kWeights1D;
+  heavier[2] *= 1.1;  // one cell 10 % heavier
+  const Distribution1D wrong1(heavier);
+  SamplerUnderTest s1 = withoutReportedPdf(distribution1D(d1));
+  s1.pdf = [&wrong1](const Vec3d& p) { return wrong1.pdf(p.x); };
+  ChiSquareOptions o1;
+  o1.cellsX = 25;
+  o1.cellsY = 1;
+  for (const auto& [s, o] : {std::pair{cosine, ChiSquareOptions{}}, std::pair{sphere, ChiSquareOptions{}}, std::pair{s1, o1}}) {
+    const auto r = testing::chiSquareTest(s, o);
+    EXPECT_LT(r.pValue, 1e-6) << s.name << ": " << r.toString();
+  }
+}
+
+// The draw's own pdf is checked against pdf(): a sampler reporting a density 1 % off is caught
+// on its first draw.
+TEST(ChiSquareHarness, ReportsADrawWhosePdfDisagrees) {
+  SamplerUnderTest s = uniformSphere();
+  const auto inner = s.sample;
+  s.sample = [inner](Rng& rng) -> std::optional<ChiSquareDraw> {
+    auto d = inner(rng);
+    d->pdf *= 1.01;
+    return d;
+  };
+  const auto r = testing::chiSquareTest(s);
+  EXPECT_FALSE(r.inconsistency.empty());
+  EXPECT_FALSE(r.passes(kThreshold));
+}
+
+// Every warp with an inverse: sample then invert gives back the random numbers.
 TEST(Warps, RoundTrip) {
   Rng rng(3, 0, 0);
+  const Distribution1D d1(kWeights1D);
+  const int nx = 6, ny = 5;
+  const auto w = weights2D(nx, ny);
+  const Distribution2D d2(w, nx, ny);
   for (int i = 0; i < 10000; ++i) {
     const double u1 = rng.uniform(), u2 = rng.uniform();
     const Vec2d c = invertCosineHemisphere(sampleCosineHemisphere(u1, u2));
@@ -21,47 +162,11 @@ TEST(Warps, RoundTrip) {
     const Vec2d s = invertUniformSphere(sampleUniformSphere(u1, u2));
     EXPECT_NEAR(s.x, u1, 1e-9);
     EXPECT_NEAR(s.y, u2, 1e-9);
+    EXPECT_NEAR(d1.invert(d1.sample(u1)), u1, 1e-9);
+    const Vec2d p = d2.invert(d2.sample(u1, u2));
+    EXPECT_NEAR(p.x, u1, 1e-9);
+    EXPECT_NEAR(p.y, u2, 1e-9);
   }
-}
-
-TEST(Distribution1D, SampleInvertAndPdfIntegrateToOne) {
-  const std::vector<double> w{0, 1, 3, 0.5, 0, 2};
-  Distribution1D d(w);
-  double integral = 0;
-  for (int i = 0; i < 6000; ++i) integral += d.pdf((i + 0.5) / 6000) / 6000;
-  EXPECT_NEAR(integral, 1.0, 1e-12);
-  Rng rng(5, 0, 0);
-  for (int i = 0; i < 1000; ++i) {
-    const double u = rng.uniform();
-    double pdf = 0;
-    const double x = d.sample(u, &pdf);
-    EXPECT_GT(pdf, 0);
-    EXPECT_NEAR(d.invert(x), u, 1e-9);
-  }
-}
-
-// Cell frequencies of a 2-D distribution against its probabilities: Pearson chi-square,
-// 24 cells (23 dof), critical value at p = 0.001 is 49.7; seed fixed.
-TEST(Distribution2D, FrequenciesMatchChiSquare) {
-  const int nx = 6, ny = 4;
-  std::vector<double> w(nx * ny);
-  for (int i = 0; i < nx * ny; ++i) w[size_t(i)] = 1 + (i * 7) % 5;
-  Distribution2D d(w, nx, ny);
-  double total = 0;
-  for (double x : w) total += x;
-  std::vector<double> counts(w.size(), 0);
-  const int n = 200000;
-  for (int i = 0; i < n; ++i) {
-    Rng rng(11, 0, uint64_t(i));
-    const Vec2d p = d.sample(rng.uniform(), rng.uniform());
-    counts[size_t(int(p.y * ny) * nx + int(p.x * nx))] += 1;
-  }
-  double chi2 = 0;
-  for (size_t i = 0; i < w.size(); ++i) {
-    const double expected = n * w[i] / total;
-    chi2 += (counts[i] - expected) * (counts[i] - expected) / expected;
-  }
-  EXPECT_LT(chi2, 49.7);
 }
 
 TEST(Frame, IsOrthonormalForAnyNormal) {
@@ -78,4 +183,5 @@ TEST(Frame, IsOrthonormalForAnyNormal) {
   }
 }
 
+}  // namespace
 }  // namespace lampyris

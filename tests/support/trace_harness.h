@@ -3,26 +3,32 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
+#include <memory>
 #include <string>
 
-#include "lampyris/scene/scene.h"
 #include "lampyris/trace/embree_scene.h"
 #include "lampyris/trace/progressive.h"
+#include "scene_files.h"
 
 namespace lampyris::testing {
 
-// A fresh folder per test under the build tree.
-inline std::filesystem::path testDir(const std::string& name) {
-  const auto d = std::filesystem::path(LAMPYRIS_BINARY_DIR) / "test-output" / name;
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
-}
+// A scene written inline with its Embree scene, for tests that walk or render it themselves.
+struct LoadedScene {
+  Scene scene;
+  std::unique_ptr<EmbreeScene> embree;
+};
 
-inline std::string writeText(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream(p) << text;
-  return p.string();
+inline LoadedScene loadInline(const std::filesystem::path& dir, const std::string& yaml) {
+  auto scene = loadScene(writeText(dir / "scene.yaml", yaml));
+  if (!scene) {
+    ADD_FAILURE() << scene.error().toString();
+    return {};
+  }
+  LoadedScene out{std::move(*scene), nullptr};
+  auto embree = EmbreeScene::build(out.scene);
+  if (!embree) ADD_FAILURE() << embree.error().toString();
+  else out.embree = std::move(*embree);
+  return out;
 }
 
 struct TraceRun {

@@ -7,21 +7,6 @@
 
 namespace lampyris::testing {
 
-struct LoadedScene {
-  Scene scene;
-  std::unique_ptr<EmbreeScene> embree;
-};
-
-inline LoadedScene loadInline(const std::filesystem::path& dir, const std::string& yaml) {
-  auto scene = loadScene(writeText(dir / "scene.yaml", yaml));
-  if (!scene) { ADD_FAILURE() << scene.error().toString(); return {}; }
-  LoadedScene s{std::move(*scene), nullptr};
-  auto embree = EmbreeScene::build(s.scene);
-  if (!embree) { ADD_FAILURE() << embree.error().toString(); return s; }
-  s.embree = std::move(*embree);
-  return s;
-}
-
 inline ImageOptions fixedPasses(ImageMethod method, long passes, long photons, int spp, uint64_t seed = 1) {
   ImageOptions o;
   o.method = method;

@@ -12,7 +12,7 @@
 #include <numbers>
 
 #include "image_harness.h"
-#include "stats.h"
+#include "lampyris/core/statistics.h"
 
 namespace lampyris {
 
@@ -47,7 +47,7 @@ TEST(CameraInsideMedium, DieSeenFromTheCentreOfAnAbsorbingBallShowsFresnelBeerLa
     ASSERT_TRUE(s.embree);
     const auto r = testing::render(s, s.scene.images[0], testing::fixedPasses(ImageMethod::BackwardOnly, passes, 0, 4));
     const double expected = ball ? dieLuminance * (1 - R) * tau * n * n : dieLuminance;
-    const double t = testing::familyThreshold(int(r.Y.size()), passes - 1);
+    const double t = familyThreshold(int(r.Y.size()), passes - 1);
     double mean = 0;
     for (size_t i = 0; i < r.Y.size(); ++i) {
       mean += r.Y[i] / double(r.Y.size());

@@ -14,11 +14,10 @@
 #include <cmath>
 
 #include "image_harness.h"
-#include "stats.h"
+#include "lampyris/core/statistics.h"
 
 namespace lampyris {
 
-using testing::familyThreshold;
 
 namespace {
 double zOf(double a, double sa, double b, double sb) { return (a - b) / std::hypot(sa, sb); }

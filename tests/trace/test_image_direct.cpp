@@ -7,11 +7,10 @@
 #include <numbers>
 
 #include "image_harness.h"
-#include "stats.h"
+#include "lampyris/core/statistics.h"
 
 namespace lampyris {
 
-using testing::familyThreshold;
 
 namespace {
 

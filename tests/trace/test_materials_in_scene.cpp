@@ -11,7 +11,7 @@
 #include "lampyris/bsdf/models.h"
 #include "lampyris/photometry/ray_file.h"
 #include "grid_compare.h"
-#include "stats.h"
+#include "lampyris/core/statistics.h"
 #include "trace_harness.h"
 
 namespace lampyris {
@@ -80,7 +80,7 @@ TEST(RayFileSource, RealTm25LedFarFieldEqualsItsRays) {
   ASSERT_GT(compared, 50);
   // Two estimates: the traced grid (noise from its passes) and the direct binning of 10^5 rays
   // (multinomial noise: σ ≈ I·sqrt(1/n_bin)).
-  const double t = testing::familyThreshold(compared, passes - 1);
+  const double t = familyThreshold(compared, passes - 1);
   for (int iv = 0; iv < g.v.count(); ++iv)
     for (int ih = 0; ih < g.h.count(); ++ih) {
       const size_t i = g.index(ih, iv);

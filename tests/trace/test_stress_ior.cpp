@@ -9,7 +9,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "stats.h"
+#include "lampyris/core/statistics.h"
 #include "trace_harness.h"
 
 namespace lampyris {
@@ -37,7 +37,7 @@ TEST(StressIor, SlabTransmittanceAtIndices10001And4) {
     const double emitted = e.emitted / passes;
     ASSERT_TRUE(std::isfinite(forward)) << "n = " << n;
     const double sigma = r.grid.relNoise[0] * forward;
-    EXPECT_LE(std::abs(forward - T * emitted), testing::familyThreshold(2, passes - 1) * sigma)
+    EXPECT_LE(std::abs(forward - T * emitted), familyThreshold(2, passes - 1) * sigma)
         << "n = " << n << ": transmitted " << forward / emitted << ", expected " << T;
     // Clear glass absorbs nothing: what is not transmitted is reflected back (out of the bin).
     EXPECT_NEAR(e.escaped, e.emitted, 1e-9 * e.emitted) << "n = " << n;

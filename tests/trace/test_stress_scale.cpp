@@ -9,7 +9,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "stats.h"
+#include "lampyris/core/statistics.h"
 #include "trace_harness.h"
 
 namespace lampyris {
@@ -48,7 +48,7 @@ TEST(StressScale, OneMicrometreAndTenMetreLampsGiveTheCandelaOfTheMillimetreLamp
     int compared = 0;
     for (size_t i = 0; i < a.Y.size(); ++i) compared += a.Y[i] > 0 && b.Y[i] > 0;
     ASSERT_GT(compared, 100) << "scale " << k;
-    const double t = testing::familyThreshold(compared, passes - 1);
+    const double t = familyThreshold(compared, passes - 1);
     for (size_t i = 0; i < a.Y.size(); ++i) {
       EXPECT_TRUE(std::isfinite(b.Y[i])) << "scale " << k << " bin " << i;
       if (!(a.Y[i] > 0 && b.Y[i] > 0)) continue;

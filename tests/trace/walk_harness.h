@@ -14,24 +14,6 @@
 
 namespace lampyris::testing {
 
-struct LoadedScene {
-  Scene scene;
-  std::unique_ptr<EmbreeScene> embree;
-};
-
-inline LoadedScene loadInline(const std::filesystem::path& dir, const std::string& yaml) {
-  auto scene = loadScene(writeText(dir / "scene.yaml", yaml));
-  if (!scene) {
-    ADD_FAILURE() << scene.error().toString();
-    return {};
-  }
-  LoadedScene out{std::move(*scene), nullptr};
-  auto embree = EmbreeScene::build(out.scene);
-  if (!embree) ADD_FAILURE() << embree.error().toString();
-  else out.embree = std::move(*embree);
-  return out;
-}
-
 // What happened to one photon: where its weight went, how many surfaces it met, and whether any
 // number it reported was not finite.
 struct PhotonRecord {

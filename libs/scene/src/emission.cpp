@@ -16,7 +16,8 @@ class LambertianProfile final : public EmissionProfile {
     *weight = 1.0;
     return sampleCosineHemisphere(u1, u2);
   }
-  double density(const Vec3d& d) const override { return d.z > 0 ? d.z / kPi : 0.0; }
+  double density(const Vec3d& d) const override { return cosineHemispherePdf(d.z); }
+  double pdf(const Vec3d& d) const override { return cosineHemispherePdf(d.z); }
   std::string toString() const override { return "lambertian"; }
 };
 
@@ -66,10 +67,23 @@ Vec3d TabulatedProfile::sample(double u1, double u2, double* weight) const {
   const double cosT = c0 + frac * (c1 - c0), sinT = std::sqrt(std::max(0.0, 1 - cosT * cosT));
   const double phi = 2 * kPi * p.x;
   const Vec3d d{sinT * std::cos(phi), sinT * std::sin(phi), cosT};
-  // pdfCell is per unit square; a cell is 1/(kTheta·kPhi) of it and covers cellSolidAngle.
-  const double pdfSolidAngle = pdfCell / (double(kTheta) * kPhi) / cellSolidAngle_[size_t(row)];
+  const double pdfSolidAngle = solidAnglePdf(pdfCell, row);
   *weight = pdfSolidAngle > 0 && integral_ > 0 ? std::max(0.0, intensity_(d)) / (pdfSolidAngle * integral_) : 0.0;
   return d;
+}
+
+// A cell is 1/(kTheta·kPhi) of the unit square and covers cellSolidAngle_[row], uniformly in
+// solid angle (uniform in cos θ and φ).
+double TabulatedProfile::solidAnglePdf(double pdfUnitSquare, int row) const {
+  return pdfUnitSquare / (double(kTheta) * kPhi) / cellSolidAngle_[size_t(row)];
+}
+
+double TabulatedProfile::pdf(const Vec3d& d) const {
+  const double theta = std::acos(std::clamp(d.z, -1.0, 1.0));
+  double phi = std::atan2(d.y, d.x);
+  if (phi < 0) phi += 2 * kPi;
+  const int row = std::min(kTheta - 1, int(theta / kPi * kTheta)), col = std::min(kPhi - 1, int(phi / (2 * kPi) * kPhi));
+  return solidAnglePdf(dist_.pdf({(col + 0.5) / kPhi, (row + 0.5) / kTheta}), row);
 }
 
 double TabulatedProfile::density(const Vec3d& d) const {

@@ -1,8 +1,10 @@
 #pragma once
-// Angular emission profile of a source, in the source's frame (z = axis). sample() draws a
-// direction with pdf ∝ intensity and returns in *weight the ratio I(ω)/(pdf(ω)·∫I dΩ), which is
-// 1 for exactly importance-sampled profiles: the mean of weights is 1, so a photon carries
-// flux_lm / N times its weight.
+// Angular emission profile of a source, in the source's frame (z = axis). Two densities per
+// steradian: density(ω) = I(ω)/∫I dΩ, the normalised distribution (what the source emits), and
+// pdf(ω), the one sample() draws from (∝ intensity where the profile is sampled exactly, an
+// approximation of it where it is tabulated). sample() returns in *weight
+// density(ω)/pdf(ω), 1 for exactly importance-sampled profiles: the mean of weights is 1, so a
+// photon carries flux_lm / N times its weight.
 #include <functional>
 #include <memory>
 #include <optional>
@@ -20,6 +22,8 @@ class EmissionProfile {
   virtual Vec3d sample(double u1, double u2, double* weight) const = 0;
   // Relative intensity I(ω)/∫I dΩ (per sr) in a local direction: the normalised distribution.
   [[nodiscard]] virtual double density(const Vec3d& dirLocal) const = 0;
+  // The density sample() draws from (per sr).
+  [[nodiscard]] virtual double pdf(const Vec3d& dirLocal) const = 0;
   [[nodiscard]] virtual std::string toString() const = 0;
 };
 
@@ -38,11 +42,14 @@ class TabulatedProfile final : public EmissionProfile {
                    std::optional<double> exactIntegral = std::nullopt);
   Vec3d sample(double u1, double u2, double* weight) const override;
   double density(const Vec3d& dirLocal) const override;
+  double pdf(const Vec3d& dirLocal) const override;
   std::string toString() const override { return description_; }
   [[nodiscard]] double integral() const { return integral_; }  // ∫ I dΩ, lm when I is in cd
 
  private:
   static constexpr int kTheta = 720, kPhi = 360;
+  // Per sr, from the density per unit square of dist_ in a cell of θ row `row`.
+  [[nodiscard]] double solidAnglePdf(double pdfUnitSquare, int row) const;
   std::function<double(const Vec3d&)> intensity_;
   std::string description_;
   Distribution2D dist_;

@@ -1,0 +1,60 @@
+// The Henyey–Greenstein phase function: its sampler (cos θ from sampleHenyeyGreensteinCos, φ
+// uniform, as the photon walk and the camera pass turn a direction) follows henyeyGreenstein()
+// by the chi-square harness (core/chi_square.h), which integrates to 1 and has mean cosine g.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "lampyris/core/chi_square.h"
+#include "lampyris/core/statistics.h"
+#include "lampyris/trace/photon_walk.h"
+
+namespace lampyris {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+// Backward, isotropic (the g ≈ 0 branch), mild, strongly forward (the peak inside the first
+// cos θ cell), and just off the isotropic branch's cut.
+const std::vector<double> kGs{-0.7, 0.0, 0.3, 0.9, 2e-4};
+
+testing::SamplerUnderTest henyeyGreensteinSampler(double g) {
+  return {"Henyey-Greenstein g = " + std::to_string(g), testing::sphereDomain(),
+          [g](Rng& rng) -> std::optional<testing::ChiSquareDraw> {
+            const double cosT = sampleHenyeyGreensteinCos(g, rng.uniform()), phi = 2 * kPi * rng.uniform();
+            const double sinT = std::sqrt(std::max(0.0, 1 - cosT * cosT));
+            return testing::ChiSquareDraw{{sinT * std::cos(phi), sinT * std::sin(phi), cosT}};
+          },
+          [g](const Vec3d& w) { return henyeyGreenstein(w.z, g); }, {}};
+}
+
+// Family-wise significance 1 % over the values of g (Šidák); 64 cells in cos θ resolve the
+// forward peak of g = 0.9 (half its mass within cos θ > 0.95).
+TEST(HenyeyGreenstein, SamplerFollowsThePhaseFunction) {
+  testing::ChiSquareOptions o;
+  o.cellsX = 8;
+  o.cellsY = 64;
+  for (double g : kGs) {
+    const auto r = testing::chiSquareTest(henyeyGreensteinSampler(g), o);
+    EXPECT_TRUE(r.passes(sidakThreshold(0.01, int(kGs.size())))) << "g " << g << ": " << r.toString();
+    EXPECT_NEAR(r.integratedPdf, 1, 1e-5) << "g " << g;
+  }
+}
+
+// ∫ p dω = 1 and ∫ p cos θ dω = g (the definition of g), by a fine midpoint rule in cos θ.
+TEST(HenyeyGreenstein, IsNormalisedWithMeanCosineG) {
+  for (double g : kGs) {
+    const int n = 200000;
+    double norm = 0, meanCos = 0;
+    for (int i = 0; i < n; ++i) {
+      const double mu = -1 + 2 * (i + 0.5) / n;
+      norm += 2 * kPi * henyeyGreenstein(mu, g) * 2.0 / n;
+      meanCos += 2 * kPi * henyeyGreenstein(mu, g) * mu * 2.0 / n;
+    }
+    EXPECT_NEAR(norm, 1, 1e-6) << "g " << g;
+    EXPECT_NEAR(meanCos, g, 1e-6) << "g " << g;
+  }
+}
+
+}  // namespace
+}  // namespace lampyris
