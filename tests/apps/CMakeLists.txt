@@ -3,6 +3,10 @@ lampyris_test(test_apps SOURCES ${APP_TESTS} LIBS lampyris::trace lampyris::phot
 target_include_directories(test_apps PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 add_dependencies(test_apps lampyris)
 target_compile_definitions(test_apps PRIVATE LAMPYRIS_EXE="$<TARGET_FILE:lampyris>")
-if(MPI_CXX_FOUND)  # the MPI tests run the binary under mpirun; skipped without MPI
+# The MPI tests run the binary under mpirun; built without MPI they are compiled all the same and
+# report themselves skipped (LAMPYRIS_MPIEXEC empty).
+if(MPI_CXX_FOUND)
   target_compile_definitions(test_apps PRIVATE LAMPYRIS_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+else()
+  target_compile_definitions(test_apps PRIVATE LAMPYRIS_MPIEXEC="")
 endif()

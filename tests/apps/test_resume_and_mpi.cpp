@@ -126,7 +126,11 @@ std::vector<long> jsonLongs(const std::string& json, const std::string& key) {
   return out;
 }
 
-#ifdef LAMPYRIS_MPIEXEC
+// Built without MPI (find_package found none) LAMPYRIS_MPIEXEC is empty: the MPI tests are
+// compiled and reported as skipped, so a build without MPI shows what it did not test.
+bool builtWithMpi() { return !std::string(LAMPYRIS_MPIEXEC).empty(); }
+constexpr const char* kNoMpi = "built without MPI (CMake found no MPI): mpirun tests not run";
+
 // mpirun on loopback: two ranks on a two-core machine (oversubscribed), as root in CI.
 std::string mpirun(int ranks) {
   return std::string(LAMPYRIS_MPIEXEC) + " -n " + std::to_string(ranks) + " --oversubscribe --allow-run-as-root ";
@@ -142,44 +146,55 @@ testing::CliResult runUnderMpi(int ranks, const std::string& args, const fs::pat
   r.err = testing::slurp(errFile);
   return r;
 }
-#endif
 
 }  // namespace
 
+// A cup run killed with SIGKILL after its first checkpoint, beside the same run uninterrupted.
+struct KilledRun {
+  fs::path dir, cut;
+  std::string scene, expectedCsv;
+  static constexpr long kPasses = 12;
+};
+
+KilledRun killMidway(const std::string& name) {
+  KilledRun k;
+  k.dir = testing::testDir(name);
+  k.scene = testing::writeText(k.dir / "scene.yaml", cupScene(30000, KilledRun::kPasses));
+  const auto ref = testing::runLampyris("run " + k.scene + " --seed 11 --threads 1 --out " + (k.dir / "ref").string(), k.dir);
+  EXPECT_EQ(ref.exitCode, 0) << ref.err;
+  k.expectedCsv = testing::slurp(k.dir / "ref" / "intensity.csv");
+  EXPECT_GT(k.expectedCsv.size(), 1000u);
+  k.cut = k.dir / "cut";
+  killOnceCheckpointed(k.scene, "11", k.cut, "checkpoint.lampyris", k.dir);
+  EXPECT_FALSE(fs::exists(k.cut / "intensity.csv")) << "the run finished before it was killed: nothing was resumed";
+  return k;
+}
+
 TEST(Resume, SigkillMidwayThenResumeEqualsAnUninterruptedRun) {
-  const auto dir = testing::testDir("resume_sigkill");
-  const long passes = 12;
-  const std::string scene = testing::writeText(dir / "scene.yaml", cupScene(30000, passes));
-  const auto ref = testing::runLampyris("run " + scene + " --seed 11 --threads 1 --out " + (dir / "ref").string(), dir);
-  ASSERT_EQ(ref.exitCode, 0) << ref.err;
-
-  const fs::path cut = dir / "cut";
-  ASSERT_NO_FATAL_FAILURE(killOnceCheckpointed(scene, "11", cut, "checkpoint.lampyris", dir));
-  ASSERT_FALSE(fs::exists(cut / "intensity.csv")) << "the run finished before it was killed: nothing was resumed";
-#ifdef LAMPYRIS_MPIEXEC
-  fs::copy(cut, dir / "cut_mpi");  // the same checkpoint, resumed by two ranks below
-#endif
-
-  const auto resumed = testing::runLampyris("run " + scene + " --seed 11 --threads 1 --out " + cut.string() + " --resume", dir);
+  const KilledRun k = killMidway("resume_sigkill");
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  const auto resumed = testing::runLampyris("run " + k.scene + " --seed 11 --threads 1 --out " + k.cut.string() + " --resume", k.dir);
   ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
-  const std::string json = testing::slurp(cut / "run.json");
+  const std::string json = testing::slurp(k.cut / "run.json");
   const long from = jsonLong(json, "resumed_from_pass");
   EXPECT_GE(from, 1);
-  EXPECT_LT(from, passes);
-  EXPECT_EQ(jsonLong(json, "passes"), passes);
-  const std::string expected = testing::slurp(dir / "ref" / "intensity.csv");
-  EXPECT_GT(expected.size(), 1000u);
-  EXPECT_EQ(testing::slurp(cut / "intensity.csv"), expected);
+  EXPECT_LT(from, KilledRun::kPasses);
+  EXPECT_EQ(jsonLong(json, "passes"), KilledRun::kPasses);
+  EXPECT_EQ(testing::slurp(k.cut / "intensity.csv"), k.expectedCsv);
+}
 
-#ifdef LAMPYRIS_MPIEXEC
-  // Rank 0 reads the checkpoint and sends it to rank 1; together they finish the same run.
-  const auto mpi = runUnderMpi(2, "run " + scene + " --seed 11 --threads 1 --out " + (dir / "cut_mpi").string() + " --resume", dir);
+// Rank 0 reads the one-process checkpoint and sends it to rank 1; together they finish the same
+// run.
+TEST(Mpi, TwoRanksResumeAOneProcessCheckpointToTheUninterruptedRun) {
+  if (!builtWithMpi()) GTEST_SKIP() << kNoMpi;
+  const KilledRun k = killMidway("resume_sigkill_mpi");
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  const auto mpi = runUnderMpi(2, "run " + k.scene + " --seed 11 --threads 1 --out " + k.cut.string() + " --resume", k.dir);
   ASSERT_EQ(mpi.exitCode, 0) << mpi.err;
-  const std::string mpiJson = testing::slurp(dir / "cut_mpi" / "run.json");
-  EXPECT_EQ(jsonLong(mpiJson, "resumed_from_pass"), from);
-  EXPECT_EQ(jsonLongs(mpiJson, "segments_per_rank").size(), 2u);
-  EXPECT_EQ(testing::slurp(dir / "cut_mpi" / "intensity.csv"), expected);
-#endif
+  const std::string json = testing::slurp(k.cut / "run.json");
+  EXPECT_GE(jsonLong(json, "resumed_from_pass"), 1);
+  EXPECT_EQ(jsonLongs(json, "segments_per_rank").size(), 2u);
+  EXPECT_EQ(testing::slurp(k.cut / "intensity.csv"), k.expectedCsv);
 }
 
 TEST(Resume, SigintAndSigtermFinishThePassWriteAndExit130) {
@@ -346,8 +361,8 @@ TEST(Resume, ADamagedCheckpointIsRefusedWithOneLine) {
   EXPECT_EQ(testing::runLampyris(args + " --resume", dir).exitCode, 0);  // intact again: resumes
 }
 
-#ifdef LAMPYRIS_MPIEXEC
 TEST(Mpi, TwoRanksAreBitReproducibleAndEqualOneProcess) {
+  if (!builtWithMpi()) GTEST_SKIP() << kNoMpi;
   const auto dir = testing::testDir("mpi_two_ranks");
   const std::string scene = testing::writeText(dir / "scene.yaml", cupScene(50000, 4));
   const std::string args = "run " + scene + " --seed 21 --threads 1 --out ";
@@ -373,13 +388,12 @@ TEST(Mpi, TwoRanksAreBitReproducibleAndEqualOneProcess) {
   EXPECT_GT(parts[1], whole[0] / 4);
   EXPECT_EQ(parts[0] + parts[1], whole[0]);
 }
-#endif
 
-#ifdef LAMPYRIS_MPIEXEC
 // Images share out their passes: rank r traces passes r, r + 2, …, and every rank adds all of
 // them in pass order, so with the pass count fixed two ranks write the one-process image bit for
 // bit (the independent answer: the one-process run), and again on a second run.
 TEST(Mpi, TwoRanksShareImagePassesAndWriteTheOneProcessImage) {
+  if (!builtWithMpi()) GTEST_SKIP() << kNoMpi;
   const auto dir = testing::testDir("mpi_two_ranks_image");
   const std::string scene = testing::writeText(dir / "scene.yaml", cupImageScene(20000, 4, 12));
   const std::string args = "run " + scene + " --seed 23 --threads 1 --out ";
@@ -397,6 +411,5 @@ TEST(Mpi, TwoRanksShareImagePassesAndWriteTheOneProcessImage) {
   }
   EXPECT_EQ(jsonLongs(testing::slurp(dir / "one" / "run.json"), "passes_per_rank"), (std::vector<long>{4}));
 }
-#endif
 
 }  // namespace lampyris

@@ -1,9 +1,15 @@
 # Unit tests of the regulation library (no binary needed), and the `lampyris check` tests that
 # run the built command (their own executable, so a broken app build does not hide the others).
+# The table-driven suite runs as one process (hundreds of tiny cases) and may not skip; tests
+# that can skip (the Chromium rendering) are in test_regulation_report, one CTest entry each,
+# so a skip shows in ctest's summary.
 lampyris_test(test_regulation
-  SOURCES test_tables.cpp test_values.cpp test_color.cpp test_mapping.cpp test_errors.cpp test_report.cpp test_report_chromium.cpp grid_maker.cpp
+  SOURCES test_tables.cpp test_values.cpp test_color.cpp test_mapping.cpp test_errors.cpp test_refused_values.cpp grid_maker.cpp
   LIBS lampyris::regulation yaml-cpp ONE_PROCESS)
-target_compile_definitions(test_regulation PRIVATE CHROMIUM_PATH="/usr/bin/chromium")
+lampyris_test(test_regulation_report
+  SOURCES test_report.cpp test_report_chromium.cpp grid_maker.cpp
+  LIBS lampyris::regulation yaml-cpp)
+target_compile_definitions(test_regulation_report PRIVATE CHROMIUM_PATH="/usr/bin/chromium")
 if(TARGET lampyris)
   lampyris_test(test_regulation_cli SOURCES test_cli.cpp grid_maker.cpp LIBS lampyris::regulation lampyris::photometry yaml-cpp)
   add_dependencies(test_regulation_cli lampyris)

@@ -4,7 +4,11 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <limits>
+#include <vector>
 
 #include "grid_maker.h"
 #include "lampyris/core/text.h"
@@ -111,6 +115,75 @@ TEST(ReportHtml, SelfContainedWithVerdictPointsPlotsAndImage) {
   EXPECT_TRUE(fs::exists(dir / "report.json"));
   EXPECT_TRUE(fs::exists(dir / "report.html"));
   fs::remove_all(dir);
+}
+
+// The text of each <td> of the table row that starts at `rowStart`, tags inside cells dropped.
+std::vector<std::string> cellsOfRow(const std::string& html, const std::string& rowStart) {
+  std::vector<std::string> cells;
+  const size_t begin = html.find(rowStart), end = html.find("</tr>", begin);
+  if (begin == std::string::npos) return cells;
+  for (size_t pos = html.find("<td", begin); pos < end; pos = html.find("<td", pos + 1)) {
+    const size_t from = html.find('>', pos) + 1, to = html.find("</td>", from);
+    std::string text;
+    bool inTag = false;
+    for (char c : html.substr(from, to - from)) {
+      if (c == '<') inTag = true;
+      else if (c == '>') inTag = false;
+      else if (!inTag) text += c;
+    }
+    cells.push_back(text);
+  }
+  return cells;
+}
+
+std::string significant(double v, int digits) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+std::string percent(double margin) { return significant(100 * margin, 3) + " %"; }
+
+// The page shows, for every point, the value, its ± (z·σ), the margin and its ±, as the
+// conventions define them (checker.h), computed here from the grid the fixture made: a point
+// at half its minimum shows −50 %, one on its minimum with 5 % noise 0 % ± 9.8 %, the others
+// value/min − 1 or 1 − value/max, whichever is smaller. Group totals are the sums of their
+// points' values; the lamp's chromaticity is the grid's.
+TEST(ReportHtml, TablesShowEveryValueMarginAndNoise) {
+  const Fixture f = makeFixture();
+  auto html = reportHtml(f.verdicts, f.grid, {});
+  ASSERT_TRUE(html.ok());
+  const double z = 1.959964;  // 95 %
+  for (size_t i = 0; i < f.reg.points.size(); ++i) {
+    const TestPoint& p = f.reg.points[i];
+    const double value = testing::valueAt(f.grid, p.at);
+    const double noise = i == 1 ? 0.05 : 0.0;
+    constexpr double kNone = std::numeric_limits<double>::infinity();
+    const double mMin = p.minCd > 0 ? value / p.minCd - 1 : kNone, mMax = std::isfinite(p.maxCd) ? 1 - value / p.maxCd : kNone;
+    const double margin = std::min(mMin, mMax), limit = mMax < mMin ? p.maxCd : p.minCd;
+    const auto cells = cellsOfRow(*html, "<tr id='point-" + std::to_string(i) + "'");
+    ASSERT_EQ(cells.size(), 11u) << p.name;
+    EXPECT_EQ(cells[0], p.name);
+    EXPECT_EQ(cells[3], p.minCd > 0 ? significant(p.minCd, 4) : "–") << p.name;
+    EXPECT_EQ(cells[4], std::isfinite(p.maxCd) ? significant(p.maxCd, 4) : "–") << p.name;
+    EXPECT_EQ(cells[5], significant(value, 4)) << p.name;
+    EXPECT_EQ(cells[6], significant(z * noise * value, 2)) << p.name;
+    EXPECT_EQ(cells[7], percent(margin)) << p.name;
+    EXPECT_EQ(cells[8], percent(z * noise * value / limit)) << p.name;
+    EXPECT_EQ(cells[9], toString(f.verdicts.points[i].verdict)) << p.name;
+  }
+  EXPECT_EQ(cellsOfRow(*html, "<tr id='point-0'")[7], "-50 %");
+  EXPECT_EQ(cellsOfRow(*html, "<tr id='point-1'")[7], "0 %");
+  EXPECT_EQ(cellsOfRow(*html, "<tr id='point-1'")[8], "9.8 %");
+  for (const Group& g : f.reg.groups) {
+    double total = 0;
+    for (int k : g.points) total += testing::valueAt(f.grid, f.reg.points[size_t(k)].at);
+    const auto cells = cellsOfRow(*html, "<tr><td class='l'>" + g.name + "</td>");
+    ASSERT_EQ(cells.size(), 7u) << g.name;
+    EXPECT_EQ(cells[1], significant(total, 4)) << g.name;
+    EXPECT_EQ(cells[2], significant(g.minTotalCd, 4)) << g.name;
+    EXPECT_EQ(cells[4], percent(total / g.minTotalCd - 1)) << g.name;
+  }
+  EXPECT_NE(html->find("(x, y) = (0.69, 0.3)"), std::string::npos);
 }
 
 // The CIE diagram's locus comes from the embedded table: its 520 nm label sits at the table's

@@ -177,8 +177,21 @@ TEST_P(EveryTable, EachGroupTotal) {
   }
 }
 
-TEST_P(EveryTable, FieldOfVisibility) {
-  if (!reg.hasField) GTEST_SKIP() << reg.title() << " has no field of geometric visibility";
+// The tables that state the rule, only: a table without one has nothing to test here, and a
+// skip would hide inside this one-process suite.
+std::vector<Request> casesWhere(bool (*holds)(const Regulation&)) {
+  std::vector<Request> out;
+  for (const Request& r : allCases()) {
+    auto reg = loadRegulation(r, dataDir());
+    if (!reg.ok() || holds(*reg)) out.push_back(r);  // a table that fails to load fails in SetUp
+  }
+  return out;
+}
+
+class TableWithField : public EveryTable {};
+class TableWithMaximumEverywhere : public EveryTable {};
+
+TEST_P(TableWithField, FieldOfVisibility) {
   // A field direction that is not a test point, so only the field rule sees it.
   HV at;
   bool found = false;
@@ -207,8 +220,7 @@ TEST_P(EveryTable, FieldOfVisibility) {
   if (reachPlus != reachMinus) { EXPECT_EQ(reachPlus > reachMinus, reg.request.outboardSign > 0); }
 }
 
-TEST_P(EveryTable, MaximumInEveryDirection) {
-  if (reg.maxEverywhere.empty()) GTEST_SKIP() << reg.title() << ": maxima hold at the test points only";
+TEST_P(TableWithMaximumEverywhere, MaximumInEveryDirection) {
   // The grid's corner bin is neither a test point nor a field direction.
   const HV at{base.h.at(0), base.v.at(0)};
   double limit = INFINITY;
@@ -229,6 +241,10 @@ TEST_P(EveryTable, MaximumInEveryDirection) {
 }
 
 INSTANTIATE_TEST_SUITE_P(DataFiles, EveryTable, ::testing::ValuesIn(allCases()), caseName);
+INSTANTIATE_TEST_SUITE_P(DataFiles, TableWithField, ::testing::ValuesIn(casesWhere([](const Regulation& r) { return r.hasField; })),
+                         caseName);
+INSTANTIATE_TEST_SUITE_P(DataFiles, TableWithMaximumEverywhere,
+                         ::testing::ValuesIn(casesWhere([](const Regulation& r) { return !r.maxEverywhere.empty(); })), caseName);
 
 TEST(EveryTableList, CoversEveryFileAndFunction) {
   auto list = listRequests(dataDir());

@@ -7,6 +7,9 @@
 #include <cstdio>
 #include <limits>
 #include <numeric>
+#include <utility>
+
+#include "lampyris/core/statistics.h"
 
 namespace lampyris::regulation {
 
@@ -25,15 +28,6 @@ namespace {
 constexpr double kCentreToleranceDeg = 1e-6;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Φ⁻¹(p) by bisection on erfc: exact enough (1e-12) and obviously right.
-double normalQuantile(double p) {
-  double lo = -40, hi = 40;
-  for (int i = 0; i < 200; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (0.5 * std::erfc(-mid / std::sqrt(2.0)) < p ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
 
 // The verdict of one limit for value ± halfWidth. Non-finite half widths are undecided.
 Verdict minVerdict(double value, double halfWidth, double limit) {
@@ -80,6 +74,26 @@ Error noBinError(const HV& at, const std::string& what, const IntensityGrid& g) 
   std::snprintf(buf, sizeof buf, "found no bin centred on %s H = %g, V = %g deg in the intensity grid (H %s, V %s), expected a bin centre within %g deg",
                 what.c_str(), at.hDeg, at.vDeg, g.h.toString().c_str(), g.v.toString().c_str(), kCentreToleranceDeg);
   return Error{"", 0, 0, buf};
+}
+
+// The first bin whose X, Y or Z is not a finite value ≥ 0, as an error (checker.h).
+Status checkValuesAreIntensities(const Regulation& reg, const IntensityGrid& g) {
+  for (int iv = 0; iv < g.v.count(); ++iv)
+    for (int ih = 0; ih < g.h.count(); ++ih) {
+      const size_t i = g.index(ih, iv);
+      for (const auto& [what, value] : {std::pair{"intensity", g.Y[i]}, std::pair{"X", g.X[i]}, std::pair{"Z", g.Z[i]}}) {
+        if (std::isfinite(value) && value >= 0) continue;
+        std::string point;
+        for (const auto& p : reg.points)
+          if (std::abs(p.at.hDeg - g.h.at(ih)) <= kCentreToleranceDeg && std::abs(p.at.vDeg - g.v.at(iv)) <= kCentreToleranceDeg)
+            point = " (test point " + p.name + ")";
+        char buf[300];
+        std::snprintf(buf, sizeof buf, "found %s %g cd in the bin at H = %g, V = %g deg%s, expected a finite value >= 0 cd", what, value,
+                      g.h.at(ih), g.v.at(iv), point.c_str());
+        return Error{"", 0, 0, buf};
+      }
+    }
+  return {};
 }
 
 // Margin of a minimum and a maximum, positive inside (checker.h).
@@ -270,6 +284,7 @@ Result<Verdicts> check(const Regulation& reg, const IntensityGrid& g, const Chec
     return Error{"", 0, 0, "found confidence " + std::to_string(o.confidence) + ", expected a value in (0, 1)"};
   if (g.Y.size() != size_t(g.h.count()) * size_t(g.v.count()) || g.X.size() != g.Y.size() || g.Z.size() != g.Y.size())
     return Error{"", 0, 0, "found an intensity grid whose value arrays do not match its axes, expected resize() after setting them"};
+  LAMPYRIS_TRY(checkValuesAreIntensities(reg, g));
   Verdicts v;
   v.regulation = reg;
   v.options = o;

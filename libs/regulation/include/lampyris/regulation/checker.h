@@ -15,6 +15,9 @@
 //   1 − value / max for a maximum; a point's margin is that of its governing (smaller) limit.
 //   marginHalfWidth is z·σ expressed the same way (z·σ / min, or z·σ / max).
 // - A bin whose rel_noise is not finite is undecided for every limit.
+// - Values are luminous intensities: a grid with a NaN, infinite or negative X, Y or Z in any
+//   bin (the colour reads them all) is refused with an error naming the bin and, when it is
+//   one, the test point, never judged (a negative value would pass every maximum).
 // - The lamp passes only when every point, group, rule and the colour pass for sure; it fails
 //   when any of them surely fails; otherwise it is undecided.
 #include <functional>
@@ -89,7 +92,8 @@ struct Verdicts {
 };
 
 // Checks `grid` against `regulation`. Errors: the grid's convention differs from the
-// regulation's; a test or field point has no bin centred on it.
+// regulation's; a test or field point has no bin centred on it; a value is not a finite
+// intensity ≥ 0.
 Result<Verdicts> check(const Regulation& regulation, const IntensityGrid& grid, const CheckOptions& options = {});
 
 // True when no verdict is undecided (pass or fail is settled at the stated confidence).
