@@ -9,19 +9,19 @@
 #include "lampyris/bsdf/fresnel.h"
 #include "lampyris/core/cie.h"
 #include "lampyris/photometry/ies.h"
-#include "stats.h"
+#include "lampyris/core/statistics.h"
+#include "far_field_exact.h"
 #include "trace_harness.h"
 
 namespace lampyris {
 
-using testing::familyThreshold;
+using testing::binAverage;
 using testing::testDir;
 using testing::traceScene;
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180;
 
 // A source and a detector looking along +z (up +y, right +x), grid and trace settings appended.
 std::string lambertianScene(double flux, const std::string& extra, const std::string& grid) {
@@ -32,21 +32,6 @@ sources:
 detectors:
   intensity: {axis: [0, 0, 1], up: [0, 1, 0], )" + grid + R"(}
 )";
-}
-
-// Mean over a vertical_polar bin of f(direction) (midpoint rule, weighted by solid angle).
-template <typename F>
-double binAverage(const IntensityGrid& g, int ih, int iv, F f, int n = 24) {
-  const double h0 = g.h.at(ih) - g.h.step / 2, v0 = g.v.at(iv) - g.v.step / 2;
-  double sum = 0, weight = 0;
-  for (int a = 0; a < n; ++a)
-    for (int b = 0; b < n; ++b) {
-      const double h = (h0 + (a + 0.5) * g.h.step / n) * kDeg, v = (v0 + (b + 0.5) * g.v.step / n) * kDeg;
-      const Vec3d d{std::cos(v) * std::sin(h), std::sin(v), std::cos(v) * std::cos(h)};
-      sum += f(d) * std::cos(v);
-      weight += std::cos(v);
-    }
-  return sum / weight;
 }
 
 double totalFlux(const IntensityGrid& g) {
@@ -71,7 +56,7 @@ TEST(ForwardPhysics, LambertianEmitterFollowsCosineLawAndConservesFlux) {
   const double t = familyThreshold(compared, passes - 1);
   for (int iv = 0; iv < g.v.count(); ++iv)
     for (int ih = 0; ih < g.h.count(); ++ih) {
-      const double exact = binAverage(g, ih, iv, [&](const Vec3d& d) { return d.z > 0 ? flux / kPi * d.z : 0.0; });
+      const double exact = binAverage(g, r.scene.intensity->frame, ih, iv, [&](const Vec3d& d) { return d.z > 0 ? flux / kPi * d.z : 0.0; });
       const double got = g.intensity(ih, iv);
       if (exact == 0) { EXPECT_EQ(got, 0) << "light behind the emitter at bin " << ih << "," << iv; continue; }
       const double sigma = g.relNoise[g.index(ih, iv)] * got;
@@ -248,7 +233,6 @@ TEST(ForwardPhysics, ChromaticityNoiseEqualsTheSpreadBetweenIndependentRuns) {
     EXPECT_GE(noise.worst, std::max(noise.sigmaX, noise.sigmaY) * (1 - 1e-12));
     EXPECT_EQ(r.grid.chromaticitySigma, noise.worst);
   }
-  using testing::sampleVariance;
   const double ratioX = sampleVariance(xs) / predictedX2, ratioY = sampleVariance(ys) / predictedY2;
   std::printf("chromaticity: sigma x predicted %.3g, between runs %.3g; y %.3g, %.3g\n", std::sqrt(predictedX2),
               std::sqrt(sampleVariance(xs)), std::sqrt(predictedY2), std::sqrt(sampleVariance(ys)));
@@ -289,7 +273,7 @@ TEST(ForwardPhysics, RelNoiseEqualsTheSpreadBetweenIndependentRuns) {
   for (const Bin& b : bins) {
     double mean = 0;
     for (double y : b.values) mean += y / runs;
-    const double s2 = testing::sampleVariance(b.values);
+    const double s2 = sampleVariance(b.values);
     const double ratio = s2 / b.predicted2;
     std::printf("H %.0f V %.0f: %.4g cd, sigma predicted %.3g, between runs %.3g (variance ratio %.2f)\n", b.h, b.v, mean,
                 std::sqrt(b.predicted2), std::sqrt(s2), ratio);
@@ -328,7 +312,7 @@ TEST(ForwardPhysics, IesSourceComesBackInTheFarField) {
   int compared = 0;
   for (int iv = 0; iv < g.v.count(); ++iv)
     for (int ih = 0; ih < g.h.count(); ++ih) {
-      const double exact = binAverage(g, ih, iv, [&](const Vec3d& d) { return table->intensity(d); });
+      const double exact = binAverage(g, r.scene.intensity->frame, ih, iv, [&](const Vec3d& d) { return table->intensity(d); });
       exactOf[g.index(ih, iv)] = exact;
       compared += exact * g.binSolidAngle(ih, iv) * photonsPerLumen >= 50;
     }
