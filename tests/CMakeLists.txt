@@ -1,5 +1,5 @@
 # One folder of tests per library; each adds its executables with lampyris_test().
-foreach(dir core photometry bsdf cad scene trace regulation apps)
+foreach(dir core photometry bsdf cad scene trace regulation apps reference)
   if(dir STREQUAL "cad" AND NOT TARGET lampyris_cad)
     continue()  # built without OpenCASCADE (LAMPYRIS_CAD=OFF)
   endif()

@@ -10,6 +10,7 @@
 
 #include "chromium.h"
 #include "cli.h"
+#include "sample_lamp.h"
 #include "trace_harness.h"
 
 namespace lampyris {
@@ -18,18 +19,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kLamp = fs::path(LAMPYRIS_SOURCE_DIR) / "data/lamps/rear-lamp/lamp.yaml";
-
-// The sample lamp without its image (the far field alone), paths made absolute.
-std::string lampWithoutImage() {
-  std::string s = testing::slurp(kLamp);
-  const size_t a = s.find("  images:"), b = s.find("regulation:");
-  s.erase(a, b - a);
-  const std::string dir = kLamp.parent_path().string() + "/";
-  s.replace(s.find("step: lamp.step"), 15, "step: " + dir + "lamp.step");
-  s.replace(s.find("file: ../../materials/"), 22, "file: " + dir + "../../materials/");
-  return s;
-}
+const fs::path kLamp = testing::kSampleLamp;
+using testing::lampWithoutImage;
 
 }  // namespace
 
