@@ -1,10 +1,7 @@
 #include "lampyris/bsdf/testing.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <numbers>
 #include <sstream>

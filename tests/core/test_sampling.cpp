@@ -18,7 +18,7 @@ using testing::ChiSquareOptions;
 using testing::SamplerUnderTest;
 
 // Family-wise significance of this file's chi-square tests: 1 %, Šidák-corrected over them.
-constexpr int kChiSquareTests = 5;
+constexpr int kChiSquareTests = 4;
 const double kThreshold = sidakThreshold(0.01, kChiSquareTests);
 
 SamplerUnderTest cosineHemisphere() {

@@ -11,7 +11,10 @@
 // each μ bin is integrated by a 400-point midpoint rule.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -111,7 +114,7 @@ TEST(SlabSingleScattering, OnceScatteredLightFollowsTheFirstOrderFormula) {
   int compared = 2;
   for (double e : expected) compared += e * double(n) >= 50;
   EXPECT_GE(compared, kBins);
-  const double t = familyThreshold(compared, INFINITY);
+  const double t = familyThreshold(compared, std::numeric_limits<double>::infinity());
   const double zUnscattered = unscattered.z(std::exp(-(kSigmaS + kSigmaA) * kD), double(n));
   EXPECT_LE(std::abs(zUnscattered), t) << "unscattered " << unscattered.sum / double(n) << ", expected "
                                        << std::exp(-(kSigmaS + kSigmaA) * kD);
