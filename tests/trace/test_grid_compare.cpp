@@ -1,7 +1,8 @@
 // The far-field comparison of tests/support/grid_compare.h on simulated forward tallies (photon
 // counts per bin and pass drawn from Poisson laws of known means): two tallies of the same lamp
 // agree, and each kind of disagreement fails — a bin dark in one where the other holds dozens
-// of photons, a lit bin 50 % off (9 sigma: the t threshold of 8 passes over 45 bins is 8.6) — while a bin lit by one stray photon does not.
+// of photons, a lit bin 50 % off (2000 against 3000 photons: 14 sigma, where the t threshold of
+// 8 passes over the 36 lit bins is 9.6) — while a bin lit by one stray photon does not.
 #include <gtest/gtest.h>
 
 #include <cmath>

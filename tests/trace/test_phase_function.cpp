@@ -29,7 +29,8 @@ testing::SamplerUnderTest henyeyGreensteinSampler(double g) {
 }
 
 // Family-wise significance 1 % over the values of g (Šidák); 64 cells in cos θ resolve the
-// forward peak of g = 0.9 (half its mass within cos θ > 0.95).
+// forward peak of g = 0.9 (72 % of its mass within cos θ > 0.95; the default 16 cells would
+// put 84 % in one).
 TEST(HenyeyGreenstein, SamplerFollowsThePhaseFunction) {
   testing::ChiSquareOptions o;
   o.cellsX = 8;
