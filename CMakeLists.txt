@@ -17,6 +17,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 option(LAMPYRIS_TESTS "Build the tests" ON)
 option(LAMPYRIS_BENCH "Build the benchmarks" ON)
 option(LAMPYRIS_CAD "Build STEP import (OpenCASCADE, OpenMesh)" ON)
+option(LAMPYRIS_PYTHON "Build the Python module lampyris (pybind11, NumPy) into build/python" ON)
 
 # Every dependency is a Debian 12 package.
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -31,6 +32,22 @@ find_package(MPI COMPONENTS CXX)
 if(LAMPYRIS_CAD)
   find_package(OpenCASCADE REQUIRED)
   find_package(OpenMesh REQUIRED)
+endif()
+
+if(LAMPYRIS_PYTHON)
+  # Debian's interpreter by default: python3-numpy and python3-pybind11 are installed for it,
+  # not for a pyenv or venv python that may come first on PATH (-DPython3_EXECUTABLE=... to
+  # choose another one that has both).
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the lampyris module is built for")
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
+  find_package(pybind11 CONFIG REQUIRED)  # after Python3: pybind11 then uses that interpreter
+  # The libraries are linked into the module (a shared object) as well as into the command.
+  # Without semantic interposition, calls between their own functions stay direct and
+  # inlinable, as in the position-independent executables Debian's GCC builds by default.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
 endif()
 
 include(LampyrisWarnings)
@@ -51,4 +68,8 @@ if(LAMPYRIS_TESTS)
   find_package(GTest REQUIRED)
   include(LampyrisTest)
   add_subdirectory(tests)
+endif()
+# After the tests: the module registers its pytest suite with CTest.
+if(LAMPYRIS_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Lampyris set-up: installs the Debian 12 packages it needs (as root, apt-get), configures and
-# builds in ./build (Release). Idempotent: quick when everything is there.
+# builds in ./build (Release), the Python module too (build/python). Idempotent: quick when
+# everything is there.
 #   ./setup.sh          install + build
 #   ./setup.sh test     install + build + run the test suite (what CI runs)
 #   ./setup.sh sample   install + build + the main job (evaluate) on the sample rear lamp in data/
@@ -14,6 +15,7 @@ PACKAGES=(
   libembree-dev libopenmesh-dev libopenexr-dev libceres-dev libeigen3-dev libtbb-dev
   libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libopenmpi-dev openmpi-bin
   clang libclang-rt-14-dev chromium
+  python3-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
 )
 
 missing=()

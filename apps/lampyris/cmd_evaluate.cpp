@@ -9,40 +9,13 @@
 #include "lampyris/regulation/checker.h"
 #include "lampyris/regulation/report.h"
 #include "run_pipeline.h"
-#include "version.h"
+#include "scene_regulation.h"
 
 namespace lampyris::app {
 
 namespace {
 
 using namespace lampyris::regulation;
-
-Result<Regulation> regulationOf(const Scene& scene) {
-  if (!scene.regulation) return Error{scene.path, 0, 0, "found no `regulation:` block, expected one for evaluate (or use run)"};
-  const RegulationRequest& b = *scene.regulation;
-  Request r{b.standard, b.function, b.category, b.color};
-  r.mounting = b.mounting == "low" ? Mounting::Low : b.mounting == "high" ? Mounting::High : Mounting::Normal;
-  r.outboardSign = b.outboard == "left" ? -1 : +1;
-  r.markedD = b.markedD;
-  auto reg = loadRegulation(r, defaultRegulationsDir());
-  if (!reg) return reg.error().withContext(scene.path + ": regulation");
-  return reg;
-}
-
-// The grid must have a bin centred on every test point: the checker reads bins, it does not
-// interpolate a coarse grid.
-Status gridCoversRegulation(const Scene& scene, const Regulation& reg) {
-  if (!scene.intensity) return Error{scene.path, 0, 0, "found no intensity detector, expected one for evaluate"};
-  const RequiredGrid need = requiredGrid(reg);
-  for (const HV& at : need.directions) {
-    int ih = 0, iv = 0;
-    if (!binCentredOn(scene.intensity->grid, at, ih, iv))
-      return Error{scene.path, 0, 0, "the intensity grid (h_deg " + scene.intensity->grid.h.toString() + ", v_deg " +
-                                         scene.intensity->grid.v.toString() + ") has no bin centred on test point " + pointName(at) +
-                                         ", expected a grid through every test point, e.g. h_deg " + need.h.toString() + ", v_deg " + need.v.toString()};
-  }
-  return {};
-}
 
 int evaluateCommand(const std::vector<std::string>& args) {
   auto options = parseRunOptions(args);
@@ -61,17 +34,7 @@ int evaluateCommand(const std::vector<std::string>& args) {
   if (!verdicts) return fail(verdicts.error());
 
   const ProgressiveSummary& s = outcome->summary;
-  ReportContext ctx;
-  ctx.title = std::filesystem::path(options->scenePath).filename().string();
-  ctx.runPlan = describe(outcome->plan);
-  ctx.info = {{"scene", options->scenePath},
-              {"passes", std::to_string(s.passes)},
-              {"photons", std::to_string(s.photons)},
-              {"noise reached (brightest 10% of bins)", std::to_string(s.noise)},
-              {"stopped by", toString(s.reason)},
-              {"seconds", std::to_string(s.seconds)},
-              {"estimated seconds to the noise target", std::to_string(s.secondsToTarget)},
-              {"lampyris", kLampyrisVersion}};
+  const ReportContext ctx = reportContextOf(*outcome, options->scenePath);
   if (outcome->writesOutputs)  // rank 0 only under mpirun
     if (Status w = writeReports(options->outDir, *verdicts, *outcome->intensity, ctx); !w) return fail(w.error());
   std::printf("%s: %s (%ld passes, %.1f s, stopped by %s)\n", ctx.title.c_str(), toString(verdicts->verdict).c_str(), s.passes,

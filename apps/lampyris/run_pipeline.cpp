@@ -29,6 +29,16 @@ namespace {
 std::atomic<bool> gStopRequested{false};
 extern "C" void onStopSignal(int) { gStopRequested = true; }
 
+// The caller's stop request, else the process's SIGINT/SIGTERM.
+std::function<bool()> stopRequestOf(const RunOptions& o) {
+  if (o.interrupted) return o.interrupted;
+  return [] { return gStopRequested.load(); };
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 // Progress goes to a terminal only, never into CI logs.
 bool showProgress() { return ::isatty(2) && std::getenv("CI") == nullptr; }
 
@@ -48,6 +58,11 @@ std::string runJson(const RunOutcome& r, const RunOptions& o, int threads) {
   j.field("lampyris_version", kLampyrisVersion);
   j.key("versions").beginObject().field("embree", EmbreeScene::embreeVersion()).field("tbb", std::to_string(TBB_VERSION_MAJOR) + "." + std::to_string(TBB_VERSION_MINOR)).endObject();
   j.field("scene", r.scene.path);
+  if (!o.sceneEdits.empty()) {
+    j.key("scene_edits").beginArray();
+    for (const auto& e : o.sceneEdits) j.value(e);
+    j.endArray();
+  }
   j.key("plan").beginObject();
   j.field("method", r.plan.method).field("far_field", r.plan.farField).field("camera_pass", r.plan.cameraPass)
       .field("photon_pass", r.plan.photonPass).field("media", r.plan.media);
@@ -119,7 +134,7 @@ Result<ImageResult> traceImage(RunOutcome& r, const RunOptions& o, const EmbreeS
                                size_t(image.width) * size_t(image.height), image.name};
   const std::string path = (std::filesystem::path(o.outDir) / ("checkpoint_image_" + image.name + ".lampyris")).string();
   ImageTallies restored;
-  if (o.resume && world.broadcast(world.isRoot() && std::filesystem::exists(path) ? 1 : 0) == 1) {
+  if (o.resume && o.writeFiles && world.broadcast(world.isRoot() && std::filesystem::exists(path) ? 1 : 0) == 1) {
     auto bytes = readBytesOnRoot(path, world);
     if (!bytes) return bytes.error();
     auto t = parseImageCheckpoint(*bytes, path, key);
@@ -127,9 +142,13 @@ Result<ImageResult> traceImage(RunOutcome& r, const RunOptions& o, const EmbreeS
     restored = std::move(*t);
     io.resumeFrom = &restored;
   }
+  long photons = 0;
   io.checkpoint = [&](const ImageTallies& t) {
-    if (world.isRoot()) (void)writeImageCheckpoint(path, key, t);  // atomic: a killed run keeps its last round
+    photons = t.photons;
+    if (o.writeFiles && world.isRoot()) (void)writeImageCheckpoint(path, key, t);  // atomic: a killed run keeps its last round
   };
+  if (o.progress)
+    io.afterPass = [&](long passes, double seconds, const std::vector<double>&) { o.progress({"image '" + image.name + "'", passes, photons, NAN, seconds}); };
   return renderImage(r.scene, embree, image, frame, io);
 }
 
@@ -151,23 +170,25 @@ Status traceFarField(RunOutcome& r, const RunOptions& o, const EmbreeScene& embr
   const CheckpointKey key{sceneHash, po.seed, po.photonsPerPass, acc.binCount()};
   const MpiWorld& world = MpiWorld::instance();
   EnergyBalance start;
-  if (o.resume) {
+  if (o.resume && o.writeFiles) {
     auto cp = readCheckpointOnRoot(checkpointPath, key, world);
     if (!cp) return cp.error();
     acc.restore(cp->far);
     start = cp->energy;
     r.resumedFromPass = cp->far.passes;
   }
+  const auto t0 = std::chrono::steady_clock::now();
   po.afterPass = [&](const ProgressiveSummary& sofar) {
     // Written after every pass, atomically: a killed run resumes from its last finished pass.
-    if (world.isRoot()) (void)writeCheckpoint(checkpointPath, key, acc.state(), sofar.energy);
+    if (o.writeFiles && world.isRoot()) (void)writeCheckpoint(checkpointPath, key, acc.state(), sofar.energy);
+    if (o.progress) o.progress({"far field", sofar.passes, sofar.photons, sofar.noise, secondsSince(t0)});
   };
   long ownSegments = 0;
   if (world.size() > 1) {
     po.tracePass = [&](uint64_t seed, long pass, long photons) { return world.tracePass(tracer, seed, pass, photons, &ownSegments); };
     po.agree = [&](int decision) { return world.broadcast(decision); };
   }
-  po.interrupted = [] { return gStopRequested.load(); };
+  po.interrupted = stopRequestOf(o);
   r.summary = runForwardProgressive(tracer, acc, po, start);
   r.intensity = acc.result();
   r.segmentsPerRank = world.gather(world.size() > 1 ? ownSegments : r.summary.energy.segments - start.segments);
@@ -216,21 +237,31 @@ Result<RunOutcome> runScene(const RunOptions& o) {
 
 Result<RunOutcome> runScene(const RunOptions& o, Scene scene) {
   RunOutcome r{std::move(scene), {}, {}, {}};
+  LAMPYRIS_TRY(runSceneInto(r, o));
+  return r;
+}
+
+Status runSceneInto(RunOutcome& r, const RunOptions& o) {
   r.writesOutputs = MpiWorld::instance().isRoot();
   r.plan = planRun(r.scene);
   if (!r.plan.farField && !r.plan.cameraPass)
     return Error{o.scenePath, 0, 0, "found no detectors, expected detectors: intensity and/or images"};
   std::error_code ec;
-  std::filesystem::create_directories(o.outDir, ec);
+  if (o.writeFiles) std::filesystem::create_directories(o.outDir, ec);
   if (ec) return Error{o.outDir, 0, 0, "cannot create the output folder: " + ec.message()};
 
   const int threads = o.threads.value_or(tbb::info::default_concurrency());
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
-  auto embree = EmbreeScene::build(r.scene);
-  if (!embree) return embree.error();
+  std::unique_ptr<EmbreeScene> built;
+  if (!o.embree) {
+    auto b = EmbreeScene::build(r.scene);
+    if (!b) return b.error();
+    built = std::move(*b);
+  }
+  const EmbreeScene* embree = o.embree ? o.embree : built.get();
   const IntensityDetector* frame = r.scene.intensity ? &*r.scene.intensity : nullptr;
   for (const auto& img : r.scene.images) {
-    const ImagePlan ip = planImage(r.scene, **embree, img, frame, ImageMethod::Auto);
+    const ImagePlan ip = planImage(r.scene, *embree, img, frame, ImageMethod::Auto);
     r.plan.notes.insert(r.plan.notes.end(), ip.notes.begin(), ip.notes.end());  // each names its image
   }
   if (showProgress() || std::getenv("LAMPYRIS_PRINT_PLAN")) std::fprintf(stderr, "%s", describe(r.plan).c_str());
@@ -241,13 +272,16 @@ Result<RunOutcome> runScene(const RunOptions& o, Scene scene) {
   auto secondsLeft = [&] { return maxSeconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - runStart).count(); };
   const double share = maxSeconds / double((r.plan.farField ? 1 : 0) + r.scene.images.size());
   // The scene file's fingerprint keys every checkpoint of this run (read once).
-  auto sceneText = readWholeFile(o.scenePath);
+  auto sceneText = o.writeFiles ? readWholeFile(o.scenePath) : Result<std::string>(std::string());
   if (!sceneText) return sceneText.error();
   const uint64_t sceneHash = fingerprint(*sceneText);
-  std::signal(SIGINT, onStopSignal);
-  std::signal(SIGTERM, onStopSignal);
+  const std::function<bool()> stopRequested = stopRequestOf(o);
+  if (!o.interrupted) {
+    std::signal(SIGINT, onStopSignal);
+    std::signal(SIGTERM, onStopSignal);
+  }
   if (r.plan.farField) {
-    auto far = traceFarField(r, o, **embree, sceneHash, share);
+    auto far = traceFarField(r, o, *embree, sceneHash, share);
     if (!far) return far.error();
   }
   // Images share out their passes over the ranks (ImageOptions::allGather); rank 0 writes.
@@ -258,29 +292,36 @@ Result<RunOutcome> runScene(const RunOptions& o, Scene scene) {
     r.interruptedIn = "the far field after pass " + std::to_string(r.summary.passes);
   for (size_t i = 0; i < r.scene.images.size() && !r.interrupted(); ++i) {
     const std::string& name = r.scene.images[i].name;
-    if (world.broadcast(gStopRequested.load() ? 1 : 0) != 0) { r.interruptedIn = "before image '" + name + "'"; break; }
+    if (world.broadcast(stopRequested() ? 1 : 0) != 0) { r.interruptedIn = "before image '" + name + "'"; break; }
     ImageOptions io = imageOptionsFromScene(r.scene);
     io.seed = o.seed.value_or(r.scene.trace.seed);
     io.streamSalt = i;
     // Rank 0's time budget on every rank: the ranks' stop decisions must agree.
     io.maxSeconds = world.broadcast(std::max(1.0, secondsLeft() / double(r.scene.images.size() - i)));
     if (o.targetNoise) io.targetNoise = *o.targetNoise;
-    io.interrupted = [] { return gStopRequested.load(); };
+    io.interrupted = stopRequested;
     io.showProgress = showProgress() && world.isRoot();
     io.rank = world.rank();
     io.ranks = world.size();
     io.allGather = [&world](const std::vector<double>& mine) { return world.allGather(mine); };
-    auto img = traceImage(r, o, **embree, sceneHash, i, io);
+    auto img = traceImage(r, o, *embree, sceneHash, i, io);
     if (!img) return img.error();
     if (img->reason == StopReason::Interrupted) r.interruptedIn = "image '" + name + "' after pass " + std::to_string(img->passes);
     if (r.interrupted() && img->passes == 0) break;  // stopped before its first pass: nothing to write
-    if (r.writesOutputs) LAMPYRIS_TRY(writeImageFiles(*img, o.outDir));
-    r.imagePngs.push_back((std::filesystem::path(o.outDir) / ("image_" + img->name + ".png")).string());
+    if (r.writesOutputs && o.writeFiles) LAMPYRIS_TRY(writeImageFiles(*img, o.outDir));
+    if (o.writeFiles) r.imagePngs.push_back((std::filesystem::path(o.outDir) / ("image_" + img->name + ".png")).string());
     r.images.push_back(std::move(*img));
   }
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-  if (!r.writesOutputs) return r;
+  if (!o.interrupted) {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+  }
+  if (!r.writesOutputs || !o.writeFiles) return {};
+  return writeResultFiles(r, o);
+}
+
+Status writeResultFiles(const RunOutcome& r, const RunOptions& o) {
+  const int threads = o.threads.value_or(tbb::info::default_concurrency());
   const std::filesystem::path out(o.outDir);
   if (r.intensity) {
     LAMPYRIS_TRY(writeFileAtomically((out / "intensity.csv").string(), intensityCsv(*r.intensity)));
@@ -288,7 +329,7 @@ Result<RunOutcome> runScene(const RunOptions& o, Scene scene) {
                                      writeIesLm63_2019(*r.intensity, "Lampyris simulation of " + std::filesystem::path(o.scenePath).filename().string())));
   }
   LAMPYRIS_TRY(writeFileAtomically((out / "run.json").string(), runJson(r, o, threads)));
-  return r;
+  return {};
 }
 
 int reportInterrupted(const RunOutcome& r) {

@@ -1,6 +1,7 @@
 #pragma once
 // `lampyris run` as a function, so `evaluate` can run then check: load the scene, plan, trace
 // pass by pass with checkpoints, and write the contract's files, each whole or not at all.
+#include <cmath>
 #include <functional>
 #include <optional>
 #include <string>
@@ -13,6 +14,14 @@
 
 namespace lampyris::app {
 
+// What a progress callback is told after every pass of the far field or of an image.
+struct RunProgress {
+  std::string stage;           // "far field" or "image 'hv'"
+  long passes = 0, photons = 0;
+  double noise = NAN;          // far field: rms rel. standard error at the brightest 10 % of bins; images: NaN
+  double seconds = 0;          // since the stage began
+};
+
 struct RunOptions {
   std::string scenePath, outDir;
   std::optional<int> threads;
@@ -21,6 +30,12 @@ struct RunOptions {
   bool resume = false;
   // Optional outside stop rule (the regulation's "every verdict decided").
   std::function<bool(const IntensityGrid&)> stopRule;
+  // For a caller that keeps its scene between runs (the Python API):
+  const EmbreeScene* embree = nullptr;  // built from this very scene; null: built here
+  bool writeFiles = true;               // false: no folder, files or checkpoints (writeResultFiles later)
+  std::function<bool()> interrupted;    // set: asked instead of catching SIGINT/SIGTERM
+  std::function<void(const RunProgress&)> progress;  // optional, after every pass of every stage
+  std::vector<std::string> sceneEdits;  // run.json "scene_edits": what changed since the file was read
 };
 
 struct RunOutcome {
@@ -50,6 +65,12 @@ Result<RunOptions> parseRunOptions(const std::vector<std::string>& args);
 Result<RunOutcome> runScene(const RunOptions& options, Scene scene);
 // Loads options.scenePath, then as above.
 Result<RunOutcome> runScene(const RunOptions& options);
+// As runScene, on outcome.scene, which stays in `outcome` whatever happens: a caller keeping
+// its scene between runs has it back after an error too.
+Status runSceneInto(RunOutcome& outcome, const RunOptions& options);
+// intensity.csv, intensity.ies and run.json into options.outDir, each whole or not at all (the
+// images' files are written by writeImageFiles as each image finishes).
+Status writeResultFiles(const RunOutcome& outcome, const RunOptions& options);
 
 // For an interrupted run: says on stderr where it stopped and how to go on; returns 130.
 int reportInterrupted(const RunOutcome& outcome);

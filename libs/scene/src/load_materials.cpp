@@ -3,7 +3,6 @@
 
 #include "lampyris/bsdf/fit.h"
 #include "lampyris/bsdf/measured.h"
-#include "lampyris/bsdf/models.h"
 #include "loader_detail.h"
 
 namespace lampyris::detail {
@@ -119,31 +118,26 @@ Result<std::unique_ptr<Material>> loadMaterial(LoadState& s, const std::string& 
     if (m->has("transmittance")) {
       auto t = factorSpectrum(s, m->node("transmittance"), "'transmittance'", true);
       if (!t) return t.error();
-      if (r->maxValue() + t->maxValue() > 1 + 1e-9) return s.ctx.error(node, "material '" + name + "': reflectance + transmittance exceed 1, expected an energy-conserving diffuser");
-      std::vector<std::pair<double, std::unique_ptr<Bsdf>>> parts;
-      parts.emplace_back(1.0, makeLambertReflection(*r));
-      parts.emplace_back(1.0, makeLambertTransmission(*t));
-      mat->bsdf = makeMixture(std::move(parts));
-    } else {
-      mat->bsdf = makeLambertReflection(*r);
+      mat->parameters.transmittance = *t;
     }
+    mat->parameters.reflectance = *r;
   } else if (*type == "mirror") {
     if (!m->has("reflectance")) return s.ctx.error(node, "material '" + name + "': missing key 'reflectance'");
     auto r = factorSpectrum(s, m->node("reflectance"), "'reflectance'", true);
     if (!r) return r.error();
-    mat->bsdf = makeMirror(*r);
+    mat->parameters.reflectance = *r;
   } else if (*type == "abg") {
     auto A = m->nonNegative("A"), B = m->positive("B"), g = m->nonNegative("g"), spec = m->nonNegative("specular", 0.0);
     for (auto* v : {&A, &B, &g, &spec}) if (!*v) return v->error();
-    if (*spec > 1) return s.ctx.error(m->node("specular"), "material '" + name + "': found specular " + std::to_string(*spec) + ", expected a fraction in [0, 1]");
-    mat->bsdf = makeAbg(*A, *B, *g, *spec);
+    mat->parameters.A = *A; mat->parameters.B = *B; mat->parameters.g = *g; mat->parameters.specular = *spec;
   } else if (*type == "ggx") {
     auto alpha = m->positive("alpha");
     if (!alpha) return alpha.error();
     if (!m->has("reflectance")) return s.ctx.error(node, "material '" + name + "': missing key 'reflectance'");
     auto r = factorSpectrum(s, m->node("reflectance"), "'reflectance'", true);
     if (!r) return r.error();
-    mat->bsdf = makeGgxConductor(*alpha, *r);
+    mat->parameters.alpha = *alpha;
+    mat->parameters.reflectance = *r;
   } else if (*type == "measured" || *type == "fitted") {
     auto file = m->string("file");
     if (!file) return file.error();
@@ -160,7 +154,7 @@ Result<std::unique_ptr<Material>> loadMaterial(LoadState& s, const std::string& 
     mat->ior = *ior;
     auto alpha = m->nonNegative("alpha", 0.0);  // extension: a rough (frosted) interface, GGX
     if (!alpha) return alpha.error();
-    mat->bsdf = *alpha > 0 ? makeRoughDielectric(*alpha, *ior) : makeSmoothDielectric(*ior);
+    mat->parameters.alpha = *alpha;
     if (m->has("internal_transmittance")) {
       auto a = loadInternalTransmittance(s, m->node("internal_transmittance"));
       if (!a) return a.error();
@@ -172,6 +166,8 @@ Result<std::unique_ptr<Material>> loadMaterial(LoadState& s, const std::string& 
                                             "', expected absorber, lambert, mirror, dielectric, abg, ggx, measured or fitted");
   }
   m->finish();
+  // The physical bounds that span keys (reflectance + transmittance ≤ 1, ...) are checked there.
+  if (Status built = rebuildMaterialBsdf(*mat); !built) return s.ctx.error(node, built.error().message);
   return mat;
 }
 

@@ -24,15 +24,31 @@ struct Medium {
   [[nodiscard]] bool scatters() const { return scatteringPerMm > 0; }
 };
 
+// What an analytic material's BSDF is built from (the scene file's keys), kept with the
+// material so that an edit (the Python API) rebuilds it through rebuildMaterialBsdf, the factory
+// the loader uses. Measured and fitted materials have none: their BSDF is their file's.
+struct MaterialParameters {
+  Spectrum reflectance = Spectrum::constant(0);  // lambert, mirror; ggx: at normal incidence
+  std::optional<Spectrum> transmittance;         // lambert: a diffuser
+  double A = 0, B = 1, g = 0, specular = 0;      // abg
+  double alpha = 0;                              // ggx; dielectric: 0 = a smooth interface
+};
+
 struct Material {
   std::string name;
   std::string type;                  // absorber, lambert, mirror, dielectric, ...
   std::unique_ptr<Bsdf> bsdf;        // null for absorber
+  MaterialParameters parameters;     // of lambert, mirror, abg, ggx, dielectric
   bool isDielectric = false;         // a closed solid with an inside
   Spectrum ior = Spectrum::constant(1.0);
   Medium medium;                     // inside a dielectric (Beer–Lambert absorption, scattering)
   [[nodiscard]] bool absorbs() const { return !bsdf; }
 };
+
+// Checks a material's parameters (for a dielectric also its ior and medium) and builds its BSDF
+// from them, for lambert, mirror, abg, ggx and dielectric; other types keep their BSDF. On an
+// error ("material 'x': found …, expected …") the material is left as it was.
+Status rebuildMaterialBsdf(Material& material);
 
 // One part: a triangle mesh in world millimetres, one material per triangle.
 struct Part {

@@ -1,0 +1,61 @@
+#include "api_result.h"
+
+#include <filesystem>
+
+#include "errors.h"
+#include "lampyris/regulation/report.h"
+#include "lampyris/trace/image_output.h"
+#include "scene_regulation.h"
+
+namespace lampyris::python {
+
+Scene summaryOf(const Scene& s) {
+  Scene out;
+  out.path = s.path;
+  out.sources = s.sources;
+  out.intensity = s.intensity;
+  out.images = s.images;
+  out.regulation = s.regulation;
+  out.trace = s.trace;
+  out.fileUnitMm = s.fileUnitMm;
+  return out;
+}
+
+regulation::Verdicts ApiResult::check(const CheckArgs& a) const {
+  const Scene& scene = outcome_.scene;
+  if (!outcome_.intensity) raiseInputError(Error{scene.path, 0, 0, "found no far field in this result, expected a scene with an intensity detector"});
+  if (!(a.confidence > 0 && a.confidence < 1)) raiseInputError("check: found confidence " + std::to_string(a.confidence) + ", expected a probability in (0, 1)");
+  RegulationRequest request = scene.regulation.value_or(RegulationRequest{});
+  if (a.standard) request.standard = *a.standard;
+  if (a.function) request.function = *a.function;
+  if (a.category) request.category = *a.category;
+  if (a.color) request.color = *a.color;
+  if (!scene.regulation && !a.standard) raiseInputError(Error{scene.path, 0, 0, "found no `regulation:` block, expected one or check(standard=..., function=...)"});
+  auto reg = valueOrRaise(app::loadRegulationOf(request, scene.path));
+  throwIfError(app::gridCoversRegulation(scene, reg));
+  regulation::CheckOptions options;
+  options.confidence = a.confidence;
+  return valueOrRaise(regulation::check(reg, *outcome_.intensity, options));
+}
+
+void ApiResult::save(const std::string& dir, std::optional<bool> report) {
+  const bool withReport = report.value_or(outcome_.scene.regulation.has_value() && !outcome_.interrupted());
+  if (withReport && outcome_.interrupted())
+    raiseInputError("save: found an interrupted run, expected a finished one for a report (report=False saves the rest)");
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) raiseInputError(Error{dir, 0, 0, "cannot create the output folder: " + ec.message()});
+  outcome_.imagePngs.clear();
+  for (const ImageResult& image : outcome_.images) {
+    throwIfError(writeImageFiles(image, dir));
+    outcome_.imagePngs.push_back((std::filesystem::path(dir) / ("image_" + image.name + ".png")).string());
+  }
+  app::RunOptions o = options_;
+  o.outDir = dir;
+  throwIfError(app::writeResultFiles(outcome_, o));
+  if (!withReport) return;
+  const regulation::Verdicts verdicts = check({});
+  throwIfError(regulation::writeReports(dir, verdicts, *outcome_.intensity, app::reportContextOf(outcome_, options_.scenePath)));
+}
+
+}  // namespace lampyris::python
