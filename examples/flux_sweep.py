@@ -1,11 +1,11 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Flux sweep of the sample rear lamp: H-V intensity and regulation margin against LED flux.
 
 The scene is loaded once (STEP import, BVH); each step sets every LED to the next flux and
 traces again. All steps use the same seed, so they trace the same photon paths: the curves are
 smooth (the far field is linear in the flux) and only the flux differs between them.
 
-    PYTHONPATH=build/python python3 examples/flux_sweep.py [--out out/flux-sweep]
+    PYTHONPATH=build/python /usr/bin/python3 examples/flux_sweep.py [--out out/flux-sweep]
 
 Writes hv_vs_flux.png, margin_vs_flux.png and flux_sweep.csv into --out.
 """
@@ -31,6 +31,7 @@ def parse_args():
     p.add_argument("--max-seconds", type=float, default=20, help="time limit of each step, s")
     p.add_argument("--target-noise", type=float, default=0.02)
     p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--photons-per-pass", type=int, help="override the scene's (a quick look: fewer photons, more noise)")
     return p.parse_args()
 
 
@@ -45,10 +46,11 @@ def sweep(scene, args):
         hv = verdicts.point("H-V")
         rows.append({"flux_lm_per_led": flux, "hv_cd": hv.value_cd, "hv_half_width_cd": hv.half_width_cd,
                      "hv_min_cd": hv.min_cd, "hv_max_cd": hv.max_cd, "hv_margin": hv.margin,
-                     "min_margin": verdicts.min_margin, "verdict": verdicts.verdict, "passes": result.passes,
+                     "min_margin": verdicts.min_margin, "governed_by": verdicts.governing["name"],
+                     "verdict": verdicts.verdict, "passes": result.passes,
                      "trace_s": result.timing.trace_s, "bvh_builds": result.timing.bvh_builds})
         print(f"{flux:5.2f} lm/LED: H-V {hv.value_cd:7.2f} cd ± {hv.half_width_cd:.2f}, margin {hv.margin:+.3f}, "
-              f"lamp's smallest margin {verdicts.min_margin:+.3f}: {verdicts.verdict} "
+              f"lamp's smallest margin {verdicts.min_margin:+.3f} ({verdicts.governing['name']}): {verdicts.verdict} "
               f"({result.passes} passes, {result.timing.trace_s:.1f} s, BVH builds {result.timing.bvh_builds})")
     return rows
 
@@ -87,6 +89,8 @@ def main():
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     scene = lampyris.Scene.load(args.scene)
+    if args.photons_per_pass:
+        scene.trace.photons_per_pass = args.photons_per_pass
     print(f"{scene}: loaded in {scene.load_seconds:.1f} s; {scene.regulation['standard']} {scene.regulation['function']}")
     rows = sweep(scene, args)
     with open(out / "flux_sweep.csv", "w", newline="") as f:

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Material variants of the sample rear lamp: what the reflector coating, the housing colour
 and a frosted lens do to the intensity, the regulation margin and the lit appearance.
 
@@ -6,7 +6,7 @@ The scene is loaded once; each variant edits material parameters, traces (far fi
 'hv' image), saves the command line's files (report.html included) into its own folder and
 puts the materials back. Same seed for every variant.
 
-    PYTHONPATH=build/python python3 examples/material_variants.py [--out out/material-variants]
+    PYTHONPATH=build/python /usr/bin/python3 examples/material_variants.py [--out out/material-variants]
 
 Writes profiles.png (intensity along V = 0), margins.png, appearance.png and one folder of
 results per variant into --out.
@@ -19,6 +19,7 @@ import matplotlib
 
 matplotlib.use("Agg")  # files only, no display
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.colors import LogNorm  # noqa: E402
 import numpy as np  # noqa: E402
 
 import lampyris  # noqa: E402
@@ -42,6 +43,7 @@ def parse_args():
     p.add_argument("--max-seconds", type=float, default=40, help="time limit of each variant (far field + image), s")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--variants", nargs="+", default=list(VARIANTS), help="which of: " + ", ".join(VARIANTS))
+    p.add_argument("--photons-per-pass", type=int, help="override the scene's (a quick look: fewer photons, more noise)")
     return p.parse_args()
 
 
@@ -73,26 +75,33 @@ def plot_profiles(rows, path):
 
 
 def plot_margins(rows, path):
+    """The smallest margin of each variant with its 95 % interval, labelled with where it is."""
     fig, ax = plt.subplots(figsize=(7, 4))
     names = [name for name, _, _ in rows]
-    margins = [v.min_margin for _, _, v in rows]
+    worst = [v.governing for _, _, v in rows]
     colours = {"pass": "tab:green", "fail": "tab:red", "undecided": "tab:orange"}
-    ax.barh(names, margins, color=[colours.get(v.verdict, "grey") for _, _, v in rows])
+    ax.barh(names, [w["margin"] for w in worst], xerr=[w["margin_half_width"] for w in worst], capsize=3,
+            color=[colours.get(v.verdict, "grey") for _, _, v in rows])
+    for y, w in enumerate(worst):
+        ax.annotate(f" {w['name']}", (0, y), va="center", fontsize=8)
     ax.axvline(0, color="black", lw=0.8)
-    ax.set_xlabel("smallest margin over the lamp (> 0 passes); colour: verdict")
+    ax.set_xlabel("smallest margin over the lamp, 95 % interval (> 0 passes); colour: verdict")
     ax.invert_yaxis()
     fig.tight_layout()
     fig.savefig(path, dpi=120)
 
 
 def plot_appearance(rows, path):
-    fig, axes = plt.subplots(len(rows), 1, figsize=(6, 2.2 * len(rows)), squeeze=False)
-    top = max(np.percentile(r.images["hv"].luminance_cd_m2, 99.5) for _, r, _ in rows)
+    """The 'hv' image of each variant on one logarithmic scale (LED dies seen directly are
+    a thousand times brighter than the lit reflectors)."""
+    fig, axes = plt.subplots(len(rows), 1, figsize=(6, 2.4 * len(rows)), squeeze=False, constrained_layout=True)
+    top = max(np.percentile(r.images["hv"].luminance_cd_m2, 99.9) for _, r, _ in rows)
+    scale = LogNorm(vmin=top * 1e-3, vmax=top, clip=True)
     for ax, (name, result, _) in zip(axes[:, 0], rows):
         image = result.images["hv"]
-        shown = ax.imshow(image.luminance_cd_m2, extent=image.extent_mm, cmap="inferno", vmin=0, vmax=top)
+        shown = ax.imshow(np.maximum(image.luminance_cd_m2, top * 1e-3), extent=image.extent_mm, cmap="inferno", norm=scale)
         ax.set_title(name, fontsize=9)
-        ax.set_xlabel("mm")
+    axes[-1, 0].set_xlabel("mm (seen from H = 0, V = 0)")
     fig.colorbar(shown, ax=axes[:, 0], label="luminance (cd/m²)", shrink=0.8)
     fig.savefig(path, dpi=120)
 
@@ -102,6 +111,8 @@ def main():
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     scene = lampyris.Scene.load(args.scene)
+    if args.photons_per_pass:
+        scene.trace.photons_per_pass = args.photons_per_pass
     print(f"{scene}: loaded in {scene.load_seconds:.1f} s")
     rows = []
     for name in args.variants:

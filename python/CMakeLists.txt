@@ -15,4 +15,9 @@ if(LAMPYRIS_TESTS)
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_api PROPERTIES TIMEOUT 600 ENVIRONMENT
                        "PYTHONPATH=${PROJECT_BINARY_DIR}/python;LAMPYRIS_EXE=$<TARGET_FILE:lampyris>;MPLBACKEND=Agg")
+  # The flux-sweep example on the sample lamp, two steps with few photons: it keeps working.
+  add_test(NAME python_example_flux_sweep
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/flux_sweep.py --fluxes 5 7 --photons-per-pass 50000
+                   --max-seconds 1 --out ${PROJECT_BINARY_DIR}/examples/flux-sweep)
+  set_tests_properties(python_example_flux_sweep PROPERTIES TIMEOUT 600 ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
 endif()

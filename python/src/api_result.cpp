@@ -39,7 +39,7 @@ regulation::Verdicts ApiResult::check(const CheckArgs& a) const {
 }
 
 void ApiResult::save(const std::string& dir, std::optional<bool> report) {
-  const bool withReport = report.value_or(outcome_.scene.regulation.has_value() && !outcome_.interrupted());
+  const bool withReport = report.value_or(outcome_.scene.regulation && outcome_.intensity && !outcome_.interrupted());
   if (withReport && outcome_.interrupted())
     raiseInputError("save: found an interrupted run, expected a finished one for a report (report=False saves the rest)");
   std::error_code ec;

@@ -30,7 +30,7 @@ class ApiResult final {
   [[nodiscard]] regulation::Verdicts check(const CheckArgs& args) const;
   // Writes into `dir` what `lampyris run` writes (image_<name>.exr/.png, intensity.csv/.ies,
   // run.json) and, with a report, what `evaluate` adds (report.json/.html). report: default
-  // when the scene has a regulation and the run was not interrupted.
+  // when the scene has a regulation and a far field and the run was not interrupted.
   void save(const std::string& dir, std::optional<bool> report);
 
  private:

@@ -17,13 +17,25 @@ using namespace lampyris::regulation;
 
 py::object limitOrNone(double v) { return std::isfinite(v) ? py::object(py::float_(v)) : py::none(); }
 
-// The smallest margin over points, groups and rules: the lamp's governing margin.
-double smallestMargin(const Verdicts& v) {
+// The point, group or rule with the smallest margin: what governs the lamp's verdict.
+py::dict governing(const Verdicts& v) {
+  py::dict d;
   double m = INFINITY;
-  for (const auto& p : v.points) m = std::min(m, p.margin);
-  for (const auto& g : v.groups) m = std::min(m, g.margin);
-  for (const auto& r : v.rules) m = std::min(m, r.margin);
-  return m;
+  auto consider = [&](const char* kind, const std::string& name, double margin, double halfWidth, Verdict verdict) {
+    if (!(margin < m)) return;
+    m = margin;
+    d = py::dict(py::arg("kind") = kind, py::arg("name") = name, py::arg("margin") = margin,
+                 py::arg("margin_half_width") = halfWidth, py::arg("verdict") = toString(verdict));
+  };
+  for (const auto& p : v.points) consider("point", p.point.name, p.margin, p.marginHalfWidth, p.verdict);
+  for (const auto& g : v.groups) consider("group", g.name, g.margin, g.marginHalfWidth, g.verdict);
+  for (const auto& r : v.rules) consider("rule", r.name, r.margin, r.marginHalfWidth, r.verdict);
+  return d;
+}
+
+double smallestMargin(const Verdicts& v) {
+  const py::dict g = governing(v);
+  return g.contains("margin") ? g["margin"].cast<double>() : double(INFINITY);
 }
 
 void bindPoint(py::module_& m) {
@@ -89,6 +101,8 @@ void bindVerdicts(py::module_& m) {
       .def_property_readonly("regulation", [](const Verdicts& v) { return v.regulation.title(); })
       .def_property_readonly("confidence", [](const Verdicts& v) { return v.options.confidence; })
       .def_property_readonly("min_margin", &smallestMargin, "The smallest margin over points, groups and rules (> 0: all pass).")
+      .def_property_readonly("governing", &governing,
+                             "The point, group or rule of the smallest margin: {kind, name, margin, margin_half_width, verdict}.")
       .def("point", [](const Verdicts& v, const std::string& name) {
         for (const auto& p : v.points)
           if (p.point.name == name) return p;

@@ -33,7 +33,7 @@ def test_progress_is_called_after_every_pass(tmp_path):
     assert all(a.seconds <= b.seconds for a, b in zip(seen, seen[1:]))
 
 
-def test_ctrl_c_stops_after_the_current_pass(long_scene):
+def test_ctrl_c_stops_after_the_current_pass(long_scene, tmp_path):
     passes = []
 
     def on_pass(p):
@@ -51,6 +51,11 @@ def test_ctrl_c_stops_after_the_current_pass(long_scene):
     # KeyboardInterrupt, and not see it through); no pass began after it.
     assert 3 <= result.passes <= 4 and result.passes - 1 <= passes[-1] <= result.passes
     assert result.intensity.cd.max() > 0
+    # What was traced can be saved, as the CLI writes it when interrupted; but not reported on.
+    result.save(str(tmp_path / "partial"))
+    assert sorted(p.name for p in (tmp_path / "partial").iterdir()) == ["intensity.csv", "intensity.ies", "run.json"]
+    with pytest.raises(lampyris.InputError, match="found an interrupted run"):
+        result.save(str(tmp_path / "report"), report=True)
     # The scene is intact: it runs again.
     long_scene.trace.max_passes = 2
     assert long_scene.run().passes == 2
@@ -72,7 +77,7 @@ def test_the_gil_is_released_while_tracing(tmp_path):
     the run would let it in only inside the progress callbacks (and for at most one switch
     interval, 5 ms, after one began); so stamps well inside the gap between two callbacks show
     the GIL was released."""
-    scene = lampyris.Scene.load(str(write_scene(tmp_path, cup_lamp(photons=400_000, passes=3))))
+    scene = lampyris.Scene.load(str(write_scene(tmp_path, cup_lamp(photons=150_000, passes=3))))
     stamps, calls = [], []
     done = threading.Event()
 

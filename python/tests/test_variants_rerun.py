@@ -3,19 +3,23 @@
 A mirror above a Lambertian LED sends its light down into the far-field grid after exactly
 one reflection, so the far field is proportional to the mirror's reflectance: halving it
 (0.88 → 0.44) halves every bin, to rounding (same seed, same paths, weights × ρ). A part
-moved is the one edit that rebuilds the BVH; a source moved or a material changed re-uses it.
+moved or given another material rebuilds the BVH (never the import); a source moved, a
+material's parameters or the trace settings changed re-use it.
 """
+import math
+
 import numpy as np
 import pytest
 
 import lampyris
-from conftest import lambertian_bin_mean_cd, write_scene
+from conftest import cup_lamp, lambertian_bin_mean_cd, read_intensity_csv, write_scene
 
 MIRROR_ABOVE_LED = """version: 1
 geometry:
   - {name: Mirror, shape: {type: rectangle, center: [0, 0, 5], normal: [0, 0, -1], up: [0, 1, 0], size: [400, 400]}, material: aluminium}
 materials:
   aluminium: {type: mirror, reflectance: 0.88}
+  black: {type: absorber}
 sources:
   - {name: led, position: [0, 0, 0], axis: [0, 0, 1], emitter_mm: [1, 1], flux_lm: 10, distribution: lambertian,
      spectrum: {peak_nm: 625, fwhm_nm: 18}}
@@ -57,6 +61,35 @@ def test_only_a_geometry_edit_rebuilds_the_bvh(scene):
     assert (moved.timing.imports, moved.timing.bvh_builds) == (0, 1)
     assert scene.parts["Mirror"].bounds_mm[0][2] == pytest.approx(7)
     assert scene.run().timing.bvh_builds == 0
+
+
+def test_a_part_given_another_material(scene):
+    """Blackening the mirror: the BVH is rebuilt (its triangles carry their material), nothing
+    is imported, and no light reaches the grid any more."""
+    assert scene.run().intensity.cd.max() > 0
+    scene.parts["Mirror"].material = "black"
+    assert scene.parts["Mirror"].materials == {"black"}
+    blackened = scene.run()
+    assert (blackened.timing.imports, blackened.timing.bvh_builds) == (0, 1)
+    assert blackened.intensity.cd.max() == 0
+
+
+def test_source_edits_mean_what_the_file_means(tmp_path, cli):
+    """An LED moved and tilted through the API traces as a scene file saying the same:
+    axis and position edited equal `axis:`/`position:` with the die's `up` kept."""
+    tilted = (0.0, math.sin(math.radians(20)), math.cos(math.radians(20)))
+    edited = lampyris.Scene.load(str(write_scene(tmp_path, cup_lamp(), "cup.yaml")))
+    edited.sources["led"].axis = tilted
+    edited.sources["led"].position = (0.5, -0.25, 0.0)
+    # The file gives no up: the loader chose one across the axis, +x, which the tilt about x keeps.
+    assert edited.sources["led"].up == pytest.approx((1, 0, 0))
+    text = cup_lamp().replace("position: [0, 0, 0], axis: [0, 0, 1]",
+                              f"position: [0.5, -0.25, 0.0], axis: [{tilted[0]!r}, {tilted[1]!r}, {tilted[2]!r}], up: [1, 0, 0]")
+    done = cli("run", write_scene(tmp_path, text, "tilted.yaml"), "--out", tmp_path / "cli")
+    assert done.returncode == 0, done.stderr
+    csv = read_intensity_csv(tmp_path / "cli" / "intensity.csv")
+    cd = edited.run().intensity.cd
+    np.testing.assert_allclose(np.array(csv["intensity_cd"]).reshape(cd.shape), cd, rtol=1e-8, atol=0)
 
 
 def test_material_edits_are_checked_by_the_loaders_rules(scene):
