@@ -30,21 +30,35 @@ namespace {
 std::atomic<bool> gStopRequested{false};
 extern "C" void onStopSignal(int) { gStopRequested = true; }
 
+// The caller's stop request, else the process's SIGINT/SIGTERM.
+std::function<bool()> stopRequestOf(const RunOptions& o) {
+  if (o.interrupted) return o.interrupted;
+  return [] { return gStopRequested.load(); };
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 // Progress goes to a terminal only, never into CI logs.
 bool showProgress() { return ::isatty(2) && std::getenv("CI") == nullptr; }
 
-// One updating line on stderr per stage ("far field", "image 'hv'"), ended when the stage ends.
-std::function<void(const DriverProgress&)> progressLine(const std::string& stage) {
-  if (!showProgress() || !MpiWorld::instance().isRoot()) return {};
-  return [stage](const DriverProgress& p) {
+// After every round of a stage ("far field", "image 'hv'"): the caller's callback, and one
+// updating line on stderr, ended when the stage ends.
+std::function<void(const DriverProgress&)> progressLine(const std::string& stage, const RunOptions& o) {
+  const bool terminal = showProgress() && MpiWorld::instance().isRoot();
+  if (!terminal && !o.progress) return {};
+  return [stage, terminal, callback = o.progress](const DriverProgress& p) {
+    if (callback) callback({stage, p.passes, p.photons, p.noise, p.seconds});
+    if (!terminal) return;
     std::fprintf(stderr, "\r\033[K%s: pass %ld, %.3g photons, noise %.2f%% (target %.2f%%), %.0f s, ~%.0f s left",
                  stage.c_str(), p.passes, double(p.photons), p.noise * 100, p.targetNoise * 100, p.seconds, p.secondsLeft);
     std::fflush(stderr);
   };
 }
 
-void endProgressLine(const std::function<void(const DriverProgress&)>& line) {
-  if (line) std::fprintf(stderr, "\n");
+void endProgressLine() {
+  if (showProgress() && MpiWorld::instance().isRoot()) std::fprintf(stderr, "\n");
 }
 
 Result<double> parseNumber(const std::string& flag, const std::string& text, double lo) {
@@ -63,6 +77,11 @@ std::string runJson(const RunOutcome& r, const RunOptions& o, int threads) {
   j.field("lampyris_version", kLampyrisVersion);
   j.key("versions").beginObject().field("embree", EmbreeScene::embreeVersion()).field("tbb", std::to_string(TBB_VERSION_MAJOR) + "." + std::to_string(TBB_VERSION_MINOR)).endObject();
   j.field("scene", r.scene.path);
+  if (!o.sceneEdits.empty()) {
+    j.key("scene_edits").beginArray();
+    for (const auto& e : o.sceneEdits) j.value(e);
+    j.endArray();
+  }
   j.key("plan").beginObject();
   j.field("method", r.plan.method).field("far_field", r.plan.farField).field("camera_pass", r.plan.cameraPass)
       .field("photon_pass", r.plan.photonPass).field("media", r.plan.media);
@@ -134,7 +153,7 @@ Result<ImageResult> traceImage(RunOutcome& r, const RunOptions& o, const EmbreeS
                                size_t(image.width) * size_t(image.height), image.name};
   const std::string path = (std::filesystem::path(o.outDir) / ("checkpoint_image_" + image.name + ".lampyris")).string();
   ImageTallies restored;
-  if (o.resume && world.broadcast(world.isRoot() && std::filesystem::exists(path) ? 1 : 0) == 1) {
+  if (o.resume && o.writeFiles && world.broadcast(world.isRoot() && std::filesystem::exists(path) ? 1 : 0) == 1) {
     auto bytes = readBytesOnRoot(path, world);
     if (!bytes) return bytes.error();
     auto t = parseImageCheckpoint(*bytes, path, key);
@@ -143,11 +162,11 @@ Result<ImageResult> traceImage(RunOutcome& r, const RunOptions& o, const EmbreeS
     io.resumeFrom = &restored;
   }
   io.checkpoint = [&](const ImageTallies& t) {
-    if (world.isRoot()) (void)writeImageCheckpoint(path, key, t);  // atomic: a killed run keeps its last round
+    if (o.writeFiles && world.isRoot()) (void)writeImageCheckpoint(path, key, t);  // atomic: a killed run keeps its last round
   };
-  io.progress = progressLine("image '" + image.name + "'");
+  io.progress = progressLine("image '" + image.name + "'", o);
   auto result = renderImage(r.scene, embree, image, frame, io);
-  endProgressLine(io.progress);
+  endProgressLine();
   return result;
 }
 
@@ -161,7 +180,7 @@ Status traceFarField(RunOutcome& r, const RunOptions& o, const EmbreeScene& embr
   const CheckpointKey key{sceneHash, seed, t.photonsPerPass, acc.binCount()};
   const MpiWorld& world = MpiWorld::instance();
   EnergyBalance start;
-  if (o.resume) {
+  if (o.resume && o.writeFiles) {
     auto cp = readCheckpointOnRoot(checkpointPath, key, world);
     if (!cp) return cp.error();
     acc.restore(cp->far);
@@ -176,15 +195,15 @@ Status traceFarField(RunOutcome& r, const RunOptions& o, const EmbreeScene& embr
   if (o.stopRule) d.stopRule = [&] { return o.stopRule(acc.result()); };
   // Written after every round, atomically: a killed run resumes from its last finished pass.
   d.afterRound = [&] {
-    if (world.isRoot()) (void)writeCheckpoint(checkpointPath, key, acc.state(), estimate.energy());
+    if (o.writeFiles && world.isRoot()) (void)writeCheckpoint(checkpointPath, key, acc.state(), estimate.energy());
   };
-  d.progress = progressLine("far field");
-  d.interrupted = [] { return gStopRequested.load(); };
+  d.progress = progressLine("far field", o);
+  d.interrupted = stopRequestOf(o);
   const MpiExchange exchange(world);
   if (world.size() > 1) d.exchange = &exchange;
   LAMPYRIS_TRY(d.validate());
   const DriverSummary s = runProgressive(estimate, d);
-  endProgressLine(d.progress);
+  endProgressLine();
   r.summary = {s.passes, s.photons, s.noise, s.seconds, s.reason, estimate.energy(), s.secondsToTarget};
   r.resumedFromPass = s.resumedFromPass;
   r.intensity = acc.result();
@@ -234,23 +253,33 @@ Result<RunOutcome> runScene(const RunOptions& o) {
 
 Result<RunOutcome> runScene(const RunOptions& o, Scene scene) {
   RunOutcome r{std::move(scene), {}, {}, {}};
+  LAMPYRIS_TRY(runSceneInto(r, o));
+  return r;
+}
+
+Status runSceneInto(RunOutcome& r, const RunOptions& o) {
   r.writesOutputs = MpiWorld::instance().isRoot();
   r.plan = planRun(r.scene);
   if (!r.plan.farField && !r.plan.cameraPass)
     return Error{o.scenePath, 0, 0, "found no detectors, expected detectors: intensity and/or images"};
   std::error_code ec;
-  std::filesystem::create_directories(o.outDir, ec);
+  if (o.writeFiles) std::filesystem::create_directories(o.outDir, ec);
   if (ec) return Error{o.outDir, 0, 0, "cannot create the output folder: " + ec.message()};
 
   const int threads = o.threads.value_or(tbb::info::default_concurrency());
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
-  auto embree = EmbreeScene::build(r.scene);
-  if (!embree) return embree.error();
+  std::unique_ptr<EmbreeScene> built;
+  if (!o.embree) {
+    auto b = EmbreeScene::build(r.scene);
+    if (!b) return b.error();
+    built = std::move(*b);
+  }
+  const EmbreeScene* embree = o.embree ? o.embree : built.get();
   const IntensityDetector* frame = r.scene.intensity ? &*r.scene.intensity : nullptr;
   const LightSampler lights(r.scene);
   for (size_t i = 0; i < lights.size(); ++i) r.plan.notes.push_back(lights.light(i).describe());
   for (const auto& img : r.scene.images) {
-    const ImagePlan ip = planImage(r.scene, **embree, img, frame, ImageMethod::Auto);
+    const ImagePlan ip = planImage(r.scene, *embree, img, frame, ImageMethod::Auto);
     r.plan.notes.insert(r.plan.notes.end(), ip.notes.begin(), ip.notes.end());  // each names its image
   }
   if (showProgress() || std::getenv("LAMPYRIS_PRINT_PLAN")) std::fprintf(stderr, "%s", describe(r.plan).c_str());
@@ -261,13 +290,16 @@ Result<RunOutcome> runScene(const RunOptions& o, Scene scene) {
   auto secondsLeft = [&] { return maxSeconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - runStart).count(); };
   const double share = maxSeconds / double((r.plan.farField ? 1 : 0) + r.scene.images.size());
   // The scene file's fingerprint keys every checkpoint of this run (read once).
-  auto sceneText = readWholeFile(o.scenePath);
+  auto sceneText = o.writeFiles ? readWholeFile(o.scenePath) : Result<std::string>(std::string());
   if (!sceneText) return sceneText.error();
   const uint64_t sceneHash = fingerprint(*sceneText);
-  std::signal(SIGINT, onStopSignal);
-  std::signal(SIGTERM, onStopSignal);
+  const std::function<bool()> stopRequested = stopRequestOf(o);
+  if (!o.interrupted) {
+    std::signal(SIGINT, onStopSignal);
+    std::signal(SIGTERM, onStopSignal);
+  }
   if (r.plan.farField) {
-    auto far = traceFarField(r, o, **embree, sceneHash, share);
+    auto far = traceFarField(r, o, *embree, sceneHash, share);
     if (!far) return far.error();
   }
   // Images share out their passes over the ranks (ImageOptions::allGather); rank 0 writes.
@@ -278,27 +310,34 @@ Result<RunOutcome> runScene(const RunOptions& o, Scene scene) {
     r.interruptedIn = "the far field after pass " + std::to_string(r.summary.passes);
   for (size_t i = 0; i < r.scene.images.size() && !r.interrupted(); ++i) {
     const std::string& name = r.scene.images[i].name;
-    if (world.broadcast(gStopRequested.load() ? 1 : 0) != 0) { r.interruptedIn = "before image '" + name + "'"; break; }
+    if (world.broadcast(stopRequested() ? 1 : 0) != 0) { r.interruptedIn = "before image '" + name + "'"; break; }
     ImageOptions io = imageOptionsFromScene(r.scene);
     io.seed = o.seed.value_or(r.scene.trace.seed);
     io.streamSalt = i;
     // Rank 0's time budget on every rank: the ranks' stop decisions must agree.
     io.maxSeconds = world.broadcast(std::max(1.0, secondsLeft() / double(r.scene.images.size() - i)));
     if (o.targetNoise) io.targetNoise = *o.targetNoise;
-    io.interrupted = [] { return gStopRequested.load(); };
+    io.interrupted = stopRequested;
     const MpiExchange exchange(world);
     if (world.size() > 1) io.exchange = &exchange;
-    auto img = traceImage(r, o, **embree, sceneHash, i, io);
+    auto img = traceImage(r, o, *embree, sceneHash, i, io);
     if (!img) return img.error();
     if (img->reason == StopReason::Interrupted) r.interruptedIn = "image '" + name + "' after pass " + std::to_string(img->passes);
     if (r.interrupted() && img->passes == 0) break;  // stopped before its first pass: nothing to write
-    if (r.writesOutputs) LAMPYRIS_TRY(writeImageFiles(*img, o.outDir));
-    r.imagePngs.push_back((std::filesystem::path(o.outDir) / ("image_" + img->name + ".png")).string());
+    if (r.writesOutputs && o.writeFiles) LAMPYRIS_TRY(writeImageFiles(*img, o.outDir));
+    if (o.writeFiles) r.imagePngs.push_back((std::filesystem::path(o.outDir) / ("image_" + img->name + ".png")).string());
     r.images.push_back(std::move(*img));
   }
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-  if (!r.writesOutputs) return r;
+  if (!o.interrupted) {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+  }
+  if (!r.writesOutputs || !o.writeFiles) return {};
+  return writeResultFiles(r, o);
+}
+
+Status writeResultFiles(const RunOutcome& r, const RunOptions& o) {
+  const int threads = o.threads.value_or(tbb::info::default_concurrency());
   const std::filesystem::path out(o.outDir);
   if (r.intensity) {
     LAMPYRIS_TRY(writeFileAtomically((out / "intensity.csv").string(), intensityCsv(*r.intensity)));
@@ -306,7 +345,7 @@ Result<RunOutcome> runScene(const RunOptions& o, Scene scene) {
                                      writeIesLm63_2019(*r.intensity, "Lampyris simulation of " + std::filesystem::path(o.scenePath).filename().string())));
   }
   LAMPYRIS_TRY(writeFileAtomically((out / "run.json").string(), runJson(r, o, threads)));
-  return r;
+  return {};
 }
 
 int reportInterrupted(const RunOutcome& r) {

@@ -3,7 +3,6 @@
 
 #include "lampyris/bsdf/fit.h"
 #include "lampyris/bsdf/measured.h"
-#include "lampyris/bsdf/models.h"
 #include "loader_detail.h"
 
 namespace lampyris::detail {
@@ -93,25 +92,21 @@ Result<Spectrum> requiredFactor(LoadState& s, YamlMap& m, const std::string& mat
 }
 
 // lambert: reflectance, and optionally transmittance (a diffuser): f = ρ/π on the front, τ/π through.
-Result<std::unique_ptr<Bsdf>> lambertBsdf(LoadState& s, YamlMap& m, const std::string& name) {
+Status lambertParameters(LoadState& s, YamlMap& m, const std::string& name, MaterialParameters& p) {
   if (!m.has("reflectance") && !m.has("transmittance")) return s.ctx.error(m.self(), "material '" + name + "': missing key 'reflectance'");
-  LAMPYRIS_ASSIGN_OR_RETURN(const Spectrum r, factorSpectrum(s, m.has("reflectance") ? m.node("reflectance") : YAML::Node(0), "'reflectance'", true));
-  if (!m.has("transmittance")) return makeLambertReflection(r);
-  LAMPYRIS_ASSIGN_OR_RETURN(const Spectrum t, factorSpectrum(s, m.node("transmittance"), "'transmittance'", true));
-  if (r.maxValue() + t.maxValue() > 1 + 1e-9) return s.ctx.error(m.self(), "material '" + name + "': reflectance + transmittance exceed 1, expected an energy-conserving diffuser");
-  std::vector<std::pair<double, std::unique_ptr<Bsdf>>> parts;
-  parts.emplace_back(1.0, makeLambertReflection(r));
-  parts.emplace_back(1.0, makeLambertTransmission(t));
-  return makeMixture(std::move(parts));
+  LAMPYRIS_ASSIGN_OR_RETURN(p.reflectance, factorSpectrum(s, m.has("reflectance") ? m.node("reflectance") : YAML::Node(0), "'reflectance'", true));
+  if (m.has("transmittance")) {
+    LAMPYRIS_ASSIGN_OR_RETURN(p.transmittance, factorSpectrum(s, m.node("transmittance"), "'transmittance'", true));
+  }
+  return {};
 }
 
-Result<std::unique_ptr<Bsdf>> abgBsdf(LoadState& s, YamlMap& m, const std::string& name) {
-  LAMPYRIS_ASSIGN_OR_RETURN(const double A, m.nonNegative("A"));
-  LAMPYRIS_ASSIGN_OR_RETURN(const double B, m.positive("B"));
-  LAMPYRIS_ASSIGN_OR_RETURN(const double g, m.nonNegative("g"));
-  LAMPYRIS_ASSIGN_OR_RETURN(const double spec, m.nonNegative("specular", 0.0));
-  if (spec > 1) return s.ctx.error(m.node("specular"), "material '" + name + "': found specular " + std::to_string(spec) + ", expected a fraction in [0, 1]");
-  return makeAbg(A, B, g, spec);
+Status abgParameters(YamlMap& m, MaterialParameters& p) {
+  LAMPYRIS_ASSIGN_OR_RETURN(p.A, m.nonNegative("A"));
+  LAMPYRIS_ASSIGN_OR_RETURN(p.B, m.positive("B"));
+  LAMPYRIS_ASSIGN_OR_RETURN(p.g, m.nonNegative("g"));
+  LAMPYRIS_ASSIGN_OR_RETURN(p.specular, m.nonNegative("specular", 0.0));
+  return {};
 }
 
 // dielectric: ior, optional roughness, Beer–Lambert absorption and a scattering medium inside.
@@ -119,8 +114,8 @@ Status loadDielectric(LoadState& s, YamlMap& m, Material& mat) {
   if (!m.has("ior")) return s.ctx.error(m.self(), "material '" + mat.name + "': missing key 'ior'");
   LAMPYRIS_ASSIGN_OR_RETURN(mat.ior, loadIor(s, m.node("ior")));
   mat.isDielectric = true;
-  LAMPYRIS_ASSIGN_OR_RETURN(const double alpha, m.nonNegative("alpha", 0.0));  // extension: a rough (frosted) interface, GGX
-  mat.bsdf = alpha > 0 ? makeRoughDielectric(alpha, mat.ior) : makeSmoothDielectric(mat.ior);
+  // Extension: alpha > 0, a rough (frosted) interface (GGX); the BSDF is built by rebuildMaterialBsdf.
+  LAMPYRIS_ASSIGN_OR_RETURN(mat.parameters.alpha, m.nonNegative("alpha", 0.0));
   if (m.has("internal_transmittance")) {
     LAMPYRIS_ASSIGN_OR_RETURN(mat.medium.absorptionPerMm, loadInternalTransmittance(s, m.node("internal_transmittance")));
   }
@@ -140,16 +135,14 @@ Result<std::unique_ptr<Material>> loadMaterial(LoadState& s, const std::string& 
   mat->type = type;
   if (type == "absorber") {
   } else if (type == "lambert") {
-    LAMPYRIS_ASSIGN_OR_RETURN(mat->bsdf, lambertBsdf(s, m, name));
+    LAMPYRIS_TRY(lambertParameters(s, m, name, mat->parameters));
   } else if (type == "mirror") {
-    LAMPYRIS_ASSIGN_OR_RETURN(const Spectrum r, requiredFactor(s, m, name, "reflectance"));
-    mat->bsdf = makeMirror(r);
+    LAMPYRIS_ASSIGN_OR_RETURN(mat->parameters.reflectance, requiredFactor(s, m, name, "reflectance"));
   } else if (type == "abg") {
-    LAMPYRIS_ASSIGN_OR_RETURN(mat->bsdf, abgBsdf(s, m, name));
+    LAMPYRIS_TRY(abgParameters(m, mat->parameters));
   } else if (type == "ggx") {
-    LAMPYRIS_ASSIGN_OR_RETURN(const double alpha, m.positive("alpha"));
-    LAMPYRIS_ASSIGN_OR_RETURN(const Spectrum r, requiredFactor(s, m, name, "reflectance"));
-    mat->bsdf = makeGgxConductor(alpha, r);
+    LAMPYRIS_ASSIGN_OR_RETURN(mat->parameters.alpha, m.positive("alpha"));
+    LAMPYRIS_ASSIGN_OR_RETURN(mat->parameters.reflectance, requiredFactor(s, m, name, "reflectance"));
   } else if (type == "measured" || type == "fitted") {
     LAMPYRIS_ASSIGN_OR_RETURN(const std::string file, m.string("file"));
     LAMPYRIS_ASSIGN_OR_RETURN(const std::string path, existingFile(s, m.node("file"), file));
@@ -161,6 +154,8 @@ Result<std::unique_ptr<Material>> loadMaterial(LoadState& s, const std::string& 
                                            "', expected absorber, lambert, mirror, dielectric, abg, ggx, measured or fitted");
   }
   m.finish();
+  // The physical bounds that span keys (reflectance + transmittance ≤ 1, ...) are checked there.
+  if (Status built = rebuildMaterialBsdf(*mat); !built) return s.ctx.error(node, built.error().message);
   return mat;
 }
 
