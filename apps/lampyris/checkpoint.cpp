@@ -11,7 +11,10 @@ namespace {
 constexpr char kMagic[8] = {'L', 'M', 'P', 'Y', 'C', 'K', 'P', '4'};
 constexpr char kImageMagic[8] = {'L', 'M', 'P', 'Y', 'I', 'M', 'G', '2'};
 
-template <typename T> void put(std::string& out, const T& v) { out.append(reinterpret_cast<const char*>(&v), sizeof v); }
+template <typename T>
+void put(std::string& out, const T& v) {
+  out.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
 void putVector(std::string& out, const std::vector<double>& v) {
   put(out, uint64_t(v.size()));
   out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
@@ -30,13 +33,16 @@ bool checksumHolds(const std::string& bytes) {
   return stored == fingerprint(std::string_view(bytes).substr(0, bytes.size() - 8));
 }
 Error damaged(const std::string& path) {
-  return Error{path, 0, 0, "checkpoint damaged: its checksum does not match its contents, expected an intact file (remove it to start over)"};
+  return Error{path, 0, 0,
+               "checkpoint damaged: its checksum does not match its contents, expected an intact file (remove it to "
+               "start over)"};
 }
 
 class Reader {
  public:
   Reader(const std::string& data, const std::string& path) : d_(data), path_(path) {}
-  template <typename T> bool get(T& v) {
+  template <typename T>
+  bool get(T& v) {
     if (pos_ + sizeof v > d_.size()) return false;
     std::memcpy(&v, d_.data() + pos_, sizeof v);
     pos_ += sizeof v;
@@ -51,7 +57,9 @@ class Reader {
     return true;
   }
   // What is wrong at the current byte.
-  [[nodiscard]] Error error(const std::string& what) const { return Error{path_, 0, 0, "byte " + std::to_string(pos_) + ": " + what}; }
+  [[nodiscard]] Error error(const std::string& what) const {
+    return Error{path_, 0, 0, "byte " + std::to_string(pos_) + ": " + what};
+  }
   // Past the 8-byte signature, or false when the bytes do not start with it.
   bool skipSignature(const char (&magic)[8]) {
     if (d_.size() < sizeof magic || std::memcmp(d_.data(), magic, sizeof magic) != 0) return false;
@@ -68,14 +76,20 @@ class Reader {
 
 uint64_t fingerprint(std::string_view text) {
   uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : text) { h ^= c; h *= 0x100000001b3ull; }
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
   return h;
 }
 
 Status writeCheckpoint(const std::string& path, const CheckpointKey& key, const FarFieldAccumulator::State& far,
                        const EnergyBalance& e) {
   std::string out(kMagic, sizeof kMagic);
-  put(out, key.sceneHash); put(out, key.seed); put(out, int64_t(key.photonsPerPass)); put(out, uint64_t(key.bins));
+  put(out, key.sceneHash);
+  put(out, key.seed);
+  put(out, int64_t(key.photonsPerPass));
+  put(out, uint64_t(key.bins));
   put(out, int64_t(far.passes));
   for (double v : {e.emitted, e.escaped, e.escapedInGrid, e.absorbed, e.bounceLimit, e.leaked}) put(out, v);
   put(out, int64_t(e.segments));
@@ -95,16 +109,19 @@ Result<Checkpoint> readCheckpoint(const std::string& path, const CheckpointKey& 
 
 Result<Checkpoint> parseCheckpoint(const std::string& bytes, const std::string& path, const CheckpointKey& key) {
   Reader r(bytes, path);
-  if (!r.skipSignature(kMagic)) return Error{path, 0, 0, "byte 0: found no Lampyris checkpoint signature of this version, expected LMPYCKP4"};
+  if (!r.skipSignature(kMagic))
+    return Error{path, 0, 0, "byte 0: found no Lampyris checkpoint signature of this version, expected LMPYCKP4"};
   if (!checksumHolds(bytes)) return damaged(path);
   CheckpointKey k;
   int64_t ppp = 0, passes = 0;
   uint64_t bins = 0;
   if (!r.get(k.sceneHash) || !r.get(k.seed) || !r.get(ppp) || !r.get(bins) || !r.get(passes))
     return r.error("checkpoint truncated in its header");
-  if (k.sceneHash != key.sceneHash) return Error{path, 0, 0, "checkpoint is of another version of the scene file, expected the same scene to resume"};
+  if (k.sceneHash != key.sceneHash)
+    return Error{path, 0, 0, "checkpoint is of another version of the scene file, expected the same scene to resume"};
   if (k.seed != key.seed || ppp != key.photonsPerPass || bins != key.bins)
-    return Error{path, 0, 0, "checkpoint has other settings (seed, photons per pass or grid), expected the same to resume"};
+    return Error{path, 0, 0,
+                 "checkpoint has other settings (seed, photons per pass or grid), expected the same to resume"};
   Checkpoint cp;
   cp.far.passes = passes;
   EnergyBalance& e = cp.energy;
@@ -125,26 +142,37 @@ Result<Checkpoint> parseCheckpoint(const std::string& bytes, const std::string& 
 
 Status writeImageCheckpoint(const std::string& path, const ImageCheckpointKey& key, const ImageTallies& t) {
   std::string out(kImageMagic, sizeof kImageMagic);
-  put(out, key.sceneHash); put(out, key.seed); put(out, int64_t(key.photonsPerPass)); put(out, uint64_t(key.pixels));
+  put(out, key.sceneHash);
+  put(out, key.seed);
+  put(out, int64_t(key.photonsPerPass));
+  put(out, uint64_t(key.pixels));
   put(out, fingerprint(key.image));
-  put(out, int64_t(t.passes)); put(out, int64_t(t.photons));
+  put(out, int64_t(t.passes));
+  put(out, int64_t(t.photons));
   for (double v : {t.sumI.X, t.sumI.Y, t.sumI.Z, t.sumII.X, t.sumII.Y, t.sumII.Z}) put(out, v);
   for (const auto* v : {&t.sumX, &t.sumY, &t.sumZ, &t.sumYY}) putVector(out, *v);
   appendChecksum(out);
   return writeFileAtomically(path, out);
 }
 
-Result<ImageTallies> parseImageCheckpoint(const std::string& bytes, const std::string& path, const ImageCheckpointKey& key) {
+Result<ImageTallies> parseImageCheckpoint(const std::string& bytes, const std::string& path,
+                                          const ImageCheckpointKey& key) {
   Reader r(bytes, path);
-  if (!r.skipSignature(kImageMagic)) return Error{path, 0, 0, "byte 0: found no Lampyris image checkpoint signature of this version, expected LMPYIMG2"};
+  if (!r.skipSignature(kImageMagic))
+    return Error{path, 0, 0, "byte 0: found no Lampyris image checkpoint signature of this version, expected LMPYIMG2"};
   if (!checksumHolds(bytes)) return damaged(path);
   uint64_t hash = 0, seed = 0, pixels = 0, image = 0;
   int64_t ppp = 0, passes = 0, photons = 0;
-  if (!r.get(hash) || !r.get(seed) || !r.get(ppp) || !r.get(pixels) || !r.get(image) || !r.get(passes) || !r.get(photons))
+  if (!r.get(hash) || !r.get(seed) || !r.get(ppp) || !r.get(pixels) || !r.get(image) || !r.get(passes) ||
+      !r.get(photons))
     return r.error("image checkpoint truncated in its header");
-  if (hash != key.sceneHash) return Error{path, 0, 0, "image checkpoint is of another version of the scene file, expected the same scene to resume"};
+  if (hash != key.sceneHash)
+    return Error{path, 0, 0,
+                 "image checkpoint is of another version of the scene file, expected the same scene to resume"};
   if (seed != key.seed || ppp != key.photonsPerPass || pixels != key.pixels || image != fingerprint(key.image))
-    return Error{path, 0, 0, "image checkpoint has other settings (seed, photons per pass, pixels or image), expected the same to resume"};
+    return Error{
+        path, 0, 0,
+        "image checkpoint has other settings (seed, photons per pass, pixels or image), expected the same to resume"};
   ImageTallies t;
   t.passes = long(passes);
   t.photons = long(photons);

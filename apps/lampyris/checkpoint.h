@@ -39,6 +39,7 @@ struct ImageCheckpointKey {
   std::string image;
 };
 Status writeImageCheckpoint(const std::string& path, const ImageCheckpointKey& key, const ImageTallies& t);
-Result<ImageTallies> parseImageCheckpoint(const std::string& bytes, const std::string& path, const ImageCheckpointKey& key);
+Result<ImageTallies> parseImageCheckpoint(const std::string& bytes, const std::string& path,
+                                          const ImageCheckpointKey& key);
 
 }  // namespace lampyris::app

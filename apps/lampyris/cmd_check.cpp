@@ -19,8 +19,8 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
-#include <optional>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,11 +48,15 @@ const char* kUsage =
 // The lamp variant options, shared by both ways of naming the regulation.
 Status readVariant(const Args& a, Request& r) {
   const std::string mounting = a.get("--mounting", "normal");
-  if (mounting == "low") r.mounting = Mounting::Low;
-  else if (mounting == "high") r.mounting = Mounting::High;
-  else if (mounting != "normal") return Error{"", 0, 0, "check: found --mounting " + mounting + ", expected normal, low or high"};
+  if (mounting == "low")
+    r.mounting = Mounting::Low;
+  else if (mounting == "high")
+    r.mounting = Mounting::High;
+  else if (mounting != "normal")
+    return Error{"", 0, 0, "check: found --mounting " + mounting + ", expected normal, low or high"};
   const std::string outboard = a.get("--outboard", "right");
-  if (outboard != "right" && outboard != "left") return Error{"", 0, 0, "check: found --outboard " + outboard + ", expected right or left"};
+  if (outboard != "right" && outboard != "left")
+    return Error{"", 0, 0, "check: found --outboard " + outboard + ", expected right or left"};
   r.outboardSign = outboard == "right" ? +1 : -1;
   r.markedD = a.has("--marked-d");
   return {};
@@ -67,7 +71,9 @@ Result<CheckInput> inputFromOptions(const Args& a) {
   CheckInput in;
   in.request = {a.get("--standard"), a.get("--function"), a.get("--category"), a.get("--color")};
   if (in.request.standard.empty() || in.request.function.empty())
-    return Error{"", 0, 0, "check: found no --standard or --function, expected both (e.g. --standard UN-R148 --function stop --category S1)"};
+    return Error{"", 0, 0,
+                 "check: found no --standard or --function, expected both (e.g. --standard UN-R148 --function stop "
+                 "--category S1)"};
   LAMPYRIS_TRY(readVariant(a, in.request));
   return in;
 }
@@ -77,12 +83,13 @@ Result<CheckInput> inputFromOptions(const Args& a) {
 // marked D); they come from the options until it grows them.
 Result<CheckInput> inputFromScene(const Args& a) {
   LAMPYRIS_ASSIGN_OR_RETURN(const Scene scene, loadScene(a.get("--scene")));
-  if (!scene.regulation) return Error{a.get("--scene"), 0, 0, "found no `regulation:` block, expected one for check --scene"};
+  if (!scene.regulation)
+    return Error{a.get("--scene"), 0, 0, "found no `regulation:` block, expected one for check --scene"};
   const auto& block = *scene.regulation;
   auto pick = [&](const char* flag, const std::string& fromScene) { return a.has(flag) ? a.get(flag) : fromScene; };
   CheckInput in;
-  in.request = {pick("--standard", block.standard), pick("--function", block.function), pick("--category", block.category),
-                pick("--color", block.color)};
+  in.request = {pick("--standard", block.standard), pick("--function", block.function),
+                pick("--category", block.category), pick("--color", block.color)};
   LAMPYRIS_TRY(readVariant(a, in.request));
   if (scene.intensity) in.csvConvention = scene.intensity->grid.convention;
   return in;
@@ -92,7 +99,8 @@ Result<CheckOptions> optionsFrom(const Args& a) {
   CheckOptions o;
   if (a.has("--confidence")) {
     const auto c = parseDouble(a.get("--confidence"));
-    if (!c || !(*c > 0 && *c < 1)) return Error{"", 0, 0, "check: found --confidence " + a.get("--confidence") + ", expected a number in (0, 1)"};
+    if (!c || !(*c > 0 && *c < 1))
+      return Error{"", 0, 0, "check: found --confidence " + a.get("--confidence") + ", expected a number in (0, 1)"};
     o.confidence = *c;
   }
   return o;
@@ -135,9 +143,10 @@ Result<IntensityGrid> measuredGrid(const Args& a, const Regulation& reg) {
   return gridFromTable(table, reg);
 }
 
-Status writeComparison(const Regulation& reg, const IntensityGrid& measured, const std::string& resultsDir, const std::string& outDir,
-                       ReportContext& ctx) {
-  LAMPYRIS_ASSIGN_OR_RETURN(const IntensityGrid simulated, readIntensityCsv(resultsDir + "/intensity.csv", reg.convention));
+Status writeComparison(const Regulation& reg, const IntensityGrid& measured, const std::string& resultsDir,
+                       const std::string& outDir, ReportContext& ctx) {
+  LAMPYRIS_ASSIGN_OR_RETURN(const IntensityGrid simulated,
+                            readIntensityCsv(resultsDir + "/intensity.csv", reg.convention));
   auto rows = comparePoints(reg, measured, simulated);
   if (!rows) return rows.error().withContext("comparing " + resultsDir + "/intensity.csv with the measurement");
   double worst = 0;
@@ -145,7 +154,8 @@ Status writeComparison(const Regulation& reg, const IntensityGrid& measured, con
     if (std::isfinite(r.ratio)) worst = std::max(worst, std::abs(r.ratio - 1));
   LAMPYRIS_TRY(writeFileAtomically(outDir + "/comparison.csv", comparisonCsv(*rows)));
   char buf[160];
-  std::snprintf(buf, sizeof buf, "%zu test points; largest |simulated/measured - 1| = %.4g (comparison.csv)", rows->size(), worst);
+  std::snprintf(buf, sizeof buf, "%zu test points; largest |simulated/measured - 1| = %.4g (comparison.csv)",
+                rows->size(), worst);
   ctx.info.emplace_back("simulation vs measurement", buf);
   std::printf("simulation vs measurement: %s\n", buf);
   return {};
@@ -154,15 +164,17 @@ Status writeComparison(const Regulation& reg, const IntensityGrid& measured, con
 int runCheck(const std::vector<std::string>& args) {
   const auto t0 = std::chrono::steady_clock::now();
   auto parsed = Args::parse(args,
-                            {"--ies", "--ldt", "--results", "--scene", "--standard", "--function", "--category", "--color", "--out",
-                             "--mounting", "--outboard", "--confidence", "--convention"},
+                            {"--ies", "--ldt", "--results", "--scene", "--standard", "--function", "--category",
+                             "--color", "--out", "--mounting", "--outboard", "--confidence", "--convention"},
                             {"--marked-d"});
   if (!parsed) return fail(parsed.error());
   const Args& a = *parsed;
-  if (!a.positional().empty()) return fail("check: found argument '" + a.positional()[0] + "', expected options only: lampyris " + kUsage);
+  if (!a.positional().empty())
+    return fail("check: found argument '" + a.positional()[0] + "', expected options only: lampyris " + kUsage);
   const bool measured = a.has("--ies") || a.has("--ldt");
   if (a.has("--ies") && a.has("--ldt")) return fail("check: found both --ies and --ldt, expected one measured file");
-  if (!measured && !a.has("--results")) return fail(std::string("check: found no input, expected --ies, --ldt or --results: lampyris ") + kUsage);
+  if (!measured && !a.has("--results"))
+    return fail(std::string("check: found no input, expected --ies, --ldt or --results: lampyris ") + kUsage);
   auto input = a.has("--scene") ? inputFromScene(a) : inputFromOptions(a);
   if (!input) return fail(input.error());
   const Request* request = &input->request;
@@ -174,10 +186,14 @@ int runCheck(const std::vector<std::string>& args) {
   if (outDir.empty()) return fail("check: found no --out, expected the directory for report.json and report.html");
   std::error_code ec;
   fs::create_directories(outDir, ec);
-  if (ec) return fail(outDir + ": found a directory that cannot be created (" + ec.message() + "), expected a writable --out");
+  if (ec)
+    return fail(outDir + ": found a directory that cannot be created (" + ec.message() +
+                "), expected a writable --out");
 
   ReportContext ctx;
-  ctx.info = {{"command", "lampyris check"}, {"lampyris_version", kLampyrisVersion}, {"checked_at", nowUtc()},
+  ctx.info = {{"command", "lampyris check"},
+              {"lampyris_version", kLampyrisVersion},
+              {"checked_at", nowUtc()},
               {"regulations_dir", defaultRegulationsDir()}};
   IntensityGrid grid;
   if (measured) {
@@ -185,8 +201,11 @@ int runCheck(const std::vector<std::string>& args) {
     if (!g) return fail(g.error());
     grid = std::move(*g);
     ctx.info.emplace_back("measured_file", a.has("--ies") ? a.get("--ies") : a.get("--ldt"));
-    ctx.info.emplace_back("measurement", "sampled at the regulation's directions; rel_noise 0 (measurement uncertainty not modelled); no colour");
-    if (auto s = writeFileAtomically(outDir + "/measured_intensity.csv", intensityCsv(grid)); !s) return fail(s.error());
+    ctx.info.emplace_back(
+        "measurement",
+        "sampled at the regulation's directions; rel_noise 0 (measurement uncertainty not modelled); no colour");
+    if (auto s = writeFileAtomically(outDir + "/measured_intensity.csv", intensityCsv(grid)); !s)
+      return fail(s.error());
     if (a.has("--results"))
       if (auto s = writeComparison(*reg, grid, a.get("--results"), outDir, ctx); !s) return fail(s.error());
   } else {
@@ -198,19 +217,22 @@ int runCheck(const std::vector<std::string>& args) {
     ctx.info.emplace_back("results", a.get("--results") + "/intensity.csv");
     grid.chromaticitySigma = runChromaticitySigma(a.get("--results"));
     if (grid.chromaticitySigma == 0)
-      ctx.info.emplace_back("colour noise", "unknown (no intensity.chromaticity_sigma in run.json): colour judged without uncertainty");
+      ctx.info.emplace_back("colour noise",
+                            "unknown (no intensity.chromaticity_sigma in run.json): colour judged without uncertainty");
   }
   auto verdicts = check(*reg, grid, *options);
   if (!verdicts) return fail(verdicts.error());
   char secs[32];
-  std::snprintf(secs, sizeof secs, "%.3f", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  std::snprintf(secs, sizeof secs, "%.3f",
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   ctx.info.emplace_back("check_seconds", secs);
   if (auto s = writeReports(outDir, *verdicts, grid, ctx); !s) return fail(s.error());
   std::fputs(verdicts->toString().c_str(), stdout);
   return verdicts->verdict == Verdict::Pass ? kExitOk : kExitCheckFailed;
 }
 
-const CommandRegistration kCheck{{"check", std::string(kUsage) + "   check a measured file or finished results against a regulation", runCheck}};
+const CommandRegistration kCheck{
+    {"check", std::string(kUsage) + "   check a measured file or finished results against a regulation", runCheck}};
 
 }  // namespace
 

@@ -37,13 +37,15 @@ int evaluateCommand(const std::vector<std::string>& args) {
   const ReportContext ctx = reportContextOf(*outcome, options->scenePath);
   if (outcome->writesOutputs)  // rank 0 only under mpirun
     if (Status w = writeReports(options->outDir, *verdicts, *outcome->intensity, ctx); !w) return fail(w.error());
-  std::printf("%s: %s (%ld passes, %.1f s, stopped by %s)\n", ctx.title.c_str(), toString(verdicts->verdict).c_str(), s.passes,
-              s.seconds, toString(s.reason).c_str());
+  std::printf("%s: %s (%ld passes, %.1f s, stopped by %s)\n", ctx.title.c_str(), toString(verdicts->verdict).c_str(),
+              s.passes, s.seconds, toString(s.reason).c_str());
   if (verdicts->verdict != Verdict::Pass) std::printf("%s", verdicts->toString().c_str());
   return verdicts->verdict == Verdict::Pass ? kExitOk : kExitCheckFailed;
 }
 
-const CommandRegistration registration{{"evaluate", "evaluate SCENE --out DIR [run options]   run, check the regulation, write report.html/json", evaluateCommand}};
+const CommandRegistration registration{
+    {"evaluate", "evaluate SCENE --out DIR [run options]   run, check the regulation, write report.html/json",
+     evaluateCommand}};
 
 }  // namespace
 

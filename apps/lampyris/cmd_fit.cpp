@@ -46,7 +46,9 @@ int runFit(const std::vector<std::string>& args) {
   return kExitOk;
 }
 
-const CommandRegistration kFit{{"fit", "fit TABLE --model lambert+abg|lambert+ggx|ggx|abg --out FILE.fit.yaml   measured BSDF → fitted model", runFit}};
+const CommandRegistration kFit{
+    {"fit", "fit TABLE --model lambert+abg|lambert+ggx|ggx|abg --out FILE.fit.yaml   measured BSDF → fitted model",
+     runFit}};
 
 }  // namespace
 

@@ -46,7 +46,9 @@ Result<SceneAssignment> assignmentFromScene(const std::string& scenePath, const 
     out.rules.push_back(u);
   }
   if (!readsFile)
-    return Error{scenePath, 0, 0, "found no 'step:' item reading " + stepPath + " (or none of its faces), expected the scene whose assign rules apply to it"};
+    return Error{scenePath, 0, 0,
+                 "found no 'step:' item reading " + stepPath +
+                     " (or none of its faces), expected the scene whose assign rules apply to it"};
   return out;
 }
 
@@ -77,14 +79,16 @@ std::string assignmentText(const SceneAssignment& a) {
   t += "\nassign rules that matched (part: rule at its line -> material, faces, triangles):\n";
   for (const AssignRuleUse& u : a.rules)
     t += "  " + u.part + ": " + u.rule + " (line " + std::to_string(u.ruleLine) + ") -> " + u.material + ", " +
-         std::to_string(u.faces) + (u.faces == 1 ? " face, " : " faces, ") + std::to_string(u.triangles) + " triangles\n";
+         std::to_string(u.faces) + (u.faces == 1 ? " face, " : " faces, ") + std::to_string(u.triangles) +
+         " triangles\n";
   return t;
 }
 
 int runImport(const std::vector<std::string>& argv) {
   auto args = Args::parse(argv, {"--chordal", "--angular", "--scene"}, {"--json", "--no-cache"});
   if (!args) return fail(args.error());
-  if (args->positional().size() != 1) return fail("import: expected one STEP file, found " + std::to_string(args->positional().size()) + " arguments");
+  if (args->positional().size() != 1)
+    return fail("import: expected one STEP file, found " + std::to_string(args->positional().size()) + " arguments");
   cad::ImportOptions options;
   auto chordal = numberOption(*args, "--chordal", options.tessellation.chordalMm);
   if (!chordal) return fail(chordal.error());
@@ -101,13 +105,15 @@ int runImport(const std::vector<std::string>& argv) {
     auto assignment = assignmentFromScene(args->get("--scene"), step);
     if (!assignment) return fail(assignment.error());
     // JSON with --scene: {"parts": [the contract's list], "materials": {...}, "rules": {...}}.
-    out = json ? "{\"parts\":" + out + "," + assignmentJson(*assignment).substr(1) + "\n" : out + assignmentText(*assignment);
+    out = json ? "{\"parts\":" + out + "," + assignmentJson(*assignment).substr(1) + "\n"
+               : out + assignmentText(*assignment);
   }
   std::fwrite(out.data(), 1, out.size(), stdout);
   return kExitOk;
 }
 
-const CommandRegistration kImport{{"import", "import FILE.step [--json] [--chordal MM] [--angular DEG] [--no-cache] [--scene SCENE]", runImport}};
+const CommandRegistration kImport{
+    {"import", "import FILE.step [--json] [--chordal MM] [--angular DEG] [--no-cache] [--scene SCENE]", runImport}};
 
 }  // namespace
 

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "command.h"
-#include "lampyris/core/text.h"
 #include "lampyris/bsdf/measured.h"
+#include "lampyris/core/text.h"
 #include "lampyris/photometry/describe.h"
 #include "lampyris/photometry/ray_file.h"
 #include "lampyris/photometry/spectrum_files.h"
@@ -28,14 +28,19 @@ Result<std::string> describeSceneFile(const std::string& path, bool json) {
   size_t triangles = 0;
   for (const auto& p : scene.parts) triangles += p.triangles.size();
   if (json)
-    return "{\"scene\":\"" + path + "\",\"parts\":" + std::to_string(scene.parts.size()) + ",\"triangles\":" +
-           std::to_string(triangles) + ",\"materials\":" + std::to_string(scene.materials.size()) + ",\"sources\":" +
-           std::to_string(scene.sources.size()) + ",\"flux_lm\":" + std::to_string(scene.totalFluxLm()) + "}\n";
-  std::string out = path + ": scene, " + std::to_string(scene.parts.size()) + " parts (" + std::to_string(triangles) + " triangles), " +
-                    std::to_string(scene.materials.size()) + " materials, " + std::to_string(scene.sources.size()) + " sources, " +
-                    std::to_string(scene.totalFluxLm()) + " lm in all\n";
-  for (const auto& p : scene.parts) out += "  part " + p.name + ": " + std::to_string(p.triangles.size()) + " triangles" + (p.closed ? ", closed" : "") + "\n";
-  for (const auto& s : scene.sources) out += "  source " + s.name + ": " + std::to_string(s.fluxLm) + " lm, " + s.spectrumText + "\n";
+    return "{\"scene\":\"" + path + "\",\"parts\":" + std::to_string(scene.parts.size()) +
+           ",\"triangles\":" + std::to_string(triangles) + ",\"materials\":" + std::to_string(scene.materials.size()) +
+           ",\"sources\":" + std::to_string(scene.sources.size()) +
+           ",\"flux_lm\":" + std::to_string(scene.totalFluxLm()) + "}\n";
+  std::string out = path + ": scene, " + std::to_string(scene.parts.size()) + " parts (" + std::to_string(triangles) +
+                    " triangles), " + std::to_string(scene.materials.size()) + " materials, " +
+                    std::to_string(scene.sources.size()) + " sources, " + std::to_string(scene.totalFluxLm()) +
+                    " lm in all\n";
+  for (const auto& p : scene.parts)
+    out += "  part " + p.name + ": " + std::to_string(p.triangles.size()) + " triangles" +
+           (p.closed ? ", closed" : "") + "\n";
+  for (const auto& s : scene.sources)
+    out += "  source " + s.name + ": " + std::to_string(s.fluxLm) + " lm, " + s.spectrumText + "\n";
   return out;
 }
 
@@ -51,10 +56,8 @@ struct InfoHandler {
 
 const std::vector<InfoHandler>& handlers() {
   static const std::vector<InfoHandler> h = {
-      {{".ies", ".ldt"}, &describePhotometricFile},
-      {{".ray", ".tm25ray", ".dat", ".sdf"}, &describeRayFile},
-      {{".bsdf", ".xml"}, &describeBsdfFile},
-      {{".spectrum", ".txt"}, &describeTextFile},
+      {{".ies", ".ldt"}, &describePhotometricFile},    {{".ray", ".tm25ray", ".dat", ".sdf"}, &describeRayFile},
+      {{".bsdf", ".xml"}, &describeBsdfFile},          {{".spectrum", ".txt"}, &describeTextFile},
       {{".yaml", ".yml"}, &describeSceneFile},
 #ifdef LAMPYRIS_INFO_STEP
       {{".step", ".stp", ".p21"}, &cad::describeStep},
@@ -66,8 +69,9 @@ const std::vector<InfoHandler>& handlers() {
 int runInfo(const std::vector<std::string>& args) {
   auto parsed = Args::parse(args, {}, {"--json"});
   if (!parsed) return fail(parsed.error());
-  if (parsed->positional().size() != 1) return fail("info: found " + std::to_string(parsed->positional().size()) +
-                                                    " file arguments, expected one: lampyris info FILE [--json]");
+  if (parsed->positional().size() != 1)
+    return fail("info: found " + std::to_string(parsed->positional().size()) +
+                " file arguments, expected one: lampyris info FILE [--json]");
   const std::string& path = parsed->positional()[0];
   const std::string ext = toLower(std::filesystem::path(path).extension().string());
   std::string known;
@@ -84,7 +88,9 @@ int runInfo(const std::vector<std::string>& args) {
   return fail(path + ": found extension " + (ext.empty() ? std::string("(none)") : ext) + ", expected one of " + known);
 }
 
-const CommandRegistration kInfo{{"info", "info FILE [--json]   what an input file holds (IES, EULUMDAT, ray file, BSDF, spectrum, STEP, scene)", runInfo}};
+const CommandRegistration kInfo{
+    {"info", "info FILE [--json]   what an input file holds (IES, EULUMDAT, ray file, BSDF, spectrum, STEP, scene)",
+     runInfo}};
 
 }  // namespace
 

@@ -20,7 +20,9 @@ int runCommand(const std::vector<std::string>& args) {
   return kExitOk;
 }
 
-const CommandRegistration registration{{"run", "run SCENE --out DIR [--threads N] [--seed S] [--max-seconds T] [--target-noise E] [--resume]", runCommand}};
+const CommandRegistration registration{
+    {"run", "run SCENE --out DIR [--threads N] [--seed S] [--max-seconds T] [--target-noise E] [--resume]",
+     runCommand}};
 
 }  // namespace
 

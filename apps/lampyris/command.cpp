@@ -51,7 +51,8 @@ bool Args::has(const std::string& flag) const {
 }
 
 std::string Args::get(const std::string& flag, const std::string& fallback) const {
-  for (const auto& [k, v] : values_) if (k == flag) return v;
+  for (const auto& [k, v] : values_)
+    if (k == flag) return v;
   return fallback;
 }
 

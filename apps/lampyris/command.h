@@ -15,7 +15,7 @@ constexpr int kExitInterrupted = 130;  // the shell's convention for SIGINT; not
 
 struct Command {
   std::string name;
-  std::string usage;    // one line: "run SCENE --out DIR [...]"
+  std::string usage;                                             // one line: "run SCENE --out DIR [...]"
   std::function<int(const std::vector<std::string>& args)> run;  // args after the name
 };
 

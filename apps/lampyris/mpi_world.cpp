@@ -55,7 +55,8 @@ MpiWorld::MpiWorld() {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
   // Rank 0 speaks for the job: the others' summaries would repeat it line for line.
-  if (rank_ != 0 && !std::freopen("/dev/null", "w", stdout)) std::fprintf(stderr, "lampyris: rank %d: cannot silence stdout\n", rank_);
+  if (rank_ != 0 && !std::freopen("/dev/null", "w", stdout))
+    std::fprintf(stderr, "lampyris: rank %d: cannot silence stdout\n", rank_);
 #endif
 }
 

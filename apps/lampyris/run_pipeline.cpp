@@ -14,13 +14,13 @@
 
 #include "checkpoint.h"
 #include "command.h"
-#include "mpi_world.h"
 #include "lampyris/core/json_writer.h"
 #include "lampyris/core/text.h"
 #include "lampyris/photometry/ies.h"
 #include "lampyris/trace/embree_scene.h"
 #include "lampyris/trace/image_output.h"
 #include "lampyris/trace/light.h"
+#include "mpi_world.h"
 #include "version.h"
 
 namespace lampyris::app {
@@ -52,7 +52,8 @@ std::function<void(const DriverProgress&)> progressLine(const std::string& stage
     if (callback) callback({stage, p.passes, p.photons, p.noise, p.seconds});
     if (!terminal) return;
     std::fprintf(stderr, "\r\033[K%s: pass %ld, %.3g photons, noise %.2f%% (target %.2f%%), %.0f s, ~%.0f s left",
-                 stage.c_str(), p.passes, double(p.photons), p.noise * 100, p.targetNoise * 100, p.seconds, p.secondsLeft);
+                 stage.c_str(), p.passes, double(p.photons), p.noise * 100, p.targetNoise * 100, p.seconds,
+                 p.secondsLeft);
     std::fflush(stderr);
   };
 }
@@ -75,7 +76,11 @@ std::string runJson(const RunOutcome& r, const RunOptions& o, int threads) {
   JsonWriter j;
   j.beginObject();
   j.field("lampyris_version", kLampyrisVersion);
-  j.key("versions").beginObject().field("embree", EmbreeScene::embreeVersion()).field("tbb", std::to_string(TBB_VERSION_MAJOR) + "." + std::to_string(TBB_VERSION_MINOR)).endObject();
+  j.key("versions")
+      .beginObject()
+      .field("embree", EmbreeScene::embreeVersion())
+      .field("tbb", std::to_string(TBB_VERSION_MAJOR) + "." + std::to_string(TBB_VERSION_MINOR))
+      .endObject();
   j.field("scene", r.scene.path);
   if (!o.sceneEdits.empty()) {
     j.key("scene_edits").beginArray();
@@ -83,16 +88,24 @@ std::string runJson(const RunOutcome& r, const RunOptions& o, int threads) {
     j.endArray();
   }
   j.key("plan").beginObject();
-  j.field("method", r.plan.method).field("far_field", r.plan.farField).field("camera_pass", r.plan.cameraPass)
-      .field("photon_pass", r.plan.photonPass).field("media", r.plan.media);
+  j.field("method", r.plan.method)
+      .field("far_field", r.plan.farField)
+      .field("camera_pass", r.plan.cameraPass)
+      .field("photon_pass", r.plan.photonPass)
+      .field("media", r.plan.media);
   j.key("notes").beginArray();
   for (const auto& n : r.plan.notes) j.value(n);
   j.endArray().endObject();
   const TraceSettings& t = r.scene.trace;
   j.key("settings").beginObject();
-  j.field("seed", long(o.seed.value_or(t.seed))).field("threads", threads).field("ranks", MpiWorld::instance().size())
-      .field("target_noise", o.targetNoise.value_or(t.targetNoise)).field("max_seconds", o.maxSeconds.value_or(t.maxSeconds))
-      .field("photons_per_pass", t.photonsPerPass).field("min_passes", t.minPasses).field("max_passes", t.maxPasses)
+  j.field("seed", long(o.seed.value_or(t.seed)))
+      .field("threads", threads)
+      .field("ranks", MpiWorld::instance().size())
+      .field("target_noise", o.targetNoise.value_or(t.targetNoise))
+      .field("max_seconds", o.maxSeconds.value_or(t.maxSeconds))
+      .field("photons_per_pass", t.photonsPerPass)
+      .field("min_passes", t.minPasses)
+      .field("max_passes", t.maxPasses)
       .field("max_bounces", long(t.maxBounces));
   j.endObject();
   const ProgressiveSummary& s = r.summary;
@@ -100,15 +113,24 @@ std::string runJson(const RunOutcome& r, const RunOptions& o, int threads) {
   j.key("segments_per_rank").beginArray();
   for (long n : r.segmentsPerRank) j.value(n);
   j.endArray();
-  j.field("passes", s.passes).field("photons", s.photons).field("noise_reached", s.noise)
+  j.field("passes", s.passes)
+      .field("photons", s.photons)
+      .field("noise_reached", s.noise)
       .field("noise_measure", "rms rel. standard error of the brightest 10% of bins")
-      .field("seconds", s.seconds).field("stopped_by", toString(s.reason))
+      .field("seconds", s.seconds)
+      .field("stopped_by", toString(s.reason))
       .field("seconds_to_noise_target_estimate", s.secondsToTarget);
   // Per pass (each pass is one full estimate of the lamp), in lumens.
   const double k = s.passes > 0 ? 1.0 / double(s.passes) : 0.0;
-  j.key("energy_lm_per_pass").beginObject().field("emitted", s.energy.emitted * k).field("escaped", s.energy.escaped * k)
-      .field("escaped_into_grid", s.energy.escapedInGrid * k).field("absorbed", s.energy.absorbed * k)
-      .field("bounce_limit", s.energy.bounceLimit * k).field("leaked", s.energy.leaked * k).endObject();
+  j.key("energy_lm_per_pass")
+      .beginObject()
+      .field("emitted", s.energy.emitted * k)
+      .field("escaped", s.energy.escaped * k)
+      .field("escaped_into_grid", s.energy.escapedInGrid * k)
+      .field("absorbed", s.energy.absorbed * k)
+      .field("bounce_limit", s.energy.bounceLimit * k)
+      .field("leaked", s.energy.leaked * k)
+      .endObject();
   j.key("images").beginArray();
   for (const auto& img : r.images) writeImageJson(j, img);
   j.endArray();
@@ -116,8 +138,12 @@ std::string runJson(const RunOutcome& r, const RunOptions& o, int threads) {
     double peak = 0;
     for (double y : r.intensity->Y) peak = std::max(peak, y);
     // intensity.csv has no place for it: `check --results` reads it back from here.
-    j.key("intensity").beginObject().field("convention", toString(r.intensity->convention))
-        .field("max_cd", peak).field("chromaticity_sigma", r.intensity->chromaticitySigma).endObject();
+    j.key("intensity")
+        .beginObject()
+        .field("convention", toString(r.intensity->convention))
+        .field("max_cd", peak)
+        .field("chromaticity_sigma", r.intensity->chromaticitySigma)
+        .endObject();
   }
   j.endObject();
   return j.str() + "\n";
@@ -132,7 +158,8 @@ Result<std::string> readBytesOnRoot(const std::string& path, const MpiWorld& wor
     payload = bytes ? "1" + *bytes : "0--resume: no checkpoint to resume from (" + bytes.error().message + ")";
   }
   payload = world.broadcast(payload);
-  if (payload.empty() || payload[0] != '1') return Error{path, 0, 0, payload.empty() ? "--resume: no checkpoint" : payload.substr(1)};
+  if (payload.empty() || payload[0] != '1')
+    return Error{path, 0, 0, payload.empty() ? "--resume: no checkpoint" : payload.substr(1)};
   return payload.substr(1);
 }
 
@@ -149,9 +176,10 @@ Result<ImageResult> traceImage(RunOutcome& r, const RunOptions& o, const EmbreeS
   const ImageDetector& image = r.scene.images[index];
   const IntensityDetector* frame = r.scene.intensity ? &*r.scene.intensity : nullptr;
   const MpiWorld& world = MpiWorld::instance();
-  const ImageCheckpointKey key{sceneHash, io.seed, io.photonsPerPass,
-                               size_t(image.width) * size_t(image.height), image.name};
-  const std::string path = (std::filesystem::path(o.outDir) / ("checkpoint_image_" + image.name + ".lampyris")).string();
+  const ImageCheckpointKey key{sceneHash, io.seed, io.photonsPerPass, size_t(image.width) * size_t(image.height),
+                               image.name};
+  const std::string path =
+      (std::filesystem::path(o.outDir) / ("checkpoint_image_" + image.name + ".lampyris")).string();
   ImageTallies restored;
   if (o.resume && o.writeFiles && world.broadcast(world.isRoot() && std::filesystem::exists(path) ? 1 : 0) == 1) {
     auto bytes = readBytesOnRoot(path, world);
@@ -162,7 +190,8 @@ Result<ImageResult> traceImage(RunOutcome& r, const RunOptions& o, const EmbreeS
     io.resumeFrom = &restored;
   }
   io.checkpoint = [&](const ImageTallies& t) {
-    if (o.writeFiles && world.isRoot()) (void)writeImageCheckpoint(path, key, t);  // atomic: a killed run keeps its last round
+    if (o.writeFiles && world.isRoot())
+      (void)writeImageCheckpoint(path, key, t);  // atomic: a killed run keeps its last round
   };
   io.progress = progressLine("image '" + image.name + "'", o);
   auto result = renderImage(r.scene, embree, image, frame, io);
@@ -171,7 +200,8 @@ Result<ImageResult> traceImage(RunOutcome& r, const RunOptions& o, const EmbreeS
 }
 
 // The far field: forward photons pass after pass, checkpointed after each round.
-Status traceFarField(RunOutcome& r, const RunOptions& o, const EmbreeScene& embree, uint64_t sceneHash, double maxSeconds) {
+Status traceFarField(RunOutcome& r, const RunOptions& o, const EmbreeScene& embree, uint64_t sceneHash,
+                     double maxSeconds) {
   FarFieldAccumulator acc(*r.scene.intensity);
   ForwardTracer tracer(r.scene, embree, acc);
   const TraceSettings& t = r.scene.trace;
@@ -217,18 +247,23 @@ Result<RunOptions> parseRunOptions(const std::vector<std::string>& args) {
   auto a = Args::parse(args, {"--out", "--threads", "--seed", "--max-seconds", "--target-noise"}, {"--resume"});
   if (!a) return a.error();
   RunOptions o;
-  if (a->positional().size() != 1) return Error{"", 0, 0, "expected one SCENE file, found " + std::to_string(a->positional().size())};
+  if (a->positional().size() != 1)
+    return Error{"", 0, 0, "expected one SCENE file, found " + std::to_string(a->positional().size())};
   o.scenePath = a->positional()[0];
   if (!a->has("--out")) return Error{"", 0, 0, "missing --out DIR"};
   o.outDir = a->get("--out");
   if (a->has("--threads")) {
     auto v = parseInt(a->get("--threads"));
-    if (!v || *v < 1 || *v > 65536) return Error{"", 0, 0, "option --threads: found '" + a->get("--threads") + "', expected a whole number 1 … 65536"};
+    if (!v || *v < 1 || *v > 65536)
+      return Error{"", 0, 0,
+                   "option --threads: found '" + a->get("--threads") + "', expected a whole number 1 … 65536"};
     o.threads = int(*v);
   }
   if (a->has("--seed")) {
     auto v = parseInt(a->get("--seed"));
-    if (!v || *v < 0) return Error{"", 0, 0, "option --seed: found '" + a->get("--seed") + "', expected a whole number 0 … 9223372036854775807"};
+    if (!v || *v < 0)
+      return Error{"", 0, 0,
+                   "option --seed: found '" + a->get("--seed") + "', expected a whole number 0 … 9223372036854775807"};
     o.seed = uint64_t(*v);
   }
   if (a->has("--max-seconds")) {
@@ -287,7 +322,9 @@ Status runSceneInto(RunOutcome& r, const RunOptions& o) {
   // what a stage leaves unused (a far field stopped early by its verdicts) goes to the next.
   const double maxSeconds = o.maxSeconds.value_or(r.scene.trace.maxSeconds);
   const auto runStart = std::chrono::steady_clock::now();
-  auto secondsLeft = [&] { return maxSeconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - runStart).count(); };
+  auto secondsLeft = [&] {
+    return maxSeconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - runStart).count();
+  };
   const double share = maxSeconds / double((r.plan.farField ? 1 : 0) + r.scene.images.size());
   // The scene file's fingerprint keys every checkpoint of this run (read once).
   auto sceneText = o.writeFiles ? readWholeFile(o.scenePath) : Result<std::string>(std::string());
@@ -310,7 +347,10 @@ Status runSceneInto(RunOutcome& r, const RunOptions& o) {
     r.interruptedIn = "the far field after pass " + std::to_string(r.summary.passes);
   for (size_t i = 0; i < r.scene.images.size() && !r.interrupted(); ++i) {
     const std::string& name = r.scene.images[i].name;
-    if (world.broadcast(stopRequested() ? 1 : 0) != 0) { r.interruptedIn = "before image '" + name + "'"; break; }
+    if (world.broadcast(stopRequested() ? 1 : 0) != 0) {
+      r.interruptedIn = "before image '" + name + "'";
+      break;
+    }
     ImageOptions io = imageOptionsFromScene(r.scene);
     io.seed = o.seed.value_or(r.scene.trace.seed);
     io.streamSalt = i;
@@ -322,10 +362,12 @@ Status runSceneInto(RunOutcome& r, const RunOptions& o) {
     if (world.size() > 1) io.exchange = &exchange;
     auto img = traceImage(r, o, *embree, sceneHash, i, io);
     if (!img) return img.error();
-    if (img->reason == StopReason::Interrupted) r.interruptedIn = "image '" + name + "' after pass " + std::to_string(img->passes);
+    if (img->reason == StopReason::Interrupted)
+      r.interruptedIn = "image '" + name + "' after pass " + std::to_string(img->passes);
     if (r.interrupted() && img->passes == 0) break;  // stopped before its first pass: nothing to write
     if (r.writesOutputs && o.writeFiles) LAMPYRIS_TRY(writeImageFiles(*img, o.outDir));
-    if (o.writeFiles) r.imagePngs.push_back((std::filesystem::path(o.outDir) / ("image_" + img->name + ".png")).string());
+    if (o.writeFiles)
+      r.imagePngs.push_back((std::filesystem::path(o.outDir) / ("image_" + img->name + ".png")).string());
     r.images.push_back(std::move(*img));
   }
   if (!o.interrupted) {
@@ -341,8 +383,10 @@ Status writeResultFiles(const RunOutcome& r, const RunOptions& o) {
   const std::filesystem::path out(o.outDir);
   if (r.intensity) {
     LAMPYRIS_TRY(writeFileAtomically((out / "intensity.csv").string(), intensityCsv(*r.intensity)));
-    LAMPYRIS_TRY(writeFileAtomically((out / "intensity.ies").string(),
-                                     writeIesLm63_2019(*r.intensity, "Lampyris simulation of " + std::filesystem::path(o.scenePath).filename().string())));
+    LAMPYRIS_TRY(writeFileAtomically(
+        (out / "intensity.ies").string(),
+        writeIesLm63_2019(*r.intensity,
+                          "Lampyris simulation of " + std::filesystem::path(o.scenePath).filename().string())));
   }
   LAMPYRIS_TRY(writeFileAtomically((out / "run.json").string(), runJson(r, o, threads)));
   return {};
@@ -350,7 +394,8 @@ Status writeResultFiles(const RunOutcome& r, const RunOptions& o) {
 
 int reportInterrupted(const RunOutcome& r) {
   if (r.writesOutputs)  // rank 0 alone under mpirun
-    std::fprintf(stderr, "lampyris: interrupted in %s; results so far written; continue with --resume\n", r.interruptedIn.c_str());
+    std::fprintf(stderr, "lampyris: interrupted in %s; results so far written; continue with --resume\n",
+                 r.interruptedIn.c_str());
   return kExitInterrupted;
 }
 

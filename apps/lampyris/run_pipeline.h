@@ -9,17 +9,17 @@
 #include "lampyris/photometry/intensity_grid.h"
 #include "lampyris/scene/run_plan.h"
 #include "lampyris/scene/scene.h"
-#include "lampyris/trace/image_render.h"
 #include "lampyris/trace/far_field_estimate.h"
+#include "lampyris/trace/image_render.h"
 
 namespace lampyris::app {
 
 // What a progress callback is told after every pass of the far field or of an image.
 struct RunProgress {
-  std::string stage;           // "far field" or "image 'hv'"
+  std::string stage;  // "far field" or "image 'hv'"
   long passes = 0, photons = 0;
-  double noise = NAN;          // far field: rms rel. standard error at the brightest 10 % of bins; images: NaN
-  double seconds = 0;          // since the stage began
+  double noise = NAN;  // far field: rms rel. standard error at the brightest 10 % of bins; images: NaN
+  double seconds = 0;  // since the stage began
 };
 
 struct RunOptions {
@@ -31,11 +31,11 @@ struct RunOptions {
   // Optional outside stop rule (the regulation's "every verdict decided").
   std::function<bool(const IntensityGrid&)> stopRule;
   // For a caller that keeps its scene between runs (the Python API):
-  const EmbreeScene* embree = nullptr;  // built from this very scene; null: built here
-  bool writeFiles = true;               // false: no folder, files or checkpoints (writeResultFiles later)
-  std::function<bool()> interrupted;    // set: asked instead of catching SIGINT/SIGTERM
+  const EmbreeScene* embree = nullptr;               // built from this very scene; null: built here
+  bool writeFiles = true;                            // false: no folder, files or checkpoints (writeResultFiles later)
+  std::function<bool()> interrupted;                 // set: asked instead of catching SIGINT/SIGTERM
   std::function<void(const RunProgress&)> progress;  // optional, after every pass of every stage
-  std::vector<std::string> sceneEdits;  // run.json "scene_edits": what changed since the file was read
+  std::vector<std::string> sceneEdits;               // run.json "scene_edits": what changed since the file was read
 };
 
 struct RunOutcome {
@@ -52,8 +52,8 @@ struct RunOutcome {
   // This process writes the files: always, but under MPI only rank 0 (the others hold the same
   // far field and return the same summary, without images).
   bool writesOutputs = true;
-  long resumedFromPass = 0;             // passes read from the checkpoint (--resume)
-  std::vector<long> segmentsPerRank;    // ray segments each rank traced (rank 0's copy)
+  long resumedFromPass = 0;           // passes read from the checkpoint (--resume)
+  std::vector<long> segmentsPerRank;  // ray segments each rank traced (rank 0's copy)
 };
 
 // Parses the common options of run/evaluate: SCENE --out DIR [--threads N] [--seed S]

@@ -10,7 +10,8 @@ namespace lampyris::app {
 using namespace lampyris::regulation;
 
 Result<Regulation> regulationOf(const Scene& scene) {
-  if (!scene.regulation) return Error{scene.path, 0, 0, "found no `regulation:` block, expected one for evaluate (or use run)"};
+  if (!scene.regulation)
+    return Error{scene.path, 0, 0, "found no `regulation:` block, expected one for evaluate (or use run)"};
   return loadRegulationOf(*scene.regulation, scene.path);
 }
 
@@ -30,9 +31,11 @@ Status gridCoversRegulation(const Scene& scene, const Regulation& reg) {
   for (const HV& at : need.directions) {
     int ih = 0, iv = 0;
     if (!binCentredOn(scene.intensity->grid, at, ih, iv))
-      return Error{scene.path, 0, 0, "the intensity grid (h_deg " + scene.intensity->grid.h.toString() + ", v_deg " +
-                                         scene.intensity->grid.v.toString() + ") has no bin centred on test point " + pointName(at) +
-                                         ", expected a grid through every test point, e.g. h_deg " + need.h.toString() + ", v_deg " + need.v.toString()};
+      return Error{scene.path, 0, 0,
+                   "the intensity grid (h_deg " + scene.intensity->grid.h.toString() + ", v_deg " +
+                       scene.intensity->grid.v.toString() + ") has no bin centred on test point " + pointName(at) +
+                       ", expected a grid through every test point, e.g. h_deg " + need.h.toString() + ", v_deg " +
+                       need.v.toString()};
   }
   return {};
 }

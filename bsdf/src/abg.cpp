@@ -1,8 +1,8 @@
 // ABg scatter with a mirror lobe. In the projected plane (β = (wi.x, wi.y)), f·cos θi dω = f dβ,
 // so the scatter lobe is the planar density A / (B + |x|^g) of x = β − β0 over the unit disk.
 // x is sampled from a tabulated CDF over annuli (radii 2 (k/K)³, fine near the peak), uniform
-// in area within an annulus so the planar density stays bounded at the peak; samples outside the unit disk are below the horizon and fail, which keeps the
-// estimator unbiased and sampling consistent with pdf().
+// in area within an annulus so the planar density stays bounded at the peak; samples outside the unit disk are below
+// the horizon and fail, which keeps the estimator unbiased and sampling consistent with pdf().
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -71,12 +71,10 @@ class Abg final : public Bsdf {
     return BsdfSample{wi, eval(wo, wi, nm, mode) * wi.z / p, p, kReflection | kGlossy, 1};
   }
 
-  unsigned flags() const override {
-    return kReflection | kGlossy | (specular_ > 0 ? unsigned(kSpecular) : 0u);
-  }
+  unsigned flags() const override { return kReflection | kGlossy | (specular_ > 0 ? unsigned(kSpecular) : 0u); }
   std::string toString() const override {
-    return "Abg{A " + std::to_string(A_) + ", B " + std::to_string(B_) + ", g " + std::to_string(g_) +
-           ", specular " + std::to_string(specular_) + "}";
+    return "Abg{A " + std::to_string(A_) + ", B " + std::to_string(B_) + ", g " + std::to_string(g_) + ", specular " +
+           std::to_string(specular_) + "}";
   }
 
  private:
@@ -100,8 +98,7 @@ class Abg final : public Bsdf {
 }  // namespace
 
 std::unique_ptr<Bsdf> makeAbg(double A, double B, double g, double specular) {
-  return std::make_unique<Abg>(std::max(0.0, A), std::max(1e-12, B), std::max(1e-3, g),
-                               std::clamp(specular, 0.0, 1.0));
+  return std::make_unique<Abg>(std::max(0.0, A), std::max(1e-12, B), std::max(1e-3, g), std::clamp(specular, 0.0, 1.0));
 }
 
 }  // namespace lampyris

@@ -26,8 +26,10 @@ ModelLayout layoutOf(FitModel m) {
   const double lA[2] = {std::log(1e-8), std::log(1e4)}, lB[2] = {std::log(1e-8), std::log(10.0)};
   const double lAlpha[2] = {std::log(1e-3), 0.0};
   switch (m) {
-    case FitModel::Abg: return {{"log_A", "log_B", "g"}, {lA[0], lB[0], 0.2}, {lA[1], lB[1], 4.0}};
-    case FitModel::Ggx: return {{"log_alpha", "ior"}, {lAlpha[0], 1.01}, {lAlpha[1], 4.0}};
+    case FitModel::Abg:
+      return {{"log_A", "log_B", "g"}, {lA[0], lB[0], 0.2}, {lA[1], lB[1], 4.0}};
+    case FitModel::Ggx:
+      return {{"log_alpha", "ior"}, {lAlpha[0], 1.01}, {lAlpha[1], 4.0}};
     case FitModel::LambertAbg:
       return {{"reflectance", "log_A", "log_B", "g"}, {0.0, lA[0], lB[0], 0.2}, {1.0, lA[1], lB[1], 4.0}};
     case FitModel::LambertGgx:
@@ -41,10 +43,14 @@ template <typename T>
 T modelValue(FitModel m, const T* p, const Vec3d& wo, const Vec3d& wi) {
   using std::exp;
   switch (m) {
-    case FitModel::Abg: return analytic::abg(exp(p[0]), exp(p[1]), p[2], wo, wi);
-    case FitModel::Ggx: return analytic::ggxDielectricReflection(exp(p[0]), p[1], wo, wi);
-    case FitModel::LambertAbg: return analytic::lambert(p[0]) + analytic::abg(exp(p[1]), exp(p[2]), p[3], wo, wi);
-    case FitModel::LambertGgx: return analytic::lambert(p[0]) + analytic::ggxDielectricReflection(exp(p[1]), p[2], wo, wi);
+    case FitModel::Abg:
+      return analytic::abg(exp(p[0]), exp(p[1]), p[2], wo, wi);
+    case FitModel::Ggx:
+      return analytic::ggxDielectricReflection(exp(p[0]), p[1], wo, wi);
+    case FitModel::LambertAbg:
+      return analytic::lambert(p[0]) + analytic::abg(exp(p[1]), exp(p[2]), p[3], wo, wi);
+    case FitModel::LambertGgx:
+      return analytic::lambert(p[0]) + analytic::ggxDielectricReflection(exp(p[1]), p[2], wo, wi);
   }
   return T(0);
 }
@@ -95,7 +101,8 @@ std::vector<std::vector<double>> startsOf(FitModel m, const std::vector<Sample>&
 double solve(FitModel m, const std::vector<Sample>& samples, double eps, std::vector<double>* p) {
   const ModelLayout layout = layoutOf(m);
   const int n = int(layout.names.size());
-  for (int k = 0; k < n; ++k) (*p)[size_t(k)] = std::clamp((*p)[size_t(k)], layout.lower[size_t(k)], layout.upper[size_t(k)]);
+  for (int k = 0; k < n; ++k)
+    (*p)[size_t(k)] = std::clamp((*p)[size_t(k)], layout.lower[size_t(k)], layout.upper[size_t(k)]);
   ceres::Problem problem;
   for (const auto& s : samples) {
     auto* cost = new ceres::DynamicAutoDiffCostFunction<LogResidual, 4>(new LogResidual{m, s, eps});
@@ -123,8 +130,10 @@ std::vector<std::pair<std::string, double>> namedParameters(FitModel m, const st
   std::vector<std::pair<std::string, double>> out;
   for (size_t k = 0; k < layout.names.size(); ++k) {
     const std::string& n = layout.names[k];
-    if (n.rfind("log_", 0) == 0) out.emplace_back(n.substr(4), std::exp(p[k]));
-    else out.emplace_back(n, p[k]);
+    if (n.rfind("log_", 0) == 0)
+      out.emplace_back(n.substr(4), std::exp(p[k]));
+    else
+      out.emplace_back(n, p[k]);
   }
   return out;
 }
@@ -141,10 +150,14 @@ Result<FitModel> parseFitModel(const std::string& name) {
 
 std::string fitModelName(FitModel m) {
   switch (m) {
-    case FitModel::LambertAbg: return "lambert+abg";
-    case FitModel::LambertGgx: return "lambert+ggx";
-    case FitModel::Ggx: return "ggx";
-    case FitModel::Abg: return "abg";
+    case FitModel::LambertAbg:
+      return "lambert+abg";
+    case FitModel::LambertGgx:
+      return "lambert+ggx";
+    case FitModel::Ggx:
+      return "ggx";
+    case FitModel::Abg:
+      return "abg";
   }
   return "";
 }
@@ -166,8 +179,9 @@ Result<FitResult> fitMeasuredPoints(const std::vector<MeasuredPoint>& points, Fi
   }
   const auto layout = layoutOf(model);
   if (samples.size() < layout.names.size() + 1)
-    return makeError("", 0, "found " + std::to_string(samples.size()) + " positive reflection values, expected at least " +
-                                std::to_string(layout.names.size() + 1) + " to fit " + fitModelName(model));
+    return makeError("", 0,
+                     "found " + std::to_string(samples.size()) + " positive reflection values, expected at least " +
+                         std::to_string(layout.names.size() + 1) + " to fit " + fitModelName(model));
   const double eps = 1e-6 * peak;
   FitResult fit;
   fit.model = model;
@@ -176,7 +190,10 @@ Result<FitResult> fitMeasuredPoints(const std::vector<MeasuredPoint>& points, Fi
   for (auto start : startsOf(model, samples)) {
     const double cost = solve(model, samples, eps, &start);
     ++fit.starts;
-    if (cost < bestCost) { bestCost = cost; best = start; }
+    if (cost < bestCost) {
+      bestCost = cost;
+      best = start;
+    }
   }
   fit.parameters = namedParameters(model, best);
   double sumLog = 0, sumRel = 0;
@@ -209,7 +226,9 @@ Result<FitResult> fitMeasuredPoints(const std::vector<MeasuredPoint>& points, Fi
 
 Result<FitResult> fitMeasuredTable(const MeasuredTable& table, FitModel model) {
   if (table.klems)
-    return makeError(table.file, 0, "found an LBNL Klems system BSDF, expected surface-scatter data to fit (Klems matrices are traced as measured, not fitted)");
+    return makeError(table.file, 0,
+                     "found an LBNL Klems system BSDF, expected surface-scatter data to fit (Klems matrices are traced "
+                     "as measured, not fitted)");
   // One wavelength: the one nearest 555 nm when the table is spectral.
   double nm = 0;
   for (const auto& p : table.points)
@@ -217,7 +236,8 @@ Result<FitResult> fitMeasuredTable(const MeasuredTable& table, FitModel model) {
   std::vector<MeasuredPoint> points;
   for (const auto& p : table.points)
     if (p.nm == nm && p.thetaSDeg < 90) points.push_back(p);
-  if (points.empty()) return makeError(table.file, 0, "found no reflection values, expected a BRDF to fit (BTDF tables are not fitted)");
+  if (points.empty())
+    return makeError(table.file, 0, "found no reflection values, expected a BRDF to fit (BTDF tables are not fitted)");
   auto fit = fitMeasuredPoints(points, model);
   if (!fit) return fit.error().withContext(table.file);
   fit->wavelengthNm = nm;
@@ -231,7 +251,9 @@ Result<FitResult> fitMeasuredTable(const MeasuredTable& table, FitModel model) {
 std::unique_ptr<Bsdf> makeFittedBsdf(const FitResult& fit) {
   const double rho = fit.parameter("reflectance");
   auto abg = [&] { return makeAbg(fit.parameter("A"), fit.parameter("B"), fit.parameter("g"), 0.0); };
-  auto ggx = [&] { return makeGgxDielectricReflection(fit.parameter("alpha"), Spectrum::constant(fit.parameter("ior"))); };
+  auto ggx = [&] {
+    return makeGgxDielectricReflection(fit.parameter("alpha"), Spectrum::constant(fit.parameter("ior")));
+  };
   auto withLambert = [&](std::unique_ptr<Bsdf> lobe) {
     // Select each part by its albedo at 30°, so sampling follows the energy.
     const double lobeAlbedo = testing::whiteFurnace(*lobe, directionOf(30, 0), 20000, 23).albedo;
@@ -241,10 +263,14 @@ std::unique_ptr<Bsdf> makeFittedBsdf(const FitResult& fit) {
     return makeMixture(std::move(parts), {std::max(rho, 1e-3), std::max(lobeAlbedo, 1e-3)});
   };
   switch (fit.model) {
-    case FitModel::Abg: return abg();
-    case FitModel::Ggx: return ggx();
-    case FitModel::LambertAbg: return withLambert(abg());
-    case FitModel::LambertGgx: return withLambert(ggx());
+    case FitModel::Abg:
+      return abg();
+    case FitModel::Ggx:
+      return ggx();
+    case FitModel::LambertAbg:
+      return withLambert(abg());
+    case FitModel::LambertGgx:
+      return withLambert(ggx());
   }
   return nullptr;
 }

@@ -18,10 +18,14 @@ namespace {
 
 YamlKeys parameterKeys(FitModel m) {
   switch (m) {
-    case FitModel::Abg: return {"A", "B", "g"};
-    case FitModel::Ggx: return {"alpha", "ior"};
-    case FitModel::LambertAbg: return {"reflectance", "A", "B", "g"};
-    case FitModel::LambertGgx: return {"reflectance", "alpha", "ior"};
+    case FitModel::Abg:
+      return {"A", "B", "g"};
+    case FitModel::Ggx:
+      return {"alpha", "ior"};
+    case FitModel::LambertAbg:
+      return {"reflectance", "A", "B", "g"};
+    case FitModel::LambertGgx:
+      return {"reflectance", "alpha", "ior"};
   }
   return {};
 }
@@ -46,7 +50,10 @@ std::string fitToYaml(const FitResult& fit) {
   for (const auto& i : fit.incidences) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "theta_i_deg" << YAML::Value << i.thetaIDeg;
     out << YAML::Key << "tis_measured" << YAML::Value;
-    if (std::isfinite(i.tisMeasured)) out << i.tisMeasured; else out << YAML::Null;
+    if (std::isfinite(i.tisMeasured))
+      out << i.tisMeasured;
+    else
+      out << YAML::Null;
     out << YAML::Key << "tis_fitted" << YAML::Value << i.tisFitted << YAML::EndMap;
   }
   out << YAML::EndSeq;
@@ -63,7 +70,8 @@ namespace {
 
 Status readParameters(YamlMap& root, FitResult& fit) {
   YamlContext& ctx = root.context();
-  if (!root.has("parameters")) return ctx.error(root.self(), "found no 'parameters' mapping, expected the model's parameters");
+  if (!root.has("parameters"))
+    return ctx.error(root.self(), "found no 'parameters' mapping, expected the model's parameters");
   const YamlKeys keys = parameterKeys(fit.model);
   LAMPYRIS_ASSIGN_OR_RETURN(auto params, root.map("parameters", keys));
   for (const auto& kv : params.self()) {
@@ -74,18 +82,23 @@ Status readParameters(YamlMap& root, FitResult& fit) {
   }
   for (std::string_view k : keys)
     if (!params.has(k))
-      return ctx.error(params.self(), "found no parameter '" + std::string(k) + "', expected it for " + fitModelName(fit.model));
+      return ctx.error(params.self(),
+                       "found no parameter '" + std::string(k) + "', expected it for " + fitModelName(fit.model));
   return {};
 }
 
 Status readIncidences(YamlMap& root, FitResult& fit) {
   if (!root.has("incidences")) return {};
   for (const auto& n : root.node("incidences")) {
-    LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, root.context(), "an incidence", {"theta_i_deg", "tis_measured", "tis_fitted"}));
+    LAMPYRIS_ASSIGN_OR_RETURN(
+        auto m, YamlMap::from(n, root.context(), "an incidence", {"theta_i_deg", "tis_measured", "tis_fitted"}));
     FitIncidence i;
     LAMPYRIS_ASSIGN_OR_RETURN(i.thetaIDeg, m.number("theta_i_deg"));
-    if (m.has("tis_measured") && m.node("tis_measured").IsNull()) i.tisMeasured = std::nan("");  // not measured
-    else { LAMPYRIS_ASSIGN_OR_RETURN(i.tisMeasured, m.number("tis_measured")); }
+    if (m.has("tis_measured") && m.node("tis_measured").IsNull())
+      i.tisMeasured = std::nan("");  // not measured
+    else {
+      LAMPYRIS_ASSIGN_OR_RETURN(i.tisMeasured, m.number("tis_measured"));
+    }
     LAMPYRIS_ASSIGN_OR_RETURN(i.tisFitted, m.number("tis_fitted"));
     m.finish();
     fit.incidences.push_back(i);
@@ -95,10 +108,11 @@ Status readIncidences(YamlMap& root, FitResult& fit) {
 
 Result<FitResult> readFit(YamlContext& ctx, const YAML::Node& node) {
   LAMPYRIS_ASSIGN_OR_RETURN(auto root, YamlMap::from(node, ctx, "a .fit.yaml",
-                                                     {"model", "source", "wavelength_nm", "parameters", "rms_log", "rms_rel", "points",
-                                                      "starts", "incidences", "warnings"}));
+                                                     {"model", "source", "wavelength_nm", "parameters", "rms_log",
+                                                      "rms_rel", "points", "starts", "incidences", "warnings"}));
   FitResult fit;
-  if (!root.has("model")) return ctx.error(node, "found no 'model', expected one of lambert+abg, lambert+ggx, ggx, abg");
+  if (!root.has("model"))
+    return ctx.error(node, "found no 'model', expected one of lambert+abg, lambert+ggx, ggx, abg");
   LAMPYRIS_ASSIGN_OR_RETURN(const std::string model, root.string("model"));
   auto parsed = parseFitModel(model);
   if (!parsed) return ctx.error(root.node("model"), parsed.error().message);
@@ -112,7 +126,9 @@ Result<FitResult> readFit(YamlContext& ctx, const YAML::Node& node) {
   LAMPYRIS_ASSIGN_OR_RETURN(const long starts, root.integer("starts", fit.starts));
   fit.points = int(points);
   fit.starts = int(starts);
-  if (root.has("warnings")) { LAMPYRIS_ASSIGN_OR_RETURN(fit.warnings, root.strings("warnings")); }
+  if (root.has("warnings")) {
+    LAMPYRIS_ASSIGN_OR_RETURN(fit.warnings, root.strings("warnings"));
+  }
   LAMPYRIS_TRY(readIncidences(root, fit));
   root.finish();
   return fit;
@@ -146,7 +162,8 @@ std::string fitPlotSvg(const MeasuredTable& table, const FitResult& fit) {
   // Common log range over what is plotted.
   auto inPlane = [](double thetaI, double m) {
     const double d = std::numbers::pi / 180;
-    return std::pair<Vec3d, Vec3d>{{std::sin(thetaI * d), 0, std::cos(thetaI * d)}, {-std::sin(m * d), 0, std::cos(m * d)}};
+    return std::pair<Vec3d, Vec3d>{{std::sin(thetaI * d), 0, std::cos(thetaI * d)},
+                                   {-std::sin(m * d), 0, std::cos(m * d)}};
   };
   double lo = INFINITY, hi = -INFINITY;
   for (double t : incidences)
@@ -154,27 +171,39 @@ std::string fitPlotSvg(const MeasuredTable& table, const FitResult& fit) {
       const auto [wo, wi] = inPlane(t, m);
       for (double v : {measured ? (*measured)->eval(wo, wi, nm, TransportMode::Importance) : 0.0,
                        fitted->eval(wo, wi, nm, TransportMode::Importance)})
-        if (v > 0) { lo = std::min(lo, std::log10(v)); hi = std::max(hi, std::log10(v)); }
+        if (v > 0) {
+          lo = std::min(lo, std::log10(v));
+          hi = std::max(hi, std::log10(v));
+        }
     }
-  if (!std::isfinite(lo)) { lo = -3; hi = 0; }
+  if (!std::isfinite(lo)) {
+    lo = -3;
+    hi = 0;
+  }
   lo = std::floor(lo), hi = std::ceil(hi + 1e-9);
   std::ostringstream s;
   s << std::fixed << std::setprecision(1);
   s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << cols * w << "\" height=\"" << rows * h + 30
     << "\" font-family=\"sans-serif\" font-size=\"11\">\n";
-  s << "<text x=\"8\" y=\"18\" font-size=\"13\">" << fitModelName(fit.model) << " fit of " << table.file << " in the plane of incidence"
-    << (fit.wavelengthNm > 0 ? " at " + std::to_string(int(fit.wavelengthNm)) + " nm" : "") << ": BSDF (1/sr, log) against signed θs (°); "
-    << "dots measured, line fitted; rms_log " << std::setprecision(3) << fit.rmsLog << std::setprecision(1) << "</text>\n";
+  s << "<text x=\"8\" y=\"18\" font-size=\"13\">" << fitModelName(fit.model) << " fit of " << table.file
+    << " in the plane of incidence"
+    << (fit.wavelengthNm > 0 ? " at " + std::to_string(int(fit.wavelengthNm)) + " nm" : "")
+    << ": BSDF (1/sr, log) against signed θs (°); "
+    << "dots measured, line fitted; rms_log " << std::setprecision(3) << fit.rmsLog << std::setprecision(1)
+    << "</text>\n";
   for (size_t k = 0; k < incidences.size(); ++k) {
     const double x0 = double(k % size_t(cols)) * w + margin, y0 = 30 + double(k / size_t(cols)) * h + 10;
     const double pw = w - margin - 10, ph = h - margin - 10;
     auto X = [&](double m) { return x0 + (m + 90) / 180 * pw; };
     auto Y = [&](double v) { return y0 + ph - (std::log10(v) - lo) / (hi - lo) * ph; };
-    s << "<rect x=\"" << x0 << "\" y=\"" << y0 << "\" width=\"" << pw << "\" height=\"" << ph << "\" fill=\"none\" stroke=\"#888\"/>\n";
+    s << "<rect x=\"" << x0 << "\" y=\"" << y0 << "\" width=\"" << pw << "\" height=\"" << ph
+      << "\" fill=\"none\" stroke=\"#888\"/>\n";
     s << "<text x=\"" << x0 + 4 << "\" y=\"" << y0 + 14 << "\">θi = " << incidences[k] << "°</text>\n";
     for (double d = lo; d <= hi; d += 1)
-      s << "<text x=\"" << x0 - 4 << "\" y=\"" << Y(std::pow(10, d)) + 4 << "\" text-anchor=\"end\">1e" << int(d) << "</text>\n";
-    for (int m : {-90, -45, 0, 45, 90}) s << "<text x=\"" << X(m) << "\" y=\"" << y0 + ph + 14 << "\" text-anchor=\"middle\">" << m << "</text>\n";
+      s << "<text x=\"" << x0 - 4 << "\" y=\"" << Y(std::pow(10, d)) + 4 << "\" text-anchor=\"end\">1e" << int(d)
+        << "</text>\n";
+    for (int m : {-90, -45, 0, 45, 90})
+      s << "<text x=\"" << X(m) << "\" y=\"" << y0 + ph + 14 << "\" text-anchor=\"middle\">" << m << "</text>\n";
     std::string line;
     for (int m = -89; m <= 89; ++m) {
       const auto [wo, wi] = inPlane(incidences[k], m);

@@ -92,7 +92,9 @@ class KlemsBsdf final : public Bsdf {
     if (!t_.matrices[1].empty() || !t_.matrices[3].empty()) f |= kTransmission;
     return f;
   }
-  std::string toString() const override { return "Klems{" + t_.material + ", " + std::to_string(t_.patches) + " patches}"; }
+  std::string toString() const override {
+    return "Klems{" + t_.material + ", " + std::to_string(t_.patches) + " patches}";
+  }
 
  private:
   static int matrixOf(const Vec3d& wo, const Vec3d& wi) {
@@ -130,9 +132,7 @@ class KlemsBsdf final : public Bsdf {
     return {r * std::cos(phi), r * std::sin(phi), z};
   }
 
-  double energyOf(int m, int in) const {
-    return t_.matrices[size_t(m)].empty() ? 0.0 : energy_[size_t(m)][size_t(in)];
-  }
+  double energyOf(int m, int in) const { return t_.matrices[size_t(m)].empty() ? 0.0 : energy_[size_t(m)][size_t(in)]; }
   double sideProbability(const Vec3d& wo, int m) const {
     const int front = wo.z > 0 ? 0 : 2;
     const int in = incidentPatch(wo);

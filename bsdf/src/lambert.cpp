@@ -58,6 +58,8 @@ class LambertTransmission final : public Bsdf {
 }  // namespace
 
 std::unique_ptr<Bsdf> makeLambertReflection(Spectrum r) { return std::make_unique<LambertReflection>(std::move(r)); }
-std::unique_ptr<Bsdf> makeLambertTransmission(Spectrum t) { return std::make_unique<LambertTransmission>(std::move(t)); }
+std::unique_ptr<Bsdf> makeLambertTransmission(Spectrum t) {
+  return std::make_unique<LambertTransmission>(std::move(t));
+}
 
 }  // namespace lampyris

@@ -45,16 +45,28 @@ Result<MeasuredTable> readMeasuredTable(const std::string& path) {
   LAMPYRIS_ASSIGN_OR_RETURN(auto text, readWholeFile(path));
   Result<MeasuredTable> table = Error{};
   switch (recognise(text)) {
-    case Kind::Zemax: table = readZemaxBsdf(path); break;
-    case Kind::Csv: table = readBsdfCsv(path); break;
-    case Kind::Goniometric: table = readGoniometricCsv(path); break;
-    case Kind::Lbnl: table = readLbnlXml(path); break;
+    case Kind::Zemax:
+      table = readZemaxBsdf(path);
+      break;
+    case Kind::Csv:
+      table = readBsdfCsv(path);
+      break;
+    case Kind::Goniometric:
+      table = readGoniometricCsv(path);
+      break;
+    case Kind::Lbnl:
+      table = readLbnlXml(path);
+      break;
     case Kind::Unknown: {
       const std::string head = text.substr(0, 64);
       if (head.rfind("OPTIS", 0) == 0)
-        return makeError(path, 1, "found an Ansys Speos '" + std::string(trim(splitLines(head)[0])) +
-                                      "' file, expected a Zemax, CSV or LBNL XML table (Speos BSDF files are not supported; export them as Zemax .bsdf)");
-      return makeError(path, 1, "found no known table header, expected a Zemax tabular BSDF, the CSV header theta_i_deg,..., a goniometric CSV (Incident_angle,...) or an LBNL BSDF XML");
+        return makeError(path, 1,
+                         "found an Ansys Speos '" + std::string(trim(splitLines(head)[0])) +
+                             "' file, expected a Zemax, CSV or LBNL XML table (Speos BSDF files are not supported; "
+                             "export them as Zemax .bsdf)");
+      return makeError(path, 1,
+                       "found no known table header, expected a Zemax tabular BSDF, the CSV header theta_i_deg,..., a "
+                       "goniometric CSV (Incident_angle,...) or an LBNL BSDF XML");
     }
   }
   if (!table) return table;
@@ -101,12 +113,14 @@ Result<std::string> describeBsdfFile(const std::string& path, bool json) {
     s << "{\"file\": \"" << esc(t.file) << "\", \"format\": \"" << t.format << "\", \"blocks\": [";
     for (size_t i = 0; i < t.blocks.size(); ++i) {
       const auto& b = t.blocks[i];
-      s << (i ? ", " : "") << "{\"type\": \"" << (b.transmission ? "BTDF" : "BRDF") << "\", \"theta_i_deg\": " << b.thetaIDeg
-        << ", \"wavelength_nm\": " << (b.nm > 0 ? std::to_string(b.nm) : "null") << ", \"tis_stated\": "
-        << (std::isfinite(b.tis) ? std::to_string(b.tis) : "null") << ", \"energy\": " << blockEnergy(b) << "}";
+      s << (i ? ", " : "") << "{\"type\": \"" << (b.transmission ? "BTDF" : "BRDF")
+        << "\", \"theta_i_deg\": " << b.thetaIDeg
+        << ", \"wavelength_nm\": " << (b.nm > 0 ? std::to_string(b.nm) : "null")
+        << ", \"tis_stated\": " << (std::isfinite(b.tis) ? std::to_string(b.tis) : "null")
+        << ", \"energy\": " << blockEnergy(b) << "}";
     }
-    s << "], \"klems_patches\": " << (t.klems ? std::to_string(t.klems->patches) : "null") << ", \"points\": " << t.points.size()
-      << ", \"warnings\": [";
+    s << "], \"klems_patches\": " << (t.klems ? std::to_string(t.klems->patches) : "null")
+      << ", \"points\": " << t.points.size() << ", \"warnings\": [";
     for (size_t i = 0; i < t.warnings.size(); ++i) s << (i ? ", " : "") << "\"" << esc(t.warnings[i]) << "\"";
     s << "]}\n";
     return s.str();
@@ -128,15 +142,19 @@ Result<std::string> describeBsdfFile(const std::string& path, bool json) {
   for (const auto& b : t.blocks) byIncidence[{b.transmission, b.thetaIDeg}].push_back(&b);
   for (const auto& [k, blocks] : byIncidence) {
     const ScatterBlock& b = *blocks.front();
-    s << "  " << (b.transmission ? "BTDF" : "BRDF") << " incidence " << b.thetaIDeg << "°: " << b.polarDeg.size() << " × "
-      << b.azimuthDeg.size() << " grid";
+    s << "  " << (b.transmission ? "BTDF" : "BRDF") << " incidence " << b.thetaIDeg << "°: " << b.polarDeg.size()
+      << " × " << b.azimuthDeg.size() << " grid";
     if (blocks.size() == 1) {
       s << ", ∫ f cos dω = " << blockEnergy(b);
       if (std::isfinite(b.tis)) s << " (TIS stated " << b.tis << ")";
     } else {
       double lo = INFINITY, hi = -INFINITY;
-      for (const auto* x : blocks) { lo = std::min(lo, blockEnergy(*x)); hi = std::max(hi, blockEnergy(*x)); }
-      s << ", " << blocks.size() << " wavelengths " << blocks.front()->nm << "–" << blocks.back()->nm << " nm, ∫ f cos dω from " << lo << " to " << hi;
+      for (const auto* x : blocks) {
+        lo = std::min(lo, blockEnergy(*x));
+        hi = std::max(hi, blockEnergy(*x));
+      }
+      s << ", " << blocks.size() << " wavelengths " << blocks.front()->nm << "–" << blocks.back()->nm
+        << " nm, ∫ f cos dω from " << lo << " to " << hi;
     }
     s << "\n";
   }
@@ -144,8 +162,8 @@ Result<std::string> describeBsdfFile(const std::string& path, bool json) {
   return s.str();
 }
 
-std::string tabulateBsdfAsCsv(const Bsdf& bsdf, const std::vector<double>& incidences, double thetaStep,
-                              double phiStep, bool transmission, double nm) {
+std::string tabulateBsdfAsCsv(const Bsdf& bsdf, const std::vector<double>& incidences, double thetaStep, double phiStep,
+                              bool transmission, double nm) {
   std::ostringstream s;
   s << std::setprecision(9) << "theta_i_deg,phi_i_deg,theta_s_deg,phi_s_deg,value\n";
   const double deg = std::numbers::pi / 180;
@@ -156,7 +174,8 @@ std::string tabulateBsdfAsCsv(const Bsdf& bsdf, const std::vector<double>& incid
         for (double ps = 0; ps <= 180 + 1e-9; ps += phiStep) {
           const double z = side ? -std::cos(ts * deg) : std::cos(ts * deg);
           const Vec3d wi{std::sin(ts * deg) * std::cos(ps * deg), std::sin(ts * deg) * std::sin(ps * deg), z};
-          s << ti << ",0," << (side ? 180 - ts : ts) << "," << ps << "," << bsdf.eval(wo, wi, nm, TransportMode::Importance) << "\n";
+          s << ti << ",0," << (side ? 180 - ts : ts) << "," << ps << ","
+            << bsdf.eval(wo, wi, nm, TransportMode::Importance) << "\n";
         }
   }
   return s.str();

@@ -20,7 +20,8 @@ class Mixture final : public Bsdf {
     }
     double total = 0;
     for (double s : selection) total += std::max(0.0, s);
-    for (double s : selection) probability_.push_back(total > 0 ? std::max(0.0, s) / total : 1.0 / double(selection.size()));
+    for (double s : selection)
+      probability_.push_back(total > 0 ? std::max(0.0, s) / total : 1.0 / double(selection.size()));
   }
 
   double eval(const Vec3d& wo, const Vec3d& wi, double nm, TransportMode mode) const override {

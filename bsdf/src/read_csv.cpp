@@ -64,22 +64,26 @@ Result<ScatterBlock> gridOf(const std::vector<CsvRow>& rows, const std::string& 
     polar.insert(p);
     azimuth.insert(a);
     if (!cells.emplace(std::make_pair(p, a), &r).second)
-      return makeError(file, r.line, "found a second value at theta_s " + std::to_string(r.thetaS) + "°, phi_s " +
-                                         std::to_string(r.phiS) + "° for theta_i " + std::to_string(r.thetaI) + "°, expected one per direction");
+      return makeError(file, r.line,
+                       "found a second value at theta_s " + std::to_string(r.thetaS) + "°, phi_s " +
+                           std::to_string(r.phiS) + "° for theta_i " + std::to_string(r.thetaI) +
+                           "°, expected one per direction");
   }
   b.polarDeg.assign(polar.begin(), polar.end());
   b.azimuthDeg.assign(azimuth.begin(), azimuth.end());
   if (b.polarDeg.size() < 2)
-    return makeError(file, b.line, "found 1 theta_s at theta_i " + std::to_string(b.thetaIDeg) + "°, expected at least 2");
+    return makeError(file, b.line,
+                     "found 1 theta_s at theta_i " + std::to_string(b.thetaIDeg) + "°, expected at least 2");
   for (double p : b.polarDeg)
     for (double a : b.azimuthDeg) {
       const auto it = cells.find({p, a});
       if (it == cells.end())
-        return makeError(file, rows.back().line, "found " + std::to_string(rows.size()) + " values at theta_i " +
-                                                     std::to_string(b.thetaIDeg) + "°, expected the full grid of " +
-                                                     std::to_string(polar.size()) + " theta_s × " + std::to_string(azimuth.size()) +
-                                                     " phi_s (missing theta_s " + std::to_string(b.transmission ? 180 - p : p) +
-                                                     "°, phi_s " + std::to_string(a) + "° relative to phi_i)");
+        return makeError(file, rows.back().line,
+                         "found " + std::to_string(rows.size()) + " values at theta_i " + std::to_string(b.thetaIDeg) +
+                             "°, expected the full grid of " + std::to_string(polar.size()) + " theta_s × " +
+                             std::to_string(azimuth.size()) + " phi_s (missing theta_s " +
+                             std::to_string(b.transmission ? 180 - p : p) + "°, phi_s " + std::to_string(a) +
+                             "° relative to phi_i)");
       b.values.push_back(it->second->value);
     }
   b.planeSymmetric = b.azimuthDeg.back() <= 180 + 1e-9;
@@ -93,13 +97,18 @@ Result<MeasuredTable> readBsdfCsv(const std::string& path) {
   const auto lines = splitLines(text);
   size_t li = 0;
   while (li < lines.size() && trim(lines[li]).empty()) ++li;
-  if (li == lines.size()) return makeError(path, 1, "found an empty file, expected the header theta_i_deg,phi_i_deg,theta_s_deg,phi_s_deg,value[,wavelength_nm]");
+  if (li == lines.size())
+    return makeError(
+        path, 1,
+        "found an empty file, expected the header theta_i_deg,phi_i_deg,theta_s_deg,phi_s_deg,value[,wavelength_nm]");
   std::vector<std::string> header;
   for (auto h : splitAny(lines[li], ",", false)) header.push_back(toLower(trim(h)));
   const std::vector<std::string> expected{"theta_i_deg", "phi_i_deg", "theta_s_deg", "phi_s_deg", "value"};
   const bool spectral = header.size() == 6 && header[5] == "wavelength_nm";
   if (!(header.size() == 5 || spectral) || !std::equal(expected.begin(), expected.end(), header.begin()))
-    return makeError(path, int(li) + 1, "found header " + detail::quoted(trim(lines[li])) + ", expected theta_i_deg,phi_i_deg,theta_s_deg,phi_s_deg,value[,wavelength_nm]");
+    return makeError(path, int(li) + 1,
+                     "found header " + detail::quoted(trim(lines[li])) +
+                         ", expected theta_i_deg,phi_i_deg,theta_s_deg,phi_s_deg,value[,wavelength_nm]");
   const size_t columns = header.size();
 
   std::map<std::tuple<double, double, bool>, std::vector<CsvRow>> groups;  // (nm, θi, transmitted)
@@ -109,18 +118,21 @@ Result<MeasuredTable> readBsdfCsv(const std::string& path) {
     const int ln = int(li) + 1;
     const auto fields = splitAny(line, ",", false);
     if (fields.size() != columns)
-      return makeError(path, ln, "found " + std::to_string(fields.size()) + " fields, expected " + std::to_string(columns));
+      return makeError(path, ln,
+                       "found " + std::to_string(fields.size()) + " fields, expected " + std::to_string(columns));
     double v[6] = {0, 0, 0, 0, 0, 0};
     const char* names[6] = {"theta_i_deg", "phi_i_deg", "theta_s_deg", "phi_s_deg", "value", "wavelength_nm"};
     for (size_t c = 0; c < columns; ++c) {
-      LAMPYRIS_ASSIGN_OR_RETURN(auto x, c == 4 ? detail::bsdfValue(fields[c], path, ln) : detail::finiteNumber(fields[c], path, ln, names[c]));
+      LAMPYRIS_ASSIGN_OR_RETURN(auto x, c == 4 ? detail::bsdfValue(fields[c], path, ln)
+                                               : detail::finiteNumber(fields[c], path, ln, names[c]));
       v[c] = x;
     }
     LAMPYRIS_TRY(detail::angleInRange(v[0], 0, 89.999, path, ln, "theta_i_deg"));
     LAMPYRIS_TRY(detail::angleInRange(v[1], -360, 360, path, ln, "phi_i_deg"));
     LAMPYRIS_TRY(detail::angleInRange(v[2], 0, 180, path, ln, "theta_s_deg"));
     LAMPYRIS_TRY(detail::angleInRange(v[3], -360, 360, path, ln, "phi_s_deg"));
-    if (spectral && !(v[5] > 0)) return makeError(path, ln, "found wavelength_nm " + std::string(trim(fields[5])) + ", expected a wavelength > 0");
+    if (spectral && !(v[5] > 0))
+      return makeError(path, ln, "found wavelength_nm " + std::string(trim(fields[5])) + ", expected a wavelength > 0");
     if (v[2] == 90) continue;  // grazing: no projected area, no information
     const CsvRow row{v[0], v[1], v[2], v[3], v[4], spectral ? v[5] : 0.0, ln};
     groups[{row.nm, key(row.thetaI), row.thetaS > 90}].push_back(row);
@@ -152,27 +164,33 @@ struct Profile {
 Result<std::vector<double>> goniometricWavelengths(const std::string& path, std::string_view headerLine) {
   const auto header = splitAny(headerLine, ",", false);
   if (header.size() < 3 || toLower(trim(header[0])) != "incident_angle" || toLower(trim(header[1])) != "measure_angle")
-    return makeError(path, 1, "found header " + detail::quoted(trim(headerLine)) + ", expected Incident_angle,Measure_angle,<nm>nm,...");
+    return makeError(
+        path, 1,
+        "found header " + detail::quoted(trim(headerLine)) + ", expected Incident_angle,Measure_angle,<nm>nm,...");
   std::vector<double> nms;
   for (size_t c = 2; c < header.size(); ++c) {
     std::string h = toLower(trim(header[c]));
     if (h.size() > 2 && h.substr(h.size() - 2) == "nm") h = std::string(trim(h.substr(0, h.size() - 2)));
     const auto nm = parseDouble(h);
-    if (!nm || !(*nm > 0)) return makeError(path, 1, "found column " + detail::quoted(trim(header[c])) + ", expected a wavelength like '550nm'");
+    if (!nm || !(*nm > 0))
+      return makeError(path, 1,
+                       "found column " + detail::quoted(trim(header[c])) + ", expected a wavelength like '550nm'");
     nms.push_back(*nm);
   }
   return nms;
 }
 
 // The data rows, grouped by incidence.
-Result<std::map<double, Profile>> goniometricProfiles(const std::string& path, const std::vector<std::string_view>& lines, size_t fields) {
+Result<std::map<double, Profile>> goniometricProfiles(const std::string& path,
+                                                      const std::vector<std::string_view>& lines, size_t fields) {
   std::map<double, Profile> profiles;
   for (size_t li = 1; li < lines.size(); ++li) {
     const auto line = trim(lines[li]);
     if (line.empty()) continue;
     const int ln = int(li) + 1;
     const auto f = splitAny(line, ",", false);
-    if (f.size() != fields) return makeError(path, ln, "found " + std::to_string(f.size()) + " fields, expected " + std::to_string(fields));
+    if (f.size() != fields)
+      return makeError(path, ln, "found " + std::to_string(f.size()) + " fields, expected " + std::to_string(fields));
     LAMPYRIS_ASSIGN_OR_RETURN(const double inc, detail::finiteNumber(f[0], path, ln, "Incident_angle"));
     LAMPYRIS_ASSIGN_OR_RETURN(const double m, detail::finiteNumber(f[1], path, ln, "Measure_angle"));
     LAMPYRIS_TRY(detail::angleInRange(inc, 0, 89.999, path, ln, "Incident_angle"));
@@ -180,7 +198,9 @@ Result<std::map<double, Profile>> goniometricProfiles(const std::string& path, c
     Profile& p = profiles[inc];
     if (p.line == 0) p.line = ln;
     if (!p.measure.empty() && !(m > p.measure.back()))
-      return makeError(path, ln, "found Measure_angle " + std::to_string(m) + " after " + std::to_string(p.measure.back()) + ", expected increasing angles per incidence");
+      return makeError(path, ln,
+                       "found Measure_angle " + std::to_string(m) + " after " + std::to_string(p.measure.back()) +
+                           ", expected increasing angles per incidence");
     p.measure.push_back(m);
     std::vector<double> row;
     for (size_t c = 2; c < f.size(); ++c) {
@@ -189,7 +209,8 @@ Result<std::map<double, Profile>> goniometricProfiles(const std::string& path, c
     }
     p.values.push_back(std::move(row));
   }
-  if (profiles.empty()) return makeError(path, int(lines.size()), "found no data rows, expected at least one incidence");
+  if (profiles.empty())
+    return makeError(path, int(lines.size()), "found no data rows, expected at least one incidence");
   return profiles;
 }
 
@@ -257,15 +278,21 @@ ScatterBlock specularBlock(double inc, const Profile& p, const std::vector<doubl
 Result<MeasuredTable> readGoniometricCsv(const std::string& path) {
   LAMPYRIS_ASSIGN_OR_RETURN(const std::string text, readWholeFile(path));
   const auto lines = splitLines(text);
-  if (lines.empty()) return makeError(path, 1, "found an empty file, expected the header Incident_angle,Measure_angle,<nm>nm,...");
+  if (lines.empty())
+    return makeError(path, 1, "found an empty file, expected the header Incident_angle,Measure_angle,<nm>nm,...");
   LAMPYRIS_ASSIGN_OR_RETURN(const std::vector<double> nms, goniometricWavelengths(path, lines[0]));
   LAMPYRIS_ASSIGN_OR_RETURN(const auto profiles, goniometricProfiles(path, lines, nms.size() + 2));
   MeasuredTable t;
   t.file = path;
   t.format = "goniometric-csv";
-  t.notes.push_back("in-plane goniometric CSV: values read as reflectance factors (π·BRDF); hemisphere built about the specular direction from the two in-plane sides");
+  t.notes.push_back(
+      "in-plane goniometric CSV: values read as reflectance factors (π·BRDF); hemisphere built about the specular "
+      "direction from the two in-plane sides");
   for (const auto& [inc, p] : profiles) {
-    if (p.measure.size() < 3) return makeError(path, p.line, "found " + std::to_string(p.measure.size()) + " angles at incidence " + std::to_string(inc) + "°, expected at least 3");
+    if (p.measure.size() < 3)
+      return makeError(path, p.line,
+                       "found " + std::to_string(p.measure.size()) + " angles at incidence " + std::to_string(inc) +
+                           "°, expected at least 3");
     for (size_t c = 0; c < nms.size(); ++c) {
       // The profile at this wavelength, gaps filled.
       std::vector<double> v(p.measure.size());
@@ -274,14 +301,14 @@ Result<MeasuredTable> readGoniometricCsv(const std::string& path) {
       const size_t filled = fillShadow(p.measure, v, measured);
       if (filled > 0 && c == 0) {
         std::ostringstream w;
-        w << path << ": incidence " << inc << "°: " << filled << " zero value(s) inside the profile taken as the source arm's shadow and filled by interpolation";
+        w << path << ": incidence " << inc << "°: " << filled
+          << " zero value(s) inside the profile taken as the source arm's shadow and filled by interpolation";
         t.warnings.push_back(w.str());
       }
       const ScatterBlock b = specularBlock(inc, p, v, nms.size() > 1 ? nms[c] : 0.0);
       t.blocks.push_back(b);
       for (size_t k = 0; k < v.size(); ++k)
-        if (measured[k])
-          t.points.push_back({inc, std::abs(p.measure[k]), p.measure[k] >= 0 ? 180.0 : 0.0, v[k], b.nm});
+        if (measured[k]) t.points.push_back({inc, std::abs(p.measure[k]), p.measure[k] >= 0 ? 180.0 : 0.0, v[k], b.nm});
     }
   }
   return t;

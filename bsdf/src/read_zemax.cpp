@@ -44,9 +44,10 @@ class ZemaxReader {
     const int end = nextContentLine();
     if (end < 0) return makeError(file_, int(lines_.size()), "found end of file, expected DataEnd");
     if (toLower(trim(lines_[size_t(end)])) != "dataend")
-      return makeError(file_, end + 1, "found " + detail::quoted(trim(lines_[size_t(end)])) +
-                                           ", expected DataEnd after " + std::to_string(h.incidences.size()) +
-                                           " blocks of " + std::to_string(h.azimuths.size()) + " rows");
+      return makeError(file_, end + 1,
+                       "found " + detail::quoted(trim(lines_[size_t(end)])) + ", expected DataEnd after " +
+                           std::to_string(h.incidences.size()) + " blocks of " + std::to_string(h.azimuths.size()) +
+                           " rows");
     return t;
   }
 
@@ -67,15 +68,21 @@ class ZemaxReader {
     *firstLine = 0;
     while (out.size() < count) {
       const int li = nextContentLine();
-      if (li < 0) return makeError(file_, int(lines_.size()), "found end of file, expected " + std::to_string(count) + " values of " + what);
+      if (li < 0)
+        return makeError(file_, int(lines_.size()),
+                         "found end of file, expected " + std::to_string(count) + " values of " + what);
       if (*firstLine == 0) *firstLine = li + 1;
       for (auto tok : splitAny(lines_[size_t(li)], " \t,;", true)) {
         if (out.size() == count)
-          return makeError(file_, li + 1, "found more than " + std::to_string(count) + " values of " + what + ", expected " + std::to_string(count));
+          return makeError(file_, li + 1,
+                           "found more than " + std::to_string(count) + " values of " + what + ", expected " +
+                               std::to_string(count));
         auto v = detail::finiteNumber(tok, file_, li + 1, what);
-        if (!v && std::isalpha(static_cast<unsigned char>(tok.front())) && std::tolower(tok.front()) != 'n' && std::tolower(tok.front()) != 'i')
-          return makeError(file_, li + 1, "found " + std::to_string(out.size()) + " values of " + what + " before " +
-                                              detail::quoted(tok) + ", expected " + std::to_string(count));
+        if (!v && std::isalpha(static_cast<unsigned char>(tok.front())) && std::tolower(tok.front()) != 'n' &&
+            std::tolower(tok.front()) != 'i')
+          return makeError(file_, li + 1,
+                           "found " + std::to_string(out.size()) + " values of " + what + " before " +
+                               detail::quoted(tok) + ", expected " + std::to_string(count));
         if (!v) return v.error();
         out.push_back(*v);
       }
@@ -92,7 +99,10 @@ class ZemaxReader {
       const std::string value = words.size() > 1 ? std::string(words[1]) : "";
       auto count = [&]() -> Result<size_t> {
         const auto n = words.size() > 1 ? parseInt(words[1]) : std::nullopt;
-        if (!n || *n < 1) return makeError(file_, li + 1, "found " + detail::quoted(lines_[size_t(li)]) + ", expected '" + std::string(words[0]) + " <count ≥ 1>'");
+        if (!n || *n < 1)
+          return makeError(
+              file_, li + 1,
+              "found " + detail::quoted(lines_[size_t(li)]) + ", expected '" + std::string(words[0]) + " <count ≥ 1>'");
         return size_t(*n);
       };
       auto list = [&](std::vector<double>* out, int* line, const char* what) -> Status {
@@ -102,21 +112,47 @@ class ZemaxReader {
         return {};
       };
       if (key == "source") continue;
-      if (key == "symmetry") { h->symmetry = value; continue; }
-      if (key == "spectralcontent") { h->spectral = value; continue; }
-      if (key == "scattertype") { h->scatterType = value; continue; }
-      if (key == "samplerotation") { LAMPYRIS_TRY(list(&h->rotations, &h->rotationsLine, "SampleRotation")); continue; }
-      if (key == "angleofincidence") { LAMPYRIS_TRY(list(&h->incidences, &h->incidencesLine, "AngleOfIncidence")); continue; }
-      if (key == "scatterazimuth") { LAMPYRIS_TRY(list(&h->azimuths, &h->azimuthsLine, "ScatterAzimuth")); continue; }
-      if (key == "scatterradial") { LAMPYRIS_TRY(list(&h->radials, &h->radialsLine, "ScatterRadial")); continue; }
+      if (key == "symmetry") {
+        h->symmetry = value;
+        continue;
+      }
+      if (key == "spectralcontent") {
+        h->spectral = value;
+        continue;
+      }
+      if (key == "scattertype") {
+        h->scatterType = value;
+        continue;
+      }
+      if (key == "samplerotation") {
+        LAMPYRIS_TRY(list(&h->rotations, &h->rotationsLine, "SampleRotation"));
+        continue;
+      }
+      if (key == "angleofincidence") {
+        LAMPYRIS_TRY(list(&h->incidences, &h->incidencesLine, "AngleOfIncidence"));
+        continue;
+      }
+      if (key == "scatterazimuth") {
+        LAMPYRIS_TRY(list(&h->azimuths, &h->azimuthsLine, "ScatterAzimuth"));
+        continue;
+      }
+      if (key == "scatterradial") {
+        LAMPYRIS_TRY(list(&h->radials, &h->radialsLine, "ScatterRadial"));
+        continue;
+      }
       if (key == "databegin") return {};
       if (toLower(words[0]) == toLower(h->spectral) && words.size() == 1) continue;  // the data label
-      return makeError(file_, li + 1, "found " + detail::quoted(lines_[size_t(li)]) + ", expected a header keyword (Symmetry, SpectralContent, ScatterType, SampleRotation, AngleOfIncidence, ScatterAzimuth, ScatterRadial) or DataBegin");
+      return makeError(file_, li + 1,
+                       "found " + detail::quoted(lines_[size_t(li)]) +
+                           ", expected a header keyword (Symmetry, SpectralContent, ScatterType, SampleRotation, "
+                           "AngleOfIncidence, ScatterAzimuth, ScatterRadial) or DataBegin");
     }
   }
 
   Status checkHeader(const ZemaxHeader& h) {
-    auto missing = [&](const std::string& what) { return makeError(file_, int(pos_), "found DataBegin before " + what + ", expected it in the header"); };
+    auto missing = [&](const std::string& what) {
+      return makeError(file_, int(pos_), "found DataBegin before " + what + ", expected it in the header");
+    };
     if (h.symmetry.empty()) return missing("Symmetry");
     if (h.scatterType.empty()) return missing("ScatterType");
     if (h.incidences.empty()) return missing("AngleOfIncidence");
@@ -124,14 +160,25 @@ class ZemaxReader {
     if (h.radials.size() < 2) return missing("ScatterRadial (at least 2 angles)");
     const std::string sym = toLower(h.symmetry), type = toLower(h.scatterType);
     if (sym != "planesymmetrical" && sym != "asymmetrical")
-      return makeError(file_, 0, "found Symmetry " + h.symmetry + ", expected PlaneSymmetrical or Asymmetrical (others are not supported)");
-    if (type != "brdf" && type != "btdf") return makeError(file_, 0, "found ScatterType " + h.scatterType + ", expected BRDF or BTDF");
+      return makeError(
+          file_, 0,
+          "found Symmetry " + h.symmetry + ", expected PlaneSymmetrical or Asymmetrical (others are not supported)");
+    if (type != "brdf" && type != "btdf")
+      return makeError(file_, 0, "found ScatterType " + h.scatterType + ", expected BRDF or BTDF");
     if (!h.spectral.empty() && toLower(h.spectral) != "monochrome")
-      return makeError(file_, 0, "found SpectralContent " + h.spectral + ", expected Monochrome (spectral Zemax tables are not supported)");
+      return makeError(
+          file_, 0,
+          "found SpectralContent " + h.spectral + ", expected Monochrome (spectral Zemax tables are not supported)");
     if (h.rotations.size() > 1 || (h.rotations.size() == 1 && h.rotations[0] != 0))
-      return makeError(file_, h.rotationsLine, "found " + std::to_string(h.rotations.size()) + " sample rotation(s), expected the single rotation 0 (anisotropic tables are not supported)");
-    for (double a : h.incidences) LAMPYRIS_TRY(detail::angleInRange(a, 0, 89.999, file_, h.incidencesLine, "AngleOfIncidence"));
-    for (double a : h.azimuths) LAMPYRIS_TRY(detail::angleInRange(a, 0, sym == "planesymmetrical" ? 180 : 360, file_, h.azimuthsLine, "ScatterAzimuth"));
+      return makeError(
+          file_, h.rotationsLine,
+          "found " + std::to_string(h.rotations.size()) +
+              " sample rotation(s), expected the single rotation 0 (anisotropic tables are not supported)");
+    for (double a : h.incidences)
+      LAMPYRIS_TRY(detail::angleInRange(a, 0, 89.999, file_, h.incidencesLine, "AngleOfIncidence"));
+    for (double a : h.azimuths)
+      LAMPYRIS_TRY(
+          detail::angleInRange(a, 0, sym == "planesymmetrical" ? 180 : 360, file_, h.azimuthsLine, "ScatterAzimuth"));
     for (double a : h.radials) LAMPYRIS_TRY(detail::angleInRange(a, 0, 180, file_, h.radialsLine, "ScatterRadial"));
     LAMPYRIS_TRY(detail::strictlyIncreasing(h.incidences, file_, h.incidencesLine, "AngleOfIncidence"));
     LAMPYRIS_TRY(detail::strictlyIncreasing(h.azimuths, file_, h.azimuthsLine, "ScatterAzimuth"));
@@ -151,23 +198,33 @@ class ZemaxReader {
     b.values.assign(nr * na, 0.0);
     const std::string where = "incidence " + std::to_string(incidence) + "°";
     const int li = nextContentLine();
-    if (li < 0) return makeError(file_, int(lines_.size()), "found end of file, expected 'TIS <value>' for " + where + " (missing DataEnd or blocks)");
+    if (li < 0)
+      return makeError(file_, int(lines_.size()),
+                       "found end of file, expected 'TIS <value>' for " + where + " (missing DataEnd or blocks)");
     const auto words = splitAny(lines_[size_t(li)], " \t", true);
     if (toLower(words[0]) == "dataend")
-      return makeError(file_, li + 1, "found DataEnd, expected 'TIS <value>' for " + where + " (fewer blocks than AngleOfIncidence lists)");
+      return makeError(
+          file_, li + 1,
+          "found DataEnd, expected 'TIS <value>' for " + where + " (fewer blocks than AngleOfIncidence lists)");
     if (toLower(words[0]) != "tis" || words.size() != 2)
-      return makeError(file_, li + 1, "found " + detail::quoted(lines_[size_t(li)]) + ", expected 'TIS <value>' for " + where);
+      return makeError(file_, li + 1,
+                       "found " + detail::quoted(lines_[size_t(li)]) + ", expected 'TIS <value>' for " + where);
     LAMPYRIS_ASSIGN_OR_RETURN(auto tis, detail::finiteNumber(words[1], file_, li + 1, "TIS"));
-    if (tis < 0) return makeError(file_, li + 1, "found negative TIS " + std::string(words[1]) + ", expected a value ≥ 0");
+    if (tis < 0)
+      return makeError(file_, li + 1, "found negative TIS " + std::string(words[1]) + ", expected a value ≥ 0");
     b.tis = tis;
     b.line = li + 1;
     for (size_t j = 0; j < na; ++j) {
       const int row = nextContentLine();
-      if (row < 0) return makeError(file_, int(lines_.size()), "found end of file, expected " + std::to_string(na - j) + " more rows for " + where + " (missing DataEnd)");
+      if (row < 0)
+        return makeError(
+            file_, int(lines_.size()),
+            "found end of file, expected " + std::to_string(na - j) + " more rows for " + where + " (missing DataEnd)");
       const auto tokens = splitAny(lines_[size_t(row)], " \t,;", true);
       if (tokens.size() != nr)
-        return makeError(file_, row + 1, "found " + std::to_string(tokens.size()) + " values, expected " + std::to_string(nr) +
-                                             " (one per ScatterRadial) in row " + std::to_string(j + 1) + " of " + where);
+        return makeError(file_, row + 1,
+                         "found " + std::to_string(tokens.size()) + " values, expected " + std::to_string(nr) +
+                             " (one per ScatterRadial) in row " + std::to_string(j + 1) + " of " + where);
       for (size_t i = 0; i < nr; ++i) {
         LAMPYRIS_ASSIGN_OR_RETURN(auto v, detail::bsdfValue(tokens[i], file_, row + 1));
         b.values[i * na + j] = v;

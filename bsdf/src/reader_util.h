@@ -23,7 +23,8 @@ inline std::string quoted(std::string_view s) {
 inline Result<double> finiteNumber(std::string_view token, const std::string& file, int line, const std::string& what) {
   const auto v = parseDouble(trim(token));
   if (!v) return makeError(file, line, "found " + quoted(trim(token)) + ", expected a number (" + what + ")");
-  if (!std::isfinite(*v)) return makeError(file, line, "found " + quoted(trim(token)) + ", expected a finite number (" + what + ")");
+  if (!std::isfinite(*v))
+    return makeError(file, line, "found " + quoted(trim(token)) + ", expected a finite number (" + what + ")");
   return *v;
 }
 
@@ -31,26 +32,31 @@ inline Result<double> finiteNumber(std::string_view token, const std::string& fi
 inline Result<double> bsdfValue(std::string_view token, const std::string& file, int line) {
   auto v = finiteNumber(token, file, line, "BSDF value");
   if (!v) return v;
-  if (*v < 0) return makeError(file, line, "found negative BSDF value " + std::string(trim(token)) + ", expected a value ≥ 0");
+  if (*v < 0)
+    return makeError(file, line, "found negative BSDF value " + std::string(trim(token)) + ", expected a value ≥ 0");
   // Even a mirror-like peak sampled at 0.01° stays below 1e9 1/sr; 1e12 leaves room and keeps
   // the tabulated sums far from overflow.
-  if (*v > 1e12) return makeError(file, line, "found BSDF value " + std::string(trim(token)) + ", expected at most 1e12 1/sr");
+  if (*v > 1e12)
+    return makeError(file, line, "found BSDF value " + std::string(trim(token)) + ", expected at most 1e12 1/sr");
   return v;
 }
 
 // An angle within [lo, hi] degrees.
 inline Status angleInRange(double v, double lo, double hi, const std::string& file, int line, const std::string& what) {
   if (v < lo || v > hi)
-    return makeError(file, line, "found " + what + " " + std::to_string(v) + "°, expected " + std::to_string(lo) +
-                                     "° ≤ " + what + " ≤ " + std::to_string(hi) + "°");
+    return makeError(file, line,
+                     "found " + what + " " + std::to_string(v) + "°, expected " + std::to_string(lo) + "° ≤ " + what +
+                         " ≤ " + std::to_string(hi) + "°");
   return {};
 }
 
-inline Status strictlyIncreasing(const std::vector<double>& v, const std::string& file, int line, const std::string& what) {
+inline Status strictlyIncreasing(const std::vector<double>& v, const std::string& file, int line,
+                                 const std::string& what) {
   for (size_t i = 1; i < v.size(); ++i)
     if (!(v[i] > v[i - 1]))
-      return makeError(file, line, "found " + what + " " + std::to_string(v[i]) + " after " + std::to_string(v[i - 1]) +
-                                       ", expected strictly increasing angles");
+      return makeError(file, line,
+                       "found " + what + " " + std::to_string(v[i]) + " after " + std::to_string(v[i - 1]) +
+                           ", expected strictly increasing angles");
   return {};
 }
 

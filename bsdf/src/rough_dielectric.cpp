@@ -14,14 +14,21 @@ namespace {
 
 // Fresnel with the cosine's sign telling the side: cos < 0 means light comes from inside.
 double fresnelSigned(double cosI, double eta) {
-  if (cosI < 0) { eta = 1 / eta; cosI = -cosI; }
+  if (cosI < 0) {
+    eta = 1 / eta;
+    cosI = -cosI;
+  }
   return analytic::fresnelDielectric(std::min(cosI, 1.0), eta);
 }
 
 // Refracts w about n (w·n may be negative); eta = n_inside / n_outside of n's side.
 bool refractDirection(const Vec3d& w, Vec3d n, double eta, double* etap, Vec3d* wt) {
   double cosI = dot(n, w);
-  if (cosI < 0) { eta = 1 / eta; cosI = -cosI; n = -n; }
+  if (cosI < 0) {
+    eta = 1 / eta;
+    cosI = -cosI;
+    n = -n;
+  }
   const double sin2T = std::max(0.0, 1 - cosI * cosI) / (eta * eta);
   if (sin2T >= 1) return false;
   const double cosT = std::sqrt(1 - sin2T);
@@ -79,8 +86,7 @@ class RoughDielectric final : public Bsdf {
     }
     const double p = pdf(wo, wi, nm, mode);
     if (!(p > 0)) return std::nullopt;
-    return BsdfSample{wi, eval(wo, wi, nm, mode) * std::abs(wi.z) / p, p, lobe,
-                      (lobe & kTransmission) ? etap : 1.0};
+    return BsdfSample{wi, eval(wo, wi, nm, mode) * std::abs(wi.z) / p, p, lobe, (lobe & kTransmission) ? etap : 1.0};
   }
 
   unsigned flags() const override { return kReflection | kTransmission | kGlossy; }

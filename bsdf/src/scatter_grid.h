@@ -12,10 +12,10 @@ namespace lampyris::detail {
 struct ScatterGrid {
   GridFrame frame = GridFrame::Normal;
   bool transmission = false;
-  double thetaI = 0;              // radians, nominal incidence of the block
-  std::vector<double> polar;      // radians, increasing
-  std::vector<double> azimuth;    // radians, increasing, spanning exactly 2π (last = first + 2π)
-  std::vector<double> values;     // polar-major
+  double thetaI = 0;            // radians, nominal incidence of the block
+  std::vector<double> polar;    // radians, increasing
+  std::vector<double> azimuth;  // radians, increasing, spanning exactly 2π (last = first + 2π)
+  std::vector<double> values;   // polar-major
   [[nodiscard]] int np() const { return int(polar.size()); }
   [[nodiscard]] int na() const { return int(azimuth.size()); }
   [[nodiscard]] double at(int i, int j) const { return values[size_t(i) * azimuth.size() + size_t(j)]; }

@@ -13,7 +13,9 @@ constexpr Vec3d kFrameZ{0, 0, 1};
 
 class Mirror final : public Bsdf {
  public:
-  explicit Mirror(Spectrum r) : r_(std::move(r)) { specular_ = SpecularInterface{SpecularInterface::Kind::Mirror, &r_}; }
+  explicit Mirror(Spectrum r) : r_(std::move(r)) {
+    specular_ = SpecularInterface{SpecularInterface::Kind::Mirror, &r_};
+  }
   double eval(const Vec3d&, const Vec3d&, double, TransportMode) const override { return 0; }
   std::optional<BsdfSample> sample(const Vec3d& wo, double nm, double, double, double,
                                    TransportMode mode) const override {
@@ -48,12 +50,13 @@ class SmoothDielectric final : public Bsdf {
 
 }  // namespace
 
-std::optional<BsdfSample> sampleSpecularInterface(const SpecularInterface& si, const Vec3d& wo, const Vec3d& n, double nm,
-                                                  double uLobe, TransportMode mode) {
+std::optional<BsdfSample> sampleSpecularInterface(const SpecularInterface& si, const Vec3d& wo, const Vec3d& n,
+                                                  double nm, double uLobe, TransportMode mode) {
   const double c = dot(wo, n);
   if (c == 0) return std::nullopt;
   const Vec3d mirrored = n * (2 * c) - wo;
-  if (si.kind == SpecularInterface::Kind::Mirror) return BsdfSample{mirrored, (*si.spectrum)(nm), 0, kReflection | kSpecular, 1};
+  if (si.kind == SpecularInterface::Kind::Mirror)
+    return BsdfSample{mirrored, (*si.spectrum)(nm), 0, kReflection | kSpecular, 1};
   // Reflection with probability F, so the weight of either branch is 1.
   const bool entering = c > 0;
   const double ior = (*si.spectrum)(nm), eta = entering ? ior : 1.0 / ior;  // n_transmitted / n_incident
@@ -61,7 +64,8 @@ std::optional<BsdfSample> sampleSpecularInterface(const SpecularInterface& si, c
   const double sin2T = (1 - cosI * cosI) / (eta * eta);
   if (sin2T >= 1) return BsdfSample{mirrored, 1.0, 0, kReflection | kSpecular, 1};  // total internal reflection
   const double cosT = std::sqrt(1 - sin2T);
-  if (uLobe < fresnelDielectricFromCosines(cosI, cosT, eta)) return BsdfSample{mirrored, 1.0, 0, kReflection | kSpecular, 1};
+  if (uLobe < fresnelDielectricFromCosines(cosI, cosT, eta))
+    return BsdfSample{mirrored, 1.0, 0, kReflection | kSpecular, 1};
   // wi = -wo/η + (cosI/η − cosT)·n, with n on wo's side.
   const Vec3d side = entering ? n : -n;
   const double invEta = 1 / eta;

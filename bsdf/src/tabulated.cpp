@@ -82,10 +82,15 @@ struct Weighted {
   double weight;
 };
 
-void bracket(const std::vector<std::pair<double, int>>& list, double theta, double w,
-             std::vector<Weighted>* out) {
-  if (list.size() == 1 || theta <= list.front().first) { out->push_back({list.front().second, w}); return; }
-  if (theta >= list.back().first) { out->push_back({list.back().second, w}); return; }
+void bracket(const std::vector<std::pair<double, int>>& list, double theta, double w, std::vector<Weighted>* out) {
+  if (list.size() == 1 || theta <= list.front().first) {
+    out->push_back({list.front().second, w});
+    return;
+  }
+  if (theta >= list.back().first) {
+    out->push_back({list.back().second, w});
+    return;
+  }
   const auto it = std::upper_bound(list.begin(), list.end(), std::make_pair(theta, 1 << 30));
   const auto& hi = *it;
   const auto& lo = *(it - 1);

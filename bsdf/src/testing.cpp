@@ -94,9 +94,17 @@ DeltaLobeResult deltaLobeTest(const Bsdf& bsdf, const Vec3d& wo, double expR, do
   for (int64_t k = 0; k < samples; ++k) {
     const double uLobe = rng.uniform(), u1 = rng.uniform(), u2 = rng.uniform();
     const auto s = bsdf.sample(wo, nm, uLobe, u1, u2, TransportMode::Importance);
-    if (!s) { counts[2] += 1; continue; }
-    if (s->flags & kReflection) { counts[0] += 1; r.reflectedDirection = s->wi; }
-    else { counts[1] += 1; r.transmittedDirection = s->wi; }
+    if (!s) {
+      counts[2] += 1;
+      continue;
+    }
+    if (s->flags & kReflection) {
+      counts[0] += 1;
+      r.reflectedDirection = s->wi;
+    } else {
+      counts[1] += 1;
+      r.transmittedDirection = s->wi;
+    }
   }
   const double n = double(samples);
   r.reflected = counts[0] / n;
@@ -106,8 +114,11 @@ DeltaLobeResult deltaLobeTest(const Bsdf& bsdf, const Vec3d& wo, double expR, do
   double chi2 = 0;
   int used = 0;
   for (int c = 0; c < 3; ++c) {
-    if (expected[c] > 0) { chi2 += (counts[c] - expected[c]) * (counts[c] - expected[c]) / expected[c]; ++used; }
-    else if (counts[c] > 0) chi2 = std::numeric_limits<double>::infinity();
+    if (expected[c] > 0) {
+      chi2 += (counts[c] - expected[c]) * (counts[c] - expected[c]) / expected[c];
+      ++used;
+    } else if (counts[c] > 0)
+      chi2 = std::numeric_limits<double>::infinity();
   }
   r.pValue = std::isfinite(chi2) ? (used > 1 ? chiSquareTail(chi2, used - 1) : 1.0) : 0.0;
   return r;

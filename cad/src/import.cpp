@@ -23,12 +23,14 @@ std::string shortNumber(double v) {
 
 Status positive(const std::string& field, double value, double lo, double hi) {
   if (!std::isfinite(value) || value < lo || value > hi)
-    return Error{"", 0, 0, field + " is " + shortNumber(value) + ", expected a value in [" + shortNumber(lo) + ", " +
-                               shortNumber(hi) + "]"};
+    return Error{"", 0, 0,
+                 field + " is " + shortNumber(value) + ", expected a value in [" + shortNumber(lo) + ", " +
+                     shortNumber(hi) + "]"};
   return {};
 }
 
-Result<Model> importUncached(const std::string& path, const ImportOptions& options, const detail::Part21Summary& header) {
+Result<Model> importUncached(const std::string& path, const ImportOptions& options,
+                             const detail::Part21Summary& header) {
   LAMPYRIS_ASSIGN_OR_RETURN(auto content, detail::readXcaf(path));
   Model model;
   model.sourceUnit = content.sourceUnit;
@@ -46,8 +48,10 @@ Result<Model> importUncached(const std::string& path, const ImportOptions& optio
   }
   if (model.parts.empty()) {
     std::string schema = header.schemas.empty() ? "none" : header.schemas.front();
-    std::string why = detail::isMechanicalStepSchema(schema) ? "" : " (FILE_SCHEMA '" + schema + "' is not AP203/AP214/AP242)";
-    return makeError(path, 0, "found no solid, shell or face to mesh" + why + ", expected at least one part with faces");
+    std::string why =
+        detail::isMechanicalStepSchema(schema) ? "" : " (FILE_SCHEMA '" + schema + "' is not AP203/AP214/AP242)";
+    return makeError(path, 0,
+                     "found no solid, shell or face to mesh" + why + ", expected at least one part with faces");
   }
   return model;
 }
@@ -77,7 +81,8 @@ Result<Model> importStep(const std::string& path, const ImportOptions& options) 
   }
   LAMPYRIS_ASSIGN_OR_RETURN(Model model, importUncached(path, options, header));
   if (cached) {
-    if (Status s = cache.store(path, text, model); !s.ok()) model.warnings.push_back("cache not written: " + s.error().toString());
+    if (Status s = cache.store(path, text, model); !s.ok())
+      model.warnings.push_back("cache not written: " + s.error().toString());
   }
   return model;
 }

@@ -32,10 +32,16 @@ MeshChecks checkTriangles(const std::vector<Triangle>& triangles, const std::vec
   edges.reserve(triangles.size() * 2);
   std::set<std::array<uint32_t, 3>> seen;
   for (const Triangle& t : triangles) {
-    if (isDegenerate(t, positions)) { ++c.degenerate; continue; }
+    if (isDegenerate(t, positions)) {
+      ++c.degenerate;
+      continue;
+    }
     std::array<uint32_t, 3> sorted = t;
     std::sort(sorted.begin(), sorted.end());
-    if (!seen.insert(sorted).second) { ++c.duplicate; continue; }
+    if (!seen.insert(sorted).second) {
+      ++c.duplicate;
+      continue;
+    }
     for (int k = 0; k < 3; ++k) {
       const uint32_t a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
       EdgeUse& use = edges[edgeKey(a, b)];
@@ -44,9 +50,12 @@ MeshChecks checkTriangles(const std::vector<Triangle>& triangles, const std::vec
   }
   for (const auto& [key, use] : edges) {
     const int n = use.forward + use.backward;
-    if (n == 1) ++c.freeEdges;
-    else if (n > 2) ++c.nonManifoldEdges;
-    else if (use.forward != 1) ++c.inconsistentlyOriented;
+    if (n == 1)
+      ++c.freeEdges;
+    else if (n > 2)
+      ++c.nonManifoldEdges;
+    else if (use.forward != 1)
+      ++c.inconsistentlyOriented;
   }
   return c;
 }

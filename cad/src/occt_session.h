@@ -19,8 +19,9 @@ auto guardOcct(const std::string& file, const std::string& what, F&& f) -> declt
   try {
     return f();
   } catch (const Standard_Failure& e) {
-    return makeError(file, 0, what + ": OpenCASCADE " + e.DynamicType()->Name() + ": " +
-                                  (e.GetMessageString() ? e.GetMessageString() : ""));
+    return makeError(
+        file, 0,
+        what + ": OpenCASCADE " + e.DynamicType()->Name() + ": " + (e.GetMessageString() ? e.GetMessageString() : ""));
   } catch (const std::exception& e) {
     return makeError(file, 0, what + ": " + e.what());
   }

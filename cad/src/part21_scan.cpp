@@ -26,8 +26,9 @@ Status checkText(const std::string& file, std::string_view text) {
   for (size_t i = 0; i < text.size(); ++i) {
     const auto c = static_cast<unsigned char>(text[i]);
     if (c < 0x20 && c != '\n' && c != '\r' && c != '\t' && c != '\f') {
-      return makeError(file, 0, "byte offset " + std::to_string(i) + ": found binary byte " + hexByte(c) +
-                                    ", expected ISO 10303-21 text");
+      return makeError(
+          file, 0,
+          "byte offset " + std::to_string(i) + ": found binary byte " + hexByte(c) + ", expected ISO 10303-21 text");
     }
   }
   return {};
@@ -44,7 +45,8 @@ Result<std::vector<Statement>> splitStatements(const std::string& file, std::str
     if (c == '/' && i + 1 < text.size() && text[i + 1] == '*') {
       const int start = line;
       const size_t end = text.find("*/", i + 2);
-      if (end == std::string_view::npos) return makeError(file, start, "comment '/*' is never closed (truncated file?)");
+      if (end == std::string_view::npos)
+        return makeError(file, start, "comment '/*' is never closed (truncated file?)");
       for (size_t k = i; k < end; ++k) line += text[k] == '\n';
       i = end + 1;
       if (!cur.text.empty()) cur.text += ' ';
@@ -59,7 +61,10 @@ Result<std::vector<Statement>> splitStatements(const std::string& file, std::str
         if (k >= text.size()) return makeError(file, start, "string is never closed (truncated file?)");
         if (text[k] == '\n') ++line;
         if (text[k] == '\'') {
-          if (k + 1 < text.size() && text[k + 1] == '\'') { ++k; continue; }
+          if (k + 1 < text.size() && text[k + 1] == '\'') {
+            ++k;
+            continue;
+          }
           break;
         }
       }
@@ -100,7 +105,11 @@ std::vector<std::string> quotedStrings(const std::string& s) {
     size_t k = i + 1;
     for (; k < s.size(); ++k) {
       if (s[k] == '\'') {
-        if (k + 1 < s.size() && s[k + 1] == '\'') { v += '\''; ++k; continue; }
+        if (k + 1 < s.size() && s[k + 1] == '\'') {
+          v += '\'';
+          ++k;
+          continue;
+        }
         break;
       }
       v += s[k];
@@ -151,27 +160,43 @@ Result<Part21Summary> scanPart21(const std::string& file, std::string_view text)
     }
   }
   if (i >= st.size()) return makeError(file, 0, "file ends inside the HEADER section (truncated file?)");
-  if (!sawSchema) return makeError(file, st[i].line, "HEADER has no FILE_SCHEMA, expected FILE_DESCRIPTION, FILE_NAME and FILE_SCHEMA");
+  if (!sawSchema)
+    return makeError(file, st[i].line,
+                     "HEADER has no FILE_SCHEMA, expected FILE_DESCRIPTION, FILE_NAME and FILE_SCHEMA");
   LAMPYRIS_TRY(expectAt(++i, "DATA", "'DATA;'"));
   bool inData = true;
   for (++i; i < st.size(); ++i) {
     const std::string key = upperKeyword(st[i].text);
     if (key == "END-ISO-10303-21") {
       if (inData) return makeError(file, st[i].line, "found 'END-ISO-10303-21;' inside DATA, expected 'ENDSEC;' first");
-      if (i + 1 != st.size()) return makeError(file, st[i + 1].line, "found " + shortQuote(st[i + 1].text) + " after 'END-ISO-10303-21;', expected the end of the file");
-      if (!tail.empty()) return makeError(file, std::stoi(tail), "found text after 'END-ISO-10303-21;', expected the end of the file");
+      if (i + 1 != st.size())
+        return makeError(
+            file, st[i + 1].line,
+            "found " + shortQuote(st[i + 1].text) + " after 'END-ISO-10303-21;', expected the end of the file");
+      if (!tail.empty())
+        return makeError(file, std::stoi(tail), "found text after 'END-ISO-10303-21;', expected the end of the file");
       return summary;
     }
-    if (key == "ENDSEC") { inData = false; continue; }
-    if (key == "DATA") { inData = true; continue; }
-    if (!inData) return makeError(file, st[i].line, "found " + shortQuote(st[i].text) + " between sections, expected 'DATA;' or 'END-ISO-10303-21;'");
+    if (key == "ENDSEC") {
+      inData = false;
+      continue;
+    }
+    if (key == "DATA") {
+      inData = true;
+      continue;
+    }
+    if (!inData)
+      return makeError(
+          file, st[i].line,
+          "found " + shortQuote(st[i].text) + " between sections, expected 'DATA;' or 'END-ISO-10303-21;'");
     if (st[i].text.empty() || st[i].text[0] != '#')
       return makeError(file, st[i].line, "found " + shortQuote(st[i].text) + ", expected an entity instance '#N=...;'");
     ++summary.entityCount;
   }
   const int lastLine = st.empty() ? 0 : st.back().line;
-  return makeError(file, lastLine, std::string("file ends ") + (inData ? "inside the DATA section" : "after ENDSEC") +
-                                       " without 'END-ISO-10303-21;' (truncated file?)");
+  return makeError(file, lastLine,
+                   std::string("file ends ") + (inData ? "inside the DATA section" : "after ENDSEC") +
+                       " without 'END-ISO-10303-21;' (truncated file?)");
 }
 
 }  // namespace lampyris::cad::detail

@@ -13,12 +13,15 @@ namespace {
 std::string jsonString(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
-    if (c == '"' || c == '\\') { out += '\\'; out += c; }
-    else if (static_cast<unsigned char>(c) < 0x20) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
       char buf[8];
       std::snprintf(buf, sizeof buf, "\\u%04x", c);
       out += buf;
-    } else out += c;
+    } else
+      out += c;
   }
   return out + "\"";
 }
@@ -38,7 +41,8 @@ std::string jsonFaceCounts(const std::vector<FaceAttributeCount>& counts, const 
   std::string out = "[";
   for (size_t i = 0; i < counts.size(); ++i)
     out += std::string(i ? "," : "") + "{\"" + key + "\":" + jsonOptional(counts[i].value) +
-           ",\"faces\":" + std::to_string(counts[i].faces) + ",\"triangles\":" + std::to_string(counts[i].triangles) + "}";
+           ",\"faces\":" + std::to_string(counts[i].faces) + ",\"triangles\":" + std::to_string(counts[i].triangles) +
+           "}";
   return out + "]";
 }
 
@@ -96,15 +100,16 @@ std::string formatPartTable(const Model& model) {
     const Bounds3d b = p.bounds();
     const auto colors = faceColors(p), layers = faceLayers(p);
     std::snprintf(line, sizeof line, "%-28s %-8s %-14s %10zu %-6s [%.2f %.2f %.2f] [%.2f %.2f %.2f]\n", p.name.c_str(),
-                  column(reportedColor(p), colors).c_str(), column(reportedLayer(p), layers).c_str(), p.triangles.size(),
-                  p.closed() ? "yes" : "no", b.lo.x, b.lo.y, b.lo.z, b.hi.x, b.hi.y, b.hi.z);
+                  column(reportedColor(p), colors).c_str(), column(reportedLayer(p), layers).c_str(),
+                  p.triangles.size(), p.closed() ? "yes" : "no", b.lo.x, b.lo.y, b.lo.z, b.hi.x, b.hi.y, b.hi.z);
     out << line;
     if (colors.size() > 1) out << "    face colours: " << textFaceCounts(colors) << "\n";
     if (layers.size() > 1) out << "    face layers: " << textFaceCounts(layers) << "\n";
     if (!p.closed() && p.isSolid) out << "    (solid, but " << p.checks.toString() << ")\n";
   }
   out << model.parts.size() << " parts, " << triangleTotal(model) << " triangles, source unit "
-      << (model.sourceUnit.empty() ? "not stated" : model.sourceUnit) << (model.fromCache ? " (from cache)" : "") << "\n";
+      << (model.sourceUnit.empty() ? "not stated" : model.sourceUnit) << (model.fromCache ? " (from cache)" : "")
+      << "\n";
   for (const std::string& w : model.warnings) out << "warning: " << w << "\n";
   return out.str();
 }
@@ -122,15 +127,16 @@ Result<std::string> describeStep(const std::string& path, bool json) {
   if (json) {
     return "{\"type\":\"step\",\"schema\":" + jsonString(schema) + ",\"unit\":" + jsonString(model.sourceUnit) +
            ",\"entities\":" + std::to_string(header.entityCount) + ",\"parts\":" + std::to_string(model.parts.size()) +
-           ",\"closed_parts\":" + std::to_string(closedCount(model)) + ",\"triangles_at_0.1mm\":" +
-           std::to_string(triangles) + ",\"bbox_mm\":[" + jsonPoint(b.lo) + "," + jsonPoint(b.hi) + "]}\n";
+           ",\"closed_parts\":" + std::to_string(closedCount(model)) +
+           ",\"triangles_at_0.1mm\":" + std::to_string(triangles) + ",\"bbox_mm\":[" + jsonPoint(b.lo) + "," +
+           jsonPoint(b.hi) + "]}\n";
   }
   std::ostringstream out;
   out << path << ": STEP " << (schema.empty() ? "(no schema)" : schema) << ", unit "
       << (model.sourceUnit.empty() ? "not stated" : model.sourceUnit) << ", " << header.entityCount << " entities, "
       << model.parts.size() << " parts (" << closedCount(model) << " closed), " << triangles
-      << " triangles at 0.1 mm, bbox [" << num(b.lo.x) << " " << num(b.lo.y) << " " << num(b.lo.z) << "] [" << num(b.hi.x)
-      << " " << num(b.hi.y) << " " << num(b.hi.z) << "] mm\n";
+      << " triangles at 0.1 mm, bbox [" << num(b.lo.x) << " " << num(b.lo.y) << " " << num(b.lo.z) << "] ["
+      << num(b.hi.x) << " " << num(b.hi.y) << " " << num(b.hi.z) << "] mm\n";
   return out.str();
 }
 

@@ -127,7 +127,9 @@ bool openMeshAgreesClosed(const Part& part) {
   Mesh mesh;
   std::vector<Mesh::VertexHandle> handles(part.positions.size());
   for (uint32_t v = 0; v < part.positions.size(); ++v)
-    if (part.weld[v] == v) handles[v] = mesh.add_vertex(Mesh::Point(float(part.positions[v].x), float(part.positions[v].y), float(part.positions[v].z)));
+    if (part.weld[v] == v)
+      handles[v] = mesh.add_vertex(
+          Mesh::Point(float(part.positions[v].x), float(part.positions[v].y), float(part.positions[v].z)));
   for (const Triangle& t : detail::weldedTriangles(part)) {
     if (!mesh.add_face(handles[t[0]], handles[t[1]], handles[t[2]]).is_valid()) return false;
   }

@@ -59,7 +59,8 @@ Status writeUnguarded(const std::string& path, const std::string& rootName, cons
   writer.SetColorMode(true);
   writer.SetNameMode(true);
   writer.SetLayerMode(true);
-  if (!writer.Transfer(doc, STEPControl_AsIs)) return makeError(path, 0, "OpenCASCADE could not translate the shapes to STEP");
+  if (!writer.Transfer(doc, STEPControl_AsIs))
+    return makeError(path, 0, "OpenCASCADE could not translate the shapes to STEP");
   const std::string temporary = path + ".tmp";
   if (writer.Write(temporary.c_str()) != IFSelect_RetDone) {
     std::remove(temporary.c_str());
@@ -89,8 +90,9 @@ TopoDS_Face makeParaboloidFace(const gp_Ax2& frame, double focalMm, double rInne
 
 Status writeParaboloidReflectorStep(const std::string& path, double focalMm, double apertureRadiusMm) {
   if (!(focalMm > 0) || !(apertureRadiusMm > 0))
-    return makeError(path, 0, "paraboloid focal length and aperture radius must be positive, found " +
-                                  std::to_string(focalMm) + " and " + std::to_string(apertureRadiusMm));
+    return makeError(path, 0,
+                     "paraboloid focal length and aperture radius must be positive, found " + std::to_string(focalMm) +
+                         " and " + std::to_string(apertureRadiusMm));
   return detail::guardOcct(path, "building the paraboloid", [&]() -> Status {
     const gp_Ax2 frame(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1), gp_Dir(0, -1, 0));  // opening along -y
     StepPartSpec part;

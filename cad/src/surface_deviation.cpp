@@ -18,7 +18,7 @@ namespace {
 // Newton's method on |S(u,v) - p|^2 from a starting (u,v), on the untrimmed surface (a chord
 // midpoint next to a boundary projects just outside the face's parameter range). Returns the
 // distance to the surface point it converges to, or infinity when it does not converge.
-double newtonDistance(const Handle(Geom_Surface)& s, const gp_Pnt& p, gp_Pnt2d uv) {
+double newtonDistance(const Handle(Geom_Surface) & s, const gp_Pnt& p, gp_Pnt2d uv) {
   for (int iteration = 0; iteration < 30; ++iteration) {
     gp_Pnt q;
     gp_Vec su, sv, suu, svv, suv;

@@ -19,8 +19,8 @@
 #include <TopoDS_Shell.hxx>
 
 #include "mesh_checks.h"
-#include "surface_deviation.h"
 #include "occt_session.h"
+#include "surface_deviation.h"
 
 namespace lampyris::cad::detail {
 
@@ -49,8 +49,8 @@ struct FaceBuilder {
   Part& part;
   gp_Trsf placement;
   double scale;
-  std::vector<uint32_t>& boundary;     // vertices on face boundaries: weld candidates
-  std::vector<gp_Pnt2d>& uvOfVertex;   // per vertex, for the deviation probe's starting guess
+  std::vector<uint32_t>& boundary;    // vertices on face boundaries: weld candidates
+  std::vector<gp_Pnt2d>& uvOfVertex;  // per vertex, for the deviation probe's starting guess
   int facesWithoutSurface = 0;
 
   // Appends the face's triangulation; false if it has none.
@@ -147,7 +147,11 @@ void weldPart(Part& part, std::vector<uint32_t> boundary, std::vector<gp_Pnt2d>&
     if (r != v) {
       bool merged = false;
       for (uint32_t w : copiesOf[r]) {
-        if (dot(normals[w], part.normals[v]) >= kSmoothCosine) { newIndex[v] = w; merged = true; break; }
+        if (dot(normals[w], part.normals[v]) >= kSmoothCosine) {
+          newIndex[v] = w;
+          merged = true;
+          break;
+        }
       }
       if (merged) continue;
     }
@@ -200,7 +204,10 @@ Meshed meshLeaf(const ShapeLeaf& leaf, double scale, const ImportOptions& option
     const TopoDS_Face& face = TopoDS::Face(e.Current());
     Face f;
     f.firstTriangle = static_cast<uint32_t>(part.triangles.size());
-    if (!builder.append(face)) { ++m.facesWithoutMesh; continue; }
+    if (!builder.append(face)) {
+      ++m.facesWithoutMesh;
+      continue;
+    }
     f.triangleCount = static_cast<uint32_t>(part.triangles.size()) - f.firstTriangle;
     const int index = leaf.faces.FindIndex(face);
     if (index > 0) {
@@ -259,13 +266,15 @@ Result<Part> tessellateLeaf(const ShapeLeaf& leaf, double scale, const ImportOpt
         Meshed s = meshLeaf(*sewn, scale, options);
         if (s.part.checks.freeEdges < m.part.checks.freeEdges) {
           warnings.push_back("part '" + leaf.path + "': faces sewn, free edges " +
-                             std::to_string(m.part.checks.freeEdges) + " -> " + std::to_string(s.part.checks.freeEdges));
+                             std::to_string(m.part.checks.freeEdges) + " -> " +
+                             std::to_string(s.part.checks.freeEdges));
           m = std::move(s);
         }
       }
     }
     if (m.facesWithoutMesh > 0)
-      warnings.push_back("part '" + leaf.path + "': " + std::to_string(m.facesWithoutMesh) + " face(s) could not be meshed");
+      warnings.push_back("part '" + leaf.path + "': " + std::to_string(m.facesWithoutMesh) +
+                         " face(s) could not be meshed");
     if (m.facesWithoutSurface > 0)
       warnings.push_back("part '" + leaf.path + "': " + std::to_string(m.facesWithoutSurface) +
                          " face(s) have no exact surface; their normals come from the mesh");

@@ -22,20 +22,34 @@ std::string contentHash(std::string_view data) {
     b = (b ^ c ^ 0x5a) * 0x100000001b3ull;
   }
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%016llx%016llx", static_cast<unsigned long long>(a), static_cast<unsigned long long>(b));
+  std::snprintf(buf, sizeof buf, "%016llx%016llx", static_cast<unsigned long long>(a),
+                static_cast<unsigned long long>(b));
   return buf;
 }
 
 class Writer {
  public:
-  template <typename T> void pod(const T& v) { out_.append(reinterpret_cast<const char*>(&v), sizeof v); }
-  void str(const std::string& s) { pod(uint64_t(s.size())); out_ += s; }
-  template <typename T> void vec(const std::vector<T>& v) {
+  template <typename T>
+  void pod(const T& v) {
+    out_.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  void str(const std::string& s) {
+    pod(uint64_t(s.size()));
+    out_ += s;
+  }
+  template <typename T>
+  void vec(const std::vector<T>& v) {
     pod(uint64_t(v.size()));
     if (!v.empty()) out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
   }
-  void optRgb(const std::optional<Rgb8>& c) { pod(uint8_t(c.has_value())); if (c) pod(*c); }
-  void optStr(const std::optional<std::string>& s) { pod(uint8_t(s.has_value())); if (s) str(*s); }
+  void optRgb(const std::optional<Rgb8>& c) {
+    pod(uint8_t(c.has_value()));
+    if (c) pod(*c);
+  }
+  void optStr(const std::optional<std::string>& s) {
+    pod(uint8_t(s.has_value()));
+    if (s) str(*s);
+  }
   std::string& data() { return out_; }
 
  private:
@@ -45,7 +59,8 @@ class Writer {
 class Reader {
  public:
   explicit Reader(std::string_view in) : in_(in) {}
-  template <typename T> bool pod(T& v) {
+  template <typename T>
+  bool pod(T& v) {
     if (in_.size() - pos_ < sizeof v) return false;
     std::memcpy(&v, in_.data() + pos_, sizeof v);
     pos_ += sizeof v;
@@ -58,7 +73,8 @@ class Reader {
     pos_ += n;
     return true;
   }
-  template <typename T> bool vec(std::vector<T>& v) {
+  template <typename T>
+  bool vec(std::vector<T>& v) {
     uint64_t n = 0;
     if (!pod(n) || (in_.size() - pos_) / sizeof(T) < n) return false;
     v.resize(n);
@@ -69,13 +85,21 @@ class Reader {
   bool optRgb(std::optional<Rgb8>& c) {
     uint8_t has = 0;
     if (!pod(has)) return false;
-    if (has) { Rgb8 v{}; if (!pod(v)) return false; c = v; }
+    if (has) {
+      Rgb8 v{};
+      if (!pod(v)) return false;
+      c = v;
+    }
     return true;
   }
   bool optStr(std::optional<std::string>& s) {
     uint8_t has = 0;
     if (!pod(has)) return false;
-    if (has) { std::string v; if (!str(v)) return false; s = v; }
+    if (has) {
+      std::string v;
+      if (!str(v)) return false;
+      s = v;
+    }
     return true;
   }
   [[nodiscard]] bool atEnd() const { return pos_ == in_.size(); }
@@ -90,12 +114,21 @@ struct FaceRecord {  // Face without its strings, for the byte copy
 };
 
 void writePart(Writer& w, const Part& p) {
-  w.str(p.name); w.str(p.path); w.optRgb(p.color); w.optStr(p.layer);
-  w.vec(p.positions); w.vec(p.normals); w.vec(p.triangles); w.vec(p.weld);
-  w.pod(uint8_t(p.isSolid)); w.pod(p.checks);
+  w.str(p.name);
+  w.str(p.path);
+  w.optRgb(p.color);
+  w.optStr(p.layer);
+  w.vec(p.positions);
+  w.vec(p.normals);
+  w.vec(p.triangles);
+  w.vec(p.weld);
+  w.pod(uint8_t(p.isSolid));
+  w.pod(p.checks);
   w.pod(uint64_t(p.faces.size()));
   for (const Face& f : p.faces) {
-    w.str(f.name); w.optRgb(f.color); w.optStr(f.layer);
+    w.str(f.name);
+    w.optRgb(f.color);
+    w.optStr(f.layer);
     w.pod(FaceRecord{f.firstTriangle, f.triangleCount});
   }
 }
@@ -193,7 +226,10 @@ Status TessellationCache::store(const std::string& path, std::string_view conten
   w.data() = std::string(kMagic);
   w.str(settingsKey_);
   w.pod(uint64_t(model.externalFiles.size()));
-  for (const std::string& name : model.externalFiles) { w.str(name); w.str(externalHash(path, name)); }
+  for (const std::string& name : model.externalFiles) {
+    w.str(name);
+    w.str(externalHash(path, name));
+  }
   w.str(model.sourceUnit);
   w.pod(uint64_t(model.warnings.size()));
   for (const std::string& s : model.warnings) w.str(s);

@@ -4,33 +4,33 @@
 #include <filesystem>
 
 #include <IFSelect_ReturnStatus.hxx>
+#include <Interface_InterfaceModel.hxx>
 #include <Interface_Static.hxx>
 #include <Quantity_Color.hxx>
 #include <STEPCAFControl_ExternFile.hxx>
 #include <STEPCAFControl_Reader.hxx>
 #include <STEPControl_Reader.hxx>
+#include <StepShape_Face.hxx>
 #include <TColStd_HSequenceOfExtendedString.hxx>
 #include <TColStd_SequenceOfAsciiString.hxx>
+#include <TCollection_HAsciiString.hxx>
 #include <TDF_ChildIterator.hxx>
 #include <TDF_LabelSequence.hxx>
 #include <TDataStd_Name.hxx>
 #include <TDocStd_Document.hxx>
-#include <Interface_InterfaceModel.hxx>
-#include <StepShape_Face.hxx>
-#include <TCollection_HAsciiString.hxx>
 #include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
 #include <TopoDS_TShape.hxx>
 #include <TransferBRep.hxx>
 #include <Transfer_TransientProcess.hxx>
-#include <XSControl_TransferReader.hxx>
-#include <XSControl_WorkSession.hxx>
-#include <unordered_map>
-#include <TopExp_Explorer.hxx>
 #include <XCAFApp_Application.hxx>
 #include <XCAFDoc_ColorTool.hxx>
 #include <XCAFDoc_DocumentTool.hxx>
 #include <XCAFDoc_LayerTool.hxx>
 #include <XCAFDoc_ShapeTool.hxx>
+#include <XSControl_TransferReader.hxx>
+#include <XSControl_WorkSession.hxx>
+#include <unordered_map>
 
 #include "occt_session.h"
 
@@ -55,7 +55,7 @@ uint8_t toByte(double v) { return static_cast<uint8_t>(std::lround(std::clamp(v,
 
 // The file's own numbers: OCCT 7.6 reads COLOUR_RGB as sRGB and stores linear RGB, so asking
 // for Quantity_TOC_sRGB gives back what the file says (what a CAD user calls #RRGGBB).
-std::optional<Rgb8> labelColor(const Handle(XCAFDoc_ColorTool)& tool, const TDF_Label& label) {
+std::optional<Rgb8> labelColor(const Handle(XCAFDoc_ColorTool) & tool, const TDF_Label& label) {
   Quantity_Color c;
   if (!tool->GetColor(label, XCAFDoc_ColorSurf, c) && !tool->GetColor(label, XCAFDoc_ColorGen, c)) return std::nullopt;
   double r = 0, g = 0, b = 0;
@@ -63,7 +63,7 @@ std::optional<Rgb8> labelColor(const Handle(XCAFDoc_ColorTool)& tool, const TDF_
   return Rgb8{toByte(r), toByte(g), toByte(b)};
 }
 
-std::optional<std::string> labelLayer(const Handle(XCAFDoc_LayerTool)& tool, const TDF_Label& label) {
+std::optional<std::string> labelLayer(const Handle(XCAFDoc_LayerTool) & tool, const TDF_Label& label) {
   Handle(TColStd_HSequenceOfExtendedString) layers = tool->GetLayers(label);
   if (layers.IsNull() || layers->IsEmpty()) return std::nullopt;
   return std::string(TCollection_AsciiString(layers->Value(1)).ToCString());
@@ -207,8 +207,10 @@ Result<XcafContent> readXcafUnguarded(const std::string& path) {
     return makeError(path, 0, "found no product or shape to transfer, expected STEP AP203/AP214/AP242 geometry");
   if (!reader.Transfer(doc)) return makeError(path, 0, "OpenCASCADE could not translate the STEP entities into shapes");
   double metresPerUnit = 0.001;
-  if (XCAFDoc_DocumentTool::GetLengthUnit(doc, metresPerUnit) && metresPerUnit > 0) content.mmPerShapeUnit = metresPerUnit * 1000.0;
-  for (NCollection_DataMap<TCollection_AsciiString, Handle(STEPCAFControl_ExternFile)>::Iterator it(reader.ExternFiles());
+  if (XCAFDoc_DocumentTool::GetLengthUnit(doc, metresPerUnit) && metresPerUnit > 0)
+    content.mmPerShapeUnit = metresPerUnit * 1000.0;
+  for (NCollection_DataMap<TCollection_AsciiString, Handle(STEPCAFControl_ExternFile)>::Iterator it(
+           reader.ExternFiles());
        it.More(); it.Next()) {
     content.externalFiles.emplace_back(it.Key().ToCString());
   }

@@ -25,16 +25,16 @@ struct ShapeLeaf {
   std::string name, path;
   std::optional<Rgb8> color;
   std::optional<std::string> layer;
-  TopoDS_Shape shape;           // in the product's own frame (instances share its mesh)
-  TopLoc_Location placement;    // product frame to the root frame
-  TopTools_IndexedMapOfShape faces;        // the product's faces, in product frame
+  TopoDS_Shape shape;                         // in the product's own frame (instances share its mesh)
+  TopLoc_Location placement;                  // product frame to the root frame
+  TopTools_IndexedMapOfShape faces;           // the product's faces, in product frame
   std::vector<CadAttributes> faceAttributes;  // parallel to `faces` (index i+1 in the map)
 };
 
 struct XcafContent {
   std::vector<ShapeLeaf> leaves;
-  std::string sourceUnit;            // the file's length unit names ("MM", "INCH,CM"), "" if none
-  double mmPerShapeUnit = 1.0;       // scale from the shapes' length unit to millimetres
+  std::string sourceUnit;       // the file's length unit names ("MM", "INCH,CM"), "" if none
+  double mmPerShapeUnit = 1.0;  // scale from the shapes' length unit to millimetres
   std::vector<std::string> warnings;
   std::vector<std::string> externalFiles;  // files referenced by this one (multi-file assemblies)
 };

@@ -23,14 +23,19 @@ Scene summaryOf(const Scene& s) {
 
 regulation::Verdicts ApiResult::check(const CheckArgs& a) const {
   const Scene& scene = outcome_.scene;
-  if (!outcome_.intensity) raiseInputError(Error{scene.path, 0, 0, "found no far field in this result, expected a scene with an intensity detector"});
-  if (!(a.confidence > 0 && a.confidence < 1)) raiseInputError("check: found confidence " + std::to_string(a.confidence) + ", expected a probability in (0, 1)");
+  if (!outcome_.intensity)
+    raiseInputError(
+        Error{scene.path, 0, 0, "found no far field in this result, expected a scene with an intensity detector"});
+  if (!(a.confidence > 0 && a.confidence < 1))
+    raiseInputError("check: found confidence " + std::to_string(a.confidence) + ", expected a probability in (0, 1)");
   RegulationRequest request = scene.regulation.value_or(RegulationRequest{});
   if (a.standard) request.standard = *a.standard;
   if (a.function) request.function = *a.function;
   if (a.category) request.category = *a.category;
   if (a.color) request.color = *a.color;
-  if (!scene.regulation && !a.standard) raiseInputError(Error{scene.path, 0, 0, "found no `regulation:` block, expected one or check(standard=..., function=...)"});
+  if (!scene.regulation && !a.standard)
+    raiseInputError(
+        Error{scene.path, 0, 0, "found no `regulation:` block, expected one or check(standard=..., function=...)"});
   auto reg = valueOrRaise(app::loadRegulationOf(request, scene.path));
   throwIfError(app::gridCoversRegulation(scene, reg));
   regulation::CheckOptions options;
@@ -41,7 +46,8 @@ regulation::Verdicts ApiResult::check(const CheckArgs& a) const {
 void ApiResult::save(const std::string& dir, std::optional<bool> report) {
   const bool withReport = report.value_or(outcome_.scene.regulation && outcome_.intensity && !outcome_.interrupted());
   if (withReport && outcome_.interrupted())
-    raiseInputError("save: found an interrupted run, expected a finished one for a report (report=False saves the rest)");
+    raiseInputError(
+        "save: found an interrupted run, expected a finished one for a report (report=False saves the rest)");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) raiseInputError(Error{dir, 0, 0, "cannot create the output folder: " + ec.message()});
@@ -55,7 +61,8 @@ void ApiResult::save(const std::string& dir, std::optional<bool> report) {
   throwIfError(app::writeResultFiles(outcome_, o));
   if (!withReport) return;
   const regulation::Verdicts verdicts = check({});
-  throwIfError(regulation::writeReports(dir, verdicts, *outcome_.intensity, app::reportContextOf(outcome_, options_.scenePath)));
+  throwIfError(
+      regulation::writeReports(dir, verdicts, *outcome_.intensity, app::reportContextOf(outcome_, options_.scenePath)));
 }
 
 }  // namespace lampyris::python

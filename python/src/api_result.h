@@ -35,7 +35,7 @@ class ApiResult final {
 
  private:
   app::RunOutcome outcome_;
-  app::RunOptions options_;   // as run, without the callbacks and the BVH
+  app::RunOptions options_;  // as run, without the callbacks and the BVH
   RunTiming timing_;
 };
 

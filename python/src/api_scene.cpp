@@ -22,7 +22,8 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 // whole when the run ends, however it ends.
 class SceneLoan final {
  public:
-  SceneLoan(Scene& owner, app::RunOutcome& outcome, bool& running, const std::optional<std::vector<std::string>>& images)
+  SceneLoan(Scene& owner, app::RunOutcome& outcome, bool& running,
+            const std::optional<std::vector<std::string>>& images)
       : owner_(owner), outcome_(outcome), running_(running) {
     outcome_.scene = std::move(owner_);
     running_ = true;
@@ -55,7 +56,8 @@ void requireImages(const Scene& scene, const std::optional<std::vector<std::stri
   for (const auto& image : scene.images) all += (all.empty() ? "" : ", ") + image.name;
   for (const auto& name : *names)
     if (std::none_of(scene.images.begin(), scene.images.end(), [&](const ImageDetector& i) { return i.name == name; }))
-      raiseInputError("run: found image '" + name + "', expected one of the scene's images (" + (all.empty() ? "none" : all) + ")");
+      raiseInputError("run: found image '" + name + "', expected one of the scene's images (" +
+                      (all.empty() ? "none" : all) + ")");
 }
 
 }  // namespace
@@ -77,7 +79,8 @@ std::shared_ptr<ApiScene> ApiScene::load(const std::string& path) {
 }
 
 Scene& ApiScene::scene() {
-  if (running_) throw std::runtime_error("the scene is being traced: edit it between runs, not from a progress callback");
+  if (running_)
+    throw std::runtime_error("the scene is being traced: edit it between runs, not from a progress callback");
   return scene_;
 }
 
@@ -108,8 +111,10 @@ app::RunOptions ApiScene::optionsFor(const RunArgs& a) const {
   if (a.maxSeconds && !(*a.maxSeconds > 0 && std::isfinite(*a.maxSeconds)))
     raiseInputError("run: found max_seconds " + std::to_string(*a.maxSeconds) + ", expected a positive time");
   if (a.targetNoise && !(*a.targetNoise > 0 && *a.targetNoise < 1))
-    raiseInputError("run: found target_noise " + std::to_string(*a.targetNoise) + ", expected a relative error in (0, 1)");
-  if (a.threads < 0 || a.threads > 65536) raiseInputError("run: found threads " + std::to_string(a.threads) + ", expected 0 (every core) … 65536");
+    raiseInputError("run: found target_noise " + std::to_string(*a.targetNoise) +
+                    ", expected a relative error in (0, 1)");
+  if (a.threads < 0 || a.threads > 65536)
+    raiseInputError("run: found threads " + std::to_string(a.threads) + ", expected 0 (every core) … 65536");
   app::RunOptions o;
   o.scenePath = path_;
   o.writeFiles = false;
@@ -157,7 +162,8 @@ std::shared_ptr<ApiResult> ApiScene::run(const RunArgs& a) {
   auto result = std::make_shared<ApiResult>(std::move(outcome), std::move(kept), timing);
   if (callbacks.keyboardInterrupt())
     raiseInterrupted(where.empty() ? "interrupted after the run's last pass; the result is complete (.result)"
-                                   : "interrupted in " + where + "; the result so far is in .result", py::cast(result));
+                                   : "interrupted in " + where + "; the result so far is in .result",
+                     py::cast(result));
   return result;
 }
 

@@ -22,19 +22,19 @@ namespace py = pybind11;
 // Work a run did beyond tracing, since the previous run of the same Scene (the first run
 // counts the load).
 struct RunTiming {
-  long imports = 0;           // scene file reads with their CAD import
+  long imports = 0;  // scene file reads with their CAD import
   double importSeconds = 0;
-  long bvhBuilds = 0;         // Embree BVH builds
+  long bvhBuilds = 0;  // Embree BVH builds
   double bvhSeconds = 0;
-  double traceSeconds = 0;    // the run itself: far field and images
+  double traceSeconds = 0;  // the run itself: far field and images
 };
 
 struct RunArgs {
   std::optional<double> maxSeconds, targetNoise;
   std::optional<uint64_t> seed;
-  int threads = 0;            // 0: every core
+  int threads = 0;  // 0: every core
   bool stopWhenDecided = false;
-  py::object progress;        // None or a callable taking a Progress
+  py::object progress;  // None or a callable taking a Progress
   // The images to trace, by name (none: every image of the scene). Their random streams are
   // salted by their place in this list, so one image traced alone is another sample of it.
   std::optional<std::vector<std::string>> images;
@@ -69,7 +69,7 @@ class ApiScene final {
   std::unique_ptr<EmbreeScene> embree_;
   bool bvhStale_ = true;
   double loadSeconds_ = 0;
-  RunTiming pending_;         // work done since the last run
+  RunTiming pending_;  // work done since the last run
   std::map<std::string, std::string> edits_;
 };
 

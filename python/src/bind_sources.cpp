@@ -14,7 +14,8 @@ namespace {
 
 void setFlux(const SourceView& v, double flux) {
   if (!(flux > 0 && std::isfinite(flux)))
-    raiseInputError("source '" + v.source().name + "': found flux_lm " + numberText(flux) + ", expected a positive luminous flux");
+    raiseInputError("source '" + v.source().name + "': found flux_lm " + numberText(flux) +
+                    ", expected a positive luminous flux");
   v.source().fluxLm = flux;
   v.record("flux_lm", numberText(flux));
 }
@@ -39,7 +40,8 @@ void setUp(const SourceView& v, const py::handle& value) {
   Source& s = v.source();
   const Vec3d up = vecFromPython(value, "source '" + s.name + "' up");
   if (!(length(up - s.frame.z * dot(up, s.frame.z)) > 1e-9 * length(up)))
-    raiseInputError("source '" + s.name + "': found up " + vecText(up) + " along the axis, expected a direction across it");
+    raiseInputError("source '" + s.name + "': found up " + vecText(up) +
+                    " along the axis, expected a direction across it");
   s.frame = Frame::fromZY(s.frame.z, up);
   v.record("up", vecText(s.frame.y));
 }
@@ -47,68 +49,94 @@ void setUp(const SourceView& v, const py::handle& value) {
 void bindSource(py::module_& m) {
   py::class_<SourceView>(m, "Source", "An LED of the scene, edited in place (the next run uses the new values).")
       .def_property_readonly("name", [](const SourceView& v) { return v.source().name; })
-      .def_property("flux_lm", [](const SourceView& v) { return v.source().fluxLm; }, &setFlux, "Luminous flux, lm.")
-      .def_property("position_mm", [](const SourceView& v) { return vecToPython(v.source().position); }, &setPosition,
-                    "Centre of the emitter, mm (world frame), as (x, y, z).")
-      .def_property("position", [](const SourceView& v) { return vecToPython(v.source().position); }, &setPosition,
-                    "Same as position_mm: mm.")
-      .def_property("axis", [](const SourceView& v) { return vecToPython(v.source().frame.z); }, &setAxis,
-                    "Emission axis, a unit vector (any length is normalised).")
-      .def_property("up", [](const SourceView& v) { return vecToPython(v.source().frame.y); }, &setUp,
-                    "The die's up direction, across the axis (unit).")
-      .def_property_readonly("emitter_mm", [](const SourceView& v) { return py::make_tuple(v.source().emitterWidthMm, v.source().emitterHeightMm); },
-                             "Emitting die (width along x, height along up), mm.")
+      .def_property(
+          "flux_lm", [](const SourceView& v) { return v.source().fluxLm; }, &setFlux, "Luminous flux, lm.")
+      .def_property(
+          "position_mm", [](const SourceView& v) { return vecToPython(v.source().position); }, &setPosition,
+          "Centre of the emitter, mm (world frame), as (x, y, z).")
+      .def_property(
+          "position", [](const SourceView& v) { return vecToPython(v.source().position); }, &setPosition,
+          "Same as position_mm: mm.")
+      .def_property(
+          "axis", [](const SourceView& v) { return vecToPython(v.source().frame.z); }, &setAxis,
+          "Emission axis, a unit vector (any length is normalised).")
+      .def_property(
+          "up", [](const SourceView& v) { return vecToPython(v.source().frame.y); }, &setUp,
+          "The die's up direction, across the axis (unit).")
+      .def_property_readonly(
+          "emitter_mm",
+          [](const SourceView& v) { return py::make_tuple(v.source().emitterWidthMm, v.source().emitterHeightMm); },
+          "Emitting die (width along x, height along up), mm.")
       .def_property_readonly("spectrum", [](const SourceView& v) { return v.source().spectrumText; })
       .def("__repr__", [](const SourceView& v) {
         const Source& s = v.source();
-        return "Source('" + s.name + "', flux_lm=" + numberText(s.fluxLm) + ", position_mm=" + vecText(s.position) + ", axis=" + vecText(s.frame.z) + ")";
+        return "Source('" + s.name + "', flux_lm=" + numberText(s.fluxLm) + ", position_mm=" + vecText(s.position) +
+               ", axis=" + vecText(s.frame.z) + ")";
       });
   bindNamedViews<SourceView>(m, "Sources", "The scene's sources by name: scene.sources['led1'].flux_lm = 7.");
 }
 
 // A count setting and its lower bound, as the scene file's trace: block reads it.
 template <typename T>
-void bindCount(py::class_<TraceView>& c, const char* key, T TraceSettings::*field, long lo, const char* doc, long hi = LONG_MAX) {
-  c.def_property(key, [field](const TraceView& v) { return long(v.settings().*field); },
-                 [key, field, lo, hi](const TraceView& v, long value) {
-                   if (value < lo) raiseInputError(std::string("trace: found ") + key + " = " + std::to_string(value) + ", expected at least " + std::to_string(lo));
-                   TraceSettings& t = v.settings();
-                   t.*field = T(std::min(value, hi));
-                   if (t.maxPasses < t.minPasses) t.minPasses = t.maxPasses;
-                   v.scene->recordEdit(std::string("trace.") + key, std::to_string(value));
-                 }, doc);
+void bindCount(py::class_<TraceView>& c, const char* key, T TraceSettings::*field, long lo, const char* doc,
+               long hi = LONG_MAX) {
+  c.def_property(
+      key, [field](const TraceView& v) { return long(v.settings().*field); },
+      [key, field, lo, hi](const TraceView& v, long value) {
+        if (value < lo)
+          raiseInputError(std::string("trace: found ") + key + " = " + std::to_string(value) + ", expected at least " +
+                          std::to_string(lo));
+        TraceSettings& t = v.settings();
+        t.*field = T(std::min(value, hi));
+        if (t.maxPasses < t.minPasses) t.minPasses = t.maxPasses;
+        v.scene->recordEdit(std::string("trace.") + key, std::to_string(value));
+      },
+      doc);
 }
 
 void bindTrace(py::module_& m) {
   py::class_<TraceView> c(m, "Trace", "The scene's trace settings (the file's trace: block), edited in place.");
-  c.def_property("method", [](const TraceView& v) { return v.settings().method; }, [](const TraceView& v, const std::string& s) {
-    if (s != "auto" && s != "forward" && s != "backward" && s != "bidirectional")
-      raiseInputError("trace: found method '" + s + "', expected auto, forward, backward or bidirectional");
-    v.settings().method = s;
-    v.scene->recordEdit("trace.method", s);
-  });
-  c.def_property("target_noise", [](const TraceView& v) { return v.settings().targetNoise; }, [](const TraceView& v, double x) {
-    if (!(x > 0 && x < 1)) raiseInputError("trace: found target_noise " + numberText(x) + ", expected a relative error in (0, 1)");
-    v.settings().targetNoise = x;
-    v.scene->recordEdit("trace.target_noise", numberText(x));
-  }, "Relative standard error to reach (far field: rms over the brightest 10 % of bins).");
-  c.def_property("max_seconds", [](const TraceView& v) { return v.settings().maxSeconds; }, [](const TraceView& v, double x) {
-    if (!(x > 0 && std::isfinite(x))) raiseInputError("trace: found max_seconds " + numberText(x) + ", expected a positive time");
-    v.settings().maxSeconds = x;
-    v.scene->recordEdit("trace.max_seconds", numberText(x));
-  }, "Time limit of a run, s.");
+  c.def_property(
+      "method", [](const TraceView& v) { return v.settings().method; },
+      [](const TraceView& v, const std::string& s) {
+        if (s != "auto" && s != "forward" && s != "backward" && s != "bidirectional")
+          raiseInputError("trace: found method '" + s + "', expected auto, forward, backward or bidirectional");
+        v.settings().method = s;
+        v.scene->recordEdit("trace.method", s);
+      });
+  c.def_property(
+      "target_noise", [](const TraceView& v) { return v.settings().targetNoise; },
+      [](const TraceView& v, double x) {
+        if (!(x > 0 && x < 1))
+          raiseInputError("trace: found target_noise " + numberText(x) + ", expected a relative error in (0, 1)");
+        v.settings().targetNoise = x;
+        v.scene->recordEdit("trace.target_noise", numberText(x));
+      },
+      "Relative standard error to reach (far field: rms over the brightest 10 % of bins).");
+  c.def_property(
+      "max_seconds", [](const TraceView& v) { return v.settings().maxSeconds; },
+      [](const TraceView& v, double x) {
+        if (!(x > 0 && std::isfinite(x)))
+          raiseInputError("trace: found max_seconds " + numberText(x) + ", expected a positive time");
+        v.settings().maxSeconds = x;
+        v.scene->recordEdit("trace.max_seconds", numberText(x));
+      },
+      "Time limit of a run, s.");
   bindCount(c, "seed", &TraceSettings::seed, 0, "Seed of the random streams: a fixed seed reproduces a run.");
   bindCount(c, "photons_per_pass", &TraceSettings::photonsPerPass, 1, "Photons per pass.");
   bindCount(c, "min_passes", &TraceSettings::minPasses, 2, "Passes before the noise target may stop a run.");
   bindCount(c, "max_passes", &TraceSettings::maxPasses, 1, "Passes after which a run stops.");
   bindCount(c, "max_bounces", &TraceSettings::maxBounces, 1, "Interactions after which a path stops.");
-  bindCount(c, "backward_depth", &TraceSettings::backwardDepth, 1, "Non-specular vertices a camera path may sample through (at most 1000).", 1000);
-  bindCount(c, "max_visibility_points", &TraceSettings::maxVisibilityPoints, 1000, "Visibility points per camera pass (memory bound).");
+  bindCount(c, "backward_depth", &TraceSettings::backwardDepth, 1,
+            "Non-specular vertices a camera path may sample through (at most 1000).", 1000);
+  bindCount(c, "max_visibility_points", &TraceSettings::maxVisibilityPoints, 1000,
+            "Visibility points per camera pass (memory bound).");
   c.def("__repr__", [](const TraceView& v) {
     const TraceSettings& t = v.settings();
-    return "Trace(method='" + t.method + "', target_noise=" + numberText(t.targetNoise) + ", max_seconds=" + numberText(t.maxSeconds) +
-           ", seed=" + std::to_string(t.seed) + ", photons_per_pass=" + std::to_string(t.photonsPerPass) + ", min_passes=" +
-           std::to_string(t.minPasses) + ", max_passes=" + std::to_string(t.maxPasses) + ")";
+    return "Trace(method='" + t.method + "', target_noise=" + numberText(t.targetNoise) +
+           ", max_seconds=" + numberText(t.maxSeconds) + ", seed=" + std::to_string(t.seed) +
+           ", photons_per_pass=" + std::to_string(t.photonsPerPass) + ", min_passes=" + std::to_string(t.minPasses) +
+           ", max_passes=" + std::to_string(t.maxPasses) + ")";
   });
 }
 

@@ -39,13 +39,17 @@ double smallestMargin(const Verdicts& v) {
 }
 
 void bindPoint(py::module_& m) {
-  py::class_<PointResult>(m, "PointVerdict", "One test point: its limits, the value found, margin (> 0 passes) and verdict.")
+  py::class_<PointResult>(m, "PointVerdict",
+                          "One test point: its limits, the value found, margin (> 0 passes) and verdict.")
       .def_property_readonly("name", [](const PointResult& p) { return p.point.name; })
       .def_property_readonly("h_deg", [](const PointResult& p) { return p.point.at.hDeg; })
       .def_property_readonly("v_deg", [](const PointResult& p) { return p.point.at.vDeg; })
-      .def_property_readonly("min_cd", [](const PointResult& p) { return p.point.minCd; }, "Minimum checked, cd (0: none).")
+      .def_property_readonly(
+          "min_cd", [](const PointResult& p) { return p.point.minCd; }, "Minimum checked, cd (0: none).")
       .def_property_readonly("nominal_min_cd", [](const PointResult& p) { return p.point.nominalMinCd; })
-      .def_property_readonly("max_cd", [](const PointResult& p) { return limitOrNone(p.point.maxCd); }, "Maximum checked, cd (None: none).")
+      .def_property_readonly(
+          "max_cd", [](const PointResult& p) { return limitOrNone(p.point.maxCd); },
+          "Maximum checked, cd (None: none).")
       .def_readonly("value_cd", &PointResult::valueCd)
       .def_readonly("rel_noise", &PointResult::relNoise)
       .def_readonly("half_width_cd", &PointResult::halfWidthCd, "z·σ at the check's confidence, cd.")
@@ -55,34 +59,51 @@ void bindPoint(py::module_& m) {
       .def_readonly("passed_via_group", &PointResult::passedViaGroup)
       .def_property_readonly("verdict", [](const PointResult& p) { return toString(p.verdict); })
       .def("__repr__", [](const PointResult& p) {
-        return "PointVerdict('" + p.point.name + "', value_cd=" + numberText(p.valueCd) + ", margin=" + numberText(p.margin) + ", " + toString(p.verdict) + ")";
+        return "PointVerdict('" + p.point.name + "', value_cd=" + numberText(p.valueCd) +
+               ", margin=" + numberText(p.margin) + ", " + toString(p.verdict) + ")";
       });
 }
 
 void bindGroupRuleColor(py::module_& m) {
   py::class_<GroupResult>(m, "GroupVerdict", "An SAE group of points: its total against the group minimum.")
-      .def_readonly("name", &GroupResult::name).def_readonly("total_cd", &GroupResult::totalCd)
-      .def_readonly("min_total_cd", &GroupResult::minTotalCd).def_readonly("half_width_cd", &GroupResult::halfWidthCd)
-      .def_readonly("margin", &GroupResult::margin).def_readonly("margin_half_width", &GroupResult::marginHalfWidth)
+      .def_readonly("name", &GroupResult::name)
+      .def_readonly("total_cd", &GroupResult::totalCd)
+      .def_readonly("min_total_cd", &GroupResult::minTotalCd)
+      .def_readonly("half_width_cd", &GroupResult::halfWidthCd)
+      .def_readonly("margin", &GroupResult::margin)
+      .def_readonly("margin_half_width", &GroupResult::marginHalfWidth)
       .def_property_readonly("verdict", [](const GroupResult& g) { return toString(g.verdict); });
-  py::class_<RuleResult>(m, "RuleVerdict", "A rule over many directions (field of visibility, maximum everywhere), by its worst direction.")
-      .def_readonly("name", &RuleResult::name).def_readonly("description", &RuleResult::description)
+  py::class_<RuleResult>(
+      m, "RuleVerdict",
+      "A rule over many directions (field of visibility, maximum everywhere), by its worst direction.")
+      .def_readonly("name", &RuleResult::name)
+      .def_readonly("description", &RuleResult::description)
       .def_readonly("directions", &RuleResult::directions)
       .def_property_readonly("worst_h_deg", [](const RuleResult& r) { return r.worst.hDeg; })
       .def_property_readonly("worst_v_deg", [](const RuleResult& r) { return r.worst.vDeg; })
-      .def_readonly("worst_value_cd", &RuleResult::worstValueCd).def_readonly("limit_cd", &RuleResult::limitCd)
-      .def_readonly("margin", &RuleResult::margin).def_readonly("margin_half_width", &RuleResult::marginHalfWidth)
-      .def_readonly("failed", &RuleResult::failed).def_readonly("undecided", &RuleResult::undecided)
+      .def_readonly("worst_value_cd", &RuleResult::worstValueCd)
+      .def_readonly("limit_cd", &RuleResult::limitCd)
+      .def_readonly("margin", &RuleResult::margin)
+      .def_readonly("margin_half_width", &RuleResult::marginHalfWidth)
+      .def_readonly("failed", &RuleResult::failed)
+      .def_readonly("undecided", &RuleResult::undecided)
       .def_property_readonly("verdict", [](const RuleResult& r) { return toString(r.verdict); });
   py::class_<ColorResult>(m, "ColorVerdict", "The lamp's chromaticity against the colour's boundary.")
-      .def_readonly("known", &ColorResult::known).def_readonly("x", &ColorResult::x).def_readonly("y", &ColorResult::y)
-      .def_readonly("sigma", &ColorResult::sigma, "Standard error of (x, y), xy units.").def_readonly("region", &ColorResult::region)
-      .def_property_readonly("lines", [](const ColorResult& c) {
-        py::list out;
-        for (const auto& l : c.lines) out.append(py::dict(py::arg("name") = l.name, py::arg("line") = l.line, py::arg("distance") = l.distance,
-                                                          py::arg("verdict") = toString(l.verdict)));
-        return out;
-      }, "Each boundary line: its signed distance (positive inside) and verdict.")
+      .def_readonly("known", &ColorResult::known)
+      .def_readonly("x", &ColorResult::x)
+      .def_readonly("y", &ColorResult::y)
+      .def_readonly("sigma", &ColorResult::sigma, "Standard error of (x, y), xy units.")
+      .def_readonly("region", &ColorResult::region)
+      .def_property_readonly(
+          "lines",
+          [](const ColorResult& c) {
+            py::list out;
+            for (const auto& l : c.lines)
+              out.append(py::dict(py::arg("name") = l.name, py::arg("line") = l.line, py::arg("distance") = l.distance,
+                                  py::arg("verdict") = toString(l.verdict)));
+            return out;
+          },
+          "Each boundary line: its signed distance (positive inside) and verdict.")
       .def_property_readonly("verdict", [](const ColorResult& c) { return toString(c.verdict); });
 }
 
@@ -91,7 +112,8 @@ void bindGroupRuleColor(py::module_& m) {
 void bindVerdicts(py::module_& m) {
   bindPoint(m);
   bindGroupRuleColor(m);
-  py::class_<Verdicts>(m, "Verdicts", "A regulation check: .verdict ('pass', 'fail' or 'undecided'), .points, .groups, .rules, .color.")
+  py::class_<Verdicts>(
+      m, "Verdicts", "A regulation check: .verdict ('pass', 'fail' or 'undecided'), .points, .groups, .rules, .color.")
       .def_property_readonly("verdict", [](const Verdicts& v) { return toString(v.verdict); })
       .def_property_readonly("passed", [](const Verdicts& v) { return v.verdict == Verdict::Pass; })
       .def_readonly("points", &Verdicts::points)
@@ -100,17 +122,24 @@ void bindVerdicts(py::module_& m) {
       .def_readonly("color", &Verdicts::color)
       .def_property_readonly("regulation", [](const Verdicts& v) { return v.regulation.title(); })
       .def_property_readonly("confidence", [](const Verdicts& v) { return v.options.confidence; })
-      .def_property_readonly("min_margin", &smallestMargin, "The smallest margin over points, groups and rules (> 0: all pass).")
-      .def_property_readonly("governing", &governing,
-                             "The point, group or rule of the smallest margin: {kind, name, margin, margin_half_width, verdict}.")
-      .def("point", [](const Verdicts& v, const std::string& name) {
-        for (const auto& p : v.points)
-          if (p.point.name == name) return p;
-        throw py::key_error("found no test point '" + name + "'");
-      }, py::arg("name"), "The test point of that name ('H-V', '5U-20L').")
-      .def("__str__", [](const Verdicts& v) { return v.regulation.title() + ": " + toString(v.verdict) + "\n" + v.toString(); })
+      .def_property_readonly("min_margin", &smallestMargin,
+                             "The smallest margin over points, groups and rules (> 0: all pass).")
+      .def_property_readonly(
+          "governing", &governing,
+          "The point, group or rule of the smallest margin: {kind, name, margin, margin_half_width, verdict}.")
+      .def(
+          "point",
+          [](const Verdicts& v, const std::string& name) {
+            for (const auto& p : v.points)
+              if (p.point.name == name) return p;
+            throw py::key_error("found no test point '" + name + "'");
+          },
+          py::arg("name"), "The test point of that name ('H-V', '5U-20L').")
+      .def("__str__",
+           [](const Verdicts& v) { return v.regulation.title() + ": " + toString(v.verdict) + "\n" + v.toString(); })
       .def("__repr__", [](const Verdicts& v) {
-        return "Verdicts(" + v.regulation.title() + ": " + toString(v.verdict) + ", min_margin=" + numberText(smallestMargin(v)) + ")";
+        return "Verdicts(" + v.regulation.title() + ": " + toString(v.verdict) +
+               ", min_margin=" + numberText(smallestMargin(v)) + ")";
       });
 }
 

@@ -10,7 +10,6 @@ namespace lampyris::python {
 
 namespace py = pybind11;
 
-
 // Raises lampyris.InputError with the error's one line.
 [[noreturn]] void raiseInputError(const Error& e);
 [[noreturn]] void raiseInputError(const std::string& message);

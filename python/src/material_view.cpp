@@ -35,8 +35,9 @@ void requireKey(const Material& m, const std::string& key) {
   if (std::find(keys.begin(), keys.end(), key) != keys.end()) return;
   std::string list;
   for (const auto& k : keys) list += (list.empty() ? "" : ", ") + k;
-  throw py::attribute_error("material '" + m.name + "' (" + m.type + ") has no parameter '" + key + "', expected " +
-                            (keys.empty() ? std::string("none: its BSDF is its file's or it absorbs") : "one of " + list));
+  throw py::attribute_error(
+      "material '" + m.name + "' (" + m.type + ") has no parameter '" + key + "', expected " +
+      (keys.empty() ? std::string("none: its BSDF is its file's or it absorbs") : "one of " + list));
 }
 
 // What an edit may change, to put back when the new parameters are refused.
@@ -49,8 +50,10 @@ struct Saved {
 void assign(Material& m, const std::string& key, const py::handle& value) {
   const std::string what = "material '" + m.name + "' " + key;
   if (key == "transmittance") {
-    if (value.is_none()) m.parameters.transmittance.reset();
-    else m.parameters.transmittance = spectrumFromPython(value, what);
+    if (value.is_none())
+      m.parameters.transmittance.reset();
+    else
+      m.parameters.transmittance = spectrumFromPython(value, what);
   } else if (Spectrum* s = spectrumField(m, key)) {
     *s = spectrumFromPython(value, what);
   } else if (double* d = numberField(m, key)) {
@@ -77,7 +80,8 @@ const std::vector<std::string>& materialKeys(const std::string& type) {
 py::object materialParameter(ApiScene& scene, size_t index, const std::string& key) {
   Material& m = *scene.scene().materials[index];
   requireKey(m, key);
-  if (key == "transmittance") return m.parameters.transmittance ? spectrumToPython(*m.parameters.transmittance) : py::none();
+  if (key == "transmittance")
+    return m.parameters.transmittance ? spectrumToPython(*m.parameters.transmittance) : py::none();
   if (Spectrum* s = spectrumField(m, key)) return spectrumToPython(*s);
   return py::float_(*numberField(m, key));
 }

@@ -42,23 +42,26 @@ void bindNamedViews(py::module_& m, const char* pythonName, const char* doc) {
   py::class_<Views>(m, pythonName, doc)
       .def("__getitem__", &Views::at, py::arg("name"))
       .def("__len__", [](const Views& v) { return v.names(v.scene->scene()).size(); })
-      .def("__contains__", [](const Views& v, const std::string& n) {
-        const auto all = v.names(v.scene->scene());
-        return std::find(all.begin(), all.end(), n) != all.end();
-      })
+      .def("__contains__",
+           [](const Views& v, const std::string& n) {
+             const auto all = v.names(v.scene->scene());
+             return std::find(all.begin(), all.end(), n) != all.end();
+           })
       .def("__iter__", [](const Views& v) { return py::iter(py::cast(v.names(v.scene->scene()))); })
       .def("keys", [](const Views& v) { return v.names(v.scene->scene()); })
-      .def("values", [](const Views& v) {
-        std::vector<View> out;
-        for (size_t i = 0; i < v.names(v.scene->scene()).size(); ++i) out.push_back(View{{v.scene, i}});
-        return out;
-      })
-      .def("items", [](const Views& v) {
-        std::vector<std::pair<std::string, View>> out;
-        const auto all = v.names(v.scene->scene());
-        for (size_t i = 0; i < all.size(); ++i) out.emplace_back(all[i], View{{v.scene, i}});
-        return out;
-      })
+      .def("values",
+           [](const Views& v) {
+             std::vector<View> out;
+             for (size_t i = 0; i < v.names(v.scene->scene()).size(); ++i) out.push_back(View{{v.scene, i}});
+             return out;
+           })
+      .def("items",
+           [](const Views& v) {
+             std::vector<std::pair<std::string, View>> out;
+             const auto all = v.names(v.scene->scene());
+             for (size_t i = 0; i < all.size(); ++i) out.emplace_back(all[i], View{{v.scene, i}});
+             return out;
+           })
       .def("__repr__", [pythonName](const Views& v) {
         std::string list;
         for (const auto& n : v.names(v.scene->scene())) list += (list.empty() ? "'" : ", '") + n + "'";

@@ -31,7 +31,7 @@ class PythonCallbacks final {
   void raiseOtherError();
 
  private:
-  void keepPythonError();   // the GIL held and an exception set
+  void keepPythonError();  // the GIL held and an exception set
   py::object progress_;
   std::optional<py::error_already_set> error_;
   bool stop_ = false;

@@ -6,7 +6,9 @@ namespace lampyris::python {
 
 struct SourceView : ElementView {
   [[nodiscard]] Source& source() const { return scene->scene().sources[index]; }
-  void record(const std::string& key, const std::string& value) const { scene->recordEdit("sources." + source().name + "." + key, value); }
+  void record(const std::string& key, const std::string& value) const {
+    scene->recordEdit("sources." + source().name + "." + key, value);
+  }
 };
 struct MaterialView : ElementView {
   [[nodiscard]] Material& material() const { return *scene->scene().materials[index]; }

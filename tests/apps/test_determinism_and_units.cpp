@@ -7,8 +7,8 @@
 #include "cli.h"
 #include "cup_scene.h"
 #include "grid_compare.h"
-#include "lampyris/photometry/intensity_grid.h"
 #include "lampyris/core/statistics.h"
+#include "lampyris/photometry/intensity_grid.h"
 #include "trace_harness.h"
 
 namespace lampyris {
@@ -23,10 +23,12 @@ TEST(Determinism, SameSeedIsBitIdenticalWithOneAndTwoThreads) {
   const auto dir = testing::testDir("threads");
   const std::string scene = testing::writeText(dir / "scene.yaml", cupScene("mm", 1, 50000, 3));
   for (const char* n : {"1", "2"}) {
-    const auto r = testing::runLampyris("run " + scene + " --seed 7 --threads " + n + " --out " + (dir / (std::string("t") + n)).string(), dir);
+    const auto r = testing::runLampyris(
+        "run " + scene + " --seed 7 --threads " + n + " --out " + (dir / (std::string("t") + n)).string(), dir);
     ASSERT_EQ(r.exitCode, 0) << r.err;
   }
-  const std::string one = testing::slurp(dir / "t1" / "intensity.csv"), two = testing::slurp(dir / "t2" / "intensity.csv");
+  const std::string one = testing::slurp(dir / "t1" / "intensity.csv"),
+                    two = testing::slurp(dir / "t2" / "intensity.csv");
   EXPECT_GT(one.size(), 1000u);
   EXPECT_EQ(one, two);
   // A different seed must change the numbers (the comparison above can fail).
@@ -45,7 +47,10 @@ TEST(Units, MillimetresAndMetresGiveTheSameCandela) {
   // the smaller sample (conservative).
   EXPECT_GT(testing::expectGridsAgreeWithinNoise(a, b, passes, "in mm", "in m"), 100);
   double peakA = 0, peakB = 0;
-  for (size_t i = 0; i < a.Y.size(); ++i) { peakA = std::max(peakA, a.Y[i]); peakB = std::max(peakB, b.Y[i]); }
+  for (size_t i = 0; i < a.Y.size(); ++i) {
+    peakA = std::max(peakA, a.Y[i]);
+    peakB = std::max(peakB, b.Y[i]);
+  }
   EXPECT_NEAR(peakA / peakB, 1.0, 0.05);
 }
 

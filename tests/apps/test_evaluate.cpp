@@ -29,7 +29,8 @@ TEST(EvaluateSampleLamp, WritesEveryContractFileAndThePageShowsVerdictAndPoints)
   const auto out = dir / "out";
   const auto r = testing::runLampyris("evaluate " + kLamp.string() + " --max-seconds 30 --out " + out.string(), dir);
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;  // the sample lamp passes UN R148 S1
-  for (const char* f : {"intensity.csv", "intensity.ies", "image_hv.exr", "image_hv.png", "report.json", "report.html", "run.json"})
+  for (const char* f :
+       {"intensity.csv", "intensity.ies", "image_hv.exr", "image_hv.png", "report.json", "report.html", "run.json"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   const YAML::Node report = YAML::LoadFile((out / "report.json").string());
   EXPECT_EQ(report["verdict"].as<std::string>(), "pass");
@@ -41,7 +42,8 @@ TEST(EvaluateSampleLamp, WritesEveryContractFileAndThePageShowsVerdictAndPoints)
   for (const auto& p : report["points"]) {
     std::ostringstream needle;
     needle << "data-h=\"" << p["h_deg"].as<double>() << "\" data-v=\"" << p["v_deg"].as<double>() << "\"";
-    EXPECT_NE(page.dom.find(needle.str()), std::string::npos) << "point " << p["name"].as<std::string>() << " not in the page";
+    EXPECT_NE(page.dom.find(needle.str()), std::string::npos)
+        << "point " << p["name"].as<std::string>() << " not in the page";
   }
   std::istringstream lines(page.log);
   for (std::string line; std::getline(lines, line);) EXPECT_EQ(line.find("CONSOLE"), std::string::npos) << line;
@@ -61,14 +63,16 @@ TEST(EvaluateSampleLamp, EarlyStopGivesTheVerdictsOfTheFullRun) {
   const YAML::Node fullRun = YAML::LoadFile((dir / "full" / "run.json").string());
   EXPECT_EQ(fullRun["stopped_by"].as<std::string>(), "noise_target_reached");
   EXPECT_GT(fullRun["passes"].as<long>(), earlyRun["passes"].as<long>());
-  const auto check = testing::runLampyris("check --results " + (dir / "full").string() + " --scene " + scene + " --out " + (dir / "check").string(), dir);
+  const auto check = testing::runLampyris(
+      "check --results " + (dir / "full").string() + " --scene " + scene + " --out " + (dir / "check").string(), dir);
   ASSERT_EQ(check.exitCode, 0) << check.err;
   const YAML::Node a = YAML::LoadFile((dir / "early" / "report.json").string());
   const YAML::Node b = YAML::LoadFile((dir / "check" / "report.json").string());
   EXPECT_EQ(a["verdict"].as<std::string>(), b["verdict"].as<std::string>());
   ASSERT_EQ(a["points"].size(), b["points"].size());
   for (size_t i = 0; i < a["points"].size(); ++i)
-    EXPECT_EQ(a["points"][i]["verdict"].as<std::string>(), b["points"][i]["verdict"].as<std::string>()) << a["points"][i]["name"].as<std::string>();
+    EXPECT_EQ(a["points"][i]["verdict"].as<std::string>(), b["points"][i]["verdict"].as<std::string>())
+        << a["points"][i]["name"].as<std::string>();
   // The colour is judged with the run's own chromaticity noise, in evaluate and when re-checked
   // from the results (read back from run.json); the longer run's is smaller.
   const double earlySigma = earlyRun["intensity"]["chromaticity_sigma"].as<double>();

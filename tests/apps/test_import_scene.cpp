@@ -17,8 +17,10 @@ TEST(ImportWithScene, AssignRulesGiveEachPartItsMaterial) {
   const YAML::Node doc = YAML::Load(r.out);
   ASSERT_TRUE(doc["parts"].IsSequence());
   const YAML::Node m = doc["materials"];
-  const std::pair<const char*, const char*> expected[] = {{"RearLamp/Lens_Outer", "red_pmma"}, {"RearLamp/Reflector", "aluminium"},
-                                                          {"RearLamp/LED_Board", "pcb"}, {"RearLamp/Housing", "housing_black"}};
+  const std::pair<const char*, const char*> expected[] = {{"RearLamp/Lens_Outer", "red_pmma"},
+                                                          {"RearLamp/Reflector", "aluminium"},
+                                                          {"RearLamp/LED_Board", "pcb"},
+                                                          {"RearLamp/Housing", "housing_black"}};
   for (const auto& [part, material] : expected) {
     ASSERT_TRUE(m[part]) << part;
     EXPECT_EQ(m[part].size(), 1u) << part;

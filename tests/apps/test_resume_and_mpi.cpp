@@ -36,8 +36,9 @@ std::string cupImageScene(long photons, long passes, int pixels) {
   yaml.replace(yaml.find("material: black"), 15, "material: white");
   yaml.replace(yaml.find("  black: {type: absorber}"), 25, "  white: {type: lambert, reflectance: 0.7}");
   const std::string n = std::to_string(pixels), mm = std::to_string(48.0 / pixels);
-  yaml.replace(yaml.find("trace:"), 6, "  images:\n    - {name: front, view: {h_deg: 0, v_deg: 0}, center: [0, 0, 10], pixels: [" + n +
-               ", " + n + "], pixel_mm: " + mm + "}\ntrace:");
+  yaml.replace(yaml.find("trace:"), 6,
+               "  images:\n    - {name: front, view: {h_deg: 0, v_deg: 0}, center: [0, 0, 10], pixels: [" + n + ", " +
+                   n + "], pixel_mm: " + mm + "}\ntrace:");
   return yaml;
 }
 
@@ -46,7 +47,8 @@ std::string cupImageScene(long photons, long passes, int pixels) {
 std::string cupImageSceneToNoise(double target) {
   std::string yaml = cupImageScene(20000, 2, 24);
   yaml.erase(yaml.find("trace:"));
-  return yaml + "trace: {photons_per_pass: 20000, min_passes: 2, max_passes: 100000, target_noise: " + std::to_string(target) +
+  return yaml +
+         "trace: {photons_per_pass: 20000, min_passes: 2, max_passes: 100000, target_noise: " + std::to_string(target) +
          ", max_seconds: 1000}\n";
 }
 
@@ -55,7 +57,8 @@ pid_t spawnLampyris(const std::vector<std::string>& args, const fs::path& logDir
   const std::string out = (logDir / "bg_stdout.txt").string(), err = (logDir / "bg_stderr.txt").string();
   const pid_t pid = ::fork();
   if (pid == 0) {
-    const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644),
+              e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     ::dup2(o, 1);
     ::dup2(e, 2);
     std::vector<char*> argv{const_cast<char*>(LAMPYRIS_EXE)};
@@ -138,7 +141,8 @@ std::string mpirun(int ranks) {
 
 testing::CliResult runUnderMpi(int ranks, const std::string& args, const fs::path& scratch) {
   const auto outFile = scratch / "mpi_stdout.txt", errFile = scratch / "mpi_stderr.txt";
-  const std::string cmd = mpirun(ranks) + LAMPYRIS_EXE + " " + args + " >" + outFile.string() + " 2>" + errFile.string();
+  const std::string cmd =
+      mpirun(ranks) + LAMPYRIS_EXE + " " + args + " >" + outFile.string() + " 2>" + errFile.string();
   const int status = std::system(cmd.c_str());
   testing::CliResult r;
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -160,7 +164,8 @@ KilledRun killMidway(const std::string& name) {
   KilledRun k;
   k.dir = testing::testDir(name);
   k.scene = testing::writeText(k.dir / "scene.yaml", cupScene(30000, KilledRun::kPasses));
-  const auto ref = testing::runLampyris("run " + k.scene + " --seed 11 --threads 1 --out " + (k.dir / "ref").string(), k.dir);
+  const auto ref =
+      testing::runLampyris("run " + k.scene + " --seed 11 --threads 1 --out " + (k.dir / "ref").string(), k.dir);
   EXPECT_EQ(ref.exitCode, 0) << ref.err;
   k.expectedCsv = testing::slurp(k.dir / "ref" / "intensity.csv");
   EXPECT_GT(k.expectedCsv.size(), 1000u);
@@ -173,7 +178,8 @@ KilledRun killMidway(const std::string& name) {
 TEST(Resume, SigkillMidwayThenResumeEqualsAnUninterruptedRun) {
   const KilledRun k = killMidway("resume_sigkill");
   ASSERT_FALSE(::testing::Test::HasFailure());
-  const auto resumed = testing::runLampyris("run " + k.scene + " --seed 11 --threads 1 --out " + k.cut.string() + " --resume", k.dir);
+  const auto resumed =
+      testing::runLampyris("run " + k.scene + " --seed 11 --threads 1 --out " + k.cut.string() + " --resume", k.dir);
   ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
   const std::string json = testing::slurp(k.cut / "run.json");
   const long from = jsonLong(json, "resumed_from_pass");
@@ -189,7 +195,8 @@ TEST(Mpi, TwoRanksResumeAOneProcessCheckpointToTheUninterruptedRun) {
   if (!builtWithMpi()) GTEST_SKIP() << kNoMpi;
   const KilledRun k = killMidway("resume_sigkill_mpi");
   ASSERT_FALSE(::testing::Test::HasFailure());
-  const auto mpi = runUnderMpi(2, "run " + k.scene + " --seed 11 --threads 1 --out " + k.cut.string() + " --resume", k.dir);
+  const auto mpi =
+      runUnderMpi(2, "run " + k.scene + " --seed 11 --threads 1 --out " + k.cut.string() + " --resume", k.dir);
   ASSERT_EQ(mpi.exitCode, 0) << mpi.err;
   const std::string json = testing::slurp(k.cut / "run.json");
   EXPECT_GE(jsonLong(json, "resumed_from_pass"), 1);
@@ -235,7 +242,8 @@ TEST(Resume, SigkillDuringTheImageThenResumeEqualsAnUninterruptedRun) {
   ASSERT_NO_FATAL_FAILURE(killOnceCheckpointed(scene, "13", cut, "checkpoint_image_front.lampyris", dir));
   ASSERT_FALSE(fs::exists(cut / "image_front.exr")) << "the image was finished before the run was killed";
 
-  const auto resumed = testing::runLampyris("run " + scene + " --seed 13 --threads 1 --out " + cut.string() + " --resume", dir);
+  const auto resumed =
+      testing::runLampyris("run " + scene + " --seed 13 --threads 1 --out " + cut.string() + " --resume", dir);
   ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
   const std::string json = testing::slurp(cut / "run.json");
   const size_t image = json.find("\"images\":");
@@ -265,11 +273,13 @@ TEST(Resume, AFinishedRunResumesWithoutAnotherPass) {
   const long passes = jsonLong(json, "passes"), imagePasses = jsonLong(image, "passes");
   ASSERT_GT(passes, 2);  // more than the minimum: the noise target decided
   ASSERT_GT(imagePasses, 2);
-  const std::string csv = testing::slurp(dir / "out" / "intensity.csv"), exr = testing::slurp(dir / "out" / "image_front.exr");
+  const std::string csv = testing::slurp(dir / "out" / "intensity.csv"),
+                    exr = testing::slurp(dir / "out" / "image_front.exr");
 
   const auto resumed = testing::runLampyris(args + " --resume", dir);
   ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
-  const std::string again = testing::slurp(dir / "out" / "run.json"), againImage = again.substr(again.find("\"images\":"));
+  const std::string again = testing::slurp(dir / "out" / "run.json"),
+                    againImage = again.substr(again.find("\"images\":"));
   EXPECT_EQ(jsonLong(again, "resumed_from_pass"), passes);
   EXPECT_EQ(jsonLong(again, "passes"), passes);
   EXPECT_EQ(jsonLong(againImage, "resumed_from_pass"), imagePasses);
@@ -293,7 +303,8 @@ TEST(Resume, SigtermDuringTheImageExits130AndResumesToTheUninterruptedResult) {
   EXPECT_NE(testing::slurp(dir / "bg_stderr.txt").find("interrupted in image 'front'"), std::string::npos)
       << testing::slurp(dir / "bg_stderr.txt");
 
-  const auto resumed = testing::runLampyris("run " + scene + " --seed 19 --threads 1 --out " + cut.string() + " --resume", dir);
+  const auto resumed =
+      testing::runLampyris("run " + scene + " --seed 19 --threads 1 --out " + cut.string() + " --resume", dir);
   ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
   EXPECT_EQ(testing::slurp(cut / "image_front.exr"), testing::slurp(dir / "ref" / "image_front.exr"));
   EXPECT_EQ(testing::slurp(cut / "intensity.csv"), testing::slurp(dir / "ref" / "intensity.csv"));
@@ -329,7 +340,8 @@ TEST(Resume, AnInterruptedEvaluateWritesNoReportAndItsResumeDoes) {
   EXPECT_FALSE(fs::exists(out / "report.json"));
   EXPECT_FALSE(fs::exists(out / "report.html"));
 
-  const auto resumed = testing::runLampyris("evaluate " + lamp + " --max-seconds 6 --out " + out.string() + " --resume", dir);
+  const auto resumed =
+      testing::runLampyris("evaluate " + lamp + " --max-seconds 6 --out " + out.string() + " --resume", dir);
   EXPECT_EQ(resumed.exitCode, 0) << resumed.out << resumed.err;  // the sample lamp passes
   EXPECT_TRUE(fs::exists(out / "report.json"));
   EXPECT_TRUE(fs::exists(out / "report.html"));
@@ -373,7 +385,8 @@ TEST(Mpi, TwoRanksAreBitReproducibleAndEqualOneProcess) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << "rank 0 alone reports: " << r.out;
   }
-  const std::string a = testing::slurp(dir / "two_a" / "intensity.csv"), b = testing::slurp(dir / "two_b" / "intensity.csv");
+  const std::string a = testing::slurp(dir / "two_a" / "intensity.csv"),
+                    b = testing::slurp(dir / "two_b" / "intensity.csv");
   EXPECT_GT(a.size(), 1000u);
   EXPECT_EQ(a, b) << "two ranks, same seed: not reproducible";
   EXPECT_EQ(a, testing::slurp(dir / "one" / "intensity.csv")) << "two ranks differ from one process";
@@ -401,11 +414,13 @@ TEST(Mpi, TwoRanksShareImagePassesAndWriteTheOneProcessImage) {
   ASSERT_EQ(one.exitCode, 0) << one.err;
   const std::string reference = testing::slurp(dir / "one" / "image_front.exr");
   ASSERT_GT(reference.size(), 500u);
-  EXPECT_NE(testing::slurp(dir / "one" / "run.json").find("bidirectional"), std::string::npos) << "expected a photon pass";
+  EXPECT_NE(testing::slurp(dir / "one" / "run.json").find("bidirectional"), std::string::npos)
+      << "expected a photon pass";
   for (const char* name : {"two_a", "two_b"}) {
     const auto r = runUnderMpi(2, args + (dir / name).string(), dir);
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_EQ(testing::slurp(dir / name / "image_front.exr"), reference) << name << ": two ranks differ from one process";
+    EXPECT_EQ(testing::slurp(dir / name / "image_front.exr"), reference)
+        << name << ": two ranks differ from one process";
     // Shared out: each rank traced two of the four passes.
     EXPECT_EQ(jsonLongs(testing::slurp(dir / name / "run.json"), "passes_per_rank"), (std::vector<long>{2, 2}));
   }

@@ -25,8 +25,10 @@ TEST(SampleLampValues, TestPointsAndColourMatchTheLongRunReference) {
   const testing::LampValues ref = testing::readReference(testing::kSampleLampReference);
   ASSERT_NE(ref.seed, kSeed) << "the reference must use other photons than the test";
   const auto dir = testing::testDir("sample_lamp_values");
-  const std::string scene = testing::writeText(dir / "lamp.yaml", testing::sampleLampFarFieldScene(kPhotonsPerPass, kPasses));
-  const auto r = testing::runLampyris("evaluate " + scene + " --seed " + std::to_string(kSeed) + " --out " + (dir / "out").string(), dir);
+  const std::string scene =
+      testing::writeText(dir / "lamp.yaml", testing::sampleLampFarFieldScene(kPhotonsPerPass, kPasses));
+  const auto r = testing::runLampyris(
+      "evaluate " + scene + " --seed " + std::to_string(kSeed) + " --out " + (dir / "out").string(), dir);
   ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 1) << r.err;  // the values are judged here, the verdict elsewhere
   const testing::LampValues got = testing::valuesOfRun(dir / "out");
   ASSERT_EQ(got.passes, kPasses);
@@ -39,8 +41,8 @@ TEST(SampleLampValues, TestPointsAndColourMatchTheLongRunReference) {
     ASSERT_EQ(a.hDeg, b.hDeg);
     ASSERT_EQ(a.vDeg, b.vDeg);
     const double sigma = std::hypot(a.relNoise * a.cd, b.relNoise * b.cd), z = (a.cd - b.cd) / sigma;
-    EXPECT_LE(std::abs(z), t) << a.name << ": " << a.cd << " cd ± " << 100 * a.relNoise << " %, reference " << b.cd << " cd ± "
-                              << 100 * b.relNoise << " % (z = " << z << ")";
+    EXPECT_LE(std::abs(z), t) << a.name << ": " << a.cd << " cd ± " << 100 * a.relNoise << " %, reference " << b.cd
+                              << " cd ± " << 100 * b.relNoise << " % (z = " << z << ")";
     EXPECT_LT(b.relNoise, a.relNoise / 3) << a.name << ": the reference is too short to stand for the exact value";
     sumGot += a.cd;
     sumRef += b.cd;
@@ -48,8 +50,8 @@ TEST(SampleLampValues, TestPointsAndColourMatchTheLongRunReference) {
     varRef += std::pow(b.relNoise * b.cd, 2);
   }
   const double zSum = (sumGot - sumRef) / std::sqrt(varGot + varRef);
-  EXPECT_LE(std::abs(zSum), t) << "sum over the points " << sumGot << " cd ± " << std::sqrt(varGot) << ", reference " << sumRef << " cd ± "
-                               << std::sqrt(varRef) << " (z = " << zSum << ")";
+  EXPECT_LE(std::abs(zSum), t) << "sum over the points " << sumGot << " cd ± " << std::sqrt(varGot) << ", reference "
+                               << sumRef << " cd ± " << std::sqrt(varRef) << " (z = " << zSum << ")";
   const double sigma = std::hypot(got.colorSigma, ref.colorSigma);
   EXPECT_LE(std::abs(got.x - ref.x), t * sigma) << "x " << got.x << ", reference " << ref.x << ", sigma " << sigma;
   EXPECT_LE(std::abs(got.y - ref.y), t * sigma) << "y " << got.y << ", reference " << ref.y << ", sigma " << sigma;

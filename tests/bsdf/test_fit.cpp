@@ -31,7 +31,8 @@ std::vector<MeasuredPoint> synthetic(F f, uint64_t seed) {
     for (double ts = 0; ts < 88; ts += 2)
       for (double ps = 0; ps <= 180; ps += 7.5) {
         const Vec3d wo{std::sin(ti * kDeg), 0, std::cos(ti * kDeg)};
-        const Vec3d wi{std::sin(ts * kDeg) * std::cos(ps * kDeg), std::sin(ts * kDeg) * std::sin(ps * kDeg), std::cos(ts * kDeg)};
+        const Vec3d wi{std::sin(ts * kDeg) * std::cos(ps * kDeg), std::sin(ts * kDeg) * std::sin(ps * kDeg),
+                       std::cos(ts * kDeg)};
         const double z = std::sqrt(-2 * std::log(1 - rng.uniform())) * std::cos(2 * std::numbers::pi * rng.uniform());
         pts.push_back({ti, ts, ps, f(wo, wi) * (1 + 0.02 * z), 0});
       }
@@ -39,7 +40,8 @@ std::vector<MeasuredPoint> synthetic(F f, uint64_t seed) {
 }
 
 void expectWithin(const FitResult& fit, const std::string& key, double truth, double relative) {
-  EXPECT_NEAR(fit.parameter(key), truth, relative * truth) << key << " fitted " << fit.parameter(key) << " truth " << truth;
+  EXPECT_NEAR(fit.parameter(key), truth, relative * truth)
+      << key << " fitted " << fit.parameter(key) << " truth " << truth;
 }
 
 TEST(Fit, RecoversAbgFromNoisyTable) {
@@ -56,7 +58,8 @@ TEST(Fit, RecoversAbgFromNoisyTable) {
 
 TEST(Fit, RecoversGgxFromNoisyTable) {
   const double alpha = 0.25, ior = 1.5;
-  const auto pts = synthetic([&](const Vec3d& wo, const Vec3d& wi) { return analytic::ggxDielectricReflection(alpha, ior, wo, wi); }, 2);
+  const auto pts = synthetic(
+      [&](const Vec3d& wo, const Vec3d& wi) { return analytic::ggxDielectricReflection(alpha, ior, wo, wi); }, 2);
   const auto fit = fitMeasuredPoints(pts, FitModel::Ggx);
   ASSERT_TRUE(fit.ok()) << fit.error().toString();
   std::cout << fitToYaml(*fit);
@@ -66,8 +69,8 @@ TEST(Fit, RecoversGgxFromNoisyTable) {
 
 TEST(Fit, RecoversLambertPlusAbgFromNoisyTable) {
   const double rho = 0.3, A = 0.01, B = 0.001, g = 2.2;
-  const auto pts = synthetic([&](const Vec3d& wo, const Vec3d& wi) {
-    return analytic::lambert(rho) + analytic::abg(A, B, g, wo, wi); }, 3);
+  const auto pts = synthetic(
+      [&](const Vec3d& wo, const Vec3d& wi) { return analytic::lambert(rho) + analytic::abg(A, B, g, wo, wi); }, 3);
   const auto fit = fitMeasuredPoints(pts, FitModel::LambertAbg);
   ASSERT_TRUE(fit.ok()) << fit.error().toString();
   std::cout << fitToYaml(*fit);
@@ -79,8 +82,11 @@ TEST(Fit, RecoversLambertPlusAbgFromNoisyTable) {
 
 TEST(Fit, RecoversLambertPlusGgxFromNoisyTable) {
   const double rho = 0.5, alpha = 0.15, ior = 1.6;
-  const auto pts = synthetic([&](const Vec3d& wo, const Vec3d& wi) {
-    return analytic::lambert(rho) + analytic::ggxDielectricReflection(alpha, ior, wo, wi); }, 4);
+  const auto pts = synthetic(
+      [&](const Vec3d& wo, const Vec3d& wi) {
+        return analytic::lambert(rho) + analytic::ggxDielectricReflection(alpha, ior, wo, wi);
+      },
+      4);
   const auto fit = fitMeasuredPoints(pts, FitModel::LambertGgx);
   ASSERT_TRUE(fit.ok()) << fit.error().toString();
   expectWithin(*fit, "reflectance", rho, 0.02);
@@ -94,7 +100,11 @@ double lambertBaseline(const MeasuredTable& t, double nm) {
   double sum = 0, sum2 = 0;
   int n = 0;
   for (const auto& p : t.points)
-    if (p.value > 0 && p.nm == nm && p.thetaSDeg < 90) { sum += std::log(p.value); sum2 += std::log(p.value) * std::log(p.value); ++n; }
+    if (p.value > 0 && p.nm == nm && p.thetaSDeg < 90) {
+      sum += std::log(p.value);
+      sum2 += std::log(p.value) * std::log(p.value);
+      ++n;
+    }
   const double mean = sum / n;
   return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
 }
@@ -111,7 +121,8 @@ TEST(Fit, RealSurfaceScatterTablesFit) {
       // A fitted sum that returns more than it receives at some incidence must say so.
       bool excess = false, warned = false;
       for (const auto& inc : fit->incidences) excess = excess || inc.tisFitted > 1.02;
-      for (const auto& w : fit->warnings) warned = warned || w.find("returns more than it receives") != std::string::npos;
+      for (const auto& w : fit->warnings)
+        warned = warned || w.find("returns more than it receives") != std::string::npos;
       if (excess) {
         EXPECT_TRUE(warned) << fitToYaml(*fit);
       }
@@ -131,8 +142,8 @@ TEST(Fit, KlemsSystemIsNotFitted) {
 // The fitted material: yaml round trip, same values, and the shared checks.
 TEST(Fit, FittedMaterialRoundTripsAndPassesChecks) {
   const double rho = 0.3, A = 0.01, B = 0.001, g = 2.2;
-  const auto pts = synthetic([&](const Vec3d& wo, const Vec3d& wi) {
-    return analytic::lambert(rho) + analytic::abg(A, B, g, wo, wi); }, 5);
+  const auto pts = synthetic(
+      [&](const Vec3d& wo, const Vec3d& wi) { return analytic::lambert(rho) + analytic::abg(A, B, g, wo, wi); }, 5);
   const auto fit = fitMeasuredPoints(pts, FitModel::LambertAbg);
   ASSERT_TRUE(fit.ok());
   const auto dir = std::filesystem::temp_directory_path() / "lampyris_bsdf_tests";
@@ -143,7 +154,8 @@ TEST(Fit, FittedMaterialRoundTripsAndPassesChecks) {
   ASSERT_TRUE(loaded.ok()) << loaded.error().toString();
   const auto direct = makeFittedBsdf(*fit);
   const Vec3d wo{std::sin(0.5), 0, std::cos(0.5)}, wi = normalize(Vec3d{-0.4, 0.1, 0.8});
-  EXPECT_NEAR((*loaded)->eval(wo, wi, 550, TransportMode::Radiance), direct->eval(wo, wi, 550, TransportMode::Radiance), 1e-6);
+  EXPECT_NEAR((*loaded)->eval(wo, wi, 550, TransportMode::Radiance), direct->eval(wo, wi, 550, TransportMode::Radiance),
+              1e-6);
   checkBsdf(**loaded);
 
   std::ofstream(dir / "bad.fit.yaml") << "model: abg\nparameters: {A: 0.1, B: 0.01}\nrms_log: 0.1\n";
@@ -153,10 +165,15 @@ TEST(Fit, FittedMaterialRoundTripsAndPassesChecks) {
 
   // A misspelt key is reported as itself, at its line, with the key meant: before the missing
   // parameter it leaves (the model's parameters are the valid keys of `parameters`).
-  struct Misspelt { const char* text; int line; const char* message; };
+  struct Misspelt {
+    const char* text;
+    int line;
+    const char* message;
+  };
   const Misspelt cases[] = {
       {"model: abg\nparameters: {A: 0.1, B: 0.01, gg: 2}\nrms_log: 0.1\n", 2, "unknown key 'gg' (did you mean 'g'?)"},
-      {"model: abg\nparameters: {A: 0.1, B: 0.01, g: 2}\nrms_lg: 0.1\n", 3, "unknown key 'rms_lg' (did you mean 'rms_log'?)"},
+      {"model: abg\nparameters: {A: 0.1, B: 0.01, g: 2}\nrms_lg: 0.1\n", 3,
+       "unknown key 'rms_lg' (did you mean 'rms_log'?)"},
       {"modle: abg\nparameters: {A: 0.1, B: 0.01, g: 2}\n", 1, "unknown key 'modle' (did you mean 'model'?)"},
       {"model: abg\nparameters: {A: 0.1, B: 0.01, g: 2}\nincidences:\n  - {theta_i_deg: 0, tis_fited: 0.5}\n", 4,
        "unknown key 'tis_fited' (did you mean 'tis_fitted'?)"},

@@ -29,8 +29,8 @@ std::string tempFile(const std::string& name, const std::string& content) {
 }
 
 TEST(RealTables, LoadAndDescribe) {
-  for (const char* name : {"test_13_planesymmetric_brdf_zemax.bsdf", "test_brdf_viewer_2D_data.csv", "2011-SA1.XML",
-                           "sawtooth.xml"}) {
+  for (const char* name :
+       {"test_13_planesymmetric_brdf_zemax.bsdf", "test_brdf_viewer_2D_data.csv", "2011-SA1.XML", "sawtooth.xml"}) {
     const auto d = describeBsdfFile(kReal + name, false);
     ASSERT_TRUE(d.ok()) << d.error().toString();
     std::cout << *d;
@@ -101,9 +101,13 @@ struct Malformed {
 };
 
 std::string zemax(const std::string& aoi, const std::string& rows2) {
-  return "Source Measured\nSymmetry PlaneSymmetrical\nSpectralContent Monochrome\nScatterType BRDF\nSampleRotation 1\n0\n"
-         "AngleOfIncidence 2\n" + aoi + "\nScatterAzimuth 3\n0 90 180\nScatterRadial 3\n0 10 30\nMonochrome\nDataBegin\n"
-         "TIS 0.5\n0.3 0.2 0.1\n0.3 0.2 0.1\n0.3 0.2 0.1\nTIS 0.5\n" + rows2;
+  return "Source Measured\nSymmetry PlaneSymmetrical\nSpectralContent Monochrome\nScatterType BRDF\nSampleRotation "
+         "1\n0\n"
+         "AngleOfIncidence 2\n" +
+         aoi +
+         "\nScatterAzimuth 3\n0 90 180\nScatterRadial 3\n0 10 30\nMonochrome\nDataBegin\n"
+         "TIS 0.5\n0.3 0.2 0.1\n0.3 0.2 0.1\n0.3 0.2 0.1\nTIS 0.5\n" +
+         rows2;
 }
 const std::string kRows = "0.3 0.2 0.1\n0.3 0.2 0.1\n0.3 0.2 0.1\n";
 const std::string kCsvHeader = "theta_i_deg,phi_i_deg,theta_s_deg,phi_s_deg,value\n";
@@ -115,14 +119,17 @@ TEST(MalformedTables, ErrorNamesFileLineAndProblem) {
       {"short_row.bsdf", zemax("10 40", "0.3 0.2\n" + kRows + "DataEnd\n"), 20, "found 2 values, expected 3"},
       {"extra_rows.bsdf", zemax("10 40", kRows + kRows + "DataEnd\n"), 23, "expected DataEnd"},
       {"nan.bsdf", zemax("10 40", "0.3 nan 0.1\n0.3 0.2 0.1\n0.3 0.2 0.1\nDataEnd\n"), 20, "expected a finite number"},
-      {"negative.bsdf", zemax("10 40", "0.3 -0.2 0.1\n0.3 0.2 0.1\n0.3 0.2 0.1\nDataEnd\n"), 20, "found negative BSDF value -0.2"},
+      {"negative.bsdf", zemax("10 40", "0.3 -0.2 0.1\n0.3 0.2 0.1\n0.3 0.2 0.1\nDataEnd\n"), 20,
+       "found negative BSDF value -0.2"},
       {"aoi_range.bsdf", zemax("10 95", kRows + "DataEnd\n"), 8, "found AngleOfIncidence 95"},
-      {"aoi_count.bsdf", zemax("10", kRows + "DataEnd\n"), 9, "found 1 values of AngleOfIncidence before 'ScatterAzimuth', expected 2"},
+      {"aoi_count.bsdf", zemax("10", kRows + "DataEnd\n"), 9,
+       "found 1 values of AngleOfIncidence before 'ScatterAzimuth', expected 2"},
       {"csv_nan.csv", kCsvHeader + "10,0,0,0,0.2\n10,0,0,90,NaN\n", 3, "expected a finite number"},
       {"csv_negative.csv", kCsvHeader + "10,0,0,0,-1\n", 2, "found negative BSDF value -1"},
       {"csv_angle.csv", kCsvHeader + "10,0,200,0,0.1\n", 2, "found theta_s_deg 200"},
       {"csv_fields.csv", kCsvHeader + "10,0,0,0.1\n", 2, "found 4 fields, expected 5"},
-      {"csv_grid.csv", kCsvHeader + "10,0,0,0,0.1\n10,0,10,0,0.1\n10,0,10,90,0.1\n", 4, "expected the full grid of 2 theta_s × 2 phi_s"},
+      {"csv_grid.csv", kCsvHeader + "10,0,0,0,0.1\n10,0,10,0,0.1\n10,0,10,90,0.1\n", 4,
+       "expected the full grid of 2 theta_s × 2 phi_s"},
       {"gonio_nan.csv", "Incident_angle,Measure_angle, 550nm\n10,-10,0.9\n10,0,nan\n", 3, "expected a finite number"},
   };
   for (const auto& c : cases) {

@@ -46,19 +46,23 @@ std::vector<std::pair<double, std::unique_ptr<Bsdf>>> lambertPlusGgx() {
 const std::vector<ModelCase>& modelCases() {
   static const std::vector<ModelCase> cases = {
       {"LambertReflection", [] { return makeLambertReflection(Spectrum::constant(0.8)); }, smooth()},
-      {"LambertTransmission", [] { return makeLambertTransmission(Spectrum::constant(0.7)); },
+      {"LambertTransmission",
+       [] { return makeLambertTransmission(Spectrum::constant(0.7)); },
        {{0, 30, 60, 85, 89}, false, true}},
       {"AbgBroad", [] { return makeAbg(0.05, 0.1, 2.0, 0.0); }, glossy()},
       {"AbgPeakedWithSpecular", [] { return makeAbg(0.002, 0.001, 1.5, 0.5); }, glossy()},
       {"AbgSteep", [] { return makeAbg(0.0005, 0.0002, 2.6, 0.1); }, glossy()},
       {"GgxConductorRough", [] { return makeGgxConductor(0.5, Spectrum::constant(0.9)); }, glossy()},
       {"GgxConductorGlossy", [] { return makeGgxConductor(0.15, Spectrum::constant(0.6)); }, glossy()},
-      {"GgxDielectricReflection", [] { return makeGgxDielectricReflection(0.3, Spectrum::constant(1.5)); },
-       glossy()},
+      {"GgxDielectricReflection", [] { return makeGgxDielectricReflection(0.3, Spectrum::constant(1.5)); }, glossy()},
       {"RoughDielectric", [] { return makeRoughDielectric(0.3, Spectrum::constant(1.5)); }, twoSided()},
       {"RoughDielectricGlossy", [] { return makeRoughDielectric(0.12, Spectrum::constant(1.49)); }, twoSided()},
       {"MixtureLambertAbg", [] { return makeMixture(lambertPlusAbg()); }, glossy()},
-      {"MixtureLambertGgxSelection", [] { return makeMixture(lambertPlusGgx(), {0.3, 0.7}); }, glossy()},
+      {"MixtureLambertGgxSelection",
+       [] {
+         return makeMixture(lambertPlusGgx(), {0.3, 0.7});
+       },
+       glossy()},
   };
   return cases;
 }
@@ -120,8 +124,8 @@ TEST(Ggx, WeakWhiteFurnaceIsOneAndFullAlbedoBelow) {
           const Vec3d wi{std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t)};
           const Vec3d h = normalize(wo + wi);
           if (dot(wo, h) <= 0) continue;
-          weak += analytic::ggxD(alpha, h.z) * analytic::ggxG1(alpha, wo.z) / (4 * wo.z) * std::sin(t) *
-                  (kPi / nt) * (2 * kPi / np);
+          weak += analytic::ggxD(alpha, h.z) * analytic::ggxG1(alpha, wo.z) / (4 * wo.z) * std::sin(t) * (kPi / nt) *
+                  (2 * kPi / np);
         }
       EXPECT_NEAR(weak, 1.0, 3e-3) << "alpha " << alpha << " theta " << theta;
       const auto full = testing::whiteFurnace(*makeGgxConductor(alpha, Spectrum::constant(1.0)), wo);
@@ -192,11 +196,8 @@ TEST(SmoothModels, DeltaLobesFollowFresnelAndSnell) {
 TEST(ChiSquareHarness, DetectsAWrongSampler) {
   class Liar final : public Bsdf {
    public:
-    double eval(const Vec3d&, const Vec3d& wi, double, TransportMode) const override {
-      return wi.z > 0 ? 1 / kPi : 0;
-    }
-    std::optional<BsdfSample> sample(const Vec3d&, double, double, double u1, double u2,
-                                     TransportMode) const override {
+    double eval(const Vec3d&, const Vec3d& wi, double, TransportMode) const override { return wi.z > 0 ? 1 / kPi : 0; }
+    std::optional<BsdfSample> sample(const Vec3d&, double, double, double u1, double u2, TransportMode) const override {
       const Vec3d wi = sampleCosineHemisphere(u1 * u1, u2);  // skewed toward the normal
       return BsdfSample{wi, 1, wi.z / kPi, kReflection | kDiffuse, 1};
     }

@@ -25,7 +25,9 @@ std::string slurp(const std::string& path) {
 }  // namespace
 
 std::string ChildResult::toString() const {
-  return (timedOut ? "timed out" : signal ? "killed by signal " + std::to_string(signal) : "exit " + std::to_string(exitCode)) +
+  return (timedOut ? "timed out"
+          : signal ? "killed by signal " + std::to_string(signal)
+                   : "exit " + std::to_string(exitCode)) +
          "; stderr: " + err;
 }
 

@@ -8,7 +8,7 @@ namespace lampyris::cad::testing {
 
 struct ChildResult {
   bool timedOut = false;
-  int signal = 0;    // non-zero when the child died of a signal
+  int signal = 0;  // non-zero when the child died of a signal
   int exitCode = -1;
   std::string out, err;
   [[nodiscard]] std::string toString() const;

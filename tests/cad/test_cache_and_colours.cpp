@@ -17,9 +17,9 @@ bool samePart(const Part& a, const Part& b) {
         x.triangleCount != y.triangleCount)
       return false;
   }
-  return a.name == b.name && a.path == b.path && a.color == b.color && a.layer == b.layer && a.positions == b.positions &&
-         a.normals == b.normals && a.triangles == b.triangles && a.weld == b.weld && a.isSolid == b.isSolid &&
-         a.closed() == b.closed();
+  return a.name == b.name && a.path == b.path && a.color == b.color && a.layer == b.layer &&
+         a.positions == b.positions && a.normals == b.normals && a.triangles == b.triangles && a.weld == b.weld &&
+         a.isSolid == b.isSolid && a.closed() == b.closed();
 }
 
 size_t entries(const std::string& dir) {
@@ -43,7 +43,8 @@ TEST(TessellationCache, SecondImportComesFromTheCacheAndIsIdentical) {
   ASSERT_TRUE(warm.ok()) << warm.error().toString();
   EXPECT_TRUE(warm->fromCache);
   ASSERT_EQ(warm->parts.size(), cold->parts.size());
-  for (size_t i = 0; i < cold->parts.size(); ++i) EXPECT_TRUE(samePart(cold->parts[i], warm->parts[i])) << cold->parts[i].name;
+  for (size_t i = 0; i < cold->parts.size(); ++i)
+    EXPECT_TRUE(samePart(cold->parts[i], warm->parts[i])) << cold->parts[i].name;
   EXPECT_EQ(warm->sourceUnit, cold->sourceUnit);
 
   options.tessellation.chordalMm = 0.2;  // other settings: a new entry

@@ -61,7 +61,8 @@ TEST(CadNormals, SpheresOfOcctBug24283MatchTheAnalyticNormals) {
     const Vec3d centre = fitSphereCentre(sphere.positions);
     double radiusSpread = 0, meanRadius = 0;
     for (const Vec3d& p : sphere.positions) meanRadius += length(p - centre) / double(sphere.positions.size());
-    for (const Vec3d& p : sphere.positions) radiusSpread = std::max(radiusSpread, std::abs(length(p - centre) - meanRadius));
+    for (const Vec3d& p : sphere.positions)
+      radiusSpread = std::max(radiusSpread, std::abs(length(p - centre) - meanRadius));
     ASSERT_LT(radiusSpread, 1e-9) << sphere.path << ": vertices are not on one sphere";
     EXPECT_LT(worstNormalError(sphere, centre), 1e-6) << sphere.path;
     EXPECT_TRUE(sphere.closed()) << sphere.path << ": " << sphere.checks.toString();

@@ -6,8 +6,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <BRepBuilderAPI_MakeFace.hxx>
-#include <BRep_Builder.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
+#include <BRep_Builder.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Shell.hxx>
@@ -64,9 +64,14 @@ TEST(FaceAttributes, OneFacePartReportsItsFacesColourAndLayerAsThePartsWhereverT
     BRep_Builder builder;
     builder.MakeShell(shell);
     builder.Add(shell, plate);
-    StepPartSpec part{"Plate", onFace ? TopoDS_Shape(shell) : TopoDS_Shape(plate), std::nullopt, std::nullopt, gp_Trsf(), {}};
-    if (onFace) part.faces.push_back({plate, "", kGrey, std::string("REFLECTOR")});
-    else { part.color = kGrey; part.layer = "REFLECTOR"; }
+    StepPartSpec part{
+        "Plate", onFace ? TopoDS_Shape(shell) : TopoDS_Shape(plate), std::nullopt, std::nullopt, gp_Trsf(), {}};
+    if (onFace)
+      part.faces.push_back({plate, "", kGrey, std::string("REFLECTOR")});
+    else {
+      part.color = kGrey;
+      part.layer = "REFLECTOR";
+    }
     const Status written = writeStepAssembly(dir + "/plate.step", "Root", {part});
     ASSERT_TRUE(written.ok()) << written.error().toString();
     auto model = importStep(dir + "/plate.step", testing::uncached(0.5, 20));
@@ -137,7 +142,8 @@ TEST(FaceAttributes, RealCaxIfFilesWithColoursOnFaces) {
   ASSERT_EQ(io1->parts.size(), 1u);
   const Part& housing = io1->parts[0];
   const auto colors = faceColors(housing);
-  EXPECT_EQ(facesByValue(colors), (std::map<std::string, size_t>{{"#FFFF00", 27}, {"#FF0000", 2}})) << formatPartTable(*io1);
+  EXPECT_EQ(facesByValue(colors), (std::map<std::string, size_t>{{"#FFFF00", 27}, {"#FF0000", 2}}))
+      << formatPartTable(*io1);
   EXPECT_EQ(faceTotal(colors), housing.faces.size());
   EXPECT_EQ(triangleTotal(colors), housing.triangles.size());
 
@@ -155,24 +161,25 @@ TEST(FaceAttributes, RealCaxIfFilesWithColoursOnFaces) {
 TEST(FaceAttributes, ImportWithSceneSaysWhichRuleMatchedHowManyFaces) {
   const std::string dir = testing::scratchDir("import-scene-rules");
   ASSERT_TRUE(writeStyledBox(dir + "/box.step").ok());
-  std::ofstream(dir + "/scene.yaml") << "version: 1\n"
-                                        "geometry:\n"
-                                        "  - step: box.step\n"
-                                        "    tessellation: {chordal_mm: 0.5, angular_deg: 20}\n"
-                                        "    cache: false\n"
-                                        "    assign:\n"
-                                        "      - {color: \"#c8102e\", material: chrome}\n"  // line 7
-                                        "      - {layer: LENS, material: glass}\n"          // line 8
-                                        "      - {default: black}\n"                        // line 9
-                                        "materials:\n"
-                                        "  chrome: {type: mirror, reflectance: 0.6}\n"
-                                        "  glass: {type: lambert, reflectance: 0.1}\n"
-                                        "  black: {type: absorber}\n"
-                                        "sources:\n"
-                                        "  - {position: [5, 5, 20], axis: [0, 0, -1], flux_lm: 1, distribution: lambertian,"
-                                        " spectrum: {peak_nm: 600, fwhm_nm: 20}}\n";
-  const auto r = testing::runChild({LAMPYRIS_CLI, "import", dir + "/box.step", "--json", "--no-cache", "--scene", dir + "/scene.yaml"},
-                                   120, dir);
+  std::ofstream(dir + "/scene.yaml")
+      << "version: 1\n"
+         "geometry:\n"
+         "  - step: box.step\n"
+         "    tessellation: {chordal_mm: 0.5, angular_deg: 20}\n"
+         "    cache: false\n"
+         "    assign:\n"
+         "      - {color: \"#c8102e\", material: chrome}\n"  // line 7
+         "      - {layer: LENS, material: glass}\n"          // line 8
+         "      - {default: black}\n"                        // line 9
+         "materials:\n"
+         "  chrome: {type: mirror, reflectance: 0.6}\n"
+         "  glass: {type: lambert, reflectance: 0.1}\n"
+         "  black: {type: absorber}\n"
+         "sources:\n"
+         "  - {position: [5, 5, 20], axis: [0, 0, -1], flux_lm: 1, distribution: lambertian,"
+         " spectrum: {peak_nm: 600, fwhm_nm: 20}}\n";
+  const auto r = testing::runChild(
+      {LAMPYRIS_CLI, "import", dir + "/box.step", "--json", "--no-cache", "--scene", dir + "/scene.yaml"}, 120, dir);
   ASSERT_EQ(r.exitCode, 0) << r.toString();
   const YAML::Node doc = YAML::Load(r.out);
   const YAML::Node rules = doc["rules"]["Root/Housing"];
@@ -193,14 +200,17 @@ TEST(FaceAttributes, ImportWithSceneSaysWhichRuleMatchedHowManyFaces) {
   for (const auto& m : doc["materials"]["Root/Housing"]) materialTriangles += m.second.as<size_t>();
   EXPECT_EQ(triangles, materialTriangles);
 
-  const auto text = testing::runChild({LAMPYRIS_CLI, "import", dir + "/box.step", "--scene", dir + "/scene.yaml"}, 120, dir);
+  const auto text =
+      testing::runChild({LAMPYRIS_CLI, "import", dir + "/box.step", "--scene", dir + "/scene.yaml"}, 120, dir);
   ASSERT_EQ(text.exitCode, 0) << text.toString();
   EXPECT_NE(text.out.find("Root/Housing: default (line 9) -> black, 4 faces, "), std::string::npos) << text.out;
 
   // A scene whose step items read another file: refused, naming both.
-  const auto other = testing::runChild({LAMPYRIS_CLI, "import", testing::sampleLampPath(), "--scene", dir + "/scene.yaml"}, 120, dir);
+  const auto other =
+      testing::runChild({LAMPYRIS_CLI, "import", testing::sampleLampPath(), "--scene", dir + "/scene.yaml"}, 120, dir);
   EXPECT_EQ(other.exitCode, 2) << other.toString();
-  EXPECT_NE(other.err.find("found no 'step:' item reading " + testing::sampleLampPath()), std::string::npos) << other.err;
+  EXPECT_NE(other.err.find("found no 'step:' item reading " + testing::sampleLampPath()), std::string::npos)
+      << other.err;
 }
 
 }  // namespace

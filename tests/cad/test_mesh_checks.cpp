@@ -31,8 +31,17 @@ TEST(RequireClosed, RepairsWhatCanBeRepairedAndNamesThePartOtherwise) {
   const Case cases[] = {
       {"intact", [](Part&) {}, true, 0},
       {"one triangle flipped", [](Part& p) { std::swap(p.triangles[3][1], p.triangles[3][2]); }, true, 0},
-      {"all triangles flipped (inside out)", [](Part& p) { for (auto& t : p.triangles) std::swap(t[1], t[2]); }, true, 0},
-      {"a duplicate triangle", [](Part& p) { p.triangles.push_back(p.triangles[0]); p.faces[0].triangleCount = 5; }, true, 0},
+      {"all triangles flipped (inside out)",
+       [](Part& p) {
+         for (auto& t : p.triangles) std::swap(t[1], t[2]);
+       },
+       true, 0},
+      {"a duplicate triangle",
+       [](Part& p) {
+         p.triangles.push_back(p.triangles[0]);
+         p.faces[0].triangleCount = 5;
+       },
+       true, 0},
       {"a vertex split in two, 1e-9 apart",
        [](Part& p) {
          p.positions.push_back(p.positions[3] + Vec3d{1e-9, 0, 0});
@@ -41,7 +50,12 @@ TEST(RequireClosed, RepairsWhatCanBeRepairedAndNamesThePartOtherwise) {
          p.triangles[3][2] = 4;
        },
        true, 0},
-      {"a triangle missing", [](Part& p) { p.triangles.pop_back(); p.faces[0].triangleCount = 3; }, false, 3},
+      {"a triangle missing",
+       [](Part& p) {
+         p.triangles.pop_back();
+         p.faces[0].triangleCount = 3;
+       },
+       false, 3},
   };
   for (const Case& c : cases) {
     Part p = tetrahedron();

@@ -41,12 +41,12 @@ TEST(PartReport, JsonHasTheContractKeysAndDescribeSaysItInShort) {
   auto model = importStep(testing::sampleLampPath(), testing::uncached(0.1, 10));
   ASSERT_TRUE(model.ok());
   const std::string json = formatPartJson(*model);
-  EXPECT_NE(json.find("{\"name\":\"Lens_Outer\",\"path\":\"RearLamp/Lens_Outer\",\"color\":\"#C8102E\",\"layer\":\"LENS\","
-                      "\"triangles\":"),
-            std::string::npos)
+  EXPECT_NE(
+      json.find("{\"name\":\"Lens_Outer\",\"path\":\"RearLamp/Lens_Outer\",\"color\":\"#C8102E\",\"layer\":\"LENS\","
+                "\"triangles\":"),
+      std::string::npos)
       << json;
-  EXPECT_NE(json.find("\"closed\":true,\"bbox_mm\":[[-72.0000,-25.0000,-36.0000],[72.0000,-20.5"),
-            std::string::npos)
+  EXPECT_NE(json.find("\"closed\":true,\"bbox_mm\":[[-72.0000,-25.0000,-36.0000],[72.0000,-20.5"), std::string::npos)
       << json;
   auto shortForm = describeStep(testing::sampleLampPath(), true);
   ASSERT_TRUE(shortForm.ok()) << shortForm.error().toString();

@@ -20,12 +20,12 @@ struct Expectation {
 };
 
 const Expectation kFiles[] = {
-    {"as1-oc-214.stp", true, 18, ""},           // CAx-IF as1: 18 placed part instances
+    {"as1-oc-214.stp", true, 18, ""},  // CAx-IF as1: 18 placed part instances
     {"bug24283_spheres.stp", true, 2, ""},
     {"bug25169_box-openshell.stp", true, 1, ""},  // a box as an OPEN_SHELL: sewn closed
     {"bug25381_test_assembly_invisible.step", true, 1, ""},
-    {"bug27333_simple.stp", false, 0, "no solid, shell or face"},  // wireframe only
-    {"bug31000_InSensitive.stp", true, 1, ""},  // lower-case EndSec / End-ISO-10303-21
+    {"bug27333_simple.stp", false, 0, "no solid, shell or face"},         // wireframe only
+    {"bug31000_InSensitive.stp", true, 1, ""},                            // lower-case EndSec / End-ISO-10303-21
     {"bug32314_corrupted.stp", false, 0, "expected an entity instance"},  // mangled entities
     {"bug32745_pmi1.stp", true, 1, ""},
     // AP242 tessellated-only geometry: OpenCASCADE 7.6 does not translate TESSELLATED_SOLID.
@@ -37,7 +37,7 @@ const Expectation kFiles[] = {
     {"sg1-c5-214.stp", true, 1, ""},
     {"test_array_bounds_FAIL1.p21", false, 0, "expected STEP AP203/AP214/AP242 geometry"},
     {"trj2_io1-pe-203.stp", true, 1, ""},
-    {"trj8_c2-pe-203.stp", true, 1, ""},  // one planar face (a surface model)
+    {"trj8_c2-pe-203.stp", true, 1, ""},        // one planar face (a surface model)
     {"s1-c5-214/s1-c5-214.stp", true, 11, ""},  // external references to 4 sub-assemblies
     {"s1-c5-214/FOOT.stp", true, 2, ""},
     {"s1-c5-214/FOOT_BACK_000.stp", true, 1, ""},

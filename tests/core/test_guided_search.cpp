@@ -29,7 +29,8 @@ TEST(GuidedSearch, EqualsUpperBoundMinusOneEverywhere) {
       queries.push_back(std::nextafter(x, INFINITY));
       queries.push_back(std::nextafter(x, -INFINITY));
     }
-    for (int q = 0; q < 200; ++q) queries.push_back(xs.front() + (xs.back() - xs.front()) * (1.2 * rng.uniform() - 0.1));
+    for (int q = 0; q < 200; ++q)
+      queries.push_back(xs.front() + (xs.back() - xs.front()) * (1.2 * rng.uniform() - 0.1));
     for (double x : queries) ASSERT_EQ(search.lastNotAbove(xs, x), expected(x)) << "table " << table << ", x = " << x;
     EXPECT_EQ(search.lastNotAbove(xs, NAN), -1);
   }

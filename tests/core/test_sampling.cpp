@@ -22,33 +22,39 @@ constexpr int kChiSquareTests = 4;
 const double kThreshold = sidakThreshold(0.01, kChiSquareTests);
 
 SamplerUnderTest cosineHemisphere() {
-  return {"cosine hemisphere", testing::sphereDomain(),
+  return {"cosine hemisphere",
+          testing::sphereDomain(),
           [](Rng& rng) -> std::optional<ChiSquareDraw> {
             const Vec3d w = sampleCosineHemisphere(rng.uniform(), rng.uniform());
             return ChiSquareDraw{w, cosineHemispherePdf(w.z)};
           },
-          [](const Vec3d& w) { return cosineHemispherePdf(w.z); }, {}};
+          [](const Vec3d& w) { return cosineHemispherePdf(w.z); },
+          {}};
 }
 
 SamplerUnderTest uniformSphere() {
-  return {"uniform sphere", testing::sphereDomain(),
+  return {"uniform sphere",
+          testing::sphereDomain(),
           [](Rng& rng) -> std::optional<ChiSquareDraw> {
             return ChiSquareDraw{sampleUniformSphere(rng.uniform(), rng.uniform()), uniformSpherePdf()};
           },
-          [](const Vec3d&) { return uniformSpherePdf(); }, {}};
+          [](const Vec3d&) { return uniformSpherePdf(); },
+          {}};
 }
 
 // Weights with empty cells, a dominant one and small ones: every branch of the CDF search.
 const std::vector<double> kWeights1D{0, 1, 3, 0.5, 0, 2, 0.01, 7};
 
 SamplerUnderTest distribution1D(const Distribution1D& d) {
-  return {"Distribution1D", testing::intervalDomain(0, 1),
+  return {"Distribution1D",
+          testing::intervalDomain(0, 1),
           [&d](Rng& rng) -> std::optional<ChiSquareDraw> {
             double pdf = 0;
             const double x = d.sample(rng.uniform(), &pdf);
             return ChiSquareDraw{{x, 0, 0}, pdf};
           },
-          [&d](const Vec3d& p) { return d.pdf(p.x); }, {}};
+          [&d](const Vec3d& p) { return d.pdf(p.x); },
+          {}};
 }
 
 // Rows of different totals, an empty row and empty cells.
@@ -60,13 +66,17 @@ std::vector<double> weights2D(int nx, int ny) {
 }
 
 SamplerUnderTest distribution2D(const Distribution2D& d) {
-  return {"Distribution2D", testing::squareDomain(),
+  return {"Distribution2D",
+          testing::squareDomain(),
           [&d](Rng& rng) -> std::optional<ChiSquareDraw> {
             double pdf = 0;
             const Vec2d p = d.sample(rng.uniform(), rng.uniform(), &pdf);
             return ChiSquareDraw{{p.x, p.y, 0}, pdf};
           },
-          [&d](const Vec3d& p) { return d.pdf({p.x, p.y}); }, {}};
+          [&d](const Vec3d& p) {
+            return d.pdf({p.x, p.y});
+          },
+          {}};
 }
 
 TEST(Warps, CosineHemisphereAndUniformSphereMatchTheirPdfs) {
@@ -126,7 +136,8 @@ TEST(ChiSquareHarness, RejectsSamplersAgainstANearbyDensity) {
   ChiSquareOptions o1;
   o1.cellsX = 25;
   o1.cellsY = 1;
-  for (const auto& [s, o] : {std::pair{cosine, ChiSquareOptions{}}, std::pair{sphere, ChiSquareOptions{}}, std::pair{s1, o1}}) {
+  for (const auto& [s, o] :
+       {std::pair{cosine, ChiSquareOptions{}}, std::pair{sphere, ChiSquareOptions{}}, std::pair{s1, o1}}) {
     const auto r = testing::chiSquareTest(s, o);
     EXPECT_LT(r.pValue, 1e-6) << s.name << ": " << r.toString();
   }

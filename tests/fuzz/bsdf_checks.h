@@ -11,7 +11,8 @@
 namespace lampyris::fuzz {
 
 inline void checkFinite(double v, const char* what) {
-  if (!(std::isfinite(v) && v >= 0)) contractBroken(std::string(what) + " = " + std::to_string(v) + ", expected finite and >= 0");
+  if (!(std::isfinite(v) && v >= 0))
+    contractBroken(std::string(what) + " = " + std::to_string(v) + ", expected finite and >= 0");
 }
 
 inline void checkAcceptedBsdfTable(const MeasuredTable& table) {

@@ -45,8 +45,10 @@ void copyAssets(const std::string& folder) {
 void note(const Error* refusal) {
   static const bool verbose = std::getenv("LAMPYRIS_FUZZ_VERBOSE") != nullptr;
   if (!verbose) return;
-  if (refusal) std::fprintf(stderr, "fuzz: refused: %s\n", refusal->toString().c_str());
-  else std::fprintf(stderr, "fuzz: accepted\n");
+  if (refusal)
+    std::fprintf(stderr, "fuzz: refused: %s\n", refusal->toString().c_str());
+  else
+    std::fprintf(stderr, "fuzz: accepted\n");
 }
 
 void contractBroken(const std::string& what) {

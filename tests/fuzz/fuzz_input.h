@@ -18,7 +18,10 @@ void copyAssets(const std::string& folder);
 // With LAMPYRIS_FUZZ_VERBOSE set, prints whether the reader accepted the input (or why not):
 // for checking what the seeds reach, e.g. `LAMPYRIS_FUZZ_VERBOSE=1 fuzz_ies corpus/ies/*`.
 void note(const Error* refusal);
-template <typename T> void note(const Result<T>& r) { note(r.ok() ? nullptr : &r.error()); }
+template <typename T>
+void note(const Result<T>& r) {
+  note(r.ok() ? nullptr : &r.error());
+}
 // A reader broke its own contract on an input it accepted: stop the fuzzer with this message.
 [[noreturn]] void contractBroken(const std::string& what);
 

@@ -15,7 +15,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!set) return 0;
   for (const Ray& r : set->rays) {
     const double len = length(r.direction);
-    if (!(std::abs(len - 1) < 1e-6)) fuzz::contractBroken("accepted a ray whose direction has length " + std::to_string(len));
+    if (!(std::abs(len - 1) < 1e-6))
+      fuzz::contractBroken("accepted a ray whose direction has length " + std::to_string(len));
     if (!std::isfinite(r.positionMm.x + r.positionMm.y + r.positionMm.z + r.flux + r.wavelengthNm))
       fuzz::contractBroken("accepted a ray with a non-finite value");
   }

@@ -15,8 +15,10 @@ bool finite(const lampyris::Vec3d& p) { return std::isfinite(p.x) && std::isfini
 void checkScene(const lampyris::Scene& scene) {
   using lampyris::fuzz::contractBroken;
   for (const auto& part : scene.parts) {
-    if (part.triangleMaterial.size() != part.triangles.size()) contractBroken("part '" + part.name + "': one material per triangle expected");
-    if (!part.normals.empty() && part.normals.size() != part.positions.size()) contractBroken("part '" + part.name + "': normals and positions differ in count");
+    if (part.triangleMaterial.size() != part.triangles.size())
+      contractBroken("part '" + part.name + "': one material per triangle expected");
+    if (!part.normals.empty() && part.normals.size() != part.positions.size())
+      contractBroken("part '" + part.name + "': normals and positions differ in count");
     for (const auto& t : part.triangles)
       for (uint32_t i : t)
         if (i >= part.positions.size()) contractBroken("part '" + part.name + "': triangle index out of range");
@@ -26,12 +28,14 @@ void checkScene(const lampyris::Scene& scene) {
       if (!finite(p)) contractBroken("part '" + part.name + "': a non-finite vertex");
   }
   for (const auto& s : scene.sources) {
-    if (!finite(s.position) || !(std::isfinite(s.fluxLm) && s.fluxLm >= 0)) contractBroken("source '" + s.name + "': non-finite position or flux");
+    if (!finite(s.position) || !(std::isfinite(s.fluxLm) && s.fluxLm >= 0))
+      contractBroken("source '" + s.name + "': non-finite position or flux");
     if (!s.profile && !s.rays) contractBroken("source '" + s.name + "': neither an emission profile nor rays");
     if (!s.profile) continue;
     double weight = 0;
     const lampyris::Vec3d d = s.profile->sample(0.3, 0.7, &weight);
-    if (!finite(d) || !(std::isfinite(weight) && weight >= 0)) contractBroken("source '" + s.name + "': a non-finite emitted direction or weight");
+    if (!finite(d) || !(std::isfinite(weight) && weight >= 0))
+      contractBroken("source '" + s.name + "': a non-finite emitted direction or weight");
   }
   (void)scene.bounds();
   (void)scene.totalFluxLm();

@@ -44,9 +44,11 @@ TEST(EulumdatMalformed, EachProblemHasItsOwnMessage) {
   auto longer = base;
   longer.push_back("12");
   std::vector<Case> cases = {
-      {"truncated", truncated, 300, "found end of file after 300 lines, expected 362 lines (26 header + 6 x 1 lamp sets"},
+      {"truncated", truncated, 300,
+       "found end of file after 300 lines, expected 362 lines (26 header + 6 x 1 lamp sets"},
       {"too long", longer, 363, "found '12', expected end of file after 362 lines"},
-      {"header only", std::vector<std::string>(base.begin(), base.begin() + 10), 10, "expected at least the 26 header lines"},
+      {"header only", std::vector<std::string>(base.begin(), base.begin() + 10), 10,
+       "expected at least the 26 header lines"},
       {"Isym 5", with(3, "5"), 3, "expected the symmetry indicator Isym: an integer from 0 to 4"},
       {"Mc not a multiple of 4", with(4, "22"), 4, "found Mc = 22, expected a multiple of 4 for Isym 4"},
       {"negative Ng", with(6, "-37"), 6, "expected the number of intensities per C-plane Ng"},
@@ -69,7 +71,7 @@ TEST(EulumdatMalformed, EachProblemHasItsOwnMessage) {
 // A decimal comma, common in files from German-language tools, is read with a warning.
 TEST(EulumdatMalformed, DecimalCommaIsReadWithAWarning) {
   auto lines = sampleLines();
-  lines[32] = "0,5";   // line 33: the first direct ratio
+  lines[32] = "0,5";    // line 33: the first direct ratio
   lines[199] = "12,5";  // line 200: an intensity
   auto r = parseEulumdat(join(lines), "comma.ldt");
   ASSERT_TRUE(r.ok()) << r.error().toString();

@@ -55,8 +55,13 @@ TEST(IntensityGrid, BinsTileTheSphere) {
   for (auto c : {AngleConvention::VerticalPolar, AngleConvention::HorizontalPolar}) {
     IntensityGrid g;
     g.convention = c;
-    if (c == AngleConvention::VerticalPolar) { g.h = {-179, 179, 2}; g.v = {-89, 89, 2}; }
-    else { g.h = {-89, 89, 2}; g.v = {-179, 179, 2}; }
+    if (c == AngleConvention::VerticalPolar) {
+      g.h = {-179, 179, 2};
+      g.v = {-89, 89, 2};
+    } else {
+      g.h = {-89, 89, 2};
+      g.v = {-179, 179, 2};
+    }
     g.resize();
     double total = 0;
     for (int iv = 0; iv < g.v.count(); ++iv)

@@ -44,7 +44,7 @@ TEST(IesDescribe, JsonCarriesTheTableFigures) {
       EXPECT_NEAR(jsonNumber(j, "integrated_lm"), readIes(kFolder + name)->integratedLumens(), 1e-9);
     } else {
       EXPECT_DOUBLE_EQ(jsonNumber(j, "light_output_ratio"), 0.6497);  // LORL 64.97 %
-      EXPECT_NEAR(jsonNumber(j, "integrated_lm"), 649.7, 0.2);  // CIE 190: 1000 lm x 64.97 %
+      EXPECT_NEAR(jsonNumber(j, "integrated_lm"), 649.7, 0.2);        // CIE 190: 1000 lm x 64.97 %
     }
   }
 }
@@ -52,16 +52,21 @@ TEST(IesDescribe, JsonCarriesTheTableFigures) {
 // The refusal goes by the extension, so the test first reads each file and checks it is what it
 // claims to refuse, a UGR table of 19 rows × 10 values: without the file it fails, naming it.
 TEST(IesDescribe, RefusesWhatIsNotAPhotometricFile) {
-  for (const char* name : {"ugr_table_01_Dialux.csv", "ugr_table_01_Relux.csv", "ugr_table_11_Relux.csv", "ugr_table_11_cie190.csv"}) {
+  for (const char* name :
+       {"ugr_table_01_Dialux.csv", "ugr_table_01_Relux.csv", "ugr_table_11_Relux.csv", "ugr_table_11_cie190.csv"}) {
     auto text = readWholeFile(kFolder + name);
     ASSERT_TRUE(text.ok()) << text.error().toString();
     size_t rows = 0;
     for (auto line : splitLines(*text))
-      if (!trim(line).empty()) { ++rows; EXPECT_EQ(splitAny(line, ",", false).size(), 10u) << name << ": " << line; }
+      if (!trim(line).empty()) {
+        ++rows;
+        EXPECT_EQ(splitAny(line, ",", false).size(), 10u) << name << ": " << line;
+      }
     EXPECT_EQ(rows, 19u) << name;
     auto d = describePhotometricFile(kFolder + name, false);
     ASSERT_FALSE(d.ok()) << name;
-    EXPECT_NE(d.error().message.find("found extension '.csv', expected .ies or .ldt"), std::string::npos) << d.error().toString();
+    EXPECT_NE(d.error().message.find("found extension '.csv', expected .ies or .ldt"), std::string::npos)
+        << d.error().toString();
   }
   auto missing = describePhotometricFile("/nonexistent/x.ies", false);
   ASSERT_FALSE(missing.ok());

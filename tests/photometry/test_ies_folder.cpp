@@ -22,7 +22,7 @@ const std::string kFolder = std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/photome
 struct Expect {
   std::string format;
   size_t nv, nh;
-  double firstCandela;           // first value of the file × candela multiplier × ballast factor
+  double firstCandela;                // first value of the file × candela multiplier × ballast factor
   std::vector<std::string> warnings;  // substrings that must appear among the warnings
 };
 
@@ -51,8 +51,8 @@ const std::map<std::string, Expect> kExpected = {
 };
 
 // Files that are not photometric distributions: refused by describe with the extension message.
-const std::set<std::string> kNotPhotometric = {
-    "ugr_table_01_Dialux.csv", "ugr_table_01_Relux.csv", "ugr_table_11_Relux.csv", "ugr_table_11_cie190.csv"};
+const std::set<std::string> kNotPhotometric = {"ugr_table_01_Dialux.csv", "ugr_table_01_Relux.csv",
+                                               "ugr_table_11_Relux.csv", "ugr_table_11_cie190.csv"};
 
 Result<PhotometricTable> readAny(const std::string& path) {
   return std::filesystem::path(path).extension() == ".ldt" ? readEulumdat(path) : readIes(path);
@@ -80,9 +80,9 @@ double solidAngle(const PhotometricTable& t) {
 
 struct FluxCheck {
   enum Kind {
-    Equal,          // |integral − expected| ≤ rounding + sampling
-    CoarseSampling, // |integral − expected| ≤ |I(h) − I(2h)|: the table cannot resolve it better
-    LampLumens,     // relative photometry, LOR not stated: 0 < integral ≤ lamp lumens (+ tolerance)
+    Equal,           // |integral − expected| ≤ rounding + sampling
+    CoarseSampling,  // |integral − expected| ≤ |I(h) − I(2h)|: the table cannot resolve it better
+    LampLumens,      // relative photometry, LOR not stated: 0 < integral ≤ lamp lumens (+ tolerance)
   } kind;
   double expectedLumens;  // < 0: the table's own expectedLumens()
   double statedRelative;  // half a unit of the last digit of the stated figures, relative
@@ -95,12 +95,14 @@ const std::map<std::string, FluxCheck> kFlux = {
     {"sample_03.ldt", {FluxCheck::Equal, -1, 0.5 / 357, "LED luminaire, LORL 100 %: 357 lm"}},
     {"sample_11.ldt", {FluxCheck::Equal, -1, 0.005 / 64.97, "CIE 190 example: 1000 lm x LORL 64.97 %"}},
     {"defined.ies", {FluxCheck::Equal, -1, 0.005 / 13172.61, "13172.61 lm is the luminaire's own flux"}},
-    {"sample_05.ldt", {FluxCheck::CoarseSampling, -1, 0,
-                       "5 deg gamma steps do not resolve the beam (5089 -> 1571 cd/klm from 0 to 10 deg); the "
-                       "bilinear integral is 2.4 % above 1014 lm x 100.1 %"}},
-    {"defined_diffuse.ies", {FluxCheck::CoarseSampling, 2200 * 0.5912, 0,
-                             "header line 7 states LOR 0.5912; the maker's figure comes from another rule on "
-                             "this 5 deg table (bilinear gives 0.5933)"}},
+    {"sample_05.ldt",
+     {FluxCheck::CoarseSampling, -1, 0,
+      "5 deg gamma steps do not resolve the beam (5089 -> 1571 cd/klm from 0 to 10 deg); the "
+      "bilinear integral is 2.4 % above 1014 lm x 100.1 %"}},
+    {"defined_diffuse.ies",
+     {FluxCheck::CoarseSampling, 2200 * 0.5912, 0,
+      "header line 7 states LOR 0.5912; the maker's figure comes from another rule on "
+      "this 5 deg table (bilinear gives 0.5933)"}},
     {"vee.ies", {FluxCheck::LampLumens, -1, 0, "ERCO downlight: lamp lumens; LOR not in the file"}},
     {"star_focused.ies", {FluxCheck::LampLumens, -1, 0, "68 lm lamp rating; LOR not in the file"}},
     {"soft_arrow.ies", {FluxCheck::LampLumens, -1, 0, "lamp lumens (75 W R-30); LOR not in the file"}},
@@ -113,9 +115,10 @@ const std::map<std::string, FluxCheck> kFlux = {
     {"examp1.ies", {FluxCheck::LampLumens, -1, 0, "2 x 2900 lm FO32T8 lamps; LOR not in the file"}},
     {"medium_scatter.ies", {FluxCheck::LampLumens, -1, 0, "HIT 20 W lamp lumens; LOR not in the file"}},
     {"ASA_15M_R2.ies", {FluxCheck::LampLumens, -1, 0, "13000 lm lamp ([_LAMPLUMENS]); LOR not in the file"}},
-    {"IES_C_DETECTOR.ies", {FluxCheck::LampLumens, -1, 0,
-                            "simulated detector export: the stated 5610.84 lm is not the table's integral "
-                            "(0.707 of it); source unknown, only the upper bound is checked"}},
+    {"IES_C_DETECTOR.ies",
+     {FluxCheck::LampLumens, -1, 0,
+      "simulated detector export: the stated 5610.84 lm is not the table's integral "
+      "(0.707 of it); source unknown, only the upper bound is checked"}},
 };
 
 }  // namespace

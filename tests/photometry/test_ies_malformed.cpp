@@ -58,9 +58,11 @@ TEST(IesMalformed, EachProblemHasItsOwnMessage) {
       {"negative horizontal count", replaced("1 1000 1 3 1 1", "1 1000 1 3 -1 1"), 4,
        "expected the number of horizontal angles: an integer from 1"},
       {"zero lamps", replaced("1 1000 1 3", "0 1000 1 3"), 4, "expected the number of lamps"},
-      {"photometric type 4", replaced("3 1 1 2 0", "3 1 4 2 0"), 4, "expected the photometric type (1 = C, 2 = B, 3 = A)"},
+      {"photometric type 4", replaced("3 1 1 2 0", "3 1 4 2 0"), 4,
+       "expected the photometric type (1 = C, 2 = B, 3 = A)"},
       {"zero multiplier", replaced("1 1000 1 3", "1 1000 0 3"), 4, "expected a positive candela multiplier"},
-      {"angles not increasing", replaced("0 45 90", "0 45 30"), 6, "expected a vertical angle above 45 (angles must increase)"},
+      {"angles not increasing", replaced("0 45 90", "0 45 30"), 6,
+       "expected a vertical angle above 45 (angles must increase)"},
       {"negative candela", replaced("100 50 0", "100 -50 0"), 8, "expected a candela value >= 0"},
       {"extra values", replaced("100 50 0\n", "100 50 0\n7\n"), 9, "found '7' after the last of the 3 candela values"},
   };

@@ -75,7 +75,8 @@ TEST(IesWrite, IntensityIesReadsBackAsTheGrid) {
     for (int ih = 0; ih < g.h.count(); ih += 3)
       for (int iv = 0; iv < g.v.count(); iv += 2) {
         const Vec3d d = frame.toDirection({g.h.at(ih), g.v.at(iv)});
-        EXPECT_NEAR(t->intensity(d), g.Y[g.index(ih, iv)], 1e-9 * g.Y[g.index(ih, iv)]) << g.h.at(ih) << "," << g.v.at(iv);
+        EXPECT_NEAR(t->intensity(d), g.Y[g.index(ih, iv)], 1e-9 * g.Y[g.index(ih, iv)])
+            << g.h.at(ih) << "," << g.v.at(iv);
       }
   }
 }
@@ -98,9 +99,15 @@ TEST(EulumdatWrite, EverySymmetryCodeRoundTrips) {
     for (double x = a; x <= b + 1e-9; x += s) r.push_back(x);
     return r;
   };
-  const struct { const char* label; std::vector<double> h; int isym; } cases[] = {
-      {"Isym 0", steps(0, 345, 15), 0}, {"Isym 1", {0}, 1}, {"Isym 2", steps(0, 180, 15), 2},
-      {"Isym 3", steps(90, 270, 15), 3}, {"Isym 4", steps(0, 90, 15), 4}};
+  const struct {
+    const char* label;
+    std::vector<double> h;
+    int isym;
+  } cases[] = {{"Isym 0", steps(0, 345, 15), 0},
+               {"Isym 1", {0}, 1},
+               {"Isym 2", steps(0, 180, 15), 2},
+               {"Isym 3", steps(90, 270, 15), 3},
+               {"Isym 4", steps(0, 90, 15), 4}};
   for (const auto& c : cases) {
     for (double lumens : {1000.0, 1234.5}) {
       SCOPED_TRACE(std::string(c.label) + " at " + std::to_string(lumens) + " lm");
@@ -136,7 +143,8 @@ TEST(EulumdatWrite, RealFilesRoundTrip) {
     auto back = parseEulumdat(*text, name);
     ASSERT_TRUE(back.ok()) << name << ": " << back.error().toString();
     EXPECT_EQ(back->horizontalDeg, t->horizontalDeg) << name;
-    for (size_t i = 0; i < t->candela.size(); ++i) EXPECT_NEAR(back->candela[i], t->candela[i], 4e-16 * t->candela[i]) << name;
+    for (size_t i = 0; i < t->candela.size(); ++i)
+      EXPECT_NEAR(back->candela[i], t->candela[i], 4e-16 * t->candela[i]) << name;
     EXPECT_EQ(back->statedLumens, t->statedLumens);
   }
 }

@@ -53,7 +53,8 @@ double sphereQuadrature(const PhotometricTable& t, int n) {
 // point (|f''| ≤ I0), so the integral is within 2π · h²/8 · I0 of π·I0: relative h²/4 = 7.6e-5.
 TEST(PhotometricTable, LambertianTypeCIntegratesToPiI0) {
   const double i0 = 1234.5, h = 1 * kDeg;
-  const auto t = makeTable(PhotometricType::C, {0}, range(0, 90, 1), [&](double, double g) { return i0 * std::cos(g * kDeg); });
+  const auto t =
+      makeTable(PhotometricType::C, {0}, range(0, 90, 1), [&](double, double g) { return i0 * std::cos(g * kDeg); });
   EXPECT_NEAR(t.integratedLumens(), kPi * i0, kPi * i0 * h * h / 4);
   // The exact-interpolant integral agrees with brute-force quadrature of intensity().
   EXPECT_NEAR(sphereQuadrature(t, 720), t.integratedLumens(), 1e-4 * t.integratedLumens());
@@ -109,16 +110,19 @@ TEST(PhotometricTable, SymmetricTablesExpand) {
   EXPECT_NEAR(c0.intensityAt(300, 45), f(60, 45), 1e-12);
   const auto c90 = makeTable(PhotometricType::C, range(90, 270, 15), range(0, 90, 15), f);
   EXPECT_EQ(c90.symmetry(), HorizontalSymmetry::PlaneC90C270);
-  EXPECT_NEAR(c90.intensityAt(30, 45), f(150, 45), 1e-12);   // mirror C -> 180 - C
+  EXPECT_NEAR(c90.intensityAt(30, 45), f(150, 45), 1e-12);  // mirror C -> 180 - C
   EXPECT_NEAR(c90.intensityAt(330, 45), f(210, 45), 1e-12);
   const auto lr = makeTable(PhotometricType::A, range(0, 90, 15), range(-90, 90, 15), f);
   EXPECT_EQ(lr.symmetry(), HorizontalSymmetry::LeftRight);
   EXPECT_NEAR(lr.intensityAt(-45, 30), f(45, 30), 1e-12);
   // A uniform 1 cd table covers the solid angle its symmetry implies.
   auto one = [](double, double) { return 1.0; };
-  EXPECT_NEAR(makeTable(PhotometricType::C, range(0, 90, 15), range(0, 90, 15), one).integratedLumens(), 2 * kPi, 1e-12);
-  EXPECT_NEAR(makeTable(PhotometricType::C, range(90, 270, 15), range(0, 180, 15), one).integratedLumens(), 4 * kPi, 1e-12);
-  EXPECT_NEAR(makeTable(PhotometricType::A, range(0, 90, 15), range(-90, 90, 15), one).integratedLumens(), 2 * kPi, 1e-12);
+  EXPECT_NEAR(makeTable(PhotometricType::C, range(0, 90, 15), range(0, 90, 15), one).integratedLumens(), 2 * kPi,
+              1e-12);
+  EXPECT_NEAR(makeTable(PhotometricType::C, range(90, 270, 15), range(0, 180, 15), one).integratedLumens(), 4 * kPi,
+              1e-12);
+  EXPECT_NEAR(makeTable(PhotometricType::A, range(0, 90, 15), range(-90, 90, 15), one).integratedLumens(), 2 * kPi,
+              1e-12);
   EXPECT_NEAR(makeTable(PhotometricType::B, range(-90, 90, 15), range(0, 90, 15), one).integratedLumens(), kPi, 1e-12);
 }
 

@@ -126,8 +126,9 @@ TEST(RayFiles, Test08FilesDecodeToTheReferenceValues) {
 // wavelengths are 1000 nm, and the reader says so.
 TEST(RayFiles, SwappedColumnsInTheOracleSdfAreFlagged) {
   const RaySet s = mustRead(kDir + "test_08_sdf.sdf");
-  const bool flagged = std::any_of(s.warnings.begin(), s.warnings.end(),
-                                   [](const std::string& w) { return w.find("outside 360-830 nm") != std::string::npos; });
+  const bool flagged = std::any_of(s.warnings.begin(), s.warnings.end(), [](const std::string& w) {
+    return w.find("outside 360-830 nm") != std::string::npos;
+  });
   EXPECT_TRUE(flagged);
 }
 
@@ -180,7 +181,7 @@ TEST(RayFiles, OsramTm25HeaderIsConsistentWithItsRaysAndSpectrum) {
   EXPECT_EQ(s.spectrum->maxNm(), 620);
   double sv = 0, ss = 0;
   for (double nm = kCieMinNm; nm <= kCieMaxNm; nm += 1) {
-    sv += (*s.spectrum)(nm) * photopicV(nm);
+    sv += (*s.spectrum)(nm)*photopicV(nm);
     ss += (*s.spectrum)(nm);
   }
   // 1 nm sums of a 2 nm table: the efficacy agrees to better than 0.1 %.

@@ -4,11 +4,11 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <unistd.h>
 
 #include "lampyris/core/cie.h"
 #include "lampyris/photometry/spectrum_files.h"
@@ -29,8 +29,8 @@ SpectrumTable mustRead(const std::string& path) {
 // (colour/colorimetry/datasets/illuminants/chromaticity_coordinates.py, which cites Carter
 // et al. 2018, CIE 015:2018). The metadata JSON next to the CSV gives only the CCT.
 const std::map<std::string, std::pair<double, double>> kCie015LedXy = {
-    {"LED-B1", {0.4560, 0.4078}},  {"LED-B2", {0.4357, 0.4012}},   {"LED-B3", {0.3756, 0.3723}},
-    {"LED-B4", {0.3422, 0.3502}},  {"LED-B5", {0.3118, 0.3236}},   {"LED-BH1", {0.4474, 0.4066}},
+    {"LED-B1", {0.4560, 0.4078}},   {"LED-B2", {0.4357, 0.4012}}, {"LED-B3", {0.3756, 0.3723}},
+    {"LED-B4", {0.3422, 0.3502}},   {"LED-B5", {0.3118, 0.3236}}, {"LED-BH1", {0.4474, 0.4066}},
     {"LED-RGB1", {0.4557, 0.4211}}, {"LED-V1", {0.4548, 0.4044}}, {"LED-V2", {0.3781, 0.3775}},
 };
 
@@ -98,8 +98,8 @@ TEST(SpectrumFiles, CieLedTableReadsBackTheMetadataChecksums) {
 // CIE 015 publishes the chromaticities of illuminants A (0.44758, 0.40745) and D65
 // (0.31272, 0.32903); the CIE 1 nm tables in the folder give them within 0.0001.
 TEST(SpectrumFiles, CieIlluminantsAAndD65GiveTheirPublishedChromaticity) {
-  const std::pair<const char*, std::pair<double, double>> cases[] = {
-      {"CIE_std_illum_A_1nm.csv", {0.44758, 0.40745}}, {"CIE_std_illum_D65.csv", {0.31272, 0.32903}}};
+  const std::pair<const char*, std::pair<double, double>> cases[] = {{"CIE_std_illum_A_1nm.csv", {0.44758, 0.40745}},
+                                                                     {"CIE_std_illum_D65.csv", {0.31272, 0.32903}}};
   for (const auto& [file, xy] : cases) {
     SCOPED_TRACE(file);
     auto s = readSpectrum(kDir + file);
@@ -143,8 +143,9 @@ TEST(SpectrumFiles, VendorLayoutsAreRead) {
   EXPECT_EQ(white.format, "LightTools spectral data (dfat 1.0)");
   EXPECT_EQ(white.name, "Some typical white LED spectrum");
   EXPECT_TRUE(white.warnings.empty());
-  for (const char* f : {"LERTDUW_S2WP_binBQ_white-blue_20110706_spectrum.txt", "LERTDUW_S2WP_binBQ_white-yellow_20110706_spectrum.txt",
-                        "LEDWhite.txt", "Green Spectrum.spectrum", "CIE_std_illum_D65.csv"}) {
+  for (const char* f :
+       {"LERTDUW_S2WP_binBQ_white-blue_20110706_spectrum.txt", "LERTDUW_S2WP_binBQ_white-yellow_20110706_spectrum.txt",
+        "LEDWhite.txt", "Green Spectrum.spectrum", "CIE_std_illum_D65.csv"}) {
     SCOPED_TRACE(f);
     const SpectrumTable t = mustRead(kDir + f);
     auto core = readSpectrumFile(kDir + f, Spectrum::Outside::Zero);
@@ -188,8 +189,10 @@ class SpectrumFileErrors : public ::testing::Test {
 
 TEST_F(SpectrumFileErrors, EachProblemNamesItsLine) {
   const std::pair<std::string, std::vector<std::string>> cases[] = {
-      {"OPTIS - Spectrum file v1.0\nRed\n4\n600\t1\n610\t2\n620\t1\n", {":6:", "found the end of the file after 3 samples", "expected the 4"}},
-      {"OPTIS - Spectrum file v1.0\nRed\n2\n600\t1\n610\t2\n620\t1\n", {":6:", "after the 2 samples the header states", "expected the end"}},
+      {"OPTIS - Spectrum file v1.0\nRed\n4\n600\t1\n610\t2\n620\t1\n",
+       {":6:", "found the end of the file after 3 samples", "expected the 4"}},
+      {"OPTIS - Spectrum file v1.0\nRed\n2\n600\t1\n610\t2\n620\t1\n",
+       {":6:", "after the 2 samples the header states", "expected the end"}},
       {"OPTIS - Spectrum file v1.0\nRed\nmany\n600\t1\n", {":3:", "found 'many'", "expected the sample count"}},
       {"OPTIS - Spectrum file v3.0\nRed\n2\n600\t1\n610\t2\n", {":1:", "expected version v1 or v1.0"}},
       {"nm,a,b\n500,1,2\n510,1\n", {":3:", "found 2 numbers, expected 3 like the first data row"}},

@@ -23,20 +23,24 @@ int main(int argc, char** argv) {
   std::map<std::string, std::string> args;
   for (int i = 1; i + 1 < argc; i += 2) args[argv[i]] = argv[i + 1];
   for (const char* key : {"--out", "--seed", "--photons-per-pass", "--passes", "--made"})
-    if (!args.count(key)) return fail(std::string("missing ") + key + " (usage: --out FILE --seed S --photons-per-pass N --passes P --made TEXT)");
+    if (!args.count(key))
+      return fail(std::string("missing ") + key +
+                  " (usage: --out FILE --seed S --photons-per-pass N --passes P --made TEXT)");
   namespace t = lampyris::testing;
   const auto dir = t::testDir("rear_lamp_reference");
   const long photons = std::stol(args["--photons-per-pass"]), passes = std::stol(args["--passes"]);
   const std::string scene = t::writeText(dir / "lamp.yaml", t::sampleLampFarFieldScene(photons, passes));
-  const auto run = t::runLampyris("evaluate " + scene + " --seed " + args["--seed"] + " --out " + (dir / "out").string(), dir);
-  if (run.exitCode != 0 && run.exitCode != 1) return fail("lampyris evaluate exited " + std::to_string(run.exitCode) + ": " + run.err);
+  const auto run =
+      t::runLampyris("evaluate " + scene + " --seed " + args["--seed"] + " --out " + (dir / "out").string(), dir);
+  if (run.exitCode != 0 && run.exitCode != 1)
+    return fail("lampyris evaluate exited " + std::to_string(run.exitCode) + ": " + run.err);
   t::LampValues v = t::valuesOfRun(dir / "out");
   v.seed = std::stol(args["--seed"]);
   v.photonsPerPass = photons;
   v.made = args["--made"];
   const auto written = lampyris::writeFileAtomically(args["--out"], t::toJson(v));
   if (!written) return fail(written.error().toString());
-  std::printf("%s: %zu points, colour (%.5f, %.5f) ± %.2g, %ld passes in %.0f s\n", args["--out"].c_str(), v.points.size(), v.x, v.y,
-              v.colorSigma, v.passes, v.seconds);
+  std::printf("%s: %zu points, colour (%.5f, %.5f) ± %.2g, %ld passes in %.0f s\n", args["--out"].c_str(),
+              v.points.size(), v.x, v.y, v.colorSigma, v.passes, v.seconds);
   return 0;
 }

@@ -12,11 +12,15 @@ std::string dataDir() { return std::string(LAMPYRIS_SOURCE_DIR) + "/data/regulat
 
 void insideChromaticity(const Regulation& reg, double& x, double& y) {
   x = y = 0;
-  for (const auto& [cx, cy] : reg.color.corners) { x += cx; y += cy; }
+  for (const auto& [cx, cy] : reg.color.corners) {
+    x += cx;
+    y += cy;
+  }
   x /= double(reg.color.corners.size());
   y /= double(reg.color.corners.size());
   if (!reg.color.contains(x, y)) {  // white: the corner mean falls in the notch below W45
-    x = 0.40; y = 0.40;
+    x = 0.40;
+    y = 0.40;
   }
 }
 
@@ -25,7 +29,9 @@ bool setValue(IntensityGrid& g, const HV& at, double cd, double relNoise) {
   if (!binCentredOn(g, at, ih, iv)) return false;
   const size_t i = g.index(ih, iv);
   const double scale = g.Y[i] > 0 ? cd / g.Y[i] : 0;
-  g.X[i] *= scale; g.Z[i] *= scale; g.Y[i] = cd;
+  g.X[i] *= scale;
+  g.Z[i] *= scale;
+  g.Y[i] = cd;
   g.relNoise[i] = relNoise;
   return true;
 }

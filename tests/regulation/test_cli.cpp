@@ -18,11 +18,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Exit { int code = -1; std::string err; };
+struct Exit {
+  int code = -1;
+  std::string err;
+};
 
 Exit lampyris(const std::string& args, const fs::path& dir) {
   const std::string err = (dir / "stderr.txt").string();
-  const int status = std::system((std::string(LAMPYRIS_EXE) + " " + args + " > '" + (dir / "stdout.txt").string() + "' 2> '" + err + "'").c_str());
+  const int status = std::system(
+      (std::string(LAMPYRIS_EXE) + " " + args + " > '" + (dir / "stdout.txt").string() + "' 2> '" + err + "'").c_str());
   Exit e;
   e.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   auto text = readWholeFile(err);
@@ -47,7 +51,8 @@ void expectSameVerdicts(const fs::path& a, const fs::path& b) {
     EXPECT_EQ(pa["h_deg"].as<double>(), pb["h_deg"].as<double>());
     EXPECT_EQ(pa["v_deg"].as<double>(), pb["v_deg"].as<double>());
     EXPECT_EQ(pa["verdict"].as<std::string>(), pb["verdict"].as<std::string>()) << pa["name"].as<std::string>();
-    EXPECT_NEAR(pa["value_cd"].as<double>(), pb["value_cd"].as<double>(), 1e-6 * std::abs(pa["value_cd"].as<double>()) + 1e-9);
+    EXPECT_NEAR(pa["value_cd"].as<double>(), pb["value_cd"].as<double>(),
+                1e-6 * std::abs(pa["value_cd"].as<double>()) + 1e-9);
   }
   ASSERT_EQ(ra["rules"].size(), rb["rules"].size());
   for (size_t i = 0; i < ra["rules"].size(); ++i)
@@ -76,14 +81,17 @@ TEST(CheckCommand, IesAndResultsGiveTheSameVerdicts) {
     ASSERT_TRUE(writeFileAtomically((dir / "sim" / "intensity.csv").string(), intensityCsv(g)).ok());
     ASSERT_TRUE(writeFileAtomically((dir / "lamp.ies").string(), writeIesLm63_2019(g, "hand-made S1 lamp")).ok());
     const int expected = failing ? 1 : 0;
-    const Exit m = lampyris("check --ies '" + (dir / "lamp.ies").string() + "'" + kStopS1 + " --out '" + (dir / "m").string() + "'", dir);
+    const Exit m = lampyris(
+        "check --ies '" + (dir / "lamp.ies").string() + "'" + kStopS1 + " --out '" + (dir / "m").string() + "'", dir);
     EXPECT_EQ(m.code, expected) << m.err;
-    const Exit s = lampyris("check --results '" + (dir / "sim").string() + "'" + kStopS1 + " --out '" + (dir / "s").string() + "'", dir);
+    const Exit s = lampyris(
+        "check --results '" + (dir / "sim").string() + "'" + kStopS1 + " --out '" + (dir / "s").string() + "'", dir);
     EXPECT_EQ(s.code, expected) << s.err;
     expectSameVerdicts(dir / "m", dir / "s");
     // Measurement vs simulation point by point: the same table, so every ratio is 1.
-    const Exit c = lampyris("check --ies '" + (dir / "lamp.ies").string() + "' --results '" + (dir / "sim").string() + "'" + kStopS1 + " --out '" +
-                                (dir / "c").string() + "'", dir);
+    const Exit c = lampyris("check --ies '" + (dir / "lamp.ies").string() + "' --results '" + (dir / "sim").string() +
+                                "'" + kStopS1 + " --out '" + (dir / "c").string() + "'",
+                            dir);
     EXPECT_EQ(c.code, expected) << c.err;
     auto csv = readWholeFile((dir / "c" / "comparison.csv").string());
     ASSERT_TRUE(csv.ok());
@@ -108,7 +116,8 @@ TEST(CheckCommand, RealIesFileAgreesWithItsOwnSampling) {
   const auto reg = loadRegulation({"UN-R148", "rear_position", "R1", "red"}, testing::dataDir()).value();
   const RequiredGrid req = requiredGrid(reg);
   IntensityGrid g;
-  g.h = req.h; g.v = req.v;
+  g.h = req.h;
+  g.v = req.v;
   g.resize();
   const double deg = std::numbers::pi / 180;
   for (int iv = 0; iv < g.v.count(); ++iv)
@@ -121,7 +130,8 @@ TEST(CheckCommand, RealIesFileAgreesWithItsOwnSampling) {
   ASSERT_TRUE(writeFileAtomically((dir / "sim" / "intensity.csv").string(), intensityCsv(g)).ok());
   const std::string r1 = " --standard UN-R148 --function rear_position --category R1";
   const Exit m = lampyris("check --ies '" + path + "'" + r1 + " --out '" + (dir / "m").string() + "'", dir);
-  const Exit s = lampyris("check --results '" + (dir / "sim").string() + "'" + r1 + " --out '" + (dir / "s").string() + "'", dir);
+  const Exit s =
+      lampyris("check --results '" + (dir / "sim").string() + "'" + r1 + " --out '" + (dir / "s").string() + "'", dir);
   EXPECT_TRUE(m.code == 0 || m.code == 1) << m.err;
   EXPECT_EQ(m.code, s.code) << m.err << s.err;
   expectSameVerdicts(dir / "m", dir / "s");
@@ -131,7 +141,8 @@ TEST(CheckCommand, RealIesFileAgreesWithItsOwnSampling) {
 
 TEST(CheckCommand, BadInputIsOneLineAndExitCode2) {
   const fs::path dir = freshDir("bad");
-  const Exit missing = lampyris("check --ies /nonexistent/lamp.ies" + kStopS1 + " --out '" + (dir / "o").string() + "'", dir);
+  const Exit missing =
+      lampyris("check --ies /nonexistent/lamp.ies" + kStopS1 + " --out '" + (dir / "o").string() + "'", dir);
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.err.find("/nonexistent/lamp.ies"), std::string::npos) << missing.err;
   EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;
@@ -139,7 +150,8 @@ TEST(CheckCommand, BadInputIsOneLineAndExitCode2) {
   const Exit noStandard = lampyris("check --results '" + dir.string() + "' --function stop", dir);
   EXPECT_EQ(noStandard.code, 2);
   EXPECT_NE(noStandard.err.find("--standard"), std::string::npos) << noStandard.err;
-  const Exit badCategory = lampyris("check --results '" + dir.string() + "' --standard UN-R148 --function stop --category S9", dir);
+  const Exit badCategory =
+      lampyris("check --results '" + dir.string() + "' --standard UN-R148 --function stop --category S9", dir);
   EXPECT_EQ(badCategory.code, 2);
   EXPECT_NE(badCategory.err.find("S9"), std::string::npos) << badCategory.err;
   const Exit scene = lampyris("check --results '" + dir.string() + "' --scene lamp.yaml", dir);
@@ -150,7 +162,9 @@ TEST(CheckCommand, BadInputIsOneLineAndExitCode2) {
   EXPECT_NE(override.err.find("intensity.csv"), std::string::npos) << override.err;
   // ... and LAMPYRIS_DATA_DIR overrides the compiled-in data directory.
   const std::string env = "LAMPYRIS_DATA_DIR='" + (dir / "nodata").string() + "' ";
-  const int status = std::system((env + LAMPYRIS_EXE + " check --results '" + dir.string() + "'" + kStopS1 + " 2> '" + (dir / "e.txt").string() + "'").c_str());
+  const int status = std::system((env + LAMPYRIS_EXE + " check --results '" + dir.string() + "'" + kStopS1 + " 2> '" +
+                                  (dir / "e.txt").string() + "'")
+                                     .c_str());
   EXPECT_EQ(WEXITSTATUS(status), 2);
   EXPECT_NE(readWholeFile((dir / "e.txt").string()).value().find("nodata/regulations"), std::string::npos);
   fs::remove_all(dir);

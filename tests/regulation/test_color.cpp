@@ -46,7 +46,9 @@ double distanceToLocus(double x, double y) {
   for (int nm = 380; nm <= 700; ++nm) {
     const XYZ a = cmf(nm), b = cmf(nm == 700 ? 380 : nm + 1);
     const double ax = a.x(), ay = a.y(), bx = b.x(), by = b.y();
-    const double t = std::clamp(((x - ax) * (bx - ax) + (y - ay) * (by - ay)) / ((bx - ax) * (bx - ax) + (by - ay) * (by - ay) + 1e-300), 0.0, 1.0);
+    const double t = std::clamp(
+        ((x - ax) * (bx - ax) + (y - ay) * (by - ay)) / ((bx - ax) * (bx - ax) + (by - ay) * (by - ay) + 1e-300), 0.0,
+        1.0);
     best = std::min(best, std::hypot(x - (ax + t * (bx - ax)), y - (ay + t * (by - ay))));
   }
   return best;
@@ -60,10 +62,14 @@ TEST_P(EveryColour, CornersAgreeWithLinesAndLocus) {
   const Regulation reg = regulationIn(GetParam());
   ASSERT_FALSE(reg.color.corners.empty());
   for (const auto& [x, y] : reg.color.corners) {
-    for (const auto& c : reg.color.evaluate(x, y)) EXPECT_GE(c.distance, -kOnLine) << GetParam() << " corner (" << x << ", " << y << ") vs " << c.name;
+    for (const auto& c : reg.color.evaluate(x, y))
+      EXPECT_GE(c.distance, -kOnLine) << GetParam() << " corner (" << x << ", " << y << ") vs " << c.name;
     int on = 0;
     for (const auto& l : reg.color.lines) on += std::abs(l.insideDistance(x, y)) < kOnLine;
-    if (on < 2) { EXPECT_LT(distanceToLocus(x, y), 3e-3) << GetParam() << " corner (" << x << ", " << y << ") is on " << on << " line(s) and off the locus"; }
+    if (on < 2) {
+      EXPECT_LT(distanceToLocus(x, y), 3e-3)
+          << GetParam() << " corner (" << x << ", " << y << ") is on " << on << " line(s) and off the locus";
+    }
   }
 }
 
@@ -82,7 +88,8 @@ TEST_P(EveryColour, JustInsideAndJustOutsideEachLine) {
     const double s = line.lessEqual ? -1 : 1;
     const double nx = s * line.coefX / n, ny = s * line.coefY / n;
     const double d = line.insideDistance(mx, my);
-    mx -= d * nx; my -= d * ny;
+    mx -= d * nx;
+    my -= d * ny;
     ASSERT_NEAR(line.insideDistance(mx, my), 0, 1e-12);
     const double delta = 1e-3;
     SCOPED_TRACE(GetParam() + " " + line.name);
@@ -107,10 +114,15 @@ TEST(ColourNoise, TheGridsOwnSigmaDecidesWhenTheCallerGivesNone) {
   double x = 0, y = 0;  // the middle of the line's printed edge
   int ends = 0;
   for (const auto& c : reg.color.corners)
-    if (std::abs(line.insideDistance(c.first, c.second)) < kOnLine) { x += c.first / 2; y += c.second / 2; ++ends; }
+    if (std::abs(line.insideDistance(c.first, c.second)) < kOnLine) {
+      x += c.first / 2;
+      y += c.second / 2;
+      ++ends;
+    }
   ASSERT_EQ(ends, 2);
   const double d = line.insideDistance(x, y) - 1e-3;
-  x -= d * nx; y -= d * ny;  // now 0.001 inside
+  x -= d * nx;
+  y -= d * ny;  // now 0.001 inside
   auto verdictWith = [&](double gridSigma, double callerSigma) {
     IntensityGrid g = testing::passingGrid(reg, x, y);
     g.chromaticitySigma = gridSigma;

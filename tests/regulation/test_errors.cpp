@@ -33,7 +33,8 @@ TEST(Errors, UnknownStandardAndCategoryListWhatExists) {
 TEST(Errors, UnknownKeysAreReportedTogetherWithLines) {
   const fs::path dir = fs::temp_directory_path() / ("lampyris_reg_errors_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  for (const auto& e : fs::directory_iterator(dataDir())) fs::copy_file(e.path(), dir / e.path().filename(), fs::copy_options::overwrite_existing);
+  for (const auto& e : fs::directory_iterator(dataDir()))
+    fs::copy_file(e.path(), dir / e.path().filename(), fs::copy_options::overwrite_existing);
   // Misspell two keys of the stop file's S1 entry.
   auto text = readWholeFile((dir / "un-r148_stop.yaml").string());
   ASSERT_TRUE(text.ok());
@@ -48,9 +49,13 @@ TEST(Errors, UnknownKeysAreReportedTogetherWithLines) {
   const std::string m = r.error().toString();
   EXPECT_NE(m.find("un-r148_stop.yaml:"), std::string::npos) << m;
   EXPECT_NE(m.find("'hv_min' (line " + std::to_string(int(std::count(s.begin(), s.begin() + long(at), '\n')) + 1) +
-                   ", did you mean 'hv_min_cd'?)"), std::string::npos) << m;
+                   ", did you mean 'hv_min_cd'?)"),
+            std::string::npos)
+      << m;
   EXPECT_NE(m.find("'maxcd' (line " + std::to_string(int(std::count(s.begin(), s.begin() + long(at), '\n')) + 2) +
-                   ", did you mean 'max_cd'?)"), std::string::npos) << m;
+                   ", did you mean 'max_cd'?)"),
+            std::string::npos)
+      << m;
   EXPECT_EQ(m.find("found no key"), std::string::npos) << m;  // not the missing hv_min_cd
   // The line given is that of the first unknown key.
   const int line = int(std::count(s.begin(), s.begin() + long(at), '\n')) + 1;
@@ -59,33 +64,70 @@ TEST(Errors, UnknownKeysAreReportedTogetherWithLines) {
 }
 
 struct MisspeltTableKey {
-  const char* file;   // in data/regulations
-  const char* from;   // text of the file
-  const char* to;     // the same with the key misspelt
-  const char* key, *valid;
+  const char* file;  // in data/regulations
+  const char* from;  // text of the file
+  const char* to;    // the same with the key misspelt
+  const char *key, *valid;
   Request request;
 };
 
 // One misspelt key per kind of map of the tables: requirement file, category, field of
 // visibility, rule not checked, UN figure, colour boundary line, band of maxima, SAE group.
 const MisspeltTableKey kMisspeltTableKeys[] = {
-    {"un-r148_stop.yaml", "maximum_applies: everywhere", "maximum_aplies: everywhere", "maximum_aplies", "maximum_applies", {"UN-R148", "stop", "S1", ""}},
-    {"un-r148_stop.yaml", "    hv_min_cd: 60\n    max_cd: 260", "    hv_min: 60\n    max_cd: 260", "hv_min", "hv_min_cd", {"UN-R148", "stop", "S1", ""}},
-    {"un-r148_stop.yaml", "  step_deg: 5\n  low_mount", "  step: 5\n  low_mount", "step", "step_deg", {"UN-R148", "stop", "S1", ""}},
+    {"un-r148_stop.yaml",
+     "maximum_applies: everywhere",
+     "maximum_aplies: everywhere",
+     "maximum_aplies",
+     "maximum_applies",
+     {"UN-R148", "stop", "S1", ""}},
+    {"un-r148_stop.yaml",
+     "    hv_min_cd: 60\n    max_cd: 260",
+     "    hv_min: 60\n    max_cd: 260",
+     "hv_min",
+     "hv_min_cd",
+     {"UN-R148", "stop", "S1", ""}},
+    {"un-r148_stop.yaml",
+     "  step_deg: 5\n  low_mount",
+     "  step: 5\n  low_mount",
+     "step",
+     "step_deg",
+     {"UN-R148", "stop", "S1", ""}},
     {"un-r148_stop.yaml", "{rule: \"S2 / S4", "{rules: \"S2 / S4", "rules", "rule", {"UN-R148", "stop", "S1", ""}},
-    {"un-r148_figures.yaml", "    unit: percent_of_hv_min", "    units: percent_of_hv_min", "units", "unit", {"UN-R148", "stop", "S1", ""}},
-    {"un-r48_colours.yaml", "line: \"y = 0.335\", coef_x: 0", "line: \"y = 0.335\", coefx: 0", "coefx", "coef_x", {"UN-R148", "stop", "S1", "red"}},
-    {"fmvss108_backup.yaml", "{v_min_deg: 0, max_cd: 300}", "{vmin_deg: 0, max_cd: 300}", "vmin_deg", "v_min_deg", {"FMVSS-108", "backup", "each_of_two", ""}},
-    {"fmvss108_backup.yaml", "{name: \"2\", points:", "{nme: \"2\", points:", "nme", "name", {"FMVSS-108", "backup", "each_of_two", ""}},
+    {"un-r148_figures.yaml",
+     "    unit: percent_of_hv_min",
+     "    units: percent_of_hv_min",
+     "units",
+     "unit",
+     {"UN-R148", "stop", "S1", ""}},
+    {"un-r48_colours.yaml",
+     "line: \"y = 0.335\", coef_x: 0",
+     "line: \"y = 0.335\", coefx: 0",
+     "coefx",
+     "coef_x",
+     {"UN-R148", "stop", "S1", "red"}},
+    {"fmvss108_backup.yaml",
+     "{v_min_deg: 0, max_cd: 300}",
+     "{vmin_deg: 0, max_cd: 300}",
+     "vmin_deg",
+     "v_min_deg",
+     {"FMVSS-108", "backup", "each_of_two", ""}},
+    {"fmvss108_backup.yaml",
+     "{name: \"2\", points:",
+     "{nme: \"2\", points:",
+     "nme",
+     "name",
+     {"FMVSS-108", "backup", "each_of_two", ""}},
 };
 
 TEST(Errors, AMisspeltKeyInAnyMapOfTheTablesIsReportedFirstWithTheValidKey) {
   int index = 0;
   for (const auto& c : kMisspeltTableKeys) {
     SCOPED_TRACE(std::string(c.file) + ": " + c.key);
-    const fs::path dir = fs::temp_directory_path() / ("lampyris_reg_keys_" + std::to_string(::getpid()) + "_" + std::to_string(index++));
+    const fs::path dir =
+        fs::temp_directory_path() / ("lampyris_reg_keys_" + std::to_string(::getpid()) + "_" + std::to_string(index++));
     fs::create_directories(dir);
-    for (const auto& e : fs::directory_iterator(dataDir())) fs::copy_file(e.path(), dir / e.path().filename(), fs::copy_options::overwrite_existing);
+    for (const auto& e : fs::directory_iterator(dataDir()))
+      fs::copy_file(e.path(), dir / e.path().filename(), fs::copy_options::overwrite_existing);
     auto text = readWholeFile((dir / c.file).string());
     ASSERT_TRUE(text.ok());
     std::string s = *text;
@@ -95,7 +137,8 @@ TEST(Errors, AMisspeltKeyInAnyMapOfTheTablesIsReportedFirstWithTheValidKey) {
     ASSERT_TRUE(writeFileAtomically((dir / c.file).string(), s).ok());
     auto r = loadRegulation(c.request, dir.string());
     ASSERT_FALSE(r.ok());
-    EXPECT_EQ(r.error().message, std::string("unknown key '") + c.key + "' (did you mean '" + c.valid + "'?)") << r.error().toString();
+    EXPECT_EQ(r.error().message, std::string("unknown key '") + c.key + "' (did you mean '" + c.valid + "'?)")
+        << r.error().toString();
     EXPECT_EQ(fs::path(r.error().file).filename(), c.file);
     const auto keyAt = s.find(std::string(c.key) + ":", at);
     EXPECT_EQ(r.error().line, int(std::count(s.begin(), s.begin() + long(keyAt), '\n')) + 1);
@@ -137,7 +180,8 @@ TEST(Errors, ConventionMismatch) {
   g.convention = AngleConvention::HorizontalPolar;
   auto v = check(*reg, g);
   ASSERT_FALSE(v.ok());
-  EXPECT_NE(v.error().message.find("found an intensity grid in horizontal_polar, expected vertical_polar"), std::string::npos);
+  EXPECT_NE(v.error().message.find("found an intensity grid in horizontal_polar, expected vertical_polar"),
+            std::string::npos);
 }
 
 TEST(StopRule, DecidedWhenNoiseIsSmallUndecidedWhenLarge) {

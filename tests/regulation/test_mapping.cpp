@@ -15,9 +15,14 @@ namespace {
 
 // A rear lamp on a vehicle with x forward... here: reference axis rearward (−y), up +z, and
 // `right` = +x (to the right of an observer behind the lamp looking along the beam).
-GoniometricFrame rearLamp() { return GoniometricFrame::make({0, -1, 0}, {0, 0, 1}, {1, 0, 0}, AngleConvention::VerticalPolar).value(); }
+GoniometricFrame rearLamp() {
+  return GoniometricFrame::make({0, -1, 0}, {0, 0, 1}, {1, 0, 0}, AngleConvention::VerticalPolar).value();
+}
 
-struct HandCase { double h, v; Vec3d world; };
+struct HandCase {
+  double h, v;
+  Vec3d world;
+};
 
 // World direction = right·r + up·u + axis·a with (r, u, a) = (cos V sin H, sin V, cos V cos H):
 // x = r, z = u, y = −a.
@@ -70,7 +75,8 @@ TEST(RegulationMapping, CheckerReadsTheBinOfTheHandDirection) {
       const Vec3d d = f.toDirection({g.h.at(ih), g.v.at(iv)});
       const size_t i = g.index(ih, iv);
       g.Y[i] = 100 + 50 * d.x + 20 * d.z;
-      g.X[i] = g.Y[i]; g.Z[i] = 0.01 * g.Y[i];
+      g.X[i] = g.Y[i];
+      g.Z[i] = 0.01 * g.Y[i];
     }
   auto v = check(*reg, g);
   ASSERT_TRUE(v.ok()) << v.error().toString();

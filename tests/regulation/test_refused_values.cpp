@@ -16,7 +16,7 @@ namespace {
 using testing::dataDir;
 
 struct BadValue {
-  const char* what;      // which array
+  const char* what;  // which array
   double value;
   const char* expected;  // in the message
 };
@@ -52,7 +52,8 @@ TEST(RefusedValues, ANegativeBinOffThePointsIsAnError) {
   const auto v = check(reg, g);
   ASSERT_FALSE(v.ok());
   char expected[120];
-  std::snprintf(expected, sizeof expected, "found intensity -3 cd in the bin at H = %g, V = %g deg,", g.h.at(0), g.v.at(0));
+  std::snprintf(expected, sizeof expected, "found intensity -3 cd in the bin at H = %g, V = %g deg,", g.h.at(0),
+                g.v.at(0));
   EXPECT_NE(v.error().message.find(expected), std::string::npos) << v.error().message;
   EXPECT_EQ(v.error().message.find("test point"), std::string::npos) << v.error().message;
 }

@@ -49,7 +49,8 @@ TEST(ReportJson, ContractFieldsAndValues) {
   ASSERT_EQ(root["points"].size(), f.reg.points.size());
   for (size_t i = 0; i < f.reg.points.size(); ++i) {
     const YAML::Node p = root["points"][i];
-    for (const char* key : {"h_deg", "v_deg", "min_cd", "max_cd", "value_cd", "rel_noise", "margin", "verdict"}) EXPECT_TRUE(p[key]) << key;
+    for (const char* key : {"h_deg", "v_deg", "min_cd", "max_cd", "value_cd", "rel_noise", "margin", "verdict"})
+      EXPECT_TRUE(p[key]) << key;
     EXPECT_DOUBLE_EQ(p["h_deg"].as<double>(), f.reg.points[i].at.hDeg);
     EXPECT_DOUBLE_EQ(p["v_deg"].as<double>(), f.reg.points[i].at.vDeg);
     EXPECT_NEAR(p["value_cd"].as<double>(), f.verdicts.points[i].valueCd, 1e-9 * f.verdicts.points[i].valueCd);
@@ -93,10 +94,11 @@ TEST(ReportHtml, SelfContainedWithVerdictPointsPlotsAndImage) {
   // The verdict comes before the plot and the table.
   EXPECT_LT(s.find("id='verdict'"), s.find("<svg"));
   EXPECT_LT(s.find("id='isocandela'"), s.find("id='points'"));
-  for (size_t i = 0; i < f.reg.points.size(); ++i) EXPECT_NE(s.find("id='point-" + std::to_string(i) + "'"), std::string::npos);
+  for (size_t i = 0; i < f.reg.points.size(); ++i)
+    EXPECT_NE(s.find("id='point-" + std::to_string(i) + "'"), std::string::npos);
   EXPECT_EQ(std::count(s.begin(), s.end(), '\n') > 10, true);
   EXPECT_NE(s.find("data:image/png;base64,iVBORw0KGgpNYW4="), std::string::npos);  // base64 of the file's bytes
-  EXPECT_NE(s.find("&lt;no camera&gt;"), std::string::npos);                        // escaped
+  EXPECT_NE(s.find("&lt;no camera&gt;"), std::string::npos);                       // escaped
   EXPECT_NE(s.find("id='cie'"), std::string::npos);
   // No external resource: no http(s) reference except the SVG namespace, no script.
   size_t pos = 0;
@@ -128,9 +130,12 @@ std::vector<std::string> cellsOfRow(const std::string& html, const std::string& 
     std::string text;
     bool inTag = false;
     for (char c : html.substr(from, to - from)) {
-      if (c == '<') inTag = true;
-      else if (c == '>') inTag = false;
-      else if (!inTag) text += c;
+      if (c == '<')
+        inTag = true;
+      else if (c == '>')
+        inTag = false;
+      else if (!inTag)
+        text += c;
     }
     cells.push_back(text);
   }
@@ -159,7 +164,8 @@ TEST(ReportHtml, TablesShowEveryValueMarginAndNoise) {
     const double value = testing::valueAt(f.grid, p.at);
     const double noise = i == 1 ? 0.05 : 0.0;
     constexpr double kNone = std::numeric_limits<double>::infinity();
-    const double mMin = p.minCd > 0 ? value / p.minCd - 1 : kNone, mMax = std::isfinite(p.maxCd) ? 1 - value / p.maxCd : kNone;
+    const double mMin = p.minCd > 0 ? value / p.minCd - 1 : kNone,
+                 mMax = std::isfinite(p.maxCd) ? 1 - value / p.maxCd : kNone;
     const double margin = std::min(mMin, mMax), limit = mMax < mMin ? p.maxCd : p.minCd;
     const auto cells = cellsOfRow(*html, "<tr id='point-" + std::to_string(i) + "'");
     ASSERT_EQ(cells.size(), 11u) << p.name;

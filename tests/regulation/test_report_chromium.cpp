@@ -18,7 +18,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun { int status = -1; std::string out, err; };
+struct CommandRun {
+  int status = -1;
+  std::string out, err;
+};
 
 // Runs a shell command with a time limit, capturing stdout and stderr to files.
 CommandRun runCommand(const std::string& cmd, const fs::path& dir) {
@@ -31,17 +34,20 @@ CommandRun runCommand(const std::string& cmd, const fs::path& dir) {
 }
 
 std::string chromium(const fs::path& profile) {
-  return std::string(CHROMIUM_PATH) + " --headless --no-sandbox --disable-gpu --disable-background-networking --disable-component-update"
-         " --disable-sync --no-first-run --user-data-dir='" + profile.string() + "'";
+  return std::string(CHROMIUM_PATH) +
+         " --headless --no-sandbox --disable-gpu --disable-background-networking --disable-component-update"
+         " --disable-sync --no-first-run --user-data-dir='" +
+         profile.string() + "'";
 }
 
 TEST(ReportInChromium, VerdictAndEveryPointWithoutConsoleErrors) {
-  if (!fs::exists(CHROMIUM_PATH)) GTEST_SKIP() << CHROMIUM_PATH << " is missing (Debian package chromium): cannot render report.html";
+  if (!fs::exists(CHROMIUM_PATH))
+    GTEST_SKIP() << CHROMIUM_PATH << " is missing (Debian package chromium): cannot render report.html";
   auto reg = loadRegulation({"UN-R148", "stop", "S1", "red"}, testing::dataDir());
   ASSERT_TRUE(reg.ok());
   IntensityGrid g = testing::passingGrid(*reg, 0.69, 0.30);
-  testing::setValue(g, reg->points[3].at, 0.5 * reg->points[3].minCd);         // one failing point
-  testing::setValue(g, reg->points[5].at, reg->points[5].minCd, 0.02);          // one undecided
+  testing::setValue(g, reg->points[3].at, 0.5 * reg->points[3].minCd);  // one failing point
+  testing::setValue(g, reg->points[5].at, reg->points[5].minCd, 0.02);  // one undecided
   auto v = check(*reg, g);
   ASSERT_TRUE(v.ok());
   ASSERT_EQ(v->verdict, Verdict::Fail);
@@ -49,7 +55,8 @@ TEST(ReportInChromium, VerdictAndEveryPointWithoutConsoleErrors) {
   fs::create_directories(dir / "profile");
   ASSERT_TRUE(writeReports(dir.string(), *v, g, {}).ok());
   const std::string url = "file://" + (dir / "report.html").string();
-  const CommandRun dom = runCommand(chromium(dir / "profile") + " --enable-logging=stderr --v=0 --dump-dom '" + url + "'", dir);
+  const CommandRun dom =
+      runCommand(chromium(dir / "profile") + " --enable-logging=stderr --v=0 --dump-dom '" + url + "'", dir);
   ASSERT_EQ(dom.status, 0) << dom.err;
   ASSERT_FALSE(dom.out.empty()) << dom.err;
   // The verdict element as parsed by the browser (attributes are re-serialised with ").
@@ -59,8 +66,8 @@ TEST(ReportInChromium, VerdictAndEveryPointWithoutConsoleErrors) {
   // Every test point: a table row with its H and V, and a circle in the plot.
   for (size_t i = 0; i < v->points.size(); ++i) {
     char row[120];
-    std::snprintf(row, sizeof row, "id=\"point-%zu\" class=\"testpoint\" data-h=\"%g\" data-v=\"%g\"", i, v->points[i].point.at.hDeg,
-                  v->points[i].point.at.vDeg);
+    std::snprintf(row, sizeof row, "id=\"point-%zu\" class=\"testpoint\" data-h=\"%g\" data-v=\"%g\"", i,
+                  v->points[i].point.at.hDeg, v->points[i].point.at.vDeg);
     EXPECT_NE(dom.out.find(row), std::string::npos) << row;
   }
   size_t circles = 0;

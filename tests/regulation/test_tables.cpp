@@ -51,7 +51,8 @@ std::string caseName(const ::testing::TestParamInfo<Request>& info) {
   if (r.mounting == Mounting::High) s += "_high";
   if (r.markedD) s += "_D";
   if (r.outboardSign < 0) s += "_left";
-  for (auto& c : s) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  for (auto& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   return s + "_" + std::to_string(info.index);
 }
 
@@ -90,7 +91,9 @@ TEST_P(EveryTable, BaselinePassesAndCoversTheRequiredGrid) {
   // The coarsest grid requiredGrid() offers has a bin centred on every direction.
   const RequiredGrid req = requiredGrid(reg);
   IntensityGrid exact;
-  exact.h = req.h; exact.v = req.v; exact.convention = reg.convention;
+  exact.h = req.h;
+  exact.v = req.v;
+  exact.convention = reg.convention;
   exact.resize();
   int ih, iv;
   for (const auto& d : req.directions) EXPECT_TRUE(binCentredOn(exact, d, ih, iv)) << d.hDeg << ", " << d.vDeg;
@@ -102,20 +105,27 @@ TEST_P(EveryTable, EachPointMinimum) {
     if (!(p.minCd > 0)) continue;
     SCOPED_TRACE(p.name + " min " + std::to_string(p.minCd));
     const bool groupExcuses = reg.pointRule == PointRule::GroupAlternative && p.group >= 0;
-    struct Step { double value, noise; Verdict own; };
+    struct Step {
+      double value, noise;
+      Verdict own;
+    };
     for (const Step& s : {Step{p.minCd * (1 - kJust), 0, Verdict::Fail}, Step{p.minCd, 0, Verdict::Pass},
                           Step{p.minCd * (1 + kJust), 0, Verdict::Pass}, Step{p.minCd, kNoise, Verdict::Undecided},
-                          Step{p.minCd * (1 + 3 * kNoise), kNoise, Verdict::Pass}, Step{p.minCd * (1 - 3 * kNoise), kNoise, Verdict::Fail}}) {
+                          Step{p.minCd * (1 + 3 * kNoise), kNoise, Verdict::Pass},
+                          Step{p.minCd * (1 - 3 * kNoise), kNoise, Verdict::Fail}}) {
       IntensityGrid g = base;
       ASSERT_TRUE(setValue(g, p.at, s.value, s.noise));
       // The group (when it can excuse the point) still meets its total with the base values?
       Verdict expected = s.own;
-      if (groupExcuses && s.own != Verdict::Pass && groupTotal(g, p.group) >= 1.0001 * reg.groups[size_t(p.group)].minTotalCd)
+      if (groupExcuses && s.own != Verdict::Pass &&
+          groupTotal(g, p.group) >= 1.0001 * reg.groups[size_t(p.group)].minTotalCd)
         expected = Verdict::Pass;
       const Verdicts v = run(g);
       ASSERT_EQ(v.points.size(), reg.points.size());
       EXPECT_EQ(v.points[i].verdict, expected) << "value " << s.value << " noise " << s.noise << "\n" << v.toString();
-      if (expected == Verdict::Fail) { EXPECT_EQ(v.verdict, Verdict::Fail); }
+      if (expected == Verdict::Fail) {
+        EXPECT_EQ(v.verdict, Verdict::Fail);
+      }
       if (expected == Verdict::Undecided) {
         EXPECT_NE(v.verdict, Verdict::Pass);
         EXPECT_FALSE(allDecided(v));
@@ -132,7 +142,10 @@ TEST_P(EveryTable, EachPointMaximum) {
     const TestPoint& p = reg.points[i];
     if (!std::isfinite(p.maxCd)) continue;
     SCOPED_TRACE(p.name + " max " + std::to_string(p.maxCd));
-    struct Step { double value, noise; Verdict own; };
+    struct Step {
+      double value, noise;
+      Verdict own;
+    };
     for (const Step& s : {Step{p.maxCd * (1 + kJust), 0, Verdict::Fail}, Step{p.maxCd, 0, Verdict::Pass},
                           Step{p.maxCd * (1 - kJust), 0, Verdict::Pass}, Step{p.maxCd, kNoise, Verdict::Undecided}}) {
       IntensityGrid g = base;
@@ -154,11 +167,14 @@ TEST_P(EveryTable, EachGroupTotal) {
       double nominal = 0;
       for (int k : grp.points) nominal += reg.points[size_t(k)].nominalMinCd;
       const double target = factor * grp.minTotalCd;
-      for (int k : grp.points) setValue(g, reg.points[size_t(k)].at, reg.points[size_t(k)].nominalMinCd * target / nominal);
+      for (int k : grp.points)
+        setValue(g, reg.points[size_t(k)].at, reg.points[size_t(k)].nominalMinCd * target / nominal);
       const HV last = reg.points[size_t(grp.points.back())].at;
       for (int guard = 0; guard < 8 && groupTotal(g, int(gi)) != target; ++guard)
         setValue(g, last, valueAt(g, last) + (target - groupTotal(g, int(gi))));
-      if (factor == 1.0) { ASSERT_EQ(groupTotal(g, int(gi)), target); }
+      if (factor == 1.0) {
+        ASSERT_EQ(groupTotal(g, int(gi)), target);
+      }
       const Verdicts v = run(g);
       const Verdict expected = factor < 1 ? Verdict::Fail : Verdict::Pass;
       EXPECT_EQ(v.groups[gi].verdict, expected) << "total " << groupTotal(g, int(gi)) << "\n" << v.toString();
@@ -198,13 +214,20 @@ TEST_P(TableWithField, FieldOfVisibility) {
   for (const auto& d : reg.field.points) {
     bool isPoint = false;
     for (const auto& p : reg.points) isPoint = isPoint || (p.at.hDeg == d.hDeg && p.at.vDeg == d.vDeg);
-    if (!isPoint) { at = d; found = true; break; }
+    if (!isPoint) {
+      at = d;
+      found = true;
+      break;
+    }
   }
   ASSERT_TRUE(found);
   const double f = reg.field.minCd;
-  struct Step { double value, noise; Verdict expected; };
-  for (const Step& s : {Step{f * (1 - kJust), 0, Verdict::Fail}, Step{f, 0, Verdict::Pass}, Step{f * (1 + kJust), 0, Verdict::Pass},
-                        Step{f, kNoise, Verdict::Undecided}}) {
+  struct Step {
+    double value, noise;
+    Verdict expected;
+  };
+  for (const Step& s : {Step{f * (1 - kJust), 0, Verdict::Fail}, Step{f, 0, Verdict::Pass},
+                        Step{f * (1 + kJust), 0, Verdict::Pass}, Step{f, kNoise, Verdict::Undecided}}) {
     IntensityGrid g = base;
     ASSERT_TRUE(setValue(g, at, s.value, s.noise));
     const Verdicts v = run(g);
@@ -216,8 +239,13 @@ TEST_P(TableWithField, FieldOfVisibility) {
   }
   // The field lies on the outboard side given by the request: its widest reach is outboard.
   double reachPlus = 0, reachMinus = 0;
-  for (const auto& d : reg.field.points) { reachPlus = std::max(reachPlus, d.hDeg); reachMinus = std::max(reachMinus, -d.hDeg); }
-  if (reachPlus != reachMinus) { EXPECT_EQ(reachPlus > reachMinus, reg.request.outboardSign > 0); }
+  for (const auto& d : reg.field.points) {
+    reachPlus = std::max(reachPlus, d.hDeg);
+    reachMinus = std::max(reachMinus, -d.hDeg);
+  }
+  if (reachPlus != reachMinus) {
+    EXPECT_EQ(reachPlus > reachMinus, reg.request.outboardSign > 0);
+  }
 }
 
 TEST_P(TableWithMaximumEverywhere, MaximumInEveryDirection) {
@@ -225,11 +253,17 @@ TEST_P(TableWithMaximumEverywhere, MaximumInEveryDirection) {
   const HV at{base.h.at(0), base.v.at(0)};
   double limit = INFINITY;
   for (const auto& b : reg.maxEverywhere)
-    if (at.vDeg >= b.vMinDeg && at.vDeg <= b.vMaxDeg) { limit = b.maxCd; break; }
+    if (at.vDeg >= b.vMinDeg && at.vDeg <= b.vMaxDeg) {
+      limit = b.maxCd;
+      break;
+    }
   ASSERT_TRUE(std::isfinite(limit));
-  struct Step { double value, noise; Verdict expected; };
-  for (const Step& s : {Step{limit * (1 + kJust), 0, Verdict::Fail}, Step{limit, 0, Verdict::Pass}, Step{limit * (1 - kJust), 0, Verdict::Pass},
-                        Step{limit, kNoise, Verdict::Undecided}}) {
+  struct Step {
+    double value, noise;
+    Verdict expected;
+  };
+  for (const Step& s : {Step{limit * (1 + kJust), 0, Verdict::Fail}, Step{limit, 0, Verdict::Pass},
+                        Step{limit * (1 - kJust), 0, Verdict::Pass}, Step{limit, kNoise, Verdict::Undecided}}) {
     IntensityGrid g = base;
     ASSERT_TRUE(setValue(g, at, s.value, s.noise));
     const Verdicts v = run(g);
@@ -241,10 +275,11 @@ TEST_P(TableWithMaximumEverywhere, MaximumInEveryDirection) {
 }
 
 INSTANTIATE_TEST_SUITE_P(DataFiles, EveryTable, ::testing::ValuesIn(allCases()), caseName);
-INSTANTIATE_TEST_SUITE_P(DataFiles, TableWithField, ::testing::ValuesIn(casesWhere([](const Regulation& r) { return r.hasField; })),
-                         caseName);
+INSTANTIATE_TEST_SUITE_P(DataFiles, TableWithField,
+                         ::testing::ValuesIn(casesWhere([](const Regulation& r) { return r.hasField; })), caseName);
 INSTANTIATE_TEST_SUITE_P(DataFiles, TableWithMaximumEverywhere,
-                         ::testing::ValuesIn(casesWhere([](const Regulation& r) { return !r.maxEverywhere.empty(); })), caseName);
+                         ::testing::ValuesIn(casesWhere([](const Regulation& r) { return !r.maxEverywhere.empty(); })),
+                         caseName);
 
 TEST(EveryTableList, CoversEveryFileAndFunction) {
   auto list = listRequests(dataDir());
@@ -252,9 +287,10 @@ TEST(EveryTableList, CoversEveryFileAndFunction) {
   // 10 requirement files; every UN function of the brief and the four US tables.
   std::set<std::string> seen;
   for (const auto& r : *list) seen.insert(r.standard + " " + r.function);
-  for (const char* want : {"UN-R148 rear_position", "UN-R148 front_position", "UN-R148 end_outline", "UN-R148 parking", "UN-R148 stop",
-                           "UN-R148 direction_indicator", "UN-R148 reversing", "UN-R148 rear_fog", "SAE-J585 tail", "SAE-J586 stop",
-                           "SAE-J586 high_mounted_stop", "SAE-J588 turn", "FMVSS-108 parking", "FMVSS-108 backup"})
+  for (const char* want :
+       {"UN-R148 rear_position", "UN-R148 front_position", "UN-R148 end_outline", "UN-R148 parking", "UN-R148 stop",
+        "UN-R148 direction_indicator", "UN-R148 reversing", "UN-R148 rear_fog", "SAE-J585 tail", "SAE-J586 stop",
+        "SAE-J586 high_mounted_stop", "SAE-J588 turn", "FMVSS-108 parking", "FMVSS-108 backup"})
     EXPECT_TRUE(seen.count(want)) << want;
   EXPECT_GE(list->size(), 50u);
 }

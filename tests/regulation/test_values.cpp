@@ -15,7 +15,10 @@ namespace {
 using testing::dataDir;
 
 struct Expect {
-  const char* standard; const char* function; const char* category; const char* color;
+  const char* standard;
+  const char* function;
+  const char* category;
+  const char* color;
   const char* point;  // FMVSS-style name
   double minCd, maxCd, nominalMinCd;
 };
@@ -30,30 +33,30 @@ TEST(PublishedValues, PointLimits) {
   const double inf = INFINITY;
   const Expect table[] = {
       {"UN-R148", "rear_position", "R1", "red", "H-V", 4, 17, 4},
-      {"UN-R148", "rear_position", "R1", "red", "H-10L", 1.4, 17, 1.4},     // 35 % of 4
-      {"UN-R148", "rear_position", "R1", "red", "5U-20R", 0.4, 17, 0.4},    // 10 % of 4
-      {"UN-R148", "rear_position", "R2", "red", "10D-5L", 0.8, 42, 0.8},    // 20 % of 4
-      {"UN-R148", "front_position", "A", "white", "H-5R", 3.6, 140, 3.6},   // 90 % of 4
-      {"UN-R148", "stop", "S1", "red", "H-5R", 54, 260, 54},                // 90 % of 60
-      {"UN-R148", "stop", "S2", "red", "5U-V", 42, 730, 42},                // 70 % of 60
-      {"UN-R148", "stop", "S3", "red", "10U-10L", 8, 110, 8},               // 32 % of 25
-      {"UN-R148", "stop", "S4", "red", "5D-10R", 16, 160, 16},              // 64 % of 25
-      {"UN-R148", "stop", "MS", "red", "H-10R", 14, 260, 14},               // 35 % of 40
-      {"UN-R148", "direction_indicator", "1", "amber", "H-10R", 61.2, 1200, 61.2},  // 35 % of 175 = 61.25 → 61.2
+      {"UN-R148", "rear_position", "R1", "red", "H-10L", 1.4, 17, 1.4},              // 35 % of 4
+      {"UN-R148", "rear_position", "R1", "red", "5U-20R", 0.4, 17, 0.4},             // 10 % of 4
+      {"UN-R148", "rear_position", "R2", "red", "10D-5L", 0.8, 42, 0.8},             // 20 % of 4
+      {"UN-R148", "front_position", "A", "white", "H-5R", 3.6, 140, 3.6},            // 90 % of 4
+      {"UN-R148", "stop", "S1", "red", "H-5R", 54, 260, 54},                         // 90 % of 60
+      {"UN-R148", "stop", "S2", "red", "5U-V", 42, 730, 42},                         // 70 % of 60
+      {"UN-R148", "stop", "S3", "red", "10U-10L", 8, 110, 8},                        // 32 % of 25
+      {"UN-R148", "stop", "S4", "red", "5D-10R", 16, 160, 16},                       // 64 % of 25
+      {"UN-R148", "stop", "MS", "red", "H-10R", 14, 260, 14},                        // 35 % of 40
+      {"UN-R148", "direction_indicator", "1", "amber", "H-10R", 61.2, 1200, 61.2},   // 35 % of 175 = 61.25 → 61.2
       {"UN-R148", "direction_indicator", "11", "amber", "H-10R", 31.5, 1200, 31.5},  // 35 % of 90
       {"UN-R148", "direction_indicator", "2a", "amber", "5U-20L", 5, 500, 5},
-      {"UN-R148", "direction_indicator", "6", "amber", "H-5R", 50, 280, 50},        // 100 % at H5 V0
-      {"UN-R148", "direction_indicator", "6", "amber", "30U-60R", 10, 280, 10},     // 20 % of 50
+      {"UN-R148", "direction_indicator", "6", "amber", "H-5R", 50, 280, 50},     // 100 % at H5 V0
+      {"UN-R148", "direction_indicator", "6", "amber", "30U-60R", 10, 280, 10},  // 20 % of 50
       {"UN-R148", "reversing", "", "white", "H-V", 80, 300, 80},
       {"UN-R148", "reversing", "", "white", "5D-45L", 15, 600, 15},
       {"UN-R148", "rear_fog", "F1", "red", "H-10L", 150, 300, 150},
       {"UN-R148", "rear_fog", "F2", "red", "2.5D-V", 150, 840, 150},
       {"UN-R148", "parking", "rear", "red", "5U-V", 1.4, 30, 1.4},
-      {"SAE-J586", "stop", "1", "red", "H-V", 48, 300, 80},                  // 60 % floor
+      {"SAE-J586", "stop", "1", "red", "H-V", 48, 300, 80},  // 60 % floor
       {"SAE-J586", "stop", "3", "red", "5U-20L", 9, 420, 15},
       {"FMVSS-108", "stop", "2", "red", "H-10R", 28.2, 360, 47},
-      {"SAE-J585", "tail", "1", "red", "H-V", 2, 18, 2},                    // group alternative: no floor
-      {"SAE-J585", "tail", "1", "red", "5D-V", 1.8, inf, 1.8},              // 18 cd at H and above only
+      {"SAE-J585", "tail", "1", "red", "H-V", 2, 18, 2},        // group alternative: no floor
+      {"SAE-J585", "tail", "1", "red", "5D-V", 1.8, inf, 1.8},  // 18 cd at H and above only
       {"SAE-J585", "tail", "3", "red", "5D-V", 4.5, 25, 4.5},
       {"SAE-J588", "turn", "front_1", "amber", "H-V", 120, inf, 200},
       {"SAE-J588", "turn", "rear_1", "amber", "H-5L", 78, 750, 130},
@@ -75,16 +78,18 @@ TEST(PublishedValues, PointLimits) {
     ASSERT_NE(p, nullptr) << reg->title() << " has no point " << e.point;
     EXPECT_DOUBLE_EQ(p->minCd, e.minCd) << reg->title() << " " << e.point;
     EXPECT_DOUBLE_EQ(p->nominalMinCd, e.nominalMinCd) << reg->title() << " " << e.point;
-    if (std::isfinite(e.maxCd)) { EXPECT_DOUBLE_EQ(p->maxCd, e.maxCd) << reg->title() << " " << e.point; }
-    else EXPECT_FALSE(std::isfinite(p->maxCd)) << reg->title() << " " << e.point;
+    if (std::isfinite(e.maxCd)) {
+      EXPECT_DOUBLE_EQ(p->maxCd, e.maxCd) << reg->title() << " " << e.point;
+    } else
+      EXPECT_FALSE(std::isfinite(p->maxCd)) << reg->title() << " " << e.point;
   }
 }
 
 TEST(PublishedValues, CountsGroupsAndFields) {
   auto r1 = loadRegulation({"UN-R148", "rear_position", "R1", ""}, dataDir());
   ASSERT_TRUE(r1.ok());
-  EXPECT_EQ(r1->points.size(), 19u);            // Figure A3-I
-  EXPECT_EQ(r1->request.color, "red");          // the category's colour by default
+  EXPECT_EQ(r1->points.size(), 19u);    // Figure A3-I
+  EXPECT_EQ(r1->request.color, "red");  // the category's colour by default
   EXPECT_DOUBLE_EQ(r1->field.minCd, 0.05);
   // Field 45 in, 80 out, 15 up, 15 down every 5 degrees: 26 × 7 directions.
   EXPECT_EQ(r1->field.points.size(), 26u * 7u);
@@ -129,7 +134,9 @@ TEST(Variants, LowMountingDropsOrMovesPointsBelow5D) {
   // Field: 5 down; below H only 20 inboard.
   for (const auto& d : low->field.points) {
     EXPECT_GE(d.vDeg, -5);
-    if (d.vDeg < 0) { EXPECT_GE(d.hDeg, -20); }
+    if (d.vDeg < 0) {
+      EXPECT_GE(d.hDeg, -20);
+    }
   }
   Request us{"SAE-J586", "stop", "1", "red"};
   us.mounting = Mounting::Low;
@@ -137,7 +144,8 @@ TEST(Variants, LowMountingDropsOrMovesPointsBelow5D) {
   ASSERT_TRUE(usLow.ok());
   ASSERT_EQ(usLow->points.size(), 19u);  // FMVSS: met at 5 D instead
   const TestPoint* moved = nullptr;
-  for (const auto& p : usLow->points) if (p.name == "10D-5L") moved = &p;
+  for (const auto& p : usLow->points)
+    if (p.name == "10D-5L") moved = &p;
   ASSERT_NE(moved, nullptr);
   EXPECT_EQ(moved->at.vDeg, -5);
   EXPECT_EQ(moved->at.hDeg, -5);
@@ -164,13 +172,20 @@ TEST(Variants, MarkedDAndHighMountAndLeftLamp) {
   auto rl = loadRegulation(left, dataDir());
   ASSERT_TRUE(rl.ok());
   double minH = 0, maxH = 0;
-  for (const auto& p : rl->field.points) { minH = std::min(minH, p.hDeg); maxH = std::max(maxH, p.hDeg); }
+  for (const auto& p : rl->field.points) {
+    minH = std::min(minH, p.hDeg);
+    maxH = std::max(maxH, p.hDeg);
+  }
   EXPECT_EQ(minH, -80);  // outboard is −H for this lamp
   EXPECT_EQ(maxH, 45);
 }
 
 TEST(PointNames, ParseAndPrint) {
-  struct { const char* name; double h, v; } cases[] = {{"H-V", 0, 0}, {"5U-20L", -20, 5}, {"10D-5R", 5, -10}, {"H-45L", -45, 0}, {"5U-V", 0, 5}, {"2.5D-V", 0, -2.5}};
+  struct {
+    const char* name;
+    double h, v;
+  } cases[] = {{"H-V", 0, 0},     {"5U-20L", -20, 5}, {"10D-5R", 5, -10},
+               {"H-45L", -45, 0}, {"5U-V", 0, 5},     {"2.5D-V", 0, -2.5}};
   for (const auto& c : cases) {
     auto hv = parsePointName(c.name);
     ASSERT_TRUE(hv.ok()) << c.name;
@@ -178,7 +193,8 @@ TEST(PointNames, ParseAndPrint) {
     EXPECT_EQ(hv->vDeg, c.v);
     EXPECT_EQ(pointName(*hv), c.name);
   }
-  for (const char* bad : {"", "HV", "5X-20L", "5U-20", "U-20L", "-5U-20L"}) EXPECT_FALSE(parsePointName(bad).ok()) << bad;
+  for (const char* bad : {"", "HV", "5X-20L", "5U-20", "U-20L", "-5U-20L"})
+    EXPECT_FALSE(parsePointName(bad).ok()) << bad;
 }
 
 }  // namespace

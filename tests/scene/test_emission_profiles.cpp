@@ -28,23 +28,30 @@ struct ProfileCase {
 
 std::shared_ptr<const EmissionProfile> iesProfile() {
   const std::string ies = std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/photometry/comet.ies";
-  const auto scene = testing::loadInlineScene(testing::testDir("emission_ies"),
+  const auto scene = testing::loadInlineScene(
+      testing::testDir("emission_ies"),
       "version: 1\nsources:\n  - {name: lum, position: [0, 0, 0], axis: [0, 0, 1], emitter_mm: [0, 0], flux_lm: 1,\n"
-      "     distribution: {ies: " + ies + "}, spectrum: {blackbody_k: 3000}}\n");
+      "     distribution: {ies: " +
+          ies + "}, spectrum: {blackbody_k: 3000}}\n");
   return scene ? scene->sources.at(0).profile : nullptr;
 }
 
 const std::vector<ProfileCase>& profileCases() {
   static const std::vector<ProfileCase> cases = {
       {"lambertian", [] { return makeLambertianProfile(); }, true},
-      {"cos4", [] {
-         return std::make_shared<TabulatedProfile>([](const Vec3d& d) { return d.z > 0 ? std::pow(d.z, 4) : 0.0; }, "cos^4", 2 * kPi / 5);
-       }, true},
+      {"cos4",
+       [] {
+         return std::make_shared<TabulatedProfile>([](const Vec3d& d) { return d.z > 0 ? std::pow(d.z, 4) : 0.0; },
+                                                   "cos^4", 2 * kPi / 5);
+       },
+       true},
       // Tilted toward +x with a back lobe of 10 %: ∫ = π (front) + 0.1 π (back), the tilt integrates to 0.
-      {"asymmetric", [] {
+      {"asymmetric",
+       [] {
          return std::make_shared<TabulatedProfile>(
              [](const Vec3d& d) { return d.z > 0 ? d.z * (1 + 0.6 * d.x) : -0.1 * d.z; }, "asymmetric", 1.1 * kPi);
-       }, true},
+       },
+       true},
       {"comet_ies", iesProfile, false},
   };
   return cases;
@@ -58,8 +65,7 @@ testing::SamplerUnderTest profileSampler(const EmissionProfile& p) {
             const Vec3d d = p.sample(u1, u2, &weight);
             return testing::ChiSquareDraw{d, testing::kNotReported, weight};
           },
-          [&p](const Vec3d& d) { return p.pdf(d); },
-          [&p](const Vec3d& d) { return p.density(d) / p.pdf(d); }};
+          [&p](const Vec3d& d) { return p.pdf(d); }, [&p](const Vec3d& d) { return p.density(d) / p.pdf(d); }};
 }
 
 class EveryProfile : public ::testing::TestWithParam<ProfileCase> {};
@@ -80,7 +86,8 @@ TEST_P(EveryProfile, DensityIntegratesToOneAndTheMeanWeightIsOne) {
   const auto profile = GetParam().make();
   ASSERT_NE(profile, nullptr);
   double integral = 0;
-  for (double c : testing::cellIntegrals(testing::sphereDomain(), [&](const Vec3d& d) { return profile->density(d); })) integral += c;
+  for (double c : testing::cellIntegrals(testing::sphereDomain(), [&](const Vec3d& d) { return profile->density(d); }))
+    integral += c;
   EXPECT_NEAR(integral, 1, 1e-4);
   Rng rng(5, 0, 0);
   double sum = 0, sum2 = 0;

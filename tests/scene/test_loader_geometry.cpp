@@ -13,17 +13,23 @@ namespace {
 
 // Every scene needs a source; this one plays no part in what is checked.
 const std::string kLed =
-    "sources:\n  - {name: led, position: [0, 0, 50], axis: [0, 0, -1], flux_lm: 1, distribution: lambertian, spectrum: {peak_nm: 550, fwhm_nm: 20}}\n";
+    "sources:\n  - {name: led, position: [0, 0, 50], axis: [0, 0, -1], flux_lm: 1, distribution: lambertian, spectrum: "
+    "{peak_nm: 550, fwhm_nm: 20}}\n";
 
 std::string plate(const std::string& transform) {
   return "version: 1\n"
-         "geometry:\n  - {name: plate, shape: {type: rectangle, center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0], size: [2, 4]},\n"
-         "     material: white, transform: " + transform + "}\n"
-         "materials:\n  white: {type: lambert, reflectance: 0.5}\n" + kLed;
+         "geometry:\n  - {name: plate, shape: {type: rectangle, center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0], "
+         "size: [2, 4]},\n"
+         "     material: white, transform: " +
+         transform +
+         "}\n"
+         "materials:\n  white: {type: lambert, reflectance: 0.5}\n" +
+         kLed;
 }
 
 void expectNear(const Vec3d& got, const Vec3d& expected, const std::string& what) {
-  EXPECT_NEAR(length(got - expected), 0, 1e-9) << what << ": got " << got.toString() << ", expected " << expected.toString();
+  EXPECT_NEAR(length(got - expected), 0, 1e-9)
+      << what << ": got " << got.toString() << ", expected " << expected.toString();
 }
 
 // The rectangle's corners (±1, ±2, 0) (w = 2 along right = up × normal = +x, h = 4 along +y),
@@ -51,7 +57,8 @@ TEST(LoaderGeometry, RotateDegTurnsAboutXThenYThenZAfterScaleBeforeTranslate) {
 // The third angle turns about z last: [0, 90, 90] takes the plate's normal +z to +x (about y),
 // then to +y (about z); the corner (2, 4, 0) goes (0, 4, −2) then (−4, 0, −2).
 TEST(LoaderGeometry, RotateDegTurnsAboutZLast) {
-  const auto scene = testing::loadInlineScene(testing::testDir("loader_rotation_z"), plate("{rotate_deg: [0, 90, 90], scale: 2}"));
+  const auto scene =
+      testing::loadInlineScene(testing::testDir("loader_rotation_z"), plate("{rotate_deg: [0, 90, 90], scale: 2}"));
   ASSERT_TRUE(scene);
   const Part& p = scene->parts[0];
   expectNear(p.positions[2], {-4, 0, -2}, "corner (1, 2)");
@@ -60,11 +67,13 @@ TEST(LoaderGeometry, RotateDegTurnsAboutZLast) {
 
 // units: m scales every length of the file (shape and translation) to mm once.
 TEST(LoaderGeometry, MetresAreMillimetresTimesAThousand) {
-  const auto scene = testing::loadInlineScene(testing::testDir("loader_units"),
+  const auto scene = testing::loadInlineScene(
+      testing::testDir("loader_units"),
       "version: 1\nunits: m\n"
       "geometry:\n  - {name: block, shape: {type: box, min: [0.1, 0, 0], max: [0.11, 0.01, 0.02]}, material: glass,\n"
       "     transform: {translate: [0, 0.02, 0]}}\n"
-      "materials:\n  glass: {type: dielectric, ior: 1.5}\n" + kLed);
+      "materials:\n  glass: {type: dielectric, ior: 1.5}\n" +
+          kLed);
   ASSERT_TRUE(scene);
   EXPECT_EQ(scene->fileUnitMm, 1000);
   const Bounds3d b = scene->parts[0].bounds();
@@ -76,12 +85,14 @@ TEST(LoaderGeometry, MetresAreMillimetresTimesAThousand) {
 // Each triangle carries the index of its item's material; solids are closed, surfaces not; a
 // dielectric on an open surface is refused, naming the part.
 TEST(LoaderGeometry, MaterialsPerTriangleAndClosedness) {
-  const auto scene = testing::loadInlineScene(testing::testDir("loader_materials"),
+  const auto scene = testing::loadInlineScene(
+      testing::testDir("loader_materials"),
       "version: 1\n"
       "geometry:\n"
       "  - {name: cube, shape: {type: box, min: [0, 0, 0], max: [1, 2, 3]}, material: glass}\n"
       "  - {name: disc, shape: {type: disk, center: [0, 0, 5], normal: [0, 0, 1], radius: 2}, material: white}\n"
-      "materials:\n  white: {type: lambert, reflectance: 0.5}\n  glass: {type: dielectric, ior: 1.5}\n" + kLed);
+      "materials:\n  white: {type: lambert, reflectance: 0.5}\n  glass: {type: dielectric, ior: 1.5}\n" +
+          kLed);
   ASSERT_TRUE(scene);
   ASSERT_EQ(scene->parts.size(), 2u);
   const auto materialNamed = [&](const std::string& n) {
@@ -97,10 +108,13 @@ TEST(LoaderGeometry, MaterialsPerTriangleAndClosedness) {
   expectNear(scene->parts[0].bounds().hi, {1, 2, 3}, "box");
 
   auto open = loadScene(testing::writeText(testing::testDir("loader_open_dielectric") / "scene.yaml",
-      "version: 1\ngeometry:\n  - {name: sheet, shape: {type: disk, center: [0, 0, 0], normal: [0, 0, 1], radius: 2}, material: glass}\n"
-      "materials:\n  glass: {type: dielectric, ior: 1.5}\n" + kLed));
+                                           "version: 1\ngeometry:\n  - {name: sheet, shape: {type: disk, center: [0, "
+                                           "0, 0], normal: [0, 0, 1], radius: 2}, material: glass}\n"
+                                           "materials:\n  glass: {type: dielectric, ior: 1.5}\n" +
+                                               kLed));
   ASSERT_FALSE(open.ok());
-  EXPECT_NE(open.error().toString().find("part 'sheet' has dielectric material 'glass'"), std::string::npos) << open.error().toString();
+  EXPECT_NE(open.error().toString().find("part 'sheet' has dielectric material 'glass'"), std::string::npos)
+      << open.error().toString();
 }
 
 }  // namespace

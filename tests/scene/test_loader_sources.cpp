@@ -12,16 +12,20 @@ namespace lampyris {
 namespace {
 
 void expectNear(const Vec3d& got, const Vec3d& expected, const std::string& what) {
-  EXPECT_NEAR(length(got - expected), 0, 1e-12) << what << ": got " << got.toString() << ", expected " << expected.toString();
+  EXPECT_NEAR(length(got - expected), 0, 1e-12)
+      << what << ": got " << got.toString() << ", expected " << expected.toString();
 }
 
 TEST(LoaderSources, FrameDieFluxAndProfile) {
-  const auto scene = testing::loadInlineScene(testing::testDir("loader_sources"),
-      "version: 1\nunits: m\n"
-      "sources:\n  - {name: led, position: [0.001, 0.002, -0.003], axis: [0, -2, 0], up: [0, 0.5, 3], emitter_mm: [1, 0.5],\n"
-      "     flux_lm: 6, distribution: lambertian, spectrum: {peak_nm: 625, fwhm_nm: 18}}\n"
-      "detectors:\n  intensity: {axis: [0, -1, 0], up: [0, 0, 1], right: [1, 0, 0], h_deg: [-30, 30, 0.5], v_deg: [-15, 10, 5],\n"
-      "              convention: horizontal_polar}\n");
+  const auto scene =
+      testing::loadInlineScene(testing::testDir("loader_sources"),
+                               "version: 1\nunits: m\n"
+                               "sources:\n  - {name: led, position: [0.001, 0.002, -0.003], axis: [0, -2, 0], up: [0, "
+                               "0.5, 3], emitter_mm: [1, 0.5],\n"
+                               "     flux_lm: 6, distribution: lambertian, spectrum: {peak_nm: 625, fwhm_nm: 18}}\n"
+                               "detectors:\n  intensity: {axis: [0, -1, 0], up: [0, 0, 1], right: [1, 0, 0], h_deg: "
+                               "[-30, 30, 0.5], v_deg: [-15, 10, 5],\n"
+                               "              convention: horizontal_polar}\n");
   ASSERT_TRUE(scene);
   ASSERT_EQ(scene->sources.size(), 1u);
   const Source& s = scene->sources[0];
@@ -29,7 +33,7 @@ TEST(LoaderSources, FrameDieFluxAndProfile) {
   expectNear(s.frame.z, {0, -1, 0}, "axis");
   expectNear(s.frame.y, {0, 0, 1}, "up without its part along the axis");
   expectNear(s.frame.x, {1, 0, 0}, "x = y × z");
-  EXPECT_EQ(s.emitterWidthMm, 1);     // emitter_mm is in mm in any units
+  EXPECT_EQ(s.emitterWidthMm, 1);  // emitter_mm is in mm in any units
   EXPECT_EQ(s.emitterHeightMm, 0.5);
   EXPECT_EQ(s.fluxLm, 6);
   ASSERT_NE(s.profile, nullptr);

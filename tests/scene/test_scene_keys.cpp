@@ -79,8 +79,9 @@ const Misspelt kMisspelt[] = {
     {"medium", "scattering_per_mm", "scatering_per_mm", "scatering_per_mm", "scattering_per_mm"},
     {"medium", "g: 0.5", "gg: 0.5", "gg", "g"},
     {"geometry item", "material: white", "materal: white", "materal", "material"},
-    {"geometry item (step)", "geometry:\n", "geometry:\n  - {step: lamp.step, tesselation: {chordal_mm: 0.1}, assign: [{default: white}]}\n",
-     "tesselation", "tessellation"},
+    {"geometry item (step)", "geometry:\n",
+     "geometry:\n  - {step: lamp.step, tesselation: {chordal_mm: 0.1}, assign: [{default: white}]}\n", "tesselation",
+     "tessellation"},
     {"shape", "radius: 10", "raduis: 10", "raduis", "radius"},
     {"shape", "center: [0, 0, -1]", "centre: [0, 0, -1]", "centre", "center"},
     {"shape", "type: box", "typ: box", "typ", "type"},
@@ -123,8 +124,12 @@ TEST(SceneKeys, KeysInSeveralMapsAreReportedTogetherFromTheFirstInTheFile) {
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().line, lineOf(text, "rotate:"));  // geometry comes before the sources
   const std::string m = s.error().message;
-  EXPECT_NE(m.find("'rotate' (line " + std::to_string(lineOf(text, "rotate:")) + ", did you mean 'rotate_deg'?)"), std::string::npos) << m;
-  EXPECT_NE(m.find("'flux_lumen' (line " + std::to_string(lineOf(text, "flux_lumen")) + ", did you mean 'flux_lm'?)"), std::string::npos) << m;
+  EXPECT_NE(m.find("'rotate' (line " + std::to_string(lineOf(text, "rotate:")) + ", did you mean 'rotate_deg'?)"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(m.find("'flux_lumen' (line " + std::to_string(lineOf(text, "flux_lumen")) + ", did you mean 'flux_lm'?)"),
+            std::string::npos)
+      << m;
   EXPECT_EQ(m.find("missing"), std::string::npos) << m;
 }
 
@@ -136,10 +141,10 @@ struct NotUsed {
 
 TEST(SceneKeys, AKeyThatDoesNotApplyBesideTheOthersIsReported) {
   const NotUsed cases[] = {
-      {"fwhm_nm: 20}", "fwhm_nm: 20, blackbody_k: 5000}", "blackbody_k"},          // two spectra
+      {"fwhm_nm: 20}", "fwhm_nm: 20, blackbody_k: 5000}", "blackbody_k"},                       // two spectra
       {"type: mirror, reflectance: 0.88", "type: mirror, reflectance: 0.88, ior: 1.5", "ior"},  // not a mirror's
-      {"type: disk, center", "type: disk, size: [1, 2], center", "size"},         // a rectangle's
-      {"pixels: [8, 8]", "pixels: [8, 8], position: [0, 0, 50], look_at: [0, 0, 0]", "view"},  // perspective
+      {"type: disk, center", "type: disk, size: [1, 2], center", "size"},                       // a rectangle's
+      {"pixels: [8, 8]", "pixels: [8, 8], position: [0, 0, 50], look_at: [0, 0, 0]", "view"},   // perspective
   };
   int index = 0;
   for (const NotUsed& c : cases) {
@@ -148,7 +153,8 @@ TEST(SceneKeys, AKeyThatDoesNotApplyBesideTheOthersIsReported) {
     const std::string text = replaced(kScene, c.from, c.to);
     auto s = loadSceneText("not_used" + std::to_string(index++), text);
     ASSERT_FALSE(s.ok());
-    EXPECT_EQ(s.error().message, std::string("key '") + c.key + "' not used: it does not apply beside the other keys given");
+    EXPECT_EQ(s.error().message,
+              std::string("key '") + c.key + "' not used: it does not apply beside the other keys given");
     EXPECT_EQ(s.error().line, lineOf(text, std::string(c.key) + ":"));
   }
 }
@@ -157,7 +163,9 @@ TEST(SceneKeys, AKeyWithNothingCloseListsTheMapsKeys) {
   const std::string text = replaced(kScene, "flux_lm: 100", "flux_lm: 100\n    colour: red");
   auto s = loadSceneText("nothing_close", text);
   ASSERT_FALSE(s.ok());
-  EXPECT_EQ(s.error().message, "unknown key 'colour', expected one of name, type, position, axis, up, emitter_mm, flux_lm, distribution, spectrum");
+  EXPECT_EQ(s.error().message,
+            "unknown key 'colour', expected one of name, type, position, axis, up, emitter_mm, flux_lm, distribution, "
+            "spectrum");
   EXPECT_EQ(s.error().line, lineOf(text, "colour"));
 }
 

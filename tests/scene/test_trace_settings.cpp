@@ -13,13 +13,15 @@ using testing::loadSceneText;
 std::string sceneWithTrace(const std::string& trace) {
   return "version: 1\n"
          "sources:\n"
-         "  - {position: [0, 0, 0], axis: [0, 0, 1], flux_lm: 10, distribution: lambertian, spectrum: {peak_nm: 620, fwhm_nm: 20}}\n"
-         "trace:\n" + trace;
+         "  - {position: [0, 0, 0], axis: [0, 0, 1], flux_lm: 10, distribution: lambertian, spectrum: {peak_nm: 620, "
+         "fwhm_nm: 20}}\n"
+         "trace:\n" +
+         trace;
 }
 
 struct BadSetting {
-  const char* trace;     // the trace mapping's lines
-  const char* key;       // the key whose line the message names
+  const char* trace;  // the trace mapping's lines
+  const char* key;    // the key whose line the message names
   const char* message;
 };
 
@@ -31,11 +33,13 @@ const BadSetting kBad[] = {
     {"  photons_per_pass: -5\n", "photons_per_pass", "found photons_per_pass = -5, expected at least 1"},
     {"  photons_per_pass: 0\n", "photons_per_pass", "found photons_per_pass = 0, expected at least 1"},
     {"  min_passes: 5\n  max_passes: 3\n", "min_passes", "found min_passes = 5, expected at most 3 (= max_passes)"},
-    {"  min_passes: 1\n", "min_passes", "found min_passes = 1, expected at least 2 (the noise estimate needs two passes)"},
+    {"  min_passes: 1\n", "min_passes",
+     "found min_passes = 1, expected at least 2 (the noise estimate needs two passes)"},
     {"  max_passes: 0\n", "max_passes", "found max_passes = 0, expected at least 1"},
     {"  max_bounces: 0\n", "max_bounces", "found max_bounces = 0, expected at least 1"},
     {"  max_bounces: 9999999999\n", "max_bounces", "found max_bounces = 9999999999, expected at most 2147483647"},
-    {"  max_visibility_points: 999\n", "max_visibility_points", "found max_visibility_points = 999, expected at least 1000"},
+    {"  max_visibility_points: 999\n", "max_visibility_points",
+     "found max_visibility_points = 999, expected at least 1000"},
     {"  target_noise: 1\n", "target_noise", "found target_noise = 1, expected a relative error in (0, 1)"},
     {"  target_noise: 0\n", "target_noise", "found target_noise = 0, expected a relative error in (0, 1)"},
     {"  max_seconds: 0\n", "max_seconds", "found max_seconds = 0, expected a positive time"},

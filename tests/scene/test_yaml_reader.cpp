@@ -30,10 +30,13 @@ struct Suggestion {
 TEST(ClosestKey, SuggestsOnlyLikelyMisspellings) {
   const YamlKeys source{"name", "type", "position", "axis", "up", "emitter_mm", "flux_lm", "distribution", "spectrum"};
   const YamlKeys category{"category", "colours", "hv_min_cd", "max_cd", "max_d_cd", "maxima"};
-  const struct { const YamlKeys& keys; Suggestion s; } cases[] = {
+  const struct {
+    const YamlKeys& keys;
+    Suggestion s;
+  } cases[] = {
       {source, {"flux_lumen", "flux_lm"}}, {source, {"postion", "position"}}, {source, {"Spectrum", "spectrum"}},
-      {source, {"emitter", "emitter_mm"}}, {source, {"colour", ""}}, {source, {"zzz", ""}},
-      {category, {"hv_min", "hv_min_cd"}}, {category, {"maxcd", "max_cd"}}, {category, {"color", "colours"}},
+      {source, {"emitter", "emitter_mm"}}, {source, {"colour", ""}},          {source, {"zzz", ""}},
+      {category, {"hv_min", "hv_min_cd"}}, {category, {"maxcd", "max_cd"}},   {category, {"color", "colours"}},
   };
   for (const auto& c : cases) {
     const auto near = closestKey(c.s.word, c.keys);
@@ -63,7 +66,8 @@ TEST(YamlReader, EveryKeyReadLeavesNothingToReport) {
 
 TEST(YamlReader, KeyAcceptedButNotReadIsReportedWithItsLine) {
   YamlContext ctx("t.yaml");
-  auto m = YamlMap::from(parsed("peak_nm: 620\nfwhm_nm: 20\nblackbody_k: 5000\n"), ctx, "spectrum", {"peak_nm", "fwhm_nm", "blackbody_k"});
+  auto m = YamlMap::from(parsed("peak_nm: 620\nfwhm_nm: 20\nblackbody_k: 5000\n"), ctx, "spectrum",
+                         {"peak_nm", "fwhm_nm", "blackbody_k"});
   ASSERT_TRUE(m.ok());
   ASSERT_TRUE(m->number("peak_nm").ok());
   ASSERT_TRUE(m->number("fwhm_nm").ok());
@@ -96,7 +100,7 @@ TEST(YamlReader, UnknownKeyWithNothingCloseListsTheValidKeys) {
 TEST(YamlReader, SeveralKeysAreReportedTogetherInFileOrder) {
   YamlContext ctx("t.yaml");
   const YAML::Node root = parsed("outer:\n  maxcd: 1\n  hv_min: 2\n  status: S\nextra: 3\n");
-  auto top = YamlMap::from(root, ctx, "top", {"outer"});    // 'extra' (line 5) found first
+  auto top = YamlMap::from(root, ctx, "top", {"outer"});  // 'extra' (line 5) found first
   ASSERT_TRUE(top.ok());
   auto outer = top->map("outer", {"hv_min_cd", "max_cd", "status"});
   ASSERT_TRUE(outer.ok());
@@ -104,7 +108,8 @@ TEST(YamlReader, SeveralKeysAreReportedTogetherInFileOrder) {
   const Error e = ctx.keyProblems();
   EXPECT_EQ(e.line, 2);  // the first in the file, not the first found
   EXPECT_EQ(e.message,
-            "unknown keys 'maxcd' (line 2, did you mean 'max_cd'?), 'hv_min' (line 3, did you mean 'hv_min_cd'?), 'extra' (line 5); "
+            "unknown keys 'maxcd' (line 2, did you mean 'max_cd'?), 'hv_min' (line 3, did you mean 'hv_min_cd'?), "
+            "'extra' (line 5); "
             "key not used beside the other keys given: 'status' (line 4)");
 }
 
@@ -125,9 +130,9 @@ TEST(YamlReader, UnknownKeyComesBeforeTheMissingKeyItCauses) {
 }
 
 struct BadValue {
-  const char* yaml;          // the value of key `v`
-  const char* kind;          // what is read: number, vec3, text, bool, int, list2
-  const char* expectFound;   // the message
+  const char* yaml;         // the value of key `v`
+  const char* kind;         // what is read: number, vec3, text, bool, int, list2
+  const char* expectFound;  // the message
 };
 
 template <typename T>

@@ -23,8 +23,8 @@
 namespace lampyris::testing {
 
 struct GridComparison {
-  int compared = 0;      // bins lit in both, compared within noise
-  int darkInOne = 0;     // bins dark in one estimate, lit in the other within that one's noise
+  int compared = 0;   // bins lit in both, compared within noise
+  int darkInOne = 0;  // bins dark in one estimate, lit in the other within that one's noise
   std::vector<std::string> failures;
 };
 
@@ -51,8 +51,8 @@ inline double probabilityOfNone(double flux, double qDark, double qLit) {
   return std::pow(qDark / (qDark + qLit), flux / qLit);
 }
 
-inline GridComparison compareGrids(const IntensityGrid& a, const IntensityGrid& b, long passes, const std::string& nameA,
-                                   const std::string& nameB, double alpha = 1e-3) {
+inline GridComparison compareGrids(const IntensityGrid& a, const IntensityGrid& b, long passes,
+                                   const std::string& nameA, const std::string& nameB, double alpha = 1e-3) {
   GridComparison r;
   int bins = 0;
   for (size_t i = 0; i < a.Y.size(); ++i) bins += a.Y[i] > 0 || b.Y[i] > 0;
@@ -69,17 +69,21 @@ inline GridComparison compareGrids(const IntensityGrid& a, const IntensityGrid& 
       if (ya > 0 && yb > 0) {
         ++r.compared;
         if (std::abs(ya - yb) <= t * std::hypot(sa, sb)) continue;
-        std::snprintf(buf, sizeof buf, "H %g V %g: %g ± %g cd %s, %g ± %g cd %s (threshold %.2f sigma)", a.h.at(ih), a.v.at(iv), ya, sa,
-                      nameA.c_str(), yb, sb, nameB.c_str(), t);
+        std::snprintf(buf, sizeof buf, "H %g V %g: %g ± %g cd %s, %g ± %g cd %s (threshold %.2f sigma)", a.h.at(ih),
+                      a.v.at(iv), ya, sa, nameA.c_str(), yb, sb, nameB.c_str(), t);
         r.failures.push_back(buf);
         continue;
       }
       const bool darkA = !(ya > 0);
       const double lit = darkA ? yb : ya, litSigma = darkA ? sb : sa;
       const double pNone = probabilityOfNone(lit * a.binSolidAngle(ih, iv), darkA ? qA : qB, darkA ? qB : qA);
-      if (pNone >= alpha / bins) { ++r.darkInOne; continue; }
-      std::snprintf(buf, sizeof buf, "H %g V %g: dark in %s but %g ± %g cd in %s (probability of no photon %.2g)", a.h.at(ih), a.v.at(iv),
-                    (darkA ? nameA : nameB).c_str(), lit, litSigma, (darkA ? nameB : nameA).c_str(), pNone);
+      if (pNone >= alpha / bins) {
+        ++r.darkInOne;
+        continue;
+      }
+      std::snprintf(buf, sizeof buf, "H %g V %g: dark in %s but %g ± %g cd in %s (probability of no photon %.2g)",
+                    a.h.at(ih), a.v.at(iv), (darkA ? nameA : nameB).c_str(), lit, litSigma,
+                    (darkA ? nameB : nameA).c_str(), pNone);
       r.failures.push_back(buf);
     }
   return r;
@@ -87,8 +91,8 @@ inline GridComparison compareGrids(const IntensityGrid& a, const IntensityGrid& 
 
 // compareGrids as a GoogleTest expectation; returns how many bins were compared (callers
 // assert a minimum).
-inline int expectGridsAgreeWithinNoise(const IntensityGrid& a, const IntensityGrid& b, long passes, const std::string& nameA,
-                                       const std::string& nameB) {
+inline int expectGridsAgreeWithinNoise(const IntensityGrid& a, const IntensityGrid& b, long passes,
+                                       const std::string& nameA, const std::string& nameB) {
   const GridComparison r = compareGrids(a, b, passes, nameA, nameB);
   for (const std::string& f : r.failures) ADD_FAILURE() << f;
   return r.compared;

@@ -16,7 +16,8 @@
 
 namespace lampyris::testing {
 
-inline const std::filesystem::path kSampleLamp = std::filesystem::path(LAMPYRIS_SOURCE_DIR) / "data/lamps/rear-lamp/lamp.yaml";
+inline const std::filesystem::path kSampleLamp =
+    std::filesystem::path(LAMPYRIS_SOURCE_DIR) / "data/lamps/rear-lamp/lamp.yaml";
 inline const std::filesystem::path kSampleLampReference =
     std::filesystem::path(LAMPYRIS_SOURCE_DIR) / "tests/data/reference/rear-lamp.json";
 
@@ -59,8 +60,8 @@ struct LampValues {
 // The points and colour of a report.json or of the reference (the same keys).
 inline void readPointsAndColor(const YAML::Node& r, LampValues& v) {
   for (const auto& p : r["points"])
-    v.points.push_back({p["name"].as<std::string>(), p["h_deg"].as<double>(), p["v_deg"].as<double>(), p["value_cd"].as<double>(),
-                        p["rel_noise"].as<double>()});
+    v.points.push_back({p["name"].as<std::string>(), p["h_deg"].as<double>(), p["v_deg"].as<double>(),
+                        p["value_cd"].as<double>(), p["rel_noise"].as<double>()});
   v.x = r["color"]["x"].as<double>();
   v.y = r["color"]["y"].as<double>();
   v.colorSigma = r["color"]["sigma"].as<double>();
@@ -81,11 +82,18 @@ inline std::string toJson(const LampValues& v) {
   w.beginObject();
   w.field("scene", "data/lamps/rear-lamp/lamp.yaml without its image (tests/support/sample_lamp.h)");
   w.field("made", v.made);
-  w.field("seed", v.seed).field("photons_per_pass", v.photonsPerPass).field("passes", v.passes).field("seconds", v.seconds);
+  w.field("seed", v.seed)
+      .field("photons_per_pass", v.photonsPerPass)
+      .field("passes", v.passes)
+      .field("seconds", v.seconds);
   w.key("points").beginArray();
   for (const PointValue& p : v.points) {
     w.beginObject();
-    w.field("name", p.name).field("h_deg", p.hDeg).field("v_deg", p.vDeg).field("value_cd", p.cd).field("rel_noise", p.relNoise);
+    w.field("name", p.name)
+        .field("h_deg", p.hDeg)
+        .field("v_deg", p.vDeg)
+        .field("value_cd", p.cd)
+        .field("rel_noise", p.relNoise);
     w.endObject();
   }
   w.endArray();

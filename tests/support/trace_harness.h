@@ -27,8 +27,10 @@ inline LoadedScene loadInline(const std::filesystem::path& dir, const std::strin
   }
   LoadedScene out{std::move(*scene), nullptr};
   auto embree = EmbreeScene::build(out.scene);
-  if (!embree) ADD_FAILURE() << embree.error().toString();
-  else out.embree = std::move(*embree);
+  if (!embree)
+    ADD_FAILURE() << embree.error().toString();
+  else
+    out.embree = std::move(*embree);
   return out;
 }
 

@@ -22,7 +22,10 @@ inline ImageOptions fixedPasses(ImageMethod method, long passes, long photons, i
 inline ImageResult render(const LoadedScene& s, const ImageDetector& img, const ImageOptions& o) {
   const IntensityDetector* frame = s.scene.intensity ? &*s.scene.intensity : nullptr;
   auto r = renderImage(s.scene, *s.embree, img, frame, o);
-  if (!r) { ADD_FAILURE() << r.error().toString(); return {}; }
+  if (!r) {
+    ADD_FAILURE() << r.error().toString();
+    return {};
+  }
   return std::move(*r);
 }
 

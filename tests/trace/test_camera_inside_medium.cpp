@@ -23,8 +23,9 @@ namespace {
 std::string dieViewScene(bool ball) {
   std::string yaml = "version: 1\n";
   if (ball)
-    yaml += "geometry:\n  - {name: ball, shape: {type: sphere, center: [0, 0, -30], radius: 5}, material: glass}\n"
-            "materials:\n  glass: {type: dielectric, ior: 1.49, internal_transmittance: {value: 0.5, thickness_mm: 5}}\n";
+    yaml +=
+        "geometry:\n  - {name: ball, shape: {type: sphere, center: [0, 0, -30], radius: 5}, material: glass}\n"
+        "materials:\n  glass: {type: dielectric, ior: 1.49, internal_transmittance: {value: 0.5, thickness_mm: 5}}\n";
   yaml += R"(sources:
   - {name: led, position: [0, 0, 0], axis: [0, 0, -1], up: [0, 1, 0], emitter_mm: [1, 1], flux_lm: 10,
      distribution: lambertian, spectrum: {peak_nm: 590, fwhm_nm: 20}}
@@ -55,7 +56,8 @@ TEST(CameraInsideMedium, DieSeenFromTheCentreOfAnAbsorbingBallShowsFresnelBeerLa
       EXPECT_LE(std::abs(r.Y[i] - expected), t * sigma + 1e-9 * expected)
           << (ball ? "in the ball" : "in air") << ", pixel " << i << ": " << r.Y[i] << " cd/m², expected " << expected;
     }
-    std::printf("%s: mean %.6g cd/m², expected %.6g (ratio %.4f)\n", ball ? "in the ball" : "in air", mean, expected, mean / expected);
+    std::printf("%s: mean %.6g cd/m², expected %.6g (ratio %.4f)\n", ball ? "in the ball" : "in air", mean, expected,
+                mean / expected);
   }
 }
 

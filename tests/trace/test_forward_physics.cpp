@@ -6,11 +6,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "far_field_exact.h"
 #include "lampyris/bsdf/fresnel.h"
 #include "lampyris/core/cie.h"
-#include "lampyris/photometry/ies.h"
 #include "lampyris/core/statistics.h"
-#include "far_field_exact.h"
+#include "lampyris/photometry/ies.h"
 #include "trace_harness.h"
 
 namespace lampyris {
@@ -28,9 +28,11 @@ std::string lambertianScene(double flux, const std::string& extra, const std::st
   return "version: 1\n" + extra + R"(
 sources:
   - {name: led, type: led, position: [0, 0, 0], axis: [0, 0, 1], up: [0, 1, 0], emitter_mm: [0.5, 0.5],
-     flux_lm: )" + std::to_string(flux) + R"(, distribution: lambertian, spectrum: {peak_nm: 590, fwhm_nm: 20}}
+     flux_lm: )" +
+         std::to_string(flux) + R"(, distribution: lambertian, spectrum: {peak_nm: 590, fwhm_nm: 20}}
 detectors:
-  intensity: {axis: [0, 0, 1], up: [0, 1, 0], )" + grid + R"(}
+  intensity: {axis: [0, 0, 1], up: [0, 1, 0], )" +
+         grid + R"(}
 )";
 }
 
@@ -56,11 +58,16 @@ TEST(ForwardPhysics, LambertianEmitterFollowsCosineLawAndConservesFlux) {
   const double t = familyThreshold(compared, passes - 1);
   for (int iv = 0; iv < g.v.count(); ++iv)
     for (int ih = 0; ih < g.h.count(); ++ih) {
-      const double exact = binAverage(g, r.scene.intensity->frame, ih, iv, [&](const Vec3d& d) { return d.z > 0 ? flux / kPi * d.z : 0.0; });
+      const double exact = binAverage(g, r.scene.intensity->frame, ih, iv,
+                                      [&](const Vec3d& d) { return d.z > 0 ? flux / kPi * d.z : 0.0; });
       const double got = g.intensity(ih, iv);
-      if (exact == 0) { EXPECT_EQ(got, 0) << "light behind the emitter at bin " << ih << "," << iv; continue; }
+      if (exact == 0) {
+        EXPECT_EQ(got, 0) << "light behind the emitter at bin " << ih << "," << iv;
+        continue;
+      }
       const double sigma = g.relNoise[g.index(ih, iv)] * got;
-      EXPECT_LE(std::abs(got - exact), t * sigma) << "bin H=" << g.h.at(ih) << " V=" << g.v.at(iv) << " got " << got << " exact " << exact;
+      EXPECT_LE(std::abs(got - exact), t * sigma)
+          << "bin H=" << g.h.at(ih) << " V=" << g.v.at(iv) << " got " << got << " exact " << exact;
     }
   // Flux: the grid covers the sphere, so Σ I ΔΩ is the emitted flux; its noise comes from the
   // spectral weights only (each photon's luminous weight varies with its wavelength).
@@ -79,17 +86,28 @@ TEST(ForwardPhysics, SlabTransmittanceWithMultipleReflections) {
   const auto dir = testDir("slab");
   // LM-63-2002 type C: 1000 cd from γ = 0° to 1°, none from 1.5°.
   testing::writeText(dir / "cone.ies",
-                     "IESNA:LM-63-2002\n[TEST] narrow cone\nTILT=NONE\n1 -1 1 4 1 1 2 0 0 0\n1 1 0\n0 0.5 1 1.5\n0\n1000 1000 1000 0\n");
+                     "IESNA:LM-63-2002\n[TEST] narrow cone\nTILT=NONE\n1 -1 1 4 1 1 2 0 0 0\n1 1 0\n0 0.5 1 "
+                     "1.5\n0\n1000 1000 1000 0\n");
   // PMMA clear and absorbing; and n = 1.8, whose multiple reflections change the result by
   // 0.7 %, so the test shows it tells them from a single pass ((1−R)²τ).
-  struct Case { double n; std::string transmittance; double tau; bool mustExcludeSinglePass; };
-  for (const Case& c : {Case{1.49, "", 1.0, false}, Case{1.49, "internal_transmittance: {value: 0.8, thickness_mm: 4}", 0.8, false},
-                        Case{1.8, "", 1.0, true}}) {
+  struct Case {
+    double n;
+    std::string transmittance;
+    double tau;
+    bool mustExcludeSinglePass;
+  };
+  for (const Case& c :
+       {Case{1.49, "", 1.0, false}, Case{1.49, "internal_transmittance: {value: 0.8, thickness_mm: 4}", 0.8, false},
+        Case{1.8, "", 1.0, true}}) {
     const double R = fresnelDielectric(1.0, c.n);
-    const std::string yaml = "version: 1\n"
+    const std::string yaml =
+        "version: 1\n"
         "geometry:\n  - {name: slab, shape: {type: box, min: [-50, -50, 2], max: [50, 50, 6]}, material: pmma}\n"
-        "materials:\n  pmma: {type: dielectric, ior: " + std::to_string(c.n) + (c.transmittance.empty() ? "" : ", " + c.transmittance) + "}\n"
-        "sources:\n  - {name: led, position: [0, 0, 0], axis: [0, 0, 1], up: [0, 1, 0], emitter_mm: [0.1, 0.1], flux_lm: 10,\n"
+        "materials:\n  pmma: {type: dielectric, ior: " +
+        std::to_string(c.n) + (c.transmittance.empty() ? "" : ", " + c.transmittance) +
+        "}\n"
+        "sources:\n  - {name: led, position: [0, 0, 0], axis: [0, 0, 1], up: [0, 1, 0], emitter_mm: [0.1, 0.1], "
+        "flux_lm: 10,\n"
         "     distribution: {ies: cone.ies}, spectrum: {peak_nm: 590, fwhm_nm: 20}}\n"
         "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], h_deg: [0, 0, 180], v_deg: [0, 0, 180]}\n";
     const long passes = 16;
@@ -102,7 +120,8 @@ TEST(ForwardPhysics, SlabTransmittanceWithMultipleReflections) {
     }
     const double sigma = r.grid.relNoise[0] * forward;
     EXPECT_LE(std::abs(forward - T * emitted), familyThreshold(1, passes - 1) * sigma)
-        << "tau " << c.tau << ": transmitted " << forward / emitted << ", expected " << T << " (single pass would be " << (1 - R) * (1 - R) * c.tau << ")";
+        << "tau " << c.tau << ": transmitted " << forward / emitted << ", expected " << T << " (single pass would be "
+        << (1 - R) * (1 - R) * c.tau << ")";
     if (c.mustExcludeSinglePass) {
       EXPECT_GT(std::abs(forward - (1 - R) * (1 - R) * c.tau * emitted), 6 * sigma);
     }
@@ -115,10 +134,13 @@ TEST(ForwardPhysics, SlabTransmittanceWithMultipleReflections) {
 TEST(ForwardPhysics, PolishedRodDeliversFresnelAndAbsorptionPrediction) {
   const double n = 1.49, L = 300, radius = 5, tau300 = 0.9;  // internal transmittance over 300 mm
   const double alpha = -std::log(tau300) / L;
-  const std::string yaml = "version: 1\n"
-      "geometry:\n  - {name: rod, shape: {type: cylinder, base: [0, 0, 0], axis: [0, 0, 300], radius: 5}, material: pmma}\n"
+  const std::string yaml =
+      "version: 1\n"
+      "geometry:\n  - {name: rod, shape: {type: cylinder, base: [0, 0, 0], axis: [0, 0, 300], radius: 5}, material: "
+      "pmma}\n"
       "materials:\n  pmma: {type: dielectric, ior: 1.49, internal_transmittance: {value: 0.9, thickness_mm: 300}}\n"
-      "sources:\n  - {name: led, position: [0, 0, -0.001], axis: [0, 0, 1], up: [0, 1, 0], emitter_mm: [0.5, 0.5], flux_lm: 10,\n"
+      "sources:\n  - {name: led, position: [0, 0, -0.001], axis: [0, 0, 1], up: [0, 1, 0], emitter_mm: [0.5, 0.5], "
+      "flux_lm: 10,\n"
       "     distribution: lambertian, spectrum: {peak_nm: 590, fwhm_nm: 20}}\n"
       "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], h_deg: [0, 0, 180], v_deg: [0, 0, 180]}\n"
       "trace: {max_bounces: 100000}\n";
@@ -132,13 +154,15 @@ TEST(ForwardPhysics, PolishedRodDeliversFresnelAndAbsorptionPrediction) {
     const double ti = std::asin(std::sin(te) / n);
     const double Rf = fresnelDielectric(std::cos(te), n);
     const double tau = std::exp(-alpha * L / std::cos(ti));
-    predicted += (1 - Rf) * (1 - Rf) * tau / (1 - Rf * Rf * tau * tau) * 2 * std::sin(te) * std::cos(te) * (kPi / 2 / steps);
+    predicted +=
+        (1 - Rf) * (1 - Rf) * tau / (1 - Rf * Rf * tau * tau) * 2 * std::sin(te) * std::cos(te) * (kPi / 2 / steps);
   }
   (void)radius;
   const double emitted = r.summary.energy.emitted / passes;
   const double out = r.grid.intensity(0, 0) * r.grid.binSolidAngle(0, 0) / emitted;
   const double sigma = r.grid.relNoise[0] * out;
-  EXPECT_LE(std::abs(out - predicted), familyThreshold(1, passes - 1) * sigma) << "far end " << out << " predicted " << predicted;
+  EXPECT_LE(std::abs(out - predicted), familyThreshold(1, passes - 1) * sigma)
+      << "far end " << out << " predicted " << predicted;
   EXPECT_EQ(r.summary.energy.bounceLimit, 0);
 }
 
@@ -146,16 +170,22 @@ TEST(ForwardPhysics, PolishedRodDeliversFresnelAndAbsorptionPrediction) {
 // bounces each (every one meets the box's shared edges and corners at random); not one may get
 // out. Then the same inside a tessellated sphere (tens of thousands of shared edges).
 TEST(ForwardPhysics, ClosedMirrorBoxAndSphereLeakNothing) {
-  struct Case { const char* shape; long photons; int bounces; };
+  struct Case {
+    const char* shape;
+    long photons;
+    int bounces;
+  };
   for (const Case& c : {Case{"{type: box, min: [-7, -5, -3], max: [6, 4, 9]}", 2'500'000, 6},
                         Case{"{type: sphere, center: [0.3, -0.2, 0.1], radius: 10}", 100'000, 10}}) {
-    const std::string yaml = std::string("version: 1\n") +
-        "geometry:\n  - {name: shell, shape: " + c.shape + ", material: perfect}\n"
+    const std::string yaml =
+        std::string("version: 1\n") + "geometry:\n  - {name: shell, shape: " + c.shape +
+        ", material: perfect}\n"
         "materials:\n  perfect: {type: mirror, reflectance: 1.0}\n"
         "sources:\n  - {name: led, position: [0, 0, 0], axis: [0.2, 0.3, 1], emitter_mm: [1, 1], flux_lm: 1,\n"
         "     distribution: lambertian, spectrum: {peak_nm: 550, fwhm_nm: 30}}\n"
         "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], h_deg: [0, 0, 180], v_deg: [0, 0, 180]}\n"
-        "trace: {max_bounces: " + std::to_string(c.bounces) + "}\n";
+        "trace: {max_bounces: " +
+        std::to_string(c.bounces) + "}\n";
     auto r = traceScene(testDir("leak"), yaml, c.photons, 4);
     EXPECT_EQ(r.summary.energy.escaped, 0.0) << c.shape;
     EXPECT_NEAR(r.summary.energy.bounceLimit, r.summary.energy.emitted, 1e-9 * r.summary.energy.emitted) << c.shape;
@@ -167,8 +197,10 @@ TEST(ForwardPhysics, ClosedMirrorBoxAndSphereLeakNothing) {
 // so the on-axis bin holds ρ·Φ·sin²θmax / ΔΩ and the bins around it nothing reflected.
 TEST(ForwardPhysics, ParaboloidFocusesOnAxis) {
   const double f = 10, R = 15, rho = 0.9, flux = 50;
-  const std::string yaml = "version: 1\n"
-      "geometry:\n  - {name: reflector, shape: {type: paraboloid, vertex: [0, 0, 0], axis: [0, 0, 1], focal_mm: 10, aperture_radius: 15}, material: al}\n"
+  const std::string yaml =
+      "version: 1\n"
+      "geometry:\n  - {name: reflector, shape: {type: paraboloid, vertex: [0, 0, 0], axis: [0, 0, 1], focal_mm: 10, "
+      "aperture_radius: 15}, material: al}\n"
       "materials:\n  al: {type: mirror, reflectance: 0.9}\n"
       "sources:\n  - {name: led, position: [0, 0, 10], axis: [0, 0, -1], emitter_mm: [0.01, 0.01], flux_lm: 50,\n"
       "     distribution: lambertian, spectrum: {peak_nm: 625, fwhm_nm: 18}}\n"
@@ -204,7 +236,6 @@ TEST(ForwardPhysics, FarFieldChromaticityEqualsSpectrum) {
   }
 }
 
-
 // The chromaticity's standard error from the spread of passes (delta method on the pass totals)
 // equals the spread of x and y between independent runs. 40 runs of 8 passes of a 3000 K LED
 // (each photon has its own wavelength, so x, y are noisy): the runs' sample variance over the
@@ -236,8 +267,10 @@ TEST(ForwardPhysics, ChromaticityNoiseEqualsTheSpreadBetweenIndependentRuns) {
   const double ratioX = sampleVariance(xs) / predictedX2, ratioY = sampleVariance(ys) / predictedY2;
   std::printf("chromaticity: sigma x predicted %.3g, between runs %.3g; y %.3g, %.3g\n", std::sqrt(predictedX2),
               std::sqrt(sampleVariance(xs)), std::sqrt(predictedY2), std::sqrt(sampleVariance(ys)));
-  EXPECT_GT(ratioX, 0.45); EXPECT_LT(ratioX, 1.8);
-  EXPECT_GT(ratioY, 0.45); EXPECT_LT(ratioY, 1.8);
+  EXPECT_GT(ratioX, 0.45);
+  EXPECT_LT(ratioX, 1.8);
+  EXPECT_GT(ratioY, 0.45);
+  EXPECT_LT(ratioY, 1.8);
 }
 
 // A bin's rel_noise (the standard error from the spread between passes) equals the spread of
@@ -250,7 +283,11 @@ TEST(ForwardPhysics, RelNoiseEqualsTheSpreadBetweenIndependentRuns) {
   ASSERT_TRUE(scene) << scene.error().toString();
   auto embree = EmbreeScene::build(*scene);
   ASSERT_TRUE(embree) << embree.error().toString();
-  struct Bin { double h, v; std::vector<double> values; double predicted2 = 0; };
+  struct Bin {
+    double h, v;
+    std::vector<double> values;
+    double predicted2 = 0;
+  };
   std::vector<Bin> bins = {{0, 0, {}}, {3, -2, {}}, {-6, 4, {}}};
   const int runs = 60;
   for (int run = 0; run < runs; ++run) {
@@ -275,8 +312,8 @@ TEST(ForwardPhysics, RelNoiseEqualsTheSpreadBetweenIndependentRuns) {
     for (double y : b.values) mean += y / runs;
     const double s2 = sampleVariance(b.values);
     const double ratio = s2 / b.predicted2;
-    std::printf("H %.0f V %.0f: %.4g cd, sigma predicted %.3g, between runs %.3g (variance ratio %.2f)\n", b.h, b.v, mean,
-                std::sqrt(b.predicted2), std::sqrt(s2), ratio);
+    std::printf("H %.0f V %.0f: %.4g cd, sigma predicted %.3g, between runs %.3g (variance ratio %.2f)\n", b.h, b.v,
+                mean, std::sqrt(b.predicted2), std::sqrt(s2), ratio);
     EXPECT_GT(ratio, 0.55);
     EXPECT_LT(ratio, 1.6);
   }
@@ -284,7 +321,8 @@ TEST(ForwardPhysics, RelNoiseEqualsTheSpreadBetweenIndependentRuns) {
 
 // After one pass the spread between passes is not known yet: neither is the colour's noise.
 TEST(ForwardPhysics, ChromaticityNoiseIsUnknownAfterOnePass) {
-  const auto r = traceScene(testDir("colour_noise_one_pass"), lambertianScene(10, "", "h_deg: [-175, 175, 10], v_deg: [-85, 85, 10]"), 4000, 1);
+  const auto r = traceScene(testDir("colour_noise_one_pass"),
+                            lambertianScene(10, "", "h_deg: [-175, 175, 10], v_deg: [-85, 85, 10]"), 4000, 1);
   EXPECT_TRUE(std::isinf(r.grid.chromaticitySigma));
 }
 }  // namespace lampyris
@@ -295,9 +333,12 @@ namespace lampyris {
 // field within noise: every bin against the table's own intensity averaged over the bin.
 TEST(ForwardPhysics, IesSourceComesBackInTheFarField) {
   const std::string ies = std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/photometry/comet.ies";
-  const std::string yaml = "version: 1\n"
+  const std::string yaml =
+      "version: 1\n"
       "sources:\n  - {name: lum, position: [0, 0, 0], axis: [0, 0, 1], up: [0, 1, 0], emitter_mm: [0, 0],\n"
-      "     distribution: {ies: " + ies + "}, spectrum: {blackbody_k: 3000}}\n"
+      "     distribution: {ies: " +
+      ies +
+      "}, spectrum: {blackbody_k: 3000}}\n"
       "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], h_deg: [-175, 175, 10], v_deg: [-85, 85, 10]}\n";
   const long passes = 12;
   auto r = traceScene(testDir("ies_source"), yaml, 200000, passes);
@@ -312,7 +353,8 @@ TEST(ForwardPhysics, IesSourceComesBackInTheFarField) {
   int compared = 0;
   for (int iv = 0; iv < g.v.count(); ++iv)
     for (int ih = 0; ih < g.h.count(); ++ih) {
-      const double exact = binAverage(g, r.scene.intensity->frame, ih, iv, [&](const Vec3d& d) { return table->intensity(d); });
+      const double exact =
+          binAverage(g, r.scene.intensity->frame, ih, iv, [&](const Vec3d& d) { return table->intensity(d); });
       exactOf[g.index(ih, iv)] = exact;
       compared += exact * g.binSolidAngle(ih, iv) * photonsPerLumen >= 50;
     }
@@ -323,7 +365,10 @@ TEST(ForwardPhysics, IesSourceComesBackInTheFarField) {
     for (int ih = 0; ih < g.h.count(); ++ih) {
       const double exact = exactOf[g.index(ih, iv)];
       const double got = g.intensity(ih, iv);
-      if (exact == 0) { EXPECT_EQ(got, 0) << "light where the table has none, bin " << ih << "," << iv; continue; }
+      if (exact == 0) {
+        EXPECT_EQ(got, 0) << "light where the table has none, bin " << ih << "," << iv;
+        continue;
+      }
       if (exact * g.binSolidAngle(ih, iv) * photonsPerLumen < 50) continue;
       const double z = (got - exact) / (g.relNoise[g.index(ih, iv)] * got);
       worst = std::max(worst, std::abs(z));
@@ -335,7 +380,8 @@ TEST(ForwardPhysics, IesSourceComesBackInTheFarField) {
 
 // 5b. intensity.ies written by the run and read back gives the same table as intensity.csv.
 TEST(ForwardPhysics, IntensityIesRoundTripsTheGrid) {
-  auto r = traceScene(testDir("ies_round_trip"), lambertianScene(10, "", "h_deg: [-30, 30, 5], v_deg: [-20, 20, 5]"), 20000, 2);
+  auto r = traceScene(testDir("ies_round_trip"), lambertianScene(10, "", "h_deg: [-30, 30, 5], v_deg: [-20, 20, 5]"),
+                      20000, 2);
   const auto dir = testDir("ies_round_trip_out");
   testing::writeText(dir / "intensity.ies", writeIesLm63_2019(r.grid, "round trip"));
   auto back = readIes((dir / "intensity.ies").string());

@@ -54,7 +54,8 @@ double lamp(int ih, int iv) { return ih + iv < 8 ? 400.0 : 0.0; }
 
 TEST(GridCompare, TwoTalliesOfTheSameLampAgree) {
   for (uint64_t seed = 1; seed <= 5; ++seed) {
-    const auto r = testing::compareGrids(simulatedTally(lamp, seed), simulatedTally(lamp, seed + 100), kPasses, "a", "b");
+    const auto r =
+        testing::compareGrids(simulatedTally(lamp, seed), simulatedTally(lamp, seed + 100), kPasses, "a", "b");
     EXPECT_TRUE(r.failures.empty()) << r.failures.front();
     EXPECT_GT(r.compared, 30);
   }
@@ -78,7 +79,8 @@ TEST(GridCompare, ABinLitByAStrayPhotonIsDarkWithinNoise) {
   auto stray = [](int ih, int iv) { return ih == 9 && iv == 9 ? 1.5 : lamp(ih, iv); };
   int darkInOne = 0;
   for (uint64_t seed = 1; seed <= 5; ++seed) {
-    const auto r = testing::compareGrids(simulatedTally(lamp, seed), simulatedTally(stray, seed + 100), kPasses, "a", "b");
+    const auto r =
+        testing::compareGrids(simulatedTally(lamp, seed), simulatedTally(stray, seed + 100), kPasses, "a", "b");
     EXPECT_TRUE(r.failures.empty()) << r.failures.front();
     darkInOne += r.darkInOne;
   }

@@ -3,10 +3,10 @@
 //    colour agree with a long plain backward path-traced reference (the paths must find the die
 //    through the lens), per pixel (Bonferroni over the pixels) and for the whole image in X, Y, Z.
 //    The image covers the part of the diffuser under and beside the lens, where a backward path
-//    finds the die often enough (≥ 50 times per pixel and pass: a 6 mm die 2 mm above the lens) for the spread between its passes
-//    to be an honest error: far out, where the die is seen at 68° through the lens, a backward
-//    path finds it once in ~3000 and 6000 paths per pixel gave 0.5 cd/m² ± a spread that did not
-//    show the miss (4 million gave 73 ± 2, the bidirectional 76 ± 2).
+//    finds the die often enough (≥ 50 times per pixel and pass: a 6 mm die 2 mm above the lens) for the spread between
+//    its passes to be an honest error: far out, where the die is seen at 68° through the lens, a backward path finds it
+//    once in ~3000 and 6000 paths per pixel gave 0.5 cd/m² ± a spread that did not show the miss (4 million gave 73 ±
+//    2, the bidirectional 76 ± 2).
 // 5: a scattering light guide: the flux it sends toward the camera, I·ΔΩ at several views,
 //    agrees with the forward tracer's far field. Noises from the spread between passes.
 #include <gtest/gtest.h>
@@ -18,13 +18,13 @@
 
 namespace lampyris {
 
-
 namespace {
 double zOf(double a, double sa, double b, double sb) { return (a - b) / std::hypot(sa, sb); }
 }  // namespace
 
 TEST(ImageBidirectional, DiffuserThroughRedLensMatchesBackwardReference) {
-  auto s = testing::loadInline(testing::testDir("image_red_lens"), R"(version: 1
+  auto s =
+      testing::loadInline(testing::testDir("image_red_lens"), R"(version: 1
 geometry:
   - {name: diffuser, shape: {type: rectangle, center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0], size: [60, 60]}, material: white}
   - {name: lens, shape: {type: box, min: [-10, -10, 8], max: [10, 10, 11]}, material: red}
@@ -35,7 +35,9 @@ geometry:
 materials:
   white: {type: lambert, reflectance: 0.8}
   black: {type: absorber}
-  red: {type: dielectric, ior: 1.49, internal_transmittance: {file: )" + std::string(LAMPYRIS_SOURCE_DIR) + R"(/data/materials/red_pmma_3mm.csv, thickness_mm: 3}}
+  red: {type: dielectric, ior: 1.49, internal_transmittance: {file: )" +
+                                                                  std::string(LAMPYRIS_SOURCE_DIR) +
+                                                                  R"(/data/materials/red_pmma_3mm.csv, thickness_mm: 3}}
 sources:
   - {name: led, position: [0, 0, 13], axis: [0, 0, -1], up: [0, 1, 0], emitter_mm: [6, 6], flux_lm: 20,
      distribution: lambertian, spectrum: {blackbody_k: 4000}}
@@ -47,8 +49,10 @@ detectors:
   ASSERT_TRUE(s.embree);
   const long passes = 12;
   const int pixels = 36;
-  const auto bidir = testing::render(s, s.scene.images[0], testing::fixedPasses(ImageMethod::Bidirectional, passes, 100000, 16, 3));
-  const auto ref = testing::render(s, s.scene.images[0], testing::fixedPasses(ImageMethod::BackwardOnly, passes, 0, 8192, 4));
+  const auto bidir =
+      testing::render(s, s.scene.images[0], testing::fixedPasses(ImageMethod::Bidirectional, passes, 100000, 16, 3));
+  const auto ref =
+      testing::render(s, s.scene.images[0], testing::fixedPasses(ImageMethod::BackwardOnly, passes, 0, 8192, 4));
   ASSERT_EQ(bidir.Y.size(), size_t(pixels));
   const double t = familyThreshold(pixels, passes - 1);
   double worst = 0, noiseBidir = 0, noiseRef = 0;
@@ -71,8 +75,10 @@ detectors:
   const double xa = a.X / (a.X + a.cd + a.Z), xb = b.X / (b.X + b.cd + b.Z);
   const double ya = a.cd / (a.X + a.cd + a.Z), yb = b.cd / (b.X + b.cd + b.Z);
   std::printf("largest pixel noise: bidirectional %.1f%%, backward %.1f%%\n", noiseBidir * 100, noiseRef * 100);
-  std::printf("worst pixel |z| = %.2f (threshold %.2f); Y·A %.5f ± %.5f vs %.5f ± %.5f cd; (x, y) (%.4f, %.4f) vs (%.4f, %.4f)\n",
-              worst, t, a.cd, a.sigma, b.cd, b.sigma, xa, ya, xb, yb);
+  std::printf(
+      "worst pixel |z| = %.2f (threshold %.2f); Y·A %.5f ± %.5f vs %.5f ± %.5f cd; (x, y) (%.4f, %.4f) vs (%.4f, "
+      "%.4f)\n",
+      worst, t, a.cd, a.sigma, b.cd, b.sigma, xa, ya, xb, yb);
   EXPECT_GT(xa, 0.6) << "the lens makes the light red";
   EXPECT_LT(a.sigma, 0.01 * a.cd);
   EXPECT_LT(b.sigma, 0.02 * b.cd);
@@ -103,14 +109,20 @@ detectors:
   ImageOptions wide = testing::fixedPasses(ImageMethod::Bidirectional, passes, 400000, 32, 5);
   wide.radiusScale = 1.5;
   const auto bidir = testing::render(s, s.scene.images[0], wide);
-  const auto ref = testing::render(s, s.scene.images[0], testing::fixedPasses(ImageMethod::BackwardOnly, passes, 0, 1024, 6));
+  const auto ref =
+      testing::render(s, s.scene.images[0], testing::fixedPasses(ImageMethod::BackwardOnly, passes, 0, 1024, 6));
   // Row 0 is above the wall (dark), row 1 holds the edge, rows 2 and 3 are below it.
   const double t = familyThreshold(18, passes - 1);
   double edge = 0, edgeRef = 0, edgeVar = 0;
   for (size_t i = 6; i < 24; ++i) {
     const double sa = bidir.relNoise[i] * bidir.Y[i], sb = ref.relNoise[i] * ref.Y[i];
-    EXPECT_LE(std::abs(zOf(bidir.Y[i], sa, ref.Y[i], sb)), t) << "pixel " << i << ": bidirectional " << bidir.Y[i] << ", backward " << ref.Y[i];
-    if (i < 12) { edge += bidir.Y[i]; edgeRef += ref.Y[i]; edgeVar += sa * sa + sb * sb; }
+    EXPECT_LE(std::abs(zOf(bidir.Y[i], sa, ref.Y[i], sb)), t)
+        << "pixel " << i << ": bidirectional " << bidir.Y[i] << ", backward " << ref.Y[i];
+    if (i < 12) {
+      edge += bidir.Y[i];
+      edgeRef += ref.Y[i];
+      edgeVar += sa * sa + sb * sb;
+    }
   }
   for (size_t i = 0; i < 6; ++i) EXPECT_EQ(bidir.Y[i], 0.0) << "pixel " << i << " sees nothing";
   const double z = (edge - edgeRef) / std::sqrt(edgeVar);

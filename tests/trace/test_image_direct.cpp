@@ -11,7 +11,6 @@
 
 namespace lampyris {
 
-
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -71,7 +70,8 @@ TEST(ImageDirect, LambertPlaneEqualsRhoEOverPi) {
       const double exact = exactLuminance(px, py), got = r.Y[i], sigma = r.relNoise[i] * got;
       ASSERT_GT(sigma, 0);
       worst = std::max(worst, std::abs(got - exact) / sigma);
-      EXPECT_LE(std::abs(got - exact), t * sigma) << "pixel " << px << "," << py << " got " << got << " exact " << exact;
+      EXPECT_LE(std::abs(got - exact), t * sigma)
+          << "pixel " << px << "," << py << " got " << got << " exact " << exact;
     }
   EXPECT_LT(r.noise, 0.05);
   std::printf("worst |z| = %.2f (threshold %.2f), noise %.3f%%\n", worst, t, r.noise * 100);
@@ -83,15 +83,18 @@ TEST(ImageDirect, PhotonPassAddsNothingWhenAllLightIsDirect) {
   auto s = testing::loadInline(testing::testDir("image_plane_photons"), planeScene());
   ASSERT_TRUE(s.embree);
   const long passes = 8;
-  const auto off = testing::render(s, s.scene.images[0], testing::fixedPasses(ImageMethod::BackwardOnly, passes, 0, 2, 7));
-  const auto on = testing::render(s, s.scene.images[0], testing::fixedPasses(ImageMethod::Bidirectional, passes, 200000, 2, 8));
+  const auto off =
+      testing::render(s, s.scene.images[0], testing::fixedPasses(ImageMethod::BackwardOnly, passes, 0, 2, 7));
+  const auto on =
+      testing::render(s, s.scene.images[0], testing::fixedPasses(ImageMethod::Bidirectional, passes, 200000, 2, 8));
   EXPECT_TRUE(on.plan.photonPass);
   EXPECT_GT(on.photons, 0);
   EXPECT_GT(on.visibilityPoints, 0);
   const double t = familyThreshold(kPixels * kPixels, passes - 1);
   for (size_t i = 0; i < on.Y.size(); ++i) {
     const double sigma = std::hypot(on.relNoise[i] * on.Y[i], off.relNoise[i] * off.Y[i]);
-    EXPECT_LE(std::abs(on.Y[i] - off.Y[i]), t * sigma) << "pixel " << i << ": photons on " << on.Y[i] << ", off " << off.Y[i];
+    EXPECT_LE(std::abs(on.Y[i] - off.Y[i]), t * sigma)
+        << "pixel " << i << ": photons on " << on.Y[i] << ", off " << off.Y[i];
   }
 }
 

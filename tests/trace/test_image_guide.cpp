@@ -26,7 +26,10 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kNode3[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
 constexpr double kWeight3[3] = {0.5555555555555556, 0.8888888888888888, 0.5555555555555556};
 
-struct Direction { Vec3d d; double weight; };  // weight: solid angle it stands for
+struct Direction {
+  Vec3d d;
+  double weight;
+};  // weight: solid angle it stands for
 
 // d = (cos α, sin α cos φ, sin α sin φ): cos α by 3 nodes on each of [−1, 0] and [0, 1], φ by
 // 2 nodes on [0, π/4]; dΩ = d(cos α) dφ, and the 8 symmetric copies of the φ range.
@@ -78,7 +81,8 @@ detectors:
     sum2 += escaped * escaped;
   }
   const double forward = sum / forwardPasses;
-  const double forwardSigma = std::sqrt((sum2 - forwardPasses * forward * forward) / (forwardPasses - 1) / forwardPasses);
+  const double forwardSigma =
+      std::sqrt((sum2 - forwardPasses * forward * forward) / (forwardPasses - 1) / forwardPasses);
 
   double image = 0, imageVar = 0, solidAngle = 0;
   int k = 0;
@@ -89,7 +93,8 @@ detectors:
     img.center = Vec3d{20, 0, 0};
     img.width = img.height = 44;
     img.pixelMm = 1;
-    const auto r = testing::render(s, img, testing::fixedPasses(ImageMethod::Bidirectional, 6, 10000, 4, 30 + uint64_t(k++)));
+    const auto r =
+        testing::render(s, img, testing::fixedPasses(ImageMethod::Bidirectional, 6, 10000, 4, 30 + uint64_t(k++)));
     EXPECT_TRUE(r.plan.media) << "volume visibility points in the guide";
     image += dir.weight * r.intensity.cd;
     imageVar += dir.weight * dir.weight * r.intensity.sigma * r.intensity.sigma;

@@ -30,7 +30,8 @@ detectors:
   const size_t n = 144;
   std::vector<double> sum(n, 0), sum2(n, 0), predictedVar(n, 0);
   for (int k = 0; k < seeds; ++k) {
-    const auto r = testing::render(s, s.scene.images[0], testing::fixedPasses(ImageMethod::Bidirectional, 6, 20000, 1, 100 + uint64_t(k)));
+    const auto r = testing::render(s, s.scene.images[0],
+                                   testing::fixedPasses(ImageMethod::Bidirectional, 6, 20000, 1, 100 + uint64_t(k)));
     ASSERT_EQ(r.Y.size(), n);
     for (size_t i = 0; i < n; ++i) {
       sum[i] += r.Y[i];

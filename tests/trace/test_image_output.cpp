@@ -23,7 +23,10 @@ ImageResult rampImage() {
   r.pixelMm = 0.25;
   for (int i = 0; i < 32; ++i) {
     const double y = i < 16 ? 0.0 : 100.0 + i;  // the top half dark
-    r.Y.push_back(y); r.X.push_back(0.9 * y); r.Z.push_back(0.3 * y); r.relNoise.push_back(0.01);
+    r.Y.push_back(y);
+    r.X.push_back(0.9 * y);
+    r.Z.push_back(0.3 * y);
+    r.relNoise.push_back(0.01);
   }
   r.stats = imageStatistics(r.Y);
   return r;

@@ -37,16 +37,23 @@ Source lambertianLed(double w, double h, double flux) {
 struct Mean {
   double sum = 0, sum2 = 0;
   long n = 0;
-  void add(double v) { sum += v; sum2 += v * v; ++n; }
+  void add(double v) {
+    sum += v;
+    sum2 += v * v;
+    ++n;
+  }
   [[nodiscard]] double mean() const { return sum / double(n); }
-  [[nodiscard]] double sigma() const { return std::sqrt(std::max(0.0, sum2 / double(n) - mean() * mean()) / double(n)); }
+  [[nodiscard]] double sigma() const {
+    return std::sqrt(std::max(0.0, sum2 / double(n) - mean() * mean()) / double(n));
+  }
 };
 
 // The die's corners in world space, counter-clockwise about its normal.
 std::vector<Vec3d> corners(const Source& s) {
   const double a = s.emitterWidthMm / 2, b = s.emitterHeightMm / 2;
   std::vector<Vec3d> c;
-  for (const auto& [u, v] : {std::pair{-a, -b}, {a, -b}, {a, b}, {-a, b}}) c.push_back(s.position + s.frame.x * u + s.frame.y * v);
+  for (const auto& [u, v] : {std::pair{-a, -b}, {a, -b}, {a, b}, {-a, b}})
+    c.push_back(s.position + s.frame.x * u + s.frame.y * v);
   return c;
 }
 
@@ -111,7 +118,8 @@ TEST(Lights, SampleLiDirectionsHaveTheDensityPdfLiStates) {
       inversePdf.add(1 / pdf);
     }
     const double exact = solidAngle(x, corners(s));
-    EXPECT_NEAR(inversePdf.mean(), exact, 5 * inversePdf.sigma() + 1e-9 * exact) << "at " << offset.x << ", " << offset.y << ", " << offset.z;
+    EXPECT_NEAR(inversePdf.mean(), exact, 5 * inversePdf.sigma() + 1e-9 * exact)
+        << "at " << offset.x << ", " << offset.y << ", " << offset.z;
   }
   EXPECT_EQ(light->pdfLi(s.position + s.frame.z * 2.0, s.frame.z), 0) << "a direction away from the die";
   EXPECT_EQ(makeLight(lambertianLed(0, 0, 1))->pdfLi(s.position + s.frame.z, -s.frame.z), 0) << "a point die";
@@ -144,10 +152,13 @@ TEST(Lights, ARayFilesDirectLightMatchesItsRaysBinnedStraight) {
   auto rays = readRayFile(file);
   ASSERT_TRUE(rays.ok()) << rays.error().toString();
   const auto dir = testing::testDir("ray-light");
-  auto scene = loadScene(testing::writeText(dir / "scene.yaml",
+  auto scene = loadScene(testing::writeText(
+      dir / "scene.yaml",
       "version: 1\nsources:\n  - {name: osram, position: [0, 0, 0], axis: [0, 0, 1], up: [0, 1, 0], "
-      "distribution: {rayfile: " + file + "}}\n"
-      "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], h_deg: [-10, 10, 10], v_deg: [-10, 10, 10]}\n"));
+      "distribution: {rayfile: " +
+          file +
+          "}}\n"
+          "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], h_deg: [-10, 10, 10], v_deg: [-10, 10, 10]}\n"));
   ASSERT_TRUE(scene) << scene.error().toString();
   const Source& src = scene->sources[0];
   const auto light = makeLight(src);
@@ -174,7 +185,8 @@ TEST(Lights, ARayFilesDirectLightMatchesItsRaysBinnedStraight) {
       E.add(ls.weight * std::max(0.0, dot(ls.wiWorld, -w)) * photopicV(ls.nm));
     }
     const double E_lx = E.mean() * 1e-6 * R * R;  // I = E·R², R in m
-    EXPECT_NEAR(E_lx / I, 1.0, 0.03 + 5 * (sigmaI / I + E.sigma() / E.mean())) << "at " << thetaDeg << "°: direct " << E_lx << " cd, rays " << I << " cd";
+    EXPECT_NEAR(E_lx / I, 1.0, 0.03 + 5 * (sigmaI / I + E.sigma() / E.mean()))
+        << "at " << thetaDeg << "°: direct " << E_lx << " cd, rays " << I << " cd";
   }
 }
 

@@ -7,11 +7,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "grid_compare.h"
 #include "lampyris/bsdf/measured.h"
 #include "lampyris/bsdf/models.h"
-#include "lampyris/photometry/ray_file.h"
-#include "grid_compare.h"
 #include "lampyris/core/statistics.h"
+#include "lampyris/photometry/ray_file.h"
 #include "trace_harness.h"
 
 namespace lampyris {
@@ -21,8 +21,11 @@ namespace {
 // An LED lighting a large diffuse plate at 45°; the far field sees only the plate's reflection.
 std::string plateScene(const std::string& material) {
   return "version: 1\n"
-         "geometry:\n  - {name: plate, shape: {type: disk, center: [0, 0, 0], normal: [0, 0, 1], radius: 200}, material: m}\n"
-         "materials:\n  m: " + material + "\n"
+         "geometry:\n  - {name: plate, shape: {type: disk, center: [0, 0, 0], normal: [0, 0, 1], radius: 200}, "
+         "material: m}\n"
+         "materials:\n  m: " +
+         material +
+         "\n"
          "sources:\n  - {name: led, position: [0, -20, 20], axis: [0, 1, -1], emitter_mm: [1, 1], flux_lm: 20,\n"
          "     distribution: lambertian, spectrum: {peak_nm: 550, fwhm_nm: 30}}\n"
          "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], h_deg: [-75, 75, 10], v_deg: [-75, 75, 10]}\n";
@@ -33,22 +36,28 @@ std::string plateScene(const std::string& material) {
 TEST(MeasuredMaterial, LambertianTableTracesLikeLambert) {
   const auto dir = testing::testDir("measured_lambert");
   const double rho = 0.6;
-  testing::writeText(dir / "lambert.csv", tabulateBsdfAsCsv(*makeLambertReflection(Spectrum::constant(rho)), {0, 15, 30, 45, 60, 75, 89}));
+  testing::writeText(dir / "lambert.csv",
+                     tabulateBsdfAsCsv(*makeLambertReflection(Spectrum::constant(rho)), {0, 15, 30, 45, 60, 75, 89}));
   const long passes = 10;
   auto analytic = testing::traceScene(dir, plateScene("{type: lambert, reflectance: 0.6}"), 200000, passes, 11);
   auto measured = testing::traceScene(dir, plateScene("{type: measured, file: lambert.csv}"), 200000, passes, 12);
   EXPECT_GT(testing::expectGridsAgreeWithinNoise(analytic.grid, measured.grid, passes, "lambert", "measured"), 150);
   // Both reflect ρ of what reaches the plate (all of it, nearly): ρ·Φ within noise.
-  const double total = analytic.summary.energy.escaped / passes, totalMeasured = measured.summary.energy.escaped / passes;
+  const double total = analytic.summary.energy.escaped / passes,
+               totalMeasured = measured.summary.energy.escaped / passes;
   EXPECT_NEAR(totalMeasured / total, 1.0, 0.01);
 }
 
 TEST(RayFileSource, RealTm25LedFarFieldEqualsItsRays) {
-  const std::string file = std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/rayfiles/rayfile_LERTDUW_S2WP_green_100k_20161013_IES_TM25.TM25RAY";
+  const std::string file =
+      std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/rayfiles/rayfile_LERTDUW_S2WP_green_100k_20161013_IES_TM25.TM25RAY";
   auto rays = readRayFile(file);
   ASSERT_TRUE(rays.ok()) << rays.error().toString();
-  const std::string yaml = "version: 1\n"
-      "sources:\n  - {name: osram, position: [0, 0, 0], axis: [0, 0, 1], up: [0, 1, 0], distribution: {rayfile: " + file + "}}\n"
+  const std::string yaml =
+      "version: 1\n"
+      "sources:\n  - {name: osram, position: [0, 0, 0], axis: [0, 0, 1], up: [0, 1, 0], distribution: {rayfile: " +
+      file +
+      "}}\n"
       "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], h_deg: [-175, 175, 10], v_deg: [-85, 85, 10]}\n";
   const long passes = 10;
   auto r = testing::traceScene(testing::testDir("tm25"), yaml, 200000, passes);
@@ -88,7 +97,8 @@ TEST(RayFileSource, RealTm25LedFarFieldEqualsItsRays) {
       if (expectedPerPass < 50) continue;
       const double nRays = direct[i] * g.binSolidAngle(ih, iv) / stated * double(rays->rays.size());
       const double sigma = std::hypot(g.relNoise[i] * g.Y[i], direct[i] / std::sqrt(nRays));
-      EXPECT_LE(std::abs(g.Y[i] - direct[i]), t * sigma) << "H=" << g.h.at(ih) << " V=" << g.v.at(iv) << ": traced " << g.Y[i] << " cd, rays " << direct[i] << " cd";
+      EXPECT_LE(std::abs(g.Y[i] - direct[i]), t * sigma)
+          << "H=" << g.h.at(ih) << " V=" << g.v.at(iv) << ": traced " << g.Y[i] << " cd, rays " << direct[i] << " cd";
     }
 }
 

@@ -43,7 +43,8 @@ std::string collimatedBeam() {
   for (int i = 0; i < 10; ++i)
     for (int j = 0; j < 10; ++j) {
       const Vec3d hit{-0.45 + 0.1 * i, -0.45 + 0.1 * j, 0}, start = hit - dir * 20.0;
-      std::snprintf(row, sizeof row, "%.9f %.9f %.9f %.12f %.12f %.12f 1\n", start.x, start.y, start.z, dir.x, dir.y, dir.z);
+      std::snprintf(row, sizeof row, "%.9f %.9f %.9f %.12f %.12f %.12f 1\n", start.x, start.y, start.z, dir.x, dir.y,
+                    dir.z);
       s += row;
     }
   return s;
@@ -51,11 +52,19 @@ std::string collimatedBeam() {
 
 std::string sampleScene(const std::string& material, const std::string& beamFile) {
   return "version: 1\n"
-         "geometry:\n  - {name: sample, shape: {type: rectangle, center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0], size: [6, 6]}, material: m}\n"
-         "materials:\n  m: " + material + "\n"
-         "sources:\n  - {name: beam, position: [0, 0, 0], axis: [0, 0, 1], up: [0, 1, 0], flux_lm: " + std::to_string(kFluxLm) + ",\n"
-         "     distribution: {rayfile: " + beamFile + "}, spectrum: {peak_nm: 550, fwhm_nm: 20}}\n"
-         "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], right: [1, 0, 0], h_deg: [-80, 80, 10], v_deg: [-80, 80, 10]}\n";
+         "geometry:\n  - {name: sample, shape: {type: rectangle, center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0], "
+         "size: [6, 6]}, material: m}\n"
+         "materials:\n  m: " +
+         material +
+         "\n"
+         "sources:\n  - {name: beam, position: [0, 0, 0], axis: [0, 0, 1], up: [0, 1, 0], flux_lm: " +
+         std::to_string(kFluxLm) +
+         ",\n"
+         "     distribution: {rayfile: " +
+         beamFile +
+         "}, spectrum: {peak_nm: 550, fwhm_nm: 20}}\n"
+         "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], right: [1, 0, 0], h_deg: [-80, 80, 10], v_deg: "
+         "[-80, 80, 10]}\n";
 }
 
 // The traced far field of `material` against Φ·f(wo, ω)·cos θω from `bsdf` itself.
@@ -84,13 +93,14 @@ void expectSingleBounceFarField(const std::string& name, const std::string& mate
     for (int ih = 0; ih < g.h.count(); ++ih) {
       const size_t i = g.index(ih, iv);
       if (exact[i] == 0) {
-        EXPECT_EQ(g.Y[i], 0) << name << ": light at H " << g.h.at(ih) << " V " << g.v.at(iv) << " where the BSDF has none";
+        EXPECT_EQ(g.Y[i], 0) << name << ": light at H " << g.h.at(ih) << " V " << g.v.at(iv)
+                             << " where the BSDF has none";
         continue;
       }
       if (exact[i] * g.binSolidAngle(ih, iv) / kFluxLm * kPhotons < 50) continue;
       EXPECT_LE(std::abs(g.Y[i] - exact[i]), t * g.relNoise[i] * g.Y[i])
-          << name << " H " << g.h.at(ih) << " V " << g.v.at(iv) << ": traced " << g.Y[i] << " cd ± " << 100 * g.relNoise[i] << " %, BSDF "
-          << exact[i] << " cd";
+          << name << " H " << g.h.at(ih) << " V " << g.v.at(iv) << ": traced " << g.Y[i] << " cd ± "
+          << 100 * g.relNoise[i] << " %, BSDF " << exact[i] << " cd";
     }
 }
 

@@ -39,7 +39,10 @@ TEST(PackedSpectrum, ValuesKeepTheirRelativePrecisionAndZeroIsExact) {
     v[size_t(i % kSpectralNodes)] = 0;
     const PackedSpectrum p = PackedSpectrum::pack(v);
     for (size_t k = 0; k < v.size(); ++k) {
-      if (v[k] == 0) { ASSERT_EQ(p[k], 0.0); continue; }
+      if (v[k] == 0) {
+        ASSERT_EQ(p[k], 0.0);
+        continue;
+      }
       worst = std::max(worst, std::abs(p[k] / double(v[k]) - 1));
     }
   }

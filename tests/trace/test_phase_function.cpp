@@ -8,9 +8,9 @@
 #include <numbers>
 
 #include "lampyris/core/chi_square.h"
-#include "lampyris/core/statistics.h"
 #include "lampyris/core/rng.h"
 #include "lampyris/core/sampling.h"
+#include "lampyris/core/statistics.h"
 
 namespace lampyris {
 namespace {
@@ -21,12 +21,14 @@ constexpr double kPi = std::numbers::pi;
 const std::vector<double> kGs{-0.7, 0.0, 0.3, 0.9, 2e-4};
 
 testing::SamplerUnderTest henyeyGreensteinSampler(double g) {
-  return {"Henyey-Greenstein g = " + std::to_string(g), testing::sphereDomain(),
+  return {"Henyey-Greenstein g = " + std::to_string(g),
+          testing::sphereDomain(),
           [g](Rng& rng) -> std::optional<testing::ChiSquareDraw> {
             const double u1 = rng.uniform(), u2 = rng.uniform();
             return testing::ChiSquareDraw{sampleHenyeyGreenstein(g, u1, u2)};
           },
-          [g](const Vec3d& w) { return henyeyGreensteinPdf(w.z, g); }, {}};
+          [g](const Vec3d& w) { return henyeyGreensteinPdf(w.z, g); },
+          {}};
 }
 
 // Family-wise significance 1 % over the values of g (Šidák); 64 cells in cos θ resolve the

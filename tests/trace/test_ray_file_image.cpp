@@ -22,7 +22,8 @@ double binAverageOverCentre(double h0, double v0, double step) {
   const int n = 64;
   for (int a = 0; a < n; ++a)
     for (int b = 0; b < n; ++b) {
-      const double h = (h0 + ((a + 0.5) / n - 0.5) * step) * kPi / 180, v = (v0 + ((b + 0.5) / n - 0.5) * step) * kPi / 180;
+      const double h = (h0 + ((a + 0.5) / n - 0.5) * step) * kPi / 180,
+                   v = (v0 + ((b + 0.5) / n - 0.5) * step) * kPi / 180;
       sum += std::cos(v) * std::cos(v) * std::cos(h);  // cos θ = cos V cos H, dΩ ∝ cos V
       weight += std::cos(v);
     }
@@ -34,14 +35,18 @@ TEST(RayFileImage, ImageOfADiffuserLitByARayFileEqualsTheFarField) {
   const std::string file =
       std::string(LAMPYRIS_TEST_DATA_DIR) + "/real/rayfiles/rayfile_LERTDUW_S2WP_green_100k_20161013_IES_TM25.TM25RAY";
   const auto dir = testing::testDir("ray-file-image");
-  const auto s = testing::loadInline(dir,
+  const auto s = testing::loadInline(
+      dir,
       "version: 1\n"
       "geometry:\n"
       "  - shape: {type: rectangle, center: [0, 0, 6], normal: [0, 0, 1], up: [0, 1, 0], size: [60, 60]}\n"
       "    material: diffuser\n"
       "materials:\n  diffuser: {type: lambert, reflectance: 0.3, transmittance: 0.6}\n"
-      "sources:\n  - {name: osram, position: [0, 0, 0], axis: [0, 0, 1], up: [0, 1, 0], distribution: {rayfile: " + file + "}}\n"
-      "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], right: [1, 0, 0], h_deg: [-45, 45, 10], v_deg: [-45, 45, 10]}\n");
+      "sources:\n  - {name: osram, position: [0, 0, 0], axis: [0, 0, 1], up: [0, 1, 0], distribution: {rayfile: " +
+          file +
+          "}}\n"
+          "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], right: [1, 0, 0], h_deg: [-45, 45, 10], v_deg: "
+          "[-45, 45, 10]}\n");
   ASSERT_TRUE(s.embree);
   FarFieldAccumulator acc(*s.scene.intensity);
   ForwardTracer tracer(s.scene, *s.embree, acc);

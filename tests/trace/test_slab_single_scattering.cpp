@@ -26,7 +26,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kD = 1.0, kSigmaS = 0.3, kSigmaA = 0.1, kG = 0.6;  // τs = 0.3: thin, many photons scatter
-constexpr int kBins = 40;                                            // in μ over [−1, 1]
+constexpr int kBins = 40;                                           // in μ over [−1, 1]
 
 // ∫₀ᵈ e^{−a x} dx, stable for a → 0.
 double expIntegral(double a, double d) { return std::abs(a * d) < 1e-12 ? d : -std::expm1(-a * d) / a; }
@@ -61,7 +61,10 @@ struct ScatterCounter {
   int onceBin = -1;
   void onEscape(const Vec3d& dir, double w) {
     if (scatters == 0) unscattered = w;
-    if (scatters == 1) { once = w; onceBin = binOf(dir.z); }
+    if (scatters == 1) {
+      once = w;
+      onceBin = binOf(dir.z);
+    }
   }
   void onSurface(const SurfaceHit&, const Vec3d&, double, int) {}
   void onMediumScatter(const Vec3d&, const Vec3d&, double, uint32_t) { ++scatters; }
@@ -70,7 +73,10 @@ struct ScatterCounter {
 
 struct Tally {
   double sum = 0, sum2 = 0;
-  void add(double w) { sum += w; sum2 += w * w; }
+  void add(double w) {
+    sum += w;
+    sum2 += w * w;
+  }
   [[nodiscard]] double z(double expected, double n) const {
     const double mean = sum / n, var = std::max(0.0, sum2 / n - mean * mean);
     return (mean - expected) / std::sqrt(var / n);
@@ -79,13 +85,14 @@ struct Tally {
 
 std::string slabScene() {
   char buf[600];
-  std::snprintf(buf, sizeof buf,
-                "version: 1\n"
-                "geometry:\n  - {name: slab, shape: {type: box, min: [-500, -500, 0], max: [500, 500, %g]}, material: milky}\n"
-                "materials:\n  milky: {type: dielectric, ior: 1, medium: {scattering_per_mm: %g, absorption_per_mm: %g, g: %g}}\n"
-                "sources:\n  - {name: unused, position: [0, 0, -10], axis: [0, 0, 1], flux_lm: 1, distribution: lambertian,\n"
-                "     spectrum: {peak_nm: 550, fwhm_nm: 20}}\n",
-                kD, kSigmaS, kSigmaA, kG);
+  std::snprintf(
+      buf, sizeof buf,
+      "version: 1\n"
+      "geometry:\n  - {name: slab, shape: {type: box, min: [-500, -500, 0], max: [500, 500, %g]}, material: milky}\n"
+      "materials:\n  milky: {type: dielectric, ior: 1, medium: {scattering_per_mm: %g, absorption_per_mm: %g, g: %g}}\n"
+      "sources:\n  - {name: unused, position: [0, 0, -10], axis: [0, 0, 1], flux_lm: 1, distribution: lambertian,\n"
+      "     spectrum: {peak_nm: 550, fwhm_nm: 20}}\n",
+      kD, kSigmaS, kSigmaA, kG);
   return buf;
 }
 
@@ -118,7 +125,8 @@ TEST(SlabSingleScattering, OnceScatteredLightFollowsTheFirstOrderFormula) {
   const double zUnscattered = unscattered.z(std::exp(-(kSigmaS + kSigmaA) * kD), double(n));
   EXPECT_LE(std::abs(zUnscattered), t) << "unscattered " << unscattered.sum / double(n) << ", expected "
                                        << std::exp(-(kSigmaS + kSigmaA) * kD);
-  EXPECT_LE(std::abs(once.z(expectedOnce, double(n))), t) << "once scattered " << once.sum / double(n) << ", expected " << expectedOnce;
+  EXPECT_LE(std::abs(once.z(expectedOnce, double(n))), t)
+      << "once scattered " << once.sum / double(n) << ", expected " << expectedOnce;
   for (int k = 0; k < kBins; ++k) {
     if (expected[size_t(k)] * double(n) < 50) continue;
     const double mu = -1 + (k + 0.5) * 2.0 / kBins;

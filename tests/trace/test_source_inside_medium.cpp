@@ -15,7 +15,8 @@ namespace lampyris {
 
 TEST(SourceInsideMedium, LedAtTheCentreOfAnAbsorbingSphereLosesTheBeerLambertShare) {
   const double n = 1.5, r = 10, tau3 = 0.7;  // internal transmittance 0.7 over 3 mm
-  const std::string yaml = "version: 1\n"
+  const std::string yaml =
+      "version: 1\n"
       "geometry:\n  - {name: ball, shape: {type: sphere, center: [0, 0, 0], radius: 10}, material: glass}\n"
       "materials:\n  glass: {type: dielectric, ior: 1.5, internal_transmittance: {value: 0.7, thickness_mm: 3}}\n"
       "sources:\n  - {name: led, position: [0, 0, 0], axis: [0, 0, 1], emitter_mm: [0.001, 0.001], flux_lm: 1,\n"
@@ -29,7 +30,8 @@ TEST(SourceInsideMedium, LedAtTheCentreOfAnAbsorbingSphereLosesTheBeerLambertSha
   const auto& e = run.summary.energy;
   const double escaped = e.escaped / e.emitted;
   const double sigma = std::sqrt(predicted * (1 - predicted) / double(photons * passes));
-  EXPECT_NEAR(escaped, predicted, 4.4 * sigma) << "escaped share " << escaped << ", Beer–Lambert and Fresnel " << predicted;
+  EXPECT_NEAR(escaped, predicted, 4.4 * sigma)
+      << "escaped share " << escaped << ", Beer–Lambert and Fresnel " << predicted;
   EXPECT_EQ(e.leaked, 0.0) << "a photon counted as outside while inside the ball";
 }
 

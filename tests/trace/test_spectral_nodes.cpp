@@ -42,7 +42,8 @@ double interpolationError(const Spectrum& source, const Spectrum& filter, double
 }
 
 Spectrum redLens() {
-  auto t = readSpectrumFile(std::string(LAMPYRIS_SOURCE_DIR) + "/data/materials/red_pmma_3mm.csv", Spectrum::Outside::Clamp);
+  auto t =
+      readSpectrumFile(std::string(LAMPYRIS_SOURCE_DIR) + "/data/materials/red_pmma_3mm.csv", Spectrum::Outside::Clamp);
   EXPECT_TRUE(t.ok()) << t.error().toString();
   return t.ok() ? *t : Spectrum::constant(1);
 }
@@ -88,7 +89,8 @@ TEST(SpectralNodes, InterpolationStaysBetweenNeighboursAndIsExactOnALine) {
     EXPECT_NEAR(nodes.interpolate(line, l), 0.5 + 0.001 * (l - 550), 2e-7) << l;
     int k = 0;
     while (k + 2 < kSpectralNodes && nodes.nm(k + 1) <= l) ++k;
-    const double lo = std::min(wild[size_t(k)], wild[size_t(k + 1)]), hi = std::max(wild[size_t(k)], wild[size_t(k + 1)]);
+    const double lo = std::min(wild[size_t(k)], wild[size_t(k + 1)]),
+                 hi = std::max(wild[size_t(k)], wild[size_t(k + 1)]);
     const double v = nodes.interpolate(wild, l);
     ASSERT_GE(v, lo - 1e-7) << l;
     ASSERT_LE(v, hi + 1e-7) << l;

@@ -47,7 +47,10 @@ TEST(SpecularStep, WorldSpaceStepEqualsTheBsdfsOwnSampleInItsFrame) {
   mirror.bsdf = makeMirror(Spectrum::constant(0.87));
   // PMMA by Cauchy (n = A + B/λ², B in µm²), tabulated as a scene's index would be.
   std::vector<double> tableNm, n;
-  for (double l = 360; l <= 830; l += 10) { tableNm.push_back(l); n.push_back(1.4767 + 0.00435 / (l * l * 1e-6)); }
+  for (double l = 360; l <= 830; l += 10) {
+    tableNm.push_back(l);
+    n.push_back(1.4767 + 0.00435 / (l * l * 1e-6));
+  }
   glass.bsdf = makeSmoothDielectric(Spectrum(tableNm, n, Spectrum::Outside::Clamp));
   glass.isDielectric = true;
   Rng draw(77, 0, 0);

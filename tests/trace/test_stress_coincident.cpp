@@ -15,7 +15,8 @@ namespace lampyris {
 namespace {
 
 const std::string kTail =
-    "sources:\n  - {name: led, position: [0, 0, 0], axis: [0, 0, 1], emitter_mm: [1, 1], flux_lm: 1, distribution: lambertian,\n"
+    "sources:\n  - {name: led, position: [0, 0, 0], axis: [0, 0, 1], emitter_mm: [1, 1], flux_lm: 1, distribution: "
+    "lambertian,\n"
     "     spectrum: {peak_nm: 550, fwhm_nm: 20}}\n"
     "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], h_deg: [0, 0, 180], v_deg: [0, 0, 180]}\n";
 
@@ -42,10 +43,12 @@ Vec3d lambertianDirection(uint64_t i) {
 // share is the view factor of the square (binomial, 5σ: two-sided false alarm 6e-7).
 TEST(StressCoincident, TwoMirrorsInOnePlaneReflectOnceAndPassNothing) {
   const auto s = testing::loadInline(testing::testDir("stress_coincident_planes"),
-      "version: 1\ngeometry:\n"
-      "  - {name: a, shape: {type: rectangle, center: [0, 0, 2], normal: [0, 0, -1], up: [0, 1, 0], size: [200, 200]}, material: perfect}\n"
-      "  - {name: b, shape: {type: rectangle, center: [0, 0, 2], normal: [0, 0, 1], up: [1, 0, 0], size: [200, 200]}, material: perfect}\n" +
-      kPerfectMirror + kTail);
+                                     "version: 1\ngeometry:\n"
+                                     "  - {name: a, shape: {type: rectangle, center: [0, 0, 2], normal: [0, 0, -1], "
+                                     "up: [0, 1, 0], size: [200, 200]}, material: perfect}\n"
+                                     "  - {name: b, shape: {type: rectangle, center: [0, 0, 2], normal: [0, 0, 1], up: "
+                                     "[1, 0, 0], size: [200, 200]}, material: perfect}\n" +
+                                         kPerfectMirror + kTail);
   ASSERT_TRUE(s.embree);
   const long n = 200000;
   long reflected = 0, wrong = 0, through = 0, nonFinite = 0;
@@ -76,16 +79,22 @@ TEST(StressCoincident, TwoMirrorsInOnePlaneReflectOnceAndPassNothing) {
 // Light inside closed mirror boxes whose faces coincide (the same box twice) or cross (two
 // overlapping boxes, the source in their common part): not one photon may get out.
 TEST(StressCoincident, CoincidentAndOverlappingClosedMirrorBoxesLeakNothing) {
-  struct Case { const char* name; std::string geometry; Vec3d source; };
-  for (const Case& c : {Case{"same box twice",
-                             "  - {name: a, shape: {type: box, min: [-7, -5, -3], max: [6, 4, 9]}, material: perfect}\n"
-                             "  - {name: b, shape: {type: box, min: [-7, -5, -3], max: [6, 4, 9]}, material: perfect}\n",
-                             Vec3d{0.1, 0.2, 0.3}},
-                        Case{"overlapping boxes",
-                             "  - {name: a, shape: {type: box, min: [-10, -10, -10], max: [10, 10, 10]}, material: perfect}\n"
-                             "  - {name: b, shape: {type: box, min: [0, -3, 2], max: [20, 20, 20]}, material: perfect}\n",
-                             Vec3d{5, 4, 6}}}) {
-    const auto s = testing::loadInline(testing::testDir("stress_coincident_boxes"), "version: 1\ngeometry:\n" + c.geometry + kPerfectMirror + kTail);
+  struct Case {
+    const char* name;
+    std::string geometry;
+    Vec3d source;
+  };
+  for (const Case& c :
+       {Case{"same box twice",
+             "  - {name: a, shape: {type: box, min: [-7, -5, -3], max: [6, 4, 9]}, material: perfect}\n"
+             "  - {name: b, shape: {type: box, min: [-7, -5, -3], max: [6, 4, 9]}, material: perfect}\n",
+             Vec3d{0.1, 0.2, 0.3}},
+        Case{"overlapping boxes",
+             "  - {name: a, shape: {type: box, min: [-10, -10, -10], max: [10, 10, 10]}, material: perfect}\n"
+             "  - {name: b, shape: {type: box, min: [0, -3, 2], max: [20, 20, 20]}, material: perfect}\n",
+             Vec3d{5, 4, 6}}}) {
+    const auto s = testing::loadInline(testing::testDir("stress_coincident_boxes"),
+                                       "version: 1\ngeometry:\n" + c.geometry + kPerfectMirror + kTail);
     ASSERT_TRUE(s.embree) << c.name;
     const long n = 100000;
     long out = 0, nonFinite = 0, atLimit = 0;
@@ -106,11 +115,13 @@ TEST(StressCoincident, CoincidentAndOverlappingClosedMirrorBoxesLeakNothing) {
 // Two overlapping clear dielectric boxes lit from outside: however the overlap confuses which
 // solid a photon is in, it must get out again with all its weight, none stuck or leaked.
 TEST(StressCoincident, OverlappingClearDielectricsConserveFlux) {
-  const auto s = testing::loadInline(testing::testDir("stress_overlap_dielectric"),
+  const auto s = testing::loadInline(
+      testing::testDir("stress_overlap_dielectric"),
       "version: 1\ngeometry:\n"
       "  - {name: a, shape: {type: box, min: [-10, -10, 5], max: [10, 10, 15]}, material: glass}\n"
       "  - {name: b, shape: {type: box, min: [-3, -20, 10], max: [20, 4, 25]}, material: pmma}\n"
-      "materials:\n  glass: {type: dielectric, ior: 1.52}\n  pmma: {type: dielectric, ior: 1.49}\n" + kTail);
+      "materials:\n  glass: {type: dielectric, ior: 1.52}\n  pmma: {type: dielectric, ior: 1.49}\n" +
+          kTail);
   ASSERT_TRUE(s.embree);
   const long n = 100000;
   long nonFinite = 0, stuck = 0;

@@ -38,7 +38,8 @@ GrazingRay grazingRay(uint64_t i) {
 }
 
 const std::string kTail =
-    "sources:\n  - {name: led, position: [0, 0, 50], axis: [0, 0, 1], emitter_mm: [1, 1], flux_lm: 1, distribution: lambertian,\n"
+    "sources:\n  - {name: led, position: [0, 0, 50], axis: [0, 0, 1], emitter_mm: [1, 1], flux_lm: 1, distribution: "
+    "lambertian,\n"
     "     spectrum: {peak_nm: 550, fwhm_nm: 20}}\n"
     "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], h_deg: [0, 0, 180], v_deg: [0, 0, 180]}\n";
 
@@ -46,8 +47,10 @@ const std::string kTail =
 
 TEST(StressGrazing, MirrorAt8999DegreesReflectsEveryRayWithItsWholeWeight) {
   const auto s = testing::loadInline(testing::testDir("stress_grazing_mirror"),
-      "version: 1\ngeometry:\n  - {name: m, shape: {type: rectangle, center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0], size: [400, 400]},"
-      " material: perfect}\nmaterials:\n  perfect: {type: mirror, reflectance: 1.0}\n" + kTail);
+                                     "version: 1\ngeometry:\n  - {name: m, shape: {type: rectangle, center: [0, 0, 0], "
+                                     "normal: [0, 0, 1], up: [0, 1, 0], size: [400, 400]},"
+                                     " material: perfect}\nmaterials:\n  perfect: {type: mirror, reflectance: 1.0}\n" +
+                                         kTail);
   ASSERT_TRUE(s.embree);
   const long n = 20000;
   long wrong = 0, nonFinite = 0;
@@ -67,8 +70,10 @@ TEST(StressGrazing, MirrorAt8999DegreesReflectsEveryRayWithItsWholeWeight) {
 TEST(StressGrazing, DielectricAt8999DegreesReflectsTheFresnelShareAndConservesEnergy) {
   const double ior = 1.49;
   const auto s = testing::loadInline(testing::testDir("stress_grazing_dielectric"),
-      "version: 1\ngeometry:\n  - {name: slab, shape: {type: box, min: [-200, -200, -4], max: [200, 200, 0]}, material: clear}\n"
-      "materials:\n  clear: {type: dielectric, ior: 1.49}\n" + kTail);
+                                     "version: 1\ngeometry:\n  - {name: slab, shape: {type: box, min: [-200, -200, "
+                                     "-4], max: [200, 200, 0]}, material: clear}\n"
+                                     "materials:\n  clear: {type: dielectric, ior: 1.49}\n" +
+                                         kTail);
   ASSERT_TRUE(s.embree);
   const long n = 100000;
   long reflectedAtOnce = 0, nonFinite = 0, unfinished = 0;

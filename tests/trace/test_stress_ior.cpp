@@ -18,14 +18,19 @@ TEST(StressIor, SlabTransmittanceAtIndices10001And4) {
   const auto dir = testing::testDir("stress_ior");
   // LM-63-2002 type C: 1000 cd from γ = 0° to 1°, none from 1.5°.
   testing::writeText(dir / "cone.ies",
-                     "IESNA:LM-63-2002\n[TEST] narrow cone\nTILT=NONE\n1 -1 1 4 1 1 2 0 0 0\n1 1 0\n0 0.5 1 1.5\n0\n1000 1000 1000 0\n");
+                     "IESNA:LM-63-2002\n[TEST] narrow cone\nTILT=NONE\n1 -1 1 4 1 1 2 0 0 0\n1 1 0\n0 0.5 1 "
+                     "1.5\n0\n1000 1000 1000 0\n");
   for (double n : {1.0001, 4.0}) {
     char ior[32];
     std::snprintf(ior, sizeof ior, "%.6g", n);
-    const std::string yaml = std::string("version: 1\n") +
+    const std::string yaml =
+        std::string("version: 1\n") +
         "geometry:\n  - {name: slab, shape: {type: box, min: [-50, -50, 2], max: [50, 50, 6]}, material: clear}\n"
-        "materials:\n  clear: {type: dielectric, ior: " + ior + "}\n"
-        "sources:\n  - {name: led, position: [0, 0, 0], axis: [0, 0, 1], up: [0, 1, 0], emitter_mm: [0.1, 0.1], flux_lm: 10,\n"
+        "materials:\n  clear: {type: dielectric, ior: " +
+        ior +
+        "}\n"
+        "sources:\n  - {name: led, position: [0, 0, 0], axis: [0, 0, 1], up: [0, 1, 0], emitter_mm: [0.1, 0.1], "
+        "flux_lm: 10,\n"
         "     distribution: {ies: cone.ies}, spectrum: {peak_nm: 590, fwhm_nm: 20}}\n"
         "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], h_deg: [0, 0, 180], v_deg: [0, 0, 180]}\n"
         "trace: {max_bounces: 10000}\n";

@@ -36,9 +36,10 @@ std::string needleDiskObj(double r, double h, int sectors) {
   }
   for (int k = 0; k < sectors; ++k) {
     const int rim = 2 + 2 * k, mid = 3 + 2 * k, next = 2 + 2 * ((k + 1) % sectors);
-    obj += "f 1 " + std::to_string(rim) + " " + std::to_string(next) + "\n";   // the needle
-    obj += "f 1 " + std::to_string(mid) + " " + std::to_string(rim) + "\n";    // zero area
-    obj += "f " + std::to_string(rim) + " " + std::to_string(rim) + " " + std::to_string(next) + "\n";  // repeated vertex
+    obj += "f 1 " + std::to_string(rim) + " " + std::to_string(next) + "\n";  // the needle
+    obj += "f 1 " + std::to_string(mid) + " " + std::to_string(rim) + "\n";   // zero area
+    obj +=
+        "f " + std::to_string(rim) + " " + std::to_string(rim) + " " + std::to_string(next) + "\n";  // repeated vertex
   }
   return obj;
 }
@@ -50,9 +51,11 @@ TEST(StressSlivers, NeedleAndZeroAreaTrianglesReflectLikeAWholeDisk) {
   const double r = 50, h = 2;
   const int sectors = 4000;
   testing::writeText(dir / "needles.obj", needleDiskObj(r, h, sectors));
-  const std::string yaml = "version: 1\ngeometry:\n  - {mesh: needles.obj, material: perfect}\n"
+  const std::string yaml =
+      "version: 1\ngeometry:\n  - {mesh: needles.obj, material: perfect}\n"
       "materials:\n  perfect: {type: mirror, reflectance: 1.0}\n"
-      "sources:\n  - {name: led, position: [0, 0, 0], axis: [0, 0, 1], emitter_mm: [0.001, 0.001], flux_lm: 1, distribution: lambertian,\n"
+      "sources:\n  - {name: led, position: [0, 0, 0], axis: [0, 0, 1], emitter_mm: [0.001, 0.001], flux_lm: 1, "
+      "distribution: lambertian,\n"
       "     spectrum: {peak_nm: 550, fwhm_nm: 20}}\n"
       "detectors:\n  intensity: {axis: [0, 0, -1], up: [0, 1, 0], h_deg: [-175, 175, 10], v_deg: [-85, 85, 10]}\n";
   const auto s = testing::loadInline(dir, yaml);
@@ -105,12 +108,16 @@ TEST(StressSlivers, SpawnedRaysNeverHitTheirOwnTriangleAtAnyScale) {
       const Vec3d c = k % 3 == 0 ? at + e1 * (0.5 * scale) + e2 * (1e-5 * scale)  // needle
                                  : at + e1 * (scale * rng.uniform()) + e2 * (scale * (0.2 + rng.uniform()));
       obj += objVertex(a) + objVertex(b) + objVertex(c);
-      obj += "f " + std::to_string(3 * k + 1) + " " + std::to_string(3 * k + 2) + " " + std::to_string(3 * k + 3) + "\n";
+      obj +=
+          "f " + std::to_string(3 * k + 1) + " " + std::to_string(3 * k + 2) + " " + std::to_string(3 * k + 3) + "\n";
     }
     testing::writeText(dir / "random.obj", obj);
-    const auto s = testing::loadInline(dir, "version: 1\ngeometry:\n  - {mesh: random.obj, material: m}\n"
+    const auto s = testing::loadInline(
+        dir,
+        "version: 1\ngeometry:\n  - {mesh: random.obj, material: m}\n"
         "materials:\n  m: {type: mirror, reflectance: 1.0}\n"
-        "sources:\n  - {name: led, position: [0, 0, 0], axis: [0, 0, 1], emitter_mm: [1, 1], flux_lm: 1, distribution: lambertian,\n"
+        "sources:\n  - {name: led, position: [0, 0, 0], axis: [0, 0, 1], emitter_mm: [1, 1], flux_lm: 1, distribution: "
+        "lambertian,\n"
         "     spectrum: {peak_nm: 550, fwhm_nm: 20}}\n"
         "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], h_deg: [0, 0, 180], v_deg: [0, 0, 180]}\n");
     ASSERT_TRUE(s.embree) << "scale " << scale;
@@ -121,7 +128,10 @@ TEST(StressSlivers, SpawnedRaysNeverHitTheirOwnTriangleAtAnyScale) {
       Rng rng(12, uint64_t(scale * 1e3), t);
       for (int j = 0; j < 12; ++j) {
         double b1 = rng.uniform(), b2 = rng.uniform();
-        if (b1 + b2 > 1) { b1 = 1 - b1; b2 = 1 - b2; }
+        if (b1 + b2 > 1) {
+          b1 = 1 - b1;
+          b2 = 1 - b2;
+        }
         RayHit h;
         h.hit = true;
         h.part = 0;
@@ -141,7 +151,9 @@ TEST(StressSlivers, SpawnedRaysNeverHitTheirOwnTriangleAtAnyScale) {
         ++rays;
         if (next.hit && next.part == 0 && next.triangle == t) {
           ++selfHits;
-          if (selfHits <= 3) ADD_FAILURE() << "scale " << scale << ", triangle " << t << ": re-hit at t = " << next.t << " leaving " << off << " rad off the plane";
+          if (selfHits <= 3)
+            ADD_FAILURE() << "scale " << scale << ", triangle " << t << ": re-hit at t = " << next.t << " leaving "
+                          << off << " rad off the plane";
         }
       }
     }

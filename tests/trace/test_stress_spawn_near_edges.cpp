@@ -15,10 +15,12 @@ namespace lampyris {
 
 TEST(StressSpawn, RaysLeavingEdgesAndCornersOfAClosedBoxStartInsideIt) {
   const Vec3d lo{-7, -5, -3}, hi{6, 4, 9};
-  const auto s = testing::loadInline(testing::testDir("stress_spawn_edges"),
+  const auto s = testing::loadInline(
+      testing::testDir("stress_spawn_edges"),
       "version: 1\ngeometry:\n  - {name: shell, shape: {type: box, min: [-7, -5, -3], max: [6, 4, 9]}, material: m}\n"
       "materials:\n  m: {type: mirror, reflectance: 1.0}\n"
-      "sources:\n  - {name: led, position: [0, 0, 0], axis: [0, 0, 1], emitter_mm: [1, 1], flux_lm: 1, distribution: lambertian,\n     spectrum: {peak_nm: 550, fwhm_nm: 30}}\n");
+      "sources:\n  - {name: led, position: [0, 0, 0], axis: [0, 0, 1], emitter_mm: [1, 1], flux_lm: 1, distribution: "
+      "lambertian,\n     spectrum: {peak_nm: 550, fwhm_nm: 30}}\n");
   ASSERT_TRUE(s.embree);
   Rng rng(5, 0, 0);
   long outside = 0, tried = 0;
@@ -28,10 +30,19 @@ TEST(StressSpawn, RaysLeavingEdgesAndCornersOfAClosedBoxStartInsideIt) {
       const double jitter = 1e-6 * (2 * rng.uniform() - 1);
       double u = rng.uniform(), v = rng.uniform();
       switch (k % 4) {
-        case 0: v = jitter; break;                          // edge v0–v1
-        case 1: u = jitter; break;                          // edge v0–v2
-        case 2: v = 1 - u + jitter; break;                  // edge v1–v2
-        default: u = jitter; v = 1e-6 * rng.uniform(); break;  // corner v0
+        case 0:
+          v = jitter;
+          break;  // edge v0–v1
+        case 1:
+          u = jitter;
+          break;  // edge v0–v2
+        case 2:
+          v = 1 - u + jitter;
+          break;  // edge v1–v2
+        default:
+          u = jitter;
+          v = 1e-6 * rng.uniform();
+          break;  // corner v0
       }
       RayHit h;
       h.hit = true;
@@ -47,7 +58,8 @@ TEST(StressSpawn, RaysLeavingEdgesAndCornersOfAClosedBoxStartInsideIt) {
       ++tried;
       const bool inside = o.x > lo.x && o.x < hi.x && o.y > lo.y && o.y < hi.y && o.z > lo.z && o.z < hi.z;
       if (!inside && ++outside <= 3)
-        ADD_FAILURE() << "triangle " << tri << " b = (" << u << ", " << v << "): origin " << o.toString() << " is outside the box";
+        ADD_FAILURE() << "triangle " << tri << " b = (" << u << ", " << v << "): origin " << o.toString()
+                      << " is outside the box";
     }
   }
   EXPECT_EQ(outside, 0) << "of " << tried << " spawned rays";

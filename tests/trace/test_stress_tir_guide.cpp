@@ -16,10 +16,13 @@ namespace lampyris {
 
 TEST(StressTir, TenThousandTotalInternalReflectionsConserveFluxAndAngle) {
   const double n = 1.49, halfWidth = 0.2, length = 6000;
-  const auto s = testing::loadInline(testing::testDir("stress_tir_guide"),
-      "version: 1\ngeometry:\n  - {name: bar, shape: {type: box, min: [-0.2, -0.2, 0], max: [0.2, 0.2, 6000]}, material: pmma}\n"
+  const auto s = testing::loadInline(
+      testing::testDir("stress_tir_guide"),
+      "version: 1\ngeometry:\n  - {name: bar, shape: {type: box, min: [-0.2, -0.2, 0], max: [0.2, 0.2, 6000]}, "
+      "material: pmma}\n"
       "materials:\n  pmma: {type: dielectric, ior: 1.49}\n"
-      "sources:\n  - {name: led, position: [0, 0, -1], axis: [0, 0, 1], emitter_mm: [0.1, 0.1], flux_lm: 1, distribution: lambertian,\n"
+      "sources:\n  - {name: led, position: [0, 0, -1], axis: [0, 0, 1], emitter_mm: [0.1, 0.1], flux_lm: 1, "
+      "distribution: lambertian,\n"
       "     spectrum: {peak_nm: 550, fwhm_nm: 20}}\n"
       "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], h_deg: [0, 0, 180], v_deg: [0, 0, 180]}\n"
       "trace: {max_bounces: 1000000}\n");

@@ -39,9 +39,12 @@ struct PhotonRecord {
   void onEnd(PhotonEnd why, double w) {
     nonFinite |= !std::isfinite(w);
     end = why;
-    if (why == PhotonEnd::BounceLimit) limit += w;
-    else if (why == PhotonEnd::Leaked) leaked += w;
-    else if (why == PhotonEnd::Absorbed) absorbed += w;
+    if (why == PhotonEnd::BounceLimit)
+      limit += w;
+    else if (why == PhotonEnd::Leaked)
+      leaked += w;
+    else if (why == PhotonEnd::Absorbed)
+      absorbed += w;
   }
 };
 

@@ -14,10 +14,11 @@ std::string ledsJson(const std::vector<lampyris::samplelamp::Led>& leds) {
   char line[256];
   for (size_t i = 0; i < leds.size(); ++i) {
     const auto& l = leds[i];
-    std::snprintf(line, sizeof line,
-                  "  {\"name\": \"%s\", \"position\": [%g, %g, %g], \"axis\": [%g, %g, %g], \"emitter_mm\": [1.0, 1.0]}%s\n",
-                  l.name.c_str(), l.position[0], l.position[1], l.position[2], l.axis[0], l.axis[1], l.axis[2],
-                  i + 1 < leds.size() ? "," : "");
+    std::snprintf(
+        line, sizeof line,
+        "  {\"name\": \"%s\", \"position\": [%g, %g, %g], \"axis\": [%g, %g, %g], \"emitter_mm\": [1.0, 1.0]}%s\n",
+        l.name.c_str(), l.position[0], l.position[1], l.position[2], l.axis[0], l.axis[1], l.axis[2],
+        i + 1 < leds.size() ? "," : "");
     out += line;
   }
   return out + "]}\n";

@@ -3,22 +3,22 @@
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepAlgoAPI_Common.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
-#include <BRepBuilderAPI_MakeSolid.hxx>
-#include <BRepBuilderAPI_Transform.hxx>
-#include <BRepLib.hxx>
 #include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakePolygon.hxx>
+#include <BRepBuilderAPI_MakeSolid.hxx>
 #include <BRepBuilderAPI_MakeWire.hxx>
 #include <BRepBuilderAPI_Sewing.hxx>
+#include <BRepBuilderAPI_Transform.hxx>
 #include <BRepCheck_Analyzer.hxx>
+#include <BRepLib.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
 #include <ShapeUpgrade_UnifySameDomain.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp_Explorer.hxx>
-#include <TopoDS_Solid.hxx>
 #include <TopoDS.hxx>
+#include <TopoDS_Solid.hxx>
 #include <gp_Circ.hxx>
 #include <gp_Pln.hxx>
 
@@ -27,9 +27,9 @@ namespace lampyris::samplelamp {
 namespace {
 
 // Geometry, mm.
-constexpr double kFocal = 3.0;             // paraboloid focal length
-constexpr double kCupInnerY = -0.2;        // cups start just in front of the board
-constexpr double kAperture = 12.0;         // cup aperture radius
+constexpr double kFocal = 3.0;                                           // paraboloid focal length
+constexpr double kCupInnerY = -0.2;                                      // cups start just in front of the board
+constexpr double kAperture = 12.0;                                       // cup aperture radius
 constexpr double kWebY = kFocal - kAperture * kAperture / (4 * kFocal);  // = -9
 constexpr std::array<double, 5> kLedX{-52, -26, 0, 26, 52};
 constexpr std::array<double, 2> kLedZ{16, -16};
@@ -90,7 +90,8 @@ cad::StepPartSpec reflector() {
 TopoDS_Shape lens() {
   const double h = kPillowPitch / 2;
   const TopoDS_Shape prism = box(-h, -kLensThickness, -h, h, 2 * kPillowHeight, h);
-  const TopoDS_Shape sphere = BRepPrimAPI_MakeSphere(gp_Pnt(0, kPillowHeight - kPillowRadius, 0), kPillowRadius).Shape();
+  const TopoDS_Shape sphere =
+      BRepPrimAPI_MakeSphere(gp_Pnt(0, kPillowHeight - kPillowRadius, 0), kPillowRadius).Shape();
   const TopoDS_Shape column = BRepAlgoAPI_Common(prism, sphere).Shape();
   BRepBuilderAPI_Sewing sewing(1e-6);
   for (double x = -kLensHalfX + h; x < kLensHalfX; x += kPillowPitch) {
@@ -133,7 +134,8 @@ cad::StepPartSpec lensPart() {
     const TopoDS_Face f = TopoDS::Face(e.Current());
     BRepAdaptor_Surface s(f);
     std::string name = "Lens_Side";
-    if (s.GetType() == GeomAbs_Sphere) name = "Lens_Pillow";
+    if (s.GetType() == GeomAbs_Sphere)
+      name = "Lens_Pillow";
     else if (s.GetType() == GeomAbs_Plane && std::abs(std::abs(s.Plane().Axis().Direction().Y()) - 1) < 1e-12 &&
              s.Plane().Location().Y() < -kLensThickness / 2)
       name = "Lens_Exit";
@@ -151,13 +153,15 @@ Result<RearLamp> buildRearLamp() {
     RearLamp lamp;
     lamp.parts.push_back({"Housing", housing(), kHousingGrey, std::string("HOUSING"), gp_Trsf(), {}});
     lamp.parts.push_back(reflector());
-    lamp.parts.push_back({"LED_Board", box(-70, 0, -34, 70, 1.6, 34), kBoardGreen, std::string("ELECTRONICS"), gp_Trsf(), {}});
+    lamp.parts.push_back(
+        {"LED_Board", box(-70, 0, -34, 70, 1.6, 34), kBoardGreen, std::string("ELECTRONICS"), gp_Trsf(), {}});
     lamp.parts.push_back(lensPart());
     int n = 0;
     for (double z : kLedZ)
       for (double x : kLedX) lamp.leds.push_back({"led" + std::to_string(++n), {x, 0.0, z}, {0.0, -1.0, 0.0}});
     for (const auto& p : lamp.parts) {
-      if (!BRepCheck_Analyzer(p.shape).IsValid()) return Error{"", 0, 0, "built part '" + p.name + "' is not a valid shape"};
+      if (!BRepCheck_Analyzer(p.shape).IsValid())
+        return Error{"", 0, 0, "built part '" + p.name + "' is not a valid shape"};
     }
     return lamp;
   } catch (const Standard_Failure& e) {

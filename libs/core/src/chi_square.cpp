@@ -45,8 +45,10 @@ double integrateAdaptive(const F& f, double x0, double x1, double y0, double y1,
   const double fine = q[0] + q[1] + q[2] + q[3];
   if (depth >= 6 || std::abs(fine - coarse) <= std::max(1e-7, 1e-5 * std::abs(fine))) return fine;
   const double xm = 0.5 * (x0 + x1), ym = 0.5 * (y0 + y1);
-  return integrateAdaptive(f, x0, xm, y0, ym, sub[0], depth + 1) + integrateAdaptive(f, xm, x1, y0, ym, sub[1], depth + 1) +
-         integrateAdaptive(f, x0, xm, ym, y1, sub[2], depth + 1) + integrateAdaptive(f, xm, x1, ym, y1, sub[3], depth + 1);
+  return integrateAdaptive(f, x0, xm, y0, ym, sub[0], depth + 1) +
+         integrateAdaptive(f, xm, x1, y0, ym, sub[1], depth + 1) +
+         integrateAdaptive(f, x0, xm, ym, y1, sub[2], depth + 1) +
+         integrateAdaptive(f, xm, x1, ym, y1, sub[3], depth + 1);
 }
 
 template <typename F>
@@ -74,8 +76,8 @@ struct Cells {
   }
   [[nodiscard]] std::string describe(int c) const {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "cell (%d, %d) = parameters [%.4g, %.4g] x [%.4g, %.4g]", c % nx, c / nx, x(c % nx), x(c % nx + 1),
-                  y(c / nx), y(c / nx + 1));
+    std::snprintf(buf, sizeof buf, "cell (%d, %d) = parameters [%.4g, %.4g] x [%.4g, %.4g]", c % nx, c / nx, x(c % nx),
+                  x(c % nx + 1), y(c / nx), y(c / nx + 1));
     return buf;
   }
 };
@@ -90,7 +92,8 @@ std::string disagreement(const SamplerUnderTest& s, const ChiSquareDraw& d) {
   if (d.weight != kNotReported && s.expectedWeight) {
     const double w = s.expectedWeight(d.point);
     if (!std::isfinite(d.weight) || !relativelyEqual(d.weight, w, 1e-6)) {
-      std::snprintf(buf, sizeof buf, "at %s: the draw's weight %.9g, expected %.9g", d.point.toString().c_str(), d.weight, w);
+      std::snprintf(buf, sizeof buf, "at %s: the draw's weight %.9g, expected %.9g", d.point.toString().c_str(),
+                    d.weight, w);
       return buf;
     }
   }
@@ -98,8 +101,8 @@ std::string disagreement(const SamplerUnderTest& s, const ChiSquareDraw& d) {
 }
 
 // Pearson's statistic with low-expectation cells pooled; fills the result's statistic fields.
-void pearson(const std::vector<double>& observed, const std::vector<double>& expected, const Cells& cells, double minExpected,
-             ChiSquareResult& r) {
+void pearson(const std::vector<double>& observed, const std::vector<double>& expected, const Cells& cells,
+             double minExpected, ChiSquareResult& r) {
   double pooledObs = 0, pooledExp = 0, chi2 = 0, worst = -1;
   int used = 0;
   for (size_t c = 0; c < expected.size(); ++c) {
@@ -136,13 +139,17 @@ void pearson(const std::vector<double>& observed, const std::vector<double>& exp
 ChiSquareDomain sphereDomain() {
   ChiSquareDomain d;
   d.name = "sphere";
-  d.parametersOfCell = [](const Vec2d& s) { return Vec2d{2 * kPi * s.x, std::acos(std::clamp(1 - 2 * s.y, -1.0, 1.0))}; };
+  d.parametersOfCell = [](const Vec2d& s) {
+    return Vec2d{2 * kPi * s.x, std::acos(std::clamp(1 - 2 * s.y, -1.0, 1.0))};
+  };
   d.cellOf = [](const Vec3d& w) {
     double phi = std::atan2(w.y, w.x);
     if (phi < 0) phi += 2 * kPi;
     return Vec2d{phi / (2 * kPi), (1 - std::clamp(w.z, -1.0, 1.0)) / 2};
   };
-  d.toPoint = [](const Vec2d& p) { return Vec3d{std::sin(p.y) * std::cos(p.x), std::sin(p.y) * std::sin(p.x), std::cos(p.y)}; };
+  d.toPoint = [](const Vec2d& p) {
+    return Vec3d{std::sin(p.y) * std::cos(p.x), std::sin(p.y) * std::sin(p.x), std::cos(p.y)};
+  };
   d.jacobian = [](const Vec2d& p) { return std::sin(p.y); };
   return d;
 }
@@ -169,8 +176,8 @@ ChiSquareDomain intervalDomain(double a, double b) {
 
 std::string ChiSquareResult::toString() const {
   char buf[200];
-  std::snprintf(buf, sizeof buf, "chi2 %.6g, dof %d, p %.3g, pooled %d, integral(pdf) %.6f, outside %lld", statistic, degreesOfFreedom, pValue,
-                pooledCells, integratedPdf, static_cast<long long>(outside));
+  std::snprintf(buf, sizeof buf, "chi2 %.6g, dof %d, p %.3g, pooled %d, integral(pdf) %.6f, outside %lld", statistic,
+                degreesOfFreedom, pValue, pooledCells, integratedPdf, static_cast<long long>(outside));
   std::string s = buf;
   if (!worstCell.empty()) s += "; worst " + worstCell;
   if (!inconsistency.empty()) s += "; INCONSISTENT " + inconsistency;
@@ -192,8 +199,8 @@ std::vector<double> cellIntegrals(const ChiSquareDomain& domain, const std::func
       const double x0 = cells.x(i), x1 = cells.x(i + 1), y0 = cells.y(j), y1 = cells.y(j + 1);
       for (int a = 0; a < k; ++a)  // split evenly in parameters
         for (int b = 0; b < k; ++b)
-          sum += integrateRectangle(integrand, x0 + (x1 - x0) * a / k, x0 + (x1 - x0) * (a + 1) / k, y0 + (y1 - y0) * b / k,
-                                    y0 + (y1 - y0) * (b + 1) / k);
+          sum += integrateRectangle(integrand, x0 + (x1 - x0) * a / k, x0 + (x1 - x0) * (a + 1) / k,
+                                    y0 + (y1 - y0) * b / k, y0 + (y1 - y0) * (b + 1) / k);
       out[size_t(j) * size_t(cells.nx) + size_t(i)] = sum;
     }
   return out;

@@ -27,9 +27,7 @@ Vec3d sampleUniformSphere(double u1, double u2) {
   return {r * std::cos(phi), r * std::sin(phi), z};
 }
 double uniformSpherePdf() { return 1 / (4 * kPi); }
-Vec2d invertUniformSphere(const Vec3d& w) {
-  return {(1 - w.z) / 2, wrapUnit(std::atan2(w.y, w.x) / (2 * kPi))};
-}
+Vec2d invertUniformSphere(const Vec3d& w) { return {(1 - w.z) / 2, wrapUnit(std::atan2(w.y, w.x) / (2 * kPi))}; }
 
 namespace {
 // cos θ of Henyey–Greenstein for a number u, and back.

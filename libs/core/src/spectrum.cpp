@@ -50,14 +50,12 @@ double Spectrum::operator()(double l) const {
   return v_[i0] + t * (v_[i] - v_[i0]);
 }
 
-double Spectrum::maxValue() const {
-  return v_.empty() ? 0.0 : *std::max_element(v_.begin(), v_.end());
-}
+double Spectrum::maxValue() const { return v_.empty() ? 0.0 : *std::max_element(v_.begin(), v_.end()); }
 
 std::string Spectrum::toString() const {
   if (nm_.size() <= 1) return "Spectrum{constant " + std::to_string(constant_) + "}";
-  return "Spectrum{" + std::to_string(nm_.size()) + " samples, " + std::to_string(nm_.front()) +
-         "–" + std::to_string(nm_.back()) + " nm}";
+  return "Spectrum{" + std::to_string(nm_.size()) + " samples, " + std::to_string(nm_.front()) + "–" +
+         std::to_string(nm_.back()) + " nm}";
 }
 
 Result<Spectrum> readSpectrumFile(const std::string& path, Spectrum::Outside outside) {
@@ -71,26 +69,33 @@ Result<Spectrum> readSpectrumFile(const std::string& path, Spectrum::Outside out
     if (line.empty() || line[0] == '#') continue;
     auto fields = splitAny(line, ",;\t ", true);
     std::optional<double> a, b;
-    if (fields.size() >= 2) { a = parseDouble(fields[0]); b = parseDouble(fields[1]); }
+    if (fields.size() >= 2) {
+      a = parseDouble(fields[0]);
+      b = parseDouble(fields[1]);
+    }
     if (!a || !b) {
       if (!sawData && nm.empty()) continue;  // a header line before the data
-      return makeError(path, lineNo, "found '" + std::string(line) +
-                                         "', expected two numbers: wavelength, value");
+      return makeError(path, lineNo, "found '" + std::string(line) + "', expected two numbers: wavelength, value");
     }
     if (!std::isfinite(*a) || !std::isfinite(*b))
       return makeError(path, lineNo, "found a non-finite number, expected finite values");
     if (*b < 0) return makeError(path, lineNo, "found negative value " + std::string(fields[1]) + ", expected ≥ 0");
     if (!nm.empty() && *a <= nm.back())
-      return makeError(path, lineNo, "found wavelength " + std::string(fields[0]) + " not above the previous one, expected increasing wavelengths");
+      return makeError(path, lineNo,
+                       "found wavelength " + std::string(fields[0]) +
+                           " not above the previous one, expected increasing wavelengths");
     sawData = true;
     nm.push_back(*a);
     v.push_back(*b);
   }
-  if (nm.size() < 2) return makeError(path, 0, "found fewer than two spectrum samples, expected a table of wavelength, value");
+  if (nm.size() < 2)
+    return makeError(path, 0, "found fewer than two spectrum samples, expected a table of wavelength, value");
   if (nm.back() < 10.0)  // micrometres
     for (double& l : nm) l *= 1000.0;
   if (nm.back() < kCieMinNm || nm.front() > kCieMaxNm)
-    return makeError(path, 0, "found wavelengths " + std::to_string(nm.front()) + "–" + std::to_string(nm.back()) + " nm, expected some inside 360–830 nm");
+    return makeError(path, 0,
+                     "found wavelengths " + std::to_string(nm.front()) + "–" + std::to_string(nm.back()) +
+                         " nm, expected some inside 360–830 nm");
   return Spectrum(std::move(nm), std::move(v), outside);
 }
 

@@ -56,9 +56,12 @@ double incompleteBeta(double a, double b, double x) {
   for (int i = 0; i <= 400; ++i) {
     const int m = i / 2;
     double num;
-    if (i == 0) num = 1;
-    else if (i % 2 == 0) num = (m * (b - m) * x) / ((a + 2 * m - 1) * (a + 2 * m));
-    else num = -((a + m) * (a + b + m) * x) / ((a + 2 * m) * (a + 2 * m + 1));
+    if (i == 0)
+      num = 1;
+    else if (i % 2 == 0)
+      num = (m * (b - m) * x) / ((a + 2 * m - 1) * (a + 2 * m));
+    else
+      num = -((a + m) * (a + b + m) * x) / ((a + 2 * m) * (a + 2 * m + 1));
     d = 1 + num * d;
     d = std::abs(d) < tiny ? tiny : d;
     d = 1 / d;

@@ -1,21 +1,19 @@
 #include "lampyris/core/text.h"
 
+#include <unistd.h>
 #include <cerrno>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 namespace lampyris {
 
 Result<std::string> readWholeFile(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec))
-    return Error{path, 0, 0, "file not found"};
-  if (std::filesystem::is_directory(path, ec))
-    return Error{path, 0, 0, "found a directory, expected a file"};
+  if (!std::filesystem::exists(path, ec)) return Error{path, 0, 0, "file not found"};
+  if (std::filesystem::is_directory(path, ec)) return Error{path, 0, 0, "found a directory, expected a file"};
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{path, 0, 0, "cannot open the file for reading"};
   std::ostringstream ss;

@@ -30,8 +30,7 @@ Transform Transform::rotateXYZDeg(const Vec3d& a) {
 }
 
 Vec3d Transform::vector(const Vec3d& v) const {
-  return {m_[0][0] * v.x + m_[0][1] * v.y + m_[0][2] * v.z,
-          m_[1][0] * v.x + m_[1][1] * v.y + m_[1][2] * v.z,
+  return {m_[0][0] * v.x + m_[0][1] * v.y + m_[0][2] * v.z, m_[1][0] * v.x + m_[1][1] * v.y + m_[1][2] * v.z,
           m_[2][0] * v.x + m_[2][1] * v.y + m_[2][2] * v.z};
 }
 
@@ -49,23 +48,20 @@ Vec3d Transform::normal(const Vec3d& n) const {
   const double c20 = m[0][1] * m[1][2] - m[0][2] * m[1][1];
   const double c21 = m[0][2] * m[1][0] - m[0][0] * m[1][2];
   const double c22 = m[0][0] * m[1][1] - m[0][1] * m[1][0];
-  return {c00 * n.x + c01 * n.y + c02 * n.z, c10 * n.x + c11 * n.y + c12 * n.z,
-          c20 * n.x + c21 * n.y + c22 * n.z};
+  return {c00 * n.x + c01 * n.y + c02 * n.z, c10 * n.x + c11 * n.y + c12 * n.z, c20 * n.x + c21 * n.y + c22 * n.z};
 }
 
 Transform Transform::operator*(const Transform& o) const {
   Transform r;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      r.m_[i][j] = m_[i][0] * o.m_[0][j] + m_[i][1] * o.m_[1][j] + m_[i][2] * o.m_[2][j];
+    for (int j = 0; j < 3; ++j) r.m_[i][j] = m_[i][0] * o.m_[0][j] + m_[i][1] * o.m_[1][j] + m_[i][2] * o.m_[2][j];
   r.t_ = vector(o.t_) + t_;
   return r;
 }
 
 double Transform::determinant() const {
   const auto& m = m_;
-  return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-         m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+  return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
          m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
 }
 
@@ -93,7 +89,8 @@ bool Transform::isIdentity() const {
 
 std::string Transform::toString() const {
   std::string s = "Transform{";
-  for (const auto& row : m_) s += "[" + std::to_string(row[0]) + " " + std::to_string(row[1]) + " " + std::to_string(row[2]) + "]";
+  for (const auto& row : m_)
+    s += "[" + std::to_string(row[0]) + " " + std::to_string(row[1]) + " " + std::to_string(row[2]) + "]";
   return s + " t=" + t_.toString() + "}";
 }
 

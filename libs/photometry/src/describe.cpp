@@ -17,11 +17,19 @@ std::string jsonString(const std::string& s) {
   std::string out = "\"";
   for (const char ch : s) {
     const auto c = static_cast<unsigned char>(ch);
-    if (c == '"' || c == '\\') { out += '\\'; out += ch; }
-    else if (c == '\n') out += "\\n";
-    else if (c == '\t') out += "\\t";
-    else if (c < 0x20) { char b[8]; std::snprintf(b, sizeof b, "\\u%04x", c); out += b; }
-    else out += ch;
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (c == '\n')
+      out += "\\n";
+    else if (c == '\t')
+      out += "\\t";
+    else if (c < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", c);
+      out += b;
+    } else
+      out += ch;
   }
   return out + "\"";
 }
@@ -30,14 +38,19 @@ std::string num(double v) { return formatShortest(v); }
 
 std::string typeMeaning(PhotometricType t) {
   switch (t) {
-    case PhotometricType::C: return "C (C-gamma: vertical = gamma from the nadir, horizontal = C half-plane)";
-    case PhotometricType::B: return "B (horizontal polar axis: H = asin(x), V = atan2(y, z); Lampyris horizontal_polar)";
-    case PhotometricType::A: return "A (vertical polar axis: V = asin(y), H = atan2(x, z); Lampyris vertical_polar)";
+    case PhotometricType::C:
+      return "C (C-gamma: vertical = gamma from the nadir, horizontal = C half-plane)";
+    case PhotometricType::B:
+      return "B (horizontal polar axis: H = asin(x), V = atan2(y, z); Lampyris horizontal_polar)";
+    case PhotometricType::A:
+      return "A (vertical polar axis: V = asin(y), H = atan2(x, z); Lampyris vertical_polar)";
   }
   return "?";
 }
 
-struct Peak { double cd = 0, h = 0, v = 0; };
+struct Peak {
+  double cd = 0, h = 0, v = 0;
+};
 Peak peakOf(const PhotometricTable& t) {
   Peak p;
   for (size_t ih = 0; ih < t.horizontalDeg.size(); ++ih)
@@ -53,7 +66,8 @@ std::string axisText(const std::vector<double>& a) {
 std::string describeJson(const PhotometricTable& t, const std::string& path) {
   const Peak p = peakOf(t);
   auto axis = [](const std::vector<double>& a) {
-    return "{\"count\": " + std::to_string(a.size()) + ", \"first\": " + num(a.front()) + ", \"last\": " + num(a.back()) + "}";
+    return "{\"count\": " + std::to_string(a.size()) + ", \"first\": " + num(a.front()) +
+           ", \"last\": " + num(a.back()) + "}";
   };
   std::string out = "{\n";
   out += "  \"file\": " + jsonString(path) + ",\n";
@@ -65,13 +79,15 @@ std::string describeJson(const PhotometricTable& t, const std::string& path) {
   out += "  \"max_cd\": " + num(p.cd) + ",\n";
   out += "  \"max_at\": {\"h_deg\": " + num(p.h) + ", \"v_deg\": " + num(p.v) + "},\n";
   out += "  \"stated_lm\": " + (t.statedLumens < 0 ? std::string("null") : num(t.statedLumens)) + ",\n";
-  out += "  \"light_output_ratio\": " + (t.lightOutputRatio < 0 ? std::string("null") : num(t.lightOutputRatio)) + ",\n";
+  out +=
+      "  \"light_output_ratio\": " + (t.lightOutputRatio < 0 ? std::string("null") : num(t.lightOutputRatio)) + ",\n";
   out += "  \"expected_lm\": " + (t.expectedLumens() < 0 ? std::string("null") : num(t.expectedLumens())) + ",\n";
   out += "  \"integrated_lm\": " + num(t.integratedLumens()) + ",\n";
   out += "  \"keywords\": {";
   for (size_t i = 0; i < t.keywords.size(); ++i)
-    out += std::string(i ? ", " : "") + jsonString(t.keywords[i].first.empty() ? "_COMMENT" + std::to_string(i) : t.keywords[i].first) +
-           ": " + jsonString(t.keywords[i].second);
+    out += std::string(i ? ", " : "") +
+           jsonString(t.keywords[i].first.empty() ? "_COMMENT" + std::to_string(i) : t.keywords[i].first) + ": " +
+           jsonString(t.keywords[i].second);
   out += "},\n  \"warnings\": [";
   for (size_t i = 0; i < t.warnings.size(); ++i) out += std::string(i ? ", " : "") + jsonString(t.warnings[i]);
   return out + "]\n}\n";
@@ -119,8 +135,11 @@ std::string describeTable(const PhotometricTable& t, const std::string& path, bo
 
 Result<std::string> describePhotometricFile(const std::string& path, bool json) {
   const std::string ext = toLower(std::filesystem::path(path).extension().string());
-  LAMPYRIS_ASSIGN_OR_RETURN(const PhotometricTable t, ext == ".ldt" ? readEulumdat(path) : ext == ".ies" ? readIes(path)
-      : Result<PhotometricTable>(Error{path, 0, 0, "found extension '" + ext + "', expected .ies or .ldt"}));
+  LAMPYRIS_ASSIGN_OR_RETURN(const PhotometricTable t,
+                            ext == ".ldt"   ? readEulumdat(path)
+                            : ext == ".ies" ? readIes(path)
+                                            : Result<PhotometricTable>(Error{
+                                                  path, 0, 0, "found extension '" + ext + "', expected .ies or .ldt"}));
   return describeTable(t, path, json);
 }
 

@@ -15,14 +15,21 @@ namespace {
 constexpr int kHeaderLines = 26, kLinesPerLampSet = 6, kDirectRatios = 10;
 
 // Number of C-planes stored for a symmetry code, and the 0-based index of the first one.
-struct StoredPlanes { long first, count; };
+struct StoredPlanes {
+  long first, count;
+};
 StoredPlanes storedPlanes(long isym, long mc) {
   switch (isym) {
-    case 1: return {0, 1};
-    case 2: return {0, mc / 2 + 1};
-    case 3: return {3 * mc / 4, mc / 2 + 1};
-    case 4: return {0, mc / 4 + 1};
-    default: return {0, mc};
+    case 1:
+      return {0, 1};
+    case 2:
+      return {0, mc / 2 + 1};
+    case 3:
+      return {3 * mc / 4, mc / 2 + 1};
+    case 4:
+      return {0, mc / 4 + 1};
+    default:
+      return {0, mc};
   }
 }
 
@@ -45,7 +52,8 @@ class Lines {
         commaNoted_ = true;
       }
     }
-    if (!v || !std::isfinite(*v)) return makeError(name_, n, "found '" + text(n) + "', expected " + what + " (a number)");
+    if (!v || !std::isfinite(*v))
+      return makeError(name_, n, "found '" + text(n) + "', expected " + what + " (a number)");
     out = *v;
     return {};
   }
@@ -53,8 +61,9 @@ class Lines {
     double v = 0;
     LAMPYRIS_TRY(number(n, what, v));
     if (!(v == std::floor(v) && v >= double(lo) && v <= double(hi)))
-      return makeError(name_, n, "found " + text(n) + ", expected " + what + ": an integer from " + std::to_string(lo) +
-                                     " to " + std::to_string(hi));
+      return makeError(name_, n,
+                       "found " + text(n) + ", expected " + what + ": an integer from " + std::to_string(lo) + " to " +
+                           std::to_string(hi));
     out = long(v);
     return {};
   }
@@ -66,13 +75,16 @@ class Lines {
   bool commaNoted_ = false;
 };
 
-struct Counts { long ityp = 0, isym = 0, mc = 0, ng = 0, sets = 0; };
+struct Counts {
+  long ityp = 0, isym = 0, mc = 0, ng = 0, sets = 0;
+};
 
 Result<Counts> readCounts(Lines& in, const std::string& name) {
   Counts c;
   if (in.size() < size_t(kHeaderLines))
-    return makeError(name, int(in.size()), "found end of file after " + std::to_string(in.size()) +
-                                               " lines, expected at least the 26 header lines of an EULUMDAT file");
+    return makeError(name, int(in.size()),
+                     "found end of file after " + std::to_string(in.size()) +
+                         " lines, expected at least the 26 header lines of an EULUMDAT file");
   LAMPYRIS_TRY(in.integer(2, "the type indicator Ityp", 0, 3, c.ityp));
   LAMPYRIS_TRY(in.integer(3, "the symmetry indicator Isym", 0, 4, c.isym));
   LAMPYRIS_TRY(in.integer(4, "the number of C-planes Mc", 1, 3600, c.mc));
@@ -80,15 +92,16 @@ Result<Counts> readCounts(Lines& in, const std::string& name) {
   LAMPYRIS_TRY(in.integer(26, "the number of lamp sets", 1, 50, c.sets));
   const long divisor = c.isym == 2 ? 2 : (c.isym == 3 || c.isym == 4) ? 4 : 1;
   if (c.mc % divisor != 0)
-    return makeError(name, 4, "found Mc = " + std::to_string(c.mc) + ", expected a multiple of " + std::to_string(divisor) +
-                                  " for Isym " + std::to_string(c.isym));
+    return makeError(name, 4,
+                     "found Mc = " + std::to_string(c.mc) + ", expected a multiple of " + std::to_string(divisor) +
+                         " for Isym " + std::to_string(c.isym));
   return c;
 }
 
 std::string lineBudget(const Counts& c, long planes) {
   return "26 header + 6 x " + std::to_string(c.sets) + " lamp sets + 10 direct ratios + " + std::to_string(c.mc) +
-         " C-angles + " + std::to_string(c.ng) + " gamma angles + " + std::to_string(planes) + " x " + std::to_string(c.ng) +
-         " intensities for Isym " + std::to_string(c.isym);
+         " C-angles + " + std::to_string(c.ng) + " gamma angles + " + std::to_string(planes) + " x " +
+         std::to_string(c.ng) + " intensities for Isym " + std::to_string(c.isym);
 }
 
 Status readAngleList(Lines& in, int firstLine, long n, const char* what, std::vector<double>& out) {
@@ -132,8 +145,10 @@ Result<LampData> readLampData(Lines& in, const Counts& c, const Layout& l, std::
   LAMPYRIS_TRY(in.number(23, "the light output ratio LORL (%)", d.lorPercent));
   LAMPYRIS_TRY(in.number(24, "the conversion factor for luminous intensities", d.conversion));
   LAMPYRIS_TRY(in.number(l.lampLine + 2, "the total luminous flux of lamp set 1 (lm)", d.flux));
-  if (!(d.flux > 0)) return in.error(l.lampLine + 2, "found " + in.text(l.lampLine + 2) + ", expected a positive lamp flux (lm)");
-  if (!(d.lorPercent >= 0 && d.lorPercent <= 100)) warnings.push_back("line 23: light output ratio " + in.text(23) + " % is outside 0-100");
+  if (!(d.flux > 0))
+    return in.error(l.lampLine + 2, "found " + in.text(l.lampLine + 2) + ", expected a positive lamp flux (lm)");
+  if (!(d.lorPercent >= 0 && d.lorPercent <= 100))
+    warnings.push_back("line 23: light output ratio " + in.text(23) + " % is outside 0-100");
   if (!(d.conversion > 0)) {
     warnings.push_back("line 24: conversion factor " + in.text(24) + " is not positive; 1 used");
     d.conversion = 1;
@@ -153,8 +168,8 @@ Result<LampData> readLampData(Lines& in, const Counts& c, const Layout& l, std::
 
 // The stored planes' intensities in cd (`scale` from cd/klm) and their C-angles, turned so that
 // the angles increase.
-Status readIntensities(Lines& in, const Counts& c, const Layout& l, const StoredPlanes& planes, const std::vector<double>& cAngles,
-                       double scale, PhotometricTable& t) {
+Status readIntensities(Lines& in, const Counts& c, const Layout& l, const StoredPlanes& planes,
+                       const std::vector<double>& cAngles, double scale, PhotometricTable& t) {
   const size_t ng = size_t(c.ng);
   t.candela.resize(size_t(planes.count) * ng);
   double quantum = 0;
@@ -185,14 +200,15 @@ Status readIntensities(Lines& in, const Counts& c, const Layout& l, const Stored
 }
 
 void addKeywords(const Lines& in, int lampLine, PhotometricTable& t) {
-  const char* names[] = {"COMPANY", "ITYP", "ISYM", "MC", "DC", "NG", "DG", "REPORT", "LUMINAIRE", "LUMCAT", "FILENAME", "DATE"};
+  const char* names[] = {"COMPANY", "ITYP",   "ISYM",      "MC",     "DC",       "NG",
+                         "DG",      "REPORT", "LUMINAIRE", "LUMCAT", "FILENAME", "DATE"};
   for (int i = 0; i < 12; ++i) t.keywords.emplace_back(names[i], in.text(i + 1));
   t.keywords.emplace_back("DFF_PERCENT", in.text(22));
   t.keywords.emplace_back("LORL_PERCENT", in.text(23));
   t.keywords.emplace_back("CONVERSION_FACTOR", in.text(24));
   t.keywords.emplace_back("TILT_DEG", in.text(25));
-  t.keywords.emplace_back("LAMPS", in.text(lampLine) + " x " + in.text(lampLine + 1) + ", " + in.text(lampLine + 2) + " lm, " +
-                                      in.text(lampLine + 5) + " W");
+  t.keywords.emplace_back("LAMPS", in.text(lampLine) + " x " + in.text(lampLine + 1) + ", " + in.text(lampLine + 2) +
+                                       " lm, " + in.text(lampLine + 5) + " W");
 }
 
 }  // namespace
@@ -210,18 +226,21 @@ Result<PhotometricTable> parseEulumdat(const std::string& rawText, const std::st
   const StoredPlanes planes = storedPlanes(c.isym, c.mc);
   const Layout l = layoutOf(c, planes);
   if (long(in.size()) < l.lines)
-    return makeError(name, int(in.size()), "found end of file after " + std::to_string(in.size()) + " lines, expected " +
-                                               std::to_string(l.lines) + " lines (" + lineBudget(c, planes.count) + ")");
+    return makeError(name, int(in.size()),
+                     "found end of file after " + std::to_string(in.size()) + " lines, expected " +
+                         std::to_string(l.lines) + " lines (" + lineBudget(c, planes.count) + ")");
   if (long(in.size()) > l.lines)
-    return makeError(name, int(l.lines + 1), "found '" + in.text(int(l.lines + 1)) + "', expected end of file after " +
-                                                  std::to_string(l.lines) + " lines (" + lineBudget(c, planes.count) + ")");
+    return makeError(name, int(l.lines + 1),
+                     "found '" + in.text(int(l.lines + 1)) + "', expected end of file after " +
+                         std::to_string(l.lines) + " lines (" + lineBudget(c, planes.count) + ")");
   LAMPYRIS_ASSIGN_OR_RETURN(const LampData lamp, readLampData(in, c, l, t.warnings));
   std::vector<double> cAngles, gAngles;
   LAMPYRIS_TRY(readAngleList(in, l.cLine, c.mc, "C-angle", cAngles));
   LAMPYRIS_TRY(readAngleList(in, l.gLine, c.ng, "gamma angle", gAngles));
   if (cAngles.front() != 0 || cAngles.back() >= 360)
-    return makeError(name, l.cLine, "found C-angles from " + formatShortest(cAngles.front()) + " to " +
-                                        formatShortest(cAngles.back()) + ", expected them to start at 0 and stay below 360");
+    return makeError(name, l.cLine,
+                     "found C-angles from " + formatShortest(cAngles.front()) + " to " +
+                         formatShortest(cAngles.back()) + ", expected them to start at 0 and stay below 360");
   t.verticalDeg = gAngles;
   LAMPYRIS_TRY(readIntensities(in, c, l, planes, cAngles, (lamp.flux / 1000.0) * lamp.conversion, t));  // cd/klm → cd
   t.statedLumens = lamp.flux;
@@ -255,23 +274,37 @@ Result<std::pair<std::vector<double>, long>> fullCircle(const PhotometricTable& 
       break;
     case HorizontalSymmetry::Quadrant:
       isym = 4;
-      for (double a : h) { add(a); add(180 - a); add(180 + a); add(360 - a); }
+      for (double a : h) {
+        add(a);
+        add(180 - a);
+        add(180 + a);
+        add(360 - a);
+      }
       break;
     case HorizontalSymmetry::PlaneC0C180:
       isym = 2;
-      for (double a : h) { add(a); add(360 - a); }
+      for (double a : h) {
+        add(a);
+        add(360 - a);
+      }
       break;
     case HorizontalSymmetry::PlaneC90C270:
       isym = 3;
-      for (double a : h) { add(a); add(180 - a); }
+      for (double a : h) {
+        add(a);
+        add(180 - a);
+      }
       break;
     default:
       if (h.back() == 360 && t.candela.size() >= 2 * t.verticalDeg.size()) {
         const size_t nv = t.verticalDeg.size();
         if (!std::equal(t.candela.begin(), t.candela.begin() + long(nv), t.candela.end() - long(nv)))
-          return Error{"", 0, 0, "found a 360 deg plane that differs from the 0 deg plane, expected them equal (EULUMDAT stores C < 360)"};
+          return Error{
+              "", 0, 0,
+              "found a 360 deg plane that differs from the 0 deg plane, expected them equal (EULUMDAT stores C < 360)"};
       }
-      for (double a : h) if (a < 360) full.push_back(a);
+      for (double a : h)
+        if (a < 360) full.push_back(a);
   }
   std::sort(full.begin(), full.end());
   full.erase(std::unique(full.begin(), full.end()), full.end());
@@ -295,7 +328,8 @@ double downwardFraction(const PhotometricTable& t) {
   PhotometricTable down = t;
   down.verticalDeg.clear();
   down.candela.clear();
-  for (double v : t.verticalDeg) if (v < 90) down.verticalDeg.push_back(v);
+  for (double v : t.verticalDeg)
+    if (v < 90) down.verticalDeg.push_back(v);
   down.verticalDeg.push_back(90);
   for (double h : t.horizontalDeg)
     for (double v : down.verticalDeg) down.candela.push_back(t.intensityAt(h, v));
@@ -306,7 +340,8 @@ double downwardFraction(const PhotometricTable& t) {
 
 Result<std::string> writeEulumdat(const PhotometricTable& t, const EulumdatWriteOptions& o) {
   if (t.type != PhotometricType::C)
-    return Error{"", 0, 0, "found a type " + toString(t.type) + " table, expected type C (EULUMDAT holds C-gamma tables only)"};
+    return Error{"", 0, 0,
+                 "found a type " + toString(t.type) + " table, expected type C (EULUMDAT holds C-gamma tables only)"};
   if (const std::string shape = checkTableShape(t); !shape.empty()) return Error{"", 0, 0, shape};
   LAMPYRIS_ASSIGN_OR_RETURN(auto circle, fullCircle(t));
   const auto& [full, isym] = circle;
@@ -319,11 +354,14 @@ Result<std::string> writeEulumdat(const PhotometricTable& t, const EulumdatWrite
     for (double& a : stored) a = std::fmod(180 - a + 360, 360);
     std::reverse(stored.begin(), stored.end());
   }
-  if (isym != 1 && stored != std::vector<double>(t.horizontalDeg.begin(), t.horizontalDeg.begin() + long(stored.size())))
-    return Error{"", 0, 0, "found horizontal angles that do not fill the C-planes of Isym " + std::to_string(isym) +
-                               " evenly, expected the same number of planes in each quadrant"};
+  if (isym != 1 &&
+      stored != std::vector<double>(t.horizontalDeg.begin(), t.horizontalDeg.begin() + long(stored.size())))
+    return Error{"", 0, 0,
+                 "found horizontal angles that do not fill the C-planes of Isym " + std::to_string(isym) +
+                     " evenly, expected the same number of planes in each quadrant"};
   const double flux = t.statedLumens > 0 ? t.statedLumens : 1000.0;
-  const double lor = o.lightOutputRatio >= 0 ? o.lightOutputRatio : (t.lightOutputRatio >= 0 ? t.lightOutputRatio : 1.0);
+  const double lor =
+      o.lightOutputRatio >= 0 ? o.lightOutputRatio : (t.lightOutputRatio >= 0 ? t.lightOutputRatio : 1.0);
   std::string out;
   auto line = [&](const std::string& s) { out += s + "\r\n"; };
   line(o.company);

@@ -13,10 +13,10 @@ namespace lampyris {
 namespace {
 
 struct Version {
-  std::string format;     // "LM-63-2002", ...
-  size_t maxLine = 256;   // characters per line the version allows
+  std::string format;       // "LM-63-2002", ...
+  size_t maxLine = 256;     // characters per line the version allows
   bool lampFactor = false;  // the 12th number is the ballast-lamp photometric factor
-  std::string warning;    // set for a non-standard version line
+  std::string warning;      // set for a non-standard version line
 };
 
 // The first line names the version; files of the 1986 layout have none.
@@ -26,16 +26,26 @@ bool versionFromLine(std::string_view line, Version& v) {
     v = {"LM-63-1986", 132, true, ""};
     return false;
   }
-  if (s == "iesna:lm-63-1995") v = {"LM-63-1995", 132, false, ""};
-  else if (s == "iesna:lm-63-2002") v = {"LM-63-2002", 256, false, ""};
-  else if (s == "ies:lm-63-2019") v = {"LM-63-2019", 256, false, ""};
-  else if (s == "iesna91") v = {"LM-63-1991", 132, true, ""};
-  else if (s.find("2019") != std::string::npos || s.find("-19") != std::string::npos) v = {"LM-63-2019", 256, false, ""};
-  else if (s.find("2002") != std::string::npos || s.find("-02") != std::string::npos) v = {"LM-63-2002", 256, false, ""};
-  else if (s.find("95") != std::string::npos) v = {"LM-63-1995", 132, false, ""};
-  else if (s.find("91") != std::string::npos) v = {"LM-63-1991", 132, true, ""};
-  else v = {"LM-63-2002", 256, false, ""};
-  if (v.warning.empty() && s != "iesna:lm-63-1995" && s != "iesna:lm-63-2002" && s != "ies:lm-63-2019" && s != "iesna91")
+  if (s == "iesna:lm-63-1995")
+    v = {"LM-63-1995", 132, false, ""};
+  else if (s == "iesna:lm-63-2002")
+    v = {"LM-63-2002", 256, false, ""};
+  else if (s == "ies:lm-63-2019")
+    v = {"LM-63-2019", 256, false, ""};
+  else if (s == "iesna91")
+    v = {"LM-63-1991", 132, true, ""};
+  else if (s.find("2019") != std::string::npos || s.find("-19") != std::string::npos)
+    v = {"LM-63-2019", 256, false, ""};
+  else if (s.find("2002") != std::string::npos || s.find("-02") != std::string::npos)
+    v = {"LM-63-2002", 256, false, ""};
+  else if (s.find("95") != std::string::npos)
+    v = {"LM-63-1995", 132, false, ""};
+  else if (s.find("91") != std::string::npos)
+    v = {"LM-63-1991", 132, true, ""};
+  else
+    v = {"LM-63-2002", 256, false, ""};
+  if (v.warning.empty() && s != "iesna:lm-63-1995" && s != "iesna:lm-63-2002" && s != "ies:lm-63-2019" &&
+      s != "iesna91")
     v.warning = "non-standard version line '" + std::string(trim(line)) + "', read as " + v.format;
   return true;
 }
@@ -55,13 +65,14 @@ void addHeaderLine(std::string_view raw, int lineNo, bool versioned, Header& h, 
     if (close != std::string_view::npos) {
       const std::string key(line.substr(1, close - 1));
       const std::string value(trim(line.substr(close + 1)));
-      if (key == "MORE" && !h.keywords.empty()) h.keywords.back().second += "\n" + value;
-      else h.keywords.emplace_back(key, value);
+      if (key == "MORE" && !h.keywords.empty())
+        h.keywords.back().second += "\n" + value;
+      else
+        h.keywords.emplace_back(key, value);
       return;
     }
   }
-  if (versioned)
-    warnings.push_back("line " + std::to_string(lineNo) + ": text outside a [KEYWORD], kept as a comment");
+  if (versioned) warnings.push_back("line " + std::to_string(lineNo) + ": text outside a [KEYWORD], kept as a comment");
   h.keywords.emplace_back("", std::string(line));
 }
 
@@ -94,7 +105,8 @@ Status checkTilt(std::string_view line, int lineNo, const std::string& name) {
   if (toLower(value) == "none") return {};
   if (toLower(value) == "include")
     return makeError(name, lineNo, "found TILT=INCLUDE, expected TILT=NONE (lamp-tilt tables are not supported yet)");
-  return makeError(name, lineNo, "found TILT=" + value + ", expected TILT=NONE (separate tilt files are not supported)");
+  return makeError(name, lineNo,
+                   "found TILT=" + value + ", expected TILT=NONE (separate tilt files are not supported)");
 }
 
 // The numbers after TILT=NONE, in order, with the field names used in messages.
@@ -125,7 +137,8 @@ Result<Fields> readFields(TokenStream& in) {
   LAMPYRIS_TRY(in.number("the ballast factor", f.ballast));
   if (!(f.ballast > 0 && std::isfinite(f.ballast))) return in.errorAtLast("a positive ballast factor");
   LAMPYRIS_TRY(in.number("the ballast-lamp photometric factor (future use)", f.futureUse));
-  if (!(f.futureUse > 0 && std::isfinite(f.futureUse))) return in.errorAtLast("a positive ballast-lamp factor (normally 1)");
+  if (!(f.futureUse > 0 && std::isfinite(f.futureUse)))
+    return in.errorAtLast("a positive ballast-lamp factor (normally 1)");
   LAMPYRIS_TRY(in.number("the input watts", f.watts));
   return f;
 }
@@ -147,7 +160,8 @@ Status readAngles(TokenStream& in, long n, const char* what, std::vector<double>
 std::string describeOpening(const Fields& f) {
   char buf[200];
   std::snprintf(buf, sizeof buf, "%g x %g x %g %s (width x length x height)%s", f.width, f.length, f.height,
-                f.units == 1 ? "ft" : "m", (f.width < 0 || f.length < 0 || f.height < 0) ? "; negative = round/shaped (LM-63-2019 codes)" : "");
+                f.units == 1 ? "ft" : "m",
+                (f.width < 0 || f.length < 0 || f.height < 0) ? "; negative = round/shaped (LM-63-2019 codes)" : "");
   return buf;
 }
 
@@ -171,14 +185,17 @@ Result<PhotometricTable> parseIes(const std::string& rawText, const std::string&
   const int anglesLine = in.lastLine();
 
   double factor = f.multiplier * f.ballast;
-  if (header.version.lampFactor) factor *= f.futureUse;
-  else if (f.futureUse != 1) t.warnings.push_back("the 'future use' factor is " + std::to_string(f.futureUse) + ", not 1; ignored");
+  if (header.version.lampFactor)
+    factor *= f.futureUse;
+  else if (f.futureUse != 1)
+    t.warnings.push_back("the 'future use' factor is " + std::to_string(f.futureUse) + ", not 1; ignored");
   t.candela.resize(size_t(f.nv * f.nh));
   double quantum = 0;
   for (long ih = 0; ih < f.nh; ++ih)
     for (long iv = 0; iv < f.nv; ++iv) {
-      const std::string label = "candela value " + std::to_string(ih * f.nv + iv + 1) + " of " + std::to_string(f.nv * f.nh) +
-                                " (horizontal angle " + formatShortest(t.horizontalDeg[size_t(ih)]) + ")";
+      const std::string label = "candela value " + std::to_string(ih * f.nv + iv + 1) + " of " +
+                                std::to_string(f.nv * f.nh) + " (horizontal angle " +
+                                formatShortest(t.horizontalDeg[size_t(ih)]) + ")";
       double cd = 0;
       LAMPYRIS_TRY(in.number(label.c_str(), cd));
       if (!(cd >= 0 && std::isfinite(cd))) return in.errorAtLast("a candela value >= 0");
@@ -187,7 +204,8 @@ Result<PhotometricTable> parseIes(const std::string& rawText, const std::string&
     }
   t.candelaQuantum = quantum * factor;
   LAMPYRIS_TRY(in.expectEnd(t.warnings, "the last of the " + std::to_string(f.nv * f.nh) +
-                                            " candela values that line " + std::to_string(countsLine) + "'s counts call for"));
+                                            " candela values that line " + std::to_string(countsLine) +
+                                            "'s counts call for"));
 
   t.statedLumens = f.lumensPerLamp < 0 ? -1 : double(f.lamps) * f.lumensPerLamp;
   if (f.lumensPerLamp < 0 && f.lumensPerLamp != -1)

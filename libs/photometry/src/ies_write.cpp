@@ -63,8 +63,8 @@ std::string writeIes(const PhotometricTable& t, const IesWriteOptions& o) {
   out += "TILT=NONE\n";
   const size_t nv = t.verticalDeg.size(), nh = t.horizontalDeg.size();
   // One lamp; lumens −1 for absolute photometry; multiplier 1; metres; a point opening.
-  out += "1 " + (t.statedLumens < 0 ? std::string("-1") : formatShortest(t.statedLumens)) + " 1 " +
-         std::to_string(nv) + " " + std::to_string(nh) + " " + std::to_string(int(t.type)) + " 2 0 0 0\n";
+  out += "1 " + (t.statedLumens < 0 ? std::string("-1") : formatShortest(t.statedLumens)) + " 1 " + std::to_string(nv) +
+         " " + std::to_string(nh) + " " + std::to_string(int(t.type)) + " 2 0 0 0\n";
   out += "1 1 0\n";  // ballast factor 1, file generation type 1 (undefined), input watts 0
   appendNumbers(out, t.verticalDeg.data(), nv);
   appendNumbers(out, t.horizontalDeg.data(), nh);
@@ -95,8 +95,9 @@ std::string writeIesLm63_2019(const IntensityGrid& grid, const std::string& test
   o.manufacturer = "Lampyris simulated lamp";
   const bool vertical = grid.convention == AngleConvention::VerticalPolar;
   o.extraKeywords = {
-      {"FILEGENINFO", "Far-field luminous intensity computed by the Lampyris Monte Carlo tracer; absolute photometry "
-                      "(lumens -1), candela at the grid points, each the mean over a bin of +/- step/2."},
+      {"FILEGENINFO",
+       "Far-field luminous intensity computed by the Lampyris Monte Carlo tracer; absolute photometry "
+       "(lumens -1), candela at the grid points, each the mean over a bin of +/- step/2."},
       {"_LAMPYRIS_CONVENTION",
        vertical ? "vertical_polar: V = asin(u), H = atan2(r, a) for a direction (r, u, a) along right, up, axis; "
                   "identical to LM-63 photometric type A"

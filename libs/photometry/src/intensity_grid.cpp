@@ -26,7 +26,10 @@ std::string GridAxis::toString() const {
 
 void IntensityGrid::resize() {
   const size_t n = size_t(h.count()) * size_t(v.count());
-  X.assign(n, 0); Y.assign(n, 0); Z.assign(n, 0); relNoise.assign(n, 0);
+  X.assign(n, 0);
+  Y.assign(n, 0);
+  Z.assign(n, 0);
+  relNoise.assign(n, 0);
 }
 
 double IntensityGrid::binSolidAngle(int ih, int iv) const {
@@ -42,7 +45,8 @@ std::string intensityCsv(const IntensityGrid& g) {
       const size_t i = g.index(ih, iv);
       const double s = g.X[i] + g.Y[i] + g.Z[i];
       const double x = s > 0 ? g.X[i] / s : 0, y = s > 0 ? g.Y[i] / s : 0;
-      std::snprintf(buf, sizeof buf, "%.6g,%.6g,%.9g,%.6f,%.6f,%.6g\n", g.h.at(ih), g.v.at(iv), g.Y[i], x, y, g.relNoise[i]);
+      std::snprintf(buf, sizeof buf, "%.6g,%.6g,%.9g,%.6f,%.6f,%.6g\n", g.h.at(ih), g.v.at(iv), g.Y[i], x, y,
+                    g.relNoise[i]);
       out += buf;
     }
   return out;
@@ -53,33 +57,46 @@ Result<IntensityGrid> readIntensityCsv(const std::string& path, AngleConvention 
   auto lines = splitLines(text);
   if (lines.empty() || trim(lines[0]) != "h_deg,v_deg,intensity_cd,x,y,rel_noise")
     return makeError(path, 1, "found a header other than h_deg,v_deg,intensity_cd,x,y,rel_noise");
-  struct Row { double h, v, cd, x, y, noise; };
+  struct Row {
+    double h, v, cd, x, y, noise;
+  };
   std::vector<Row> rows;
   for (size_t i = 1; i < lines.size(); ++i) {
     if (trim(lines[i]).empty()) continue;
     auto f = splitAny(lines[i], ",", false);
     std::vector<double> d;
-    for (auto s : f) if (auto x = parseDouble(s)) d.push_back(*x);
-    if (f.size() != 6 || d.size() != 6) return makeError(path, int(i + 1), "found '" + std::string(lines[i]) + "', expected six numbers");
+    for (auto s : f)
+      if (auto x = parseDouble(s)) d.push_back(*x);
+    if (f.size() != 6 || d.size() != 6)
+      return makeError(path, int(i + 1), "found '" + std::string(lines[i]) + "', expected six numbers");
     rows.push_back({d[0], d[1], d[2], d[3], d[4], d[5]});
   }
   if (rows.empty()) return makeError(path, 2, "found no rows, expected a grid");
   std::map<double, int> hs, vs;
-  for (const auto& r : rows) { hs[r.h]; vs[r.v]; }
+  for (const auto& r : rows) {
+    hs[r.h];
+    vs[r.v];
+  }
   auto axisOf = [](const std::map<double, int>& m) {
     GridAxis a{m.begin()->first, m.rbegin()->first, 1};
     if (m.size() > 1) a.step = (a.stop - a.start) / double(m.size() - 1);
     return a;
   };
   IntensityGrid g;
-  g.h = axisOf(hs); g.v = axisOf(vs); g.convention = convention;
+  g.h = axisOf(hs);
+  g.v = axisOf(vs);
+  g.convention = convention;
   g.resize();
   for (const auto& r : rows) {
     const int ih = g.h.binOf(r.h), iv = g.v.binOf(r.v);
     if (ih < 0 || iv < 0) return makeError(path, 0, "found a row off the regular grid");
     const size_t i = g.index(ih, iv);
-    g.Y[i] = r.cd; g.relNoise[i] = r.noise;
-    if (r.y > 0) { g.X[i] = r.x / r.y * r.cd; g.Z[i] = (1 - r.x - r.y) / r.y * r.cd; }
+    g.Y[i] = r.cd;
+    g.relNoise[i] = r.noise;
+    if (r.y > 0) {
+      g.X[i] = r.x / r.y * r.cd;
+      g.Z[i] = (1 - r.x - r.y) / r.y * r.cd;
+    }
   }
   return g;
 }

@@ -14,7 +14,8 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // Where `a` falls on a sorted axis: cell i and fraction t in [0, 1]; false outside.
 bool locate(const std::vector<double>& axis, double a, size_t& i, double& t) {
   if (axis.size() == 1) {
-    i = 0; t = 0;
+    i = 0;
+    t = 0;
     return a == axis[0];
   }
   if (!(a >= axis.front() && a <= axis.back())) return false;
@@ -27,13 +28,16 @@ bool locate(const std::vector<double>& axis, double a, size_t& i, double& t) {
 // Integrals over one interval [w0, w1] (radians) of the two linear hat functions times a weight
 // (sin for type C's γ, cos for the elevation-like angle of types A and B), in closed form:
 // W1 = ∫ (w − w0)/Δ g(w) dw, W0 = ∫ g(w) dw − W1.
-struct HatWeights { double w0, w1; };
+struct HatWeights {
+  double w0, w1;
+};
 
 HatWeights sinWeights(double a, double b) {
   const double d = b - a;
   const double total = std::cos(a) - std::cos(b);
   // ∫ (w − a) sin w dw = [sin w − w cos w + a cos w]
-  const double w1 = ((std::sin(b) - b * std::cos(b) + a * std::cos(b)) - (std::sin(a) - a * std::cos(a) + a * std::cos(a))) / d;
+  const double w1 =
+      ((std::sin(b) - b * std::cos(b) + a * std::cos(b)) - (std::sin(a) - a * std::cos(a) + a * std::cos(a))) / d;
   return {total - w1, w1};
 }
 
@@ -41,7 +45,8 @@ HatWeights cosWeights(double a, double b) {
   const double d = b - a;
   const double total = std::sin(b) - std::sin(a);
   // ∫ (w − a) cos w dw = [cos w + w sin w − a sin w]
-  const double w1 = ((std::cos(b) + b * std::sin(b) - a * std::sin(b)) - (std::cos(a) + a * std::sin(a) - a * std::sin(a))) / d;
+  const double w1 =
+      ((std::cos(b) + b * std::sin(b) - a * std::sin(b)) - (std::cos(a) + a * std::sin(a) - a * std::sin(a))) / d;
   return {total - w1, w1};
 }
 
@@ -55,21 +60,30 @@ double wrapDegrees360(double a) {
 
 std::string toString(PhotometricType t) {
   switch (t) {
-    case PhotometricType::A: return "A";
-    case PhotometricType::B: return "B";
-    case PhotometricType::C: return "C";
+    case PhotometricType::A:
+      return "A";
+    case PhotometricType::B:
+      return "B";
+    case PhotometricType::C:
+      return "C";
   }
   return "?";
 }
 
 std::string toString(HorizontalSymmetry s) {
   switch (s) {
-    case HorizontalSymmetry::None: return "none";
-    case HorizontalSymmetry::Rotational: return "rotational";
-    case HorizontalSymmetry::Quadrant: return "quadrant (C0-C180 and C90-C270 planes)";
-    case HorizontalSymmetry::PlaneC0C180: return "about the C0-C180 plane";
-    case HorizontalSymmetry::PlaneC90C270: return "about the C90-C270 plane";
-    case HorizontalSymmetry::LeftRight: return "left-right (H = 0 plane)";
+    case HorizontalSymmetry::None:
+      return "none";
+    case HorizontalSymmetry::Rotational:
+      return "rotational";
+    case HorizontalSymmetry::Quadrant:
+      return "quadrant (C0-C180 and C90-C270 planes)";
+    case HorizontalSymmetry::PlaneC0C180:
+      return "about the C0-C180 plane";
+    case HorizontalSymmetry::PlaneC90C270:
+      return "about the C90-C270 plane";
+    case HorizontalSymmetry::LeftRight:
+      return "left-right (H = 0 plane)";
   }
   return "?";
 }
@@ -89,7 +103,8 @@ HorizontalSymmetry PhotometricTable::symmetry() const {
 double PhotometricTable::intensityAt(double h, double v) const {
   if (verticalDeg.empty() || horizontalDeg.empty()) return 0;
   const HorizontalSymmetry sym = symmetry();
-  size_t iv = 0; double tv = 0;
+  size_t iv = 0;
+  double tv = 0;
   if (!locate(verticalDeg, v, iv, tv)) return 0;
   const size_t nv = verticalDeg.size();
   auto along = [&](size_t ih) {
@@ -105,8 +120,10 @@ double PhotometricTable::intensityAt(double h, double v) const {
     } else if (sym == HorizontalSymmetry::PlaneC0C180) {
       if (h > 180) h = 360 - h;
     } else if (sym == HorizontalSymmetry::PlaneC90C270) {
-      if (h < 90) h = 180 - h;
-      else if (h > 270) h = 540 - h;
+      if (h < 90)
+        h = 180 - h;
+      else if (h > 270)
+        h = 540 - h;
     } else if (h > horizontalDeg.back()) {
       // No symmetry: the gap between the last plane and 360° closes onto the first plane.
       const double span = horizontalDeg.front() + 360 - horizontalDeg.back();
@@ -117,7 +134,8 @@ double PhotometricTable::intensityAt(double h, double v) const {
   } else if (sym == HorizontalSymmetry::LeftRight) {
     h = std::abs(h);
   }
-  size_t ih = 0; double th = 0;
+  size_t ih = 0;
+  double th = 0;
   if (!locate(horizontalDeg, h, ih, th)) return 0;
   const double a = along(ih);
   if (th == 0) return a;
@@ -165,14 +183,18 @@ double PhotometricTable::integratedLumens() const {
   if (sym == HorizontalSymmetry::Rotational) return horizontalCell(0, 0, 0, 360);
   double sum = 0;
   for (size_t ih = 0; ih + 1 < nh; ++ih) sum += horizontalCell(ih, ih + 1, horizontalDeg[ih], horizontalDeg[ih + 1]);
-  if (type == PhotometricType::C && sym == HorizontalSymmetry::None && horizontalDeg.back() < horizontalDeg.front() + 360)
+  if (type == PhotometricType::C && sym == HorizontalSymmetry::None &&
+      horizontalDeg.back() < horizontalDeg.front() + 360)
     sum += horizontalCell(nh - 1, 0, horizontalDeg.back(), horizontalDeg.front() + 360);
   switch (sym) {
-    case HorizontalSymmetry::Quadrant: return 4 * sum;
+    case HorizontalSymmetry::Quadrant:
+      return 4 * sum;
     case HorizontalSymmetry::PlaneC0C180:
     case HorizontalSymmetry::PlaneC90C270:
-    case HorizontalSymmetry::LeftRight: return 2 * sum;
-    default: return sum;
+    case HorizontalSymmetry::LeftRight:
+      return 2 * sum;
+    default:
+      return sum;
   }
 }
 
@@ -194,8 +216,8 @@ std::string PhotometricTable::toString() const {
                 "PhotometricTable{%s, type %s, vertical %s, horizontal %s, symmetry %s, stated %g lm, "
                 "integral %.6g lm, max %.6g cd, %zu warnings}",
                 format.c_str(), lampyris::toString(type).c_str(), range(verticalDeg).c_str(),
-                range(horizontalDeg).c_str(), lampyris::toString(symmetry()).c_str(), statedLumens,
-                integratedLumens(), maxCd, warnings.size());
+                range(horizontalDeg).c_str(), lampyris::toString(symmetry()).c_str(), statedLumens, integratedLumens(),
+                maxCd, warnings.size());
   return buf;
 }
 
@@ -231,7 +253,8 @@ std::string checkTableShape(const PhotometricTable& t) {
       if (!ok) {
         std::snprintf(buf, sizeof buf,
                       "found horizontal angles from %g to %g deg, expected 0 to 90, 180 or up to 360, or 90 to 270 "
-                      "(the type C symmetries of LM-63)", h0, h1);
+                      "(the type C symmetries of LM-63)",
+                      h0, h1);
         return buf;
       }
     }

@@ -56,7 +56,8 @@ std::string cleanText(const std::string& raw, std::vector<std::string>& warnings
     warnings.push_back("trailing DOS end-of-file byte 0x1A ignored");
   }
   if (s.find('\x1a') != std::string::npos) {
-    for (char& c : s) if (c == '\x1a') c = ' ';
+    for (char& c : s)
+      if (c == '\x1a') c = ' ';
     warnings.push_back("stray 0x1A bytes read as blanks");
   }
   if (!isValidUtf8(s)) {

@@ -15,7 +15,7 @@ using rayfile::num;
 
 struct RayStats {
   Bounds3d bounds;
-  Vec3d meanDirection;  // flux-weighted, normalised
+  Vec3d meanDirection;                                     // flux-weighted, normalised
   double minNm = INFINITY, maxNm = -INFINITY, meanNm = 0;  // flux-weighted mean
 };
 
@@ -39,7 +39,8 @@ RayStats statistics(const RaySet& set) {
 }
 
 std::string wavelengthSummary(const RaySet& set, const RayStats& s) {
-  if (set.hasWavelengths) return "per ray, " + num(s.minNm) + "-" + num(s.maxNm) + " nm (flux-weighted mean " + num(s.meanNm) + " nm)";
+  if (set.hasWavelengths)
+    return "per ray, " + num(s.minNm) + "-" + num(s.maxNm) + " nm (flux-weighted mean " + num(s.meanNm) + " nm)";
   if (set.singleWavelengthNm > 0) return "one for all rays, " + num(set.singleWavelengthNm) + " nm";
   return "none";
 }
@@ -49,8 +50,8 @@ std::string spectrumSummary(const Spectrum& sp) {
   for (size_t i = 0; i < sp.values().size(); ++i)
     if (sp.values()[i] > sp.values()[peak]) peak = i;
   const XYZ c = spectrumToXYZ(sp);
-  return std::to_string(sp.wavelengths().size()) + " samples, " + num(sp.minNm()) + "-" + num(sp.maxNm()) + " nm, peak at " +
-         num(sp.wavelengths()[peak]) + " nm, chromaticity x " + num(c.x()) + " y " + num(c.y());
+  return std::to_string(sp.wavelengths().size()) + " samples, " + num(sp.minNm()) + "-" + num(sp.maxNm()) +
+         " nm, peak at " + num(sp.wavelengths()[peak]) + " nm, chromaticity x " + num(c.x()) + " y " + num(c.y());
 }
 
 std::string describeText(const std::string& path, const RaySet& set, const RayStats& s) {
@@ -96,8 +97,8 @@ std::string describeJson(const std::string& path, const RaySet& set, const RaySt
   if (set.spectrum) {
     const XYZ c = spectrumToXYZ(*set.spectrum);
     field("spectrum", "{\"samples\": " + std::to_string(set.spectrum->wavelengths().size()) + ", \"range_nm\": [" +
-                          jsonNumber(set.spectrum->minNm()) + ", " + jsonNumber(set.spectrum->maxNm()) + "], \"x\": " +
-                          jsonNumber(c.x()) + ", \"y\": " + jsonNumber(c.y()) + "}");
+                          jsonNumber(set.spectrum->minNm()) + ", " + jsonNumber(set.spectrum->maxNm()) +
+                          "], \"x\": " + jsonNumber(c.x()) + ", \"y\": " + jsonNumber(c.y()) + "}");
   }
   field("bounds_mm", "[" + jsonVec(s.bounds.lo) + ", " + jsonVec(s.bounds.hi) + "]");
   field("mean_direction", jsonVec(s.meanDirection));

@@ -15,8 +15,8 @@ namespace rayfile {
 
 Error BinaryView::truncated(size_t offset, size_t need, const std::string& what) const {
   const size_t left = offset <= bytes_.size() ? bytes_.size() - offset : 0;
-  return error(offset, "found the end of the file (" + std::to_string(left) + " bytes left), expected " +
-                           what + " (" + std::to_string(need) + " bytes)");
+  return error(offset, "found the end of the file (" + std::to_string(left) + " bytes left), expected " + what + " (" +
+                           std::to_string(need) + " bytes)");
 }
 
 std::string hexBytes(std::string_view bytes) {
@@ -37,8 +37,7 @@ std::string num(double v) {
 }
 
 std::string checkRay(Ray& ray, bool hasWavelength, size_t index, RayTally& tally) {
-  if (!isFinite(ray.positionMm))
-    return "found position " + ray.positionMm.toString() + ", expected finite coordinates";
+  if (!isFinite(ray.positionMm)) return "found position " + ray.positionMm.toString() + ", expected finite coordinates";
   if (!isFinite(ray.direction))
     return "found direction " + ray.direction.toString() + ", expected finite direction cosines";
   const double len = length(ray.direction);
@@ -62,19 +61,22 @@ void finishRaySet(RaySet& set, const RayTally& tally) {
   set.rayFluxSum = sum;
   const std::string unit = set.fluxUnit();
   if (tally.renormalised)
-    set.warnings.push_back(std::to_string(tally.renormalised) + " rays have direction vectors whose length is not 1 (first: ray " +
+    set.warnings.push_back(std::to_string(tally.renormalised) +
+                           " rays have direction vectors whose length is not 1 (first: ray " +
                            std::to_string(tally.firstRenormalised + 1) + "); they were normalised");
   if (tally.zeroFlux)
     set.warnings.push_back(std::to_string(tally.zeroFlux) + " rays carry zero flux (first: ray " +
                            std::to_string(tally.firstZeroFlux + 1) + ")");
   if (tally.outsideVisible) {
     const Ray& r = set.rays[tally.firstOutsideVisible];
-    set.warnings.push_back(std::to_string(tally.outsideVisible) + " rays have wavelengths outside 360-830 nm (first: ray " +
+    set.warnings.push_back(std::to_string(tally.outsideVisible) +
+                           " rays have wavelengths outside 360-830 nm (first: ray " +
                            std::to_string(tally.firstOutsideVisible + 1) + ", " + num(r.wavelengthNm) +
                            " nm); they carry no luminous flux");
   }
   if (!(set.totalFlux > 0)) {
-    set.warnings.push_back("the header states no total flux; the total is taken as the sum of the rays, " + num(sum) + " " + unit);
+    set.warnings.push_back("the header states no total flux; the total is taken as the sum of the rays, " + num(sum) +
+                           " " + unit);
     set.totalFlux = sum;
   } else if (std::abs(sum - set.totalFlux) > 1e-3 * set.totalFlux) {
     set.warnings.push_back("the rays' fluxes sum to " + num(sum) + " " + unit + " but the header states " +
@@ -148,8 +150,7 @@ bool looksLikeRayFile(const std::string& path) {
   if (!content) return false;
   const std::string_view b = *content;
   if (startsWith(b, "TM25") || startsWith(b, "LTRF")) return true;
-  if (looksLikeText(b))
-    return b.substr(0, 4096).find("lt_startofdata") != std::string_view::npos || hasRayRow(b);
+  if (looksLikeText(b)) return b.substr(0, 4096).find("lt_startofdata") != std::string_view::npos || hasRayRow(b);
   int32_t code = 0;
   if (b.size() >= 4) std::memcpy(&code, b.data(), 4);
   return code == 1010 || (b.size() >= 28 && (b.size() - 28) % 32 == 0);
@@ -177,9 +178,10 @@ Result<RaySet> readRayFile(const std::string& path) {
   }
   if (view.has(0, 4) && view.at<int32_t>(0) == 1010) return readZemaxBinary(view);
   if (bytes.size() >= 28 && (bytes.size() - 28) % 32 == 0) return readSpeosBinary(view);
-  return view.error(0, "found " + hexBytes(bytes.substr(0, 8)) +
-                           ", expected a ray file: IES TM-25 ('TM25'), LightTools ('LTRF' or lt_rdf_version text), "
-                           "Zemax (format code 1010), Speos .ray (28-byte header and 32-byte rays) or a text ray table");
+  return view.error(0,
+                    "found " + hexBytes(bytes.substr(0, 8)) +
+                        ", expected a ray file: IES TM-25 ('TM25'), LightTools ('LTRF' or lt_rdf_version text), "
+                        "Zemax (format code 1010), Speos .ray (28-byte header and 32-byte rays) or a text ray table");
 }
 
 }  // namespace lampyris

@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <string>
 
-#include "lampyris/core/json_writer.h"
 #include <string_view>
 #include <utility>
 #include <vector>
+#include "lampyris/core/json_writer.h"
 
 namespace lampyris::rayfile {
 

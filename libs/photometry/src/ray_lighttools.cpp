@@ -30,15 +30,19 @@ double ltUnitMm(uint32_t code) {
 Status checkLtBinaryHeader(const BinaryView& f) {
   const auto major = f.at<uint32_t>(4);
   if (major == 3)
-    return f.error(4, "found major version 3 (polarisation data), expected 2: polarised LightTools ray files are not supported");
+    return f.error(
+        4, "found major version 3 (polarisation data), expected 2: polarised LightTools ray files are not supported");
   if (major != 2) return f.error(4, "found major version " + std::to_string(major) + ", expected 2");
   if (const auto type = f.at<uint32_t>(12); type > 1)
     return f.error(12, "found data type " + std::to_string(type) + ", expected 0 (radiometric) or 1 (photometric)");
   if (const auto far = f.at<uint32_t>(16); far != 0)
-    return f.error(16, "found far-field flag " + std::to_string(far) + ", expected 0: rays without start points are not supported");
+    return f.error(16, "found far-field flag " + std::to_string(far) +
+                           ", expected 0: rays without start points are not supported");
   const auto color = f.at<uint32_t>(20);
   if (color == 1)
-    return f.error(20, "found colour info 1 (tristimulus values), expected 0 (none) or 2 (wavelength): tristimulus rays are not supported");
+    return f.error(20,
+                   "found colour info 1 (tristimulus values), expected 0 (none) or 2 (wavelength): tristimulus rays "
+                   "are not supported");
   if (color != 0 && color != 2) return f.error(20, "found colour info " + std::to_string(color) + ", expected 0 or 2");
   if (const auto unit = f.at<uint32_t>(24); ltUnitMm(unit) == 0)
     return f.error(24, "found length unit code " + std::to_string(unit) + ", expected 0 to 7");
@@ -65,8 +69,10 @@ Result<RaySet> readLightToolsBinary(const BinaryView& f) {
                 {"length unit", unitNames[unit]},
                 {"data origin", origin.toString()},
                 {"total flux", num(set.totalFlux) + " " + set.fluxUnit()}};
-  if (unit == 0) set.warnings.push_back("length unit 'system' (the LightTools model's unit) is not known here; taken as mm");
-  if (origin != Vec3d{}) set.warnings.push_back("data origin " + origin.toString() + " is not applied; positions are as stored");
+  if (unit == 0)
+    set.warnings.push_back("length unit 'system' (the LightTools model's unit) is not known here; taken as mm");
+  if (origin != Vec3d{})
+    set.warnings.push_back("data origin " + origin.toString() + " is not applied; positions are as stored");
 
   const size_t stride = set.hasWavelengths ? 32 : 28;
   const size_t body = f.size() - kLtHeaderBytes;
@@ -75,9 +81,10 @@ Result<RaySet> readLightToolsBinary(const BinaryView& f) {
   if (body < kLtEnd.size() || endAt + kLtEnd.size() != f.size() || f.slice(endAt, kLtEnd.size()) != kLtEnd) {
     const size_t whole = body / stride, partial = body % stride;
     const size_t at = kLtHeaderBytes + whole * stride;
-    return f.error(at, "found " + std::to_string(whole) + " whole " + std::to_string(stride) + "-byte rays and then " +
-                           std::to_string(partial) + " bytes (" + hexBytes(f.slice(at, 8)) +
-                           "), expected whole rays followed by the 7-byte end marker 'LTRFEND': the file is truncated or garbled");
+    return f.error(
+        at, "found " + std::to_string(whole) + " whole " + std::to_string(stride) + "-byte rays and then " +
+                std::to_string(partial) + " bytes (" + hexBytes(f.slice(at, 8)) +
+                "), expected whole rays followed by the 7-byte end marker 'LTRFEND': the file is truncated or garbled");
   }
   set.rays.resize(count);
   RayTally tally;
@@ -106,10 +113,13 @@ struct LtTextHeader {
   int dataLine = 0;  // the line after lt_startofdata (1-based)
 };
 
-Error textError(const std::string& path, int line, const std::string& message) { return makeError(path, line, message); }
+Error textError(const std::string& path, int line, const std::string& message) {
+  return makeError(path, line, message);
+}
 
 // Reads "key: value" lines up to lt_startofdata into the header and the RaySet's fields.
-Result<LtTextHeader> readLtTextHeader(const std::string& path, const std::vector<std::string_view>& lines, RaySet& set) {
+Result<LtTextHeader> readLtTextHeader(const std::string& path, const std::vector<std::string_view>& lines,
+                                      RaySet& set) {
   LtTextHeader h;
   std::vector<std::string> unknown;
   bool sawType = false, sawUnits = false;
@@ -118,8 +128,10 @@ Result<LtTextHeader> readLtTextHeader(const std::string& path, const std::vector
     const int lineNo = int(i) + 1;
     if (line.empty() || line[0] == '#') continue;
     if (line == "lt_startofdata") {
-      if (!sawType) return textError(path, lineNo, "found lt_startofdata before lt_datatype, expected the flux type first");
-      if (!sawUnits) return textError(path, lineNo, "found lt_startofdata before lt_length_units, expected the length unit first");
+      if (!sawType)
+        return textError(path, lineNo, "found lt_startofdata before lt_datatype, expected the flux type first");
+      if (!sawUnits)
+        return textError(path, lineNo, "found lt_startofdata before lt_length_units, expected the length unit first");
       h.dataLine = lineNo + 1;
       if (!unknown.empty()) {
         std::string list;
@@ -138,26 +150,40 @@ Result<LtTextHeader> readLtTextHeader(const std::string& path, const std::vector
       if (value != "2.0") set.warnings.push_back("lt_rdf_version " + value + " (read as 2.0)");
     } else if (key == "lt_datatype") {
       sawType = true;
-      if (value == "luminous_flux") h.radiometric = false;
-      else if (value == "radiant_power" || value == "radiant_flux") h.radiometric = true;
-      else return textError(path, lineNo, "found lt_datatype '" + value + "', expected luminous_flux or radiant_power");
+      if (value == "luminous_flux")
+        h.radiometric = false;
+      else if (value == "radiant_power" || value == "radiant_flux")
+        h.radiometric = true;
+      else
+        return textError(path, lineNo, "found lt_datatype '" + value + "', expected luminous_flux or radiant_power");
     } else if (key == "lt_far_field_data") {
-      if (value != "no") return textError(path, lineNo, "found lt_far_field_data '" + value + "', expected 'no': far-field ray data are not supported");
+      if (value != "no")
+        return textError(
+            path, lineNo,
+            "found lt_far_field_data '" + value + "', expected 'no': far-field ray data are not supported");
     } else if (key == "lt_color_info") {
-      if (value == "wavelength") h.wavelength = true;
-      else if (value != "none") return textError(path, lineNo, "found lt_color_info '" + value + "', expected none or wavelength");
+      if (value == "wavelength")
+        h.wavelength = true;
+      else if (value != "none")
+        return textError(path, lineNo, "found lt_color_info '" + value + "', expected none or wavelength");
     } else if (key == "lt_length_units") {
       sawUnits = true;
       h.scaleMm = mmPerUnit(value);
-      if (h.scaleMm == 0) return textError(path, lineNo, "found lt_length_units '" + value + "', expected millimeters, centimeters, meters, inches or feet");
+      if (h.scaleMm == 0)
+        return textError(
+            path, lineNo,
+            "found lt_length_units '" + value + "', expected millimeters, centimeters, meters, inches or feet");
     } else if (key == "lt_radiant_flux") {
       const auto v = parseDouble(value);
-      if (!v || !(*v >= 0)) return textError(path, lineNo, "found lt_radiant_flux '" + value + "', expected a flux >= 0");
+      if (!v || !(*v >= 0))
+        return textError(path, lineNo, "found lt_radiant_flux '" + value + "', expected a flux >= 0");
       h.flux = *v;
     } else if (key == "lt_data_origin") {
       double o[3];
-      if (parseRow(value, o, 3) != 3) return textError(path, lineNo, "found lt_data_origin '" + value + "', expected three numbers");
-      if (o[0] != 0 || o[1] != 0 || o[2] != 0) set.warnings.push_back("data origin " + value + " is not applied; positions are as stored");
+      if (parseRow(value, o, 3) != 3)
+        return textError(path, lineNo, "found lt_data_origin '" + value + "', expected three numbers");
+      if (o[0] != 0 || o[1] != 0 || o[2] != 0)
+        set.warnings.push_back("data origin " + value + " is not applied; positions are as stored");
     } else if (key != "dataname") {
       unknown.push_back(key + " (line " + std::to_string(lineNo) + ")");
     }
@@ -184,23 +210,27 @@ Result<RaySet> readLightToolsText(const std::string& path, std::string_view text
     const int lineNo = int(i) + 1;
     if (line.empty()) continue;
     if (line == "lt_endofdata") {
-      if (set.rays.empty()) return textError(path, lineNo, "found lt_endofdata right after lt_startofdata, expected at least one ray");
+      if (set.rays.empty())
+        return textError(path, lineNo, "found lt_endofdata right after lt_startofdata, expected at least one ray");
       finishRaySet(set, tally);
       return set;
     }
     double v[8];
     const int n = parseRow(line, v, 8);
     if (n != columns)
-      return textError(path, lineNo, "found " + (n < 0 ? "'" + std::string(line.substr(0, 60)) + "'" : std::to_string(n) + " numbers") +
-                                         ", expected a ray of " + std::to_string(columns) + " numbers (x y z kx ky kz flux" +
-                                         (h.wavelength ? " wavelength)" : ")") + " or lt_endofdata");
+      return textError(path, lineNo,
+                       "found " +
+                           (n < 0 ? "'" + std::string(line.substr(0, 60)) + "'" : std::to_string(n) + " numbers") +
+                           ", expected a ray of " + std::to_string(columns) + " numbers (x y z kx ky kz flux" +
+                           (h.wavelength ? " wavelength)" : ")") + " or lt_endofdata");
     Ray r{Vec3d{v[0], v[1], v[2]} * h.scaleMm, {v[3], v[4], v[5]}, v[6], h.wavelength ? v[7] : 0.0};
     if (std::string bad = checkRay(r, h.wavelength, set.rays.size(), tally); !bad.empty())
       return textError(path, lineNo, "ray " + std::to_string(set.rays.size() + 1) + ": " + bad);
     set.rays.push_back(r);
   }
-  return textError(path, int(lines.size()), "found the end of the file after " + std::to_string(set.rays.size()) +
-                                                 " rays, expected lt_endofdata: the file is truncated");
+  return textError(path, int(lines.size()),
+                   "found the end of the file after " + std::to_string(set.rays.size()) +
+                       " rays, expected lt_endofdata: the file is truncated");
 }
 
 }  // namespace lampyris::rayfile

@@ -50,9 +50,9 @@ std::string num(double v);
 
 // Tallies of the per-ray conditions that are worth a warning but not a refusal.
 struct RayTally {
-  size_t renormalised = 0;       // direction length off 1 by more than 1e-4
+  size_t renormalised = 0;  // direction length off 1 by more than 1e-4
   size_t zeroFlux = 0;
-  size_t outsideVisible = 0;     // wavelength outside 360–830 nm
+  size_t outsideVisible = 0;  // wavelength outside 360–830 nm
   size_t firstRenormalised = 0, firstZeroFlux = 0, firstOutsideVisible = 0;
 };
 

@@ -16,10 +16,13 @@ Result<RaySet> readSpeosBinary(const BinaryView& f) {
   if (!f.has(0, kHeader)) return f.truncated(0, kHeader, "the Speos ray file header");
   if ((f.size() - kHeader) % kStride)
     return f.error(kHeader + (f.size() - kHeader) / kStride * kStride,
-                   "found " + std::to_string((f.size() - kHeader) % kStride) + " bytes after the last whole ray, expected whole 32-byte rays");
+                   "found " + std::to_string((f.size() - kHeader) % kStride) +
+                       " bytes after the last whole ray, expected whole 32-byte rays");
   const double watts = double(f.at<float>(0)), lumens = double(f.at<float>(24));
-  if (!std::isfinite(watts) || watts < 0) return f.error(0, "found radiant flux " + num(watts) + ", expected a flux >= 0");
-  if (!std::isfinite(lumens) || lumens < 0) return f.error(24, "found luminous flux " + num(lumens) + ", expected a flux >= 0");
+  if (!std::isfinite(watts) || watts < 0)
+    return f.error(0, "found radiant flux " + num(watts) + ", expected a flux >= 0");
+  if (!std::isfinite(lumens) || lumens < 0)
+    return f.error(24, "found luminous flux " + num(lumens) + ", expected a flux >= 0");
   const size_t count = (f.size() - kHeader) / kStride;
   if (count == 0) return f.error(kHeader, "found no rays after the header, expected at least one 32-byte ray");
 
@@ -32,7 +35,9 @@ Result<RaySet> readSpeosBinary(const BinaryView& f) {
   set.statedLumens = lumens;
   std::string words;
   for (size_t k = 1; k <= 5; ++k) words += (k > 1 ? " " : "") + num(double(f.at<float>(4 * k)));
-  set.header = {{"radiant flux [W]", num(watts)}, {"header words 2-6 (undocumented)", words}, {"luminous flux [lm]", num(lumens)}};
+  set.header = {{"radiant flux [W]", num(watts)},
+                {"header words 2-6 (undocumented)", words},
+                {"luminous flux [lm]", num(lumens)}};
   set.rays.resize(count);
   RayTally tally;
   for (size_t i = 0; i < count; ++i) {

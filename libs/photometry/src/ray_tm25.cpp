@@ -21,9 +21,9 @@ namespace lampyris::rayfile {
 namespace {
 
 constexpr size_t kFlagsOffset = 256, kTextOffset = 288, kTextBytes = 4000, kTablesOffset = 36288;
-constexpr const char* kTextNames[9] = {"name",           "manufacturer", "model creator",
-                                       "ray file creator", "equipment",  "camera",
-                                       "light source operation", "additional information", "data reference"};
+constexpr const char* kTextNames[9] = {
+    "name",   "manufacturer",           "model creator",          "ray file creator", "equipment",
+    "camera", "light source operation", "additional information", "data reference"};
 
 // UTF-32LE (NUL-terminated within `bytes`) to UTF-8.
 std::string utf32ToUtf8(std::string_view bytes) {
@@ -35,12 +35,17 @@ std::string utf32ToUtf8(std::string_view bytes) {
     if (c < 0x80) {
       out += char(c);
     } else if (c < 0x800) {
-      out += char(0xC0 | (c >> 6)); out += char(0x80 | (c & 0x3F));
+      out += char(0xC0 | (c >> 6));
+      out += char(0x80 | (c & 0x3F));
     } else if (c < 0x10000) {
-      out += char(0xE0 | (c >> 12)); out += char(0x80 | ((c >> 6) & 0x3F)); out += char(0x80 | (c & 0x3F));
+      out += char(0xE0 | (c >> 12));
+      out += char(0x80 | ((c >> 6) & 0x3F));
+      out += char(0x80 | (c & 0x3F));
     } else if (c < 0x110000) {
-      out += char(0xF0 | (c >> 18)); out += char(0x80 | ((c >> 12) & 0x3F));
-      out += char(0x80 | ((c >> 6) & 0x3F)); out += char(0x80 | (c & 0x3F));
+      out += char(0xF0 | (c >> 18));
+      out += char(0x80 | ((c >> 12) & 0x3F));
+      out += char(0x80 | ((c >> 6) & 0x3F));
+      out += char(0x80 | (c & 0x3F));
     } else {
       out += '?';
     }
@@ -49,7 +54,8 @@ std::string utf32ToUtf8(std::string_view bytes) {
 }
 
 struct Flags {
-  bool radiant = false, wavelength = false, luminous = false, stokes = false, tristimulus = false, spectrumIndex = false;
+  bool radiant = false, wavelength = false, luminous = false, stokes = false, tristimulus = false,
+       spectrumIndex = false;
 };
 
 // Ray layout derived from the flags: item count and the column of each item we use.
@@ -75,25 +81,29 @@ bool validFlux(float v) { return std::isnan(v) || (std::isfinite(v) && v >= 0); 
 
 // 4.7.2: eight flags, each 0 or 1, with the consistency rules of the standard.
 Result<Flags> readFlags(const BinaryView& f, int32_t spectrumType) {
-  static constexpr const char* names[8] = {"position", "direction", "radiant flux", "wavelength",
-                                           "luminous flux", "Stokes", "tristimulus", "spectrum index"};
+  static constexpr const char* names[8] = {"position",      "direction", "radiant flux", "wavelength",
+                                           "luminous flux", "Stokes",    "tristimulus",  "spectrum index"};
   int32_t v[8];
   for (size_t i = 0; i < 8; ++i) {
     const size_t off = kFlagsOffset + 4 * i;
     v[i] = f.at<int32_t>(off);
     if (v[i] != 0 && v[i] != 1)
-      return f.error(off, "found " + std::string(names[i]) + " flag " + std::to_string(v[i]) + ", expected 0 or 1 (TM-25 4.7.2)");
+      return f.error(
+          off, "found " + std::string(names[i]) + " flag " + std::to_string(v[i]) + ", expected 0 or 1 (TM-25 4.7.2)");
   }
-  if (v[0] != 1) return f.error(kFlagsOffset, "found position flag 0, expected 1 (TM-25 4.7.2.1: rays always have positions)");
+  if (v[0] != 1)
+    return f.error(kFlagsOffset, "found position flag 0, expected 1 (TM-25 4.7.2.1: rays always have positions)");
   if (v[1] != 1) return f.error(kFlagsOffset + 4, "found direction flag 0, expected 1 (TM-25 4.7.2.2)");
   Flags fl{v[2] == 1, v[3] == 1, v[4] == 1, v[5] == 1, v[6] == 1, v[7] == 1};
   if (!fl.radiant && !fl.luminous)
-    return f.error(kFlagsOffset + 8, "found neither the radiant nor the luminous flux flag set, expected at least one (TM-25 4.7.2.3/5)");
+    return f.error(kFlagsOffset + 8,
+                   "found neither the radiant nor the luminous flux flag set, expected at least one (TM-25 4.7.2.3/5)");
   if (spectrumType == 2 && !fl.wavelength)
     return f.error(kFlagsOffset + 12, "found wavelength flag 0 with spectral data identifier 2, expected 1");
   if (fl.spectrumIndex != (spectrumType == 4))
-    return f.error(kFlagsOffset + 28, "found spectrum index flag " + std::to_string(v[7]) + " with spectral data identifier " +
-                                          std::to_string(spectrumType) + ", expected the flag set exactly when the identifier is 4");
+    return f.error(kFlagsOffset + 28, "found spectrum index flag " + std::to_string(v[7]) +
+                                          " with spectral data identifier " + std::to_string(spectrumType) +
+                                          ", expected the flag set exactly when the identifier is 4");
   return fl;
 }
 
@@ -104,9 +114,11 @@ Result<size_t> readSpectralTables(const BinaryView& f, int32_t count, std::vecto
     const std::string which = "spectral table " + std::to_string(t + 1);
     if (!f.has(off, 4)) return f.truncated(off, 4, "the sample count of " + which);
     const int32_t n = f.at<int32_t>(off);
-    if (n <= 0) return f.error(off, "found " + std::to_string(n) + " samples in " + which + ", expected a positive count");
+    if (n <= 0)
+      return f.error(off, "found " + std::to_string(n) + " samples in " + which + ", expected a positive count");
     off += 4;
-    if (!f.has(off, size_t(n) * 8)) return f.truncated(off, size_t(n) * 8, std::to_string(n) + " wavelength/weight pairs of " + which);
+    if (!f.has(off, size_t(n) * 8))
+      return f.truncated(off, size_t(n) * 8, std::to_string(n) + " wavelength/weight pairs of " + which);
     std::vector<double> nm(static_cast<size_t>(n)), w(static_cast<size_t>(n));
     for (size_t i = 0; i < size_t(n); ++i, off += 8) {
       nm[i] = double(f.at<float>(off));
@@ -131,7 +143,9 @@ void addHeaderFields(RaySet& set, const BinaryView& f) {
   auto add = [&set](std::string k, std::string v) { set.header.emplace_back(std::move(k), std::move(v)); };
   add("file version", std::to_string(f.at<int32_t>(4)));
   const int32_t method = f.at<int32_t>(8);
-  add("creation method", std::to_string(method) + (method == 0 ? " (simulated)" : method == 1 ? " (measured)" : " (unknown)"));
+  add("creation method", std::to_string(method) + (method == 0   ? " (simulated)"
+                                                   : method == 1 ? " (measured)"
+                                                                 : " (unknown)"));
   add("luminous flux [lm]", num(double(f.at<float>(12))));
   add("radiant flux [W]", num(double(f.at<float>(16))));
   add("ray count", std::to_string(f.at<uint64_t>(20)));
@@ -158,12 +172,13 @@ Status readRays(const BinaryView& f, size_t off, uint64_t count, const Columns& 
   const size_t stride = 4 * c.count;
   const size_t expected = size_t(count) * stride;
   if (f.size() - off < expected)
-    return f.error(off, "found " + std::to_string(f.size() - off) + " bytes of ray data, expected " + std::to_string(count) +
-                            " rays of " + std::to_string(c.count) + " float items (" + std::to_string(expected) +
-                            " bytes): the file is truncated");
+    return f.error(off, "found " + std::to_string(f.size() - off) + " bytes of ray data, expected " +
+                            std::to_string(count) + " rays of " + std::to_string(c.count) + " float items (" +
+                            std::to_string(expected) + " bytes): the file is truncated");
   if (f.size() - off > expected)
     return f.error(off + expected, "found " + std::to_string(f.size() - off - expected) + " bytes after the " +
-                                       std::to_string(count) + " rays the header declares, expected the end of the file");
+                                       std::to_string(count) +
+                                       " rays the header declares, expected the end of the file");
   const int fluxCol = c.luminous >= 0 ? c.luminous : c.radiant;
   set.rays.resize(size_t(count));
   RayTally tally;
@@ -191,17 +206,21 @@ Status checkFileHeader(const BinaryView& f) {
   if (!validFlux(f.at<float>(16)))
     return f.error(16, "found radiant flux " + num(double(f.at<float>(16))) + ", expected a flux >= 0 or NaN");
   const int32_t st = f.at<int32_t>(60);
-  if (st < 0 || st > 4) return f.error(60, "found spectral data identifier " + std::to_string(st) + ", expected 0 to 4");
+  if (st < 0 || st > 4)
+    return f.error(60, "found spectral data identifier " + std::to_string(st) + ", expected 0 to 4");
   if (st == 1 && !(f.at<float>(64) > 0))
-    return f.error(64, "found single wavelength " + num(double(f.at<float>(64))) + " with spectral data identifier 1, expected a positive wavelength");
+    return f.error(64, "found single wavelength " + num(double(f.at<float>(64))) +
+                           " with spectral data identifier 1, expected a positive wavelength");
   const int32_t tables = f.at<int32_t>(76);
   if (tables < 0) return f.error(76, "found " + std::to_string(tables) + " spectral tables, expected a count >= 0");
   if ((st == 3 || st == 4) && tables == 0)
-    return f.error(76, "found no spectral table with spectral data identifier " + std::to_string(st) + ", expected at least one");
+    return f.error(
+        76, "found no spectral table with spectral data identifier " + std::to_string(st) + ", expected at least one");
   if (const int32_t extra = f.at<int32_t>(80); extra < 0 || extra > 1000)
     return f.error(80, "found " + std::to_string(extra) + " additional ray items, expected 0 to 1000");
   if (const int32_t text = f.at<int32_t>(84); text < 0 || text % 4)
-    return f.error(84, "found text block size " + std::to_string(text) + ", expected a multiple of 4 bytes >= 0 (UTF-32)");
+    return f.error(84,
+                   "found text block size " + std::to_string(text) + ", expected a multiple of 4 bytes >= 0 (UTF-32)");
   return {};
 }
 
@@ -213,7 +232,9 @@ Result<RaySet> readTm25(const BinaryView& f) {
   LAMPYRIS_TRY(checkFileHeader(f));
   const int32_t spectrumType = f.at<int32_t>(60);
   if (spectrumType == 4)
-    return f.error(60, "found spectral data identifier 4 (a spectrum per ray), expected 0 to 3: per-ray spectra are not supported");
+    return f.error(
+        60,
+        "found spectral data identifier 4 (a spectrum per ray), expected 0 to 3: per-ray spectra are not supported");
   LAMPYRIS_ASSIGN_OR_RETURN(auto flags, readFlags(f, spectrumType));
 
   RaySet set;
@@ -233,13 +254,17 @@ Result<RaySet> readTm25(const BinaryView& f) {
   std::vector<Spectrum> tables;
   LAMPYRIS_ASSIGN_OR_RETURN(auto off, readSpectralTables(f, f.at<int32_t>(76), tables));
   if (spectrumType == 3) set.spectrum = tables.front();
-  if (tables.size() > 1) set.warnings.push_back(std::to_string(tables.size()) + " spectral tables; only the first is used");
+  if (tables.size() > 1)
+    set.warnings.push_back(std::to_string(tables.size()) + " spectral tables; only the first is used");
 
   const int32_t extra = f.at<int32_t>(80), textBytes = f.at<int32_t>(84);
   size_t at = off + size_t(extra) * 512;
-  if (at > f.size()) return f.truncated(off, size_t(extra) * 512, "the names of the " + std::to_string(extra) + " additional ray items (4.7.5)");
+  if (at > f.size())
+    return f.truncated(off, size_t(extra) * 512,
+                       "the names of the " + std::to_string(extra) + " additional ray items (4.7.5)");
   for (int32_t i = 0; i < extra; ++i)
-    set.header.emplace_back("additional item " + std::to_string(i + 1), utf32ToUtf8(f.slice(off + size_t(i) * 512, 512)));
+    set.header.emplace_back("additional item " + std::to_string(i + 1),
+                            utf32ToUtf8(f.slice(off + size_t(i) * 512, 512)));
   if (!f.has(at, size_t(textBytes))) return f.truncated(at, size_t(textBytes), "the additional text block (4.7.6)");
   if (textBytes > 0) set.header.emplace_back("additional text", utf32ToUtf8(f.slice(at, size_t(textBytes))));
   at += size_t(textBytes);

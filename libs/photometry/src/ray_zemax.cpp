@@ -30,18 +30,22 @@ Status checkZemaxHeader(const BinaryView& f) {
   if (format != 0 && format != 2)
     return f.error(192, "found ray format type " + std::to_string(format) + ", expected 0 (flux only) or 2 (spectral)");
   const auto fluxType = f.at<int32_t>(196);
-  if (fluxType != 0 && fluxType != 1) return f.error(196, "found flux type " + std::to_string(fluxType) + ", expected 0 (W) or 1 (lm)");
+  if (fluxType != 0 && fluxType != 1)
+    return f.error(196, "found flux type " + std::to_string(fluxType) + ", expected 0 (W) or 1 (lm)");
   if (const auto unit = f.at<uint32_t>(136); zemaxUnitMm(unit) == 0)
-    return f.error(136, "found dimension unit code " + std::to_string(unit) + ", expected 0 (m), 1 (in), 2 (cm), 3 (ft) or 4 (mm)");
+    return f.error(136, "found dimension unit code " + std::to_string(unit) +
+                            ", expected 0 (m), 1 (in), 2 (cm), 3 (ft) or 4 (mm)");
   const uint64_t count = f.at<uint32_t>(4);
   const size_t stride = format == 2 ? 32 : 28;
   const uint64_t expected = kZemaxHeaderBytes + count * stride;
   if (f.size() < expected)
-    return f.error(kZemaxHeaderBytes, "found " + std::to_string(f.size() - kZemaxHeaderBytes) + " bytes of ray data, expected " +
-                                          std::to_string(count) + " rays of " + std::to_string(stride) + " bytes (" +
-                                          std::to_string(count * stride) + " bytes): the file is truncated");
+    return f.error(kZemaxHeaderBytes, "found " + std::to_string(f.size() - kZemaxHeaderBytes) +
+                                          " bytes of ray data, expected " + std::to_string(count) + " rays of " +
+                                          std::to_string(stride) + " bytes (" + std::to_string(count * stride) +
+                                          " bytes): the file is truncated");
   if (f.size() > expected)
-    return f.error(size_t(expected), "found " + std::to_string(f.size() - expected) + " bytes after the " + std::to_string(count) +
+    return f.error(size_t(expected), "found " + std::to_string(f.size() - expected) + " bytes after the " +
+                                         std::to_string(count) +
                                          " rays the header declares, expected the end of the file");
   if (count == 0) return f.error(4, "found ray count 0, expected at least one ray");
   return {};
@@ -61,12 +65,13 @@ void checkHeaderRow(double count, double format, RaySet& set) {
   const bool countMatches = count == double(set.rays.size());
   const bool formatMatches = format == (set.hasWavelengths ? 2 : 0);
   if (countMatches && formatMatches) {
-    set.header.emplace_back("header row", "ray count " + num(count) + ", ray format " + num(format) + (format == 2 ? " (spectral)" : " (flux only)"));
+    set.header.emplace_back("header row", "ray count " + num(count) + ", ray format " + num(format) +
+                                              (format == 2 ? " (spectral)" : " (flux only)"));
     return;
   }
-  set.warnings.push_back("the header row's first two numbers (" + num(count) + ", " + num(format) + ") are not the ray count (" +
-                         std::to_string(set.rays.size()) + ") and ray format code (" + (set.hasWavelengths ? "2" : "0") +
-                         ") of the data; the row is not interpreted");
+  set.warnings.push_back("the header row's first two numbers (" + num(count) + ", " + num(format) +
+                         ") are not the ray count (" + std::to_string(set.rays.size()) + ") and ray format code (" +
+                         (set.hasWavelengths ? "2" : "0") + ") of the data; the row is not interpreted");
 }
 
 }  // namespace
@@ -84,7 +89,8 @@ Result<RaySet> readZemaxBinary(const BinaryView& f) {
   set.format = std::string("Zemax binary (") + (spectral ? "spectral" : "flux only") + ")";
   set.hasWavelengths = spectral;
   set.fluxIsRadiometric = spectral || fluxType == 0;
-  if (spectral && fluxType == 1) set.warnings.push_back("flux type 1 (lm) with the spectral format, which is always in W; read as W");
+  if (spectral && fluxType == 1)
+    set.warnings.push_back("flux type 1 (lm) with the spectral format, which is always in W; read as W");
   // OpticStudio uses the ray-set flux as the total the rays represent.
   set.totalFlux = raySetFlux;
   (set.fluxIsRadiometric ? set.statedWatts : set.statedLumens) = raySetFlux;
@@ -145,14 +151,17 @@ Result<RaySet> readRayTable(const std::string& path, std::string_view text) {
     const bool rayShaped = (n == 7 || n == 8) && !(v[3] == 0 && v[4] == 0 && v[5] == 0);
     if (columns == 0 && !rayShaped) {
       if (set.header.size() >= 20)
-        return makeError(path, lineNo, "found 20 lines without a ray, expected rows of 7 or 8 numbers (x y z l m n flux [wavelength])");
+        return makeError(
+            path, lineNo,
+            "found 20 lines without a ray, expected rows of 7 or 8 numbers (x y z l m n flux [wavelength])");
       set.header.emplace_back("header line " + std::to_string(lineNo), std::string(line));
       if (n >= 2 && !headerRow) {
         headerRow = true;
         headerCount = v[0];
         headerFormat = v[1];
       } else {
-        set.warnings.push_back("line " + std::to_string(lineNo) + " '" + std::string(line) + "' is taken as a header and not interpreted");
+        set.warnings.push_back("line " + std::to_string(lineNo) + " '" + std::string(line) +
+                               "' is taken as a header and not interpreted");
       }
       continue;
     }
@@ -162,8 +171,10 @@ Result<RaySet> readRayTable(const std::string& path, std::string_view text) {
       wavelengthScale = n == 8 && v[7] < 10 ? 1000 : 1;  // µm (the Zemax unit) when below 10
     }
     if (n != columns)
-      return makeError(path, lineNo, "found " + (n < 0 ? "'" + std::string(line.substr(0, 60)) + "'" : std::to_string(n) + " numbers") +
-                                         ", expected a ray of " + std::to_string(columns) + " numbers like the first ray");
+      return makeError(path, lineNo,
+                       "found " +
+                           (n < 0 ? "'" + std::string(line.substr(0, 60)) + "'" : std::to_string(n) + " numbers") +
+                           ", expected a ray of " + std::to_string(columns) + " numbers like the first ray");
     Ray r{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, v[6], set.hasWavelengths ? v[7] * wavelengthScale : 0.0};
     if (std::string bad = checkRay(r, set.hasWavelengths, set.rays.size(), tally); !bad.empty())
       return makeError(path, lineNo, "ray " + std::to_string(set.rays.size() + 1) + ": " + bad);

@@ -49,15 +49,16 @@ std::string describeText(const std::string& path, const SpectrumTable& t) {
       {"file", path},
       {"format", t.format},
       {"samples", std::to_string(t.nm.size())},
-      {"wavelengths", num(t.nm.front()) + "-" + num(t.nm.back()) + " nm" + (t.micrometres ? " (converted from um)" : "")},
+      {"wavelengths",
+       num(t.nm.front()) + "-" + num(t.nm.back()) + " nm" + (t.micrometres ? " (converted from um)" : "")},
       {"step", stepSummary(t.nm)},
       {"columns", std::to_string(t.columns.size())}};
   if (!t.name.empty()) rows.emplace_back("name", t.name);
   for (size_t k = 0; k < t.columns.size(); ++k) {
     const ColumnStats s = statistics(t, k);
     rows.emplace_back("column '" + t.columns[k] + "'", "peak " + num(s.peakValue) + " at " + num(s.peakNm) + " nm, x " +
-                                                           num(s.x) + " y " + num(s.y) + ", efficacy " + num(s.efficacy) +
-                                                           " lm/W (if an emission spectrum)");
+                                                           num(s.x) + " y " + num(s.y) + ", efficacy " +
+                                                           num(s.efficacy) + " lm/W (if an emission spectrum)");
   }
   for (const auto& [k, v] : t.header) rows.emplace_back("header: " + k, v);
   for (const auto& w : t.warnings) rows.emplace_back("warning", w);
@@ -79,8 +80,9 @@ std::string describeJson(const std::string& path, const SpectrumTable& t) {
   std::string cols = "[";
   for (size_t k = 0; k < t.columns.size(); ++k) {
     const ColumnStats s = statistics(t, k);
-    cols += std::string(k ? ", " : "") + "{\"name\": " + jsonQuote(t.columns[k]) + ", \"peak_nm\": " + jsonNumber(s.peakNm) +
-            ", \"peak_value\": " + jsonNumber(s.peakValue) + ", \"x\": " + jsonNumber(s.x) + ", \"y\": " + jsonNumber(s.y) +
+    cols += std::string(k ? ", " : "") + "{\"name\": " + jsonQuote(t.columns[k]) +
+            ", \"peak_nm\": " + jsonNumber(s.peakNm) + ", \"peak_value\": " + jsonNumber(s.peakValue) +
+            ", \"x\": " + jsonNumber(s.x) + ", \"y\": " + jsonNumber(s.y) +
             ", \"efficacy_lm_per_W\": " + jsonNumber(s.efficacy) + "}";
   }
   field("columns", cols + "]");

@@ -48,17 +48,26 @@ Status addRow(const std::string& path, int lineNo, std::string_view line, Spectr
   const std::vector<double> v = numbersOf(line);
   const size_t want = t.values.size() + 1;
   if (v.empty())
-    return makeError(path, lineNo, "found '" + shortened(line) + "', expected " + std::to_string(want) + " numbers: wavelength and " +
-                                       std::to_string(want - 1) + " value" + (want > 2 ? "s" : ""));
+    return makeError(path, lineNo,
+                     "found '" + shortened(line) + "', expected " + std::to_string(want) + " numbers: wavelength and " +
+                         std::to_string(want - 1) + " value" + (want > 2 ? "s" : ""));
   if (v.size() != want)
-    return makeError(path, lineNo, "found " + std::to_string(v.size()) + " numbers, expected " + std::to_string(want) +
-                                       " like the first data row");
+    return makeError(path, lineNo,
+                     "found " + std::to_string(v.size()) + " numbers, expected " + std::to_string(want) +
+                         " like the first data row");
   for (size_t k = 0; k < v.size(); ++k)
-    if (!std::isfinite(v[k])) return makeError(path, lineNo, "found a non-finite number in field " + std::to_string(k + 1) + ", expected finite values");
+    if (!std::isfinite(v[k]))
+      return makeError(path, lineNo,
+                       "found a non-finite number in field " + std::to_string(k + 1) + ", expected finite values");
   if (!t.nm.empty() && !(v[0] > t.nm.back()))
-    return makeError(path, lineNo, "found wavelength " + std::string(fieldsOf(line)[0]) + " not above the previous one, expected increasing wavelengths");
+    return makeError(path, lineNo,
+                     "found wavelength " + std::string(fieldsOf(line)[0]) +
+                         " not above the previous one, expected increasing wavelengths");
   for (size_t k = 1; k < v.size(); ++k)
-    if (v[k] < 0) return makeError(path, lineNo, "found negative value " + std::string(fieldsOf(line)[k]) + " in column " + std::to_string(k + 1) + ", expected values >= 0");
+    if (v[k] < 0)
+      return makeError(path, lineNo,
+                       "found negative value " + std::string(fieldsOf(line)[k]) + " in column " +
+                           std::to_string(k + 1) + ", expected values >= 0");
   t.nm.push_back(v[0]);
   for (size_t k = 1; k < v.size(); ++k) t.values[k - 1].push_back(v[k]);
   return {};
@@ -74,7 +83,9 @@ Result<size_t> readRows(const std::string& path, const Lines& lines, size_t firs
     if (isBlankOrComment(line)) continue;
     if (t.values.empty()) {
       const size_t n = numbersOf(line).size();
-      if (n < 2) return makeError(path, int(i) + 1, "found '" + shortened(line) + "', expected a data row: wavelength and value");
+      if (n < 2)
+        return makeError(path, int(i) + 1,
+                         "found '" + shortened(line) + "', expected a data row: wavelength and value");
       t.values.resize(n - 1);
     }
     LAMPYRIS_TRY(addRow(path, int(i) + 1, line, t));
@@ -86,7 +97,8 @@ Result<size_t> readRows(const std::string& path, const Lines& lines, size_t firs
 Status expectEnd(const std::string& path, const Lines& lines, size_t from, const std::string& what) {
   for (size_t i = from; i < lines.size(); ++i)
     if (!isBlankOrComment(trim(lines[i])))
-      return makeError(path, int(i) + 1, "found '" + shortened(trim(lines[i])) + "' after " + what + ", expected the end of the file");
+      return makeError(path, int(i) + 1,
+                       "found '" + shortened(trim(lines[i])) + "' after " + what + ", expected the end of the file");
   return {};
 }
 
@@ -96,17 +108,21 @@ Status readSpeos(const std::string& path, const Lines& lines, size_t first, Spec
   t.format = "Speos spectrum " + std::string(magic.substr(magic.rfind(' ') + 1));
   if (!magic.ends_with("v1.0") && !magic.ends_with("v1"))
     return makeError(path, int(first) + 1, "found '" + std::string(magic) + "', expected version v1 or v1.0");
-  if (first + 2 >= lines.size()) return makeError(path, int(lines.size()), "found the end of the file, expected a name line and the sample count");
+  if (first + 2 >= lines.size())
+    return makeError(path, int(lines.size()), "found the end of the file, expected a name line and the sample count");
   t.name = std::string(trim(lines[first + 1]));
   const auto count = parseInt(lines[first + 2]);
   if (!count || *count < 2)
-    return makeError(path, int(first) + 3, "found '" + shortened(trim(lines[first + 2])) + "', expected the sample count (an integer >= 2)");
+    return makeError(path, int(first) + 3,
+                     "found '" + shortened(trim(lines[first + 2])) + "', expected the sample count (an integer >= 2)");
   t.header = {{"name", t.name}, {"samples", std::to_string(*count)}};
   LAMPYRIS_ASSIGN_OR_RETURN(const size_t end, readRows(path, lines, first + 3, size_t(*count), t));
   if (t.nm.size() < size_t(*count))
-    return makeError(path, int(lines.size()), "found the end of the file after " + std::to_string(t.nm.size()) + " samples, expected the " +
-                                                  std::to_string(*count) + " the header states");
-  if (t.values.size() != 1) return makeError(path, int(first) + 4, "found " + std::to_string(t.values.size() + 1) + " columns, expected 2");
+    return makeError(path, int(lines.size()),
+                     "found the end of the file after " + std::to_string(t.nm.size()) + " samples, expected the " +
+                         std::to_string(*count) + " the header states");
+  if (t.values.size() != 1)
+    return makeError(path, int(first) + 4, "found " + std::to_string(t.values.size() + 1) + " columns, expected 2");
   t.columns = {t.name.empty() ? "value" : t.name};
   return expectEnd(path, lines, end, "the " + std::to_string(*count) + " samples the header states");
 }
@@ -155,8 +171,10 @@ Status readGenericTable(const std::string& path, const Lines& lines, size_t firs
   const std::vector<std::string_view> f = fieldsOf(names);
   for (size_t k = 0; k < t.values.size(); ++k)
     t.columns.push_back(f.size() == t.values.size() + 1 ? std::string(f[k + 1]) : "column " + std::to_string(k + 2));
-  if (!names.empty() && f.size() == t.values.size() + 1) t.header.emplace_back("wavelength column", std::string(f[0]));
-  else if (!names.empty()) t.header.emplace_back("line", std::string(names));
+  if (!names.empty() && f.size() == t.values.size() + 1)
+    t.header.emplace_back("wavelength column", std::string(f[0]));
+  else if (!names.empty())
+    t.header.emplace_back("line", std::string(names));
   return {};
 }
 
@@ -170,17 +188,21 @@ Result<SpectrumTable> readSpectrumTable(const std::string& path) {
   if (first == lines.size()) return makeError(path, 0, "found no data, expected a spectrum table");
   SpectrumTable t;
   const std::string_view head = trim(lines[first]);
-  if (head.starts_with("OPTIS - Spectrum file")) LAMPYRIS_TRY(readSpeos(path, lines, first, t));
-  else if (toLower(head).starts_with("dfat")) LAMPYRIS_TRY(readLightTools(path, lines, first, t));
-  else LAMPYRIS_TRY(readGenericTable(path, lines, first, t));
+  if (head.starts_with("OPTIS - Spectrum file"))
+    LAMPYRIS_TRY(readSpeos(path, lines, first, t));
+  else if (toLower(head).starts_with("dfat"))
+    LAMPYRIS_TRY(readLightTools(path, lines, first, t));
+  else
+    LAMPYRIS_TRY(readGenericTable(path, lines, first, t));
   if (t.nm.size() < 2) return makeError(path, 0, "found fewer than two samples, expected a table of wavelength, value");
   if (t.nm.back() < 10.0) {  // micrometres, as core's reader decides
     t.micrometres = true;
     for (double& l : t.nm) l *= 1000.0;
   }
   if (t.nm.back() < kCieMinNm || t.nm.front() > kCieMaxNm)
-    return makeError(path, 0, "found wavelengths " + std::to_string(t.nm.front()) + "-" + std::to_string(t.nm.back()) +
-                                  " nm, expected some inside 360-830 nm");
+    return makeError(path, 0,
+                     "found wavelengths " + std::to_string(t.nm.front()) + "-" + std::to_string(t.nm.back()) +
+                         " nm, expected some inside 360-830 nm");
   return t;
 }
 

@@ -15,10 +15,14 @@ namespace lampyris::regulation {
 
 std::string toString(Verdict v) {
   switch (v) {
-    case Verdict::Pass: return "pass";
-    case Verdict::Fail: return "fail";
-    case Verdict::Undecided: return "undecided";
-    case Verdict::NotChecked: return "not_checked";
+    case Verdict::Pass:
+      return "pass";
+    case Verdict::Fail:
+      return "fail";
+    case Verdict::Undecided:
+      return "undecided";
+    case Verdict::NotChecked:
+      return "not_checked";
   }
   return "?";
 }
@@ -27,7 +31,6 @@ namespace {
 
 constexpr double kCentreToleranceDeg = 1e-6;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
 
 // The verdict of one limit for value ± halfWidth. Non-finite half widths are undecided.
 Verdict minVerdict(double value, double halfWidth, double limit) {
@@ -71,7 +74,9 @@ Sample sampleAt(const IntensityGrid& g, int ih, int iv, double z) {
 
 Error noBinError(const HV& at, const std::string& what, const IntensityGrid& g) {
   char buf[300];
-  std::snprintf(buf, sizeof buf, "found no bin centred on %s H = %g, V = %g deg in the intensity grid (H %s, V %s), expected a bin centre within %g deg",
+  std::snprintf(buf, sizeof buf,
+                "found no bin centred on %s H = %g, V = %g deg in the intensity grid (H %s, V %s), expected a bin "
+                "centre within %g deg",
                 what.c_str(), at.hDeg, at.vDeg, g.h.toString().c_str(), g.v.toString().c_str(), kCentreToleranceDeg);
   return Error{"", 0, 0, buf};
 }
@@ -81,14 +86,17 @@ Status checkValuesAreIntensities(const Regulation& reg, const IntensityGrid& g) 
   for (int iv = 0; iv < g.v.count(); ++iv)
     for (int ih = 0; ih < g.h.count(); ++ih) {
       const size_t i = g.index(ih, iv);
-      for (const auto& [what, value] : {std::pair{"intensity", g.Y[i]}, std::pair{"X", g.X[i]}, std::pair{"Z", g.Z[i]}}) {
+      for (const auto& [what, value] :
+           {std::pair{"intensity", g.Y[i]}, std::pair{"X", g.X[i]}, std::pair{"Z", g.Z[i]}}) {
         if (std::isfinite(value) && value >= 0) continue;
         std::string point;
         for (const auto& p : reg.points)
-          if (std::abs(p.at.hDeg - g.h.at(ih)) <= kCentreToleranceDeg && std::abs(p.at.vDeg - g.v.at(iv)) <= kCentreToleranceDeg)
+          if (std::abs(p.at.hDeg - g.h.at(ih)) <= kCentreToleranceDeg &&
+              std::abs(p.at.vDeg - g.v.at(iv)) <= kCentreToleranceDeg)
             point = " (test point " + p.name + ")";
         char buf[300];
-        std::snprintf(buf, sizeof buf, "found %s %g cd in the bin at H = %g, V = %g deg%s, expected a finite value >= 0 cd", what, value,
+        std::snprintf(buf, sizeof buf,
+                      "found %s %g cd in the bin at H = %g, V = %g deg%s, expected a finite value >= 0 cd", what, value,
                       g.h.at(ih), g.v.at(iv), point.c_str());
         return Error{"", 0, 0, buf};
       }
@@ -156,12 +164,14 @@ std::vector<GroupResult> checkGroups(const Regulation& reg, const std::vector<Po
 
 // PointRule::GroupAlternative: a point that misses its minimum passes when its group passes
 // (its maximum still holds).
-void applyGroupAlternative(const Regulation& reg, std::vector<PointResult>& points, const std::vector<GroupResult>& groups) {
+void applyGroupAlternative(const Regulation& reg, std::vector<PointResult>& points,
+                           const std::vector<GroupResult>& groups) {
   if (reg.pointRule != PointRule::GroupAlternative) return;
   for (auto& r : points) {
     if (r.point.group < 0 || r.verdict == Verdict::Pass) continue;
     const Verdict lo = r.point.minCd > 0 ? minVerdict(r.valueCd, r.halfWidthCd, r.point.minCd) : Verdict::Pass;
-    const Verdict hi = std::isfinite(r.point.maxCd) ? maxVerdict(r.valueCd, r.halfWidthCd, r.point.maxCd) : Verdict::Pass;
+    const Verdict hi =
+        std::isfinite(r.point.maxCd) ? maxVerdict(r.valueCd, r.halfWidthCd, r.point.maxCd) : Verdict::Pass;
     const Verdict combined = both(either(lo, groups[size_t(r.point.group)].verdict), hi);
     r.passedViaGroup = combined == Verdict::Pass && lo != Verdict::Pass;
     r.verdict = combined;
@@ -196,7 +206,8 @@ struct RuleAccumulator {
 Result<RuleResult> checkField(const Regulation& reg, const IntensityGrid& g, double z) {
   RuleAccumulator acc;
   acc.r.name = "field_of_visibility";
-  acc.r.description = "Field of geometric visibility: " + reg.field.description + " (" + reg.field.cite + ") [" + reg.field.status + "]";
+  acc.r.description = "Field of geometric visibility: " + reg.field.description + " (" + reg.field.cite + ") [" +
+                      reg.field.status + "]";
   for (const auto& at : reg.field.points) {
     int ih, iv;
     if (!binCentredOn(g, at, ih, iv)) return noBinError(at, "field-of-visibility direction", g);
@@ -225,7 +236,10 @@ RuleResult checkMaxEverywhere(const Regulation& reg, const IntensityGrid& g, dou
       const HV at{g.h.at(ih), g.v.at(iv)};
       double limit = kNoMaximum;
       for (const auto& b : reg.maxEverywhere)
-        if (at.vDeg >= b.vMinDeg && at.vDeg <= b.vMaxDeg) { limit = b.maxCd; break; }
+        if (at.vDeg >= b.vMinDeg && at.vDeg <= b.vMaxDeg) {
+          limit = b.maxCd;
+          break;
+        }
       if (std::isfinite(limit)) acc.add(at, sampleAt(g, ih, iv, z), limit, false);
     }
   return acc.finish();
@@ -241,7 +255,9 @@ ColorResult checkColor(const Regulation& reg, const IntensityGrid& g, const Chec
     for (int ih = 0; ih < g.h.count(); ++ih) {
       const size_t i = g.index(ih, iv);
       const double w = g.binSolidAngle(ih, iv);
-      X += w * g.X[i]; Y += w * g.Y[i]; Z += w * g.Z[i];
+      X += w * g.X[i];
+      Y += w * g.Y[i];
+      Z += w * g.Z[i];
     }
   if (!(X + Z > 0) || !(Y > 0) || reg.color.empty()) return c;
   c.known = true;
@@ -278,12 +294,15 @@ bool binCentredOn(const IntensityGrid& g, const HV& at, int& ih, int& iv) {
 
 Result<Verdicts> check(const Regulation& reg, const IntensityGrid& g, const CheckOptions& o) {
   if (g.convention != reg.convention)
-    return Error{"", 0, 0, "found an intensity grid in " + lampyris::toString(g.convention) + ", expected " +
-                               lampyris::toString(reg.convention) + " (the convention of " + reg.title() + "'s test points)"};
+    return Error{"", 0, 0,
+                 "found an intensity grid in " + lampyris::toString(g.convention) + ", expected " +
+                     lampyris::toString(reg.convention) + " (the convention of " + reg.title() + "'s test points)"};
   if (!(o.confidence > 0 && o.confidence < 1))
     return Error{"", 0, 0, "found confidence " + std::to_string(o.confidence) + ", expected a value in (0, 1)"};
   if (g.Y.size() != size_t(g.h.count()) * size_t(g.v.count()) || g.X.size() != g.Y.size() || g.Z.size() != g.Y.size())
-    return Error{"", 0, 0, "found an intensity grid whose value arrays do not match its axes, expected resize() after setting them"};
+    return Error{
+        "", 0, 0,
+        "found an intensity grid whose value arrays do not match its axes, expected resize() after setting them"};
   LAMPYRIS_TRY(checkValuesAreIntensities(reg, g));
   Verdicts v;
   v.regulation = reg;
@@ -304,9 +323,12 @@ Result<Verdicts> check(const Regulation& reg, const IntensityGrid& g, const Chec
 
 bool allDecided(const Verdicts& v) {
   auto undecided = [](Verdict x) { return x == Verdict::Undecided; };
-  for (const auto& p : v.points) if (undecided(p.verdict)) return false;
-  for (const auto& g : v.groups) if (undecided(g.verdict)) return false;
-  for (const auto& r : v.rules) if (undecided(r.verdict)) return false;
+  for (const auto& p : v.points)
+    if (undecided(p.verdict)) return false;
+  for (const auto& g : v.groups)
+    if (undecided(g.verdict)) return false;
+  for (const auto& r : v.rules)
+    if (undecided(r.verdict)) return false;
   return !undecided(v.color.verdict);
 }
 
@@ -323,9 +345,8 @@ namespace {
 // The largest candidate step dividing every coordinate (all within 1e-6 deg).
 double commonStep(const std::vector<double>& values) {
   for (double step : {5.0, 2.5, 1.0, 0.5, 0.25, 0.1, 0.05}) {
-    const bool divides = std::all_of(values.begin(), values.end(), [&](double a) {
-      return std::abs(a / step - std::round(a / step)) * step < 1e-6;
-    });
+    const bool divides = std::all_of(values.begin(), values.end(),
+                                     [&](double a) { return std::abs(a / step - std::round(a / step)) * step < 1e-6; });
     if (divides) return step;
   }
   return 0.01;
@@ -343,7 +364,10 @@ RequiredGrid requiredGrid(const Regulation& reg) {
   if (reg.hasField) r.directions.insert(r.directions.end(), reg.field.points.begin(), reg.field.points.end());
   if (r.directions.empty()) return r;
   std::vector<double> hs, vs;
-  for (const auto& d : r.directions) { hs.push_back(d.hDeg); vs.push_back(d.vDeg); }
+  for (const auto& d : r.directions) {
+    hs.push_back(d.hDeg);
+    vs.push_back(d.vDeg);
+  }
   r.h = axisThrough(hs);
   r.v = axisThrough(vs);
   // Align start to the step so that every coordinate is a bin centre.
@@ -357,20 +381,22 @@ std::string Verdicts::toString() const {
   char buf[256];
   for (const auto& p : points)
     if (p.verdict != Verdict::Pass) {
-      std::snprintf(buf, sizeof buf, "  point %s (H %g, V %g): %g cd, min %g, max %g, margin %+.4f ± %.4f: %s\n", p.point.name.c_str(),
-                    p.point.at.hDeg, p.point.at.vDeg, p.valueCd, p.point.minCd, p.point.maxCd, p.margin, p.marginHalfWidth,
-                    regulation::toString(p.verdict).c_str());
+      std::snprintf(buf, sizeof buf, "  point %s (H %g, V %g): %g cd, min %g, max %g, margin %+.4f ± %.4f: %s\n",
+                    p.point.name.c_str(), p.point.at.hDeg, p.point.at.vDeg, p.valueCd, p.point.minCd, p.point.maxCd,
+                    p.margin, p.marginHalfWidth, regulation::toString(p.verdict).c_str());
       s += buf;
     }
   for (const auto& g : groups)
     if (g.verdict != Verdict::Pass) {
-      std::snprintf(buf, sizeof buf, "  group %s: total %g cd, min %g: %s\n", g.name.c_str(), g.totalCd, g.minTotalCd, regulation::toString(g.verdict).c_str());
+      std::snprintf(buf, sizeof buf, "  group %s: total %g cd, min %g: %s\n", g.name.c_str(), g.totalCd, g.minTotalCd,
+                    regulation::toString(g.verdict).c_str());
       s += buf;
     }
   for (const auto& r : rules)
     if (r.verdict != Verdict::Pass) {
-      std::snprintf(buf, sizeof buf, "  %s: worst at H %g, V %g: %g cd vs %g: %s (%d failed, %d undecided)\n", r.name.c_str(), r.worst.hDeg,
-                    r.worst.vDeg, r.worstValueCd, r.limitCd, regulation::toString(r.verdict).c_str(), r.failed, r.undecided);
+      std::snprintf(buf, sizeof buf, "  %s: worst at H %g, V %g: %g cd vs %g: %s (%d failed, %d undecided)\n",
+                    r.name.c_str(), r.worst.hDeg, r.worst.vDeg, r.worstValueCd, r.limitCd,
+                    regulation::toString(r.verdict).c_str(), r.failed, r.undecided);
       s += buf;
     }
   if (color.verdict != Verdict::Pass) s += "  colour: " + regulation::toString(color.verdict) + "\n";

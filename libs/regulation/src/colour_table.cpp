@@ -30,7 +30,8 @@ namespace {
 
 // One boundary line: coef_x · x + coef_y · y (op) rhs.
 Result<HalfPlane> halfPlane(YamlContext& ctx, const YAML::Node& n) {
-  LAMPYRIS_ASSIGN_OR_RETURN(auto l, YamlMap::from(n, ctx, "a colour boundary line", {"name", "line", "coef_x", "coef_y", "op", "rhs", "either"}));
+  LAMPYRIS_ASSIGN_OR_RETURN(auto l, YamlMap::from(n, ctx, "a colour boundary line",
+                                                  {"name", "line", "coef_x", "coef_y", "op", "rhs", "either"}));
   HalfPlane h;
   LAMPYRIS_ASSIGN_OR_RETURN(h.name, l.string("name", ""));
   LAMPYRIS_ASSIGN_OR_RETURN(h.line, l.string("line", ""));
@@ -47,7 +48,8 @@ Result<HalfPlane> halfPlane(YamlContext& ctx, const YAML::Node& n) {
 
 Result<ColorRegion> readRegion(Colours& c, const std::string& name) {
   const YAML::Node& colours = c.colours;  // const: a lookup never inserts into the shared tree
-  LAMPYRIS_ASSIGN_OR_RETURN(auto n, YamlMap::from(colours[name], c.ctx, "colour '" + name + "'", {"cite", "status", "aliases", "lines", "corners"}));
+  LAMPYRIS_ASSIGN_OR_RETURN(auto n, YamlMap::from(colours[name], c.ctx, "colour '" + name + "'",
+                                                  {"cite", "status", "aliases", "lines", "corners"}));
   ColorRegion region;
   region.name = name;
   LAMPYRIS_ASSIGN_OR_RETURN(region.cite, n.string("cite", ""));

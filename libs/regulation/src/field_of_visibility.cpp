@@ -28,7 +28,8 @@ struct Extent {
 Status readVariant(YamlMap& n, const Request& r, Extent& e) {
   YamlContext& ctx = n.context();
   if (r.mounting == Mounting::Low) {
-    if (!n.has("low_mount")) return ctx.error(n.self(), "found no low_mount variant of this field, expected one for a low-mounted lamp");
+    if (!n.has("low_mount"))
+      return ctx.error(n.self(), "found no low_mount variant of this field, expected one for a low-mounted lamp");
     LAMPYRIS_ASSIGN_OR_RETURN(auto lm, n.map("low_mount", {"inboard_below_h_deg", "down_deg"}));
     LAMPYRIS_ASSIGN_OR_RETURN(e.down, lm.number("down_deg", e.down));
     if (lm.has("inboard_below_h_deg")) {
@@ -36,7 +37,8 @@ Status readVariant(YamlMap& n, const Request& r, Extent& e) {
       e.outLoBelowH = std::max(e.outLo, -d);
     }
   } else if (r.mounting == Mounting::High) {
-    if (!n.has("high_mount")) return ctx.error(n.self(), "found no high_mount variant of this field, expected one for a high-mounted lamp");
+    if (!n.has("high_mount"))
+      return ctx.error(n.self(), "found no high_mount variant of this field, expected one for a high-mounted lamp");
     LAMPYRIS_ASSIGN_OR_RETURN(auto hm, n.map("high_mount", {"up_deg", "down_deg"}));
     LAMPYRIS_ASSIGN_OR_RETURN(e.up, hm.number("up_deg", e.up));
     LAMPYRIS_ASSIGN_OR_RETURN(e.down, hm.number("down_deg", e.down));
@@ -65,9 +67,10 @@ Result<Extent> readExtent(YamlMap& n, const Request& r) {
 }  // namespace
 
 Result<Field> fieldOf(YamlMap& cat, const Request& r) {
-  LAMPYRIS_ASSIGN_OR_RETURN(auto n, cat.map("field_of_visibility", {"cite", "status", "min_cd", "inboard_deg", "outboard_deg",
-                                                                    "h_outboard_range_deg", "up_deg", "down_deg", "step_deg",
-                                                                    "low_mount", "high_mount"}));
+  LAMPYRIS_ASSIGN_OR_RETURN(
+      auto n,
+      cat.map("field_of_visibility", {"cite", "status", "min_cd", "inboard_deg", "outboard_deg", "h_outboard_range_deg",
+                                      "up_deg", "down_deg", "step_deg", "low_mount", "high_mount"}));
   Field field;
   LAMPYRIS_ASSIGN_OR_RETURN(field.cite, n.string("cite", ""));
   LAMPYRIS_ASSIGN_OR_RETURN(field.status, n.string("status", ""));
@@ -76,9 +79,11 @@ Result<Field> fieldOf(YamlMap& cat, const Request& r) {
   LAMPYRIS_ASSIGN_OR_RETURN(const double step, n.number("step_deg"));
   if (!(step > 0)) return n.context().error(n.self(), "found step_deg <= 0, expected a positive step");
   for (double v : lattice(-e.down, e.up, step))
-    for (double o : lattice(v < 0 ? e.outLoBelowH : e.outLo, e.outHi, step)) field.points.push_back({r.outboardSign * o, v});
+    for (double o : lattice(v < 0 ? e.outLoBelowH : e.outLo, e.outHi, step))
+      field.points.push_back({r.outboardSign * o, v});
   char buf[200];
-  std::snprintf(buf, sizeof buf, "at least %g cd from %g to %g deg outboard (%g below H), %g D to %g U, every %g deg; outboard is %sH",
+  std::snprintf(buf, sizeof buf,
+                "at least %g cd from %g to %g deg outboard (%g below H), %g D to %g U, every %g deg; outboard is %sH",
                 field.minCd, e.outLo, e.outHi, e.outLoBelowH, e.down, e.up, step, r.outboardSign > 0 ? "+" : "-");
   field.description = buf;
   return field;

@@ -23,12 +23,14 @@ Result<std::vector<MaxBand>> maxBands(YamlMap& cat, bool markedD) {
   YamlContext& ctx = cat.context();
   std::vector<MaxBand> bands;
   if (markedD) {
-    if (!cat.has("max_d_cd")) return ctx.error(cat.self(), "found no max_d_cd for a lamp marked D, expected the category to have a D maximum");
+    if (!cat.has("max_d_cd"))
+      return ctx.error(cat.self(), "found no max_d_cd for a lamp marked D, expected the category to have a D maximum");
     LAMPYRIS_ASSIGN_OR_RETURN(const double m, cat.number("max_d_cd"));
     bands.push_back({-kInf, kInf, m});
     return bands;
   }
-  if (cat.has("max_cd") && cat.has("maxima")) return ctx.error(cat.self(), "found both max_cd and maxima, expected one");
+  if (cat.has("max_cd") && cat.has("maxima"))
+    return ctx.error(cat.self(), "found both max_cd and maxima, expected one");
   if (cat.has("max_cd")) {
     LAMPYRIS_ASSIGN_OR_RETURN(const double m, cat.number("max_cd"));
     bands.push_back({-kInf, kInf, m});
@@ -36,7 +38,8 @@ Result<std::vector<MaxBand>> maxBands(YamlMap& cat, bool markedD) {
   if (const YAML::Node list = cat.node("maxima")) {
     // An ordered list of V bands: the first band whose v_min_deg ≤ V ≤ v_max_deg holds.
     for (const auto& b : list) {
-      LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(b, ctx, "a band of maxima", {"v_min_deg", "v_max_deg", "max_cd"}));
+      LAMPYRIS_ASSIGN_OR_RETURN(auto m,
+                                YamlMap::from(b, ctx, "a band of maxima", {"v_min_deg", "v_max_deg", "max_cd"}));
       MaxBand band;
       LAMPYRIS_ASSIGN_OR_RETURN(band.vMinDeg, m.number("v_min_deg", band.vMinDeg));
       LAMPYRIS_ASSIGN_OR_RETURN(band.vMaxDeg, m.number("v_max_deg", band.vMaxDeg));

@@ -20,9 +20,12 @@ using namespace detail;
 
 std::string toString(PointRule r) {
   switch (r) {
-    case PointRule::Full: return "full";
-    case PointRule::Floor60: return "floor_60";
-    case PointRule::GroupAlternative: return "group_alternative";
+    case PointRule::Full:
+      return "full";
+    case PointRule::Floor60:
+      return "floor_60";
+    case PointRule::GroupAlternative:
+      return "group_alternative";
   }
   return "?";
 }
@@ -48,7 +51,8 @@ Result<YamlMap> findCategory(YamlMap& root, const Colours& colours, Request& r) 
   std::string offered, colourOffer;
   const std::string wanted = r.color.empty() ? "" : canonicalColour(colours, r.color);
   if (!r.color.empty() && wanted.empty())
-    return makeError(ctx.file(), 0, "found colour '" + r.color + "', expected white, amber (yellow), red or selective_yellow");
+    return makeError(ctx.file(), 0,
+                     "found colour '" + r.color + "', expected white, amber (yellow), red or selective_yellow");
   for (const auto& c : root.node("categories")) {
     LAMPYRIS_ASSIGN_OR_RETURN(auto cat, YamlMap::from(c, ctx, "a category", categoryKeys()));
     LAMPYRIS_ASSIGN_OR_RETURN(const std::string name, cat.string("category", ""));
@@ -60,14 +64,20 @@ Result<YamlMap> findCategory(YamlMap& root, const Colours& colours, Request& r) 
       if (wanted.empty() || canonicalColour(colours, col) == wanted) {
         r.category = name;
         r.color = canonicalColour(colours, col);
-        if (r.color.empty()) return ctx.error(cat.node("colours"), "found colour '" + col + "' not in the colour file, expected one of it");
+        if (r.color.empty())
+          return ctx.error(cat.node("colours"),
+                           "found colour '" + col + "' not in the colour file, expected one of it");
         return cat;
       }
     }
   }
   if (!colourOffer.empty())
-    return makeError(ctx.file(), 0, "found colour '" + r.color + "' for " + r.standard + " " + r.function + " " + r.category + ", expected one of " + colourOffer);
-  return makeError(ctx.file(), 0, "found no category '" + r.category + "' for " + r.standard + " " + r.function + ", expected one of " + offered);
+    return makeError(ctx.file(), 0,
+                     "found colour '" + r.color + "' for " + r.standard + " " + r.function + " " + r.category +
+                         ", expected one of " + colourOffer);
+  return makeError(
+      ctx.file(), 0,
+      "found no category '" + r.category + "' for " + r.standard + " " + r.function + ", expected one of " + offered);
 }
 
 Status applyLowMounting(YamlMap& root, YamlMap& cat, Regulation& reg) {
@@ -77,9 +87,13 @@ Status applyLowMounting(YamlMap& root, YamlMap& cat, Regulation& reg) {
     std::erase_if(reg.points, [](const TestPoint& p) { return p.at.vDeg < -5 - 1e-9; });
   } else if (rule == "met_at_5d") {  // FMVSS S14.2.1: requirements below 5 D may be met at 5 D
     for (auto& p : reg.points)
-      if (p.at.vDeg < -5 - 1e-9) { p.at.vDeg = -5; p.basis += "; measured at 5D (low mounting)"; }
+      if (p.at.vDeg < -5 - 1e-9) {
+        p.at.vDeg = -5;
+        p.basis += "; measured at 5D (low mounting)";
+      }
   } else {
-    return cat.context().error(cat.self(), "found no low-mounted variant of category '" + reg.request.category + "', expected low_mount_points or low_mount_rule");
+    return cat.context().error(cat.self(), "found no low-mounted variant of category '" + reg.request.category +
+                                               "', expected low_mount_points or low_mount_rule");
   }
   return {};
 }
@@ -88,8 +102,10 @@ Status buildCategory(const std::string& dir, YamlMap& root, YamlMap& cat, Regula
   YamlContext& ctx = root.context();
   LAMPYRIS_ASSIGN_OR_RETURN(reg.categoryCite, cat.string("cite", ""));
   LAMPYRIS_ASSIGN_OR_RETURN(reg.categoryStatus, cat.string("status", reg.status));
-  if (cat.has("distribution")) LAMPYRIS_TRY(pointsFromFigure(dir, root, cat, reg));
-  else if (cat.has("minima_cd")) LAMPYRIS_TRY(pointsFromMinima(root, cat, reg));
+  if (cat.has("distribution"))
+    LAMPYRIS_TRY(pointsFromFigure(dir, root, cat, reg));
+  else if (cat.has("minima_cd"))
+    LAMPYRIS_TRY(pointsFromMinima(root, cat, reg));
   LAMPYRIS_ASSIGN_OR_RETURN(const auto bands, maxBands(cat, reg.request.markedD));
   LAMPYRIS_ASSIGN_OR_RETURN(const std::string applies, root.string("maximum_applies", ""));
   if (applies != "everywhere" && applies != "test_points")
@@ -100,11 +116,14 @@ Status buildCategory(const std::string& dir, YamlMap& root, YamlMap& cat, Regula
   if (cat.has("field_of_visibility")) {
     LAMPYRIS_ASSIGN_OR_RETURN(reg.field, fieldOf(cat, reg.request));
     reg.hasField = true;
-    if (reg.points.empty() && applies == "test_points") return ctx.error(cat.self(), "found no test points, expected some");
+    if (reg.points.empty() && applies == "test_points")
+      return ctx.error(cat.self(), "found no test points, expected some");
   }
-  if (reg.points.empty() && !reg.hasField) return ctx.error(cat.self(), "found neither test points nor a field, expected one of them");
+  if (reg.points.empty() && !reg.hasField)
+    return ctx.error(cat.self(), "found neither test points nor a field, expected one of them");
   if (reg.request.mounting == Mounting::High && !reg.hasField)
-    return ctx.error(cat.self(), "found no high-mounted variant of category '" + reg.request.category + "' (it has no field of visibility), expected a field with high_mount");
+    return ctx.error(cat.self(), "found no high-mounted variant of category '" + reg.request.category +
+                                     "' (it has no field of visibility), expected a field with high_mount");
   return {};
 }
 
@@ -120,13 +139,18 @@ Status readFileSettings(YamlMap& root, Regulation& reg) {
   LAMPYRIS_ASSIGN_OR_RETURN(reg.note, root.string("sae_text", ""));
   LAMPYRIS_ASSIGN_OR_RETURN(const std::string conv, root.string("convention", "vertical_polar"));
   if (conv != "vertical_polar" && conv != "horizontal_polar")
-    return ctx.error(root.node("convention"), "found convention '" + conv + "', expected vertical_polar or horizontal_polar");
+    return ctx.error(root.node("convention"),
+                     "found convention '" + conv + "', expected vertical_polar or horizontal_polar");
   reg.convention = conv == "vertical_polar" ? AngleConvention::VerticalPolar : AngleConvention::HorizontalPolar;
   LAMPYRIS_ASSIGN_OR_RETURN(const std::string rule, root.string("point_rule", ""));
-  if (rule == "full") reg.pointRule = PointRule::Full;
-  else if (rule == "floor_60") reg.pointRule = PointRule::Floor60;
-  else if (rule == "group_alternative") reg.pointRule = PointRule::GroupAlternative;
-  else return ctx.error(root.self(), "found point_rule '" + rule + "', expected full, floor_60 or group_alternative");
+  if (rule == "full")
+    reg.pointRule = PointRule::Full;
+  else if (rule == "floor_60")
+    reg.pointRule = PointRule::Floor60;
+  else if (rule == "group_alternative")
+    reg.pointRule = PointRule::GroupAlternative;
+  else
+    return ctx.error(root.self(), "found point_rule '" + rule + "', expected full, floor_60 or group_alternative");
   if (const YAML::Node nc = root.node("not_checked"))
     for (const auto& item : nc) {
       LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(item, ctx, "a rule not checked", {"rule", "reason"}));
@@ -166,9 +190,13 @@ Result<Regulation> loadRegulation(const Request& request, const std::string& dir
     for (const auto& fn : f.functions) offered += (offered.empty() ? "" : ", ") + f.standard + " " + fn;
   }
   if (matches.empty())
-    return makeError(dir, 0, "found no requirements for standard '" + request.standard + "' function '" + request.function + "', expected one of " + offered);
+    return makeError(dir, 0,
+                     "found no requirements for standard '" + request.standard + "' function '" + request.function +
+                         "', expected one of " + offered);
   if (matches.size() > 1)
-    return makeError(dir, 0, "found two files for " + request.standard + " " + request.function + ": " + matches[0]->path + " and " + matches[1]->path + ", expected one");
+    return makeError(dir, 0,
+                     "found two files for " + request.standard + " " + request.function + ": " + matches[0]->path +
+                         " and " + matches[1]->path + ", expected one");
   Regulation reg;
   reg.request = request;
   reg.file = matches[0]->path;

@@ -26,15 +26,20 @@ IntensityGrid gridFromTable(const PhotometricTable& table, const Regulation& reg
   return g;
 }
 
-Result<std::vector<PointComparison>> comparePoints(const Regulation& reg, const IntensityGrid& measured, const IntensityGrid& simulated) {
+Result<std::vector<PointComparison>> comparePoints(const Regulation& reg, const IntensityGrid& measured,
+                                                   const IntensityGrid& simulated) {
   std::vector<PointComparison> out;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const auto& p : reg.points) {
     int mh, mv, sh, sv;
     if (!binCentredOn(measured, p.at, mh, mv))
-      return Error{"", 0, 0, "found no bin centred on test point " + p.name + " in the measured grid (H " + measured.h.toString() + ", V " + measured.v.toString() + ")"};
+      return Error{"", 0, 0,
+                   "found no bin centred on test point " + p.name + " in the measured grid (H " +
+                       measured.h.toString() + ", V " + measured.v.toString() + ")"};
     if (!binCentredOn(simulated, p.at, sh, sv))
-      return Error{"", 0, 0, "found no bin centred on test point " + p.name + " in the simulated grid (H " + simulated.h.toString() + ", V " + simulated.v.toString() + ")"};
+      return Error{"", 0, 0,
+                   "found no bin centred on test point " + p.name + " in the simulated grid (H " +
+                       simulated.h.toString() + ", V " + simulated.v.toString() + ")"};
     PointComparison c;
     c.name = p.name;
     c.at = p.at;
@@ -53,8 +58,8 @@ std::string comparisonCsv(const std::vector<PointComparison>& rows) {
   std::string s = "name,h_deg,v_deg,measured_cd,simulated_cd,simulated_rel_noise,ratio,z_score\n";
   char buf[256];
   for (const auto& r : rows) {
-    std::snprintf(buf, sizeof buf, "%s,%.6g,%.6g,%.9g,%.9g,%.6g,%.9g,%.6g\n", r.name.c_str(), r.at.hDeg, r.at.vDeg, r.measuredCd, r.simulatedCd,
-                  r.simulatedRelNoise, r.ratio, r.zScore);
+    std::snprintf(buf, sizeof buf, "%s,%.6g,%.6g,%.9g,%.9g,%.6g,%.9g,%.6g\n", r.name.c_str(), r.at.hDeg, r.at.vDeg,
+                  r.measuredCd, r.simulatedCd, r.simulatedRelNoise, r.ratio, r.zScore);
     s += buf;
   }
   return s;

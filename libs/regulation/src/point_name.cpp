@@ -33,7 +33,8 @@ Result<HV> parsePointName(const std::string& name) {
     return Error{"", 0, 0, "found point name '" + name + "', expected VERTICAL-HORIZONTAL such as 5U-20L or H-V"};
   const auto v = parseAngle(std::string_view(name).substr(0, dash), 'H', 'U', 'D');
   const auto h = parseAngle(std::string_view(name).substr(dash + 1), 'V', 'R', 'L');
-  if (!v || !h) return Error{"", 0, 0, "found point name '" + name + "', expected VERTICAL-HORIZONTAL such as 5U-20L or H-V"};
+  if (!v || !h)
+    return Error{"", 0, 0, "found point name '" + name + "', expected VERTICAL-HORIZONTAL such as 5U-20L or H-V"};
   return HV{*h, *v};
 }
 

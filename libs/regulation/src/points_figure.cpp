@@ -39,7 +39,8 @@ struct FigureValues {
 
 Status addFigurePoints(YamlContext& ctx, const YAML::Node& points, const FigureValues& values) {
   for (const auto& p : points) {
-    if (!p.IsSequence() || p.size() != 3) return ctx.error(p, "found a point that is not [H, V, value], expected [H, V, value]");
+    if (!p.IsSequence() || p.size() != 3)
+      return ctx.error(p, "found a point that is not [H, V, value], expected [H, V, value]");
     double hvv[3];
     for (size_t i = 0; i < 3; ++i) {
       LAMPYRIS_ASSIGN_OR_RETURN(hvv[i], yamlNumber(p[i], ctx, "figure point"));
@@ -74,11 +75,14 @@ Status readFigure(YamlContext& ctx, const YAML::Node& figures, YamlMap& root, Ya
   LAMPYRIS_TRY(yamlDictionary(figures, ctx, "'figures'"));
   const YAML::Node& all = figures;  // const: a lookup never inserts into the shared tree
   const YAML::Node node = all[name];
-  if (!node) return cat.context().error(cat.node("distribution"), "found distribution '" + name + "', expected a figure of " +
-                                                                         std::filesystem::path(ctx.file()).filename().string());
-  LAMPYRIS_ASSIGN_OR_RETURN(auto fig, YamlMap::from(node, ctx, "figure " + name, {"cite", "status", "unit", "points", "lines"}));
+  if (!node)
+    return cat.context().error(cat.node("distribution"), "found distribution '" + name + "', expected a figure of " +
+                                                             std::filesystem::path(ctx.file()).filename().string());
+  LAMPYRIS_ASSIGN_OR_RETURN(auto fig,
+                            YamlMap::from(node, ctx, "figure " + name, {"cite", "status", "unit", "points", "lines"}));
   LAMPYRIS_ASSIGN_OR_RETURN(const std::string unit, fig.string("unit", ""));
-  if (unit != "percent_of_hv_min" && unit != "cd") return ctx.error(node, "found unit '" + unit + "', expected percent_of_hv_min or cd");
+  if (unit != "percent_of_hv_min" && unit != "cd")
+    return ctx.error(node, "found unit '" + unit + "', expected percent_of_hv_min or cd");
   FigureValues values{name, unit == "percent_of_hv_min", 0, false, reg};
   if (values.percent) {
     LAMPYRIS_ASSIGN_OR_RETURN(values.hvMinCd, cat.number("hv_min_cd"));

@@ -24,7 +24,8 @@ Result<PointClasses> pointClasses(YamlMap& root) {
 Status addMinima(YamlMap& cat, const PointClasses& classes, Regulation& reg) {
   YamlContext& ctx = cat.context();
   const YAML::Node minima = cat.node("minima_cd");
-  if (!minima.IsDefined() || !minima.IsMap()) return ctx.error(cat.self(), "found minima_cd that is not a map, expected {point or class: cd}");
+  if (!minima.IsDefined() || !minima.IsMap())
+    return ctx.error(cat.self(), "found minima_cd that is not a map, expected {point or class: cd}");
   const bool floor60 = reg.pointRule == PointRule::Floor60;
   for (const auto& kv : minima) {
     const std::string key = kv.first.Scalar();
@@ -57,7 +58,9 @@ Result<Group> readGroup(YamlContext& ctx, const YAML::Node& g, const YAML::Node&
   LAMPYRIS_ASSIGN_OR_RETURN(const auto names, m.strings("points"));
   for (const auto& n : names) {
     const auto it = std::find_if(reg.points.begin(), reg.points.end(), [&](const TestPoint& p) { return p.name == n; });
-    if (it == reg.points.end()) return ctx.error(g, "found group point " + n + " with no minimum in category '" + reg.request.category + "', expected one");
+    if (it == reg.points.end())
+      return ctx.error(
+          g, "found group point " + n + " with no minimum in category '" + reg.request.category + "', expected one");
     if (it->group >= 0) return ctx.error(g, "found point " + n + " in two groups, expected one");
     it->group = int(reg.groups.size());
     group.points.push_back(int(it - reg.points.begin()));
@@ -79,7 +82,8 @@ Status addGroups(YamlMap& root, YamlMap& cat, Regulation& reg) {
   }
   for (const auto& p : reg.points)
     if (p.group < 0) return ctx.error(groups, "found point " + p.name + " in no group, expected every point in one");
-  if (totals.size() != reg.groups.size()) return ctx.error(totals, "found totals for groups that do not exist, expected one per group");
+  if (totals.size() != reg.groups.size())
+    return ctx.error(totals, "found totals for groups that do not exist, expected one per group");
   return {};
 }
 

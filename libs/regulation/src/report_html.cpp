@@ -35,63 +35,79 @@ std::string summary(const Verdicts& v, const ReportContext& ctx) {
   int counts[4] = {0, 0, 0, 0};
   for (const auto& p : v.points) ++counts[int(p.verdict)];
   std::string s = "<h1>" + htmlEscape(ctx.title.empty() ? v.regulation.title() : ctx.title) + "</h1>\n";
-  s += "<p class='small'>" + htmlEscape(v.regulation.title()) + " — " + htmlEscape(v.regulation.source) + " [" + htmlEscape(v.regulation.status) + "]</p>\n";
+  s += "<p class='small'>" + htmlEscape(v.regulation.title()) + " — " + htmlEscape(v.regulation.source) + " [" +
+       htmlEscape(v.regulation.status) + "]</p>\n";
   std::string verdictText = toString(v.verdict);
   for (auto& c : verdictText) c = char(std::toupper(static_cast<unsigned char>(c)));
-  s += "<div id='verdict' class='verdict " + toString(v.verdict) + "' data-verdict='" + toString(v.verdict) + "'>" + verdictText + "</div>\n";
+  s += "<div id='verdict' class='verdict " + toString(v.verdict) + "' data-verdict='" + toString(v.verdict) + "'>" +
+       verdictText + "</div>\n";
   char buf[300];
-  std::snprintf(buf, sizeof buf, "<p>%zu test points: %d pass, %d fail, %d undecided at %g %% confidence; %zu groups, %zu direction rules, colour %s.</p>\n",
-                v.points.size(), counts[0], counts[1], counts[2], 100 * v.options.confidence, v.groups.size(), v.rules.size(),
-                toString(v.color.verdict).c_str());
+  std::snprintf(buf, sizeof buf,
+                "<p>%zu test points: %d pass, %d fail, %d undecided at %g %% confidence; %zu groups, %zu direction "
+                "rules, colour %s.</p>\n",
+                v.points.size(), counts[0], counts[1], counts[2], 100 * v.options.confidence, v.groups.size(),
+                v.rules.size(), toString(v.color.verdict).c_str());
   s += buf;
   if (!v.regulation.note.empty()) s += "<p class='small'>" + htmlEscape(v.regulation.note) + "</p>\n";
   return s;
 }
 
 std::string pointTable(const Verdicts& v) {
-  std::string s = "<h2>Test points</h2>\n<table id='points'><tr><th class='l'>point</th><th>H (deg)</th><th>V (deg)</th><th>min (cd)</th><th>max (cd)</th>"
-                  "<th>value (cd)</th><th>± (cd)</th><th>margin</th><th>±</th><th class='l'>verdict</th><th class='l'>basis</th></tr>\n";
+  std::string s =
+      "<h2>Test points</h2>\n<table id='points'><tr><th class='l'>point</th><th>H (deg)</th><th>V (deg)</th><th>min "
+      "(cd)</th><th>max (cd)</th>"
+      "<th>value (cd)</th><th>± (cd)</th><th>margin</th><th>±</th><th class='l'>verdict</th><th "
+      "class='l'>basis</th></tr>\n";
   for (size_t i = 0; i < v.points.size(); ++i) {
     const auto& p = v.points[i];
     char attrs[120];
-    std::snprintf(attrs, sizeof attrs, " id='point-%zu' class='testpoint' data-h='%g' data-v='%g'", i, p.point.at.hDeg, p.point.at.vDeg);
+    std::snprintf(attrs, sizeof attrs, " id='point-%zu' class='testpoint' data-h='%g' data-v='%g'", i, p.point.at.hDeg,
+                  p.point.at.vDeg);
     std::string basis = p.point.basis;
     if (p.passedViaGroup) basis += "; passes by its group total";
     if (p.point.group >= 0) basis += "; group " + v.regulation.groups[size_t(p.point.group)].name;
-    s += "<tr" + std::string(attrs) + "><td class='l'>" + htmlEscape(p.point.name) + "</td><td>" + fmt(p.point.at.hDeg) + "</td><td>" +
-         fmt(p.point.at.vDeg) + "</td><td>" + (p.point.minCd > 0 ? fmt(p.point.minCd) : "–") + "</td><td>" +
-         (std::isfinite(p.point.maxCd) ? fmt(p.point.maxCd) : "–") + "</td><td>" + fmt(p.valueCd) + "</td><td>" + fmt(p.halfWidthCd, 2) +
-         "</td><td>" + pct(p.margin) + "</td><td>" + pct(p.marginHalfWidth) + "</td><td class='l'>" + badge(p.verdict) + "</td><td class='l small'>" +
-         htmlEscape(basis) + "</td></tr>\n";
+    s += "<tr" + std::string(attrs) + "><td class='l'>" + htmlEscape(p.point.name) + "</td><td>" +
+         fmt(p.point.at.hDeg) + "</td><td>" + fmt(p.point.at.vDeg) + "</td><td>" +
+         (p.point.minCd > 0 ? fmt(p.point.minCd) : "–") + "</td><td>" +
+         (std::isfinite(p.point.maxCd) ? fmt(p.point.maxCd) : "–") + "</td><td>" + fmt(p.valueCd) + "</td><td>" +
+         fmt(p.halfWidthCd, 2) + "</td><td>" + pct(p.margin) + "</td><td>" + pct(p.marginHalfWidth) +
+         "</td><td class='l'>" + badge(p.verdict) + "</td><td class='l small'>" + htmlEscape(basis) + "</td></tr>\n";
   }
   return s + "</table>\n";
 }
 
 std::string groupTable(const Verdicts& v) {
   if (v.groups.empty()) return "";
-  std::string s = "<h2>Zones (groups)</h2>\n<table id='zones'><tr><th class='l'>group</th><th>total (cd)</th><th>required (cd)</th><th>± (cd)</th>"
-                  "<th>margin</th><th>±</th><th class='l'>verdict</th></tr>\n";
+  std::string s =
+      "<h2>Zones (groups)</h2>\n<table id='zones'><tr><th class='l'>group</th><th>total (cd)</th><th>required "
+      "(cd)</th><th>± (cd)</th>"
+      "<th>margin</th><th>±</th><th class='l'>verdict</th></tr>\n";
   for (const auto& g : v.groups)
-    s += "<tr><td class='l'>" + htmlEscape(g.name) + "</td><td>" + fmt(g.totalCd) + "</td><td>" + fmt(g.minTotalCd) + "</td><td>" + fmt(g.halfWidthCd, 2) +
-         "</td><td>" + pct(g.margin) + "</td><td>" + pct(g.marginHalfWidth) + "</td><td class='l'>" + badge(g.verdict) + "</td></tr>\n";
+    s += "<tr><td class='l'>" + htmlEscape(g.name) + "</td><td>" + fmt(g.totalCd) + "</td><td>" + fmt(g.minTotalCd) +
+         "</td><td>" + fmt(g.halfWidthCd, 2) + "</td><td>" + pct(g.margin) + "</td><td>" + pct(g.marginHalfWidth) +
+         "</td><td class='l'>" + badge(g.verdict) + "</td></tr>\n";
   return s + "</table>\n<p class='small'>Point rule: " + toString(v.regulation.pointRule) + ".</p>\n";
 }
 
 std::string ruleTable(const Verdicts& v) {
   std::string s;
   if (!v.rules.empty()) {
-    s += "<h2>Rules over many directions</h2>\n<table id='rules'><tr><th class='l'>rule</th><th>directions</th><th>worst H</th><th>worst V</th>"
-         "<th>value (cd)</th><th>limit (cd)</th><th>margin</th><th>failed</th><th>undecided</th><th class='l'>verdict</th></tr>\n";
+    s += "<h2>Rules over many directions</h2>\n<table id='rules'><tr><th "
+         "class='l'>rule</th><th>directions</th><th>worst H</th><th>worst V</th>"
+         "<th>value (cd)</th><th>limit (cd)</th><th>margin</th><th>failed</th><th>undecided</th><th "
+         "class='l'>verdict</th></tr>\n";
     for (const auto& r : v.rules)
-      s += "<tr><td class='l'>" + htmlEscape(r.name) + "<div class='small'>" + htmlEscape(r.description) + "</div></td><td>" + std::to_string(r.directions) +
-           "</td><td>" + fmt(r.worst.hDeg) + "</td><td>" + fmt(r.worst.vDeg) + "</td><td>" + fmt(r.worstValueCd) + "</td><td>" + fmt(r.limitCd) +
-           "</td><td>" + pct(r.margin) + "</td><td>" + std::to_string(r.failed) + "</td><td>" + std::to_string(r.undecided) + "</td><td class='l'>" +
-           badge(r.verdict) + "</td></tr>\n";
+      s += "<tr><td class='l'>" + htmlEscape(r.name) + "<div class='small'>" + htmlEscape(r.description) +
+           "</div></td><td>" + std::to_string(r.directions) + "</td><td>" + fmt(r.worst.hDeg) + "</td><td>" +
+           fmt(r.worst.vDeg) + "</td><td>" + fmt(r.worstValueCd) + "</td><td>" + fmt(r.limitCd) + "</td><td>" +
+           pct(r.margin) + "</td><td>" + std::to_string(r.failed) + "</td><td>" + std::to_string(r.undecided) +
+           "</td><td class='l'>" + badge(r.verdict) + "</td></tr>\n";
     s += "</table>\n";
   }
   if (!v.regulation.notChecked.empty()) {
     s += "<h2>Not checked</h2>\n<ul class='small'>\n";
-    for (const auto& n : v.regulation.notChecked) s += "<li><b>" + htmlEscape(n.rule) + "</b>: " + htmlEscape(n.reason) + "</li>\n";
+    for (const auto& n : v.regulation.notChecked)
+      s += "<li><b>" + htmlEscape(n.rule) + "</b>: " + htmlEscape(n.reason) + "</li>\n";
     s += "</ul>\n";
   }
   return s;
@@ -101,19 +117,24 @@ std::string colourSection(const Verdicts& v) {
   std::string s = "<h2>Colour</h2>\n";
   const auto& c = v.color;
   if (c.known)
-    s += "<p id='color'>Lamp chromaticity (x, y) = (" + fmt(c.x, 4) + ", " + fmt(c.y, 4) + ")" + (c.sigma > 0 ? ", σ = " + fmt(c.sigma, 2) : ", σ unknown") +
-         "; region <b>" + htmlEscape(c.region) + "</b> (" + htmlEscape(v.regulation.color.cite) + " [" + htmlEscape(v.regulation.color.status) + "]): " +
-         badge(c.verdict) + "</p>\n";
+    s += "<p id='color'>Lamp chromaticity (x, y) = (" + fmt(c.x, 4) + ", " + fmt(c.y, 4) + ")" +
+         (c.sigma > 0 ? ", σ = " + fmt(c.sigma, 2) : ", σ unknown") + "; region <b>" + htmlEscape(c.region) + "</b> (" +
+         htmlEscape(v.regulation.color.cite) + " [" + htmlEscape(v.regulation.color.status) +
+         "]): " + badge(c.verdict) + "</p>\n";
   else
-    s += "<p id='color'>The intensity grid carries no chromaticity: colour " + badge(c.verdict) + " (region " + htmlEscape(c.region) + ").</p>\n";
+    s += "<p id='color'>The intensity grid carries no chromaticity: colour " + badge(c.verdict) + " (region " +
+         htmlEscape(c.region) + ").</p>\n";
   if (!c.lines.empty()) {
-    s += "<table><tr><th class='l'>boundary</th><th class='l'>line</th><th>distance inside</th><th class='l'>verdict</th></tr>\n";
+    s += "<table><tr><th class='l'>boundary</th><th class='l'>line</th><th>distance inside</th><th "
+         "class='l'>verdict</th></tr>\n";
     for (const auto& l : c.lines)
-      s += "<tr><td class='l'>" + htmlEscape(l.name) + "</td><td class='l'>" + htmlEscape(l.line) + "</td><td>" + fmt(l.distance, 3) + "</td><td class='l'>" +
-           badge(l.verdict) + "</td></tr>\n";
+      s += "<tr><td class='l'>" + htmlEscape(l.name) + "</td><td class='l'>" + htmlEscape(l.line) + "</td><td>" +
+           fmt(l.distance, 3) + "</td><td class='l'>" + badge(l.verdict) + "</td></tr>\n";
     s += "</table>\n";
   }
-  return s + detail::cieSvg(v) + "<p class='small'>Spectral locus from the embedded CIE 1931 2° table (380–700 nm); region: locus clipped by the boundary lines.</p>\n";
+  return s + detail::cieSvg(v) +
+         "<p class='small'>Spectral locus from the embedded CIE 1931 2° table (380–700 nm); region: locus clipped by "
+         "the boundary lines.</p>\n";
 }
 
 Result<std::string> imagesSection(const ReportContext& ctx) {
@@ -124,22 +145,25 @@ Result<std::string> imagesSection(const ReportContext& ctx) {
     if (!bytes) return bytes.error().withContext("while embedding an image in report.html");
     if (bytes->size() < 8 || bytes->compare(0, 8, "\x89PNG\r\n\x1a\n") != 0)
       return makeError(im.pngPath, 0, "found a file that is not a PNG (no PNG signature), expected a PNG image");
-    s += "<figure><img alt='" + htmlEscape(im.caption) + "' src='data:image/png;base64," + detail::base64(*bytes) + "'/><figcaption>" + htmlEscape(im.caption) +
-         "</figcaption></figure>\n";
+    s += "<figure><img alt='" + htmlEscape(im.caption) + "' src='data:image/png;base64," + detail::base64(*bytes) +
+         "'/><figcaption>" + htmlEscape(im.caption) + "</figcaption></figure>\n";
   }
   return s;
 }
 
 std::string contextSection(const Verdicts& v, const IntensityGrid& g, const ReportContext& ctx) {
   std::string s = "<h2>Run and settings</h2>\n<table id='context'>\n";
-  auto row = [&](const std::string& k, const std::string& val) { s += "<tr><th class='l'>" + htmlEscape(k) + "</th><td class='l'>" + htmlEscape(val) + "</td></tr>\n"; };
+  auto row = [&](const std::string& k, const std::string& val) {
+    s += "<tr><th class='l'>" + htmlEscape(k) + "</th><td class='l'>" + htmlEscape(val) + "</td></tr>\n";
+  };
   row("regulation file", v.regulation.file);
   row("category source", v.regulation.categoryCite + " [" + v.regulation.categoryStatus + "]");
   row("angle convention", lampyris::toString(g.convention));
   row("grid H", g.h.toString());
   row("grid V", g.v.toString());
   char conf[120];
-  std::snprintf(conf, sizeof conf, "%g %% two-sided, z = %.4f (normal approximation, σ = rel_noise × value)", 100 * v.options.confidence, v.z);
+  std::snprintf(conf, sizeof conf, "%g %% two-sided, z = %.4f (normal approximation, σ = rel_noise × value)",
+                100 * v.options.confidence, v.z);
   row("confidence", conf);
   row("margin", "value/min − 1 for a minimum, 1 − value/max for a maximum; positive passes");
   for (const auto& [k, val] : ctx.info) row(k, val);
@@ -152,11 +176,13 @@ std::string contextSection(const Verdicts& v, const IntensityGrid& g, const Repo
 
 Result<std::string> reportHtml(const Verdicts& v, const IntensityGrid& g, const ReportContext& ctx) {
   LAMPYRIS_ASSIGN_OR_RETURN(auto images, imagesSection(ctx));
-  std::string s = "<!DOCTYPE html>\n<html lang='en'>\n<head>\n<meta charset='utf-8'>\n<title>" + htmlEscape(ctx.title.empty() ? v.regulation.title() : ctx.title) +
-                  " — " + toString(v.verdict) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
+  std::string s = "<!DOCTYPE html>\n<html lang='en'>\n<head>\n<meta charset='utf-8'>\n<title>" +
+                  htmlEscape(ctx.title.empty() ? v.regulation.title() : ctx.title) + " — " + toString(v.verdict) +
+                  "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
   s += summary(v, ctx);
   s += "<h2>Isocandela plot</h2>\n" + detail::isocandelaSvg(g, v) +
-       "<p class='small'>log scale, 3 decades; white lines at 1-2-5 cd levels; circles: test points (green pass, red fail, orange undecided); crosses: "
+       "<p class='small'>log scale, 3 decades; white lines at 1-2-5 cd levels; circles: test points (green pass, red "
+       "fail, orange undecided); crosses: "
        "the worst direction of each rule.</p>\n";
   s += pointTable(v) + groupTable(v) + ruleTable(v) + colourSection(v) + images + contextSection(v, g, ctx);
   return s + "</body>\n</html>\n";

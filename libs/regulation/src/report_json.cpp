@@ -27,26 +27,31 @@ std::string object(const std::vector<std::string>& fields) {
 }
 
 std::string pointJson(const PointResult& p) {
-  return object({field("name", jsonString(p.point.name)), field("h_deg", jsonNumber(p.point.at.hDeg)), field("v_deg", jsonNumber(p.point.at.vDeg)),
-                 field("min_cd", jsonNumber(p.point.minCd)), field("max_cd", jsonNumber(p.point.maxCd)),
-                 field("nominal_min_cd", jsonNumber(p.point.nominalMinCd)), field("value_cd", jsonNumber(p.valueCd)),
-                 field("rel_noise", jsonNumber(p.relNoise)), field("half_width_cd", jsonNumber(p.halfWidthCd)),
-                 field("margin", jsonNumber(p.margin)), field("margin_half_width", jsonNumber(p.marginHalfWidth)),
-                 field("margin_of", jsonString(p.governedByMax ? "max" : "min")), field("verdict", jsonString(toString(p.verdict))),
+  return object({field("name", jsonString(p.point.name)), field("h_deg", jsonNumber(p.point.at.hDeg)),
+                 field("v_deg", jsonNumber(p.point.at.vDeg)), field("min_cd", jsonNumber(p.point.minCd)),
+                 field("max_cd", jsonNumber(p.point.maxCd)), field("nominal_min_cd", jsonNumber(p.point.nominalMinCd)),
+                 field("value_cd", jsonNumber(p.valueCd)), field("rel_noise", jsonNumber(p.relNoise)),
+                 field("half_width_cd", jsonNumber(p.halfWidthCd)), field("margin", jsonNumber(p.margin)),
+                 field("margin_half_width", jsonNumber(p.marginHalfWidth)),
+                 field("margin_of", jsonString(p.governedByMax ? "max" : "min")),
+                 field("verdict", jsonString(toString(p.verdict))),
                  field("group", p.point.group >= 0 ? jsonString(std::to_string(p.point.group)) : "null"),
-                 field("passed_via_group", p.passedViaGroup ? "true" : "false"), field("basis", jsonString(p.point.basis))});
+                 field("passed_via_group", p.passedViaGroup ? "true" : "false"),
+                 field("basis", jsonString(p.point.basis))});
 }
 
 std::string zoneJson(const GroupResult& g) {
-  return object({field("name", jsonString(g.name)), field("total_cd", jsonNumber(g.totalCd)), field("min_total_cd", jsonNumber(g.minTotalCd)),
-                 field("half_width_cd", jsonNumber(g.halfWidthCd)), field("margin", jsonNumber(g.margin)),
-                 field("margin_half_width", jsonNumber(g.marginHalfWidth)), field("verdict", jsonString(toString(g.verdict)))});
+  return object({field("name", jsonString(g.name)), field("total_cd", jsonNumber(g.totalCd)),
+                 field("min_total_cd", jsonNumber(g.minTotalCd)), field("half_width_cd", jsonNumber(g.halfWidthCd)),
+                 field("margin", jsonNumber(g.margin)), field("margin_half_width", jsonNumber(g.marginHalfWidth)),
+                 field("verdict", jsonString(toString(g.verdict)))});
 }
 
 std::string ruleJson(const RuleResult& r) {
-  return object({field("name", jsonString(r.name)), field("description", jsonString(r.description)), field("directions", std::to_string(r.directions)),
-                 field("worst_h_deg", jsonNumber(r.worst.hDeg)), field("worst_v_deg", jsonNumber(r.worst.vDeg)),
-                 field("worst_value_cd", jsonNumber(r.worstValueCd)), field("limit_cd", jsonNumber(r.limitCd)), field("margin", jsonNumber(r.margin)),
+  return object({field("name", jsonString(r.name)), field("description", jsonString(r.description)),
+                 field("directions", std::to_string(r.directions)), field("worst_h_deg", jsonNumber(r.worst.hDeg)),
+                 field("worst_v_deg", jsonNumber(r.worst.vDeg)), field("worst_value_cd", jsonNumber(r.worstValueCd)),
+                 field("limit_cd", jsonNumber(r.limitCd)), field("margin", jsonNumber(r.margin)),
                  field("margin_half_width", jsonNumber(r.marginHalfWidth)), field("failed", std::to_string(r.failed)),
                  field("undecided", std::to_string(r.undecided)), field("verdict", jsonString(toString(r.verdict)))});
 }
@@ -54,8 +59,9 @@ std::string ruleJson(const RuleResult& r) {
 std::string colorJson(const ColorResult& c) {
   std::vector<std::string> lines;
   for (const auto& l : c.lines)
-    lines.push_back(object({field("name", jsonString(l.name)), field("line", jsonString(l.line)), field("distance", jsonNumber(l.distance)),
-                            field("verdict", jsonString(toString(l.verdict)))}));
+    lines.push_back(
+        object({field("name", jsonString(l.name)), field("line", jsonString(l.line)),
+                field("distance", jsonNumber(l.distance)), field("verdict", jsonString(toString(l.verdict)))}));
   std::string list = "[";
   for (size_t i = 0; i < lines.size(); ++i) list += (i ? ", " : "") + lines[i];
   list += "]";
@@ -79,12 +85,13 @@ std::string array(const std::vector<T>& items, F toJson) {
 
 std::string reportJson(const Verdicts& v, const ReportContext& ctx) {
   const Regulation& r = v.regulation;
-  const std::string regulation = object(
-      {field("standard", jsonString(r.request.standard)), field("function", jsonString(r.request.function)),
-       field("category", jsonString(r.request.category)), field("color", jsonString(r.request.color)), field("file", jsonString(r.file)),
-       field("source", jsonString(r.source)), field("status", jsonString(r.status)), field("category_source", jsonString(r.categoryCite)),
-       field("note", jsonString(r.note)), field("convention", jsonString(lampyris::toString(r.convention))),
-       field("point_rule", jsonString(toString(r.pointRule)))});
+  const std::string regulation =
+      object({field("standard", jsonString(r.request.standard)), field("function", jsonString(r.request.function)),
+              field("category", jsonString(r.request.category)), field("color", jsonString(r.request.color)),
+              field("file", jsonString(r.file)), field("source", jsonString(r.source)),
+              field("status", jsonString(r.status)), field("category_source", jsonString(r.categoryCite)),
+              field("note", jsonString(r.note)), field("convention", jsonString(lampyris::toString(r.convention))),
+              field("point_rule", jsonString(toString(r.pointRule)))});
   std::vector<std::string> context;
   for (const auto& [k, val] : ctx.info) context.push_back(field(k, jsonString(val)));
   std::vector<std::string> top = {
@@ -93,14 +100,18 @@ std::string reportJson(const Verdicts& v, const ReportContext& ctx) {
       field("regulation", regulation),
       field("confidence", jsonNumber(v.options.confidence)),
       field("z", jsonNumber(v.z)),
-      field("margin_definition", jsonString("value/min - 1 for a minimum, 1 - value/max for a maximum (positive passes); half widths are z*sigma "
-                                            "of a normal approximation, sigma = rel_noise*value, group sigma root-sum-square")),
+      field("margin_definition",
+            jsonString(
+                "value/min - 1 for a minimum, 1 - value/max for a maximum (positive passes); half widths are z*sigma "
+                "of a normal approximation, sigma = rel_noise*value, group sigma root-sum-square")),
       field("points", array(v.points, pointJson)),
       field("zones", array(v.groups, zoneJson)),
       field("rules", array(v.rules, ruleJson)),
-      field("not_checked", array(r.notChecked, [](const NotChecked& n) {
-              return object({field("rule", jsonString(n.rule)), field("reason", jsonString(n.reason))});
-            })),
+      field("not_checked",
+            array(r.notChecked,
+                  [](const NotChecked& n) {
+                    return object({field("rule", jsonString(n.rule)), field("reason", jsonString(n.reason))});
+                  })),
       field("color", colorJson(v.color)),
       field("context", object(context)),
   };

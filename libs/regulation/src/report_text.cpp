@@ -22,11 +22,20 @@ std::string htmlEscape(std::string_view s) {
   std::string out;
   for (const char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -38,14 +47,19 @@ std::string base64(std::string_view bytes) {
   out.reserve((bytes.size() + 2) / 3 * 4);
   size_t i = 0;
   for (; i + 2 < bytes.size(); i += 3) {
-    const unsigned n = unsigned(static_cast<unsigned char>(bytes[i])) << 16 | unsigned(static_cast<unsigned char>(bytes[i + 1])) << 8 |
+    const unsigned n = unsigned(static_cast<unsigned char>(bytes[i])) << 16 |
+                       unsigned(static_cast<unsigned char>(bytes[i + 1])) << 8 |
                        unsigned(static_cast<unsigned char>(bytes[i + 2]));
-    out += kAlphabet[n >> 18 & 63]; out += kAlphabet[n >> 12 & 63]; out += kAlphabet[n >> 6 & 63]; out += kAlphabet[n & 63];
+    out += kAlphabet[n >> 18 & 63];
+    out += kAlphabet[n >> 12 & 63];
+    out += kAlphabet[n >> 6 & 63];
+    out += kAlphabet[n & 63];
   }
   if (i < bytes.size()) {
     unsigned n = unsigned(static_cast<unsigned char>(bytes[i])) << 16;
     if (i + 1 < bytes.size()) n |= unsigned(static_cast<unsigned char>(bytes[i + 1])) << 8;
-    out += kAlphabet[n >> 18 & 63]; out += kAlphabet[n >> 12 & 63];
+    out += kAlphabet[n >> 18 & 63];
+    out += kAlphabet[n >> 12 & 63];
     out += i + 1 < bytes.size() ? kAlphabet[n >> 6 & 63] : '=';
     out += '=';
   }

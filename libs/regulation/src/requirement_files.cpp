@@ -28,15 +28,19 @@ Result<YAML::Node> loadTableFile(const std::string& path) {
 }
 
 const YamlKeys& requirementKeys() {
-  static const YamlKeys keys{"kind", "standard", "standard_aliases", "functions", "source", "reference", "sae_text", "status",
-                             "convention", "figures", "colour_file", "point_rule", "rounding", "maximum_applies",
-                             "low_mount_rule", "field_of_visibility", "not_checked", "categories", "point_classes", "groups"};
+  static const YamlKeys keys{"kind",        "standard",        "standard_aliases", "functions",
+                             "source",      "reference",       "sae_text",         "status",
+                             "convention",  "figures",         "colour_file",      "point_rule",
+                             "rounding",    "maximum_applies", "low_mount_rule",   "field_of_visibility",
+                             "not_checked", "categories",      "point_classes",    "groups"};
   return keys;
 }
 
 const YamlKeys& categoryKeys() {
-  static const YamlKeys keys{"category", "colours", "cite", "status", "hv_min_cd", "max_cd", "max_d_cd", "maxima",
-                             "distribution", "low_mount_points", "field_of_visibility", "minima_cd", "group_totals_cd"};
+  static const YamlKeys keys{
+      "category",       "colours", "cite",         "status",           "hv_min_cd",           "max_cd",
+      "max_d_cd",       "maxima",  "distribution", "low_mount_points", "field_of_visibility", "minima_cd",
+      "group_totals_cd"};
   return keys;
 }
 
@@ -62,7 +66,8 @@ Status readIdentity(RequirementFile& f) {
 
 Result<std::vector<RequirementFile>> requirementFiles(const std::string& dir, const std::string& mustContain) {
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) return makeError(dir, 0, "found no regulations directory, expected data/regulations (set LAMPYRIS_DATA_DIR)");
+  if (!fs::is_directory(dir, ec))
+    return makeError(dir, 0, "found no regulations directory, expected data/regulations (set LAMPYRIS_DATA_DIR)");
   std::vector<std::string> paths;
   for (const auto& e : fs::directory_iterator(dir, ec))
     if (e.path().extension() == ".yaml") paths.push_back(e.path().string());
@@ -83,8 +88,10 @@ Result<std::vector<RequirementFile>> requirementFiles(const std::string& dir, co
 }
 
 bool offers(const RequirementFile& f, const Request& r) {
-  const bool st = std::any_of(f.standards.begin(), f.standards.end(), [&](const auto& s) { return sameName(s, r.standard); });
-  const bool fn = std::any_of(f.functions.begin(), f.functions.end(), [&](const auto& s) { return sameName(s, r.function); });
+  const bool st =
+      std::any_of(f.standards.begin(), f.standards.end(), [&](const auto& s) { return sameName(s, r.standard); });
+  const bool fn =
+      std::any_of(f.functions.begin(), f.functions.end(), [&](const auto& s) { return sameName(s, r.function); });
   return st && fn;
 }
 

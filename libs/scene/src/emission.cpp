@@ -54,15 +54,16 @@ TabulatedProfile::TabulatedProfile(std::function<double(const Vec3d&)> intensity
   // Floor: a cell whose sub-samples all read 0 may still hold light at its edges; a pdf that is
   // never zero keeps the estimator unbiased, at a negligible cost.
   const double floor = 1e-6 * sum / double(w.size());
-  for (size_t i = 0; i < w.size(); ++i) w[i] += floor * cellSolidAngle_[i / size_t(kPhi)] / (4 * kPi / double(w.size()));
+  for (size_t i = 0; i < w.size(); ++i)
+    w[i] += floor * cellSolidAngle_[i / size_t(kPhi)] / (4 * kPi / double(w.size()));
   dist_ = Distribution2D(w, kPhi, kTheta);
 }
 
 Vec3d TabulatedProfile::sample(double u1, double u2, double* weight) const {
   double pdfCell = 0;
-  const Vec2d p = dist_.sample(u1, u2, &pdfCell);   // x → φ, y → θ row
+  const Vec2d p = dist_.sample(u1, u2, &pdfCell);  // x → φ, y → θ row
   const int row = std::min(kTheta - 1, int(p.y * kTheta));
-  const double frac = p.y * kTheta - row;           // uniform in cos θ within the row
+  const double frac = p.y * kTheta - row;  // uniform in cos θ within the row
   const double c0 = std::cos(row * kPi / kTheta), c1 = std::cos((row + 1) * kPi / kTheta);
   const double cosT = c0 + frac * (c1 - c0), sinT = std::sqrt(std::max(0.0, 1 - cosT * cosT));
   const double phi = 2 * kPi * p.x;
@@ -82,7 +83,8 @@ double TabulatedProfile::pdf(const Vec3d& d) const {
   const double theta = std::acos(std::clamp(d.z, -1.0, 1.0));
   double phi = std::atan2(d.y, d.x);
   if (phi < 0) phi += 2 * kPi;
-  const int row = std::min(kTheta - 1, int(theta / kPi * kTheta)), col = std::min(kPhi - 1, int(phi / (2 * kPi) * kPhi));
+  const int row = std::min(kTheta - 1, int(theta / kPi * kTheta)),
+            col = std::min(kPhi - 1, int(phi / (2 * kPi) * kPhi));
   return solidAnglePdf(dist_.pdf({(col + 0.5) / kPhi, (row + 0.5) / kTheta}), row);
 }
 

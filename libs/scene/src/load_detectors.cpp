@@ -9,23 +9,32 @@ Result<GridAxis> loadAxis(LoadState& s, YamlMap& m, const char* key, double limi
   LAMPYRIS_ASSIGN_OR_RETURN(const auto v, m.numbers(key, 3));
   GridAxis a{v[0], v[1], v[2]};
   if (!(a.step > 0) || a.stop < a.start)
-    return s.ctx.error(m.node(key), std::string("found '") + key + "' [start, stop, step] with stop < start or step ≤ 0, expected an increasing range");
+    return s.ctx.error(m.node(key),
+                       std::string("found '") + key +
+                           "' [start, stop, step] with stop < start or step ≤ 0, expected an increasing range");
   if (a.start - a.step / 2 < -limit - 1e-9 || a.stop + a.step / 2 > limit + 1e-9)
-    return s.ctx.error(m.node(key), std::string("found '") + key + "' bins beyond ±" + std::to_string(int(limit)) + "°, expected bins inside the sphere's range for this axis");
-  if (a.count() > 100000) return s.ctx.error(m.node(key), std::string("found '") + key + "' with more than 100000 bins");
+    return s.ctx.error(m.node(key), std::string("found '") + key + "' bins beyond ±" + std::to_string(int(limit)) +
+                                        "°, expected bins inside the sphere's range for this axis");
+  if (a.count() > 100000)
+    return s.ctx.error(m.node(key), std::string("found '") + key + "' with more than 100000 bins");
   return a;
 }
 
 Status loadIntensity(LoadState& s, const YAML::Node& n) {
-  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "'intensity'", {"axis", "up", "right", "h_deg", "v_deg", "convention"}));
+  LAMPYRIS_ASSIGN_OR_RETURN(
+      auto m, YamlMap::from(n, s.ctx, "'intensity'", {"axis", "up", "right", "h_deg", "v_deg", "convention"}));
   LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d axis, m.vec3("axis"));
   LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d up, m.vec3("up"));
   LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d right, m.vec3("right", {0, 0, 0}));
   LAMPYRIS_ASSIGN_OR_RETURN(const std::string conv, m.string("convention", "vertical_polar"));
   AngleConvention c;
-  if (conv == "vertical_polar") c = AngleConvention::VerticalPolar;
-  else if (conv == "horizontal_polar") c = AngleConvention::HorizontalPolar;
-  else return s.ctx.error(m.node("convention"), "found convention '" + conv + "', expected vertical_polar or horizontal_polar");
+  if (conv == "vertical_polar")
+    c = AngleConvention::VerticalPolar;
+  else if (conv == "horizontal_polar")
+    c = AngleConvention::HorizontalPolar;
+  else
+    return s.ctx.error(m.node("convention"),
+                       "found convention '" + conv + "', expected vertical_polar or horizontal_polar");
   auto frame = GoniometricFrame::make(axis, up, right, c);
   if (!frame) return s.ctx.error(m.node("axis"), frame.error().message);
   // vertical_polar: H is an azimuth (±180°), V an elevation (±90°); horizontal_polar: swapped.
@@ -46,8 +55,12 @@ Result<PerspectiveView> loadPerspective(LoadState& s, YamlMap& m, const std::str
   LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d pos, m.vec3("position"));
   LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d at, m.vec3("look_at"));
   LAMPYRIS_ASSIGN_OR_RETURN(const double fov, m.number("fov_deg", pv.fovDeg));
-  if (!(fov > 0 && fov < 170)) return s.ctx.error(m.node("fov_deg"), "image '" + image + "': found fov_deg " + std::to_string(fov) + ", expected an angle in (0, 170)");
-  if (!(length(at - pos) > 0)) return s.ctx.error(m.node("look_at"), "image '" + image + "': found look_at equal to position, expected a point to look at");
+  if (!(fov > 0 && fov < 170))
+    return s.ctx.error(m.node("fov_deg"), "image '" + image + "': found fov_deg " + std::to_string(fov) +
+                                              ", expected an angle in (0, 170)");
+  if (!(length(at - pos) > 0))
+    return s.ctx.error(m.node("look_at"),
+                       "image '" + image + "': found look_at equal to position, expected a point to look at");
   pv.position = pos * s.unitMm;
   pv.lookAt = at * s.unitMm;
   pv.fovDeg = fov;
@@ -55,8 +68,9 @@ Result<PerspectiveView> loadPerspective(LoadState& s, YamlMap& m, const std::str
 }
 
 Status loadImage(LoadState& s, const YAML::Node& n, size_t index) {
-  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "an image",
-                                                  {"name", "view", "center", "pixels", "pixel_mm", "position", "look_at", "fov_deg"}));
+  LAMPYRIS_ASSIGN_OR_RETURN(
+      auto m, YamlMap::from(n, s.ctx, "an image",
+                            {"name", "view", "center", "pixels", "pixel_mm", "position", "look_at", "fov_deg"}));
   ImageDetector img;
   LAMPYRIS_ASSIGN_OR_RETURN(img.name, m.string("name", "image" + std::to_string(index + 1)));
   if (m.has("position")) {

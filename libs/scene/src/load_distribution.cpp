@@ -11,7 +11,10 @@ namespace lampyris::detail {
 
 Result<std::shared_ptr<const EmissionProfile>> loadTableDistribution(LoadState& s, YamlMap& m) {
   const bool ies = m.has("ies"), ldt = m.has("ldt");
-  if (ies == ldt) return s.ctx.error(m.self(), "found a distribution mapping with " + std::string(ies ? "both 'ies' and 'ldt'" : "neither 'ies' nor 'ldt'") + ", expected exactly one");
+  if (ies == ldt)
+    return s.ctx.error(m.self(), "found a distribution mapping with " +
+                                     std::string(ies ? "both 'ies' and 'ldt'" : "neither 'ies' nor 'ldt'") +
+                                     ", expected exactly one");
   const std::string key = ies ? "ies" : "ldt";
   LAMPYRIS_ASSIGN_OR_RETURN(const std::string file, m.string(key));
   LAMPYRIS_ASSIGN_OR_RETURN(const std::string path, existingFile(s, m.node(key), file));
@@ -21,7 +24,8 @@ Result<std::shared_ptr<const EmissionProfile>> loadTableDistribution(LoadState& 
       [shared](const Vec3d& d) { return shared->intensity(d); },
       key + " " + std::filesystem::path(file).filename().string() + " (type " + toString(shared->type) + ")",
       shared->integratedLumens());
-  if (!(profile->integral() > 0)) return s.ctx.error(m.node(key), "found an intensity table with no light in it: " + path);
+  if (!(profile->integral() > 0))
+    return s.ctx.error(m.node(key), "found an intensity table with no light in it: " + path);
   return std::shared_ptr<const EmissionProfile>(profile);
 }
 

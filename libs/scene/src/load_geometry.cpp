@@ -24,7 +24,8 @@ Result<Transform> loadTransform(LoadState& s, const YAML::Node& n) {
   LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d t, m.vec3("translate", {0, 0, 0}));
   LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d r, m.vec3("rotate_deg", {0, 0, 0}));
   LAMPYRIS_ASSIGN_OR_RETURN(const double k, m.number("scale", 1.0));
-  if (!(k > 0)) return s.ctx.error(m.node("scale"), "found scale " + std::to_string(k) + ", expected a positive factor");
+  if (!(k > 0))
+    return s.ctx.error(m.node("scale"), "found scale " + std::to_string(k) + ", expected a positive factor");
   m.finish();
   return Transform::translate(t * s.unitMm) * Transform::rotateXYZDeg(r) * Transform::scale(k);
 }
@@ -33,12 +34,15 @@ Result<uint32_t> materialOf(LoadState& s, YamlMap& m, const std::string& part) {
   auto name = m.string("material");
   if (!name) return Error(name.error()).withContext("part '" + part + "'");
   auto it = s.materialIndex.find(*name);
-  if (it == s.materialIndex.end()) return s.ctx.error(m.node("material"), "part '" + part + "': found material '" + *name + "', expected one defined under 'materials'");
+  if (it == s.materialIndex.end())
+    return s.ctx.error(m.node("material"),
+                       "part '" + part + "': found material '" + *name + "', expected one defined under 'materials'");
   return it->second;
 }
 
 // Every key of every shape type: finish() refuses the ones the type does not use.
-const YamlKeys kShapeKeys{"type", "center", "normal", "radius", "up", "size", "min", "max", "base", "axis", "vertex", "focal_mm", "aperture_radius"};
+const YamlKeys kShapeKeys{"type", "center", "normal", "radius", "up",       "size",           "min",
+                          "max",  "base",   "axis",   "vertex", "focal_mm", "aperture_radius"};
 
 // The keys of one shape type, tessellated in millimetres.
 Result<ShapeMesh> tessellate(LoadState& s, YamlMap& m, const std::string& type) {
@@ -49,7 +53,8 @@ Result<ShapeMesh> tessellate(LoadState& s, YamlMap& m, const std::string& type) 
   };
   auto direction = [&](const char* key) -> Result<Vec3d> {
     auto v = m.vec3(key);
-    if (v && !(length(*v) > 0)) return s.ctx.error(m.node(key), std::string("found a zero vector for '") + key + "', expected a direction");
+    if (v && !(length(*v) > 0))
+      return s.ctx.error(m.node(key), std::string("found a zero vector for '") + key + "', expected a direction");
     return v;
   };
   if (type == "disk") {
@@ -63,14 +68,17 @@ Result<ShapeMesh> tessellate(LoadState& s, YamlMap& m, const std::string& type) 
     LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d nrm, direction("normal"));
     LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d up, direction("up"));
     LAMPYRIS_ASSIGN_OR_RETURN(const auto size, m.numbers("size", 2));
-    if (!(size[0] > 0 && size[1] > 0)) return s.ctx.error(m.node("size"), "found a rectangle size that is not positive, expected [w, h] > 0");
-    if (length(cross(nrm, up)) < 1e-9 * length(up)) return s.ctx.error(m.node("up"), "found 'up' parallel to 'normal', expected a direction across it");
+    if (!(size[0] > 0 && size[1] > 0))
+      return s.ctx.error(m.node("size"), "found a rectangle size that is not positive, expected [w, h] > 0");
+    if (length(cross(nrm, up)) < 1e-9 * length(up))
+      return s.ctx.error(m.node("up"), "found 'up' parallel to 'normal', expected a direction across it");
     return tessellateRectangle(c * u, nrm, up, size[0] * u, size[1] * u);
   }
   if (type == "box") {
     LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d lo, m.vec3("min"));
     LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d hi, m.vec3("max"));
-    if (!(hi.x > lo.x && hi.y > lo.y && hi.z > lo.z)) return s.ctx.error(m.node("max"), "found box max not above min on every axis, expected max > min");
+    if (!(hi.x > lo.x && hi.y > lo.y && hi.z > lo.z))
+      return s.ctx.error(m.node("max"), "found box max not above min on every axis, expected max > min");
     return tessellateBox(lo * u, hi * u);
   }
   if (type == "sphere") {
@@ -91,7 +99,8 @@ Result<ShapeMesh> tessellate(LoadState& s, YamlMap& m, const std::string& type) 
     LAMPYRIS_ASSIGN_OR_RETURN(const double r, positive("aperture_radius"));
     return tessellateParaboloid(v * u, a, f, r, kShapeRelChord);
   }
-  return s.ctx.error(m.node("type"), "found shape type '" + type + "', expected disk, rectangle, box, sphere, cylinder or paraboloid");
+  return s.ctx.error(m.node("type"),
+                     "found shape type '" + type + "', expected disk, rectangle, box, sphere, cylinder or paraboloid");
 }
 
 Result<ShapeMesh> loadShape(LoadState& s, const YAML::Node& n, std::string& type) {
@@ -114,7 +123,10 @@ Status addPart(LoadState& s, ShapeMesh mesh, const std::string& name, uint32_t m
   }
   // Finite in the file is not enough: units and transforms can overflow (1e306 m is inf mm).
   for (const auto& x : mesh.positions)
-    if (!isFinite(x)) return s.ctx.error(at, "part '" + name + "': found a vertex that is not finite after units and transform, expected coordinates within range");
+    if (!isFinite(x))
+      return s.ctx.error(
+          at, "part '" + name +
+                  "': found a vertex that is not finite after units and transform, expected coordinates within range");
   p.positions = std::move(mesh.positions);
   p.normals = std::move(mesh.normals);
   p.triangles = std::move(mesh.triangles);
@@ -126,20 +138,23 @@ Status addPart(LoadState& s, ShapeMesh mesh, const std::string& name, uint32_t m
     const ClosedCheck c = checkClosed(p.positions, p.triangles);
     p.closed = c.closed() && signedVolume(p.positions, p.triangles) > 0;
     if (mat.isDielectric && !p.closed)
-      return s.ctx.error(at, "part '" + name + "' has dielectric material '" + mat.name + "' but is not a closed, outward-oriented solid (" +
-                                 std::to_string(c.freeEdges) + " free edges, " + std::to_string(c.nonManifoldEdges) + " non-manifold, " +
+      return s.ctx.error(at, "part '" + name + "' has dielectric material '" + mat.name +
+                                 "' but is not a closed, outward-oriented solid (" + std::to_string(c.freeEdges) +
+                                 " free edges, " + std::to_string(c.nonManifoldEdges) + " non-manifold, " +
                                  std::to_string(c.misorientedEdges) + " misoriented)");
   }
   if (mat.isDielectric && !p.closed)
-    return s.ctx.error(at, "part '" + name + "' has dielectric material '" + mat.name + "' but is an open surface, expected a closed solid (box, sphere, cylinder or a closed mesh)");
+    return s.ctx.error(
+        at, "part '" + name + "' has dielectric material '" + mat.name +
+                "' but is an open surface, expected a closed solid (box, sphere, cylinder or a closed mesh)");
   s.scene.parts.push_back(std::move(p));
   return {};
 }
 
 Status loadItem(LoadState& s, const YAML::Node& n, size_t index) {
   LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "a geometry item",
-                                                  {"name", "shape", "mesh", "step", "material", "transform", "tessellation", "assign",
-                                                   "cad_normals", "cache"}));
+                                                  {"name", "shape", "mesh", "step", "material", "transform",
+                                                   "tessellation", "assign", "cad_normals", "cache"}));
   LAMPYRIS_ASSIGN_OR_RETURN(const std::string given, m.string("name", ""));
   std::optional<Transform> worldFromPart;
   if (m.has("transform")) {
@@ -171,7 +186,8 @@ Status loadItem(LoadState& s, const YAML::Node& n, size_t index) {
 }  // namespace
 
 Status loadGeometry(LoadState& s, const YAML::Node& node) {
-  if (!node.IsSequence()) return s.ctx.error(node, "found 'geometry' that is not a list, expected a list of shape, mesh or step items");
+  if (!node.IsSequence())
+    return s.ctx.error(node, "found 'geometry' that is not a list, expected a list of shape, mesh or step items");
   for (size_t i = 0; i < node.size(); ++i) LAMPYRIS_TRY(loadItem(s, node[i], i));
   return {};
 }

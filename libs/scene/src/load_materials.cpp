@@ -31,32 +31,41 @@ Result<Spectrum> loadIor(LoadState& s, const YAML::Node& n) {
     const double A = ab[0], B = ab[1];
     const double bUm2 = B > 1 ? B * 1e-6 : B;
     std::vector<double> nm, v;
-    for (double l = 360; l <= 830; l += 1) { nm.push_back(l); v.push_back(A + bUm2 / ((l * 1e-3) * (l * 1e-3))); }
+    for (double l = 360; l <= 830; l += 1) {
+      nm.push_back(l);
+      v.push_back(A + bUm2 / ((l * 1e-3) * (l * 1e-3)));
+    }
     out = Spectrum(nm, v, Spectrum::Outside::Clamp);
   } else if (m.has("file")) {
     LAMPYRIS_ASSIGN_OR_RETURN(out, spectrumFromFileKey(s, m));
   } else {
-    return s.ctx.error(n, "found an ior mapping without 'cauchy' or 'file', expected a number, {cauchy: [A, B]} or {file: ...}");
+    return s.ctx.error(
+        n, "found an ior mapping without 'cauchy' or 'file', expected a number, {cauchy: [A, B]} or {file: ...}");
   }
   m.finish();
   for (double v : out.values())
-    if (!(v >= 1.0)) return s.ctx.error(n, "found a refractive index " + std::to_string(v) + " below 1, expected n ≥ 1");
+    if (!(v >= 1.0))
+      return s.ctx.error(n, "found a refractive index " + std::to_string(v) + " below 1, expected n ≥ 1");
   return out;
 }
 
 // internal_transmittance: {file | value, thickness_mm} → absorption coefficient per mm by
 // Beer–Lambert, α(λ) = −ln T(λ) / thickness.
 Result<Spectrum> loadInternalTransmittance(LoadState& s, const YAML::Node& n) {
-  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "'internal_transmittance'", {"file", "value", "thickness_mm"}));
+  LAMPYRIS_ASSIGN_OR_RETURN(auto m,
+                            YamlMap::from(n, s.ctx, "'internal_transmittance'", {"file", "value", "thickness_mm"}));
   LAMPYRIS_ASSIGN_OR_RETURN(const double thickness, m.positive("thickness_mm"));
   Spectrum t;
   if (m.has("file")) {
     LAMPYRIS_ASSIGN_OR_RETURN(t, spectrumFromFileKey(s, m));
     if (t.maxValue() > 1 + 1e-9)
-      return s.ctx.error(m.node("file"), "found internal transmittance up to " + std::to_string(t.maxValue()) + ", expected values in [0, 1]");
+      return s.ctx.error(m.node("file"), "found internal transmittance up to " + std::to_string(t.maxValue()) +
+                                             ", expected values in [0, 1]");
   } else {
     LAMPYRIS_ASSIGN_OR_RETURN(const double v, m.number("value"));
-    if (!(v > 0 && v <= 1)) return s.ctx.error(m.node("value"), "found internal transmittance " + std::to_string(v) + ", expected a value in (0, 1]");
+    if (!(v > 0 && v <= 1))
+      return s.ctx.error(m.node("value"),
+                         "found internal transmittance " + std::to_string(v) + ", expected a value in (0, 1]");
     t = Spectrum::constant(v);
   }
   m.finish();
@@ -67,19 +76,25 @@ Result<Spectrum> loadInternalTransmittance(LoadState& s, const YAML::Node& n) {
 }
 
 Status loadMedium(LoadState& s, const YAML::Node& n, Medium& medium) {
-  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "'medium'", {"scattering_per_mm", "absorption_per_mm", "g"}));
+  LAMPYRIS_ASSIGN_OR_RETURN(auto m,
+                            YamlMap::from(n, s.ctx, "'medium'", {"scattering_per_mm", "absorption_per_mm", "g"}));
   LAMPYRIS_ASSIGN_OR_RETURN(const double sc, m.nonNegative("scattering_per_mm", 0.0));
   LAMPYRIS_ASSIGN_OR_RETURN(const double ab, m.nonNegative("absorption_per_mm", 0.0));
   LAMPYRIS_ASSIGN_OR_RETURN(const double g, m.number("g", 0.0));
-  if (!(g > -1 && g < 1)) return s.ctx.error(m.node("g"), "found g = " + std::to_string(g) + ", expected an anisotropy in (−1, 1)");
+  if (!(g > -1 && g < 1))
+    return s.ctx.error(m.node("g"), "found g = " + std::to_string(g) + ", expected an anisotropy in (−1, 1)");
   medium.scatteringPerMm = sc;
   medium.g = g;
   if (ab > 0) {
     // Adds to the Beer–Lambert absorption of internal_transmittance.
     const Spectrum& a = medium.absorptionPerMm;
     std::vector<double> nm = a.wavelengths(), v;
-    if (nm.size() <= 1) medium.absorptionPerMm = Spectrum::constant(a(550) + ab);
-    else { for (double l : nm) v.push_back(a(l) + ab); medium.absorptionPerMm = Spectrum(nm, v, Spectrum::Outside::Clamp); }
+    if (nm.size() <= 1)
+      medium.absorptionPerMm = Spectrum::constant(a(550) + ab);
+    else {
+      for (double l : nm) v.push_back(a(l) + ab);
+      medium.absorptionPerMm = Spectrum(nm, v, Spectrum::Outside::Clamp);
+    }
   }
   m.finish();
   return {};
@@ -93,8 +108,11 @@ Result<Spectrum> requiredFactor(LoadState& s, YamlMap& m, const std::string& mat
 
 // lambert: reflectance, and optionally transmittance (a diffuser): f = ρ/π on the front, τ/π through.
 Status lambertParameters(LoadState& s, YamlMap& m, const std::string& name, MaterialParameters& p) {
-  if (!m.has("reflectance") && !m.has("transmittance")) return s.ctx.error(m.self(), "material '" + name + "': missing key 'reflectance'");
-  LAMPYRIS_ASSIGN_OR_RETURN(p.reflectance, factorSpectrum(s, m.has("reflectance") ? m.node("reflectance") : YAML::Node(0), "'reflectance'", true));
+  if (!m.has("reflectance") && !m.has("transmittance"))
+    return s.ctx.error(m.self(), "material '" + name + "': missing key 'reflectance'");
+  LAMPYRIS_ASSIGN_OR_RETURN(
+      p.reflectance,
+      factorSpectrum(s, m.has("reflectance") ? m.node("reflectance") : YAML::Node(0), "'reflectance'", true));
   if (m.has("transmittance")) {
     LAMPYRIS_ASSIGN_OR_RETURN(p.transmittance, factorSpectrum(s, m.node("transmittance"), "'transmittance'", true));
   }
@@ -117,15 +135,16 @@ Status loadDielectric(LoadState& s, YamlMap& m, Material& mat) {
   // Extension: alpha > 0, a rough (frosted) interface (GGX); the BSDF is built by rebuildMaterialBsdf.
   LAMPYRIS_ASSIGN_OR_RETURN(mat.parameters.alpha, m.nonNegative("alpha", 0.0));
   if (m.has("internal_transmittance")) {
-    LAMPYRIS_ASSIGN_OR_RETURN(mat.medium.absorptionPerMm, loadInternalTransmittance(s, m.node("internal_transmittance")));
+    LAMPYRIS_ASSIGN_OR_RETURN(mat.medium.absorptionPerMm,
+                              loadInternalTransmittance(s, m.node("internal_transmittance")));
   }
   if (m.has("medium")) LAMPYRIS_TRY(loadMedium(s, m.node("medium"), mat.medium));
   return {};
 }
 
 // Every key of every material type: finish() refuses the ones the type does not use.
-const YamlKeys kMaterialKeys{"type", "reflectance", "transmittance", "ior", "alpha", "A", "B", "g", "specular", "file",
-                             "internal_transmittance", "medium"};
+const YamlKeys kMaterialKeys{"type",     "reflectance", "transmittance",          "ior",   "alpha", "A", "B", "g",
+                             "specular", "file",        "internal_transmittance", "medium"};
 
 Result<std::unique_ptr<Material>> loadMaterial(LoadState& s, const std::string& name, const YAML::Node& node) {
   LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(node, s.ctx, "material '" + name + "'", kMaterialKeys));
@@ -150,8 +169,9 @@ Result<std::unique_ptr<Material>> loadMaterial(LoadState& s, const std::string& 
   } else if (type == "dielectric") {
     LAMPYRIS_TRY(loadDielectric(s, m, *mat));
   } else {
-    return s.ctx.error(m.node("type"), "material '" + name + "': found type '" + type +
-                                           "', expected absorber, lambert, mirror, dielectric, abg, ggx, measured or fitted");
+    return s.ctx.error(m.node("type"),
+                       "material '" + name + "': found type '" + type +
+                           "', expected absorber, lambert, mirror, dielectric, abg, ggx, measured or fitted");
   }
   m.finish();
   // The physical bounds that span keys (reflectance + transmittance ≤ 1, ...) are checked there.

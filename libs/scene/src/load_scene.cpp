@@ -1,8 +1,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "loader_detail.h"
 #include "lampyris/core/text.h"
+#include "loader_detail.h"
 
 namespace lampyris {
 
@@ -11,7 +11,8 @@ namespace detail {
 Result<std::string> existingFile(LoadState& s, const YAML::Node& at, const std::string& relative) {
   const std::string p = s.resolve(relative);
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(p, ec)) return s.ctx.error(at, "file not found: '" + relative + "' (looked for " + p + ")");
+  if (!std::filesystem::is_regular_file(p, ec))
+    return s.ctx.error(at, "file not found: '" + relative + "' (looked for " + p + ")");
   return p;
 }
 
@@ -28,13 +29,15 @@ Result<Spectrum> factorSpectrum(LoadState& s, const YAML::Node& n, const std::st
   LAMPYRIS_ASSIGN_OR_RETURN(const std::string path, existingFile(s, m.node("file"), file));
   LAMPYRIS_ASSIGN_OR_RETURN(Spectrum spec, readSpectrumFile(path, Spectrum::Outside::Clamp));
   if (unitInterval && spec.maxValue() > 1 + 1e-9)
-    return Error{path, 0, 0, "found " + what + " up to " + std::to_string(spec.maxValue()) + ", expected values in [0, 1]"};
+    return Error{path, 0, 0,
+                 "found " + what + " up to " + std::to_string(spec.maxValue()) + ", expected values in [0, 1]"};
   return spec;
 }
 
 Status loadRegulation(LoadState& s, const YAML::Node& node) {
-  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(node, s.ctx, "'regulation'",
-                                                  {"standard", "function", "category", "color", "mounting", "outboard", "marked_d"}));
+  LAMPYRIS_ASSIGN_OR_RETURN(
+      auto m, YamlMap::from(node, s.ctx, "'regulation'",
+                            {"standard", "function", "category", "color", "mounting", "outboard", "marked_d"}));
   RegulationRequest r;
   LAMPYRIS_ASSIGN_OR_RETURN(r.standard, m.string("standard"));
   LAMPYRIS_ASSIGN_OR_RETURN(r.function, m.string("function"));
@@ -79,11 +82,15 @@ namespace {
 Status loadSections(detail::LoadState& s, YamlMap& top) {
   using namespace detail;
   LAMPYRIS_ASSIGN_OR_RETURN(const long version, top.integer("version", 1));
-  if (version != 1) return s.ctx.error(top.node("version"), "found version " + std::to_string(version) + ", expected 1");
+  if (version != 1)
+    return s.ctx.error(top.node("version"), "found version " + std::to_string(version) + ", expected 1");
   LAMPYRIS_ASSIGN_OR_RETURN(const std::string units, top.string("units", "mm"));
-  if (units == "mm") s.unitMm = 1;
-  else if (units == "m") s.unitMm = 1000;
-  else return s.ctx.error(top.node("units"), "found units '" + units + "', expected mm or m");
+  if (units == "mm")
+    s.unitMm = 1;
+  else if (units == "m")
+    s.unitMm = 1000;
+  else
+    return s.ctx.error(top.node("units"), "found units '" + units + "', expected mm or m");
   s.scene.fileUnitMm = s.unitMm;
   if (top.has("materials")) LAMPYRIS_TRY(loadMaterials(s, top.node("materials")));
   if (!top.has("geometry") && !top.has("sources"))
@@ -106,8 +113,8 @@ Result<Scene> loadScene(const std::string& path) {
   s.dir = std::filesystem::path(path).parent_path();
   s.scene.path = path;
   LAMPYRIS_ASSIGN_OR_RETURN(auto top, YamlMap::from(root, s.ctx, "the scene",
-                                                    {"version", "units", "materials", "geometry", "sources", "detectors",
-                                                     "regulation", "trace"}));
+                                                    {"version", "units", "materials", "geometry", "sources",
+                                                     "detectors", "regulation", "trace"}));
   // Unknown keys first: a misspelt key is reported as itself, not as the error it leads to.
   LAMPYRIS_TRY(s.ctx.check(loadSections(s, top)));
   return std::move(s.scene);

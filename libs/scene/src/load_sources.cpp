@@ -18,13 +18,16 @@ namespace {
 const YamlKeys kDistributionKeys{"ies", "ldt", "rayfile"};
 
 Result<Spectrum> loadSourceSpectrum(LoadState& s, const YAML::Node& n, std::string& text) {
-  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "'spectrum'", {"peak_nm", "fwhm_nm", "blackbody_k", "file"}));
+  LAMPYRIS_ASSIGN_OR_RETURN(auto m,
+                            YamlMap::from(n, s.ctx, "'spectrum'", {"peak_nm", "fwhm_nm", "blackbody_k", "file"}));
   Spectrum out;
   char buf[128];
   if (m.has("peak_nm")) {
     LAMPYRIS_ASSIGN_OR_RETURN(const double peak, m.positive("peak_nm"));
     LAMPYRIS_ASSIGN_OR_RETURN(const double fwhm, m.positive("fwhm_nm"));
-    if (peak < kCieMinNm || peak > kCieMaxNm) return s.ctx.error(m.node("peak_nm"), "found peak_nm " + std::to_string(peak) + ", expected a visible wavelength in 360–830 nm");
+    if (peak < kCieMinNm || peak > kCieMaxNm)
+      return s.ctx.error(m.node("peak_nm"),
+                         "found peak_nm " + std::to_string(peak) + ", expected a visible wavelength in 360–830 nm");
     out = Spectrum::gaussian(peak, fwhm);
     std::snprintf(buf, sizeof buf, "peak %.1f nm, fwhm %.1f nm", peak, fwhm);
   } else if (m.has("blackbody_k")) {
@@ -40,7 +43,8 @@ Result<Spectrum> loadSourceSpectrum(LoadState& s, const YAML::Node& n, std::stri
     return s.ctx.error(n, "found a spectrum without peak_nm, blackbody_k or file, expected one of them");
   }
   m.finish();
-  if (!(spectrumToXYZ(out).Y > 0)) return s.ctx.error(n, "found a spectrum with no visible light, expected some power in 360–830 nm");
+  if (!(spectrumToXYZ(out).Y > 0))
+    return s.ctx.error(n, "found a spectrum with no visible light, expected some power in 360–830 nm");
   text = buf;
   return out;
 }
@@ -63,7 +67,7 @@ Spectrum spectrumOfRays(const RaySet& set) {
 
 // {rayfile: FILE}: the rays as measured, in the source's frame (x, y = the die, z = axis).
 Result<std::shared_ptr<const RaySource>> loadRaySource(LoadState& s, const YAML::Node& n, Source& src,
-                                                        std::optional<double>& fileLumens) {
+                                                       std::optional<double>& fileLumens) {
   LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "'distribution'", kDistributionKeys));
   LAMPYRIS_ASSIGN_OR_RETURN(const std::string file, m.string("rayfile"));
   LAMPYRIS_ASSIGN_OR_RETURN(const std::string path, existingFile(s, m.node("rayfile"), file));
@@ -86,13 +90,19 @@ Result<std::shared_ptr<const RaySource>> loadRaySource(LoadState& s, const YAML:
   if (!(total > 0)) return s.ctx.error(n, "found rays with no positive flux in " + path);
   rs->pick = Distribution1D(weights);
   rs->meanYbar = set.hasWavelengths ? yWeighted / total : 1.0;
-  if (set.hasWavelengths && !(rs->meanYbar > 0)) return s.ctx.error(n, "found ray wavelengths outside the visible range in " + path);
+  if (set.hasWavelengths && !(rs->meanYbar > 0))
+    return s.ctx.error(n, "found ray wavelengths outside the visible range in " + path);
   // The file's luminous flux: stated in lumens, or its rays' watts weighted by V(λ)·683.
-  if (set.statedLumens) fileLumens = *set.statedLumens;
-  else if (!set.fluxIsRadiometric) fileLumens = set.totalFlux;
-  else if (set.hasWavelengths) fileLumens = 683.0 * yWeighted * (set.totalFlux / total);
-  if (set.spectrum) src.spectrum = *set.spectrum;
-  else if (set.hasWavelengths) src.spectrum = spectrumOfRays(set);
+  if (set.statedLumens)
+    fileLumens = *set.statedLumens;
+  else if (!set.fluxIsRadiometric)
+    fileLumens = set.totalFlux;
+  else if (set.hasWavelengths)
+    fileLumens = 683.0 * yWeighted * (set.totalFlux / total);
+  if (set.spectrum)
+    src.spectrum = *set.spectrum;
+  else if (set.hasWavelengths)
+    src.spectrum = spectrumOfRays(set);
   rs->description = "rayfile " + std::filesystem::path(file).filename().string() + " (" + set.format + ", " +
                     std::to_string(set.rays.size()) + " rays)";
   return std::shared_ptr<const RaySource>(rs);
@@ -101,7 +111,8 @@ Result<std::shared_ptr<const RaySource>> loadRaySource(LoadState& s, const YAML:
 Result<std::shared_ptr<const EmissionProfile>> loadDistribution(LoadState& s, const YAML::Node& n) {
   if (n.IsScalar()) {
     if (n.Scalar() == "lambertian") return makeLambertianProfile();
-    return s.ctx.error(n, "found distribution '" + n.Scalar() + "', expected lambertian, {ies: FILE}, {ldt: FILE} or {rayfile: FILE}");
+    return s.ctx.error(
+        n, "found distribution '" + n.Scalar() + "', expected lambertian, {ies: FILE}, {ldt: FILE} or {rayfile: FILE}");
   }
   LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "'distribution'", kDistributionKeys));
   LAMPYRIS_ASSIGN_OR_RETURN(auto profile, loadTableDistribution(s, m));
@@ -113,14 +124,20 @@ Result<std::shared_ptr<const EmissionProfile>> loadDistribution(LoadState& s, co
 Status loadPlacement(LoadState& s, YamlMap& m, Source& src) {
   LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d pos, m.vec3("position"));
   LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d axis, m.vec3("axis"));
-  if (!(length(axis) > 0)) return s.ctx.error(m.node("axis"), "source '" + src.name + "': found a zero axis, expected a direction");
+  if (!(length(axis) > 0))
+    return s.ctx.error(m.node("axis"), "source '" + src.name + "': found a zero axis, expected a direction");
   LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d up, m.vec3("up", anyPerpendicular(axis)));  // extension: orientation of the die
   src.position = pos * s.unitMm;
-  if (!isFinite(src.position)) return s.ctx.error(m.node("position"), "source '" + src.name + "': found a position that is not finite in millimetres, expected coordinates within range");
+  if (!isFinite(src.position))
+    return s.ctx.error(m.node("position"),
+                       "source '" + src.name +
+                           "': found a position that is not finite in millimetres, expected coordinates within range");
   src.frame = Frame::fromZY(axis, up);
   if (m.has("emitter_mm")) {
     LAMPYRIS_ASSIGN_OR_RETURN(const auto e, m.numbers("emitter_mm", 2));
-    if (e[0] < 0 || e[1] < 0) return s.ctx.error(m.node("emitter_mm"), "source '" + src.name + "': found a negative emitter size, expected [w, h] ≥ 0 mm");
+    if (e[0] < 0 || e[1] < 0)
+      return s.ctx.error(m.node("emitter_mm"),
+                         "source '" + src.name + "': found a negative emitter size, expected [w, h] ≥ 0 mm");
     src.emitterWidthMm = e[0];
     src.emitterHeightMm = e[1];
   }
@@ -144,7 +161,9 @@ Status loadEmission(LoadState& s, YamlMap& m, Source& src) {
   }
   if (m.has("flux_lm") || !fileLumens) {
     LAMPYRIS_ASSIGN_OR_RETURN(src.fluxLm, m.number("flux_lm"));
-    if (!(src.fluxLm > 0)) return s.ctx.error(m.node("flux_lm"), "source '" + src.name + "': found flux_lm " + m.node("flux_lm").Scalar() + ", expected a positive luminous flux");
+    if (!(src.fluxLm > 0))
+      return s.ctx.error(m.node("flux_lm"), "source '" + src.name + "': found flux_lm " + m.node("flux_lm").Scalar() +
+                                                ", expected a positive luminous flux");
   } else {
     src.fluxLm = *fileLumens;
   }
@@ -153,12 +172,13 @@ Status loadEmission(LoadState& s, YamlMap& m, Source& src) {
 
 Result<Source> loadSource(LoadState& s, const YAML::Node& n, size_t index) {
   LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "a source",
-                                                  {"name", "type", "position", "axis", "up", "emitter_mm", "flux_lm", "distribution",
-                                                   "spectrum"}));
+                                                  {"name", "type", "position", "axis", "up", "emitter_mm", "flux_lm",
+                                                   "distribution", "spectrum"}));
   Source src;
   LAMPYRIS_ASSIGN_OR_RETURN(src.name, m.string("name", "source " + std::to_string(index + 1)));
   LAMPYRIS_ASSIGN_OR_RETURN(const std::string type, m.string("type", "led"));
-  if (type != "led") return s.ctx.error(m.node("type"), "source '" + src.name + "': found type '" + type + "', expected led");
+  if (type != "led")
+    return s.ctx.error(m.node("type"), "source '" + src.name + "': found type '" + type + "', expected led");
   LAMPYRIS_TRY(loadPlacement(s, m, src));
   LAMPYRIS_TRY(loadEmission(s, m, src));
   // A ray file with wavelengths or its own spectrum needs no spectrum key.
@@ -176,7 +196,8 @@ Result<Source> loadSource(LoadState& s, const YAML::Node& n, size_t index) {
 }  // namespace
 
 Status loadSources(LoadState& s, const YAML::Node& node) {
-  if (!node.IsSequence() || node.size() == 0) return s.ctx.error(node, "found 'sources' that is not a non-empty list, expected a list of sources");
+  if (!node.IsSequence() || node.size() == 0)
+    return s.ctx.error(node, "found 'sources' that is not a non-empty list, expected a list of sources");
   for (size_t i = 0; i < node.size(); ++i) {
     LAMPYRIS_ASSIGN_OR_RETURN(auto src, loadSource(s, node[i], i));
     s.scene.sources.push_back(std::move(src));

@@ -11,8 +11,8 @@ namespace lampyris::detail {
 
 struct LoadState {
   YamlContext ctx;
-  std::filesystem::path dir;         // scene file's folder: paths are relative to it
-  double unitMm = 1.0;               // length of one file unit in mm
+  std::filesystem::path dir;  // scene file's folder: paths are relative to it
+  double unitMm = 1.0;        // length of one file unit in mm
   std::map<std::string, uint32_t> materialIndex;
   Scene scene;
   explicit LoadState(const std::string& file) : ctx(file) {}

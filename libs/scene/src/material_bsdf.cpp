@@ -26,8 +26,10 @@ double smallest(const Spectrum& s) {
 Status checkFactor(const Material& m, const Spectrum& s, const char* key) {
   const double lo = smallest(s), hi = s.isConstant() ? s(550) : s.maxValue();
   if (lo < 0 || hi > 1 + 1e-9 || !std::isfinite(lo) || !std::isfinite(hi))
-    return Error{"", 0, 0, "material '" + m.name + "': found " + key + " " + (s.isConstant() ? number(hi) : "from " + number(lo) + " to " + number(hi)) +
-                               ", expected a value in [0, 1]"};
+    return Error{"", 0, 0,
+                 "material '" + m.name + "': found " + key + " " +
+                     (s.isConstant() ? number(hi) : "from " + number(lo) + " to " + number(hi)) +
+                     ", expected a value in [0, 1]"};
   return {};
 }
 
@@ -38,12 +40,16 @@ Status checkAtLeast(const Material& m, double v, double lo, bool strictly, const
 
 Status checkDielectric(const Material& m) {
   const double n = smallest(m.ior);
-  if (!(n >= 1)) return Error{"", 0, 0, "material '" + m.name + "': found ior " + number(n) + ", expected a refractive index ≥ 1"};
+  if (!(n >= 1))
+    return Error{"", 0, 0, "material '" + m.name + "': found ior " + number(n) + ", expected a refractive index ≥ 1"};
   LAMPYRIS_TRY(checkAtLeast(m, m.parameters.alpha, 0, false, "alpha", "a roughness ≥ 0 (0: smooth)"));
-  LAMPYRIS_TRY(checkAtLeast(m, smallest(m.medium.absorptionPerMm), 0, false, "absorption_per_mm", "a coefficient ≥ 0 per mm"));
+  LAMPYRIS_TRY(
+      checkAtLeast(m, smallest(m.medium.absorptionPerMm), 0, false, "absorption_per_mm", "a coefficient ≥ 0 per mm"));
   LAMPYRIS_TRY(checkAtLeast(m, m.medium.scatteringPerMm, 0, false, "scattering_per_mm", "a coefficient ≥ 0 per mm"));
   if (!(m.medium.g > -1 && m.medium.g < 1))
-    return Error{"", 0, 0, "material '" + m.name + "': found medium g " + number(m.medium.g) + ", expected an anisotropy in (−1, 1)"};
+    return Error{
+        "", 0, 0,
+        "material '" + m.name + "': found medium g " + number(m.medium.g) + ", expected an anisotropy in (−1, 1)"};
   return {};
 }
 
@@ -53,7 +59,9 @@ Result<std::unique_ptr<Bsdf>> lambert(const Material& m) {
   if (!p.transmittance) return makeLambertReflection(p.reflectance);
   LAMPYRIS_TRY(checkFactor(m, *p.transmittance, "transmittance"));
   if (p.reflectance.maxValue() + p.transmittance->maxValue() > 1 + 1e-9)
-    return Error{"", 0, 0, "material '" + m.name + "': reflectance + transmittance exceed 1, expected an energy-conserving diffuser"};
+    return Error{
+        "", 0, 0,
+        "material '" + m.name + "': reflectance + transmittance exceed 1, expected an energy-conserving diffuser"};
   std::vector<std::pair<double, std::unique_ptr<Bsdf>>> parts;
   parts.emplace_back(1.0, makeLambertReflection(p.reflectance));
   parts.emplace_back(1.0, makeLambertTransmission(*p.transmittance));
@@ -66,7 +74,8 @@ Result<std::unique_ptr<Bsdf>> abg(const Material& m) {
   LAMPYRIS_TRY(checkAtLeast(m, p.B, 0, true, "B", "a number > 0"));
   LAMPYRIS_TRY(checkAtLeast(m, p.g, 0, false, "g", "a number ≥ 0"));
   if (!(p.specular >= 0 && p.specular <= 1))
-    return Error{"", 0, 0, "material '" + m.name + "': found specular " + number(p.specular) + ", expected a fraction in [0, 1]"};
+    return Error{"", 0, 0,
+                 "material '" + m.name + "': found specular " + number(p.specular) + ", expected a fraction in [0, 1]"};
   return makeAbg(p.A, p.B, p.g, p.specular);
 }
 

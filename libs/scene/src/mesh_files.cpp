@@ -32,11 +32,15 @@ Result<ShapeMesh> readObj(const std::string& path, const std::string& text) {
         auto parts = splitAny(f[i], "/", false);
         auto vi = parseInt(parts[0]);
         std::optional<long> ni = parts.size() >= 3 && !parts[2].empty() ? parseInt(parts[2]) : std::optional<long>(0);
-        if (!vi || !ni) return makeError(path, lineNo, "found face vertex '" + std::string(f[i]) + "', expected v, v/vt or v/vt/vn indices");
+        if (!vi || !ni)
+          return makeError(path, lineNo,
+                           "found face vertex '" + std::string(f[i]) + "', expected v, v/vt or v/vt/vn indices");
         long a = *vi < 0 ? long(v.size()) + *vi + 1 : *vi;
         long b = *ni < 0 ? long(vn.size()) + *ni + 1 : *ni;
         if (a < 1 || a > long(v.size()) || b < 0 || b > long(vn.size()))
-          return makeError(path, lineNo, "found index " + std::string(f[i]) + " out of range, expected 1.." + std::to_string(v.size()));
+          return makeError(
+              path, lineNo,
+              "found index " + std::string(f[i]) + " out of range, expected 1.." + std::to_string(v.size()));
         auto [it, inserted] = corner.try_emplace({a, b}, uint32_t(m.positions.size()));
         if (inserted) {
           m.positions.push_back(v[size_t(a - 1)]);
@@ -48,7 +52,11 @@ Result<ShapeMesh> readObj(const std::string& path, const std::string& text) {
     }  // other statements (vt, o, g, usemtl, s) carry nothing the tracer uses
   }
   // Normals only if every vertex has one.
-  for (const auto& n : m.normals) if (n == Vec3d{}) { m.normals.clear(); break; }
+  for (const auto& n : m.normals)
+    if (n == Vec3d{}) {
+      m.normals.clear();
+      break;
+    }
   if (m.triangles.empty()) return makeError(path, 0, "found no faces, expected a triangle mesh");
   return m;
 }
@@ -64,8 +72,9 @@ Result<ShapeMesh> readStlBinary(const std::string& path, const std::string& data
   std::memcpy(&count, data.data() + 80, 4);
   const size_t expected = 84 + size_t(count) * 50;
   if (data.size() < expected)
-    return Error{path, 0, 0, "binary STL states " + std::to_string(count) + " triangles (" + std::to_string(expected) +
-                                 " bytes) but has " + std::to_string(data.size()) + " bytes"};
+    return Error{path, 0, 0,
+                 "binary STL states " + std::to_string(count) + " triangles (" + std::to_string(expected) +
+                     " bytes) but has " + std::to_string(data.size()) + " bytes"};
   ShapeMesh m;
   std::map<std::tuple<double, double, double>, uint32_t> index;
   for (uint32_t t = 0; t < count; ++t) {
@@ -75,7 +84,10 @@ Result<ShapeMesh> readStlBinary(const std::string& path, const std::string& data
       float xyz[3];
       std::memcpy(xyz, rec + 12 + 12 * k, 12);
       const Vec3d p{xyz[0], xyz[1], xyz[2]};
-      if (!isFinite(p)) return Error{path, 0, 0, "byte " + std::to_string(84 + t * 50 + 12 + 12 * k) + ": found a non-finite vertex, expected finite coordinates"};
+      if (!isFinite(p))
+        return Error{path, 0, 0,
+                     "byte " + std::to_string(84 + t * 50 + 12 + 12 * k) +
+                         ": found a non-finite vertex, expected finite coordinates"};
       tri[size_t(k)] = weld(m, index, p);
     }
     m.triangles.push_back(tri);
@@ -93,12 +105,21 @@ Result<ShapeMesh> readStlAscii(const std::string& path, const std::string& text)
     auto f = splitAny(trim(line), " \t", true);
     if (f.empty() || f[0] != "vertex") continue;
     std::optional<double> x, y, z;
-    if (f.size() == 4) { x = parseDouble(f[1]); y = parseDouble(f[2]); z = parseDouble(f[3]); }
-    if (!x || !y || !z) return makeError(path, lineNo, "found '" + std::string(trim(line)) + "', expected 'vertex x y z'");
+    if (f.size() == 4) {
+      x = parseDouble(f[1]);
+      y = parseDouble(f[2]);
+      z = parseDouble(f[3]);
+    }
+    if (!x || !y || !z)
+      return makeError(path, lineNo, "found '" + std::string(trim(line)) + "', expected 'vertex x y z'");
     corners.push_back(weld(m, index, {*x, *y, *z}));
-    if (corners.size() == 3) { m.triangles.push_back({corners[0], corners[1], corners[2]}); corners.clear(); }
+    if (corners.size() == 3) {
+      m.triangles.push_back({corners[0], corners[1], corners[2]});
+      corners.clear();
+    }
   }
-  if (!corners.empty()) return makeError(path, lineNo, "found a facet with " + std::to_string(corners.size()) + " vertices, expected 3");
+  if (!corners.empty())
+    return makeError(path, lineNo, "found a facet with " + std::to_string(corners.size()) + " vertices, expected 3");
   if (m.triangles.empty()) return makeError(path, 0, "found no facets, expected an STL mesh");
   return m;
 }
@@ -143,9 +164,12 @@ ClosedCheck checkClosed(const std::vector<Vec3d>& positions, const std::vector<s
     const int back = rev == directed.end() ? 0 : rev->second;
     if (e.first > e.second && back > 0) continue;  // count each undirected edge once
     const int uses = n + back;
-    if (uses == 1) ++c.freeEdges;
-    else if (uses > 2) ++c.nonManifoldEdges;
-    else if (n != 1 || back != 1) ++c.misorientedEdges;
+    if (uses == 1)
+      ++c.freeEdges;
+    else if (uses > 2)
+      ++c.nonManifoldEdges;
+    else if (n != 1 || back != 1)
+      ++c.misorientedEdges;
   }
   return c;
 }

@@ -27,7 +27,8 @@ RunPlan planRun(const Scene& scene) {
     p.notes.push_back("no intensity detector: no far field");
   }
   if (p.cameraPass) p.notes.push_back(std::to_string(scene.images.size()) + " image(s) requested: camera pass");
-  p.notes.push_back(p.media ? "scattering media present: volume interactions on" : "no scattering medium: no volume estimate");
+  p.notes.push_back(p.media ? "scattering media present: volume interactions on"
+                            : "no scattering medium: no volume estimate");
   return p;
 }
 

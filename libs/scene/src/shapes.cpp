@@ -62,8 +62,13 @@ ShapeMesh tessellateBox(const Vec3d& lo, const Vec3d& hi) {
         idx[k] = addVertex(m, p, n);
       }
       // (u, v) order is right-handed about +axis; flip for the −axis face.
-      if (side) { m.triangles.push_back({idx[0], idx[1], idx[2]}); m.triangles.push_back({idx[0], idx[2], idx[3]}); }
-      else { m.triangles.push_back({idx[0], idx[2], idx[1]}); m.triangles.push_back({idx[0], idx[3], idx[2]}); }
+      if (side) {
+        m.triangles.push_back({idx[0], idx[1], idx[2]});
+        m.triangles.push_back({idx[0], idx[2], idx[3]});
+      } else {
+        m.triangles.push_back({idx[0], idx[2], idx[1]});
+        m.triangles.push_back({idx[0], idx[3], idx[2]});
+      }
     }
   return m;
 }
@@ -122,7 +127,10 @@ ShapeMesh tessellateCylinder(const Vec3d& base, const Vec3d& axis, double r, dou
     for (int i = 0; i < n; ++i) addVertex(m, origin + rim[size_t(i)] * r, nrm);
     for (int i = 0; i < n; ++i) {
       const uint32_t a = first + uint32_t(i), b = first + uint32_t((i + 1) % n);
-      if (cap) m.triangles.push_back({centre, a, b}); else m.triangles.push_back({centre, b, a});
+      if (cap)
+        m.triangles.push_back({centre, a, b});
+      else
+        m.triangles.push_back({centre, b, a});
     }
   }
   return m;

@@ -19,12 +19,14 @@ std::string formatted(double v) {
 // Whole-number settings against a lower or an upper bound.
 std::optional<InvalidSetting> below(const char* key, long value, long bound, const char* why = "") {
   if (value >= bound) return std::nullopt;
-  return InvalidSetting{key, std::string("found ") + key + " = " + std::to_string(value) + ", expected at least " + std::to_string(bound) + why};
+  return InvalidSetting{key, std::string("found ") + key + " = " + std::to_string(value) + ", expected at least " +
+                                 std::to_string(bound) + why};
 }
 
 std::optional<InvalidSetting> above(const char* key, long value, long bound, const char* why = "") {
   if (value <= bound) return std::nullopt;
-  return InvalidSetting{key, std::string("found ") + key + " = " + std::to_string(value) + ", expected at most " + std::to_string(bound) + why};
+  return InvalidSetting{key, std::string("found ") + key + " = " + std::to_string(value) + ", expected at most " +
+                                 std::to_string(bound) + why};
 }
 
 }  // namespace
@@ -34,8 +36,10 @@ std::optional<InvalidSetting> TraceSettings::invalid() const {
   if (std::none_of(std::begin(kMethods), std::end(kMethods), [&](const char* k) { return method == k; }))
     return InvalidSetting{"method", "found method '" + method + "', expected auto, forward, backward or bidirectional"};
   if (!(targetNoise > 0 && targetNoise < 1))
-    return InvalidSetting{"target_noise", "found target_noise = " + formatted(targetNoise) + ", expected a relative error in (0, 1)"};
-  if (!(maxSeconds > 0)) return InvalidSetting{"max_seconds", "found max_seconds = " + formatted(maxSeconds) + ", expected a positive time"};
+    return InvalidSetting{"target_noise",
+                          "found target_noise = " + formatted(targetNoise) + ", expected a relative error in (0, 1)"};
+  if (!(maxSeconds > 0))
+    return InvalidSetting{"max_seconds", "found max_seconds = " + formatted(maxSeconds) + ", expected a positive time"};
   const std::optional<InvalidSetting> checks[] = {
       below("photons_per_pass", photonsPerPass, 1),
       below("max_passes", maxPasses, 1),
@@ -60,8 +64,9 @@ namespace {
 Status readCount(LoadState& s, YamlMap& m, const char* key, long& value, bool narrow) {
   LAMPYRIS_ASSIGN_OR_RETURN(const long v, m.integer(key, value));
   if (narrow && (v > INT_MAX || v < INT_MIN))
-    return s.ctx.error(m.node(key), std::string("found ") + key + " = " + std::to_string(v) + ", expected at " +
-                                        (v > 0 ? "most " + std::to_string(INT_MAX) : "least " + std::to_string(INT_MIN)));
+    return s.ctx.error(m.node(key),
+                       std::string("found ") + key + " = " + std::to_string(v) + ", expected at " +
+                           (v > 0 ? "most " + std::to_string(INT_MAX) : "least " + std::to_string(INT_MIN)));
   value = v;
   return {};
 }
@@ -70,9 +75,9 @@ Status readCount(LoadState& s, YamlMap& m, const char* key, long& value, bool na
 
 Status loadTrace(LoadState& s, const YAML::Node& node) {
   LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(node, s.ctx, "'trace'",
-                                                  {"method", "target_noise", "max_seconds", "seed", "photons_per_pass", "min_passes",
-                                                   "max_passes", "max_bounces", "backward_depth", "samples_per_pixel",
-                                                   "max_visibility_points"}));
+                                                  {"method", "target_noise", "max_seconds", "seed", "photons_per_pass",
+                                                   "min_passes", "max_passes", "max_bounces", "backward_depth",
+                                                   "samples_per_pixel", "max_visibility_points"}));
   TraceSettings& t = s.scene.trace;
   LAMPYRIS_ASSIGN_OR_RETURN(t.method, m.string("method", t.method));
   LAMPYRIS_ASSIGN_OR_RETURN(t.targetNoise, m.number("target_noise", t.targetNoise));

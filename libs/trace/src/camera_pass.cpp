@@ -44,10 +44,12 @@ struct CameraTracer::Path {
 Status CameraSettings::validate() const {
   if (depth < 1) return optionOutOfRange("backward_depth", depth, "≥ 1");
   if (samplesPerPixel < 1) return optionOutOfRange("samples_per_pixel", samplesPerPixel, "≥ 1");
-  if (!(radiusScale > 0) || !std::isfinite(radiusScale)) return optionOutOfRange("radius_scale", radiusScale, "a finite number > 0");
+  if (!(radiusScale > 0) || !std::isfinite(radiusScale))
+    return optionOutOfRange("radius_scale", radiusScale, "a finite number > 0");
   if (walk.maxBounces < 1) return optionOutOfRange("max_bounces", walk.maxBounces, "≥ 1");
   if (backward && storePoints)
-    return Error{"", 0, 0, "camera settings: found visibility points with plain backward tracing, expected one of them"};
+    return Error{"", 0, 0,
+                 "camera settings: found visibility points with plain backward tracing, expected one of them"};
   return {};
 }
 
@@ -70,15 +72,16 @@ void CameraTracer::directAtSurface(const SurfaceHit& hit, const Frame& f, const 
   addDirect(primary, cmf(ls.nm) * (ls.weight * fr * absCosTheta(wiLocal) * tr * nodes_.interpolate(T, ls.nm)));
 }
 
-void CameraTracer::directInMedium(const Vec3d& x, const Vec3d& toCamera, const Material& inside, const SpectralValues& T,
-                                  Rng& rng, XYZ& primary) const {
+void CameraTracer::directInMedium(const Vec3d& x, const Vec3d& toCamera, const Material& inside,
+                                  const SpectralValues& T, Rng& rng, XYZ& primary) const {
   const LightSample ls = lights_.sampleLi(x, rng);
   if (!(ls.weight > 0)) return;
   if (embree_.occluded(Vec3f(x), Vec3f(ls.wiWorld), float(ls.distanceMm * (1 - 1e-6)))) return;
   const double extinction = inside.medium.absorptionPerMm(ls.nm) + inside.medium.scatteringPerMm;
   // Light travels along −wi and leaves toward the camera: the phase angle is between them.
   const double phase = henyeyGreensteinPdf(dot(-ls.wiWorld, toCamera), inside.medium.g);
-  addDirect(primary, cmf(ls.nm) * (ls.weight * phase * std::exp(-extinction * ls.distanceMm) * nodes_.interpolate(T, ls.nm)));
+  addDirect(primary,
+            cmf(ls.nm) * (ls.weight * phase * std::exp(-extinction * ls.distanceMm) * nodes_.interpolate(T, ls.nm)));
 }
 
 void CameraTracer::tracePath(uint32_t pixel, Rng& rng, std::vector<VisibilityPoint>& points, XYZ& primary) const {

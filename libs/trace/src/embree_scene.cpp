@@ -29,8 +29,12 @@ void onEmbreeError(void* user, RTCError code, const char* message) {
 // Every RTCRayHit field set in one place.
 RTCRayHit makeRayHit(const Vec3f& o, const Vec3f& d, float tMax) {
   RTCRayHit rh;
-  rh.ray.org_x = o.x; rh.ray.org_y = o.y; rh.ray.org_z = o.z;
-  rh.ray.dir_x = d.x; rh.ray.dir_y = d.y; rh.ray.dir_z = d.z;
+  rh.ray.org_x = o.x;
+  rh.ray.org_y = o.y;
+  rh.ray.org_z = o.z;
+  rh.ray.dir_x = d.x;
+  rh.ray.dir_y = d.y;
+  rh.ray.dir_z = d.z;
   rh.ray.tnear = 0.0f;
   rh.ray.tfar = tMax;
   rh.ray.time = 0.0f;
@@ -63,7 +67,9 @@ constexpr double kMaxMargin = 1.0 / 6;
 
 TriangleRecord makeRecord(const Vec3f& a, const Vec3f& b, const Vec3f& c, uint32_t material) {
   TriangleRecord r;
-  r.v0 = a; r.v1 = b; r.v2 = c;
+  r.v0 = a;
+  r.v1 = b;
+  r.v2 = c;
   r.material = material;
   const Vec3d v0(a), v1(b), v2(c);
   const Vec3d n = cross(v1 - v0, v2 - v0);
@@ -106,7 +112,9 @@ Result<std::unique_ptr<EmbreeScene>> EmbreeScene::build(const Scene& scene) {
   out->impl_ = std::make_unique<Impl>();
   Impl& im = *out->impl_;
   im.device = rtcNewDevice(nullptr);
-  if (!im.device) return Error{"", 0, 0, "cannot create the Embree device (error " + std::to_string(int(rtcGetDeviceError(nullptr))) + ")"};
+  if (!im.device)
+    return Error{"", 0, 0,
+                 "cannot create the Embree device (error " + std::to_string(int(rtcGetDeviceError(nullptr))) + ")"};
   rtcSetDeviceErrorFunction(im.device, onEmbreeError, &im);
   im.scene = rtcNewScene(im.device);
   // Robust mode: watertight traversal, so rays do not slip between shared edges of a solid.
@@ -130,7 +138,9 @@ Result<std::unique_ptr<EmbreeScene>> EmbreeScene::build(const Scene& scene) {
     for (size_t i = 0; i < part.positions.size(); ++i) {
       const Vec3f f(part.positions[i]);
       verts.push_back(f);
-      v[3 * i] = f.x; v[3 * i + 1] = f.y; v[3 * i + 2] = f.z;
+      v[3 * i] = f.x;
+      v[3 * i + 1] = f.y;
+      v[3 * i + 2] = f.z;
     }
     auto& records = out->triangles_[pi];
     records.reserve(part.triangles.size());
@@ -140,7 +150,9 @@ Result<std::unique_ptr<EmbreeScene>> EmbreeScene::build(const Scene& scene) {
       if (!part.normals.empty()) {
         TriangleRecord& r = records.back();
         r.smooth = true;
-        r.n0 = Vec3f(part.normals[tri[0]]); r.n1 = Vec3f(part.normals[tri[1]]); r.n2 = Vec3f(part.normals[tri[2]]);
+        r.n0 = Vec3f(part.normals[tri[0]]);
+        r.n1 = Vec3f(part.normals[tri[1]]);
+        r.n2 = Vec3f(part.normals[tri[2]]);
       }
       // A triangle of zero area in float has no plane (its normal would be 0/0), yet Embree
       // can report hits on it: give it an out-of-range index, which Embree's builder skips
@@ -191,7 +203,8 @@ bool EmbreeScene::occluded(const Vec3f& o, const Vec3f& d, float tMax) const {
 size_t EmbreeScene::triangleCount() const { return impl_->triangles; }
 
 std::string EmbreeScene::embreeVersion() {
-  return std::to_string(RTC_VERSION_MAJOR) + "." + std::to_string(RTC_VERSION_MINOR) + "." + std::to_string(RTC_VERSION_PATCH);
+  return std::to_string(RTC_VERSION_MAJOR) + "." + std::to_string(RTC_VERSION_MINOR) + "." +
+         std::to_string(RTC_VERSION_PATCH);
 }
 
 }  // namespace lampyris

@@ -7,8 +7,13 @@
 namespace lampyris {
 
 EnergyBalance& EnergyBalance::operator+=(const EnergyBalance& o) {
-  emitted += o.emitted; escaped += o.escaped; escapedInGrid += o.escapedInGrid;
-  absorbed += o.absorbed; bounceLimit += o.bounceLimit; leaked += o.leaked; segments += o.segments;
+  emitted += o.emitted;
+  escaped += o.escaped;
+  escapedInGrid += o.escapedInGrid;
+  absorbed += o.absorbed;
+  bounceLimit += o.bounceLimit;
+  leaked += o.leaked;
+  segments += o.segments;
   return *this;
 }
 
@@ -72,7 +77,8 @@ double FarFieldAccumulator::noiseAtBrightest() const {
   if (passes_ < 2) return INFINITY;
   const IntensityGrid g = result();
   std::vector<size_t> lit;
-  for (size_t i = 0; i < g.Y.size(); ++i) if (g.Y[i] > 0) lit.push_back(i);
+  for (size_t i = 0; i < g.Y.size(); ++i)
+    if (g.Y[i] > 0) lit.push_back(i);
   if (lit.empty()) return INFINITY;
   std::sort(lit.begin(), lit.end(), [&](size_t a, size_t b) { return g.Y[a] > g.Y[b]; });
   const size_t n = std::max<size_t>(1, lit.size() / 10);
@@ -82,7 +88,12 @@ double FarFieldAccumulator::noiseAtBrightest() const {
 }
 
 void FarFieldAccumulator::restore(const State& s) {
-  passes_ = s.passes; sumX_ = s.sumX; sumY_ = s.sumY; sumZ_ = s.sumZ; sumYY_ = s.sumYY; totals_ = s.totals;
+  passes_ = s.passes;
+  sumX_ = s.sumX;
+  sumY_ = s.sumY;
+  sumZ_ = s.sumZ;
+  sumYY_ = s.sumYY;
+  totals_ = s.totals;
 }
 
 // x = X/S, y = Y/S with S = X + Y + Z, of the mean totals; their covariance is J C Jᵀ / n with C

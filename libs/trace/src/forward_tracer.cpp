@@ -38,10 +38,18 @@ struct FarFieldVisitor {
     const double y = carried.Y * throughput;
     assert(std::isfinite(y) && "forward tracer: a NaN or Inf photon weight reached the energy balance");
     switch (why) {
-      case PhotonEnd::BounceLimit: energy.bounceLimit += y; break;
-      case PhotonEnd::Absorbed: energy.absorbed += y; break;
-      case PhotonEnd::Leaked: energy.leaked += y; break;
-      case PhotonEnd::Roulette: case PhotonEnd::Escaped: break;  // roulette: survivors carry it
+      case PhotonEnd::BounceLimit:
+        energy.bounceLimit += y;
+        break;
+      case PhotonEnd::Absorbed:
+        energy.absorbed += y;
+        break;
+      case PhotonEnd::Leaked:
+        energy.leaked += y;
+        break;
+      case PhotonEnd::Roulette:
+      case PhotonEnd::Escaped:
+        break;  // roulette: survivors carry it
     }
   }
 };
@@ -71,8 +79,8 @@ ForwardPass ForwardTracer::tracePass(uint64_t seed, long pass, long photons) con
   tbb::parallel_for(0L, chunks, [&](long c) {
     const long first = c * kForwardChunk, count = std::min(kForwardChunk, photons - first);
     deposits[size_t(c)].reserve(size_t(count));
-    traceChunk(seed, uint64_t(pass) * uint64_t(photons) + uint64_t(first), count, double(photons),
-               deposits[size_t(c)], energies[size_t(c)]);
+    traceChunk(seed, uint64_t(pass) * uint64_t(photons) + uint64_t(first), count, double(photons), deposits[size_t(c)],
+               energies[size_t(c)]);
   });
   ForwardPass out;
   out.photons = photons;

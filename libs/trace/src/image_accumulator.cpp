@@ -79,7 +79,11 @@ ImageStats imageStatistics(const std::vector<double>& Y) {
   if (!(p995 > 0)) return s;
   double sum = 0, mn = INFINITY;
   for (double y : Y)
-    if (y >= s.litThresholdCdM2) { sum += y; mn = std::min(mn, y); ++s.litPixels; }
+    if (y >= s.litThresholdCdM2) {
+      sum += y;
+      mn = std::min(mn, y);
+      ++s.litPixels;
+    }
   s.meanCdM2 = sum / double(s.litPixels);
   s.uniformityMinMax = s.maxCdM2 > 0 ? mn / s.maxCdM2 : 0;
   s.uniformityMinMean = s.meanCdM2 > 0 ? mn / s.meanCdM2 : 0;
@@ -92,7 +96,10 @@ double imageNoise(const std::vector<double>& Y, const std::vector<double>& relNo
   double sum2 = 0;
   long n = 0;
   for (size_t i = 0; i < Y.size(); ++i)
-    if (Y[i] >= s.litThresholdCdM2 && Y[i] > 0) { sum2 += relNoise[i] * relNoise[i]; ++n; }
+    if (Y[i] >= s.litThresholdCdM2 && Y[i] > 0) {
+      sum2 += relNoise[i] * relNoise[i];
+      ++n;
+    }
   return n > 0 ? std::sqrt(sum2 / double(n)) : double(INFINITY);
 }
 

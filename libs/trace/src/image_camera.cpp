@@ -18,7 +18,8 @@ Result<ImageCamera> ImageCamera::make(const Scene& scene, const ImageDetector& i
   ImageCamera c;
   c.width_ = img.width;
   c.height_ = img.height;
-  if (c.width_ < 1 || c.height_ < 1) return Error{"", 0, 0, "image '" + img.name + "': found no pixels, expected width and height ≥ 1"};
+  if (c.width_ < 1 || c.height_ < 1)
+    return Error{"", 0, 0, "image '" + img.name + "': found no pixels, expected width and height ≥ 1"};
   const GoniometricFrame frame = detector ? detector->frame : GoniometricFrame{};
   const Bounds3d b = scene.bounds();
   if (img.perspective) {
@@ -34,28 +35,34 @@ Result<ImageCamera> ImageCamera::make(const Scene& scene, const ImageDetector& i
     c.pixelAngle_ = 2 * std::tan(pv.fovDeg * kDeg / 2) / c.width_;
     return c;
   }
-  if (!(img.pixelMm > 0)) return Error{"", 0, 0, "image '" + img.name + "': found pixel_mm ≤ 0, expected a positive pixel size"};
+  if (!(img.pixelMm > 0))
+    return Error{"", 0, 0, "image '" + img.name + "': found pixel_mm ≤ 0, expected a positive pixel size"};
   c.pixelMm_ = img.pixelMm;
   const double h = img.view.hDeg * kDeg, v = img.view.vDeg * kDeg;
   Vec3d axis = frame.axis(), right = frame.right(), up = frame.up();
   if (frame.convention() == AngleConvention::VerticalPolar) {
     // H about up (axis turns toward right), then V about the turned right (toward up).
-    const Vec3d k1 = normalize(cross(axis, right));   // rotating axis about k1 by +H gives right at H = 90°
-    axis = rotate(axis, k1, h); right = rotate(right, k1, h);
+    const Vec3d k1 = normalize(cross(axis, right));  // rotating axis about k1 by +H gives right at H = 90°
+    axis = rotate(axis, k1, h);
+    right = rotate(right, k1, h);
     const Vec3d k2 = normalize(cross(axis, up));
-    axis = rotate(axis, k2, v); up = rotate(up, k2, v);
+    axis = rotate(axis, k2, v);
+    up = rotate(up, k2, v);
   } else {
     const Vec3d k1 = normalize(cross(axis, up));
-    axis = rotate(axis, k1, v); up = rotate(up, k1, v);
+    axis = rotate(axis, k1, v);
+    up = rotate(up, k1, v);
     const Vec3d k2 = normalize(cross(axis, right));
-    axis = rotate(axis, k2, h); right = rotate(right, k2, h);
+    axis = rotate(axis, k2, h);
+    right = rotate(right, k2, h);
   }
   c.toObserver_ = normalize(axis);
   c.right_ = normalize(right);
   c.up_ = normalize(up);
   c.center_ = img.center.value_or(b.empty() ? Vec3d{} : b.center());
   const double diag = b.empty() ? 1.0 : length(b.diagonal());
-  c.backOff_ = (b.empty() ? 0.0 : length(c.center_ - b.center())) + diag + 1.0 + std::max(c.width_, c.height_) * c.pixelMm_;
+  c.backOff_ =
+      (b.empty() ? 0.0 : length(c.center_ - b.center())) + diag + 1.0 + std::max(c.width_, c.height_) * c.pixelMm_;
   return c;
 }
 
@@ -64,7 +71,8 @@ CameraRay ImageCamera::generate(double x, double y) const {
     const Vec3d onPlane = center_ + right_ * ((x - width_ * 0.5) * pixelMm_) + up_ * ((height_ * 0.5 - y) * pixelMm_);
     return {onPlane + toObserver_ * backOff_, -toObserver_};
   }
-  const Vec3d d = -toObserver_ + right_ * ((x - width_ * 0.5) * pixelAngle_) + up_ * ((height_ * 0.5 - y) * pixelAngle_);
+  const Vec3d d =
+      -toObserver_ + right_ * ((x - width_ * 0.5) * pixelAngle_) + up_ * ((height_ * 0.5 - y) * pixelAngle_);
   return {center_, normalize(d)};
 }
 

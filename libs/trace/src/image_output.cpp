@@ -57,13 +57,18 @@ std::string encodePng(int w, int h, const std::vector<unsigned char>& rgb) {
   }
   std::string z = "\x78\x01";
   uint32_t a = 1, b = 0;
-  for (unsigned char c : raw) { a = (a + c) % 65521; b = (b + a) % 65521; }
+  for (unsigned char c : raw) {
+    a = (a + c) % 65521;
+    b = (b + a) % 65521;
+  }
   for (size_t pos = 0; pos < raw.size() || pos == 0;) {
     const size_t n = std::min<size_t>(65535, raw.size() - pos);
     const bool final = pos + n >= raw.size();
     z.push_back(final ? 1 : 0);
-    z.push_back(char(n & 0xFF)); z.push_back(char(n >> 8));
-    z.push_back(char(~n & 0xFF)); z.push_back(char((~n >> 8) & 0xFF));
+    z.push_back(char(n & 0xFF));
+    z.push_back(char(n >> 8));
+    z.push_back(char(~n & 0xFF));
+    z.push_back(char((~n >> 8) & 0xFF));
     z.append(raw, pos, n);
     pos += n;
     if (final) break;
@@ -71,7 +76,8 @@ std::string encodePng(int w, int h, const std::vector<unsigned char>& rgb) {
   put32(z, (b << 16) | a);
   std::string out = "\x89PNG\r\n\x1a\n";
   std::string ihdr;
-  put32(ihdr, uint32_t(w)); put32(ihdr, uint32_t(h));
+  put32(ihdr, uint32_t(w));
+  put32(ihdr, uint32_t(h));
   ihdr += std::string("\x08\x02\x00\x00\x00", 5);
   chunk(out, "IHDR", ihdr);
   chunk(out, "IDAT", z);
@@ -82,13 +88,44 @@ std::string encodePng(int w, int h, const std::vector<unsigned char>& rgb) {
 // 3x5 digits and the few signs the scale labels need.
 const char* glyph(char c) {
   switch (c) {
-    case '0': return "111101101101111"; case '1': return "010110010010111"; case '2': return "111001111100111";
-    case '3': return "111001111001111"; case '4': return "101101111001001"; case '5': return "111100111001111";
-    case '6': return "111100111101111"; case '7': return "111001001001001"; case '8': return "111101111101111";
-    case '9': return "111101111001111"; case '.': return "000000000000010"; case 'e': return "000111111100111";
-    case '+': return "000010111010000"; case '-': return "000000111000000"; case 'c': return "000111100100111";
-    case 'd': return "001001111101111"; case '/': return "001001010100100"; case 'm': return "000111111101101";
-    default: return "000000000000000";
+    case '0':
+      return "111101101101111";
+    case '1':
+      return "010110010010111";
+    case '2':
+      return "111001111100111";
+    case '3':
+      return "111001111001111";
+    case '4':
+      return "101101111001001";
+    case '5':
+      return "111100111001111";
+    case '6':
+      return "111100111101111";
+    case '7':
+      return "111001001001001";
+    case '8':
+      return "111101111101111";
+    case '9':
+      return "111101111001111";
+    case '.':
+      return "000000000000010";
+    case 'e':
+      return "000111111100111";
+    case '+':
+      return "000010111010000";
+    case '-':
+      return "000000111000000";
+    case 'c':
+      return "000111100100111";
+    case 'd':
+      return "001001111101111";
+    case '/':
+      return "001001010100100";
+    case 'm':
+      return "000111111101101";
+    default:
+      return "000000000000000";
   }
 }
 
@@ -134,7 +171,11 @@ Status writeImageExr(const ImageResult& img, const std::string& path) {
     header.insert("method", Imf::StringAttribute(toString(img.plan.method)));
     const size_t n = size_t(img.width) * size_t(img.height);
     std::vector<float> X(n), Y(n), Z(n);
-    for (size_t i = 0; i < n; ++i) { X[i] = float(img.X[i]); Y[i] = float(img.Y[i]); Z[i] = float(img.Z[i]); }
+    for (size_t i = 0; i < n; ++i) {
+      X[i] = float(img.X[i]);
+      Y[i] = float(img.Y[i]);
+      Z[i] = float(img.Z[i]);
+    }
     Imf::FrameBuffer fb;
     const size_t xs = sizeof(float), ys = sizeof(float) * size_t(img.width);
     fb.insert("X", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(X.data()), xs, ys));
@@ -169,12 +210,15 @@ Status writeImagePng(const ImageResult& img, const std::string& path) {
       // Keep the hue of out-of-gamut colours (saturated LEDs): scale down rather than clip.
       const double m = std::max({r, g, b, 1.0});
       unsigned char* p = &rgb[(size_t(y) * size_t(w) + size_t(x)) * 3];
-      p[0] = srgbByte(std::max(0.0, r) / m); p[1] = srgbByte(std::max(0.0, g) / m); p[2] = srgbByte(std::max(0.0, b) / m);
+      p[0] = srgbByte(std::max(0.0, r) / m);
+      p[1] = srgbByte(std::max(0.0, g) / m);
+      p[2] = srgbByte(std::max(0.0, b) / m);
     }
   // The scale: grey from 0 to the white level (linear luminance), labelled in cd/m².
   for (int y = img.height + 2; y < img.height + barH - 2; ++y)
     for (int x = 0; x < w; ++x)
-      for (int c = 0; c < 3; ++c) rgb[(size_t(y) * size_t(w) + size_t(x)) * 3 + size_t(c)] = srgbByte(double(x) / (w - 1));
+      for (int c = 0; c < 3; ++c)
+        rgb[(size_t(y) * size_t(w) + size_t(x)) * 3 + size_t(c)] = srgbByte(double(x) / (w - 1));
   drawText(rgb, w, h, 1, img.height + barH + 2, "0", 2);
   const std::string top = shortNumber(white) + "cd/m2";
   drawText(rgb, w, h, w - int(top.size()) * 8 - 1, img.height + barH + 2, top, 2);

@@ -7,7 +7,8 @@ namespace lampyris {
 namespace {
 
 bool anyScatteringMedium(const Scene& scene) {
-  for (const auto& m : scene.materials) if (m->medium.scatters()) return true;
+  for (const auto& m : scene.materials)
+    if (m->medium.scatters()) return true;
   return false;
 }
 
@@ -23,9 +24,12 @@ bool indirectLightPossible(const Scene& scene) {
       if (scene.materials[part.triangleMaterial[t]]->absorbs()) continue;
       any = true;
       const auto& tri = part.triangles[t];
-      const Vec3d n = normalize(cross(part.positions[tri[1]] - part.positions[tri[0]], part.positions[tri[2]] - part.positions[tri[0]]));
-      if (length(n0) == 0) n0 = n;
-      else if (dot(n, n0) < 1 - 1e-9) flat = false;
+      const Vec3d n = normalize(
+          cross(part.positions[tri[1]] - part.positions[tri[0]], part.positions[tri[2]] - part.positions[tri[0]]));
+      if (length(n0) == 0)
+        n0 = n;
+      else if (dot(n, n0) < 1 - 1e-9)
+        flat = false;
     }
     lit += any;
   }
@@ -56,16 +60,21 @@ long probeVisibilityPoints(const Scene& scene, const EmbreeScene& embree, const 
 
 std::string toString(ImageMethod m) {
   switch (m) {
-    case ImageMethod::Auto: return "auto";
-    case ImageMethod::Bidirectional: return "bidirectional";
-    case ImageMethod::BackwardOnly: return "backward";
-    case ImageMethod::ForwardOnly: return "forward";
+    case ImageMethod::Auto:
+      return "auto";
+    case ImageMethod::Bidirectional:
+      return "bidirectional";
+    case ImageMethod::BackwardOnly:
+      return "backward";
+    case ImageMethod::ForwardOnly:
+      return "forward";
   }
   return "unknown";
 }
 
 Result<ImageMethod> imageMethodFromString(const std::string& s) {
-  for (ImageMethod m : {ImageMethod::Auto, ImageMethod::Bidirectional, ImageMethod::BackwardOnly, ImageMethod::ForwardOnly})
+  for (ImageMethod m :
+       {ImageMethod::Auto, ImageMethod::Bidirectional, ImageMethod::BackwardOnly, ImageMethod::ForwardOnly})
     if (toString(m) == s) return m;
   return Error{"", 0, 0, "found image method '" + s + "', expected auto, bidirectional, backward or forward"};
 }
@@ -94,7 +103,8 @@ ImagePlan planImage(const Scene& scene, const EmbreeScene& embree, const ImageDe
       const long seen = camera ? probeVisibilityPoints(scene, embree, *camera) : 0;
       if (seen == 0) {
         p.method = ImageMethod::BackwardOnly;
-        p.notes.push_back(who + "the camera sees only specular surfaces: plain backward tracing to the dies, no photon pass");
+        p.notes.push_back(who +
+                          "the camera sees only specular surfaces: plain backward tracing to the dies, no photon pass");
       } else if (!indirectLightPossible(scene)) {
         p.method = ImageMethod::BackwardOnly;
         p.notes.push_back(who + "what the camera sees is lit only directly: shadow rays alone, no photon pass");
@@ -107,7 +117,8 @@ ImagePlan planImage(const Scene& scene, const EmbreeScene& embree, const ImageDe
     }
   }
   if (p.method != ImageMethod::ForwardOnly)
-    p.notes.push_back(who + (p.media && p.photonPass ? "volume visibility points in scattering media" : "no volume estimate"));
+    p.notes.push_back(
+        who + (p.media && p.photonPass ? "volume visibility points in scattering media" : "no volume estimate"));
   return p;
 }
 

@@ -32,7 +32,13 @@ struct PassRunner {
   long largestGroup = 0;
 
   PassRunner(const Scene& s, const EmbreeScene& e, const ImageCamera& c, const ImageOptions& o, const ImagePlan& p)
-      : scene(s), embree(e), camera(c), opt(o), plan(p), lights(s), nodes(s),
+      : scene(s),
+        embree(e),
+        camera(c),
+        opt(o),
+        plan(p),
+        lights(s),
+        nodes(s),
         tracer(s, e, c, nodes, lights, cameraSettings(o, p)),
         seed(o.seed + o.streamSalt * 0x9E3779B97F4A7C15ull) {
     walk.maxBounces = o.maxBounces;
@@ -73,7 +79,8 @@ struct PassRunner {
   // the next row would take it past the visibility-point cap.
   long run(long pass, std::vector<XYZ>& image) {
     if (plan.method == ImageMethod::ForwardOnly) {
-      binPhotonsIntoImage(scene, embree, lights, camera, opt.forwardConeDeg, seed, pass, opt.photonsPerPass, walk, image);
+      binPhotonsIntoImage(scene, embree, lights, camera, opt.forwardConeDeg, seed, pass, opt.photonsPerPass, walk,
+                          image);
       return opt.photonsPerPass;
     }
     long photons = 0;
@@ -114,7 +121,8 @@ class ImageEstimate final : public ProgressiveEstimate {
   }
   void add(const PassTally& pass) override {
     std::vector<XYZ> image(pass.values.size() / 3);
-    for (size_t i = 0; i < image.size(); ++i) image[i] = XYZ{pass.values[3 * i], pass.values[3 * i + 1], pass.values[3 * i + 2]};
+    for (size_t i = 0; i < image.size(); ++i)
+      image[i] = XYZ{pass.values[3 * i], pass.values[3 * i + 1], pass.values[3 * i + 2]};
     acc_.add(image, pass.photons);
     noise_ = acc_.noise();
   }
@@ -149,10 +157,12 @@ DriverOptions driverOptions(const ImageOptions& o) {
 Status ImageOptions::validate() const {
   if (samplesPerPixel < 1) return optionOutOfRange("samples_per_pixel", samplesPerPixel, "≥ 1");
   if (backwardDepth < 1) return optionOutOfRange("backward_depth", backwardDepth, "≥ 1");
-  if (!(radiusScale > 0) || !std::isfinite(radiusScale)) return optionOutOfRange("radius_scale", radiusScale, "a finite number > 0");
+  if (!(radiusScale > 0) || !std::isfinite(radiusScale))
+    return optionOutOfRange("radius_scale", radiusScale, "a finite number > 0");
   if (maxVisibilityPoints < 1) return optionOutOfRange("max_visibility_points", double(maxVisibilityPoints), "≥ 1");
   if (maxBounces < 1) return optionOutOfRange("max_bounces", maxBounces, "≥ 1");
-  if (!(forwardConeDeg > 0 && forwardConeDeg < 90)) return optionOutOfRange("forward_cone_deg", forwardConeDeg, "in (0, 90)");
+  if (!(forwardConeDeg > 0 && forwardConeDeg < 90))
+    return optionOutOfRange("forward_cone_deg", forwardConeDeg, "in (0, 90)");
   return driverOptions(*this).validate();
 }
 
@@ -160,8 +170,9 @@ ImageOptions imageOptionsFromScene(const Scene& scene) {
   const TraceSettings& t = scene.trace;
   ImageOptions o;
   // `method: forward` means the far field's forward tracer; images then still follow the plan.
-  o.method = t.method == "backward" ? ImageMethod::BackwardOnly
-             : t.method == "bidirectional" ? ImageMethod::Bidirectional : ImageMethod::Auto;
+  o.method = t.method == "backward"        ? ImageMethod::BackwardOnly
+             : t.method == "bidirectional" ? ImageMethod::Bidirectional
+                                           : ImageMethod::Auto;
   o.seed = t.seed;
   o.photonsPerPass = t.photonsPerPass;
   o.minPasses = t.minPasses;
@@ -188,7 +199,8 @@ Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, c
   out.pixelMm = camera->orthographic() ? camera->pixelMm() : 0.0;
   out.plan = planImage(scene, embree, image, frame, opt.method);
   if (out.plan.method == ImageMethod::ForwardOnly && !camera->orthographic())
-    return Error{"", 0, 0, who + "found a perspective camera with the forward-only method, expected an orthographic view"};
+    return Error{"", 0, 0,
+                 who + "found a perspective camera with the forward-only method, expected an orthographic view"};
   if (opt.photonsPerPass < 1 && (out.plan.photonPass || out.plan.method == ImageMethod::ForwardOnly))
     return Error{"", 0, 0, who + "found photons_per_pass < 1, expected at least 1"};
 

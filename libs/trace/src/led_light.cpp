@@ -10,7 +10,8 @@ constexpr double kMm2PerM2 = 1e6;
 }
 
 LedLight::LedLight(const Source& source)
-    : source_(source), spectrum_(source.spectrum),
+    : source_(source),
+      spectrum_(source.spectrum),
       die_{source.position, source.frame, source.emitterWidthMm, source.emitterHeightMm} {}
 
 PhotonSample LedLight::sampleLe(Rng& rng) const {
@@ -66,7 +67,8 @@ std::optional<Emission> LedLight::emittedAlong(const Vec3d& o, const Vec3d& dir,
 std::string LedLight::describe() const {
   char buf[160];
   std::snprintf(buf, sizeof buf, "source '%s': %s from a %.3g × %.3g mm die, direct light from the same die",
-                source_.name.c_str(), source_.profile->toString().c_str(), source_.emitterWidthMm, source_.emitterHeightMm);
+                source_.name.c_str(), source_.profile->toString().c_str(), source_.emitterWidthMm,
+                source_.emitterHeightMm);
   return buf;
 }
 

@@ -36,7 +36,8 @@ double SpectralEmission::sample(double u, double* weightPerLumen) const {
   return nm;
 }
 
-std::optional<lights::EmitterRect::Crossing> lights::EmitterRect::cross(const Vec3d& o, const Vec3d& dir, double tMax) const {
+std::optional<lights::EmitterRect::Crossing> lights::EmitterRect::cross(const Vec3d& o, const Vec3d& dir,
+                                                                        double tMax) const {
   const double cosE = dot(dir, frame.z);
   if (cosE == 0) return std::nullopt;
   const double t = dot(center - o, frame.z) / cosE;

@@ -13,7 +13,9 @@ struct EmitterRect {
   [[nodiscard]] double area() const { return width * height; }
   // Where the open segment [o, o + tMax·dir) crosses it: the distance t and cos θ between dir
   // and the normal; nothing when it misses.
-  struct Crossing { double t, cosE; };
+  struct Crossing {
+    double t, cosE;
+  };
   [[nodiscard]] std::optional<Crossing> cross(const Vec3d& o, const Vec3d& dir, double tMax) const;
 };
 
@@ -66,8 +68,8 @@ class RayFileLight final : public Light {
   const RaySource& rays_;
   SpectralEmission spectrum_;
   int thetaBins_ = 0, phiBins_ = 0;
-  std::vector<double> density_;       // per bin, per sr
-  double scale_ = 1;                  // normalises the interpolated histogram
+  std::vector<double> density_;  // per bin, per sr
+  double scale_ = 1;             // normalises the interpolated histogram
   EmitterRect footprint_;
 };
 

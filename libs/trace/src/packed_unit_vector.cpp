@@ -34,7 +34,11 @@ PackedUnitVector PackedUnitVector::pack(const Vec3d& n) {
     for (double cv : {std::floor(y * kScale), std::ceil(y * kScale)}) {
       const auto u = int16_t(std::clamp(cu, -kScale, kScale)), v = int16_t(std::clamp(cv, -kScale, kScale));
       const double d = dot(decode(u, v), n);
-      if (d > bestDot) { bestDot = d; best.u_ = u; best.v_ = v; }
+      if (d > bestDot) {
+        bestDot = d;
+        best.u_ = u;
+        best.v_ = v;
+      }
     }
   return best;
 }

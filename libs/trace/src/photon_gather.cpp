@@ -28,7 +28,7 @@ struct GatherVisitor {
   const SpectralNodes& nodes;
   const PhotonGatherInput& in;
   std::vector<PixelDeposit>& out;
-  XYZ carried;       // lumens·cmf(λ) as emitted
+  XYZ carried;  // lumens·cmf(λ) as emitted
   double nm;
   bool allDelta = true;
 
@@ -37,7 +37,7 @@ struct GatherVisitor {
     const XYZ flux = carried * throughput;
     in.surfaceGrid->forEachContaining(hit.p, [&](const VisibilityPoint& vp) {
       if (!vp.last && !allDelta) return;
-      if (dot(vp.ng.unpack(), hit.ng) < 0.5) return;   // another face (a corner, a plate's back)
+      if (dot(vp.ng.unpack(), hit.ng) < 0.5) return;  // another face (a corner, a plate's back)
       const Frame f = vp.frame();
       const Vec3d wiLocal = f.toLocal(wo);
       const double fr = scene.materials[vp.material]->bsdf->eval(vp.wo.unpack(), wiLocal, nm, TransportMode::Radiance);
@@ -48,7 +48,8 @@ struct GatherVisitor {
       assert(isFinite(out.back().xyz) && "photon pass: a NaN or Inf reached an image deposit");
     });
   }
-  void onMediumSegment(const Vec3d& from, const Vec3d& dir, double len, double throughput, uint32_t medium, int bounce) {
+  void onMediumSegment(const Vec3d& from, const Vec3d& dir, double len, double throughput, uint32_t medium,
+                       int bounce) {
     if (bounce < 1 || !in.volumeGrid || !in.volumeGrid->holds(medium) || !std::isfinite(len)) return;
     const Medium& m = scene.materials[medium]->medium;
     const double sigmaA = m.absorptionPerMm(nm);
@@ -71,7 +72,7 @@ struct GatherVisitor {
 
 struct BinVisitor {
   const ImageCamera& camera;
-  double cosCone, scale;   // scale = 1 / (A_pixel·Ω_cone)
+  double cosCone, scale;  // scale = 1 / (A_pixel·Ω_cone)
   std::vector<PixelDeposit>& out;
   XYZ carried;
   Vec3d lastPoint;
@@ -110,9 +111,9 @@ void runChunks(long photons, std::vector<XYZ>& pixelXyz, MakeAndWalk&& traceOne)
 
 }  // namespace
 
-void gatherPhotons(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights, const SpectralNodes& nodes,
-                   const PhotonGatherInput& in, uint64_t seed, long pass, long photons, const WalkSettings& walk,
-                   std::vector<XYZ>& pixelXyz) {
+void gatherPhotons(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
+                   const SpectralNodes& nodes, const PhotonGatherInput& in, uint64_t seed, long pass, long photons,
+                   const WalkSettings& walk, std::vector<XYZ>& pixelXyz) {
   runChunks(photons, pixelXyz, [&](uint64_t i, std::vector<PixelDeposit>& out) {
     Rng rng(seed, kImagePhotonStream, uint64_t(pass) * uint64_t(photons) + i);
     const PhotonSample ph = lights.sampleLe(rng, double(photons));
@@ -121,9 +122,9 @@ void gatherPhotons(const Scene& scene, const EmbreeScene& embree, const LightSam
   });
 }
 
-void binPhotonsIntoImage(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights, const ImageCamera& camera,
-                         double coneDeg, uint64_t seed, long pass, long photons, const WalkSettings& walk,
-                         std::vector<XYZ>& pixelXyz) {
+void binPhotonsIntoImage(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
+                         const ImageCamera& camera, double coneDeg, uint64_t seed, long pass, long photons,
+                         const WalkSettings& walk, std::vector<XYZ>& pixelXyz) {
   const double cosCone = std::cos(coneDeg * kPi / 180);
   const double scale = 1.0 / (camera.pixelAreaM2() * 2 * kPi * (1 - cosCone));
   runChunks(photons, pixelXyz, [&](uint64_t i, std::vector<PixelDeposit>& out) {

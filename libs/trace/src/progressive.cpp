@@ -9,11 +9,16 @@ namespace lampyris {
 
 std::string toString(StopReason r) {
   switch (r) {
-    case StopReason::NoiseTarget: return "noise_target_reached";
-    case StopReason::VerdictsDecided: return "verdicts_decided";
-    case StopReason::TimeLimit: return "time_limit";
-    case StopReason::PassLimit: return "pass_limit";
-    case StopReason::Interrupted: return "interrupted";
+    case StopReason::NoiseTarget:
+      return "noise_target_reached";
+    case StopReason::VerdictsDecided:
+      return "verdicts_decided";
+    case StopReason::TimeLimit:
+      return "time_limit";
+    case StopReason::PassLimit:
+      return "pass_limit";
+    case StopReason::Interrupted:
+      return "interrupted";
   }
   return "unknown";
 }

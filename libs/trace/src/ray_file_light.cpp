@@ -143,7 +143,8 @@ std::string RayFileLight::describe() const {
   std::snprintf(buf, sizeof buf,
                 "source '%s': photons are the rays of %s; direct light from their origins with their direction "
                 "histogram (%d × %d bins of %.3g sr)",
-                source_.name.c_str(), rays_.description.c_str(), thetaBins_, phiBins_, 4 * kPi / double(thetaBins_ * phiBins_));
+                source_.name.c_str(), rays_.description.c_str(), thetaBins_, phiBins_,
+                4 * kPi / double(thetaBins_ * phiBins_));
   return buf;
 }
 

@@ -50,7 +50,8 @@ SpectralNodes::SpectralNodes(const Scene& scene) {
   }
   const std::vector<double> cdf = cumulative(weight);
   if (!(cdf.back() > 0)) {
-    for (int k = 0; k < kSpectralNodes; ++k) nm_[size_t(k)] = kCieMinNm + (k + 0.5) * (kCieMaxNm - kCieMinNm) / kSpectralNodes;
+    for (int k = 0; k < kSpectralNodes; ++k)
+      nm_[size_t(k)] = kCieMinNm + (k + 0.5) * (kCieMaxNm - kCieMinNm) / kSpectralNodes;
     return;
   }
   const double lo = quantileNm(cdf, weight, kTail * cdf.back()), hi = quantileNm(cdf, weight, (1 - kTail) * cdf.back());
@@ -58,7 +59,8 @@ SpectralNodes::SpectralNodes(const Scene& scene) {
   for (int i = 0; i < kCells; ++i)
     if (at(i) >= lo && at(i) <= hi) density[size_t(i)] = std::pow(weight[size_t(i)], kDensityPower);
   const std::vector<double> spread = cumulative(density);
-  for (int k = 1; k + 1 < kSpectralNodes; ++k) nm_[size_t(k)] = quantileNm(spread, density, spread.back() * k / (kSpectralNodes - 1));
+  for (int k = 1; k + 1 < kSpectralNodes; ++k)
+    nm_[size_t(k)] = quantileNm(spread, density, spread.back() * k / (kSpectralNodes - 1));
   nm_[0] = lo;
   nm_[size_t(kSpectralNodes - 1)] = hi;
   // Quantiles of a very narrow line may coincide: keep the nodes strictly increasing.

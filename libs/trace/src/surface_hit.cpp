@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <limits>
-#include <cmath>
 
 namespace lampyris {
 
@@ -51,7 +51,8 @@ SurfaceHit makeSurfaceHit(const Scene&, const EmbreeScene& embree, const RayHit&
   s.triangle = h.triangle;
   s.material = tri.material;
   s.p = Vec3d(tri.v0) * b0 + Vec3d(tri.v1) * b1 + Vec3d(tri.v2) * b2;
-  if (b0 < double(tri.margin[0]) || b1 < double(tri.margin[1]) || b2 < double(tri.margin[2])) s.p = keepClearOfEdges(s.p, b, tri);
+  if (b0 < double(tri.margin[0]) || b1 < double(tri.margin[1]) || b2 < double(tri.margin[2]))
+    s.p = keepClearOfEdges(s.p, b, tri);
   s.pErrorMm = tri.errorMm;
   s.ng = tri.ng;
   if (tri.smooth) {

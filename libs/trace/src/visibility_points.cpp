@@ -1,6 +1,5 @@
 #include "lampyris/trace/visibility_points.h"
 
-
 namespace lampyris {
 
 VisibilityGrid::VisibilityGrid(const std::vector<VisibilityPoint>& points, bool volume) : points_(&points) {
@@ -37,11 +36,12 @@ VisibilityGrid::VisibilityGrid(const std::vector<VisibilityPoint>& points, bool 
   for (size_t k = 0; k < buckets; ++k) start_[k + 1] += start_[k];
   entries_.resize(start_.back());
   std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
-  for (uint32_t i : chosen) forCells(points[i], [&](size_t k) {
-    // A point whose box covers two cells of one bucket is listed once per cell: harmless,
-    // forEach* skip repeats by testing the cell of the query.
-    entries_[fill[k]++] = i;
-  });
+  for (uint32_t i : chosen)
+    forCells(points[i], [&](size_t k) {
+      // A point whose box covers two cells of one bucket is listed once per cell: harmless,
+      // forEach* skip repeats by testing the cell of the query.
+      entries_[fill[k]++] = i;
+    });
 }
 
 }  // namespace lampyris

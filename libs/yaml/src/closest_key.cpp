@@ -10,7 +10,8 @@ namespace {
 char lower(char c) { return char(std::tolower(static_cast<unsigned char>(c))); }
 bool isPrefix(std::string_view shorter, std::string_view longer) {
   return shorter.size() >= 3 && shorter.size() < longer.size() &&
-         std::equal(shorter.begin(), shorter.end(), longer.begin(), [](char a, char b) { return lower(a) == lower(b); });
+         std::equal(shorter.begin(), shorter.end(), longer.begin(),
+                    [](char a, char b) { return lower(a) == lower(b); });
 }
 }  // namespace
 

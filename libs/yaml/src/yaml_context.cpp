@@ -34,11 +34,16 @@ Result<YAML::Node> parseYamlFile(const std::string& path) {
 std::string describeYaml(const YAML::Node& n) {
   if (!n.IsDefined()) return "nothing";
   switch (n.Type()) {
-    case YAML::NodeType::Null: return "nothing";
-    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a mapping";
-    default: return "nothing";
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Scalar:
+      return "'" + n.Scalar() + "'";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    default:
+      return "nothing";
   }
 }
 
@@ -50,7 +55,8 @@ Error YamlContext::error(const YAML::Node& at, const std::string& message) const
 void YamlContext::addUnknown(const YAML::Node& key, const YamlKeys& valid) {
   const std::string k = key.IsScalar() ? key.Scalar() : describeYaml(key);
   const auto near = closestKey(k, valid);
-  keys_.push_back({k, oneBased(key.Mark().line), oneBased(key.Mark().column), near ? std::string(*near) : "", joined(valid), false});
+  keys_.push_back({k, oneBased(key.Mark().line), oneBased(key.Mark().column), near ? std::string(*near) : "",
+                   joined(valid), false});
 }
 
 void YamlContext::addUnused(const YAML::Node& key) {
@@ -68,7 +74,7 @@ Error YamlContext::keyProblems() const {
   const KeyProblem& first = sorted.front();
   std::string message;
   if (sorted.size() == 1) {
-    message = first.unused                ? "key '" + first.key + "' not used: it does not apply beside the other keys given"
+    message = first.unused ? "key '" + first.key + "' not used: it does not apply beside the other keys given"
               : !first.suggestion.empty() ? "unknown key '" + first.key + "' (did you mean '" + first.suggestion + "'?)"
                                           : "unknown key '" + first.key + "', expected one of " + first.validKeys;
     return Error{file_, first.line, first.column, message};

@@ -7,7 +7,8 @@
 namespace lampyris {
 
 Result<YamlMap> YamlMap::from(const YAML::Node& node, YamlContext& ctx, const std::string& what, YamlKeys keys) {
-  if (!node.IsDefined() || !node.IsMap()) return ctx.error(node, "found " + describeYaml(node) + " for " + what + ", expected a mapping");
+  if (!node.IsDefined() || !node.IsMap())
+    return ctx.error(node, "found " + describeYaml(node) + " for " + what + ", expected a mapping");
   for (const auto& kv : node) {
     const bool valid = kv.first.IsScalar() && std::find(keys.begin(), keys.end(), kv.first.Scalar()) != keys.end();
     if (!valid) ctx.addUnknown(kv.first, keys);
@@ -56,22 +57,30 @@ Result<double> YamlMap::number(std::string_view key) {
 }
 
 Result<double> YamlMap::number(std::string_view key, double fallback) {
-  if (!has(key)) { mark(key); return fallback; }
+  if (!has(key)) {
+    mark(key);
+    return fallback;
+  }
   return number(key);
 }
 
 Result<double> YamlMap::positive(std::string_view key) {
   auto v = number(key);
   if (v && !(*v > 0))
-    return ctx_->error(at(key), "found '" + std::string(key) + "' = " + at(key).Scalar() + ", expected a positive number");
+    return ctx_->error(at(key),
+                       "found '" + std::string(key) + "' = " + at(key).Scalar() + ", expected a positive number");
   return v;
 }
 
 Result<double> YamlMap::nonNegative(std::string_view key, std::optional<double> fallback) {
-  if (!has(key) && fallback) { mark(key); return *fallback; }
+  if (!has(key) && fallback) {
+    mark(key);
+    return *fallback;
+  }
   auto v = number(key);
   if (v && *v < 0)
-    return ctx_->error(at(key), "found negative '" + std::string(key) + "' = " + at(key).Scalar() + ", expected a number ≥ 0");
+    return ctx_->error(at(key),
+                       "found negative '" + std::string(key) + "' = " + at(key).Scalar() + ", expected a number ≥ 0");
   return v;
 }
 
@@ -81,7 +90,10 @@ Result<std::string> YamlMap::string(std::string_view key) {
 }
 
 Result<std::string> YamlMap::string(std::string_view key, const std::string& fallback) {
-  if (!has(key)) { mark(key); return fallback; }
+  if (!has(key)) {
+    mark(key);
+    return fallback;
+  }
   return string(key);
 }
 
@@ -96,7 +108,10 @@ Result<Vec3d> YamlMap::vec3(std::string_view key) {
 }
 
 Result<Vec3d> YamlMap::vec3(std::string_view key, const Vec3d& fallback) {
-  if (!has(key)) { mark(key); return fallback; }
+  if (!has(key)) {
+    mark(key);
+    return fallback;
+  }
   return vec3(key);
 }
 
@@ -104,8 +119,9 @@ Result<std::vector<double>> YamlMap::numbers(std::string_view key, size_t count)
   LAMPYRIS_ASSIGN_OR_RETURN(const YAML::Node n, required(key));
   const std::string what = "'" + std::string(key) + "'";
   if (!n.IsSequence() || n.size() != count)
-    return atKeyIfEmpty(key, Result<std::vector<double>>(
-        ctx_->error(n, "found " + describeYaml(n) + " for " + what + ", expected a list of " + std::to_string(count) + " numbers")));
+    return atKeyIfEmpty(key, Result<std::vector<double>>(ctx_->error(n, "found " + describeYaml(n) + " for " + what +
+                                                                            ", expected a list of " +
+                                                                            std::to_string(count) + " numbers")));
   std::vector<double> out;
   for (size_t i = 0; i < count; ++i) {
     LAMPYRIS_ASSIGN_OR_RETURN(const double v, yamlNumber(n[i], *ctx_, what));
@@ -115,19 +131,28 @@ Result<std::vector<double>> YamlMap::numbers(std::string_view key, size_t count)
 }
 
 Result<bool> YamlMap::boolean(std::string_view key, bool fallback) {
-  if (!has(key)) { mark(key); return fallback; }
+  if (!has(key)) {
+    mark(key);
+    return fallback;
+  }
   const YAML::Node n = node(key);
   const std::string s = n.IsScalar() ? toLower(n.Scalar()) : "";
   if (s == "true" || s == "yes" || s == "on") return true;
   if (s == "false" || s == "no" || s == "off") return false;
-  return atKeyIfEmpty(key, Result<bool>(ctx_->error(n, "found " + describeYaml(n) + " for '" + std::string(key) + "', expected true or false")));
+  return atKeyIfEmpty(key, Result<bool>(ctx_->error(n, "found " + describeYaml(n) + " for '" + std::string(key) +
+                                                           "', expected true or false")));
 }
 
 Result<long> YamlMap::integer(std::string_view key, long fallback) {
-  if (!has(key)) { mark(key); return fallback; }
+  if (!has(key)) {
+    mark(key);
+    return fallback;
+  }
   const YAML::Node n = node(key);
   const auto v = n.IsScalar() ? parseInt(n.Scalar()) : std::nullopt;
-  if (!v) return atKeyIfEmpty(key, Result<long>(ctx_->error(n, "found " + describeYaml(n) + " for '" + std::string(key) + "', expected a whole number")));
+  if (!v)
+    return atKeyIfEmpty(key, Result<long>(ctx_->error(n, "found " + describeYaml(n) + " for '" + std::string(key) +
+                                                             "', expected a whole number")));
   return *v;
 }
 

@@ -7,7 +7,8 @@
 namespace lampyris {
 
 Result<double> yamlNumber(const YAML::Node& n, const YamlContext& ctx, const std::string& what) {
-  if (!n.IsDefined() || !n.IsScalar()) return ctx.error(n, "found " + describeYaml(n) + " for " + what + ", expected a number");
+  if (!n.IsDefined() || !n.IsScalar())
+    return ctx.error(n, "found " + describeYaml(n) + " for " + what + ", expected a number");
   const std::string s = n.Scalar();
   const std::optional<double> v = parseDouble(s);
   if (!v) {
@@ -16,12 +17,14 @@ Result<double> yamlNumber(const YAML::Node& n, const YamlContext& ctx, const std
       return ctx.error(n, "found non-finite number '" + s + "' for " + what + ", expected a finite number");
     return ctx.error(n, "found '" + s + "' for " + what + ", expected a number");
   }
-  if (!std::isfinite(*v)) return ctx.error(n, "found non-finite number '" + s + "' for " + what + ", expected a finite number");
+  if (!std::isfinite(*v))
+    return ctx.error(n, "found non-finite number '" + s + "' for " + what + ", expected a finite number");
   return *v;
 }
 
 Result<Vec3d> yamlVec3(const YAML::Node& n, const YamlContext& ctx, const std::string& what) {
-  if (!n.IsDefined() || !n.IsSequence() || n.size() != 3) return ctx.error(n, "found " + describeYaml(n) + " for " + what + ", expected a list of three numbers");
+  if (!n.IsDefined() || !n.IsSequence() || n.size() != 3)
+    return ctx.error(n, "found " + describeYaml(n) + " for " + what + ", expected a list of three numbers");
   Vec3d v;
   for (int i = 0; i < 3; ++i) {
     LAMPYRIS_ASSIGN_OR_RETURN(v[i], yamlNumber(n[size_t(i)], ctx, what));
@@ -30,12 +33,14 @@ Result<Vec3d> yamlVec3(const YAML::Node& n, const YamlContext& ctx, const std::s
 }
 
 Result<std::string> yamlText(const YAML::Node& n, const YamlContext& ctx, const std::string& what) {
-  if (!n.IsDefined() || !n.IsScalar()) return ctx.error(n, "found " + describeYaml(n) + " for " + what + ", expected text");
+  if (!n.IsDefined() || !n.IsScalar())
+    return ctx.error(n, "found " + describeYaml(n) + " for " + what + ", expected text");
   return n.Scalar();
 }
 
 Result<std::vector<std::string>> yamlTextList(const YAML::Node& n, const YamlContext& ctx, const std::string& what) {
-  if (!n.IsDefined() || !n.IsSequence()) return ctx.error(n, "found " + describeYaml(n) + " for " + what + ", expected a list");
+  if (!n.IsDefined() || !n.IsSequence())
+    return ctx.error(n, "found " + describeYaml(n) + " for " + what + ", expected a list");
   std::vector<std::string> out;
   for (const auto& item : n) {
     LAMPYRIS_ASSIGN_OR_RETURN(auto s, yamlText(item, ctx, what));
@@ -45,7 +50,8 @@ Result<std::vector<std::string>> yamlTextList(const YAML::Node& n, const YamlCon
 }
 
 Status yamlDictionary(const YAML::Node& n, const YamlContext& ctx, const std::string& what) {
-  if (!n.IsDefined() || !n.IsMap()) return ctx.error(n, "found " + describeYaml(n) + " for " + what + ", expected a mapping");
+  if (!n.IsDefined() || !n.IsMap())
+    return ctx.error(n, "found " + describeYaml(n) + " for " + what + ", expected a mapping");
   return {};
 }
 

@@ -89,7 +89,8 @@ void benchSample(benchmark::State& state, const Bsdf* bsdf) {
   const auto& in = inputs();
   size_t k = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(bsdf->sample(in.wo[k], 550, in.u[3 * k], in.u[3 * k + 1], in.u[3 * k + 2], TransportMode::Importance));
+    benchmark::DoNotOptimize(
+        bsdf->sample(in.wo[k], 550, in.u[3 * k], in.u[3 * k + 1], in.u[3 * k + 2], TransportMode::Importance));
     k = (k + 1) & 4095;
   }
   state.SetItemsProcessed(state.iterations());

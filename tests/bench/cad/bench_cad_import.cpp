@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
   constexpr int kRuns = 3;
   std::printf("%-22s %9s %8s %10s %9s %9s\n", "file", "chordal", "angular", "triangles", "cold_s", "cached_s");
   for (const std::string& file : files) {
-    for (const auto& setting : {lampyris::cad::TessellationSettings{0.01, 5}, lampyris::cad::TessellationSettings{0.1, 10}}) {
+    for (const auto& setting :
+         {lampyris::cad::TessellationSettings{0.01, 5}, lampyris::cad::TessellationSettings{0.1, 10}}) {
       std::vector<double> cold, warm;
       size_t triangles = 0;
       for (int run = 0; run < kRuns; ++run) {
@@ -57,10 +58,11 @@ int main(int argc, char** argv) {
         bool fromCache = false;
         cold.push_back(timeImport(file, o, triangles, fromCache));
         warm.push_back(timeImport(file, o, triangles, fromCache));
-        if (!fromCache) std::fprintf(stderr, "warning: second import of %s did not come from the cache\n", file.c_str());
+        if (!fromCache)
+          std::fprintf(stderr, "warning: second import of %s did not come from the cache\n", file.c_str());
       }
-      std::printf("%-22s %9.3f %8.1f %10zu %9.3f %9.3f\n", std::filesystem::path(file).filename().c_str(), setting.chordalMm,
-                  setting.angularDeg, triangles, median(cold), median(warm));
+      std::printf("%-22s %9.3f %8.1f %10zu %9.3f %9.3f\n", std::filesystem::path(file).filename().c_str(),
+                  setting.chordalMm, setting.angularDeg, triangles, median(cold), median(warm));
     }
   }
   std::filesystem::remove_all(cacheRoot);

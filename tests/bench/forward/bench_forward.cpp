@@ -47,9 +47,11 @@ int main(int argc, char** argv) {
   for (int threads : {1, tbb::info::default_concurrency()}) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
     const Throughput t = measureThroughput(tracer, raw, rays, photons, repeats);
-    std::printf("%-8d %18.4g %18.4g %8.3f   (%ld segments, %zu rays replayed, %.2f hit; besides Embree %.0f ns/segment, "
-                "70 %% allows %.0f)\n", threads, t.tracer, t.raw, t.tracer / t.raw, t.segments, rays.size(),
-                double(t.hits) / double(rays.size()), t.besidesEmbreeNs(threads), t.allowedAt70Ns(threads));
+    std::printf(
+        "%-8d %18.4g %18.4g %8.3f   (%ld segments, %zu rays replayed, %.2f hit; besides Embree %.0f ns/segment, "
+        "70 %% allows %.0f)\n",
+        threads, t.tracer, t.raw, t.tracer / t.raw, t.segments, rays.size(), double(t.hits) / double(rays.size()),
+        t.besidesEmbreeNs(threads), t.allowedAt70Ns(threads));
   }
   return 0;
 }

@@ -27,7 +27,12 @@ int main(int argc, char** argv) {
   const std::vector<RecordedRay> paths = recordRays(*scene, *embree, 1, photons);
   const std::vector<RecordedRay> wavefront = wavefrontOrder(paths, width);
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
-  struct Way { const char* name; std::function<long()> cast; std::vector<double> rates; long hits = 0; };
+  struct Way {
+    const char* name;
+    std::function<long()> cast;
+    std::vector<double> rates;
+    long hits = 0;
+  };
   std::vector<Way> ways = {
       {"rtcIntersect1, path order", [&] { return raw.cast(paths); }, {}},
       {"rtcIntersect1, wavefront order", [&] { return raw.cast(wavefront); }, {}},

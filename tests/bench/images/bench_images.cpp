@@ -38,11 +38,15 @@ detectors:
     - {name: underside, view: {h_deg: 0, v_deg: -40}, center: [0, 0, 20], pixels: [48, 48], pixel_mm: 1.25}
 )";
 
-struct Curve { std::vector<double> seconds, rmse; };
+struct Curve {
+  std::vector<double> seconds, rmse;
+};
 
 double cpuSeconds() { return double(std::clock()) / CLOCKS_PER_SEC; }
 
-struct Reference { std::vector<double> Y, sigma; };
+struct Reference {
+  std::vector<double> Y, sigma;
+};
 
 // RMS over the reference's lit pixels (≥ 5% of its peak) of y − ref, less the reference's own
 // noise in quadrature, relative to the reference's mean there. `raw` keeps the noise in.
@@ -87,9 +91,15 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "scene.yaml") << kScene;
   auto scene = loadScene((dir / "scene.yaml").string());
-  if (!scene) { std::fprintf(stderr, "%s\n", scene.error().toString().c_str()); return 2; }
+  if (!scene) {
+    std::fprintf(stderr, "%s\n", scene.error().toString().c_str());
+    return 2;
+  }
   auto embree = EmbreeScene::build(*scene);
-  if (!embree) { std::fprintf(stderr, "%s\n", embree.error().toString().c_str()); return 2; }
+  if (!embree) {
+    std::fprintf(stderr, "%s\n", embree.error().toString().c_str());
+    return 2;
+  }
   const ImageDetector& image = scene->images[0];
   const IntensityDetector* frame = &*scene->intensity;
 
@@ -118,7 +128,10 @@ int main(int argc, char** argv) {
     o.radiusScale = 0.5;
     o.samplesPerPixel = 32;
     auto r = renderImage(*scene, **embree, image, frame, o);
-    if (!r) { std::fprintf(stderr, "%s\n", r.error().toString().c_str()); return 2; }
+    if (!r) {
+      std::fprintf(stderr, "%s\n", r.error().toString().c_str());
+      return 2;
+    }
     std::printf("  %ld passes, noise %.2f%%, mean %.1f cd/m², max %.1f cd/m²\n", r->passes, r->noise * 100,
                 r->stats.meanCdM2, r->stats.maxCdM2);
     ref.Y = r->Y;
@@ -130,12 +143,17 @@ int main(int argc, char** argv) {
   }
   {
     std::vector<double> zero(pixels, 0.0);
-    const double refNoise = std::sqrt(std::max(0.0, std::pow(relativeRmse(zero, ref, true), 2) - std::pow(relativeRmse(zero, ref), 2)));
+    const double refNoise =
+        std::sqrt(std::max(0.0, std::pow(relativeRmse(zero, ref, true), 2) - std::pow(relativeRmse(zero, ref), 2)));
     std::printf("  reference noise (RMS σ over the lit pixels / their mean): %.2f%%\n", refNoise * 100);
   }
 
-  struct Run { ImageMethod method; Curve curve; };
-  std::vector<Run> runs{{ImageMethod::Bidirectional, {}}, {ImageMethod::ForwardOnly, {}}, {ImageMethod::BackwardOnly, {}}};
+  struct Run {
+    ImageMethod method;
+    Curve curve;
+  };
+  std::vector<Run> runs{
+      {ImageMethod::Bidirectional, {}}, {ImageMethod::ForwardOnly, {}}, {ImageMethod::BackwardOnly, {}}};
   for (auto& run : runs) {
     ImageOptions o = options(run.method, perMethod, 1);
     // CPU seconds of all threads: the machine is shared, and wall time would measure the load.
@@ -145,33 +163,46 @@ int main(int argc, char** argv) {
       run.curve.rmse.push_back(relativeRmse(y, ref));
     };
     auto r = renderImage(*scene, **embree, image, frame, o);
-    if (!r) { std::fprintf(stderr, "%s\n", r.error().toString().c_str()); return 2; }
-    std::printf("\n%s: %ld passes in %.1f s wall (%ld photons, %d samples per pixel a pass; plan: %s)\n  cpu_s    rel_rmse\n",
-                toString(run.method).c_str(), r->passes, r->seconds, o.photonsPerPass, o.samplesPerPixel,
-                r->plan.notes.front().c_str());
+    if (!r) {
+      std::fprintf(stderr, "%s\n", r.error().toString().c_str());
+      return 2;
+    }
+    std::printf(
+        "\n%s: %ld passes in %.1f s wall (%ld photons, %d samples per pixel a pass; plan: %s)\n  cpu_s    rel_rmse\n",
+        toString(run.method).c_str(), r->passes, r->seconds, o.photonsPerPass, o.samplesPerPixel,
+        r->plan.notes.front().c_str());
     for (size_t i = 0; i < run.curve.seconds.size(); i += std::max<size_t>(1, run.curve.seconds.size() / 12))
       std::printf("  %7.2f  %.4f\n", run.curve.seconds[i], run.curve.rmse[i]);
     std::printf("  %7.2f  %.4f (last; %.4f with the reference's noise left in)\n", run.curve.seconds.back(),
                 run.curve.rmse.back(), relativeRmse(r->Y, ref, true));
   }
-  std::printf("\nCPU seconds (all threads) to reach a relative RMSE:\n| method | t(5%% RMSE) s | t(2%% RMSE) s | ratio 5%% | ratio 2%% |\n|---|---|---|---|---|\n");
-  double b5 = 0, b2 = 0;   // bidirectional's times (extrapolated when beyond the run)
+  std::printf(
+      "\nCPU seconds (all threads) to reach a relative RMSE:\n| method | t(5%% RMSE) s | t(2%% RMSE) s | ratio 5%% | "
+      "ratio 2%% |\n|---|---|---|---|---|\n");
+  double b5 = 0, b2 = 0;  // bidirectional's times (extrapolated when beyond the run)
   for (const auto& run : runs) {
     const double t5 = timeToReach(run.curve, 0.05), t2 = timeToReach(run.curve, 0.02);
     // Beyond the run: extrapolate with RMSE² ∝ 1/t, the constant from the second half of the
     // curve (marked ~; valid once the error is noise, not bias).
     auto extrapolate = [&](double t, double level, char* buf) {
-      if (std::isfinite(t)) { std::snprintf(buf, 32, "%.2f", t); return t; }
+      if (std::isfinite(t)) {
+        std::snprintf(buf, 32, "%.2f", t);
+        return t;
+      }
       double sum = 0;
       const size_t from = run.curve.rmse.size() / 2;
-      for (size_t i = from; i < run.curve.rmse.size(); ++i) sum += run.curve.rmse[i] * run.curve.rmse[i] * run.curve.seconds[i];
+      for (size_t i = from; i < run.curve.rmse.size(); ++i)
+        sum += run.curve.rmse[i] * run.curve.rmse[i] * run.curve.seconds[i];
       const double est = sum / double(run.curve.rmse.size() - from) / (level * level);
       std::snprintf(buf, 32, "~%.0f", est);
       return est;
     };
     char a[32], b[32];
     const double e5 = extrapolate(t5, 0.05, a), e2 = extrapolate(t2, 0.02, b);
-    if (run.method == ImageMethod::Bidirectional) { b5 = e5; b2 = e2; }
+    if (run.method == ImageMethod::Bidirectional) {
+      b5 = e5;
+      b2 = e2;
+    }
     std::printf("| %s | %s | %s | %.1f | %.1f |\n", toString(run.method).c_str(), a, b, e5 / b5, e2 / b2);
   }
   return 0;

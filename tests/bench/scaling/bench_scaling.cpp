@@ -19,9 +19,9 @@
 #include <fstream>
 #include <numbers>
 
+#include "../support/raw_embree.h"
 #include "lampyris/trace/forward_tracer.h"
 #include "lampyris/trace/visibility_points.h"
-#include "../support/raw_embree.h"
 
 using namespace lampyris;
 
@@ -31,7 +31,8 @@ using namespace lampyris::bench;
 
 // A UV sphere of radius r with about `triangles` triangles, outward winding, smooth normals.
 void tessellateSphere(Part& part, double r, long triangles) {
-  const long rings = std::max(4L, long(std::sqrt(double(triangles) / 4))), sectors = std::max(8L, triangles / (2 * rings));
+  const long rings = std::max(4L, long(std::sqrt(double(triangles) / 4))),
+             sectors = std::max(8L, triangles / (2 * rings));
   part.positions.clear();
   part.normals.clear();
   part.triangles.clear();
@@ -62,7 +63,8 @@ constexpr int kRepeats = 5;
 const char* kScene =
     "version: 1\ngeometry:\n  - {name: shell, shape: {type: sphere, center: [0, 0, 0], radius: 50}, material: al}\n"
     "materials:\n  al: {type: mirror, reflectance: 0.9}\n"
-    "sources:\n  - {name: led, position: [3, -2, 1], axis: [0.2, 0.3, 1], emitter_mm: [1, 1], flux_lm: 10, distribution: lambertian,\n"
+    "sources:\n  - {name: led, position: [3, -2, 1], axis: [0.2, 0.3, 1], emitter_mm: [1, 1], flux_lm: 10, "
+    "distribution: lambertian,\n"
     "     spectrum: {peak_nm: 625, fwhm_nm: 18}}\n"
     "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], h_deg: [-30, 30, 1], v_deg: [-20, 20, 1]}\n";
 
@@ -75,7 +77,10 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "scene.yaml") << kScene;
   auto loaded = loadScene((dir / "scene.yaml").string());
-  if (!loaded) { std::fprintf(stderr, "%s\n", loaded.error().toString().c_str()); return 2; }
+  if (!loaded) {
+    std::fprintf(stderr, "%s\n", loaded.error().toString().c_str());
+    return 2;
+  }
   Scene& scene = *loaded;
   if (argc > 3 && std::string(argv[3]) == "profile") {
     tessellateSphere(scene.parts[0], 50, maxTriangles);
@@ -86,16 +91,22 @@ int main(int argc, char** argv) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
     const auto t0 = std::chrono::steady_clock::now();
     const ForwardPass pass = tracer.tracePass(1, 1, photons);
-    std::printf("%zu triangles: %.4g segments/s\n", scene.parts[0].triangles.size(), double(pass.energy.segments) / secondsSince(t0));
+    std::printf("%zu triangles: %.4g segments/s\n", scene.parts[0].triangles.size(),
+                double(pass.energy.segments) / secondsSince(t0));
     return 0;
   }
   std::printf("bytes per visibility point: sizeof(VisibilityPoint) = %zu\n", sizeof(VisibilityPoint));
-  std::printf("closed mirror sphere (rho 0.9), %ld photons per measurement, median of %d alternating repeats\n", photons, kRepeats);
-  std::printf("%12s %8s %18s %18s %8s %14s\n", "triangles", "threads", "tracer segments/s", "raw Embree rays/s", "ratio", "segs/photon");
+  std::printf("closed mirror sphere (rho 0.9), %ld photons per measurement, median of %d alternating repeats\n",
+              photons, kRepeats);
+  std::printf("%12s %8s %18s %18s %8s %14s\n", "triangles", "threads", "tracer segments/s", "raw Embree rays/s",
+              "ratio", "segs/photon");
   for (long n = 1000; n <= maxTriangles; n *= 10) {
     tessellateSphere(scene.parts[0], 50, n);
     auto embree = EmbreeScene::build(scene);
-    if (!embree) { std::fprintf(stderr, "%s\n", embree.error().toString().c_str()); return 2; }
+    if (!embree) {
+      std::fprintf(stderr, "%s\n", embree.error().toString().c_str());
+      return 2;
+    }
     const RawEmbree raw(scene);
     FarFieldAccumulator acc(*scene.intensity);
     const ForwardTracer tracer(scene, **embree, acc);
@@ -103,11 +114,12 @@ int main(int argc, char** argv) {
     for (int threads : {1, 2}) {
       tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
       const Throughput t = measureThroughput(tracer, raw, rays, photons, kRepeats);
-      std::printf("%12zu %8d %18.4g %18.4g %8.3f %14.2f  (%zu rays replayed, %.3f hit, tracer counted %ld; besides Embree "
-                  "%.0f ns/segment, 70 %% allows %.0f)\n",
-                  scene.parts[0].triangles.size(), threads, t.tracer, t.raw, t.tracer / t.raw,
-                  double(t.segments) / double(photons), rays.size(), double(t.hits) / double(rays.size()), t.segments,
-                  t.besidesEmbreeNs(threads), t.allowedAt70Ns(threads));
+      std::printf(
+          "%12zu %8d %18.4g %18.4g %8.3f %14.2f  (%zu rays replayed, %.3f hit, tracer counted %ld; besides Embree "
+          "%.0f ns/segment, 70 %% allows %.0f)\n",
+          scene.parts[0].triangles.size(), threads, t.tracer, t.raw, t.tracer / t.raw,
+          double(t.segments) / double(photons), rays.size(), double(t.hits) / double(rays.size()), t.segments,
+          t.besidesEmbreeNs(threads), t.allowedAt70Ns(threads));
       std::fflush(stdout);
     }
   }

@@ -19,8 +19,8 @@
 #include <vector>
 
 #include "lampyris/core/rng.h"
-#include "lampyris/trace/light.h"
 #include "lampyris/trace/forward_tracer.h"
+#include "lampyris/trace/light.h"
 #include "lampyris/trace/photon_walk.h"
 
 namespace lampyris::bench {
@@ -41,9 +41,15 @@ struct BenchScene {
 };
 inline std::optional<BenchScene> loadBenchScene(const std::string& path) {
   auto scene = loadScene(path);
-  if (!scene) { std::fprintf(stderr, "%s\n", scene.error().toString().c_str()); return std::nullopt; }
+  if (!scene) {
+    std::fprintf(stderr, "%s\n", scene.error().toString().c_str());
+    return std::nullopt;
+  }
   auto embree = EmbreeScene::build(*scene);
-  if (!embree) { std::fprintf(stderr, "%s\n", embree.error().toString().c_str()); return std::nullopt; }
+  if (!embree) {
+    std::fprintf(stderr, "%s\n", embree.error().toString().c_str());
+    return std::nullopt;
+  }
   return BenchScene{std::move(*scene), std::move(*embree)};
 }
 
@@ -64,10 +70,14 @@ class RawEmbree final {
     rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
     for (const Part& p : s.parts) {
       RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, p.positions.size()));
-      auto* i = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, p.triangles.size()));
+      auto* v = static_cast<float*>(
+          rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, p.positions.size()));
+      auto* i = static_cast<unsigned*>(
+          rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, p.triangles.size()));
       for (size_t k = 0; k < p.positions.size(); ++k) {
-        v[3 * k] = float(p.positions[k].x); v[3 * k + 1] = float(p.positions[k].y); v[3 * k + 2] = float(p.positions[k].z);
+        v[3 * k] = float(p.positions[k].x);
+        v[3 * k + 1] = float(p.positions[k].y);
+        v[3 * k + 2] = float(p.positions[k].z);
       }
       for (size_t k = 0; k < p.triangles.size(); ++k)
         for (int c = 0; c < 3; ++c) i[3 * k + size_t(c)] = p.triangles[k][size_t(c)];
@@ -77,7 +87,10 @@ class RawEmbree final {
     }
     rtcCommitScene(scene_);
   }
-  ~RawEmbree() { rtcReleaseScene(scene_); rtcReleaseDevice(device_); }
+  ~RawEmbree() {
+    rtcReleaseScene(scene_);
+    rtcReleaseDevice(device_);
+  }
   RawEmbree(const RawEmbree&) = delete;
   RawEmbree& operator=(const RawEmbree&) = delete;
 
@@ -97,13 +110,24 @@ class RawEmbree final {
       for (int j = 0; j < K; ++j) {
         const size_t i = std::min(k + size_t(j), rays.size() - 1);
         valid[j] = k + size_t(j) < rays.size() ? -1 : 0;
-        rh.ray.org_x[j] = rays[i].o.x; rh.ray.org_y[j] = rays[i].o.y; rh.ray.org_z[j] = rays[i].o.z;
-        rh.ray.dir_x[j] = rays[i].d.x; rh.ray.dir_y[j] = rays[i].d.y; rh.ray.dir_z[j] = rays[i].d.z;
-        rh.ray.tnear[j] = 1e-3f; rh.ray.tfar[j] = INFINITY; rh.ray.mask[j] = ~0u; rh.ray.time[j] = 0; rh.ray.flags[j] = 0;
-        rh.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID; rh.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
+        rh.ray.org_x[j] = rays[i].o.x;
+        rh.ray.org_y[j] = rays[i].o.y;
+        rh.ray.org_z[j] = rays[i].o.z;
+        rh.ray.dir_x[j] = rays[i].d.x;
+        rh.ray.dir_y[j] = rays[i].d.y;
+        rh.ray.dir_z[j] = rays[i].d.z;
+        rh.ray.tnear[j] = 1e-3f;
+        rh.ray.tfar[j] = INFINITY;
+        rh.ray.mask[j] = ~0u;
+        rh.ray.time[j] = 0;
+        rh.ray.flags[j] = 0;
+        rh.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
       }
-      if constexpr (K == 8) rtcIntersect8(valid, scene_, &ctx, &rh);
-      else rtcIntersect16(valid, scene_, &ctx, &rh);
+      if constexpr (K == 8)
+        rtcIntersect8(valid, scene_, &ctx, &rh);
+      else
+        rtcIntersect16(valid, scene_, &ctx, &rh);
       for (int j = 0; j < K; ++j) hits += valid[j] && rh.hit.geomID[j] != RTC_INVALID_GEOMETRY_ID;
     }
     return hits;
@@ -119,9 +143,15 @@ class RawEmbree final {
       for (long k = chunk * 4096; k < std::min(n, (chunk + 1) * 4096); ++k) {
         const RecordedRay& r = rays[size_t(k)];
         RTCRayHit rh{};
-        rh.ray.org_x = r.o.x; rh.ray.org_y = r.o.y; rh.ray.org_z = r.o.z;
-        rh.ray.dir_x = r.d.x; rh.ray.dir_y = r.d.y; rh.ray.dir_z = r.d.z;
-        rh.ray.tnear = 1e-3f; rh.ray.tfar = INFINITY; rh.ray.mask = ~0u;
+        rh.ray.org_x = r.o.x;
+        rh.ray.org_y = r.o.y;
+        rh.ray.org_z = r.o.z;
+        rh.ray.dir_x = r.d.x;
+        rh.ray.dir_y = r.d.y;
+        rh.ray.dir_z = r.d.z;
+        rh.ray.tnear = 1e-3f;
+        rh.ray.tfar = INFINITY;
+        rh.ray.mask = ~0u;
         rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
         rtcIntersect1(scene_, &ctx, &rh);
         local += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;

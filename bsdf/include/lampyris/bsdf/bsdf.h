@@ -22,7 +22,11 @@ namespace lampyris {
 enum class TransportMode { Radiance, Importance };
 
 enum BsdfFlags : unsigned {
-  kReflection = 1u, kTransmission = 2u, kDiffuse = 4u, kGlossy = 8u, kSpecular = 16u,
+  kReflection = 1u,
+  kTransmission = 2u,
+  kDiffuse = 4u,
+  kGlossy = 8u,
+  kSpecular = 16u,
 };
 
 struct BsdfSample {
@@ -48,8 +52,8 @@ struct SpecularInterface {
 // reflectance; a dielectric reflects with probability F (uLobe < F, weight 1) and refracts
 // otherwise (weight 1; 1/η² for radiance). Mirror::sample and SmoothDielectric::sample are this
 // about their frame's z; the photon walk calls it in world space. Nothing when wo lies in the surface.
-std::optional<BsdfSample> sampleSpecularInterface(const SpecularInterface& si, const Vec3d& wo, const Vec3d& n, double nm,
-                                                  double uLobe, TransportMode mode);
+std::optional<BsdfSample> sampleSpecularInterface(const SpecularInterface& si, const Vec3d& wo, const Vec3d& n,
+                                                  double nm, double uLobe, TransportMode mode);
 
 class Bsdf {
  public:
@@ -62,8 +66,8 @@ class Bsdf {
   [[nodiscard]] const SpecularInterface* specularInterface() const { return specular_ ? &*specular_ : nullptr; }
   [[nodiscard]] virtual double eval(const Vec3d& wo, const Vec3d& wi, double nm, TransportMode mode) const = 0;
   // uLobe chooses the lobe, u1/u2 the direction.
-  [[nodiscard]] virtual std::optional<BsdfSample> sample(const Vec3d& wo, double nm, double uLobe, double u1,
-                                                         double u2, TransportMode mode) const = 0;
+  [[nodiscard]] virtual std::optional<BsdfSample> sample(const Vec3d& wo, double nm, double uLobe, double u1, double u2,
+                                                         TransportMode mode) const = 0;
   [[nodiscard]] virtual double pdf(const Vec3d& wo, const Vec3d& wi, double nm, TransportMode mode) const = 0;
   // Union of the lobes this BSDF can sample.
   [[nodiscard]] virtual unsigned flags() const = 0;

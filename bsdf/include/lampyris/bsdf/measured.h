@@ -73,9 +73,9 @@ struct MeasuredTable {
 // Readers: each checks structure, counts, finiteness, signs and angle ranges, and names
 // file:line and the problem in its Error.
 Result<MeasuredTable> readZemaxBsdf(const std::string& path);
-Result<MeasuredTable> readBsdfCsv(const std::string& path);             // the contract's CSV
-Result<MeasuredTable> readGoniometricCsv(const std::string& path);      // in-plane spectral CSV
-Result<MeasuredTable> readLbnlXml(const std::string& path);             // Klems bases
+Result<MeasuredTable> readBsdfCsv(const std::string& path);         // the contract's CSV
+Result<MeasuredTable> readGoniometricCsv(const std::string& path);  // in-plane spectral CSV
+Result<MeasuredTable> readLbnlXml(const std::string& path);         // Klems bases
 // Any supported table, recognised by its content; then the energy check (a warning per
 // incidence whose ∫ f cos dω exceeds 1, with the excess).
 Result<MeasuredTable> readMeasuredTable(const std::string& path);
@@ -94,8 +94,7 @@ Result<std::string> describeBsdfFile(const std::string& path, bool json);
 // Acceptance helper: the contract's CSV of any BSDF's reflection (and transmission, when
 // `transmission`) sampled at the given incidences on a θs × φs grid, φs over [0, 180] (the
 // table is plane-symmetric). Used to check that a tabulated Lambertian traces as `lambert`.
-std::string tabulateBsdfAsCsv(const Bsdf& bsdf, const std::vector<double>& incidencesDeg,
-                              double thetaStepDeg = 5, double phiStepDeg = 15, bool transmission = false,
-                              double nm = 550);
+std::string tabulateBsdfAsCsv(const Bsdf& bsdf, const std::vector<double>& incidencesDeg, double thetaStepDeg = 5,
+                              double phiStepDeg = 15, bool transmission = false, double nm = 550);
 
 }  // namespace lampyris

@@ -27,7 +27,8 @@ struct BsdfChiSquareOptions {
 };
 
 // The BSDF's sampling of wi given wo as a sampler of the generic harness.
-SamplerUnderTest bsdfSampler(const Bsdf& bsdf, const Vec3d& wo, double nm = 550, TransportMode mode = TransportMode::Importance);
+SamplerUnderTest bsdfSampler(const Bsdf& bsdf, const Vec3d& wo, double nm = 550,
+                             TransportMode mode = TransportMode::Importance);
 ChiSquareResult chiSquareSamplingTest(const Bsdf& bsdf, const Vec3d& wo, const BsdfChiSquareOptions& options = {});
 
 // White furnace: ∫ f |cos θi| dωi estimated as the mean sample weight (failures count zero).
@@ -47,11 +48,10 @@ double reciprocityError(const Bsdf& bsdf, int pairs = 20000, uint64_t seed = 11,
 struct DeltaLobeResult {
   double reflected = 0, transmitted = 0, failed = 0;  // observed fractions
   double pValue = 0;
-  Vec3d reflectedDirection, transmittedDirection;     // the last ones seen
+  Vec3d reflectedDirection, transmittedDirection;  // the last ones seen
   [[nodiscard]] std::string toString() const;
 };
-DeltaLobeResult deltaLobeTest(const Bsdf& bsdf, const Vec3d& wo, double expectedReflected,
-                              double expectedTransmitted, int64_t samples = 100000, uint64_t seed = 3,
-                              double nm = 550);
+DeltaLobeResult deltaLobeTest(const Bsdf& bsdf, const Vec3d& wo, double expectedReflected, double expectedTransmitted,
+                              int64_t samples = 100000, uint64_t seed = 3, double nm = 550);
 
 }  // namespace lampyris::testing

@@ -28,7 +28,7 @@ struct ImportOptions {
   TessellationSettings tessellation;
   double unitScale = 1.0;  // millimetres to scene units (1 for mm, 0.001 for m)
   bool useCache = true;
-  std::string cacheDir;    // "" = $XDG_CACHE_HOME/lampyris, else ~/.cache/lampyris
+  std::string cacheDir;           // "" = $XDG_CACHE_HOME/lampyris, else ~/.cache/lampyris
   bool measureDeviation = false;  // fill Face::maxDeviation (slow; never from the cache)
   [[nodiscard]] Status validate() const;
 };

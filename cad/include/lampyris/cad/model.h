@@ -26,10 +26,10 @@ using Rgb8 = std::array<uint8_t, 3>;
 // "#RRGGBB".
 std::string toHex(const Rgb8& c);
 
-struct Face {                 // one CAD face: the unit the scene's `assign` rules match
-  std::string name;           // face name if the CAD has one, else ""
-  std::optional<Rgb8> color;  // face colour, else part colour, else none
-  std::optional<std::string> layer;  // face layer, else part layer, else none
+struct Face {                                     // one CAD face: the unit the scene's `assign` rules match
+  std::string name;                               // face name if the CAD has one, else ""
+  std::optional<Rgb8> color;                      // face colour, else part colour, else none
+  std::optional<std::string> layer;               // face layer, else part layer, else none
   uint32_t firstTriangle = 0, triangleCount = 0;  // range in the part's triangle list
   // Largest distance (scene units) from the face's triangle vertices and edge midpoints to its
   // exact surface; measured only with ImportOptions::measureDeviation, else negative.
@@ -53,9 +53,9 @@ struct Part {
   std::vector<Vec3d> positions;  // scene units, placement applied
   std::vector<Vec3d> normals;    // per vertex, exact CAD normals, unit, oriented by the face
   std::vector<std::array<uint32_t, 3>> triangles;
-  std::vector<uint32_t> weld;    // per vertex: representative of its coincident copies
+  std::vector<uint32_t> weld;  // per vertex: representative of its coincident copies
   std::vector<Face> faces;
-  bool isSolid = false;          // came from a SOLID (or a closed shell)
+  bool isSolid = false;  // came from a SOLID (or a closed shell)
   using Checks = MeshChecks;
   Checks checks;
   [[nodiscard]] bool closed() const;  // watertight and consistently oriented

@@ -29,7 +29,7 @@ struct StepPartSpec {
   TopoDS_Shape shape;  // in the part's own frame
   std::optional<Rgb8> color;
   std::optional<std::string> layer;
-  gp_Trsf placement;   // part frame to assembly frame
+  gp_Trsf placement;  // part frame to assembly frame
   std::vector<StepFaceStyle> faces;
 };
 

@@ -76,8 +76,8 @@ struct ChiSquareOptions {
   int cellsX = 32, cellsY = 16;
   int64_t samples = 200000;
   uint64_t seed = 1;
-  int subdivisions = 2;     // initial split of each cell per axis before adaptive refinement
-  double minExpected = 5;   // cells expecting fewer draws are pooled
+  int subdivisions = 2;    // initial split of each cell per axis before adaptive refinement
+  double minExpected = 5;  // cells expecting fewer draws are pooled
 };
 
 struct ChiSquareResult {
@@ -85,10 +85,10 @@ struct ChiSquareResult {
   int degreesOfFreedom = 0;
   double pValue = 0;
   int pooledCells = 0;
-  double integratedPdf = 0;  // ∫ pdf over the domain
-  int64_t outside = 0;       // draws outside the density
-  std::string worstCell;     // the cell farthest from its expectation, in σ
-  std::string inconsistency; // first draw whose pdf or weight disagrees; empty if none
+  double integratedPdf = 0;   // ∫ pdf over the domain
+  int64_t outside = 0;        // draws outside the density
+  std::string worstCell;      // the cell farthest from its expectation, in σ
+  std::string inconsistency;  // first draw whose pdf or weight disagrees; empty if none
   [[nodiscard]] bool passes(double threshold) const { return inconsistency.empty() && pValue > threshold; }
   [[nodiscard]] std::string toString() const;
 };

@@ -13,7 +13,12 @@ constexpr double kCieMinNm = 360.0, kCieMaxNm = 830.0;
 
 struct XYZ {
   double X = 0, Y = 0, Z = 0;
-  XYZ& operator+=(const XYZ& o) { X += o.X; Y += o.Y; Z += o.Z; return *this; }
+  XYZ& operator+=(const XYZ& o) {
+    X += o.X;
+    Y += o.Y;
+    Z += o.Z;
+    return *this;
+  }
   XYZ operator*(double s) const { return {X * s, Y * s, Z * s}; }
   XYZ operator+(const XYZ& o) const { return {X + o.X, Y + o.Y, Z + o.Z}; }
   [[nodiscard]] double sum() const { return X + Y + Z; }

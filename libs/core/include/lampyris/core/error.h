@@ -29,8 +29,8 @@ struct Error {
 template <typename T>
 class [[nodiscard]] Result {
  public:
-  Result(T value) : state_(std::move(value)) {}          // NOLINT: implicit by design
-  Result(Error error) : state_(std::move(error)) {}      // NOLINT: implicit by design
+  Result(T value) : state_(std::move(value)) {}      // NOLINT: implicit by design
+  Result(Error error) : state_(std::move(error)) {}  // NOLINT: implicit by design
 
   [[nodiscard]] bool ok() const { return std::holds_alternative<T>(state_); }
   explicit operator bool() const { return ok(); }
@@ -63,9 +63,9 @@ class [[nodiscard]] Status {
 }  // namespace lampyris
 
 // Propagate an error from an expression returning Result<T>/Status.
-#define LAMPYRIS_TRY(expr)                        \
-  do {                                            \
-    auto&& lampyris_try_ = (expr);                \
+#define LAMPYRIS_TRY(expr)                                 \
+  do {                                                     \
+    auto&& lampyris_try_ = (expr);                         \
     if (!lampyris_try_.ok()) return lampyris_try_.error(); \
   } while (0)
 
@@ -76,8 +76,8 @@ class [[nodiscard]] Status {
 #define LAMPYRIS_ASSIGN_OR_RETURN(decl, ...) \
   LAMPYRIS_ASSIGN_OR_RETURN_IMPL_(LAMPYRIS_CONCAT_(lampyris_result_, __LINE__), decl, __VA_ARGS__)
 #define LAMPYRIS_ASSIGN_OR_RETURN_IMPL_(tmp, decl, ...) \
-  auto tmp = (__VA_ARGS__);                              \
-  if (!tmp.ok()) return tmp.error();                     \
+  auto tmp = (__VA_ARGS__);                             \
+  if (!tmp.ok()) return tmp.error();                    \
   decl = std::move(tmp).value()
 #define LAMPYRIS_CONCAT_(a, b) LAMPYRIS_CONCAT_INNER_(a, b)
 #define LAMPYRIS_CONCAT_INNER_(a, b) a##b

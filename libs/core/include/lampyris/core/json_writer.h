@@ -23,13 +23,17 @@ class JsonWriter {
   JsonWriter& value(bool b);
   JsonWriter& null();
   // key(k).value(v) in one call.
-  template <typename T> JsonWriter& field(std::string_view k, const T& v) { key(k); return value(v); }
+  template <typename T>
+  JsonWriter& field(std::string_view k, const T& v) {
+    key(k);
+    return value(v);
+  }
   [[nodiscard]] const std::string& str() const { return out_; }
 
  private:
   void separator();
   std::string out_;
-  std::vector<bool> first_;   // per open container: no element yet
+  std::vector<bool> first_;  // per open container: no element yet
   bool afterKey_ = false;
 };
 

@@ -10,8 +10,7 @@ namespace lampyris {
 class Rng {
  public:
   Rng(uint64_t seed, uint64_t stream, uint64_t index)
-      : key_{uint32_t(seed), uint32_t(seed >> 32)},
-        ctr_{0, uint32_t(index), uint32_t(index >> 32), uint32_t(stream)} {}
+      : key_{uint32_t(seed), uint32_t(seed >> 32)}, ctr_{0, uint32_t(index), uint32_t(index >> 32), uint32_t(stream)} {}
 
   // Uniform in [0, 1), 53 random bits... from two 32-bit words.
   double uniform() {

@@ -18,7 +18,7 @@ class Transform {
 
   [[nodiscard]] Vec3d point(const Vec3d& p) const;
   [[nodiscard]] Vec3d vector(const Vec3d& v) const;
-  [[nodiscard]] Vec3d normal(const Vec3d& n) const;  // not normalised
+  [[nodiscard]] Vec3d normal(const Vec3d& n) const;             // not normalised
   [[nodiscard]] Transform operator*(const Transform& o) const;  // (this * o)(p) = this(o(p))
   [[nodiscard]] Transform inverse() const;
   [[nodiscard]] double determinant() const;

@@ -28,10 +28,10 @@ Result<PhotometricTable> readIes(const std::string& path);
 Result<PhotometricTable> parseIes(const std::string& text, const std::string& name);
 
 struct IesWriteOptions {
-  std::string test = "none";          // [TEST]
-  std::string testLab = "none";       // [TESTLAB]
-  std::string issueDate;              // [ISSUEDATE]; empty: today's date (UTC, YYYY-MM-DD)
-  std::string manufacturer = "none";  // [MANUFAC]
+  std::string test = "none";                                       // [TEST]
+  std::string testLab = "none";                                    // [TESTLAB]
+  std::string issueDate;                                           // [ISSUEDATE]; empty: today's date (UTC, YYYY-MM-DD)
+  std::string manufacturer = "none";                               // [MANUFAC]
   std::vector<std::pair<std::string, std::string>> extraKeywords;  // e.g. {"_LAMPYRIS_NOTE", ...}
 };
 

@@ -23,8 +23,8 @@ struct GridAxis {
 struct IntensityGrid {
   GridAxis h, v;
   AngleConvention convention = AngleConvention::VerticalPolar;
-  std::vector<double> X, Y, Z;  // cd, index v * h.count() + h
-  std::vector<double> relNoise; // relative standard error of Y per bin (0 when unknown)
+  std::vector<double> X, Y, Z;   // cd, index v * h.count() + h
+  std::vector<double> relNoise;  // relative standard error of Y per bin (0 when unknown)
   // Standard error of the lamp's chromaticity (x, y of all light in the grid) in its worst
   // direction of the xy plane, so a bound for its distance to any line; infinite while a run
   // cannot tell yet (one pass); 0 when the grid has none (a measured file: judged without one).

@@ -37,16 +37,16 @@
 namespace lampyris {
 
 enum class PhotometricType { A = 3, B = 2, C = 1 };  // LM-63 codes
-std::string toString(PhotometricType t);              // "A", "B", "C"
+std::string toString(PhotometricType t);             // "A", "B", "C"
 
 // How a table's horizontal angles expand over the whole circle.
 enum class HorizontalSymmetry {
-  None,            // type C 0…>180, or type A/B −90…90
-  Rotational,      // type C, one horizontal angle
-  Quadrant,        // type C 0…90
-  PlaneC0C180,     // type C 0…180
-  PlaneC90C270,    // type C 90…270
-  LeftRight,       // type A/B starting at 0
+  None,          // type C 0…>180, or type A/B −90…90
+  Rotational,    // type C, one horizontal angle
+  Quadrant,      // type C 0…90
+  PlaneC0C180,   // type C 0…180
+  PlaneC90C270,  // type C 90…270
+  LeftRight,     // type A/B starting at 0
 };
 std::string toString(HorizontalSymmetry s);
 
@@ -65,9 +65,9 @@ struct PhotometricTable {
   // The coarsest decimal step among the file's nonzero candela values, in cd with the
   // multipliers applied: each value is known to ± candelaQuantum / 2. 0 when not from a file.
   double candelaQuantum = 0;
-  std::string format;                 // "LM-63-2002", "LM-63-1986", "EULUMDAT", ...
+  std::string format;                                         // "LM-63-2002", "LM-63-1986", "EULUMDAT", ...
   std::vector<std::pair<std::string, std::string>> keywords;  // header fields, in file order
-  std::vector<std::string> warnings;  // anything odd, for `info`
+  std::vector<std::string> warnings;                          // anything odd, for `info`
 
   [[nodiscard]] size_t index(size_t ih, size_t iv) const { return ih * verticalDeg.size() + iv; }
   [[nodiscard]] HorizontalSymmetry symmetry() const;

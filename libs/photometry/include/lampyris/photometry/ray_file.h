@@ -42,14 +42,14 @@ struct Ray {
 
 struct RaySet {
   std::vector<Ray> rays;
-  double totalFlux = 0;            // as the file states it, in the rays' unit
-  bool fluxIsRadiometric = false;  // true: W, false: lm
-  bool hasWavelengths = false;     // every ray carries its own wavelength
-  double singleWavelengthNm = 0;   // the one wavelength the header states for all rays (0 = none)
+  double totalFlux = 0;                             // as the file states it, in the rays' unit
+  bool fluxIsRadiometric = false;                   // true: W, false: lm
+  bool hasWavelengths = false;                      // every ray carries its own wavelength
+  double singleWavelengthNm = 0;                    // the one wavelength the header states for all rays (0 = none)
   std::optional<double> statedLumens, statedWatts;  // every total the header states
-  double rayFluxSum = 0;           // Σ ray.flux, computed
-  std::string format;              // e.g. "IES TM-25-13", "LightTools ASCII 2.0"
-  std::optional<Spectrum> spectrum;  // when the file carries one (TM-25 spectral table)
+  double rayFluxSum = 0;                            // Σ ray.flux, computed
+  std::string format;                               // e.g. "IES TM-25-13", "LightTools ASCII 2.0"
+  std::optional<Spectrum> spectrum;                 // when the file carries one (TM-25 spectral table)
   std::vector<std::pair<std::string, std::string>> header;  // header fields as read, in order
   std::vector<std::string> warnings;
 

@@ -20,12 +20,12 @@ namespace lampyris {
 
 // Every column of a spectrum file.
 struct SpectrumTable {
-  std::string format;                // "table", "Speos spectrum v1.0", "LightTools spectral data (dfat 1.0)"
-  std::string name;                  // the name the file gives, if any
-  std::vector<std::string> columns;  // names of the value columns ("column 2", ... without a header row)
-  std::vector<double> nm;            // increasing, in nm
+  std::string format;                       // "table", "Speos spectrum v1.0", "LightTools spectral data (dfat 1.0)"
+  std::string name;                         // the name the file gives, if any
+  std::vector<std::string> columns;         // names of the value columns ("column 2", ... without a header row)
+  std::vector<double> nm;                   // increasing, in nm
   std::vector<std::vector<double>> values;  // values[k][i]: column k at nm[i]
-  bool micrometres = false;          // the file's wavelengths were in µm
+  bool micrometres = false;                 // the file's wavelengths were in µm
   std::vector<std::pair<std::string, std::string>> header;  // header fields as read
   std::vector<std::string> warnings;
 

@@ -44,10 +44,10 @@ struct CheckOptions {
 struct PointResult {
   TestPoint point;
   double valueCd = 0, relNoise = 0;
-  double halfWidthCd = 0;          // z·σ
+  double halfWidthCd = 0;  // z·σ
   double margin = 0, marginHalfWidth = 0;
-  bool governedByMax = false;      // the margin is that of the maximum
-  bool passedViaGroup = false;     // below its minimum, excused by its group total (PointRule::GroupAlternative)
+  bool governedByMax = false;   // the margin is that of the maximum
+  bool passedViaGroup = false;  // below its minimum, excused by its group total (PointRule::GroupAlternative)
   Verdict verdict = Verdict::Undecided;
 };
 
@@ -71,10 +71,14 @@ struct RuleResult {
 };
 
 struct ColorResult {
-  bool known = false;   // false when the grid carries no X, Z (e.g. an IES file)
+  bool known = false;  // false when the grid carries no X, Z (e.g. an IES file)
   double x = 0, y = 0, sigma = 0;
-  std::string region;   // "red"
-  struct Line { std::string name, line; double distance = 0; Verdict verdict = Verdict::Undecided; };
+  std::string region;  // "red"
+  struct Line {
+    std::string name, line;
+    double distance = 0;
+    Verdict verdict = Verdict::Undecided;
+  };
   std::vector<Line> lines;  // signed distance from each boundary, positive inside
   Verdict verdict = Verdict::NotChecked;
 };

@@ -29,7 +29,10 @@ struct ColorRegion {
 
   // One condition: its name ("W45 reddish purple / W56 purple"), its line(s) as printed, and the
   // signed distance of (x, y) from it, positive inside (the largest over an `either` group).
-  struct Condition { std::string name, line; double distance = 0; };
+  struct Condition {
+    std::string name, line;
+    double distance = 0;
+  };
   [[nodiscard]] std::vector<Condition> evaluate(double x, double y) const;
   [[nodiscard]] bool contains(double x, double y) const;  // every distance ≥ 0
   [[nodiscard]] bool hasEitherGroups() const;

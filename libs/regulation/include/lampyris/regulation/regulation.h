@@ -57,8 +57,8 @@ struct MaxBand {
 struct Field {
   std::string cite, status;
   double minCd = 0;
-  std::vector<HV> points;  // every lattice direction inside the field
-  std::string description; // "H -45..80, V -15..15 every 5 deg"
+  std::vector<HV> points;   // every lattice direction inside the field
+  std::string description;  // "H -45..80, V -15..15 every 5 deg"
 };
 
 struct NotChecked {
@@ -75,15 +75,15 @@ struct Request {
   std::string color;      // "red", "amber", "white", "selective_yellow"; "" = the category's first
   int outboardSign = +1;  // +1: outboard is +H (the lamp frame's `right`); -1: outboard is -H
   Mounting mounting = Mounting::Normal;
-  bool markedD = false;   // UN "D" lamp: the D maximum applies
+  bool markedD = false;  // UN "D" lamp: the D maximum applies
 };
 
 struct Regulation {
-  Request request;                 // as asked, with colour and category resolved
-  std::string file;                // the data file it came from
-  std::string source, status;      // citation of the file ("... Table 4 p. 20"), "S"
+  Request request;             // as asked, with colour and category resolved
+  std::string file;            // the data file it came from
+  std::string source, status;  // citation of the file ("... Table 4 p. 20"), "S"
   std::string categoryCite, categoryStatus;
-  std::string note;                // e.g. "The SAE J585 text itself was not at hand ..."
+  std::string note;  // e.g. "The SAE J585 text itself was not at hand ..."
   AngleConvention convention = AngleConvention::VerticalPolar;
   PointRule pointRule = PointRule::Full;
   std::vector<TestPoint> points;
@@ -93,7 +93,7 @@ struct Regulation {
   // Maxima that hold in every direction of the grid (UN section 4.8.3.1(b)); empty for the US
   // tables, whose maxima hold at the test points.
   std::vector<MaxBand> maxEverywhere;
-  ColorRegion color;               // the boundary of request.color
+  ColorRegion color;  // the boundary of request.color
   std::vector<NotChecked> notChecked;
   [[nodiscard]] std::string title() const;  // "UN-R148 stop S1 (red)"
 };

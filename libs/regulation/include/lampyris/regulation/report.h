@@ -31,8 +31,10 @@ struct ReportContext {
   // Ordered key/value pairs shown in the page and copied to report.json "context": settings,
   // versions, times ("seconds": "42.1"). Values are text.
   std::vector<std::pair<std::string, std::string>> info;
-  std::string runPlan;   // preformatted text (the run plan as printed), may be empty
-  struct Image { std::string caption, pngPath; };
+  std::string runPlan;  // preformatted text (the run plan as printed), may be empty
+  struct Image {
+    std::string caption, pngPath;
+  };
   std::vector<Image> images;  // lit-appearance PNGs to embed; missing files are an error
 };
 

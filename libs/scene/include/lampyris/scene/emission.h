@@ -8,8 +8,8 @@
 #include <functional>
 #include <memory>
 #include <optional>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "lampyris/core/sampling.h"
 #include "lampyris/core/vec.h"

@@ -8,11 +8,11 @@
 namespace lampyris {
 
 struct RunPlan {
-  bool farField = false;        // forward photons binned into the intensity grid
-  bool cameraPass = false;      // images requested
-  bool photonPass = false;      // images whose camera paths end on non-specular surfaces
-  bool media = false;           // a scattering medium somewhere
-  std::string method;           // the method actually used
+  bool farField = false;           // forward photons binned into the intensity grid
+  bool cameraPass = false;         // images requested
+  bool photonPass = false;         // images whose camera paths end on non-specular surfaces
+  bool media = false;              // a scattering medium somewhere
+  std::string method;              // the method actually used
   std::vector<std::string> notes;  // one line each, for the console and run.json
 };
 

@@ -36,12 +36,12 @@ struct MaterialParameters {
 
 struct Material {
   std::string name;
-  std::string type;                  // absorber, lambert, mirror, dielectric, ...
-  std::unique_ptr<Bsdf> bsdf;        // null for absorber
-  MaterialParameters parameters;     // of lambert, mirror, abg, ggx, dielectric
-  bool isDielectric = false;         // a closed solid with an inside
+  std::string type;               // absorber, lambert, mirror, dielectric, ...
+  std::unique_ptr<Bsdf> bsdf;     // null for absorber
+  MaterialParameters parameters;  // of lambert, mirror, abg, ggx, dielectric
+  bool isDielectric = false;      // a closed solid with an inside
   Spectrum ior = Spectrum::constant(1.0);
-  Medium medium;                     // inside a dielectric (Beer–Lambert absorption, scattering)
+  Medium medium;  // inside a dielectric (Beer–Lambert absorption, scattering)
   [[nodiscard]] bool absorbs() const { return !bsdf; }
 };
 
@@ -54,10 +54,10 @@ Status rebuildMaterialBsdf(Material& material);
 struct Part {
   std::string name;
   std::vector<Vec3d> positions;
-  std::vector<Vec3d> normals;                 // per vertex (shading), empty = flat
+  std::vector<Vec3d> normals;  // per vertex (shading), empty = flat
   std::vector<std::array<uint32_t, 3>> triangles;
-  std::vector<uint32_t> triangleMaterial;     // index into Scene::materials, per triangle
-  bool closed = false;                        // watertight, consistently oriented outward
+  std::vector<uint32_t> triangleMaterial;  // index into Scene::materials, per triangle
+  bool closed = false;                     // watertight, consistently oriented outward
   [[nodiscard]] Bounds3d bounds() const;
 };
 
@@ -66,51 +66,51 @@ struct Part {
 // spectrum; `meanYbar` = Σ pᵢ ȳ(λᵢ) normalises their luminous weight.
 struct RaySource {
   std::vector<Vec3d> positionMm, direction;
-  std::vector<double> nm;          // empty: wavelengths from the source's spectrum
-  Distribution1D pick;             // over rays, ∝ flux
+  std::vector<double> nm;  // empty: wavelengths from the source's spectrum
+  Distribution1D pick;     // over rays, ∝ flux
   double meanYbar = 1;
   std::string description;
 };
 
 struct Source {
   std::string name;
-  Vec3d position;                  // centre of the emitter, mm
-  Frame frame;                     // z = axis (emission), x/y span the emitter
-  double emitterWidthMm = 0, emitterHeightMm = 0;   // along frame.x, frame.y
+  Vec3d position;                                  // centre of the emitter, mm
+  Frame frame;                                     // z = axis (emission), x/y span the emitter
+  double emitterWidthMm = 0, emitterHeightMm = 0;  // along frame.x, frame.y
   double fluxLm = 0;
-  std::shared_ptr<const EmissionProfile> profile;   // angular distribution in the source frame
-  std::shared_ptr<const RaySource> rays;            // instead of emitter + profile, when a ray file
+  std::shared_ptr<const EmissionProfile> profile;  // angular distribution in the source frame
+  std::shared_ptr<const RaySource> rays;           // instead of emitter + profile, when a ray file
   Spectrum spectrum;
-  std::string spectrumText;        // for the run plan ("peak 625 nm, fwhm 18 nm")
+  std::string spectrumText;  // for the run plan ("peak 625 nm, fwhm 18 nm")
 };
 
 struct IntensityDetector {
   GoniometricFrame frame;
-  IntensityGrid grid;              // axes and convention; values empty
+  IntensityGrid grid;  // axes and convention; values empty
 };
 
 // Extension of the contract: an observer at a finite distance (keys position, look_at,
 // fov_deg of an image). The horizontal field of view spans the image width.
 struct PerspectiveView {
-  Vec3d position, lookAt;          // mm
+  Vec3d position, lookAt;  // mm
   double fovDeg = 40;
 };
 
 struct ImageDetector {
   std::string name;
-  HV view;                         // far-field direction the image looks back from
-  std::optional<Vec3d> center;     // default: the centre of the scene's bounds
+  HV view;                      // far-field direction the image looks back from
+  std::optional<Vec3d> center;  // default: the centre of the scene's bounds
   int width = 0, height = 0;
-  double pixelMm = 0;              // orthographic pixel size (unused by a perspective image)
-  std::optional<PerspectiveView> perspective;   // set: a perspective image instead of `view`
+  double pixelMm = 0;                          // orthographic pixel size (unused by a perspective image)
+  std::optional<PerspectiveView> perspective;  // set: a perspective image instead of `view`
 };
 
 struct RegulationRequest {
   std::string standard, function, category, color;
   // Extensions: the lamp variant the regulation distinguishes.
-  std::string mounting = "normal";   // normal | low (H plane below 750 mm) | high (above 2100 mm)
-  std::string outboard = "right";    // which side +H (the detector's `right`) is: right | left
-  bool markedD = false;              // UN "D" lamp
+  std::string mounting = "normal";  // normal | low (H plane below 750 mm) | high (above 2100 mm)
+  std::string outboard = "right";   // which side +H (the detector's `right`) is: right | left
+  bool markedD = false;             // UN "D" lamp
 };
 
 // A setting outside its range: the scene-file key under `trace` and one line naming the field,
@@ -120,20 +120,20 @@ struct InvalidSetting {
 };
 
 struct TraceSettings {
-  std::string method = "auto";     // auto | forward | backward | bidirectional
-  double targetNoise = 0.01;       // in (0, 1)
-  double maxSeconds = 120;         // > 0
+  std::string method = "auto";  // auto | forward | backward | bidirectional
+  double targetNoise = 0.01;    // in (0, 1)
+  double maxSeconds = 120;      // > 0
   uint64_t seed = 1;
   // Extensions of the contract (optional keys):
-  long photonsPerPass = 1'000'000;         // ≥ 1
-  long minPasses = 4;                      // ≤ maxPasses and ≥ 2: the noise estimate needs two
-                                           // passes (1 only when maxPasses is 1)
-  long maxPasses = 1'000'000;              // ≥ 1
-  int maxBounces = 1000;                   // ≥ 1
-  int backwardDepth = 1;                   // non-specular vertices a camera path may sample
-                                           // through, in [1, 1000]
-  int samplesPerPixel = 1;                 // camera samples per pixel and pass, in [1, 65536]
-  long maxVisibilityPoints = 10'000'000;   // per camera pass (memory bound), ≥ 1000
+  long photonsPerPass = 1'000'000;        // ≥ 1
+  long minPasses = 4;                     // ≤ maxPasses and ≥ 2: the noise estimate needs two
+                                          // passes (1 only when maxPasses is 1)
+  long maxPasses = 1'000'000;             // ≥ 1
+  int maxBounces = 1000;                  // ≥ 1
+  int backwardDepth = 1;                  // non-specular vertices a camera path may sample
+                                          // through, in [1, 1000]
+  int samplesPerPixel = 1;                // camera samples per pixel and pass, in [1, 65536]
+  long maxVisibilityPoints = 10'000'000;  // per camera pass (memory bound), ≥ 1000
 
   // The first setting outside its range, or nothing when all are valid (as Ceres'
   // Solver::Options::IsValid): settings are refused, never clamped.
@@ -143,16 +143,16 @@ struct TraceSettings {
 // Which `assign` rule of a `step:` item gave how many faces of a CAD part their material (what
 // `lampyris import --scene` prints): one entry per part and rule that matched, in rule order.
 struct AssignRuleUse {
-  std::string stepFile;   // the item's STEP file, resolved from the scene's folder
-  std::string part;       // the part's name in the scene (its assembly path)
-  int ruleLine = 0;       // line of the rule in the scene file
-  std::string rule;       // what it matches: "name 'Lens*'", "color #C8C8C8", "default", ...
+  std::string stepFile;  // the item's STEP file, resolved from the scene's folder
+  std::string part;      // the part's name in the scene (its assembly path)
+  int ruleLine = 0;      // line of the rule in the scene file
+  std::string rule;      // what it matches: "name 'Lens*'", "color #C8C8C8", "default", ...
   std::string material;
   size_t faces = 0, triangles = 0;
 };
 
 struct Scene {
-  std::string path;                // the scene file
+  std::string path;  // the scene file
   std::vector<std::unique_ptr<Material>> materials;
   std::vector<Part> parts;
   std::vector<Source> sources;
@@ -160,7 +160,7 @@ struct Scene {
   std::vector<ImageDetector> images;
   std::optional<RegulationRequest> regulation;
   TraceSettings trace;
-  double fileUnitMm = 1.0;         // 1 for mm, 1000 for m: what the file's lengths were scaled by
+  double fileUnitMm = 1.0;                    // 1 for mm, 1000 for m: what the file's lengths were scaled by
   std::vector<AssignRuleUse> assignRuleUses;  // of every `step:` item
 
   [[nodiscard]] Bounds3d bounds() const;

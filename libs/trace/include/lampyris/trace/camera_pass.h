@@ -25,12 +25,12 @@
 namespace lampyris {
 
 struct CameraSettings {
-  bool storePoints = true;    // bidirectional; never with `backward`
-  bool backward = false;      // plain backward path tracing (dies found by the paths)
-  int depth = 1;              // backward depth D ≥ 1
-  WalkSettings walk;          // bounce limit and roulette, as the photons'
-  int samplesPerPixel = 1;    // ≥ 1
-  double radiusScale = 1;     // integration radius relative to the footprint's (less blur, more noise), > 0
+  bool storePoints = true;  // bidirectional; never with `backward`
+  bool backward = false;    // plain backward path tracing (dies found by the paths)
+  int depth = 1;            // backward depth D ≥ 1
+  WalkSettings walk;        // bounce limit and roulette, as the photons'
+  int samplesPerPixel = 1;  // ≥ 1
+  double radiusScale = 1;   // integration radius relative to the footprint's (less blur, more noise), > 0
   // The first setting out of range, named with its value and bound.
   [[nodiscard]] Status validate() const;
 };
@@ -65,8 +65,8 @@ class CameraTracer final {
   double surfaceFraction(const SurfaceHit& hit, const Frame& f, double radius, Rng& rng) const;
   // The fraction of the ball of `radius` about x (in a medium) that lies inside it, by 16 probe rays.
   double insideFraction(const Vec3d& x, double radius, Rng& rng) const;
-  void directInMedium(const Vec3d& x, const Vec3d& toCamera, const Material& inside, const SpectralValues& T,
-                      Rng& rng, XYZ& primary) const;
+  void directInMedium(const Vec3d& x, const Vec3d& toCamera, const Material& inside, const SpectralValues& T, Rng& rng,
+                      XYZ& primary) const;
 
   const Scene& scene_;
   const EmbreeScene& embree_;

@@ -14,7 +14,7 @@ namespace lampyris {
 struct RayHit {
   double t = 0;
   uint32_t part = 0, triangle = 0;
-  double u = 0, v = 0;        // Embree barycentrics: p = (1−u−v)·v0 + u·v1 + v·v2
+  double u = 0, v = 0;  // Embree barycentrics: p = (1−u−v)·v0 + u·v1 + v·v2
   bool hit = false;
 };
 
@@ -24,13 +24,13 @@ struct RayHit {
 // the tracer's time on a 10⁵-triangle mesh; the geometric normal and the error bound are
 // computed once here instead of at every hit.
 struct alignas(128) TriangleRecord {
-  Vec3f v0, v1, v2;          // float vertices exactly as Embree sees them
-  uint32_t material = 0;     // index into Scene::materials
-  Vec3d ng;                  // unit geometric normal by the winding (double, from the floats)
-  float errorMm = 0;         // bound on a hit point's float error, per component (surface_hit)
+  Vec3f v0, v1, v2;             // float vertices exactly as Embree sees them
+  uint32_t material = 0;        // index into Scene::materials
+  Vec3d ng;                     // unit geometric normal by the winding (double, from the floats)
+  float errorMm = 0;            // bound on a hit point's float error, per component (surface_hit)
   float margin[3] = {0, 0, 0};  // hits with barycentric b_i below it are moved inside edge i (surface_hit)
-  bool smooth = false;       // has shading normals n0..n2; otherwise flat (ns = ng)
-  Vec3f n0, n1, n2;          // the part's unit shading normals at the three vertices
+  bool smooth = false;          // has shading normals n0..n2; otherwise flat (ns = ng)
+  Vec3f n0, n1, n2;             // the part's unit shading normals at the three vertices
 };
 static_assert(sizeof(TriangleRecord) == 128);
 

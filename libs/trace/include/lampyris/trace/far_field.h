@@ -42,7 +42,9 @@ class FarFieldAccumulator {
 
   // Standard errors of the lamp's chromaticity (x, y of all light in the grid) from the spread
   // of the passes' grid totals (delta method); infinite before two passes or without light.
-  struct ChromaticityNoise { double sigmaX, sigmaY, covXY, worst; };  // worst: √(largest eigenvalue)
+  struct ChromaticityNoise {
+    double sigmaX, sigmaY, covXY, worst;
+  };  // worst: √(largest eigenvalue)
   [[nodiscard]] ChromaticityNoise chromaticityNoise() const;
 
   // The passes' grid totals t = (X, Y, Z) in lumens: Σ t and Σ t tᵀ over passes.
@@ -51,7 +53,11 @@ class FarFieldAccumulator {
     std::array<std::array<double, 3>, 3> products{};
   };
   // Raw sums, for checkpoints.
-  struct State { long passes; std::vector<double> sumX, sumY, sumZ, sumYY; TotalSums totals{}; };
+  struct State {
+    long passes;
+    std::vector<double> sumX, sumY, sumZ, sumYY;
+    TotalSums totals{};
+  };
   [[nodiscard]] State state() const { return {passes_, sumX_, sumY_, sumZ_, sumYY_, totals_}; }
   void restore(const State& s);
 

@@ -19,16 +19,16 @@ struct ImageTallies {
 
 // I(d) = Σ L·A_pixel over an orthographic image (cd), with standard errors.
 struct ImageIntensity {
-  double cd = 0, sigma = 0;                      // Y
-  double X = 0, Z = 0, sigmaX = 0, sigmaZ = 0;   // the same for X and Z (chromaticity)
+  double cd = 0, sigma = 0;                     // Y
+  double X = 0, Z = 0, sigmaX = 0, sigmaZ = 0;  // the same for X and Z (chromaticity)
 };
 
 struct ImageStats {
-  double meanCdM2 = 0, maxCdM2 = 0;        // over lit pixels / over all
-  double meanAllCdM2 = 0;                   // over all pixels
-  double uniformityMinMax = 0, uniformityMinMean = 0;   // over lit pixels
+  double meanCdM2 = 0, maxCdM2 = 0;                    // over lit pixels / over all
+  double meanAllCdM2 = 0;                              // over all pixels
+  double uniformityMinMax = 0, uniformityMinMean = 0;  // over lit pixels
   long litPixels = 0;
-  double litThresholdCdM2 = 0;              // lit: Y ≥ 5% of the 99.5th percentile
+  double litThresholdCdM2 = 0;  // lit: Y ≥ 5% of the 99.5th percentile
 };
 ImageStats imageStatistics(const std::vector<double>& Y);
 
@@ -45,7 +45,7 @@ class ImageAccumulator final {
   [[nodiscard]] long passes() const { return t_.passes; }
   [[nodiscard]] long photons() const { return t_.photons; }
   [[nodiscard]] std::vector<double> meanY() const { return mean(t_.sumY); }
-  [[nodiscard]] std::vector<double> relNoise() const;   // per pixel, of Y (0 where dark)
+  [[nodiscard]] std::vector<double> relNoise() const;  // per pixel, of Y (0 where dark)
   // imageNoise of the mean image; INFINITY before two passes.
   [[nodiscard]] double noise() const;
   void fill(std::vector<double>& X, std::vector<double>& Y, std::vector<double>& Z, std::vector<double>& relNoise,

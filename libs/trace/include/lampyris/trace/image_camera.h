@@ -16,7 +16,7 @@
 namespace lampyris {
 
 struct CameraRay {
-  Vec3d origin, dir;   // mm, unit
+  Vec3d origin, dir;  // mm, unit
 };
 
 class ImageCamera final {
@@ -32,7 +32,7 @@ class ImageCamera final {
   [[nodiscard]] int width() const { return width_; }
   [[nodiscard]] int height() const { return height_; }
   [[nodiscard]] bool orthographic() const { return orthographic_; }
-  [[nodiscard]] const Vec3d& toObserver() const { return toObserver_; }   // d (orthographic)
+  [[nodiscard]] const Vec3d& toObserver() const { return toObserver_; }  // d (orthographic)
   [[nodiscard]] const Vec3d& right() const { return right_; }
   [[nodiscard]] const Vec3d& up() const { return up_; }
   [[nodiscard]] double pixelMm() const { return pixelMm_; }
@@ -43,7 +43,7 @@ class ImageCamera final {
   bool orthographic_ = true;
   int width_ = 0, height_ = 0;
   double pixelMm_ = 0, pixelAngle_ = 0, backOff_ = 0;
-  Vec3d center_, toObserver_, right_, up_;   // ortho: plane centre; persp: eye, forward in toObserver_ = −forward
+  Vec3d center_, toObserver_, right_, up_;  // ortho: plane centre; persp: eye, forward in toObserver_ = −forward
 };
 
 }  // namespace lampyris

@@ -22,7 +22,7 @@ Result<ImageMethod> imageMethodFromString(const std::string& s);
 struct ImagePlan {
   ImageMethod method = ImageMethod::Bidirectional;
   bool photonPass = false, media = false;
-  std::vector<std::string> notes;   // one line each, for the console and run.json
+  std::vector<std::string> notes;  // one line each, for the console and run.json
 };
 
 // No photon pass when the camera sees only specular surfaces or when no light can reach what it

@@ -18,21 +18,21 @@ namespace lampyris {
 struct ImageOptions {
   ImageMethod method = ImageMethod::Auto;
   uint64_t seed = 1;
-  uint64_t streamSalt = 0;          // distinct per image of one run (e.g. its index)
+  uint64_t streamSalt = 0;  // distinct per image of one run (e.g. its index)
   long photonsPerPass = 1'000'000;
   int samplesPerPixel = 1;
   long minPasses = 4, maxPasses = 1'000'000;
   double targetNoise = 0.01, maxSeconds = 120;
   int backwardDepth = 1;
-  double radiusScale = 1;           // integration spheres relative to the pixel footprint
+  double radiusScale = 1;  // integration spheres relative to the pixel footprint
   long maxVisibilityPoints = 10'000'000;
   int maxBounces = 1000;
-  double forwardConeDeg = 2.0;      // ForwardOnly acceptance half-angle
+  double forwardConeDeg = 2.0;  // ForwardOnly acceptance half-angle
   std::function<bool()> interrupted;
   // Called after every round with the pass count, the seconds so far and the current mean Y.
   std::function<void(long passes, double seconds, const std::vector<double>& meanY)> afterPass;
-  std::function<void(const DriverProgress&)> progress;   // after every round (the app prints)
-  const PassExchange* exchange = nullptr;                 // several processes (MPI); null: one
+  std::function<void(const DriverProgress&)> progress;  // after every round (the app prints)
+  const PassExchange* exchange = nullptr;               // several processes (MPI); null: one
   // Checkpoints: called after every round with the tallies so far (every rank holds the same);
   // resumeFrom continues a stopped image at its next pass (same scene and settings).
   std::function<void(const ImageTallies&)> checkpoint;
@@ -46,17 +46,17 @@ ImageOptions imageOptionsFromScene(const Scene& scene);
 struct ImageResult {
   std::string name;
   int width = 0, height = 0;
-  double pixelMm = 0;               // orthographic; 0 for perspective
-  std::vector<double> X, Y, Z;      // cd/m², row-major from the top-left pixel
-  std::vector<double> relNoise;     // per pixel, of Y (0 where dark)
+  double pixelMm = 0;            // orthographic; 0 for perspective
+  std::vector<double> X, Y, Z;   // cd/m², row-major from the top-left pixel
+  std::vector<double> relNoise;  // per pixel, of Y (0 where dark)
   ImagePlan plan;
   ImageStats stats;
-  long passes = 0, photons = 0, visibilityPoints = 0;   // visibility points: largest group
-  std::vector<long> passesPerRank;  // how the passes were shared out (one entry per MPI rank)
-  long resumedFromPass = 0;         // passes taken from a checkpoint
+  long passes = 0, photons = 0, visibilityPoints = 0;  // visibility points: largest group
+  std::vector<long> passesPerRank;                     // how the passes were shared out (one entry per MPI rank)
+  long resumedFromPass = 0;                            // passes taken from a checkpoint
   double noise = INFINITY, seconds = 0;
   StopReason reason = StopReason::PassLimit;
-  ImageIntensity intensity;         // orthographic images only
+  ImageIntensity intensity;  // orthographic images only
 };
 
 Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, const ImageDetector& image,

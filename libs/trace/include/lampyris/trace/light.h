@@ -36,15 +36,15 @@ struct PhotonSample {
 };
 
 struct LightSample {
-  Vec3d wiWorld;            // from x toward the light point, unit
+  Vec3d wiWorld;  // from x toward the light point, unit
   double distanceMm = 0;
   double nm = 0;
-  double weight = 0;        // see the header comment; zero: no light toward x
+  double weight = 0;  // see the header comment; zero: no light toward x
 };
 
 struct Emission {
   double nm = 0;
-  double weight = 0;        // luminance = weight·cmf(nm), cd/m²
+  double weight = 0;  // luminance = weight·cmf(nm), cd/m²
 };
 
 // A source's spectrum as a wavelength sampler whose weights give, per lumen, the XYZ the

@@ -66,8 +66,10 @@ void enterSolidLeftByFirstRay(const Scene& scene, const EmbreeScene& embree, con
 inline void crossInterface(MediumStack& media, const Material& mat, const SurfaceHit& hit, const Vec3d& wo,
                            unsigned flags) {
   if (!mat.isDielectric || !(flags & kTransmission)) return;
-  if (dot(wo, hit.ng) > 0) media.push(hit.material);  // came from outside: now inside
-  else media.pop(hit.material);
+  if (dot(wo, hit.ng) > 0)
+    media.push(hit.material);  // came from outside: now inside
+  else
+    media.pop(hit.material);
 }
 
 // Free flight toward a surface `toSurfaceMm` away (INFINITY: none) in medium m: the length

@@ -24,18 +24,18 @@ constexpr uint64_t kImagePhotonStream = 3;
 struct PhotonGatherInput {
   const std::vector<VisibilityPoint>* points = nullptr;
   const VisibilityGrid* surfaceGrid = nullptr;
-  const VisibilityGrid* volumeGrid = nullptr;   // null or empty: no media
+  const VisibilityGrid* volumeGrid = nullptr;  // null or empty: no media
 };
 
 // Adds the photon pass of `photons` photons (pass `pass`) to `pixelXyz` (one per pixel).
-void gatherPhotons(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights, const SpectralNodes& nodes,
-                   const PhotonGatherInput& in, uint64_t seed, long pass, long photons, const WalkSettings& walk,
-                   std::vector<XYZ>& pixelXyz);
+void gatherPhotons(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
+                   const SpectralNodes& nodes, const PhotonGatherInput& in, uint64_t seed, long pass, long photons,
+                   const WalkSettings& walk, std::vector<XYZ>& pixelXyz);
 
 // Forward only (orthographic): photons leaving the lamp within `coneDeg` of the view direction
 // are binned at the pixel their last vertex projects to: L = ΣΦ·cmf / (A_pixel·Ω_cone).
-void binPhotonsIntoImage(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights, const ImageCamera& camera,
-                         double coneDeg, uint64_t seed, long pass, long photons, const WalkSettings& walk,
-                         std::vector<XYZ>& pixelXyz);
+void binPhotonsIntoImage(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
+                         const ImageCamera& camera, double coneDeg, uint64_t seed, long pass, long photons,
+                         const WalkSettings& walk, std::vector<XYZ>& pixelXyz);
 
 }  // namespace lampyris

@@ -41,7 +41,10 @@ void walkPhoton(const Scene& scene, const EmbreeScene& embree, Rng& rng, Vec3d o
   SurfaceHit last;
   SurfaceScatter scatter;
   for (int bounce = 0;; ++bounce) {
-    if (bounce >= ws.maxBounces) { visitor.onEnd(PhotonEnd::BounceLimit, throughput); return; }
+    if (bounce >= ws.maxBounces) {
+      visitor.onEnd(PhotonEnd::BounceLimit, throughput);
+      return;
+    }
     if (fromSurface) o = spawnOrigin(last, dir);
     const RayHit h = embree.intersect(o, Vec3f(dir));
     if (bounce == 0) enterSolidLeftByFirstRay(scene, embree, h, dir, media);
@@ -73,15 +76,20 @@ void walkPhoton(const Scene& scene, const EmbreeScene& embree, Rng& rng, Vec3d o
       }
     }
     if (!h.hit) {
-      if (media.empty()) visitor.onEscape(dir, throughput);
-      else visitor.onEnd(PhotonEnd::Leaked, throughput);  // left "inside" a solid: an open or misoriented part
+      if (media.empty())
+        visitor.onEscape(dir, throughput);
+      else
+        visitor.onEnd(PhotonEnd::Leaked, throughput);  // left "inside" a solid: an open or misoriented part
       return;
     }
     last = makeSurfaceHit(scene, embree, h);
     const Material& mat = *scene.materials[last.material];
     const Vec3d wo = -dir;
     visitor.onSurface(last, wo, throughput, bounce);
-    if (mat.absorbs()) { visitor.onEnd(PhotonEnd::Absorbed, throughput); return; }
+    if (mat.absorbs()) {
+      visitor.onEnd(PhotonEnd::Absorbed, throughput);
+      return;
+    }
     if (!scatterAtSurface(last, mat, wo, nm, TransportMode::Importance, rng, scatter)) {
       visitor.onEnd(PhotonEnd::Absorbed, throughput);
       return;

@@ -71,9 +71,9 @@ struct DriverProgress {
 struct DriverOptions {
   long minPasses = 4, maxPasses = 1'000'000;
   double targetNoise = 0.01, maxSeconds = 120;
-  std::function<bool()> stopRule;      // optional: true = the outside rule is met (after minPasses)
-  std::function<bool()> interrupted;   // optional: SIGINT/SIGTERM (or Ctrl-C in Python) seen
-  std::function<void()> afterRound;    // optional: a checkpoint of the estimate's tallies
+  std::function<bool()> stopRule;                       // optional: true = the outside rule is met (after minPasses)
+  std::function<bool()> interrupted;                    // optional: SIGINT/SIGTERM (or Ctrl-C in Python) seen
+  std::function<void()> afterRound;                     // optional: a checkpoint of the estimate's tallies
   std::function<void(const DriverProgress&)> progress;  // optional: after every round
   const PassExchange* exchange = nullptr;               // null: one process
   // The first option out of range, named with its value and bound.
@@ -82,10 +82,10 @@ struct DriverOptions {
 
 struct DriverSummary {
   long passes = 0, photons = 0;
-  long resumedFromPass = 0;           // passes the estimate held when the driver started
+  long resumedFromPass = 0;  // passes the estimate held when the driver started
   double noise = INFINITY, seconds = 0;
   StopReason reason = StopReason::PassLimit;
-  std::vector<long> passesPerRank;    // passes each rank traced in this run
+  std::vector<long> passesPerRank;  // passes each rank traced in this run
   // Seconds the run would have needed to reach the noise target (noise ∝ 1/√time).
   double secondsToTarget = 0;
 };

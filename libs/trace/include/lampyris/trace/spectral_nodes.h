@@ -30,9 +30,11 @@ class SpectralNodes final {
     const size_t k = size_t(std::upper_bound(nm_.begin(), nm_.end(), l) - nm_.begin()) - 1;
     const double h = nm_[k + 1] - nm_[k], y0 = double(v[k]), y1 = double(v[k + 1]);
     const double slope = (y1 - y0) / h;
-    const double m0 = k == 0 ? slope : tangent(nm_[k] - nm_[k - 1], (y0 - double(v[k - 1])) / (nm_[k] - nm_[k - 1]), h, slope);
+    const double m0 =
+        k == 0 ? slope : tangent(nm_[k] - nm_[k - 1], (y0 - double(v[k - 1])) / (nm_[k] - nm_[k - 1]), h, slope);
     const double m1 = k + 2 == size_t(kSpectralNodes) ? slope
-                                                      : tangent(h, slope, nm_[k + 2] - nm_[k + 1], (double(v[k + 2]) - y1) / (nm_[k + 2] - nm_[k + 1]));
+                                                      : tangent(h, slope, nm_[k + 2] - nm_[k + 1],
+                                                                (double(v[k + 2]) - y1) / (nm_[k + 2] - nm_[k + 1]));
     const double t = (l - nm_[k]) / h, t2 = t * t, t3 = t2 * t;
     return (2 * t3 - 3 * t2 + 1) * y0 + (t3 - 2 * t2 + t) * h * m0 + (-2 * t3 + 3 * t2) * y1 + (t3 - t2) * h * m1;
   }

@@ -9,10 +9,10 @@
 namespace lampyris {
 
 struct SurfaceHit {
-  Vec3d p;           // hit point
+  Vec3d p;              // hit point
   double pErrorMm = 0;  // |error| bound of each component of p as a float ray origin would see it
-  Vec3d ng;          // unit geometric normal, by the triangle's winding (outward for solids)
-  Vec3d ns;          // unit shading normal (interpolated CAD/analytic normals), on ng's side
+  Vec3d ng;             // unit geometric normal, by the triangle's winding (outward for solids)
+  Vec3d ns;             // unit shading normal (interpolated CAD/analytic normals), on ng's side
   uint32_t part = 0, triangle = 0, material = 0;
 };
 

@@ -20,17 +20,20 @@ namespace lampyris {
 // 88 bytes (152 with float vectors and throughputs): packed unit vectors and a log-coded
 // throughput, since a camera pass keeps millions and every photon hit reads several.
 struct VisibilityPoint {
-  Vec3d p;                    // mm
+  Vec3d p;                          // mm
   PackedUnitVector frameX, frameZ;  // BSDF frame (y = z × x); volume points: unused
-  PackedUnitVector ng;        // geometric normal (surface)
-  PackedUnitVector wo;        // to the camera: local (surface) or world (volume)
+  PackedUnitVector ng;              // geometric normal (surface)
+  PackedUnitVector wo;              // to the camera: local (surface) or world (volume)
   PackedSpectrum throughput;
-  float radius = 0;           // mm
+  float radius = 0;  // mm
   uint32_t pixel = 0;
   uint32_t material : 30 = 0;  // the surface's material, or the medium's dielectric
   uint32_t volume : 1 = 0;
-  uint32_t last : 1 = 1;       // gathers every photon; otherwise only purely specular ones
-  void setFrame(const Frame& f) { frameX = PackedUnitVector::pack(f.x); frameZ = PackedUnitVector::pack(f.z); }
+  uint32_t last : 1 = 1;  // gathers every photon; otherwise only purely specular ones
+  void setFrame(const Frame& f) {
+    frameX = PackedUnitVector::pack(f.x);
+    frameZ = PackedUnitVector::pack(f.z);
+  }
   // The stored frame, made orthonormal again (x re-projected off z after unpacking).
   [[nodiscard]] Frame frame() const {
     Frame f;
@@ -107,7 +110,11 @@ void VisibilityGrid::forEachCrossed(const Vec3d& o, const Vec3d& dir, double len
   double tNext[3], tDelta[3];
   for (int a = 0; a < 3; ++a) {
     step[a] = dir[a] > 0 ? 1 : (dir[a] < 0 ? -1 : 0);
-    if (step[a] == 0) { tNext[a] = INFINITY; tDelta[a] = INFINITY; continue; }
+    if (step[a] == 0) {
+      tNext[a] = INFINITY;
+      tDelta[a] = INFINITY;
+      continue;
+    }
     const double boundary = origin_[a] + double(c[a] + (step[a] > 0 ? 1 : 0)) * cell_;
     tNext[a] = (boundary - o[a]) / dir[a];
     tDelta[a] = cell_ / std::abs(dir[a]);

@@ -77,10 +77,10 @@ class YamlMap {
   static Result<YamlMap> from(const YAML::Node& node, YamlContext& ctx, const std::string& what, YamlKeys keys);
 
   [[nodiscard]] bool has(std::string_view key) const;
-  [[nodiscard]] YAML::Node node(std::string_view key);   // marks it read; undefined if absent
+  [[nodiscard]] YAML::Node node(std::string_view key);  // marks it read; undefined if absent
   [[nodiscard]] const YAML::Node& self() const { return node_; }
   YamlContext& context() { return *ctx_; }
-  void ignore(std::string_view key) { mark(key); }       // accepted, not needed by this reader
+  void ignore(std::string_view key) { mark(key); }  // accepted, not needed by this reader
 
   // A nested mapping with its own keys; `what` defaults to "'key'". Fails when absent.
   Result<YamlMap> map(std::string_view key, YamlKeys keys);
@@ -92,7 +92,7 @@ class YamlMap {
   Result<double> nonNegative(std::string_view key, std::optional<double> fallback = std::nullopt);
   Result<std::string> string(std::string_view key);
   Result<std::string> string(std::string_view key, const std::string& fallback);
-  Result<std::vector<std::string>> strings(std::string_view key);   // a list of text
+  Result<std::vector<std::string>> strings(std::string_view key);  // a list of text
   Result<Vec3d> vec3(std::string_view key);
   Result<Vec3d> vec3(std::string_view key, const Vec3d& fallback);
   Result<std::vector<double>> numbers(std::string_view key, size_t count);
@@ -105,7 +105,7 @@ class YamlMap {
  private:
   YamlMap(YAML::Node n, YamlContext& ctx, YamlKeys keys) : node_(std::move(n)), ctx_(&ctx), valid_(std::move(keys)) {}
   void mark(std::string_view key);
-  [[nodiscard]] YAML::Node at(std::string_view key) const;   // without marking
+  [[nodiscard]] YAML::Node at(std::string_view key) const;  // without marking
   Result<YAML::Node> required(std::string_view key);
   // An empty value (`key:` and nothing) has no position of its own in yaml-cpp (its mark is
   // the next token's): its errors are placed at the key.
