@@ -1,5 +1,5 @@
 // `lampyris check`: checks an intensity table against a regulation and writes report.json and
-// report.html (DESIGN.md section 6). Three forms:
+// report.html (docs/scene-file.md, "Output files"). Three forms:
 //   check --ies FILE | --ldt FILE --standard STD --function F [--category C] [--color COLOUR] --out DIR
 //       a measured goniophotometer file; with --results DIR also compares the simulation's
 //       intensity.csv in DIR with the measurement point by point (comparison.csv).

@@ -1,5 +1,5 @@
 // `lampyris fit TABLE --model lambert+abg|lambert+ggx|ggx|abg --out FILE.fit.yaml`: fits a
-// measured BSDF table with Ceres and writes the .fit.yaml (DESIGN.md section 6) and, beside it,
+// measured BSDF table with Ceres and writes the .fit.yaml (docs/scene-file.md, "Output files") and, beside it,
 // FILE.fit.svg (measured against fitted in the plane of incidence). Both are written whole, and
 // only once the fit has succeeded. Warnings (energy excess, a poor fit) go to stderr.
 #include <cstdio>

@@ -1,6 +1,6 @@
 #pragma once
 // Subcommands of `lampyris`. Each lives in its own cmd_<name>.cpp and registers itself with a
-// static CommandRegistration; main() dispatches on argv[1]. Exit codes (DESIGN.md section 6):
+// static CommandRegistration; main() dispatches on argv[1]. Exit codes (docs/cli.md):
 // 0 done (and every regulation point passes), 1 a check fails or is undecided, 2 bad input.
 #include <functional>
 #include <string>

@@ -1,4 +1,4 @@
-// The .fit.yaml (DESIGN.md section 6) written by `lampyris fit` and read by the `fitted`
+// The .fit.yaml (docs/scene-file.md, "Output files") written by `lampyris fit` and read by the `fitted`
 // material, and the SVG plot of a fit.
 #include <yaml-cpp/yaml.h>
 

@@ -1,4 +1,4 @@
-// CSV tables: the contract's (DESIGN.md section 6) and the goniometric in-plane spectral CSV.
+// CSV tables: the scene file's (docs/scene-file.md, `materials`) and the goniometric in-plane spectral CSV.
 #include <algorithm>
 #include <cmath>
 #include <map>

@@ -1,4 +1,4 @@
-// The `lampyris import` part table and JSON (DESIGN.md section 6), and `info`'s short form.
+// The `lampyris import` part table and JSON (docs/cli.md, `import`), and `info`'s short form.
 #include <cstdio>
 #include <sstream>
 

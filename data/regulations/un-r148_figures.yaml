@@ -1,6 +1,6 @@
 # UN R148 Annex 3 standard light distributions, shared by the function files of this folder.
 # Every value is from SOURCES.md (section given per figure). Points are
-# [H, V, value] in degrees of the project's (H, V) (vertical_polar, DESIGN.md section 3):
+# [H, V, value] in degrees of the project's (H, V) (vertical_polar, docs/scene-file.md, `intensity`):
 # V > 0 up, H > 0 toward `right` of the lamp frame. `unit` says whether a value is a percent of
 # the function's H-V minimum or an absolute minimum in cd.
 kind: figures

@@ -1,6 +1,6 @@
 file(GLOB TRACE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(lampyris_trace ${TRACE_SOURCES})
 target_include_directories(lampyris_trace PUBLIC include)
-# Only libs/trace includes Embree (STYLE.md).
+# Only libs/trace includes Embree: the other libraries and the apps see the tracer's own types.
 target_link_libraries(lampyris_trace PUBLIC lampyris::scene TBB::tbb PRIVATE embree OpenEXR::OpenEXR lampyris::warnings)
 add_library(lampyris::trace ALIAS lampyris_trace)

@@ -1,4 +1,4 @@
-// The `lampyris` Python module (DESIGN.md section 7): scenes loaded once and run many times,
+// The `lampyris` Python module (python/README.md): scenes loaded once and run many times,
 // results as NumPy arrays, the command line's files and verdicts.
 #include <pybind11/pybind11.h>
 

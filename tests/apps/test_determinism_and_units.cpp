@@ -1,4 +1,4 @@
-// Issue 2 acceptance 7: the same seed gives a bit-identical intensity.csv with 1 and with 2
+// The same seed gives a bit-identical intensity.csv with 1 and with 2
 // threads; the same scene in millimetres and in metres gives the same candela within noise.
 #include <gtest/gtest.h>
 

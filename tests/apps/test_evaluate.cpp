@@ -1,4 +1,4 @@
-// Issue 4 acceptance 4 and 5: `lampyris evaluate` on the sample lamp writes every file of the
+// `lampyris evaluate` on the sample lamp writes every file of the
 // contract and a report page that shows the verdict and every test point in a real browser;
 // the early stop ends a clearly passing lamp before the noise target with the verdicts of the
 // full run.

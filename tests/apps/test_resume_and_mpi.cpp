@@ -1,4 +1,4 @@
-// Issue 7 acceptance 1 and 2: a run killed with SIGKILL mid-way and resumed ends with the
+// A run killed with SIGKILL mid-way and resumed ends with the
 // intensity.csv of an uninterrupted run, bit for bit (also resumed under mpirun); SIGINT and
 // SIGTERM finish the pass, write the results and exit 130, in the far field or an image; a
 // finished run resumed traces nothing more; `mpirun -n 2` is bit-reproducible

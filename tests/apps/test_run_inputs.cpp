@@ -1,4 +1,4 @@
-// Issue 2 acceptance 8: each kind of bad input gives exit 2, one clear line naming the file and
+// Each kind of bad input gives exit 2, one clear line naming the file and
 // line, and leaves no output file.
 #include <gtest/gtest.h>
 

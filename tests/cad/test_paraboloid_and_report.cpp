@@ -1,4 +1,4 @@
-// The paraboloid reflector the far-field study (acceptance 3) will use: its STEP imports with
+// The paraboloid reflector of the far-field study (tests/bench/paraboloid_study): its STEP imports with
 // the reflection-law normals everywhere, the apex included; and the part JSON / info short form.
 #include <cstdlib>
 

@@ -32,7 +32,7 @@ const Expectation kFiles[] = {
     {"bug33638.stp", false, 0, "no solid, shell or face"},
     {"comments.p21", false, 0, "expected STEP AP203/AP214/AP242 geometry"},  // test schema
     {"dm1-id-214.stp", true, 7, ""},
-    {"io1-cm-214.stp", true, 1, ""},  // crashed OCCT's sub-shape naming pass: must not now
+    {"io1-cm-214.stp", true, 1, ""},  // crashes OCCT's sub-shape naming pass, which occt_session.cpp turns off
     {"red_cube_blue_cylinder.step", true, 2, ""},
     {"sg1-c5-214.stp", true, 1, ""},
     {"test_array_bounds_FAIL1.p21", false, 0, "expected STEP AP203/AP214/AP242 geometry"},

@@ -1,4 +1,4 @@
-// Issue 2 acceptance: the forward far-field tracer against analytic answers. Every comparison
+// The forward far-field tracer against analytic answers. Every comparison
 // uses the tracer's own noise estimate (spread between passes, t-distributed) with a
 // family-wise false-alarm probability of 1e-3 over the bins compared (Bonferroni).
 #include <gtest/gtest.h>

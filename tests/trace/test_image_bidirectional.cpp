@@ -1,14 +1,14 @@
-// Issue 6 acceptance 3 and 5: the bidirectional tracer against independent routes.
-// 3: a white diffuser lit only through a red PMMA lens in a black hood (seen beside it): luminance and
-//    colour agree with a long plain backward path-traced reference (the paths must find the die
-//    through the lens), per pixel (Bonferroni over the pixels) and for the whole image in X, Y, Z.
-//    The image covers the part of the diffuser under and beside the lens, where a backward path
-//    finds the die often enough (≥ 50 times per pixel and pass: a 6 mm die 2 mm above the lens) for the spread between
-//    its passes to be an honest error: far out, where the die is seen at 68° through the lens, a backward path finds it
-//    once in ~3000 and 6000 paths per pixel gave 0.5 cd/m² ± a spread that did not show the miss (4 million gave 73 ±
-//    2, the bidirectional 76 ± 2).
-// 5: a scattering light guide: the flux it sends toward the camera, I·ΔΩ at several views,
-//    agrees with the forward tracer's far field. Noises from the spread between passes.
+// The bidirectional tracer against independent routes, in two cases.
+// - A white diffuser lit only through a red PMMA lens in a black hood (seen beside it): luminance and
+//   colour agree with a long plain backward path-traced reference (the paths must find the die
+//   through the lens), per pixel (Bonferroni over the pixels) and for the whole image in X, Y, Z.
+//   The image covers the part of the diffuser under and beside the lens, where a backward path
+//   finds the die often enough (≥ 50 times per pixel and pass: a 6 mm die 2 mm above the lens) for the spread between
+//   its passes to be an honest error: far out, where the die is seen at 68° through the lens, a backward path finds it
+//   once in ~3000 and 6000 paths per pixel gave 0.5 cd/m² ± a spread that did not show the miss (4 million gave 73 ±
+//   2, the bidirectional 76 ± 2).
+// - A scattering light guide: the flux it sends toward the camera, I·ΔΩ at several views,
+//   agrees with the forward tracer's far field. Noises from the spread between passes.
 #include <gtest/gtest.h>
 
 #include <cmath>

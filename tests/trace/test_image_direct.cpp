@@ -1,4 +1,4 @@
-// Issue 6 acceptance 1 and 4: a Lambertian plane lit by a small LED. Every comparison uses
+// Images of a Lambertian plane lit by a small LED. Every comparison uses
 // the tracer's own noise (spread between passes, t-distributed with P − 1 degrees of freedom)
 // with a family-wise false-alarm probability of 1e-3 over the pixels (Bonferroni).
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Issue 6 acceptance 2: on the sample lamp, the intensity from an orthographic image,
+// On the sample lamp, the intensity from an orthographic image,
 // I(d) = Σ L·A_pixel, equals the forward tracer's far-field intensity at the same (H, V)
 // within their combined noise (|z| ≤ 3, both noises from the spread between passes).
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Issue 6 acceptance 5: a scattering light guide. The total flux it sends out, Φ = ∮ I(d) dΩ with
+// A scattering light guide. The total flux it sends out, Φ = ∮ I(d) dΩ with
 // I(d) = Σ L·A of an orthographic bidirectional image from d (volume visibility points in the
 // medium), equals the flux the forward tracer sees escape, within their combined noise.
 // The guide is a square PMMA rod along x fed by an LED at one end, so I(d) has the rod's

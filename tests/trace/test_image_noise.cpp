@@ -1,4 +1,4 @@
-// Issue 6 acceptance 6: the noise estimate is honest. Over 20 seeds, the spread of each pixel
+// The image's noise estimate is honest. Over 20 seeds, the spread of each pixel
 // between runs matches the standard error each run predicts from its own passes, within a
 // factor 1.3 (pooled over the pixels; its own statistical error here is a few per cent).
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
-// Issue 5 acceptance 5: a table made from a Lambertian surface, used as a `measured` material,
-// gives the same far field as the `lambert` material within noise. Issue 8 acceptance 3: the
-// real TM-25 LED ray file used as a source, traced with no geometry: its far-field flux equals
-// the file's flux, and its intensity equals the one binned directly from the rays.
+// A table made from a Lambertian surface, used as a `measured` material, gives the same far
+// field as the `lambert` material within noise. The real TM-25 LED ray file used as a source,
+// traced with no geometry: its far-field flux equals the file's flux, and its intensity equals
+// the one binned directly from the rays.
 #include <gtest/gtest.h>
 
 #include <cmath>

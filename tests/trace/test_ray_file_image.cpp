@@ -1,9 +1,10 @@
 // A real LED ray file (OSRAM LERTDUW S2WP, IES TM-25, 10⁵ rays) behind a Lambertian diffuser:
 // the camera pass lights the diffuser from the ray file's own emission model (light.h) and the
 // far field traces the rays themselves; the orthographic image's Σ L·A must equal the far-field
-// intensity in its direction (the two routes of DESIGN.md section 4), |z| ≤ 4 on their combined
-// noise. The diffuser (f = τ/π) makes I ∝ cos θ, so the far-field bin's average over its solid
-// angle is corrected to its centre exactly.
+// intensity in its direction (two independent routes: docs/architecture.md, "The
+// bidirectional image in short"), |z| ≤ 4 on their combined noise. The diffuser (f = τ/π)
+// makes I ∝ cos θ, so the far-field bin's average over its solid angle is corrected to its
+// centre exactly.
 #include <gtest/gtest.h>
 
 #include <cmath>

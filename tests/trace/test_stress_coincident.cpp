@@ -1,4 +1,4 @@
-// Issue 7 stress: coincident and overlapping faces. Two mirrors in the same plane (triangulated
+// Stress: coincident and overlapping faces. Two mirrors in the same plane (triangulated
 // differently, so their edges cross), two closed mirror boxes on top of each other, two
 // overlapping mirror boxes, and two overlapping clear dielectric boxes. No NaN, no photon stuck
 // at the bounce limit where it should get out, no light through a mirror, flux conserved.

@@ -1,4 +1,4 @@
-// Issue 7 stress: rays at 89.99° incidence on a mirror and on a clear dielectric slab. Nothing
+// Stress: rays at 89.99° incidence on a mirror and on a clear dielectric slab. Nothing
 // may become NaN, every photon's weight must come out (no absorption anywhere), a mirror must
 // send every ray along the mirror direction, and the dielectric must reflect the Fresnel share
 // at first hit — checked against the Fresnel equations written out here (s and p averaged), a

@@ -1,4 +1,4 @@
-// Issue 7 stress: extreme refractive indices. A clear slab of index 1.0001 (almost nothing to
+// Stress: extreme refractive indices. A clear slab of index 1.0001 (almost nothing to
 // refract or reflect: R = 2.5e-9) and of index 4.0 (R = 0.36, so the multiple reflections
 // between the faces carry a third of the transmitted light) in front of a 1°-wide beam: the
 // transmitted flux is (1−R)/(1+R) of the emitted with R = ((n−1)/(n+1))² (normal incidence,

@@ -1,4 +1,4 @@
-// Issue 7 stress: the same lamp (paraboloid cup, black back, PMMA lens) at 1 µm and at 10 m,
+// Stress: the same lamp (paraboloid cup, black back, PMMA lens) at 1 µm and at 10 m,
 // written in millimetres with tiny and huge coordinates, gives the candela of the 60 mm lamp
 // within noise: intensity is lumens per steradian and nothing in the tracer may depend on the
 // size of the scene (offsets scale with the coordinates; tessellation is relative; absorption

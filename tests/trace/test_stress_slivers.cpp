@@ -1,4 +1,4 @@
-// Issue 7 stress: degenerate and sliver triangles. An OBJ mirror made of 4000 needle sectors
+// Stress: degenerate and sliver triangles. An OBJ mirror made of 4000 needle sectors
 // with zero-area and repeated-vertex triangles among them must reflect like a whole disk (no
 // NaN, no crash, nothing through it, flux conserved); and the ray leaving a surface
 // (spawnOrigin) must never hit its own triangle again, for random points of random triangles —

@@ -1,4 +1,4 @@
-// Issue 7 stress: total internal reflection over 10⁴ bounces. A 6 m long, 0.4 mm square bar of
+// Stress: total internal reflection over 10⁴ bounces. A 6 m long, 0.4 mm square bar of
 // clear PMMA (no absorption) is fed through its end face at 48.2°, so that inside the ray runs
 // at 30° to the axis and meets the side walls at 60° or more, far past the critical angle
 // (42.2°): it must stay in the bar for ~12 000 reflections. Every photon's weight must come

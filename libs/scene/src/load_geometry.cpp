@@ -12,8 +12,8 @@ namespace {
 
 // Relative chord error of analytic shapes: fine enough that tessellation is below the noise of
 // any practical run (2e-5 of the radius: 0.2 µm on a 10 mm sphere). The fuzz build sets it
-// coarse (tests/fuzz/CMakeLists.txt): the reader's paths are the same, and the ~10⁵ triangles
-// of each shape no longer take most of every input's time under the sanitizers.
+// coarse (tests/fuzz/CMakeLists.txt): the reader's paths are the same, and the fine setting's
+// ~10⁵ triangles per shape would take most of every input's time under the sanitizers.
 #ifndef LAMPYRIS_SHAPE_REL_CHORD
 #define LAMPYRIS_SHAPE_REL_CHORD 2e-5
 #endif

@@ -94,8 +94,9 @@ TriangleRecord makeRecord(const Vec3f& a, const Vec3f& b, const Vec3f& c, uint32
 
 // Called by Embree for each candidate hit while it still traverses: start loading that
 // triangle's record, so the miss overlaps the rest of the traversal instead of following it
-// (a dependent miss after every hit was a quarter of the tracer's time on 10⁶ triangles; the
-// prefetch gained ~8 % there, and costs ~3 % of the time on a 1.6·10⁵-triangle lamp).
+// (without it, a dependent miss after every hit takes a quarter of the tracer's time on 10⁶
+// triangles; the prefetch gains ~8 % there, and costs ~3 % of the time on a 1.6·10⁵-triangle
+// lamp).
 void prefetchRecord(const RTCFilterFunctionNArguments* args) {
   const auto* records = static_cast<const TriangleRecord*>(args->geometryUserPtr);
   for (unsigned i = 0; i < args->N; ++i) {

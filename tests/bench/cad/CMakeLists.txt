@@ -1,5 +1,5 @@
-# bench_cad_import [STEP...]: import and tessellation time, cold and from the cache (issue 3,
-# acceptance 6). A plain timing program, not a test: it asserts nothing.
+# bench_cad_import [STEP...]: import and tessellation time, cold and from the cache. A plain
+# timing program, not a test: it asserts nothing.
 if(TARGET lampyris_cad)
   add_executable(bench_cad_import bench_cad_import.cpp)
   target_link_libraries(bench_cad_import PRIVATE lampyris::cad lampyris::warnings)

@@ -1,5 +1,6 @@
-// Throughput of the forward tracer against raw Embree on a lamp scene (issue 2 benchmark;
-// issue 7 target: ≥ 70 % of raw Embree). Both trace the same triangles in the same run:
+// Throughput of the forward tracer against raw Embree on a lamp scene (the tracer's time
+// besides Embree is printed against what a tracer at 70 % of raw Embree would allow). Both
+// trace the same triangles in the same run:
 //   tracer — whole photon paths of `lampyris run` (emission, BSDF sampling, offsets, binning);
 //   raw    — rtcIntersect1 alone on the very rays of those paths (tests/bench/support).
 // Reported as segments per second and their ratio, on one thread and on all cores, each the

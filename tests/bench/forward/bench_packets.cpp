@@ -1,7 +1,7 @@
-// Would packet tracing pay (issue 7: "packet or stream tracing where it pays")? A wavefront
+// Would packet or stream tracing pay? A wavefront
 // tracer would hand Embree W paths at a time, segment by segment; this replays the tracer's
 // own rays that way, with rtcIntersect1 and with packets of 8 and 16, against rtcIntersect1 in
-// path order (what the tracer does now). One thread, median of alternating repeats.
+// path order (what the tracer does). One thread, median of alternating repeats.
 //   bench_packets [SCENE (data/samples/red-lens-cup)] [PHOTONS (400000)] [REPEATS (5)] [WIDTH (64)]
 #include <tbb/global_control.h>
 

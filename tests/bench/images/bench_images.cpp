@@ -1,4 +1,4 @@
-// The headline study of issue 6: a diffuser lit by an LED only through a specular path (the
+// The image methods compared on their hardest case: a diffuser lit by an LED only through a specular path (the
 // LED faces into a paraboloid mirror cup, whose collimated beam lights the underside of a white
 // Lambertian plate). For the same image, the relative RMSE against a long reference versus
 // time for bidirectional, forward-only (photons binned into pixels, 2° cone) and backward-only

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 7 benchmark: `lampyris run` on 1 and 2 MPI ranks (and 1 rank on 2 threads) on the same
+# Benchmark: `lampyris run` on 1 and 2 MPI ranks (and 1 rank on 2 threads) on the same
 # closed mirror sphere; ray segments per second of tracing (run.json: the segments every rank
 # traced over the far field's seconds, start-up and output excluded).
 #   tests/bench/scaling/bench_ranks.sh BUILD/apps/lampyris [PHOTONS_PER_PASS] [PASSES]

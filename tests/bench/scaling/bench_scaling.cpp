@@ -1,4 +1,4 @@
-// Issue 7 benchmark: the forward tracer's ray segments per second against raw Embree on the
+// Benchmark: the forward tracer's ray segments per second against raw Embree on the
 // same triangles in the same run, as the mesh grows from 10³ to 10⁷ triangles, on 1 and 2
 // threads; and the bytes per visibility point of the image tracer.
 //   tracer — whole photon paths of `lampyris run` (emission, BSDF sampling, offsets, binning)

@@ -20,7 +20,7 @@ T lambert(const T& reflectance) {
   return reflectance * T(std::numbers::inv_pi);
 }
 
-// ABg (DESIGN.md section 6): A / (B + |β − β0|^g), β the projection of wi on the surface plane,
+// ABg (the `abg` material, docs/scene-file.md): A / (B + |β − β0|^g), β the projection of wi on the surface plane,
 // β0 that of the mirror direction of wo, i.e. −(wo.x, wo.y). |β − β0|^g is computed as
 // (|β − β0|² + tiny)^(g/2) so that Jets stay finite at the exact specular direction.
 template <typename T>

@@ -1,6 +1,6 @@
 #pragma once
 // Fitting measured tables with Ceres to the analytic models of analytic.h, and the `fitted`
-// material that reads the result back (.fit.yaml, DESIGN.md section 6).
+// material that reads the result back (.fit.yaml, docs/scene-file.md, "Output files").
 //
 // The fit: one residual per measured reflection value, w·(log(f_model + ε) − log(f + ε)) with
 // w = √cos θs (the cost weights each value by the cosine that carries its energy) and

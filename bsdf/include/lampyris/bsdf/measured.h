@@ -3,7 +3,7 @@
 // from them (the `measured` material: interpolated, importance-sampled from tabulated CDFs per
 // incidence angle, normalised to the table's TIS).
 //
-// Conventions (DESIGN.md section 6). A table is isotropic: measured with the incidence at
+// Conventions (docs/scene-file.md, `materials`). A table is isotropic: measured with the incidence at
 // φi = 0, so every azimuth is relative to the incidence's, and the mirror direction of
 // incidence θi is (θs = θi, φs = 180°). The incidence is wo's direction: a table is traced
 // with wo as the incident direction in both transport modes, i.e. it is assumed reciprocal

@@ -19,7 +19,7 @@ std::unique_ptr<Bsdf> makeMirror(Spectrum reflectance);
 // reflection. ior(λ) of the inside (the side −z); the outside is air (n = 1).
 std::unique_ptr<Bsdf> makeSmoothDielectric(Spectrum ior);
 
-// ABg scatter (DESIGN.md section 6) on the front side, f = A / (B + |β − β0|^g), plus a
+// ABg scatter (the `abg` material, docs/scene-file.md) on the front side, f = A / (B + |β − β0|^g), plus a
 // mirror lobe of reflectance `specular`. Sampled exactly in the projected plane, where
 // f·cos θ dω = f dβ. Requires A ≥ 0, B > 0, g > 0, 0 ≤ specular ≤ 1.
 std::unique_ptr<Bsdf> makeAbg(double A, double B, double g, double specular);

@@ -44,7 +44,7 @@ TopoDS_Face makeParaboloidFace(const gp_Ax2& frame, double focalMm, double rInne
 
 // A STEP file holding one paraboloid reflector ("Paraboloid", #C8C8C8, layer REFLECTOR): vertex
 // at the origin, opening along −y, focus at (0, −focal, 0), from the vertex to the aperture
-// radius. For the far-field study of issue 3 (acceptance 3).
+// radius. For the paraboloid far-field study (tests/bench/paraboloid_study) and the tests.
 Status writeParaboloidReflectorStep(const std::string& path, double focalMm, double apertureRadiusMm);
 
 }  // namespace lampyris::cad

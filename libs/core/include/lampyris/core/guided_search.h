@@ -2,8 +2,8 @@
 // Where x falls in an ascending table, in O(1) on average: a guide table over equal-width
 // buckets of [front, back] gives a start index, a short scan finishes (the cutpoint method of
 // Chen & Asau 1974). Exactly std::upper_bound(x) − 1, so callers keep their results bit for
-// bit; the tracer looks up spectra and CDFs several times per photon, and the binary searches
-// were a tenth of its time on a one-LED lamp.
+// bit; the tracer looks up spectra and CDFs several times per photon, and binary searches
+// there cost a tenth of its time on a one-LED lamp.
 #include <algorithm>
 #include <cstdint>
 #include <vector>

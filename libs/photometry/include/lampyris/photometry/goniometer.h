@@ -1,7 +1,7 @@
 #pragma once
 // Goniometric frames: the regulations' (H, V) angles of a direction. The lamp frame has
 // `axis` (H = 0, V = 0), `up` (V grows toward it) and `right` (H grows toward it).
-// For d with components (r, u, a) along right, up, axis (DESIGN.md section 3):
+// For d with components (r, u, a) along right, up, axis (the intensity detector's keys, docs/scene-file.md):
 //   vertical_polar:   V = asin(u), H = atan2(r, a)   (headlamp regulations' sphere; LM-63 type A)
 //   horizontal_polar: H = asin(r), V = atan2(u, a)
 // Angles in degrees.

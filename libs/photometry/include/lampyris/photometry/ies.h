@@ -14,7 +14,7 @@
 // Every structural problem is an Error "file:line: found X, expected Y".
 //
 // Angles: see photometric_table.h for how types A, B and C map to the local frame. In short,
-// type A is DESIGN.md's vertical_polar and type B its horizontal_polar, both exactly.
+// type A is the scene file's vertical_polar and type B its horizontal_polar, both exactly.
 #include <string>
 
 #include "lampyris/core/error.h"
@@ -41,7 +41,7 @@ struct IesWriteOptions {
 // Lines stay within the 256 characters LM-63-2019 allows.
 std::string writeIes(const PhotometricTable& t, const IesWriteOptions& options);
 
-// The contract's intensity.ies (DESIGN.md §6) from a far-field grid: absolute photometry
+// The run's intensity.ies (docs/scene-file.md, "Output files") from a far-field grid: absolute photometry
 // (lumens −1), candela = the grid's Y at its grid points, angles = the grid's.
 //   vertical_polar grid   → photometric type A (LM-63 type A is exactly vertical_polar).
 //   horizontal_polar grid → photometric type B (exactly horizontal_polar); there is no type A

@@ -11,11 +11,11 @@
 //                 commonly counts C counter-clockwise seen from above; a table placed with this
 //                 frame is then mirrored about its C0–C180 plane (no effect on symmetric files).
 //   type A (A-α)  polar axis vertical: z = the photometric axis (H = 0, V = 0), y = up (toward
-//                 V > 0), x = toward H > 0.  V = asin y,  H = atan2(x, z).  This is DESIGN.md's
+//                 V > 0), x = toward H > 0.  V = asin y,  H = atan2(x, z).  This is the scene file's
 //                 vertical_polar exactly (V elevation, H azimuth about up): IES type A is the
 //                 headlamp regulations' sphere.
 //   type B (B-β)  polar axis horizontal (the x axis): same frame as type A, but
-//                 H = asin x,  V = atan2(y, z).  This is DESIGN.md's horizontal_polar exactly
+//                 H = asin x,  V = atan2(y, z).  This is the scene file's horizontal_polar exactly
 //                 (V is the tilt of the plane through the x axis, H the angle within it).
 //
 // The CIE and IFC define A as B turned 90° about the photometric axis, which is what the two

@@ -1,5 +1,6 @@
 #pragma once
-// report.json and report.html (DESIGN.md section 6) from a checker's Verdicts.
+// report.json and report.html (their content: docs/scene-file.md, "Output files") from a
+// checker's Verdicts.
 //
 // report.json: {"verdict", "regulation": {standard, function, category, color, file, source,
 // status, convention, point_rule}, "confidence", "margin_definition", "points": [{name, h_deg,

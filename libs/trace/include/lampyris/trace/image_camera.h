@@ -1,5 +1,5 @@
 #pragma once
-// Cameras of the lit-appearance images (DESIGN.md section 3).
+// Cameras of the lit-appearance images (the `images` detector, docs/scene-file.md).
 // Orthographic `view` from far-field direction d = frame.toDirection(H, V): rays travel along −d
 // and cover the image plane through `center`; its horizontal axis is `right`, its vertical axis
 // `up`, both turned by the goniometer's own rotation that takes `axis` to d (vertical_polar: H
