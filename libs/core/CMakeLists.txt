@@ -10,7 +10,7 @@ add_custom_command(
   COMMENT "Embedding the CIE 1931 table")
 
 add_library(lampyris_core
-  src/error.cpp src/frame.cpp src/transform.cpp src/rng.cpp src/sampling.cpp src/statistics.cpp src/chi_square.cpp
+  src/error.cpp src/frame.cpp src/transform.cpp src/rng.cpp src/sampling.cpp src/statistics.cpp src/chi_square.cpp src/sobol.cpp
   src/spectrum.cpp src/cie.cpp src/text.cpp src/json_writer.cpp ${CIE_HEADER})
 target_include_directories(lampyris_core PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(lampyris_core PRIVATE lampyris::warnings)

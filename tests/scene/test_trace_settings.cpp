@@ -30,6 +30,8 @@ const BadSetting kBad[] = {
     {"  backward_depth: 1001\n", "backward_depth", "found backward_depth = 1001, expected at most 1000"},
     {"  samples_per_pixel: 0\n", "samples_per_pixel", "found samples_per_pixel = 0, expected at least 1"},
     {"  samples_per_pixel: 70000\n", "samples_per_pixel", "found samples_per_pixel = 70000, expected at most 65536"},
+    {"  radius_alpha: 0\n", "radius_alpha", "found radius_alpha = 0, expected a reduction factor in (0, 1]"},
+    {"  radius_alpha: 1.5\n", "radius_alpha", "found radius_alpha = 1.5, expected a reduction factor in (0, 1]"},
     {"  photons_per_pass: -5\n", "photons_per_pass", "found photons_per_pass = -5, expected at least 1"},
     {"  photons_per_pass: 0\n", "photons_per_pass", "found photons_per_pass = 0, expected at least 1"},
     {"  min_passes: 5\n  max_passes: 3\n", "min_passes", "found min_passes = 5, expected at most 3 (= max_passes)"},
@@ -68,11 +70,12 @@ struct GoodSetting {
 TEST(TraceSettings, ValuesAtTheirBoundsAreKeptAsGiven) {
   const GoodSetting cases[] = {
       {"  backward_depth: 1000\n  samples_per_pixel: 65536\n", 4, 1'000'000, 1000, 65536},
-      {"  min_passes: 3\n  max_passes: 3\n", 3, 3, 1, 1},
+      // Without samples_per_pixel (0) the run plan chooses.
+      {"  min_passes: 3\n  max_passes: 3\n", 3, 3, 1, 0},
       // Without min_passes its default (4) stops at max_passes, which may be 1.
-      {"  max_passes: 1\n", 1, 1, 1, 1},
-      {"  max_passes: 2\n", 2, 2, 1, 1},
-      {"  backward_depth: 1\n", 4, 1'000'000, 1, 1},
+      {"  max_passes: 1\n", 1, 1, 1, 0},
+      {"  max_passes: 2\n", 2, 2, 1, 0},
+      {"  backward_depth: 1\n  samples_per_pixel: 1\n", 4, 1'000'000, 1, 1},
   };
   int index = 0;
   for (const GoodSetting& c : cases) {

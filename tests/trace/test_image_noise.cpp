@@ -26,27 +26,9 @@ detectors:
     - {name: wall, view: {h_deg: 0, v_deg: 0}, center: [20, 0, 12], pixels: [12, 12], pixel_mm: 2}
 )");
   ASSERT_TRUE(s.embree);
-  const int seeds = 20;
-  const size_t n = 144;
-  std::vector<double> sum(n, 0), sum2(n, 0), predictedVar(n, 0);
-  for (int k = 0; k < seeds; ++k) {
-    const auto r = testing::render(s, s.scene.images[0],
-                                   testing::fixedPasses(ImageMethod::Bidirectional, 6, 20000, 1, 100 + uint64_t(k)));
-    ASSERT_EQ(r.Y.size(), n);
-    for (size_t i = 0; i < n; ++i) {
-      sum[i] += r.Y[i];
-      sum2[i] += r.Y[i] * r.Y[i];
-      predictedVar[i] += std::pow(r.relNoise[i] * r.Y[i], 2) / seeds;
-    }
-  }
-  double observed = 0, predicted = 0;
-  for (size_t i = 0; i < n; ++i) {
-    const double mean = sum[i] / seeds;
-    observed += (sum2[i] - seeds * mean * mean) / (seeds - 1);
-    predicted += predictedVar[i];
-  }
-  ASSERT_GT(predicted, 0);
-  const double ratio = std::sqrt(observed / predicted);
+  const double ratio = testing::spreadOverPredictedNoise(s, s.scene.images[0], 20, [](int k) {
+    return testing::fixedPasses(ImageMethod::Bidirectional, 6, 20000, 1, 100 + uint64_t(k));
+  });
   std::printf("observed spread / predicted standard error = %.3f\n", ratio);
   EXPECT_GT(ratio, 1 / 1.3);
   EXPECT_LT(ratio, 1.3);

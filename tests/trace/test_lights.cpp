@@ -18,6 +18,8 @@ namespace lampyris {
 
 namespace {
 
+LightNumbers numbers(Rng& rng) { return {rng.uniform(), rng.uniform(), rng.uniform()}; }
+
 constexpr double kPi = std::numbers::pi;
 
 Source lambertianLed(double w, double h, double flux) {
@@ -112,7 +114,7 @@ TEST(Lights, SampleLiDirectionsHaveTheDensityPdfLiStates) {
     Mean inversePdf;
     for (uint64_t i = 0; i < 200000; ++i) {
       Rng rng(5, 0, i);
-      const LightSample ls = light->sampleLi(x, rng);
+      const LightSample ls = light->sampleLi(x, numbers(rng));
       const double pdf = light->pdfLi(x, ls.wiWorld);
       ASSERT_GT(pdf, 0) << "a direction sampleLi drew has density";
       inversePdf.add(1 / pdf);
@@ -137,7 +139,7 @@ TEST(Lights, DirectIlluminanceOfALambertianDieIsLambertsPolygonFormula) {
     Mean E;
     for (uint64_t i = 0; i < 200000; ++i) {
       Rng rng(7, 0, i);
-      const LightSample ls = light->sampleLi(x, rng);
+      const LightSample ls = light->sampleLi(x, numbers(rng));
       // The luminous part of what sampleLi gives per unit BSDF: illuminance (lx).
       E.add(ls.weight * std::max(0.0, dot(ls.wiWorld, n)) * photopicV(ls.nm));
     }
@@ -181,7 +183,7 @@ TEST(Lights, ARayFilesDirectLightMatchesItsRaysBinnedStraight) {
     Mean E;  // lx: E[weight·cos θx·ȳ(λ)]
     for (uint64_t i = 0; i < 100000; ++i) {
       Rng rng(9, 0, i);
-      const LightSample ls = light->sampleLi(w * R, rng);
+      const LightSample ls = light->sampleLi(w * R, numbers(rng));
       E.add(ls.weight * std::max(0.0, dot(ls.wiWorld, -w)) * photopicV(ls.nm));
     }
     const double E_lx = E.mean() * 1e-6 * R * R;  // I = E·R², R in m

@@ -103,9 +103,8 @@ Result<std::unique_ptr<Bsdf>> bsdfOf(const Material& m) {
 }  // namespace
 
 Status rebuildMaterialBsdf(Material& material) {
-  auto bsdf = bsdfOf(material);
-  if (!bsdf) return bsdf.error();
-  if (*bsdf) material.bsdf = std::move(*bsdf);
+  LAMPYRIS_ASSIGN_OR_RETURN(auto bsdf, bsdfOf(material));
+  if (bsdf) material.bsdf = std::move(bsdf);
   return {};
 }
 

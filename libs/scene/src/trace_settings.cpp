@@ -38,6 +38,9 @@ std::optional<InvalidSetting> TraceSettings::invalid() const {
   if (!(targetNoise > 0 && targetNoise < 1))
     return InvalidSetting{"target_noise",
                           "found target_noise = " + formatted(targetNoise) + ", expected a relative error in (0, 1)"};
+  if (!(radiusAlpha > 0 && radiusAlpha <= 1))
+    return InvalidSetting{"radius_alpha",
+                          "found radius_alpha = " + formatted(radiusAlpha) + ", expected a reduction factor in (0, 1]"};
   if (!(maxSeconds > 0))
     return InvalidSetting{"max_seconds", "found max_seconds = " + formatted(maxSeconds) + ", expected a positive time"};
   const std::optional<InvalidSetting> checks[] = {
@@ -48,7 +51,7 @@ std::optional<InvalidSetting> TraceSettings::invalid() const {
       below("max_bounces", maxBounces, 1),
       below("backward_depth", backwardDepth, 1),
       above("backward_depth", backwardDepth, 1000),
-      below("samples_per_pixel", samplesPerPixel, 1),
+      below("samples_per_pixel", samplesPerPixel, 0),
       above("samples_per_pixel", samplesPerPixel, 65536),
       below("max_visibility_points", maxVisibilityPoints, 1000)};
   for (const auto& c : checks)
@@ -77,11 +80,12 @@ Status loadTrace(LoadState& s, const YAML::Node& node) {
   LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(node, s.ctx, "'trace'",
                                                   {"method", "target_noise", "max_seconds", "seed", "photons_per_pass",
                                                    "min_passes", "max_passes", "max_bounces", "backward_depth",
-                                                   "samples_per_pixel", "max_visibility_points"}));
+                                                   "samples_per_pixel", "max_visibility_points", "radius_alpha"}));
   TraceSettings& t = s.scene.trace;
   LAMPYRIS_ASSIGN_OR_RETURN(t.method, m.string("method", t.method));
   LAMPYRIS_ASSIGN_OR_RETURN(t.targetNoise, m.number("target_noise", t.targetNoise));
   LAMPYRIS_ASSIGN_OR_RETURN(t.maxSeconds, m.number("max_seconds", t.maxSeconds));
+  LAMPYRIS_ASSIGN_OR_RETURN(t.radiusAlpha, m.number("radius_alpha", t.radiusAlpha));
   LAMPYRIS_ASSIGN_OR_RETURN(const long seed, m.integer("seed", long(t.seed)));
   if (seed < 0) return s.ctx.error(m.node("seed"), "found a negative seed, expected a whole number ≥ 0");
   t.seed = uint64_t(seed);
@@ -98,6 +102,9 @@ Status loadTrace(LoadState& s, const YAML::Node& node) {
   t.maxBounces = int(bounces);
   t.backwardDepth = int(depth);
   t.samplesPerPixel = int(spp);
+  // Left out (0), the plan chooses; written, it must be a count.
+  if (const auto bad = m.has("samples_per_pixel") ? below("samples_per_pixel", spp, 1) : std::nullopt)
+    return s.ctx.error(m.node("samples_per_pixel"), bad->message);
   if (const auto bad = t.invalid()) return s.ctx.error(m.has(bad->key) ? m.node(bad->key) : node, bad->message);
   m.finish();
   return {};

@@ -38,12 +38,12 @@ struct CameraTracer::Path {
   SurfaceHit last;
   double pathMm = 0;
   int nonDelta = 0, deltaSinceNonDelta = 0;
+  double weight = 1;  // the pixel's share this sample carries (T starts at it)
   [[nodiscard]] bool diesCount(bool backward) const { return nonDelta == 0 || (backward && deltaSinceNonDelta > 0); }
 };
 
 Status CameraSettings::validate() const {
   if (depth < 1) return optionOutOfRange("backward_depth", depth, "≥ 1");
-  if (samplesPerPixel < 1) return optionOutOfRange("samples_per_pixel", samplesPerPixel, "≥ 1");
   if (!(radiusScale > 0) || !std::isfinite(radiusScale))
     return optionOutOfRange("radius_scale", radiusScale, "a finite number > 0");
   if (walk.maxBounces < 1) return optionOutOfRange("max_bounces", walk.maxBounces, "≥ 1");
@@ -60,7 +60,7 @@ CameraTracer::CameraTracer(const Scene& scene, const EmbreeScene& embree, const 
 }
 
 void CameraTracer::directAtSurface(const SurfaceHit& hit, const Frame& f, const Vec3d& woLocal, const Material& mat,
-                                   const SpectralValues& T, double extinction, Rng& rng, XYZ& primary) const {
+                                   const SpectralValues& T, double extinction, PathSampler& rng, XYZ& primary) const {
   const LightSample ls = lights_.sampleLi(hit.p, rng);
   if (!(ls.weight > 0)) return;
   const Vec3d wiLocal = f.toLocal(ls.wiWorld);
@@ -73,7 +73,7 @@ void CameraTracer::directAtSurface(const SurfaceHit& hit, const Frame& f, const 
 }
 
 void CameraTracer::directInMedium(const Vec3d& x, const Vec3d& toCamera, const Material& inside,
-                                  const SpectralValues& T, Rng& rng, XYZ& primary) const {
+                                  const SpectralValues& T, PathSampler& rng, XYZ& primary) const {
   const LightSample ls = lights_.sampleLi(x, rng);
   if (!(ls.weight > 0)) return;
   if (embree_.occluded(Vec3f(x), Vec3f(ls.wiWorld), float(ls.distanceMm * (1 - 1e-6)))) return;
@@ -84,21 +84,24 @@ void CameraTracer::directInMedium(const Vec3d& x, const Vec3d& toCamera, const M
             cmf(ls.nm) * (ls.weight * phase * std::exp(-extinction * ls.distanceMm) * nodes_.interpolate(T, ls.nm)));
 }
 
-void CameraTracer::tracePath(uint32_t pixel, Rng& rng, std::vector<VisibilityPoint>& points, XYZ& primary) const {
+void CameraTracer::tracePath(uint32_t pixel, double weight, PathSampler& rng, std::vector<VisibilityPoint>& points,
+                             XYZ& primary) const {
   const uint32_t W = uint32_t(camera_.width());
   const double x = double(pixel % W) + rng.uniform(), y = double(pixel / W) + rng.uniform();
   const CameraRay ray = camera_.generate(x, y);
   Path path;
   path.pixel = pixel;
+  path.weight = weight;
   path.o = ray.origin;
   path.dir = ray.dir;
-  path.T.fill(float(1.0 / settings_.samplesPerPixel));
+  path.T.fill(float(weight));
   path.nmGeometry = nodes_.nm(std::min(kSpectralNodes - 1, int(rng.uniform() * kSpectralNodes)));
   for (int bounce = 0; bounce < settings_.walk.maxBounces; ++bounce)
     if (!step(path, bounce, rng, points, primary)) return;
 }
 
-bool CameraTracer::step(Path& path, int bounce, Rng& rng, std::vector<VisibilityPoint>& points, XYZ& primary) const {
+bool CameraTracer::step(Path& path, int bounce, PathSampler& rng, std::vector<VisibilityPoint>& points,
+                        XYZ& primary) const {
   const Vec3f of = path.fromSurface ? spawnOrigin(path.last, path.dir) : Vec3f(path.o);
   const RayHit h = embree_.intersect(of, Vec3f(path.dir));
   if (bounce == 0) enterSolidLeftByFirstRay(scene_, embree_, h, path.dir, path.media);  // a camera inside a lens
@@ -122,7 +125,7 @@ bool CameraTracer::step(Path& path, int bounce, Rng& rng, std::vector<Visibility
   return surfaceVertex(path, bounce, inside, rng, points, primary);
 }
 
-bool CameraTracer::volumeVertex(Path& path, const Vec3d& x, const Material& inside, Rng& rng,
+bool CameraTracer::volumeVertex(Path& path, const Vec3d& x, const Material& inside, PathSampler& rng,
                                 std::vector<VisibilityPoint>& points, XYZ& primary) const {
   directInMedium(x, -path.dir, inside, path.T, rng, primary);
   const bool isLast = path.nonDelta + 1 >= settings_.depth;
@@ -134,7 +137,7 @@ bool CameraTracer::volumeVertex(Path& path, const Vec3d& x, const Material& insi
     // Photon tracks fill only the part of the sphere inside the medium: near a surface the
     // estimate divides by that part's volume (folded into the throughput), not the sphere's.
     SpectralValues t = path.T;
-    const double filled = insideFraction(x, vp.radius, rng);
+    const double filled = insideFraction(x, vp.radius, rng.rng());
     if (filled < 1)
       for (auto& v : t) v = float(double(v) / std::max(filled, 1e-3));
     vp.throughput = PackedSpectrum::pack(t);
@@ -153,7 +156,7 @@ bool CameraTracer::volumeVertex(Path& path, const Vec3d& x, const Material& insi
   return true;
 }
 
-bool CameraTracer::nonSpecularVertex(const Path& path, const Material& mat, const Material* inside, Rng& rng,
+bool CameraTracer::nonSpecularVertex(const Path& path, const Material& mat, const Material* inside, PathSampler& rng,
                                      std::vector<VisibilityPoint>& points, XYZ& primary) const {
   const SurfaceHit& hit = path.last;
   const Vec3d wo = -path.dir;
@@ -173,7 +176,7 @@ bool CameraTracer::nonSpecularVertex(const Path& path, const Material& mat, cons
   // Photons land only on the part of the disc that is surface: at an edge the estimate
   // divides by that part's area (folded into the throughput), not the disc's.
   SpectralValues t = path.T;
-  const double onSurface = surfaceFraction(hit, f, vp.radius, rng);
+  const double onSurface = surfaceFraction(hit, f, vp.radius, rng.rng());
   if (onSurface < 1)
     for (auto& v : t) v = float(double(v) / onSurface);
   vp.throughput = PackedSpectrum::pack(t);
@@ -184,7 +187,7 @@ bool CameraTracer::nonSpecularVertex(const Path& path, const Material& mat, cons
   return vp.last;
 }
 
-bool CameraTracer::surfaceVertex(Path& path, int bounce, const Material* inside, Rng& rng,
+bool CameraTracer::surfaceVertex(Path& path, int bounce, const Material* inside, PathSampler& rng,
                                  std::vector<VisibilityPoint>& points, XYZ& primary) const {
   const Material& mat = *scene_.materials[path.last.material];
   if (mat.absorbs()) return false;
@@ -205,7 +208,7 @@ bool CameraTracer::surfaceVertex(Path& path, int bounce, const Material* inside,
   }
   crossInterface(path.media, mat, path.last, wo, s.flags);
   // Russian roulette on the largest node, relative to the pixel's share.
-  const double level = double(spectralMax(path.T)) * settings_.samplesPerPixel;
+  const double level = double(spectralMax(path.T)) / path.weight;
   if (!(level > 0)) return false;
   const double survive = rouletteFactor(settings_.walk, bounce, level, rng);
   if (survive == 0) return false;

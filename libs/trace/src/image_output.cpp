@@ -238,7 +238,10 @@ void writeImageJson(JsonWriter& j, const ImageResult& r) {
   j.field("name", r.name).field("method", toString(r.plan.method)).field("photon_pass", r.plan.photonPass);
   j.field("width", r.width).field("height", r.height).field("pixel_mm", r.pixelMm);
   j.field("passes", r.passes).field("photons", r.photons).field("visibility_points", r.visibilityPoints);
-  j.field("resumed_from_pass", r.resumedFromPass);
+  j.field("resumed_from_pass", r.resumedFromPass).field("samples_per_pixel", r.plan.samplesPerPixel);
+  j.key("integration_radius").beginObject();
+  j.field("unit", "pixel footprint").field("mean_over_passes", r.radiusScaleMean).field("last_pass", r.radiusScaleLast);
+  j.endObject();
   j.key("passes_per_rank").beginArray();
   for (long n : r.passesPerRank) j.value(n);
   j.endArray();

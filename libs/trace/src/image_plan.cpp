@@ -1,5 +1,7 @@
 #include "lampyris/trace/image_plan.h"
 
+#include "lampyris/core/sobol.h"
+
 #include "lampyris/trace/camera_pass.h"
 
 namespace lampyris {
@@ -48,9 +50,10 @@ long probeVisibilityPoints(const Scene& scene, const EmbreeScene& embree, const 
   for (int y = 0; y < camera.height(); y += step)
     for (int x = 0; x < camera.width(); x += step) {
       Rng rng(scene.trace.seed, 99, uint64_t(y) * uint64_t(camera.width()) + uint64_t(x));
+      PathSampler sampler(0, mixBits(scene.trace.seed, uint64_t(y), uint64_t(x)), rng);
       XYZ ignored;
       const size_t before = points.size();
-      tracer.tracePath(uint32_t(y * camera.width() + x), rng, points, ignored);
+      tracer.tracePath(uint32_t(y * camera.width() + x), 1.0, sampler, points, ignored);
       if (points.size() > before) return long(points.size());
     }
   return long(points.size());
@@ -120,6 +123,18 @@ ImagePlan planImage(const Scene& scene, const EmbreeScene& embree, const ImageDe
     p.notes.push_back(
         who + (p.media && p.photonPass ? "volume visibility points in scattering media" : "no volume estimate"));
   return p;
+}
+
+void choosePixelSamples(ImagePlan& plan, int requested, const std::string& imageName) {
+  // A pass's camera paths should cost about what its photons do, and edges (die images seen
+  // through the optics) need many stratified samples: 16 per pixel where the camera pass is
+  // the whole method, 8 beside a photon pass, 1 for forward binning (no camera paths).
+  const int chosen = plan.method == ImageMethod::ForwardOnly ? 1 : plan.photonPass ? 8 : 16;
+  plan.samplesPerPixel = requested >= 1 ? requested : chosen;
+  if (plan.method == ImageMethod::ForwardOnly) return;
+  plan.notes.push_back("image '" + imageName + "': " + std::to_string(plan.samplesPerPixel) +
+                       " stratified camera samples per pixel and pass (Owen-scrambled Sobol" +
+                       (requested >= 1 ? ", samples_per_pixel)" : ", the plan's choice)"));
 }
 
 }  // namespace lampyris

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "lampyris/core/sobol.h"
 #include "lampyris/trace/camera_pass.h"
 #include "lampyris/trace/photon_gather.h"
 
@@ -26,7 +27,6 @@ struct PassRunner {
   const ImagePlan& plan;
   LightSampler lights;
   SpectralNodes nodes;
-  CameraTracer tracer;
   WalkSettings walk;
   uint64_t seed;
   long largestGroup = 0;
@@ -39,29 +39,33 @@ struct PassRunner {
         plan(p),
         lights(s),
         nodes(s),
-        tracer(s, e, c, nodes, lights, cameraSettings(o, p)),
         seed(o.seed + o.streamSalt * 0x9E3779B97F4A7C15ull) {
     walk.maxBounces = o.maxBounces;
   }
-  static CameraSettings cameraSettings(const ImageOptions& o, const ImagePlan& p) {
+  static CameraSettings cameraSettings(const ImageOptions& o, const ImagePlan& p, long pass) {
     CameraSettings cs;
     cs.backward = p.method == ImageMethod::BackwardOnly;
     cs.storePoints = p.photonPass;
     cs.depth = o.backwardDepth;
     cs.walk.maxBounces = o.maxBounces;
-    cs.samplesPerPixel = o.samplesPerPixel;
-    cs.radiusScale = o.radiusScale;
+    cs.radiusScale = o.radiusScale * radiusShrink(o.radiusAlpha, pass);
     return cs;
   }
 
-  void traceRow(long pass, int row, std::vector<VisibilityPoint>& points, std::vector<XYZ>& image) const {
-    const int W = camera.width(), spp = std::max(1, opt.samplesPerPixel);
+  // A pixel's samples of one pass are the first `spp` points of a Sobol sequence under the
+  // pass's own Owen scramble: stratified within the pass, independent between passes (so the
+  // spread of passes stays an honest noise estimate).
+  void traceRow(const CameraTracer& tracer, long pass, int row, std::vector<VisibilityPoint>& points,
+                std::vector<XYZ>& image) const {
+    const int W = camera.width(), spp = plan.samplesPerPixel;
     const uint64_t pixels = uint64_t(W) * uint64_t(camera.height());
     for (int x = 0; x < W; ++x) {
       const uint32_t pixel = uint32_t(row * W + x);
+      const uint32_t scramble = mixBits(seed, uint64_t(pass), pixel);
       for (int s = 0; s < spp; ++s) {
         Rng rng(seed, kCameraStream, ((uint64_t(pass) * pixels + pixel) * uint64_t(spp)) + uint64_t(s));
-        tracer.tracePath(pixel, rng, points, image[pixel]);
+        PathSampler sampler(uint32_t(s), scramble, rng);
+        tracer.tracePath(pixel, 1.0 / spp, sampler, points, image[pixel]);
       }
     }
   }
@@ -83,13 +87,14 @@ struct PassRunner {
                           image);
       return opt.photonsPerPass;
     }
+    const CameraTracer tracer(scene, embree, camera, nodes, lights, cameraSettings(opt, plan, pass));
     long photons = 0;
     std::vector<VisibilityPoint> group;
     const int H = camera.height();
     for (int first = 0; first < H; first += kRowsPerBlock) {
       const int rows = std::min(kRowsPerBlock, H - first);
       std::vector<std::vector<VisibilityPoint>> rowPoints(static_cast<size_t>(rows));
-      tbb::parallel_for(0, rows, [&](int r) { traceRow(pass, first + r, rowPoints[size_t(r)], image); });
+      tbb::parallel_for(0, rows, [&](int r) { traceRow(tracer, pass, first + r, rowPoints[size_t(r)], image); });
       for (auto& rp : rowPoints) {
         if (!group.empty() && long(group.size() + rp.size()) > opt.maxVisibilityPoints) {
           gather(pass, group, image);
@@ -154,11 +159,19 @@ DriverOptions driverOptions(const ImageOptions& o) {
 
 }  // namespace
 
+double radiusShrink(double alpha, long pass) {
+  double r2 = 1;
+  for (long k = 1; k <= pass && alpha < 1; ++k) r2 *= (double(k) + alpha) / double(k + 1);
+  return std::sqrt(r2);
+}
+
 Status ImageOptions::validate() const {
-  if (samplesPerPixel < 1) return optionOutOfRange("samples_per_pixel", samplesPerPixel, "≥ 1");
+  if (samplesPerPixel < 0)
+    return optionOutOfRange("samples_per_pixel", samplesPerPixel, "≥ 1, or 0 for the plan's choice");
   if (backwardDepth < 1) return optionOutOfRange("backward_depth", backwardDepth, "≥ 1");
   if (!(radiusScale > 0) || !std::isfinite(radiusScale))
     return optionOutOfRange("radius_scale", radiusScale, "a finite number > 0");
+  if (!(radiusAlpha > 0 && radiusAlpha <= 1)) return optionOutOfRange("radius_alpha", radiusAlpha, "in (0, 1]");
   if (maxVisibilityPoints < 1) return optionOutOfRange("max_visibility_points", double(maxVisibilityPoints), "≥ 1");
   if (maxBounces < 1) return optionOutOfRange("max_bounces", maxBounces, "≥ 1");
   if (!(forwardConeDeg > 0 && forwardConeDeg < 90))
@@ -183,6 +196,7 @@ ImageOptions imageOptionsFromScene(const Scene& scene) {
   o.maxVisibilityPoints = t.maxVisibilityPoints;
   o.maxBounces = t.maxBounces;
   o.samplesPerPixel = int(t.samplesPerPixel);
+  o.radiusAlpha = t.radiusAlpha;
   return o;
 }
 
@@ -190,24 +204,24 @@ Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, c
                                 const IntensityDetector* frame, const ImageOptions& opt) {
   const std::string who = "image '" + image.name + "': ";
   if (auto valid = opt.validate(); !valid) return valid.error().withContext("image '" + image.name + "'");
-  auto camera = ImageCamera::make(scene, image, frame);
-  if (!camera) return camera.error();
+  LAMPYRIS_ASSIGN_OR_RETURN(const ImageCamera camera, ImageCamera::make(scene, image, frame));
   ImageResult out;
   out.name = image.name;
-  out.width = camera->width();
-  out.height = camera->height();
-  out.pixelMm = camera->orthographic() ? camera->pixelMm() : 0.0;
+  out.width = camera.width();
+  out.height = camera.height();
+  out.pixelMm = camera.orthographic() ? camera.pixelMm() : 0.0;
   out.plan = planImage(scene, embree, image, frame, opt.method);
-  if (out.plan.method == ImageMethod::ForwardOnly && !camera->orthographic())
+  choosePixelSamples(out.plan, opt.samplesPerPixel, image.name);
+  if (out.plan.method == ImageMethod::ForwardOnly && !camera.orthographic())
     return Error{"", 0, 0,
                  who + "found a perspective camera with the forward-only method, expected an orthographic view"};
   if (opt.photonsPerPass < 1 && (out.plan.photonPass || out.plan.method == ImageMethod::ForwardOnly))
     return Error{"", 0, 0, who + "found photons_per_pass < 1, expected at least 1"};
 
   const auto t0 = std::chrono::steady_clock::now();
-  PassRunner runner(scene, embree, *camera, opt, out.plan);
+  PassRunner runner(scene, embree, camera, opt, out.plan);
   const size_t pixels = size_t(out.width) * size_t(out.height);
-  ImageAccumulator acc(pixels, camera->pixelAreaM2());
+  ImageAccumulator acc(pixels, camera.pixelAreaM2());
   if (opt.resumeFrom) {
     if (opt.resumeFrom->sumY.size() != pixels)
       return Error{"", 0, 0, who + "the checkpoint holds another pixel count, expected " + std::to_string(pixels)};
@@ -228,6 +242,9 @@ Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, c
   out.reason = s.reason;
   out.seconds = secondsSince(t0);
   out.visibilityPoints = runner.largestGroup;
+  out.radiusScaleLast = opt.radiusScale * radiusShrink(opt.radiusAlpha, std::max(0L, s.passes - 1));
+  for (long p = 0; p < s.passes; ++p) out.radiusScaleMean += opt.radiusScale * radiusShrink(opt.radiusAlpha, p);
+  out.radiusScaleMean /= double(std::max(1L, s.passes));
   acc.fill(out.X, out.Y, out.Z, out.relNoise, out.intensity);
   out.stats = imageStatistics(out.Y);
   return out;

@@ -28,13 +28,13 @@ PhotonSample LedLight::sampleLe(Rng& rng) const {
   return ph;
 }
 
-LightSample LedLight::sampleLi(const Vec3d& x, Rng& rng) const {
+LightSample LedLight::sampleLi(const Vec3d& x, const LightNumbers& u) const {
   const Source& s = source_;
-  const double ex = (rng.uniform() - 0.5) * s.emitterWidthMm, ey = (rng.uniform() - 0.5) * s.emitterHeightMm;
+  const double ex = (u.u0 - 0.5) * s.emitterWidthMm, ey = (u.u1 - 0.5) * s.emitterHeightMm;
   const Vec3d y = s.position + s.frame.x * ex + s.frame.y * ey;
   LightSample out;
   double weightPerLumen = 0;
-  out.nm = spectrum_.sample(rng.uniform(), &weightPerLumen);
+  out.nm = spectrum_.sample(u.u2, &weightPerLumen);
   const Vec3d d = y - x;
   out.distanceMm = length(d);
   if (!(out.distanceMm > 0)) return out;
@@ -51,7 +51,7 @@ double LedLight::pdfLi(const Vec3d& x, const Vec3d& wi) const {
   return c ? c->t * c->t / (die_.area() * std::abs(c->cosE)) : 0.0;
 }
 
-std::optional<Emission> LedLight::emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax, Rng& rng) const {
+std::optional<Emission> LedLight::emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax, double u) const {
   if (!(die_.area() > 0)) return std::nullopt;
   const auto c = die_.cross(o, dir, tMax);
   if (!c) return std::nullopt;
@@ -59,7 +59,7 @@ std::optional<Emission> LedLight::emittedAlong(const Vec3d& o, const Vec3d& dir,
   if (!(density > 0)) return std::nullopt;
   Emission e;
   double weightPerLumen = 0;
-  e.nm = spectrum_.sample(rng.uniform(), &weightPerLumen);
+  e.nm = spectrum_.sample(u, &weightPerLumen);
   e.weight = source_.fluxLm * density / (die_.area() * std::abs(c->cosE)) * kMm2PerM2 * weightPerLumen;
   return e;
 }

@@ -64,14 +64,6 @@ LightSampler::LightSampler(const Scene& scene) {
   for (double f : flux) probability_.push_back(totalFlux_ > 0 ? f / totalFlux_ : 0.0);
 }
 
-LightSample LightSampler::sampleLi(const Vec3d& x, Rng& rng) const {
-  double p = 1;
-  const size_t i = pick(rng, &p);
-  LightSample s = lights_[i]->sampleLi(x, rng);
-  s.weight /= p;
-  return s;
-}
-
 double LightSampler::pdfLi(const Vec3d& x, const Vec3d& wiWorld) const {
   double pdf = 0;
   for (size_t i = 0; i < lights_.size(); ++i) pdf += probability_[i] * lights_[i]->pdfLi(x, wiWorld);

@@ -26,9 +26,9 @@ class LedLight final : public Light {
   explicit LedLight(const Source& source);
   double fluxLm() const override { return source_.fluxLm; }
   PhotonSample sampleLe(Rng& rng) const override;
-  LightSample sampleLi(const Vec3d& x, Rng& rng) const override;
+  LightSample sampleLi(const Vec3d& x, const LightNumbers& u) const override;
   double pdfLi(const Vec3d& x, const Vec3d& wiWorld) const override;
-  std::optional<Emission> emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax, Rng& rng) const override;
+  std::optional<Emission> emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax, double u) const override;
   bool hasArea() const override { return die_.area() > 0; }
   std::string describe() const override;
 
@@ -51,9 +51,9 @@ class RayFileLight final : public Light {
   explicit RayFileLight(const Source& source);
   double fluxLm() const override { return source_.fluxLm; }
   PhotonSample sampleLe(Rng& rng) const override;
-  LightSample sampleLi(const Vec3d& x, Rng& rng) const override;
+  LightSample sampleLi(const Vec3d& x, const LightNumbers& u) const override;
   double pdfLi(const Vec3d&, const Vec3d&) const override { return 0; }
-  std::optional<Emission> emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax, Rng& rng) const override;
+  std::optional<Emission> emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax, double u) const override;
   bool hasArea() const override { return footprint_.area() > 0; }
   std::string describe() const override;
   // Relative intensity of the direction histogram (per sr, integrates to 1), source frame.
@@ -63,7 +63,7 @@ class RayFileLight final : public Light {
   [[nodiscard]] int binOf(const Vec3d& dirLocal) const;
   [[nodiscard]] double interpolated(const Vec3d& dirLocal) const;
   void normalizeInterpolation();
-  double wavelength(int ray, Rng& rng, double* weightPerLumen) const;
+  double wavelength(int ray, double u, double* weightPerLumen) const;
   const Source& source_;
   const RaySource& rays_;
   SpectralEmission spectrum_;

@@ -54,16 +54,11 @@ void enterSolidLeftByFirstRay(const Scene& scene, const EmbreeScene& embree, con
   if (scene.materials[first.material]->isDielectric && dot(dir, first.ng) > 0) media.push(first.material);
 }
 
-Vec3d scatterInMedium(const Vec3d& dir, double g, Rng& rng) {
-  const double u1 = rng.uniform(), u2 = rng.uniform();
-  return normalize(Frame::fromZ(dir).fromLocal(sampleHenyeyGreenstein(g, u1, u2)));
-}
-
 namespace {
 
 // The scatter, with the record filled in or not (the photon walk needs none: no cost for it).
-template <bool kRecord>
-bool scatter(const SurfaceHit& hit, const Material& mat, const Vec3d& wo, double nm, TransportMode mode, Rng& rng,
+template <bool kRecord, typename Random>
+bool scatter(const SurfaceHit& hit, const Material& mat, const Vec3d& wo, double nm, TransportMode mode, Random& rng,
              SurfaceScatter& out, ScatterRecord* record) {
   if (const auto si = mat.bsdf->specularInterface()) {
     const double uLobe = si->kind == SpecularInterface::Kind::Dielectric ? rng.uniform() : 0.0;
@@ -99,11 +94,16 @@ bool scatter(const SurfaceHit& hit, const Material& mat, const Vec3d& wo, double
 
 }  // namespace
 
+template <typename Random>
 bool scatterAtSurface(const SurfaceHit& hit, const Material& mat, const Vec3d& wo, double nm, TransportMode mode,
-                      Rng& rng, SurfaceScatter& out, ScatterRecord* record) {
+                      Random& rng, SurfaceScatter& out, ScatterRecord* record) {
   return record ? scatter<true>(hit, mat, wo, nm, mode, rng, out, record)
                 : scatter<false>(hit, mat, wo, nm, mode, rng, out, nullptr);
 }
+template bool scatterAtSurface(const SurfaceHit&, const Material&, const Vec3d&, double, TransportMode, Rng&,
+                               SurfaceScatter&, ScatterRecord*);
+template bool scatterAtSurface(const SurfaceHit&, const Material&, const Vec3d&, double, TransportMode, PathSampler&,
+                               SurfaceScatter&, ScatterRecord*);
 
 double lobeWeightAt(const SurfaceScatter& s, const ScatterRecord& how, const Material& mat, double nm,
                     TransportMode mode) {

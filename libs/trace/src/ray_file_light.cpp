@@ -88,8 +88,8 @@ void RayFileLight::normalizeInterpolation() {
 
 double RayFileLight::directionDensity(const Vec3d& d) const { return scale_ * interpolated(normalize(d)); }
 
-double RayFileLight::wavelength(int ray, Rng& rng, double* weightPerLumen) const {
-  if (rays_.nm.empty()) return spectrum_.sample(rng.uniform(), weightPerLumen);
+double RayFileLight::wavelength(int ray, double u, double* weightPerLumen) const {
+  if (rays_.nm.empty()) return spectrum_.sample(u, weightPerLumen);
   *weightPerLumen = 1.0 / rays_.meanYbar;
   return rays_.nm[size_t(ray)];
 }
@@ -101,18 +101,18 @@ PhotonSample RayFileLight::sampleLe(Rng& rng) const {
   ph.origin = source_.position + source_.frame.fromLocal(rays_.positionMm[size_t(i)]);
   ph.direction = normalize(source_.frame.fromLocal(rays_.direction[size_t(i)]));
   double weightPerLumen = 0;
-  ph.nm = wavelength(i, rng, &weightPerLumen);
+  ph.nm = rays_.nm.empty() ? wavelength(i, rng.uniform(), &weightPerLumen) : wavelength(i, 0, &weightPerLumen);
   ph.lumens = source_.fluxLm * weightPerLumen;
   return ph;
 }
 
-LightSample RayFileLight::sampleLi(const Vec3d& x, Rng& rng) const {
+LightSample RayFileLight::sampleLi(const Vec3d& x, const LightNumbers& u) const {
   int i = 0;
-  rays_.pick.sample(rng.uniform(), nullptr, &i);
+  rays_.pick.sample(u.u0, nullptr, &i);
   const Vec3d y = source_.position + source_.frame.fromLocal(rays_.positionMm[size_t(i)]);
   LightSample out;
   double weightPerLumen = 0;
-  out.nm = wavelength(i, rng, &weightPerLumen);
+  out.nm = wavelength(i, u.u1, &weightPerLumen);
   const Vec3d d = y - x;
   out.distanceMm = length(d);
   if (!(out.distanceMm > 0)) return out;
@@ -122,18 +122,19 @@ LightSample RayFileLight::sampleLi(const Vec3d& x, Rng& rng) const {
   return out;
 }
 
-std::optional<Emission> RayFileLight::emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax, Rng& rng) const {
+std::optional<Emission> RayFileLight::emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax, double u) const {
   if (!hasArea()) return std::nullopt;
   const auto c = footprint_.cross(o, dir, tMax);
   if (!c) return std::nullopt;
   const double density = directionDensity(source_.frame.toLocal(-dir));
   if (!(density > 0)) return std::nullopt;
-  // The die's luminance from the histogram; its wavelength from a ray picked by flux.
+  // The die's luminance from the histogram; its wavelength from a ray picked by flux (with the
+  // same number: the rays' own wavelengths, or the spectrum's).
   int i = 0;
-  rays_.pick.sample(rng.uniform(), nullptr, &i);
+  rays_.pick.sample(u, nullptr, &i);
   Emission e;
   double weightPerLumen = 0;
-  e.nm = wavelength(i, rng, &weightPerLumen);
+  e.nm = wavelength(i, u, &weightPerLumen);
   e.weight = source_.fluxLm * density / (footprint_.area() * std::abs(c->cosE)) * kMm2PerM2 * weightPerLumen;
   return e;
 }

@@ -4,11 +4,13 @@
 // time for bidirectional, forward-only (photons binned into pixels, 2° cone) and backward-only
 // (plain path tracing that must find the 1 mm² die through the mirror). Prints the time each
 // method needs to reach 5% and 2% RMSE and the ratios to bidirectional.
-// The reference is a bidirectional run with integration spheres of half the radius (a quarter
-// of the blur of the runs it judges, so their own blur counts as error) and many times their
-// time; its own noise, known per pixel from its passes, is subtracted from the squared error
-// (RMSE² = mean (y − ref)² − mean σ_ref²), and printed so one can judge it. The reference is
-// kept in the temporary folder and reused by a later run with the same reference time.
+// The bidirectional method runs twice: with spheres of the pixel footprint (fixed blur) and
+// with progressive radius reduction (α = 2/3), whose blur vanishes as passes add up.
+// The reference is a bidirectional run with integration spheres starting at half the radius and
+// shrinking (α = 1/2), many times their time, so that the runs' own blur counts as error; its own noise, known per
+// pixel from its passes, is subtracted from the squared error (RMSE² = mean (y − ref)² − mean σ_ref²), and printed so
+// one can judge it. The reference is kept in the temporary folder and reused by a later run with the same reference
+// time.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -106,8 +108,9 @@ int main(int argc, char** argv) {
   // Per method, the pass sizes that give it its best noise per second on this scene (a pass
   // costs a fixed overhead, and the bidirectional camera-side noise falls with the samples per
   // pixel while the photon side's cost grows with them).
-  auto options = [&](ImageMethod m, double seconds, uint64_t seed) {
+  auto options = [&](ImageMethod m, double seconds, uint64_t seed, double alpha = 1) {
     ImageOptions o;
+    o.radiusAlpha = alpha;
     o.method = m;
     o.seed = seed;
     o.minPasses = 2;
@@ -119,12 +122,13 @@ int main(int argc, char** argv) {
   };
   const size_t pixels = size_t(image.width) * size_t(image.height);
   Reference ref;
-  const auto refFile = dir / ("reference_" + std::to_string(long(referenceSeconds)) + "s.bin");
+  const auto refFile = dir / ("reference_shrinking_" + std::to_string(long(referenceSeconds)) + "s.bin");
   if (readReference(refFile, pixels, ref)) {
     std::printf("reference: %s (delete it to trace a new one)\n", refFile.c_str());
   } else {
-    std::printf("reference: bidirectional, half the integration radius, %.0f s\n", referenceSeconds);
-    ImageOptions o = options(ImageMethod::Bidirectional, referenceSeconds, 1000);
+    std::printf("reference: bidirectional, half the integration radius shrinking with alpha 0.5, %.0f s\n",
+                referenceSeconds);
+    ImageOptions o = options(ImageMethod::Bidirectional, referenceSeconds, 1000, 0.5);
     o.radiusScale = 0.5;
     o.samplesPerPixel = 32;
     auto r = renderImage(*scene, **embree, image, frame, o);
@@ -132,8 +136,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%s\n", r.error().toString().c_str());
       return 2;
     }
-    std::printf("  %ld passes, noise %.2f%%, mean %.1f cd/m², max %.1f cd/m²\n", r->passes, r->noise * 100,
-                r->stats.meanCdM2, r->stats.maxCdM2);
+    std::printf("  %ld passes, noise %.2f%%, mean %.1f cd/m², max %.1f cd/m², mean radius %.3f footprints\n", r->passes,
+                r->noise * 100, r->stats.meanCdM2, r->stats.maxCdM2, r->radiusScaleMean);
     ref.Y = r->Y;
     ref.sigma.resize(pixels);
     for (size_t i = 0; i < pixels; ++i) ref.sigma[i] = r->relNoise[i] * r->Y[i];
@@ -150,12 +154,15 @@ int main(int argc, char** argv) {
 
   struct Run {
     ImageMethod method;
+    double alpha;
     Curve curve;
   };
-  std::vector<Run> runs{
-      {ImageMethod::Bidirectional, {}}, {ImageMethod::ForwardOnly, {}}, {ImageMethod::BackwardOnly, {}}};
+  std::vector<Run> runs{{ImageMethod::Bidirectional, 2.0 / 3, {}},
+                        {ImageMethod::Bidirectional, 1, {}},
+                        {ImageMethod::ForwardOnly, 1, {}},
+                        {ImageMethod::BackwardOnly, 1, {}}};
   for (auto& run : runs) {
-    ImageOptions o = options(run.method, perMethod, 1);
+    ImageOptions o = options(run.method, perMethod, 1, run.alpha);
     // CPU seconds of all threads: the machine is shared, and wall time would measure the load.
     const double cpu0 = cpuSeconds();
     o.afterPass = [&](long, double, const std::vector<double>& y) {
@@ -168,8 +175,9 @@ int main(int argc, char** argv) {
       return 2;
     }
     std::printf(
-        "\n%s: %ld passes in %.1f s wall (%ld photons, %d samples per pixel a pass; plan: %s)\n  cpu_s    rel_rmse\n",
-        toString(run.method).c_str(), r->passes, r->seconds, o.photonsPerPass, o.samplesPerPixel,
+        "\n%s (radius alpha %.2f): %ld passes in %.1f s wall (%ld photons, %d samples per pixel a pass; plan: "
+        "%s)\n  cpu_s    rel_rmse\n",
+        toString(run.method).c_str(), run.alpha, r->passes, r->seconds, o.photonsPerPass, o.samplesPerPixel,
         r->plan.notes.front().c_str());
     for (size_t i = 0; i < run.curve.seconds.size(); i += std::max<size_t>(1, run.curve.seconds.size() / 12))
       std::printf("  %7.2f  %.4f\n", run.curve.seconds[i], run.curve.rmse[i]);
@@ -199,11 +207,12 @@ int main(int argc, char** argv) {
     };
     char a[32], b[32];
     const double e5 = extrapolate(t5, 0.05, a), e2 = extrapolate(t2, 0.02, b);
-    if (run.method == ImageMethod::Bidirectional) {
+    if (&run == &runs.front()) {  // the ratios are to bidirectional with radius reduction
       b5 = e5;
       b2 = e2;
     }
-    std::printf("| %s | %s | %s | %.1f | %.1f |\n", toString(run.method).c_str(), a, b, e5 / b5, e2 / b2);
+    std::printf("| %s, alpha %.2f | %s | %s | %.1f | %.1f |\n", toString(run.method).c_str(), run.alpha, a, b, e5 / b5,
+                e2 / b2);
   }
   return 0;
 }

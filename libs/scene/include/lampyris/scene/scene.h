@@ -1,5 +1,5 @@
 #pragma once
-// The validated scene (DESIGN.md section 3). Lengths are in millimetres whatever the file's
+// The validated scene (docs/scene-file.md). Lengths are in millimetres whatever the file's
 // `units`: the loader converts once, so nothing downstream knows about units.
 #include <array>
 #include <memory>
@@ -132,8 +132,10 @@ struct TraceSettings {
   int maxBounces = 1000;                  // ≥ 1
   int backwardDepth = 1;                  // non-specular vertices a camera path may sample
                                           // through, in [1, 1000]
-  int samplesPerPixel = 1;                // camera samples per pixel and pass, in [1, 65536]
+  int samplesPerPixel = 0;                // camera samples per pixel and pass, in [1, 65536];
+                                          // 0: the run plan chooses
   long maxVisibilityPoints = 10'000'000;  // per camera pass (memory bound), ≥ 1000
+  double radiusAlpha = 1;                 // integration-radius reduction per pass (SPPM's α), in (0, 1]
 
   // The first setting outside its range, or nothing when all are valid (as Ceres'
   // Solver::Options::IsValid): settings are refused, never clamped.

@@ -29,7 +29,6 @@ struct CameraSettings {
   bool backward = false;    // plain backward path tracing (dies found by the paths)
   int depth = 1;            // backward depth D ≥ 1
   WalkSettings walk;        // bounce limit and roulette, as the photons'
-  int samplesPerPixel = 1;  // ≥ 1
   double radiusScale = 1;   // integration radius relative to the footprint's (less blur, more noise), > 0
   // The first setting out of range, named with its value and bound.
   [[nodiscard]] Status validate() const;
@@ -40,33 +39,36 @@ class CameraTracer final {
   // `settings` must be valid (CameraSettings::validate).
   CameraTracer(const Scene& scene, const EmbreeScene& embree, const ImageCamera& camera, const SpectralNodes& nodes,
                const LightSampler& lights, CameraSettings settings);
-  // One path through a random point of `pixel`: points appended, primary luminance (XYZ,
-  // cd/m², already divided by the samples per pixel) added to *primary.
-  void tracePath(uint32_t pixel, Rng& rng, std::vector<VisibilityPoint>& points, XYZ& primary) const;
+  // One path through a point of `pixel`: points appended, primary luminance (XYZ, cd/m², in
+  // units of the path's `weight`, the share of the pixel this sample stands for) added to
+  // *primary. The sampler's first numbers place the point in the pixel, pick the path's
+  // wavelength, then its first decisions; camera paths draw every number from it.
+  void tracePath(uint32_t pixel, double weight, PathSampler& sampler, std::vector<VisibilityPoint>& points,
+                 XYZ& primary) const;
   [[nodiscard]] const CameraSettings& settings() const { return settings_; }
 
  private:
   struct Path;
   // One step of a path: false when it ends.
-  bool step(Path& path, int bounce, Rng& rng, std::vector<VisibilityPoint>& points, XYZ& primary) const;
-  bool volumeVertex(Path& path, const Vec3d& x, const Material& inside, Rng& rng, std::vector<VisibilityPoint>& points,
-                    XYZ& primary) const;
-  bool surfaceVertex(Path& path, int bounce, const Material* inside, Rng& rng, std::vector<VisibilityPoint>& points,
-                     XYZ& primary) const;
+  bool step(Path& path, int bounce, PathSampler& rng, std::vector<VisibilityPoint>& points, XYZ& primary) const;
+  bool volumeVertex(Path& path, const Vec3d& x, const Material& inside, PathSampler& rng,
+                    std::vector<VisibilityPoint>& points, XYZ& primary) const;
+  bool surfaceVertex(Path& path, int bounce, const Material* inside, PathSampler& rng,
+                     std::vector<VisibilityPoint>& points, XYZ& primary) const;
   // Direct light and the visibility point at a non-specular surface vertex; true if the point
   // is the path's last (its continuation only through delta lobes).
-  bool nonSpecularVertex(const Path& path, const Material& mat, const Material* inside, Rng& rng,
+  bool nonSpecularVertex(const Path& path, const Material& mat, const Material* inside, PathSampler& rng,
                          std::vector<VisibilityPoint>& points, XYZ& primary) const;
   void directAtSurface(const SurfaceHit& hit, const Frame& f, const Vec3d& woLocal, const Material& mat,
-                       const SpectralValues& T, double mediumExtinction, Rng& rng, XYZ& primary) const;
+                       const SpectralValues& T, double mediumExtinction, PathSampler& rng, XYZ& primary) const;
   // The fraction of the disc of `radius` about a surface point that lies on surfaces facing as
   // its own does: 1 inside its triangle or when six probe rays near the rim find surface, else
   // by 16 probe rays over the disc.
   double surfaceFraction(const SurfaceHit& hit, const Frame& f, double radius, Rng& rng) const;
   // The fraction of the ball of `radius` about x (in a medium) that lies inside it, by 16 probe rays.
   double insideFraction(const Vec3d& x, double radius, Rng& rng) const;
-  void directInMedium(const Vec3d& x, const Vec3d& toCamera, const Material& inside, const SpectralValues& T, Rng& rng,
-                      XYZ& primary) const;
+  void directInMedium(const Vec3d& x, const Vec3d& toCamera, const Material& inside, const SpectralValues& T,
+                      PathSampler& rng, XYZ& primary) const;
 
   const Scene& scene_;
   const EmbreeScene& embree_;

@@ -22,6 +22,7 @@ Result<ImageMethod> imageMethodFromString(const std::string& s);
 struct ImagePlan {
   ImageMethod method = ImageMethod::Bidirectional;
   bool photonPass = false, media = false;
+  int samplesPerPixel = 1;         // camera samples per pixel and pass (stratified)
   std::vector<std::string> notes;  // one line each, for the console and run.json
 };
 
@@ -30,5 +31,9 @@ struct ImagePlan {
 // without media.
 ImagePlan planImage(const Scene& scene, const EmbreeScene& embree, const ImageDetector& image,
                     const IntensityDetector* frame, ImageMethod requested);
+
+// Camera samples per pixel and pass: `requested` when ≥ 1, else the plan's choice (more where
+// the camera pass alone carries the image, fewer where photons share the work), with a note.
+void choosePixelSamples(ImagePlan& plan, int requested, const std::string& imageName);
 
 }  // namespace lampyris

@@ -1,5 +1,5 @@
 #pragma once
-// Lit-appearance images: the entry point the run pipeline calls (DESIGN.md section 4).
+// Lit-appearance images: the entry point the run pipeline calls (docs/architecture.md).
 // A pass is a camera pass (in groups of rows, each group holding at most maxVisibilityPoints
 // points) followed, per group, by a photon pass; the progressive driver repeats passes until
 // the noise target, the time limit or the pass limit. How the method is chosen: image_plan.h;
@@ -20,11 +20,15 @@ struct ImageOptions {
   uint64_t seed = 1;
   uint64_t streamSalt = 0;  // distinct per image of one run (e.g. its index)
   long photonsPerPass = 1'000'000;
-  int samplesPerPixel = 1;
+  int samplesPerPixel = 0;  // ≥ 1, or 0 for the plan's choice (choosePixelSamples)
   long minPasses = 4, maxPasses = 1'000'000;
   double targetNoise = 0.01, maxSeconds = 120;
   int backwardDepth = 1;
   double radiusScale = 1;  // integration spheres relative to the pixel footprint
+  // Progressive radius reduction (SPPM's α, Knaus & Zwicker 2011): pass p's spheres have
+  // radius² × ∏_{k=1..p} (k + α)/(k + 1), so the blur of the mean over passes vanishes as
+  // passes grow; 1 keeps the radius fixed. In (0, 1].
+  double radiusAlpha = 1;
   long maxVisibilityPoints = 10'000'000;
   int maxBounces = 1000;
   double forwardConeDeg = 2.0;  // ForwardOnly acceptance half-angle
@@ -55,9 +59,15 @@ struct ImageResult {
   std::vector<long> passesPerRank;                     // how the passes were shared out (one entry per MPI rank)
   long resumedFromPass = 0;                            // passes taken from a checkpoint
   double noise = INFINITY, seconds = 0;
+  // Integration radii relative to the pixel footprint: the mean over the passes (the blur of
+  // the result) and the last pass's.
+  double radiusScaleMean = 0, radiusScaleLast = 0;
   StopReason reason = StopReason::PassLimit;
   ImageIntensity intensity;  // orthographic images only
 };
+
+// Pass p's radius factor for radius reduction α (1 at p = 0 and for α = 1).
+double radiusShrink(double alpha, long pass);
 
 Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, const ImageDetector& image,
                                 const IntensityDetector* frame, const ImageOptions& options);

@@ -6,15 +6,16 @@
 //  - sampleLe: a photon leaving the light. E[w·cmf(nm)] over photons is the light's XYZ flux
 //    (lm), so a pass of N photons gives each photon w/N (the LightSampler divides by N and by
 //    the probability of having picked this light).
-//  - sampleLi: a point y of the light seen from x, for a shadow ray. w is such that the XYZ
+//  - sampleLi: a point y of the light seen from x, for a shadow ray, from three uniform
+//    numbers (so camera paths can stratify them). w is such that the XYZ
 //    luminance a surface at x reflects toward the camera is w·f(ωo, ωi)·|cos θx|·cmf(nm) per
 //    unit BSDF f (1/sr): E[w·|cos θx|·cmf] is the illuminance at x (lx) when nothing occludes.
 //    w is zero when the light does not shine toward x.
 //  - pdfLi: the solid-angle density (1/sr) at x of the direction sampleLi draws; 0 for a
 //    light that sampleLi reaches by a discrete choice (a point die, the origins of a ray file).
 //  - emittedAlong: the luminance (w: cd/m² per cmf) of the light's emitting area crossed by the
-//    open segment [o, o + tMax·dir), seen along −dir: LED dies are not geometry, rays cross
-//    them. Nothing when the segment misses it.
+//    open segment [o, o + tMax·dir), seen along −dir, its wavelength from the number u: LED
+//    dies are not geometry, rays cross them. Nothing when the segment misses it.
 // Lights are immutable after construction and safe to share between threads.
 #include <memory>
 #include <optional>
@@ -23,6 +24,7 @@
 
 #include "lampyris/core/rng.h"
 #include "lampyris/core/sampling.h"
+#include "lampyris/core/sobol.h"
 #include "lampyris/core/spectrum.h"
 #include "lampyris/scene/scene.h"
 
@@ -40,6 +42,10 @@ struct LightSample {
   double distanceMm = 0;
   double nm = 0;
   double weight = 0;  // see the header comment; zero: no light toward x
+};
+
+struct LightNumbers {
+  double u0 = 0, u1 = 0, u2 = 0;
 };
 
 struct Emission {
@@ -65,10 +71,10 @@ class Light {
   virtual ~Light() = default;
   [[nodiscard]] virtual double fluxLm() const = 0;
   [[nodiscard]] virtual PhotonSample sampleLe(Rng& rng) const = 0;
-  [[nodiscard]] virtual LightSample sampleLi(const Vec3d& x, Rng& rng) const = 0;
+  [[nodiscard]] virtual LightSample sampleLi(const Vec3d& x, const LightNumbers& u) const = 0;
   [[nodiscard]] virtual double pdfLi(const Vec3d& x, const Vec3d& wiWorld) const = 0;
   [[nodiscard]] virtual std::optional<Emission> emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax,
-                                                             Rng& rng) const = 0;
+                                                             double u) const = 0;
   // Does emittedAlong ever find anything (an emitting area a camera ray can cross)?
   [[nodiscard]] virtual bool hasArea() const = 0;
   // For the run plan: how photons and direct light sample this light.
@@ -96,24 +102,33 @@ class LightSampler final {
     ph.light = uint32_t(i);
     return ph;
   }
-  // A shadow-ray sample toward x from a light chosen by flux, its weight divided by the
-  // choice's probability.
-  [[nodiscard]] LightSample sampleLi(const Vec3d& x, Rng& rng) const;
+  // A shadow-ray sample toward x from a light chosen by flux (one number when there are
+  // several lights, then three), its weight divided by the choice's probability.
+  template <typename Random>
+  [[nodiscard]] LightSample sampleLi(const Vec3d& x, Random& rng) const {
+    double p = 1;
+    const size_t i = pick(rng, &p);
+    const LightNumbers u{rng.uniform(), rng.uniform(), rng.uniform()};
+    LightSample s = lights_[i]->sampleLi(x, u);
+    s.weight /= p;
+    return s;
+  }
   // The density in solid angle of sampleLi's direction at x, over all lights.
   [[nodiscard]] double pdfLi(const Vec3d& x, const Vec3d& wiWorld) const;
   // f(const Emission&) for every light whose emitting area the segment crosses, each with a
-  // wavelength of its own.
-  template <typename F>
-  void forEachEmission(const Vec3d& o, const Vec3d& dir, double tMax, Rng& rng, F&& f) const {
+  // wavelength of its own (one number per light with an area).
+  template <typename Random, typename F>
+  void forEachEmission(const Vec3d& o, const Vec3d& dir, double tMax, Random& rng, F&& f) const {
     if (!anyArea_) return;
     for (const auto& l : lights_)
       if (l->hasArea())
-        if (const auto e = l->emittedAlong(o, dir, tMax, rng)) f(*e);
+        if (const auto e = l->emittedAlong(o, dir, tMax, rng.uniform())) f(*e);
   }
   [[nodiscard]] bool anyArea() const { return anyArea_; }
 
  private:
-  [[nodiscard]] size_t pick(Rng& rng, double* probability) const {
+  template <typename Random>
+  [[nodiscard]] size_t pick(Random& rng, double* probability) const {
     if (lights_.size() == 1) {
       *probability = 1;
       return 0;

@@ -15,6 +15,7 @@
 #include "lampyris/core/frame.h"
 #include "lampyris/core/rng.h"
 #include "lampyris/core/sampling.h"
+#include "lampyris/core/sobol.h"
 #include "lampyris/trace/surface_hit.h"
 
 namespace lampyris {
@@ -50,7 +51,9 @@ struct WalkSettings {
 // Russian roulette at `bounce` for a path at `level` of its starting throughput: 1 when it does
 // not apply, 0 when the path stops, else the factor (below/level) a survivor is scaled by, so
 // the estimate stays unbiased.
-inline double rouletteFactor(const WalkSettings& ws, int bounce, double level, Rng& rng) {
+// `Random` is Rng (photons) or PathSampler (camera paths): anything with uniform().
+template <typename Random>
+double rouletteFactor(const WalkSettings& ws, int bounce, double level, Random& rng) {
   if (bounce < ws.rouletteAfter || !(level < ws.rouletteBelow)) return 1.0;
   if (rng.uniform() >= level / ws.rouletteBelow) return 0.0;
   return ws.rouletteBelow / level;
@@ -79,7 +82,8 @@ struct Flight {
   double lengthMm;
   bool scatters;
 };
-inline Flight flyThroughMedium(const Medium& m, double toSurfaceMm, Rng& rng) {
+template <typename Random>
+Flight flyThroughMedium(const Medium& m, double toSurfaceMm, Random& rng) {
   if (!m.scatters()) return {toSurfaceMm, false};
   const double flight = sampleExponential(m.scatteringPerMm, rng.uniform());
   return flight < toSurfaceMm ? Flight{flight, true} : Flight{toSurfaceMm, false};
@@ -88,7 +92,11 @@ inline Flight flyThroughMedium(const Medium& m, double toSurfaceMm, Rng& rng) {
 // The direction after a Henyey–Greenstein scattering of a path travelling along `dir` (two
 // numbers). The phase function is symmetric, so camera paths, which run against the light,
 // sample it the same way.
-Vec3d scatterInMedium(const Vec3d& dir, double g, Rng& rng);
+template <typename Random>
+Vec3d scatterInMedium(const Vec3d& dir, double g, Random& rng) {
+  const double u1 = rng.uniform(), u2 = rng.uniform();
+  return normalize(Frame::fromZ(dir).fromLocal(sampleHenyeyGreenstein(g, u1, u2)));
+}
 
 // What a surface does to a path: the new direction, the sampled lobe's weight (f·|cos|/pdf,
 // or the specular lobe's reflectance/transmittance) and flags. Mirrors and smooth dielectrics
@@ -112,8 +120,10 @@ struct ScatterRecord {
 };
 // False when the surface absorbs the path (no lobe, or a zero weight); `out` is then undefined.
 // `record` (optional) receives how it sampled.
+// Defined for Random = Rng and PathSampler.
+template <typename Random>
 bool scatterAtSurface(const SurfaceHit& hit, const Material& mat, const Vec3d& wo, double nm, TransportMode mode,
-                      Rng& rng, SurfaceScatter& out, ScatterRecord* record = nullptr);
+                      Random& rng, SurfaceScatter& out, ScatterRecord* record = nullptr);
 
 // The weight of the lobe a scatter chose, at another wavelength: eval·|cos|/pdf for a
 // non-specular lobe; for a specular one the same lobe sampled again with the same numbers (0 if
