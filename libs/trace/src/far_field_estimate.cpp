@@ -4,9 +4,6 @@
 
 namespace lampyris {
 
-namespace {
-constexpr size_t kEnergyFields = 7;
-
 void packEnergy(const EnergyBalance& e, std::vector<double>& v) {
   v.insert(v.end(), {e.emitted, e.escaped, e.escapedInGrid, e.absorbed, e.bounceLimit, e.leaked, double(e.segments)});
 }
@@ -22,7 +19,6 @@ EnergyBalance unpackEnergy(const double* v) {
   e.segments = long(v[6]);
   return e;
 }
-}  // namespace
 
 FarFieldEstimate::FarFieldEstimate(const ForwardTracer& tracer, FarFieldAccumulator& acc, uint64_t seed,
                                    long photonsPerPass, EnergyBalance start)

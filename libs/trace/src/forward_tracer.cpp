@@ -17,6 +17,7 @@ struct FarFieldVisitor {
   std::vector<FarFieldDeposit>& out;
   EnergyBalance& energy;
   XYZ carried;  // lumens·cmf(λ) of the photon as emitted
+  uint32_t source;
   void onEscape(const Vec3d& dir, double throughput) {
     ++energy.segments;
     const int bin = binning.binOf(dir);
@@ -25,7 +26,7 @@ struct FarFieldVisitor {
     energy.escaped += c.Y;
     if (bin >= 0) {
       energy.escapedInGrid += c.Y;
-      out.push_back({bin, 0, c.X, c.Y, c.Z});
+      out.push_back({bin, source, c.X, c.Y, c.Z});
     }
   }
   void onSurface(const SurfaceHit&, const Vec3d&, double, int) { ++energy.segments; }
@@ -66,7 +67,7 @@ void ForwardTracer::traceChunk(uint64_t seed, uint64_t first, long count, double
   for (long i = 0; i < count; ++i) {
     Rng rng(seed, kForwardStream, first + uint64_t(i));
     const PhotonSample ph = lights_.sampleLe(rng, photonsInPass);
-    FarFieldVisitor v{binning_, out, energy, cmf(ph.nm) * ph.lumens};
+    FarFieldVisitor v{binning_, out, energy, cmf(ph.nm) * ph.lumens, ph.light};
     energy.emitted += v.carried.Y;
     walkPhoton(scene_, embree_, rng, ph.origin, ph.direction, ph.nm, walk_, v);
   }
@@ -85,8 +86,11 @@ ForwardPass ForwardTracer::tracePass(uint64_t seed, long pass, long photons) con
   ForwardPass out;
   out.photons = photons;
   out.binLumens.assign(binning_.binCount(), XYZ{});
+  if (perSource_) out.sourceBinLumens.assign(lights_.size(), std::vector<XYZ>(binning_.binCount()));
   for (size_t c = 0; c < deposits.size(); ++c) {  // fixed order: the sums do not depend on the threads
     for (const auto& d : deposits[c]) out.binLumens[size_t(d.bin)] += XYZ{d.X, d.Y, d.Z};
+    if (perSource_)
+      for (const auto& d : deposits[c]) out.sourceBinLumens[d.source][size_t(d.bin)] += XYZ{d.X, d.Y, d.Z};
     out.energy += energies[c];
   }
   return out;

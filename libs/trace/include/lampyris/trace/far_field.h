@@ -11,10 +11,11 @@
 
 namespace lampyris {
 
-// One photon's contribution to one bin (bin = −1: outside the grid, counted in totals only).
+// One photon's contribution to one bin (bin = −1: outside the grid, counted in totals only),
+// with the index of the source that emitted it (for per-source tallies).
 struct FarFieldDeposit {
   int32_t bin;
-  float pad_ = 0;
+  uint32_t source = 0;
   double X, Y, Z;
 };
 
@@ -39,6 +40,7 @@ class FarFieldAccumulator {
   [[nodiscard]] const IntensityDetector& detector() const { return detector_; }
   [[nodiscard]] int binOf(const Vec3d& dirWorld) const;
   [[nodiscard]] size_t binCount() const { return solidAngle_.size(); }
+  [[nodiscard]] double solidAngle(size_t bin) const { return solidAngle_[bin]; }  // sr
 
   // Standard errors of the lamp's chromaticity (x, y of all light in the grid) from the spread
   // of the passes' grid totals (delta method); infinite before two passes or without light.

@@ -9,6 +9,11 @@
 
 namespace lampyris {
 
+// The energy balance as the last values of a pass's tallies.
+constexpr size_t kEnergyFields = 7;
+void packEnergy(const EnergyBalance& e, std::vector<double>& values);
+EnergyBalance unpackEnergy(const double* values);
+
 class FarFieldEstimate final : public ProgressiveEstimate {
  public:
   // `start`: the energy of the passes `acc` already holds (a resumed run's checkpoint).

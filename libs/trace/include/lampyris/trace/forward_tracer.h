@@ -16,6 +16,9 @@ constexpr uint64_t kForwardStream = 1;
 
 struct ForwardPass {
   std::vector<XYZ> binLumens;  // per bin of the grid
+  // Per source (the scene's order), per bin: only when the tracer keeps them
+  // (keepPerSource) and the scene has more than one source; binLumens is their sum.
+  std::vector<std::vector<XYZ>> sourceBinLumens;
   EnergyBalance energy;
   long photons = 0;
 };
@@ -29,6 +32,10 @@ class ForwardTracer final {
   ForwardTracer(const Scene& scene, const EmbreeScene& embree, const FarFieldAccumulator& binning);
   [[nodiscard]] ForwardPass tracePass(uint64_t seed, long pass, long photons) const;
   [[nodiscard]] size_t binCount() const { return binning_.binCount(); }
+  [[nodiscard]] size_t sourceCount() const { return lights_.size(); }
+  // Passes also tally each source's light apart (ForwardPass::sourceBinLumens). With one
+  // source the total is that source's tally and nothing more is kept.
+  void keepPerSource(bool keep) { perSource_ = keep && lights_.size() > 1; }
   // Trace one chunk [first, first + count) of a pass of `photonsInPass` photons into `out`.
   void traceChunk(uint64_t seed, uint64_t firstIndex, long count, double photonsInPass,
                   std::vector<FarFieldDeposit>& out, EnergyBalance& energy) const;
@@ -39,6 +46,7 @@ class ForwardTracer final {
   const FarFieldAccumulator& binning_;
   LightSampler lights_;
   WalkSettings walk_;
+  bool perSource_ = false;
 };
 
 }  // namespace lampyris
