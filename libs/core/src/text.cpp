@@ -81,6 +81,12 @@ std::string toLower(std::string_view s) {
   return out;
 }
 
+std::string toShortString(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 Status writeFileAtomically(const std::string& path, std::string_view content) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   {

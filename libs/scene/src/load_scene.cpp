@@ -101,6 +101,7 @@ Status loadSections(detail::LoadState& s, YamlMap& top) {
   if (top.has("detectors")) LAMPYRIS_TRY(loadDetectors(s, top.node("detectors")));
   if (top.has("regulation")) LAMPYRIS_TRY(loadRegulation(s, top.node("regulation")));
   if (top.has("trace")) LAMPYRIS_TRY(loadTrace(s, top.node("trace")));
+  if (top.has("tolerances")) LAMPYRIS_TRY(loadTolerances(s, top.node("tolerances")));
   top.finish();
   return {};
 }
@@ -114,7 +115,7 @@ Result<Scene> loadScene(const std::string& path) {
   s.scene.path = path;
   LAMPYRIS_ASSIGN_OR_RETURN(auto top, YamlMap::from(root, s.ctx, "the scene",
                                                     {"version", "units", "materials", "geometry", "sources",
-                                                     "detectors", "regulation", "trace"}));
+                                                     "detectors", "regulation", "trace", "tolerances"}));
   // Unknown keys first: a misspelt key is reported as itself, not as the error it leads to.
   LAMPYRIS_TRY(s.ctx.check(loadSections(s, top)));
   return std::move(s.scene);

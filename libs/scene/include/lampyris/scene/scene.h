@@ -13,6 +13,7 @@
 #include "lampyris/photometry/goniometer.h"
 #include "lampyris/photometry/intensity_grid.h"
 #include "lampyris/scene/emission.h"
+#include "lampyris/scene/tolerances.h"
 
 namespace lampyris {
 
@@ -160,6 +161,7 @@ struct Scene {
   std::vector<ImageDetector> images;
   std::optional<RegulationRequest> regulation;
   TraceSettings trace;
+  std::optional<Tolerances> tolerances;       // read by `lampyris tolerance`
   double fileUnitMm = 1.0;                    // 1 for mm, 1000 for m: what the file's lengths were scaled by
   std::vector<AssignRuleUse> assignRuleUses;  // of every `step:` item
 

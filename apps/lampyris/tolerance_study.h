@@ -1,0 +1,71 @@
+#pragma once
+// `lampyris tolerance` as functions (the Python API may call them too): the far field traced
+// once with every source apart, the scene's tolerance samples drawn and recombined, each sample
+// checked against the regulation with the checker's per-point confidence, and the yield.
+//
+// Conventions:
+// - Sample k draws its random numbers from the stream (tolerances.seed, kToleranceStream, k),
+//   a fixed number per tolerance in file order: the same sample for every run of the scene.
+// - A sample whose verdict is undecided (the tracer's noise leaves a point within its interval)
+//   is neither a pass nor a fail. The yield is passed / samples; its 95 % interval is Wilson's,
+//   with the undecided counted as fails for the lower bound and as passes for the upper one, so
+//   it covers both the sampling over tolerances and the tracer's own noise.
+// - Sensitivity of a point: per drawn variable, the change of the point's intensity per
+//   standard deviation of that variable over the samples (cov(v, I) / σ_v, cd), the
+//   regression slope; ranked by its size.
+#include <string>
+#include <vector>
+
+#include "lampyris/regulation/checker.h"
+#include "lampyris/scene/scene.h"
+#include "lampyris/trace/source_far_field.h"
+
+namespace lampyris::app {
+
+constexpr uint64_t kToleranceStream = 19;
+
+// One drawn quantity: "led1 flux_lm" (lm), "led1 x", "led1 y" (CIE 1931).
+struct ToleranceVariable {
+  std::string name, unit;
+};
+
+struct Sensitivity {
+  std::string variable;
+  double effectCd = 0;  // change of the point's intensity per σ of the variable
+};
+
+struct PointSpread {
+  regulation::TestPoint point;
+  long passed = 0, failed = 0, undecided = 0;
+  double p05Cd = 0, p50Cd = 0, p95Cd = 0;
+  std::vector<Sensitivity> sensitivity;  // only for a point that does not always pass
+};
+
+struct ItemCount {  // a group, a rule or the colour, by name
+  std::string name;
+  long passed = 0, failed = 0, undecided = 0;
+};
+
+struct ToleranceSummary {
+  long samples = 0, passed = 0, failed = 0, undecided = 0;
+  double yieldLo = 0, yieldHi = 1;  // 95 %
+  std::vector<ToleranceVariable> variables;
+  std::vector<PointSpread> points;
+  std::vector<ItemCount> others;  // groups, rules, colour
+  std::string firstToFail;        // the item that passes least often ("" when all always pass)
+  [[nodiscard]] double yield() const { return samples > 0 ? double(passed) / double(samples) : 0; }
+};
+
+// Wilson's score interval for k successes in n trials at normal quantile z.
+double wilsonLower(long k, long n, double z);
+double wilsonUpper(long k, long n, double z);
+
+// Draws the samples of scene.tolerances and checks each recombination of `far`.
+Result<ToleranceSummary> studyTolerances(const Scene& scene, const SourceFarFieldAccumulator& far,
+                                         const regulation::Regulation& reg);
+
+// tolerance.json (DESIGN.md section 3a) with the far field's run figures.
+std::string toleranceJson(const ToleranceSummary& s, const std::string& scenePath, const ProgressiveSummary& run,
+                          double seconds);
+
+}  // namespace lampyris::app

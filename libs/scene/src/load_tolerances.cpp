@@ -1,0 +1,221 @@
+// tolerances: {samples, seed, sources: {NAME: {flux_lm, chromaticity}}} (DESIGN.md section 3a).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "lampyris/core/text.h"
+#include "lampyris/scene/tolerances.h"
+#include "loader_detail.h"
+
+namespace lampyris::detail {
+
+namespace {
+
+std::string number(double v) { return toShortString(v); }
+
+// Shares of a list of bins: all given, positive and summing to 1, or none given (equal shares).
+template <typename Bins>
+Status checkShares(LoadState& s, const YAML::Node& list, Bins& bins, const std::vector<bool>& given) {
+  size_t count = 0;
+  double sum = 0;
+  for (size_t i = 0; i < bins.size(); ++i) {
+    count += given[i];
+    sum += bins[i].share;
+  }
+  if (count == 0) {
+    for (auto& b : bins) b.share = 1.0 / double(bins.size());
+    return {};
+  }
+  if (count != bins.size())
+    return s.ctx.error(list, "found a share on " + std::to_string(count) + " of " + std::to_string(bins.size()) +
+                                 " bins, expected a share on every bin or on none (equal shares)");
+  if (std::abs(sum - 1) > 1e-6) return s.ctx.error(list, "found bin shares summing to " + number(sum) + ", expected 1");
+  return {};
+}
+
+// A bin's `share`: in (0, 1].
+Result<double> loadShare(LoadState& s, YamlMap& m) {
+  LAMPYRIS_ASSIGN_OR_RETURN(const double share, m.number("share"));
+  if (!(share > 0 && share <= 1))
+    return s.ctx.error(m.node("share"), "found share " + number(share) + ", expected a value in (0, 1]");
+  return share;
+}
+
+Result<ScalarTolerance::Bin> loadFluxBin(LoadState& s, const YAML::Node& n, bool& shareGiven) {
+  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "a flux bin", {"lm", "share"}));
+  LAMPYRIS_ASSIGN_OR_RETURN(const auto lm, m.numbers("lm", 2));
+  if (!(lm[0] >= 0 && lm[1] > lm[0]))
+    return s.ctx.error(m.node("lm"),
+                       "found lm [" + number(lm[0]) + ", " + number(lm[1]) + "], expected [lo, hi] with 0 ≤ lo < hi");
+  ScalarTolerance::Bin b{lm[0], lm[1], 1};
+  shareGiven = m.has("share");
+  if (shareGiven) {
+    LAMPYRIS_ASSIGN_OR_RETURN(b.share, loadShare(s, m));
+  }
+  m.finish();
+  return b;
+}
+
+// {uniform: [lo, hi]} | {normal: [mean, sigma]} | {bins: [{lm: [lo, hi], share}, ...]}, in lm.
+Result<ScalarTolerance> loadFluxTolerance(LoadState& s, const YAML::Node& n) {
+  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "'flux_lm'", {"uniform", "normal", "bins"}));
+  if (m.self().size() != 1)
+    return s.ctx.error(
+        n, "found " + std::to_string(m.self().size()) + " keys in 'flux_lm', expected one of uniform, normal, bins");
+  ScalarTolerance t;
+  if (m.has("uniform")) {
+    LAMPYRIS_ASSIGN_OR_RETURN(const auto v, m.numbers("uniform", 2));
+    if (!(v[0] > 0 && v[1] > v[0]))
+      return s.ctx.error(m.node("uniform"), "found uniform [" + number(v[0]) + ", " + number(v[1]) +
+                                                "], expected [lo, hi] lm with 0 < lo < hi");
+    t.kind = ScalarTolerance::Kind::Uniform;
+    t.lo = v[0];
+    t.hi = v[1];
+  } else if (m.has("normal")) {
+    LAMPYRIS_ASSIGN_OR_RETURN(const auto v, m.numbers("normal", 2));
+    if (!(v[0] > 0 && v[1] > 0 && v[1] < v[0] / 3))
+      return s.ctx.error(m.node("normal"), "found normal [" + number(v[0]) + ", " + number(v[1]) +
+                                               "], expected [mean, sigma] lm with 0 < 3·sigma < mean");
+    t.kind = ScalarTolerance::Kind::Normal;
+    t.mean = v[0];
+    t.sigma = v[1];
+  } else {
+    const YAML::Node list = m.node("bins");
+    if (!list.IsSequence() || list.size() == 0)
+      return s.ctx.error(list, "found " + describeYaml(list) + " for 'bins', expected a list of {lm: [lo, hi], share}");
+    t.kind = ScalarTolerance::Kind::Bins;
+    std::vector<bool> given;
+    for (const auto& item : list) {
+      bool g = false;
+      LAMPYRIS_ASSIGN_OR_RETURN(const auto b, loadFluxBin(s, item, g));
+      t.bins.push_back(b);
+      given.push_back(g);
+    }
+    LAMPYRIS_TRY(checkShares(s, list, t.bins, given));
+  }
+  return t;
+}
+
+// Four CIE 1931 (x, y) corners of a convex quadrilateral inside the chromaticity triangle.
+Result<ChromaticityTolerance::Quad> loadQuad(LoadState& s, const YAML::Node& n) {
+  const std::string expected = ", expected four corners [[x, y], [x, y], [x, y], [x, y]] of a convex quadrilateral";
+  if (!n.IsSequence() || n.size() != 4) return s.ctx.error(n, "found " + describeYaml(n) + " for 'quad'" + expected);
+  ChromaticityTolerance::Quad q{};
+  for (size_t i = 0; i < 4; ++i) {
+    if (!n[i].IsSequence() || n[i].size() != 2)
+      return s.ctx.error(n[i], "found " + describeYaml(n[i]) + " as a corner of 'quad'" + expected);
+    for (size_t c = 0; c < 2; ++c) {
+      LAMPYRIS_ASSIGN_OR_RETURN(q[i][c], yamlNumber(n[i][c], s.ctx, "a quad corner"));
+    }
+    if (!(q[i][0] >= 0 && q[i][1] > 0 && q[i][0] + q[i][1] <= 1))
+      return s.ctx.error(n[i], "found corner [" + number(q[i][0]) + ", " + number(q[i][1]) +
+                                   "], expected a chromaticity with x ≥ 0, y > 0, x + y ≤ 1");
+  }
+  int sign = 0;
+  for (size_t i = 0; i < 4; ++i) {  // every turn the same way: convex, corners in order
+    const auto &a = q[i], &b = q[(i + 1) % 4], &c = q[(i + 2) % 4];
+    const double cross = (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]);
+    const int turn = cross > 0 ? 1 : cross < 0 ? -1 : 0;
+    if (turn == 0 || (sign != 0 && turn != sign))
+      return s.ctx.error(n, "found a quad that is not convex or not in corner order" + expected);
+    sign = turn;
+  }
+  return q;
+}
+
+// {quad: [...]} | {bins: [{quad: [...], share}, ...]}.
+Result<ChromaticityTolerance> loadChromaticityTolerance(LoadState& s, const YAML::Node& n) {
+  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "'chromaticity'", {"quad", "bins"}));
+  ChromaticityTolerance t;
+  if (m.has("quad")) {
+    LAMPYRIS_ASSIGN_OR_RETURN(const auto q, loadQuad(s, m.node("quad")));
+    t.bins.push_back({q, 1});
+    m.finish();
+    return t;
+  }
+  if (!m.has("bins")) return s.ctx.error(n, "found 'chromaticity' without quad or bins, expected one of them");
+  const YAML::Node list = m.node("bins");
+  if (!list.IsSequence() || list.size() == 0)
+    return s.ctx.error(list, "found " + describeYaml(list) + " for 'bins', expected a list of {quad: [...], share}");
+  std::vector<bool> given;
+  for (const auto& item : list) {
+    LAMPYRIS_ASSIGN_OR_RETURN(auto b, YamlMap::from(item, s.ctx, "a colour bin", {"quad", "share"}));
+    LAMPYRIS_ASSIGN_OR_RETURN(const auto q, loadQuad(s, b.node("quad")));
+    t.bins.push_back({q, 1});
+    given.push_back(b.has("share"));
+    if (given.back()) {
+      LAMPYRIS_ASSIGN_OR_RETURN(t.bins.back().share, loadShare(s, b));
+    }
+    b.finish();
+  }
+  LAMPYRIS_TRY(checkShares(s, list, t.bins, given));
+  m.finish();
+  return t;
+}
+
+// Keys of the contract this version cannot honour yet: they need a re-trace per sample.
+Status refuseRetraceKeys(LoadState& s, YamlMap& m, std::initializer_list<const char*> keys,
+                         const std::string& expected) {
+  for (const char* k : keys)
+    if (m.has(k))
+      return s.ctx.error(m.node(k), std::string("found ") + k + ", expected " + expected + ": " + k +
+                                        " tolerances need a re-trace per sample and are not in this version");
+  return {};
+}
+
+Result<SourceTolerance> loadSourceTolerance(LoadState& s, const YAML::Node& key, const YAML::Node& n) {
+  SourceTolerance t;
+  t.source = key.Scalar();
+  const auto& sources = s.scene.sources;
+  auto it = std::find_if(sources.begin(), sources.end(), [&](const Source& src) { return src.name == t.source; });
+  if (it == sources.end()) {
+    std::string names;
+    for (const auto& src : sources) names += (names.empty() ? "" : ", ") + src.name;
+    return s.ctx.error(
+        key, "found tolerances for source '" + t.source + "', expected a source of the scene (" + names + ")");
+  }
+  t.sourceIndex = size_t(it - sources.begin());
+  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "the tolerances of source '" + t.source + "'",
+                                                  {"flux_lm", "chromaticity", "position_mm", "tilt_deg"}));
+  LAMPYRIS_TRY(refuseRetraceKeys(s, m, {"position_mm", "tilt_deg"}, "flux_lm or chromaticity"));
+  if (m.has("flux_lm")) {
+    LAMPYRIS_ASSIGN_OR_RETURN(t.fluxLm, loadFluxTolerance(s, m.node("flux_lm")));
+    t.hasFlux = true;
+  }
+  if (m.has("chromaticity")) {
+    LAMPYRIS_ASSIGN_OR_RETURN(t.chromaticity, loadChromaticityTolerance(s, m.node("chromaticity")));
+    t.hasChromaticity = true;
+  }
+  m.finish();
+  return t;
+}
+
+}  // namespace
+
+Status loadTolerances(LoadState& s, const YAML::Node& node) {
+  LAMPYRIS_ASSIGN_OR_RETURN(
+      auto m, YamlMap::from(node, s.ctx, "'tolerances'", {"samples", "seed", "sources", "materials", "parts"}));
+  Tolerances t;
+  t.line = node.Mark().line + 1;
+  LAMPYRIS_ASSIGN_OR_RETURN(t.samples, m.integer("samples", 1000));
+  if (t.samples < 1 || t.samples > 100'000'000)
+    return s.ctx.error(m.node("samples"),
+                       "found samples " + std::to_string(t.samples) + ", expected a whole number 1 … 100000000");
+  LAMPYRIS_ASSIGN_OR_RETURN(const long seed, m.integer("seed", 1));
+  if (seed < 0) return s.ctx.error(m.node("seed"), "found seed " + std::to_string(seed) + ", expected ≥ 0");
+  t.seed = uint64_t(seed);
+  LAMPYRIS_TRY(refuseRetraceKeys(s, m, {"materials", "parts"}, "sources only"));
+  if (m.has("sources")) {
+    const YAML::Node list = m.node("sources");
+    LAMPYRIS_TRY(yamlDictionary(list, s.ctx, "'sources' of 'tolerances'"));
+    for (const auto& kv : list) {
+      LAMPYRIS_ASSIGN_OR_RETURN(auto st, loadSourceTolerance(s, kv.first, kv.second));
+      t.sources.push_back(std::move(st));
+    }
+  }
+  m.finish();
+  s.scene.tolerances = std::move(t);
+  return {};
+}
+
+}  // namespace lampyris::detail
