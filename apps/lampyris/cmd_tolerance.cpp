@@ -12,6 +12,7 @@
 #include "command.h"
 #include "lampyris/core/text.h"
 #include "lampyris/trace/embree_scene.h"
+#include "mpi_world.h"
 #include "run_pipeline.h"
 #include "scene_regulation.h"
 #include "tolerance_study.h"
@@ -59,6 +60,9 @@ int toleranceCommand(const std::vector<std::string>& argsIn) {
   auto options = parseRunOptions(args);
   if (!options) return fail(options.error());
   if (options->resume) return fail("option --resume: tolerance has no checkpoint to resume from");
+  if (MpiWorld::instance().size() > 1)
+    return fail("tolerance runs on one process: found " + std::to_string(MpiWorld::instance().size()) +
+                " MPI ranks, expected 1 (run it without mpirun)");
   auto scene = loadScene(options->scenePath);
   if (!scene) return fail(scene.error());
   if (!scene->tolerances)

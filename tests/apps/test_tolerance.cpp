@@ -26,12 +26,13 @@ namespace {
 using namespace lampyris::regulation;
 
 // One Lambertian LED looking along the detector's axis, red (625 nm), with the regulation and
-// `tolerances` given.
-std::string ledScene(const std::string& tolerances, long photons = 2'000'000, long passes = 10) {
+// `tolerances` given (190 lm: near the S1 stop lamp's H-V minimum).
+std::string ledScene(const std::string& tolerances, long photons = 2'000'000, long passes = 10, double fluxLm = 190) {
   return R"(version: 1
 sources:
   - {name: led1, type: led, position: [0, 0, 0], axis: [0, 0, 1], up: [0, 1, 0], emitter_mm: [1, 1],
-     flux_lm: 190, distribution: lambertian, spectrum: {peak_nm: 625, fwhm_nm: 18}}
+     flux_lm: )" +
+         std::to_string(fluxLm) + R"(, distribution: lambertian, spectrum: {peak_nm: 625, fwhm_nm: 18}}
 detectors:
   intensity: {axis: [0, 0, 1], up: [0, 1, 0], h_deg: [-45, 45, 5], v_deg: [-15, 15, 5], convention: vertical_polar}
 regulation: {standard: UN-R148, function: stop, category: S1, color: red}
@@ -132,6 +133,26 @@ TEST(Tolerance, FluxBinsStraddlingTheHVMinimumGiveTheAnalyticYield) {
   ASSERT_GE(t["sensitivity"].size(), 1u);
   EXPECT_EQ(t["sensitivity"][0]["ranked"][0]["variable"].as<std::string>(), "led1 flux_lm");
   EXPECT_GT(t["sensitivity"][0]["ranked"][0]["effect_cd"].as<double>(), 0);
+}
+
+// A colour bin straddling UN R48's red/yellow line y = 0.335: a parallelogram of constant width
+// in x from y 0.325 to 0.345 (all of it inside the purple line x + y ≥ 0.98), so half of its
+// area is red. A bright LED passes every intensity: the yield is the colour's share, 0.5.
+TEST(Tolerance, ColourBinStraddlingTheRedBoundaryGivesItsAreaShare) {
+  const auto dir = testing::testDir("tolerance_colour_bin");
+  const std::string tolerances =
+      "tolerances:\n  samples: 1000\n  seed: 5\n  sources:\n    led1:\n      chromaticity: {quad: [[0.660, 0.325], "
+      "[0.670, 0.325], [0.650, 0.345], [0.640, 0.345]]}\n";
+  const std::string path = testing::writeText(dir / "scene.yaml", ledScene(tolerances, 200000, 4, 400));
+  const auto r = testing::runLampyris("tolerance " + path + " --out " + (dir / "out").string(), dir);
+  ASSERT_EQ(r.exitCode, 1) << r.out << r.err;  // the yield is far below 0.99
+  const YAML::Node t = YAML::LoadFile((dir / "out" / "tolerance.json").string());
+  const double lo = t["yield_ci95"][0].as<double>(), hi = t["yield_ci95"][1].as<double>();
+  EXPECT_LE(lo, 0.5) << r.out;
+  EXPECT_GE(hi, 0.5) << r.out;
+  EXPECT_LT(hi - lo, 0.1) << r.out;
+  EXPECT_EQ(t["first_to_fail"].as<std::string>(), "colour");
+  for (const auto& p : t["points"]) EXPECT_EQ(p["pass_fraction"].as<double>(), 1) << p["name"].as<std::string>();
 }
 
 // Every wrong key of `tolerances` is refused with the scene's file:line, exit 2, and no output.

@@ -196,7 +196,6 @@ Status loadTolerances(LoadState& s, const YAML::Node& node) {
   LAMPYRIS_ASSIGN_OR_RETURN(
       auto m, YamlMap::from(node, s.ctx, "'tolerances'", {"samples", "seed", "sources", "materials", "parts"}));
   Tolerances t;
-  t.line = node.Mark().line + 1;
   LAMPYRIS_ASSIGN_OR_RETURN(t.samples, m.integer("samples", 1000));
   if (t.samples < 1 || t.samples > 100'000'000)
     return s.ctx.error(m.node("samples"),

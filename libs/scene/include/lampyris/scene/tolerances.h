@@ -54,7 +54,6 @@ struct Tolerances {
   long samples = 1000;  // ≥ 1
   uint64_t seed = 1;
   std::vector<SourceTolerance> sources;  // in the order of the file
-  int line = 0;                          // of the block, for messages
 };
 
 // The area of a quadrilateral (shoelace; positive for either orientation when convex).
