@@ -29,6 +29,20 @@ std::vector<ToleranceVariable> variablesOf(const Tolerances& tol) {
   return v;
 }
 
+// A chromaticity tolerance scales the source's X and Z by ratios to its nominal x/y and z/y.
+Status checkChromaticityMovable(const Scene& scene) {
+  for (const SourceTolerance& t : scene.tolerances->sources) {
+    if (!t.hasChromaticity) continue;
+    const XYZ c = spectrumToXYZ(scene.sources[t.sourceIndex].spectrum);
+    if (!(c.X > 0 && c.Y > 0 && c.Z > 0))
+      return Error{scene.path, 0, 0,
+                   "tolerances of source '" + t.source +
+                       "': found a spectrum with no X or Z (CIE 1931), expected one whose chromaticity a colour bin "
+                       "can move (give the source a spectrum with light across the visible range)"};
+  }
+  return {};
+}
+
 // Sample k: one scale per source (nominal where the file gives no tolerance) and the values
 // drawn. Each tolerance takes the same random numbers whatever it draws (2 for a flux, 3 for a
 // chromaticity), so adding a bin table to one source leaves the others' draws as they were.
@@ -141,6 +155,7 @@ double wilsonUpper(long k, long n, double z) {
 Result<ToleranceSummary> studyTolerances(const Scene& scene, const SourceFarFieldAccumulator& far,
                                          const Regulation& reg) {
   if (!scene.tolerances) return Error{scene.path, 0, 0, "found no `tolerances:` block, expected one for tolerance"};
+  LAMPYRIS_TRY(checkChromaticityMovable(scene));
   ToleranceSummary s;
   s.samples = scene.tolerances->samples;
   s.variables = variablesOf(*scene.tolerances);
