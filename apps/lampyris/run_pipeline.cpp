@@ -14,10 +14,12 @@
 
 #include "checkpoint.h"
 #include "command.h"
+#include "illuminance_stage.h"
 #include "lampyris/core/json_writer.h"
 #include "lampyris/core/text.h"
 #include "lampyris/photometry/ies.h"
 #include "lampyris/trace/embree_scene.h"
+#include "lampyris/trace/illuminance_output.h"
 #include "lampyris/trace/image_output.h"
 #include "lampyris/trace/light.h"
 #include "mpi_world.h"
@@ -134,6 +136,15 @@ std::string runJson(const RunOutcome& r, const RunOptions& o, int threads) {
   j.key("images").beginArray();
   for (const auto& img : r.images) writeImageJson(j, img);
   j.endArray();
+  if (!r.illuminance.empty()) {
+    const DriverSummary& is = r.illuminanceSummary;
+    j.key("illuminance_stage").beginObject().field("passes", is.passes).field("photons", is.photons);
+    j.field("resumed_from_pass", is.resumedFromPass);
+    j.field("noise_reached", is.noise).field("seconds", is.seconds).field("stopped_by", toString(is.reason));
+    j.endObject().key("illuminance").beginArray();
+    for (const auto& m : r.illuminance) writeIlluminanceJson(j, m);
+    j.endArray();
+  }
   if (r.intensity) {
     double peak = 0;
     for (double y : r.intensity->Y) peak = std::max(peak, y);
@@ -149,8 +160,8 @@ std::string runJson(const RunOutcome& r, const RunOptions& o, int threads) {
   return j.str() + "\n";
 }
 
-// Rank 0 reads a checkpoint file and sends its bytes (or why it could not) to every rank, so
-// all resume from the same tallies, or all fail with the same message.
+}  // namespace
+
 Result<std::string> readBytesOnRoot(const std::string& path, const MpiWorld& world) {
   std::string payload;
   if (world.isRoot()) {
@@ -162,6 +173,8 @@ Result<std::string> readBytesOnRoot(const std::string& path, const MpiWorld& wor
     return Error{path, 0, 0, payload.empty() ? "--resume: no checkpoint" : payload.substr(1)};
   return payload.substr(1);
 }
+
+namespace {
 
 Result<Checkpoint> readCheckpointOnRoot(const std::string& path, const CheckpointKey& key, const MpiWorld& world) {
   auto bytes = readBytesOnRoot(path, world);
@@ -241,6 +254,21 @@ Status traceFarField(RunOutcome& r, const RunOptions& o, const EmbreeScene& embr
   return {};
 }
 
+// The illuminance receivers, with the far field's share of the time (what is left of it).
+Status traceReceivers(RunOutcome& r, const RunOptions& o, const EmbreeScene& embree, uint64_t sceneHash,
+                      const std::function<double()>& secondsLeft, const std::function<bool()>& stopRequested) {
+  const double seconds =
+      MpiWorld::instance().broadcast(std::max(1.0, secondsLeft() / double(1 + r.scene.images.size())));
+  auto stage = traceIlluminance(r.scene, o, embree, sceneHash, seconds, progressLine("illuminance", o), stopRequested);
+  endProgressLine();
+  if (!stage) return stage.error();
+  r.illuminance = std::move(stage->maps);
+  r.illuminanceSummary = stage->summary;
+  if (stage->summary.reason == StopReason::Interrupted)
+    r.interruptedIn = "the illuminance receivers after pass " + std::to_string(stage->summary.passes);
+  return {};
+}
+
 }  // namespace
 
 Result<RunOptions> parseRunOptions(const std::vector<std::string>& args) {
@@ -295,8 +323,8 @@ Result<RunOutcome> runScene(const RunOptions& o, Scene scene) {
 Status runSceneInto(RunOutcome& r, const RunOptions& o) {
   r.writesOutputs = MpiWorld::instance().isRoot();
   r.plan = planRun(r.scene);
-  if (!r.plan.farField && !r.plan.cameraPass)
-    return Error{o.scenePath, 0, 0, "found no detectors, expected detectors: intensity and/or images"};
+  if (!r.plan.farField && !r.plan.cameraPass && r.scene.illuminance.empty())
+    return Error{o.scenePath, 0, 0, "found no detectors, expected detectors: intensity, images and/or illuminance"};
   std::error_code ec;
   if (o.writeFiles) std::filesystem::create_directories(o.outDir, ec);
   if (ec) return Error{o.outDir, 0, 0, "cannot create the output folder: " + ec.message()};
@@ -325,7 +353,8 @@ Status runSceneInto(RunOutcome& r, const RunOptions& o) {
   auto secondsLeft = [&] {
     return maxSeconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - runStart).count();
   };
-  const double share = maxSeconds / double((r.plan.farField ? 1 : 0) + r.scene.images.size());
+  const size_t receiverStages = r.scene.illuminance.empty() ? 0 : 1;
+  const double share = maxSeconds / double((r.plan.farField ? 1 : 0) + receiverStages + r.scene.images.size());
   // The scene file's fingerprint keys every checkpoint of this run (read once).
   auto sceneText = o.writeFiles ? readWholeFile(o.scenePath) : Result<std::string>(std::string());
   if (!sceneText) return sceneText.error();
@@ -345,6 +374,8 @@ Status runSceneInto(RunOutcome& r, const RunOptions& o) {
   const MpiWorld& world = MpiWorld::instance();
   if (r.plan.farField && r.summary.reason == StopReason::Interrupted)
     r.interruptedIn = "the far field after pass " + std::to_string(r.summary.passes);
+  if (receiverStages && !r.interrupted())
+    LAMPYRIS_TRY(traceReceivers(r, o, *embree, sceneHash, secondsLeft, stopRequested));
   for (size_t i = 0; i < r.scene.images.size() && !r.interrupted(); ++i) {
     const std::string& name = r.scene.images[i].name;
     if (world.broadcast(stopRequested() ? 1 : 0) != 0) {
@@ -388,6 +419,7 @@ Status writeResultFiles(const RunOutcome& r, const RunOptions& o) {
         writeIesLm63_2019(*r.intensity,
                           "Lampyris simulation of " + std::filesystem::path(o.scenePath).filename().string())));
   }
+  for (const auto& m : r.illuminance) LAMPYRIS_TRY(writeIlluminanceFiles(m, o.outDir));
   LAMPYRIS_TRY(writeFileAtomically((out / "run.json").string(), runJson(r, o, threads)));
   return {};
 }

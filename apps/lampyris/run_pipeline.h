@@ -10,6 +10,7 @@
 #include "lampyris/scene/run_plan.h"
 #include "lampyris/scene/scene.h"
 #include "lampyris/trace/far_field_estimate.h"
+#include "lampyris/trace/illuminance.h"
 #include "lampyris/trace/image_render.h"
 
 namespace lampyris::app {
@@ -52,8 +53,10 @@ struct RunOutcome {
   // This process writes the files: always, but under MPI only rank 0 (the others hold the same
   // far field and return the same summary, without images).
   bool writesOutputs = true;
-  long resumedFromPass = 0;           // passes read from the checkpoint (--resume)
-  std::vector<long> segmentsPerRank;  // ray segments each rank traced (rank 0's copy)
+  long resumedFromPass = 0;                 // passes read from the checkpoint (--resume)
+  std::vector<long> segmentsPerRank;        // ray segments each rank traced (rank 0's copy)
+  std::vector<IlluminanceMap> illuminance;  // the receivers' maps, in the scene's order
+  DriverSummary illuminanceSummary;         // their stage's passes, noise, stop
 };
 
 // Parses the common options of run/evaluate: SCENE --out DIR [--threads N] [--seed S]
@@ -71,6 +74,11 @@ Status runSceneInto(RunOutcome& outcome, const RunOptions& options);
 // intensity.csv, intensity.ies and run.json into options.outDir, each whole or not at all (the
 // images' files are written by writeImageFiles as each image finishes).
 Status writeResultFiles(const RunOutcome& outcome, const RunOptions& options);
+
+class MpiWorld;
+// Rank 0 reads a file (a checkpoint) and sends its bytes, or why it could not, to every rank, so
+// all resume from the same tallies or all fail with the same message (collective).
+Result<std::string> readBytesOnRoot(const std::string& path, const MpiWorld& world);
 
 // For an interrupted run: says on stderr where it stopped and how to go on; returns 130.
 int reportInterrupted(const RunOutcome& outcome);

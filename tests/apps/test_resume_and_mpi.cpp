@@ -129,26 +129,11 @@ std::vector<long> jsonLongs(const std::string& json, const std::string& key) {
   return out;
 }
 
-// Built without MPI (find_package found none) LAMPYRIS_MPIEXEC is empty: the MPI tests are
-// compiled and reported as skipped, so a build without MPI shows what it did not test.
-bool builtWithMpi() { return !std::string(LAMPYRIS_MPIEXEC).empty(); }
+using testing::builtWithMpi;
 constexpr const char* kNoMpi = "built without MPI (CMake found no MPI): mpirun tests not run";
 
-// mpirun on loopback: two ranks on a two-core machine (oversubscribed), as root in CI.
-std::string mpirun(int ranks) {
-  return std::string(LAMPYRIS_MPIEXEC) + " -n " + std::to_string(ranks) + " --oversubscribe --allow-run-as-root ";
-}
-
 testing::CliResult runUnderMpi(int ranks, const std::string& args, const fs::path& scratch) {
-  const auto outFile = scratch / "mpi_stdout.txt", errFile = scratch / "mpi_stderr.txt";
-  const std::string cmd =
-      mpirun(ranks) + LAMPYRIS_EXE + " " + args + " >" + outFile.string() + " 2>" + errFile.string();
-  const int status = std::system(cmd.c_str());
-  testing::CliResult r;
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = testing::slurp(outFile);
-  r.err = testing::slurp(errFile);
-  return r;
+  return testing::runLampyrisUnderMpi(ranks, args, scratch);
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ using testing::ChiSquareOptions;
 using testing::SamplerUnderTest;
 
 // Family-wise significance of this file's chi-square tests: 1 %, Šidák-corrected over them.
-constexpr int kChiSquareTests = 4;
+constexpr int kChiSquareTests = 5;
 const double kThreshold = sidakThreshold(0.01, kChiSquareTests);
 
 SamplerUnderTest cosineHemisphere() {
@@ -39,6 +39,19 @@ SamplerUnderTest uniformSphere() {
             return ChiSquareDraw{sampleUniformSphere(rng.uniform(), rng.uniform()), uniformSpherePdf()};
           },
           [](const Vec3d&) { return uniformSpherePdf(); },
+          {}};
+}
+
+// A wide cone (θmax ≈ 72.5°), so that the sphere's cells resolve its edge.
+constexpr double kConeCosMax = 0.3;
+SamplerUnderTest uniformCone() {
+  return {"uniform cone",
+          testing::sphereDomain(),
+          [](Rng& rng) -> std::optional<ChiSquareDraw> {
+            const Vec3d w = sampleUniformCone(kConeCosMax, rng.uniform(), rng.uniform());
+            return ChiSquareDraw{w, uniformConePdf(kConeCosMax, w.z)};
+          },
+          [](const Vec3d& w) { return uniformConePdf(kConeCosMax, w.z); },
           {}};
 }
 
@@ -85,6 +98,12 @@ TEST(Warps, CosineHemisphereAndUniformSphereMatchTheirPdfs) {
     EXPECT_TRUE(r.passes(kThreshold)) << s.name << ": " << r.toString();
     EXPECT_NEAR(r.integratedPdf, 1, 1e-6) << s.name;
   }
+}
+
+TEST(Warps, UniformConeMatchesItsPdf) {
+  const auto r = testing::chiSquareTest(uniformCone());
+  EXPECT_TRUE(r.passes(kThreshold)) << r.toString();
+  EXPECT_NEAR(r.integratedPdf, 1, 1e-3);  // the cone's edge cuts cells: their pdf is integrated numerically
 }
 
 TEST(Distribution1D, SamplesMatchItsPdf) {
@@ -173,6 +192,12 @@ TEST(Warps, RoundTrip) {
     const Vec2d s = invertUniformSphere(sampleUniformSphere(u1, u2));
     EXPECT_NEAR(s.x, u1, 1e-9);
     EXPECT_NEAR(s.y, u2, 1e-9);
+    const Vec2d k = invertUniformCone(kConeCosMax, sampleUniformCone(kConeCosMax, u1, u2));
+    EXPECT_NEAR(k.x, u1, 1e-9);
+    EXPECT_NEAR(k.y, u2, 1e-9);
+    const Vec2d q = invertUniformDisk(sampleUniformDisk(u1, u2));
+    EXPECT_NEAR(q.x, u1, 1e-9);
+    EXPECT_NEAR(q.y, u2, 1e-9);
     EXPECT_NEAR(d1.invert(d1.sample(u1)), u1, 1e-9);
     const Vec2d p = d2.invert(d2.sample(u1, u2));
     EXPECT_NEAR(p.x, u1, 1e-9);

@@ -23,10 +23,11 @@ inline std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-// `args` is appended to the binary path as is (quote paths with spaces yourself).
-inline CliResult runLampyris(const std::string& args, const std::filesystem::path& scratch) {
-  const auto outFile = scratch / "stdout.txt", errFile = scratch / "stderr.txt";
-  const std::string cmd = std::string(LAMPYRIS_EXE) + " " + args + " >" + outFile.string() + " 2>" + errFile.string();
+// Runs `command` through the shell, its output captured in files of `scratch` named `prefix`….
+inline CliResult runCaptured(const std::string& command, const std::filesystem::path& scratch,
+                             const std::string& prefix = "") {
+  const auto outFile = scratch / (prefix + "stdout.txt"), errFile = scratch / (prefix + "stderr.txt");
+  const std::string cmd = command + " >" + outFile.string() + " 2>" + errFile.string();
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -34,5 +35,24 @@ inline CliResult runLampyris(const std::string& args, const std::filesystem::pat
   r.err = slurp(errFile);
   return r;
 }
+
+// `args` is appended to the binary path as is (quote paths with spaces yourself).
+inline CliResult runLampyris(const std::string& args, const std::filesystem::path& scratch) {
+  return runCaptured(std::string(LAMPYRIS_EXE) + " " + args, scratch);
+}
+
+// Built without MPI (CMake found none) LAMPYRIS_MPIEXEC is empty: MPI tests report themselves
+// skipped, so a build without MPI shows what it did not test.
+#ifdef LAMPYRIS_MPIEXEC
+inline bool builtWithMpi() { return !std::string(LAMPYRIS_MPIEXEC).empty(); }
+
+// `args` under mpirun on loopback: `ranks` ranks (oversubscribed on a two-core machine, as root
+// in CI).
+inline CliResult runLampyrisUnderMpi(int ranks, const std::string& args, const std::filesystem::path& scratch) {
+  return runCaptured(std::string(LAMPYRIS_MPIEXEC) + " -n " + std::to_string(ranks) +
+                         " --oversubscribe --allow-run-as-root " + LAMPYRIS_EXE + " " + args,
+                     scratch, "mpi_");
+}
+#endif
 
 }  // namespace lampyris::testing

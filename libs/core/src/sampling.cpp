@@ -29,6 +29,23 @@ Vec3d sampleUniformSphere(double u1, double u2) {
 double uniformSpherePdf() { return 1 / (4 * kPi); }
 Vec2d invertUniformSphere(const Vec3d& w) { return {(1 - w.z) / 2, wrapUnit(std::atan2(w.y, w.x) / (2 * kPi))}; }
 
+Vec3d sampleUniformCone(double cosMax, double u1, double u2) {
+  const double z = 1 - u1 * (1 - cosMax), r = std::sqrt(std::max(0.0, 1 - z * z)), phi = 2 * kPi * u2;
+  return {r * std::cos(phi), r * std::sin(phi), z};
+}
+double uniformConePdf(double cosMax, double cosTheta) {
+  return cosTheta >= cosMax ? 1 / (2 * kPi * (1 - cosMax)) : 0.0;
+}
+Vec2d invertUniformCone(double cosMax, const Vec3d& w) {
+  return {(1 - w.z) / (1 - cosMax), wrapUnit(std::atan2(w.y, w.x) / (2 * kPi))};
+}
+
+Vec2d sampleUniformDisk(double u1, double u2) {
+  const double r = std::sqrt(u1), phi = 2 * kPi * u2;
+  return {r * std::cos(phi), r * std::sin(phi)};
+}
+Vec2d invertUniformDisk(const Vec2d& p) { return {p.x * p.x + p.y * p.y, wrapUnit(std::atan2(p.y, p.x) / (2 * kPi))}; }
+
 namespace {
 // cos θ of Henyey–Greenstein for a number u, and back.
 double henyeyGreensteinCos(double g, double u) {

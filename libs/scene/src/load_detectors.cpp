@@ -1,4 +1,6 @@
-// detectors: intensity (far field) and images (lit appearance).
+// detectors: intensity (far field), images (lit appearance) and illuminance receivers.
+#include <cmath>
+
 #include "loader_detail.h"
 
 namespace lampyris::detail {
@@ -98,15 +100,71 @@ Status loadImage(LoadState& s, const YAML::Node& n, size_t index) {
   return {};
 }
 
+// A receiver's rectangle {center, normal, up, size}, in the file's units.
+Status loadReceiverRectangle(LoadState& s, const YAML::Node& n, IlluminanceReceiver& r) {
+  const std::string who = "receiver '" + r.name + "': ";
+  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "'rectangle'", {"center", "normal", "up", "size"}));
+  LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d center, m.vec3("center"));
+  LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d normal, m.vec3("normal"));
+  LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d up, m.vec3("up"));
+  LAMPYRIS_ASSIGN_OR_RETURN(const auto size, m.numbers("size", 2));
+  if (!(length(normal) > 0)) return s.ctx.error(m.node("normal"), who + "found a zero normal, expected a direction");
+  if (!(length(cross(normalize(normal), up)) > 1e-6 * length(up)))
+    return s.ctx.error(m.node("up"), who + "found up zero or along the normal, expected a direction across it");
+  if (!(size[0] > 0 && size[1] > 0))
+    return s.ctx.error(m.node("size"), who + "found a size that is not positive, expected [width, height] > 0");
+  r.center = center * s.unitMm;
+  r.frame = Frame::fromZY(normal, up);
+  r.widthMm = size[0] * s.unitMm;
+  r.heightMm = size[1] * s.unitMm;
+  if (!isFinite(r.center) || !std::isfinite(r.widthMm * r.heightMm))
+    return s.ctx.error(n, who + "found a rectangle that is not finite in millimetres, expected one within range");
+  m.finish();
+  return {};
+}
+
+// One illuminance receiver {name, rectangle, pixels}; names are unique (they name the files).
+Status loadReceiver(LoadState& s, const YAML::Node& n, size_t index) {
+  LAMPYRIS_ASSIGN_OR_RETURN(auto m,
+                            YamlMap::from(n, s.ctx, "an illuminance receiver", {"name", "rectangle", "pixels"}));
+  IlluminanceReceiver r;
+  LAMPYRIS_ASSIGN_OR_RETURN(r.name, m.string("name", "receiver" + std::to_string(index + 1)));
+  if (r.name.empty() || r.name.find_first_of("/\\:*?\"<>|") != std::string::npos)
+    return s.ctx.error(m.node("name"), "found receiver name '" + r.name +
+                                           "', expected a name usable in a file name (no / \\ : * ? \" < > |)");
+  for (const auto& other : s.scene.illuminance)
+    if (other.name == r.name)
+      return s.ctx.error(m.node("name"), "found a second receiver named '" + r.name + "', expected unique names");
+  if (!m.has("rectangle")) return s.ctx.error(n, "receiver '" + r.name + "': missing key 'rectangle'");
+  LAMPYRIS_TRY(loadReceiverRectangle(s, m.node("rectangle"), r));
+  LAMPYRIS_ASSIGN_OR_RETURN(const auto px, m.numbers("pixels", 2));
+  if (!(px[0] >= 1 && px[1] >= 1 && px[0] <= 4096 && px[1] <= 4096 && px[0] == std::floor(px[0]) &&
+        px[1] == std::floor(px[1])))
+    return s.ctx.error(m.node("pixels"), "receiver '" + r.name +
+                                             "': found pixels that are not whole numbers in 1–4096, expected [cells "
+                                             "along right, cells along up]");
+  r.cellsU = int(px[0]);
+  r.cellsV = int(px[1]);
+  m.finish();
+  s.scene.illuminance.push_back(r);
+  return {};
+}
+
 }  // namespace
 
 Status loadDetectors(LoadState& s, const YAML::Node& node) {
-  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(node, s.ctx, "'detectors'", {"intensity", "images"}));
+  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(node, s.ctx, "'detectors'", {"intensity", "images", "illuminance"}));
   if (m.has("intensity")) LAMPYRIS_TRY(loadIntensity(s, m.node("intensity")));
   if (m.has("images")) {
     YAML::Node list = m.node("images");
     if (!list.IsSequence()) return s.ctx.error(list, "found 'images' that is not a list, expected a list of images");
     for (size_t i = 0; i < list.size(); ++i) LAMPYRIS_TRY(loadImage(s, list[i], i));
+  }
+  if (m.has("illuminance")) {
+    YAML::Node list = m.node("illuminance");
+    if (!list.IsSequence() || list.size() == 0)
+      return s.ctx.error(list, "found 'illuminance' that is not a non-empty list, expected a list of receivers");
+    for (size_t i = 0; i < list.size(); ++i) LAMPYRIS_TRY(loadReceiver(s, list[i], i));
   }
   m.finish();
   return {};

@@ -66,7 +66,12 @@ Bounds3d Part::bounds() const {
 Bounds3d Scene::bounds() const {
   Bounds3d b;
   for (const auto& p : parts) b.extend(p.bounds());
-  for (const auto& s : sources) b.extend(s.position);
+  for (const auto& s : sources)
+    if (!s.sun) b.extend(s.position);
+  for (const auto& r : illuminance)
+    for (const double cu : {-0.5, 0.5})
+      for (const double cv : {-0.5, 0.5})
+        b.extend(r.center + r.frame.x * (cu * r.widthMm) + r.frame.y * (cv * r.heightMm));
   return b;
 }
 

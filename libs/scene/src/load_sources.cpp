@@ -170,7 +170,48 @@ Status loadEmission(LoadState& s, YamlMap& m, Source& src) {
   return {};
 }
 
+// Extension (DESIGN.md 3a): the sun {name, type: sun, direction, illuminance_lx,
+// angular_diameter_deg, spectrum}; the spectrum defaults to a 5778 K blackbody.
+Result<Source> loadSun(LoadState& s, YamlMap& m, Source src) {
+  SunParameters sun;
+  const std::string who = "source '" + src.name + "': ";
+  LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d dir, m.vec3("direction"));
+  if (!(length(dir) > 0))
+    return s.ctx.error(m.node("direction"),
+                       who + "found a zero direction, expected the direction the sunlight travels");
+  sun.direction = normalize(dir);
+  LAMPYRIS_ASSIGN_OR_RETURN(sun.illuminanceLx, m.number("illuminance_lx"));
+  if (!(sun.illuminanceLx > 0))
+    return s.ctx.error(m.node("illuminance_lx"), who + "found illuminance_lx " + m.node("illuminance_lx").Scalar() +
+                                                     ", expected a positive illuminance at normal incidence");
+  LAMPYRIS_ASSIGN_OR_RETURN(sun.angularDiameterDeg, m.number("angular_diameter_deg", sun.angularDiameterDeg));
+  if (!(sun.angularDiameterDeg > 0 && sun.angularDiameterDeg <= 10))
+    return s.ctx.error(m.node("angular_diameter_deg"), who + "found angular_diameter_deg " +
+                                                           m.node("angular_diameter_deg").Scalar() +
+                                                           ", expected an angle in (0, 10] degrees");
+  if (m.has("spectrum")) {
+    LAMPYRIS_ASSIGN_OR_RETURN(src.spectrum, loadSourceSpectrum(s, m.node("spectrum"), src.spectrumText));
+  } else {
+    src.spectrum = Spectrum::blackbody(5778);
+    src.spectrumText = "blackbody 5778 K (the sun's default)";
+  }
+  src.frame = Frame::fromZ(sun.direction);
+  src.sun = sun;
+  m.finish();
+  return src;
+}
+
 Result<Source> loadSource(LoadState& s, const YAML::Node& n, size_t index) {
+  if (n.IsMap() && n["type"] && n["type"].IsScalar() && n["type"].Scalar() == "sun") {
+    LAMPYRIS_ASSIGN_OR_RETURN(
+        auto m, YamlMap::from(n, s.ctx, "a sun source",
+                              {"name", "type", "direction", "illuminance_lx", "angular_diameter_deg", "spectrum"}));
+    Source src;
+    LAMPYRIS_ASSIGN_OR_RETURN(src.name, m.string("name", "source " + std::to_string(index + 1)));
+    LAMPYRIS_ASSIGN_OR_RETURN(const std::string type, m.string("type"));  // read: "sun"
+    (void)type;
+    return loadSun(s, m, std::move(src));
+  }
   LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "a source",
                                                   {"name", "type", "position", "axis", "up", "emitter_mm", "flux_lm",
                                                    "distribution", "spectrum"}));
@@ -178,7 +219,7 @@ Result<Source> loadSource(LoadState& s, const YAML::Node& n, size_t index) {
   LAMPYRIS_ASSIGN_OR_RETURN(src.name, m.string("name", "source " + std::to_string(index + 1)));
   LAMPYRIS_ASSIGN_OR_RETURN(const std::string type, m.string("type", "led"));
   if (type != "led")
-    return s.ctx.error(m.node("type"), "source '" + src.name + "': found type '" + type + "', expected led");
+    return s.ctx.error(m.node("type"), "source '" + src.name + "': found type '" + type + "', expected led or sun");
   LAMPYRIS_TRY(loadPlacement(s, m, src));
   LAMPYRIS_TRY(loadEmission(s, m, src));
   // A ray file with wavelengths or its own spectrum needs no spectrum key.

@@ -26,6 +26,9 @@ RunPlan planRun(const Scene& scene) {
   } else {
     p.notes.push_back("no intensity detector: no far field");
   }
+  if (!scene.illuminance.empty())
+    p.notes.push_back(std::to_string(scene.illuminance.size()) +
+                      " illuminance receiver(s): forward photons binned where their flights cross them");
   if (p.cameraPass) p.notes.push_back(std::to_string(scene.images.size()) + " image(s) requested: camera pass");
   p.notes.push_back(p.media ? "scattering media present: volume interactions on"
                             : "no scattering medium: no volume estimate");

@@ -55,7 +55,10 @@ std::unique_ptr<Light> makeLight(const Source& source) {
 LightSampler::LightSampler(const Scene& scene) {
   std::vector<double> flux;
   for (const auto& s : scene.sources) {
-    lights_.push_back(makeLight(s));
+    if (s.sun)  // the sun's photons start on a disk across the whole scene
+      lights_.push_back(std::make_unique<lights::SunLight>(s, scene.bounds()));
+    else
+      lights_.push_back(makeLight(s));
     flux.push_back(lights_.back()->fluxLm());
     totalFlux_ += flux.back();
     anyArea_ = anyArea_ || lights_.back()->hasArea();

@@ -73,4 +73,29 @@ class RayFileLight final : public Light {
   EmitterRect footprint_;
 };
 
+// The sun: a disk of uniform luminance and angular diameter δ, seen alike from every point of
+// the scene. Photons start at uniform points of a disk facing the sunlight, upstream of the
+// scene's bounds and wide enough that every point in them receives the whole cone, in directions
+// uniform within the cone (half-angle δ/2 about `direction`); its flux is Eₙ times the disk's
+// area, so a plane facing the sun inside the bounds receives Eₙ. Direct light draws a direction
+// within the cone, at no finite distance. A camera does not see the disk (no area).
+class SunLight final : public Light {
+ public:
+  SunLight(const Source& source, const Bounds3d& sceneBounds);
+  double fluxLm() const override { return fluxLm_; }
+  PhotonSample sampleLe(Rng& rng) const override;
+  LightSample sampleLi(const Vec3d& x, Rng& rng) const override;
+  double pdfLi(const Vec3d& x, const Vec3d& wiWorld) const override;
+  std::optional<Emission> emittedAlong(const Vec3d&, const Vec3d&, double, Rng&) const override { return std::nullopt; }
+  bool hasArea() const override { return false; }
+  std::string describe() const override;
+  [[nodiscard]] double diskRadiusMm() const { return diskRadiusMm_; }
+
+ private:
+  const Source& source_;
+  SpectralEmission spectrum_;
+  Vec3d diskCenter_;
+  double diskRadiusMm_ = 0, cosHalfAngle_ = 1, fluxLm_ = 0;
+};
+
 }  // namespace lampyris::lights

@@ -18,6 +18,16 @@ Vec3d sampleUniformSphere(double u1, double u2);
 double uniformSpherePdf();
 Vec2d invertUniformSphere(const Vec3d& w);
 
+// Directions uniform in solid angle within θ ≤ θmax of z (cosMax = cos θmax ∈ [−1, 1)): the
+// sun's disk. The pdf is 1/(2π(1 − cosMax)) inside, 0 outside.
+Vec3d sampleUniformCone(double cosMax, double u1, double u2);
+double uniformConePdf(double cosMax, double cosTheta);
+Vec2d invertUniformCone(double cosMax, const Vec3d& w);
+
+// Points uniform on the unit disk (x, y), area density 1/π.
+Vec2d sampleUniformDisk(double u1, double u2);
+Vec2d invertUniformDisk(const Vec2d& p);
+
 // Henyey–Greenstein phase function with asymmetry g ∈ (−1, 1): a direction about the axis z
 // (the travel direction before scattering), cos θ ∝ the phase function, φ uniform. The pdf is
 // the phase function itself (per sr), symmetric in the two directions.

@@ -72,6 +72,14 @@ struct RaySource {
   std::string description;
 };
 
+// Extension (DESIGN.md 3a): the sun, a distant source. Its photons start on a disk across the
+// scene's bounds (the tracer sizes it); every point of the scene sees the sun's disk.
+struct SunParameters {
+  Vec3d direction;                   // unit: the direction the sunlight travels
+  double illuminanceLx = 0;          // on a plane facing the sun (normal incidence)
+  double angularDiameterDeg = 0.53;  // the disk's full apparent diameter
+};
+
 struct Source {
   std::string name;
   Vec3d position;                                  // centre of the emitter, mm
@@ -81,12 +89,23 @@ struct Source {
   std::shared_ptr<const EmissionProfile> profile;  // angular distribution in the source frame
   std::shared_ptr<const RaySource> rays;           // instead of emitter + profile, when a ray file
   Spectrum spectrum;
-  std::string spectrumText;  // for the run plan ("peak 625 nm, fwhm 18 nm")
+  std::string spectrumText;          // for the run plan ("peak 625 nm, fwhm 18 nm")
+  std::optional<SunParameters> sun;  // set: the sun (position, die and fluxLm unused, fluxLm 0)
 };
 
 struct IntensityDetector {
   GoniometricFrame frame;
   IntensityGrid grid;  // axes and convention; values empty
+};
+
+// Extension (DESIGN.md 3a): a rectangle that counts the light arriving on its normal side and
+// blocks nothing. Cells are row-major from the top-left one (toward −right and +up), as images.
+struct IlluminanceReceiver {
+  std::string name;
+  Vec3d center;                      // mm
+  Frame frame;                       // x = right (= up × normal), y = up, z = normal
+  double widthMm = 0, heightMm = 0;  // along right, along up
+  int cellsU = 0, cellsV = 0;        // along right, along up
 };
 
 // Extension of the contract: an observer at a finite distance (keys position, look_at,
@@ -158,11 +177,13 @@ struct Scene {
   std::vector<Source> sources;
   std::optional<IntensityDetector> intensity;
   std::vector<ImageDetector> images;
+  std::vector<IlluminanceReceiver> illuminance;
   std::optional<RegulationRequest> regulation;
   TraceSettings trace;
   double fileUnitMm = 1.0;                    // 1 for mm, 1000 for m: what the file's lengths were scaled by
   std::vector<AssignRuleUse> assignRuleUses;  // of every `step:` item
 
+  // Parts, LED sources and illuminance receivers (the sun is everywhere).
   [[nodiscard]] Bounds3d bounds() const;
   [[nodiscard]] double totalFluxLm() const;
 };

@@ -11,6 +11,9 @@
 //        // medium, throughput at its start (before the absorption along it)
 //   void onBsdfSample(unsigned lobeFlags);   // the lobe chosen at the last onSurface vertex
 //   void onAbsorbed(double throughputLost);  // optional: flux taken by a surface or a medium
+//   void onSegment(const Vec3d& from, const Vec3d& dir, double lengthMm, double throughput);
+//        // every free flight, to the surface hit, the scattering event or INFINITY (escaped),
+//        // throughput at its start (illuminance receivers, which block nothing)
 // Energy bookkeeping: absorption is reported where it happens (the part of the throughput a
 // BSDF or a medium keeps); a Russian-roulette kill absorbs nothing in expectation (survivors
 // carry it), so onEnd(Roulette) is not a loss; onEnd(Absorbed) is the full throughput.
@@ -48,6 +51,11 @@ void walkPhoton(const Scene& scene, const EmbreeScene& embree, Rng& rng, Vec3d o
     if (fromSurface) o = spawnOrigin(last, dir);
     const RayHit h = embree.intersect(o, Vec3f(dir));
     if (bounce == 0) enterSolidLeftByFirstRay(scene, embree, h, dir, media);
+    const double throughputAtStart = throughput;
+    auto reportSegment = [&](double lengthMm) {
+      if constexpr (requires { visitor.onSegment(origin, dir, 0.0, 0.0); })
+        visitor.onSegment(Vec3d(o), dir, lengthMm, throughputAtStart);
+    };
     // Inside a dielectric: absorption along the segment, and free flights in a scattering medium.
     if (!media.empty()) {
       const Material& inside = *scene.materials[media.top()];
@@ -67,6 +75,7 @@ void walkPhoton(const Scene& scene, const EmbreeScene& embree, Rng& rng, Vec3d o
         throughput *= kept;
       }
       if (flight.scatters) {
+        reportSegment(flight.lengthMm);
         origin = Vec3d(o) + dir * flight.lengthMm;
         dir = scatterInMedium(dir, inside.medium.g, rng);
         o = Vec3f(origin);
@@ -75,6 +84,7 @@ void walkPhoton(const Scene& scene, const EmbreeScene& embree, Rng& rng, Vec3d o
         continue;
       }
     }
+    reportSegment(h.hit ? double(h.t) : double(INFINITY));
     if (!h.hit) {
       if (media.empty())
         visitor.onEscape(dir, throughput);

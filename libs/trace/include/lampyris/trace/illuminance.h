@@ -1,0 +1,115 @@
+#pragma once
+// Illuminance receivers (DESIGN.md 3a) by photon binning. A receiver is a rectangle that blocks
+// nothing: every free flight of a forward photon (photon_walk.h's onSegment) that crosses its
+// plane inside it, travelling against its normal (arriving on the normal side), adds its flux to
+// the cell it crosses. A flight that ends on a surface lying in the receiver's plane (a receiver
+// laid on a floor) counts: the crossing may lie past the hit by the hit's float error (1e-5 of
+// the distances involved, relative, so no scene-size epsilon). Illuminance E = Φ_cell / A_cell
+// (lx) per pass; the passes are summed per receiver in an ImageAccumulator (mean, per-cell
+// standard error from the spread of passes, total flux with its error).
+//
+// Photons use their own random streams (seed, kIlluminanceStream, p·N + i) in chunks of
+// kForwardChunk traced on all cores and merged in chunk order: as the far field, a pass is
+// bit-identical for any thread count and whichever process traces it.
+#include <cstdint>
+#include <vector>
+
+#include "lampyris/trace/forward_tracer.h"
+#include "lampyris/trace/image_accumulator.h"
+#include "lampyris/trace/progressive.h"
+
+namespace lampyris {
+
+constexpr uint64_t kIlluminanceStream = 4;
+
+// The receivers' cells in one flat array: receiver after receiver, each row-major from its
+// top-left cell (toward −right and +up).
+class ReceiverSet final {
+ public:
+  explicit ReceiverSet(const std::vector<IlluminanceReceiver>& receivers);
+  [[nodiscard]] size_t size() const { return receivers_.size(); }
+  [[nodiscard]] const IlluminanceReceiver& receiver(size_t r) const { return receivers_[r]; }
+  [[nodiscard]] size_t firstCell(size_t r) const { return first_[r]; }
+  [[nodiscard]] size_t cellCount() const { return first_.back(); }
+  [[nodiscard]] double cellAreaM2(size_t r) const;
+  // The flat index of the cell of receiver r that [o, o + lengthMm·dir) crosses toward the
+  // receiver's front (lengthMm may be INFINITY); −1 when it does not.
+  [[nodiscard]] long crossing(size_t r, const Vec3d& o, const Vec3d& dir, double lengthMm) const;
+  // The centre of cell `cell` (within receiver r) relative to the receiver's centre: along
+  // right (x) and up (y), mm.
+  [[nodiscard]] Vec2d cellCentreMm(size_t r, size_t cell) const;
+
+ private:
+  std::vector<IlluminanceReceiver> receivers_;
+  std::vector<size_t> first_;  // size() + 1 entries
+};
+
+// One photon flight's flux on one cell (flat index).
+struct ReceiverDeposit {
+  uint32_t cell;
+  XYZ lumens;
+};
+
+struct IlluminancePass {
+  std::vector<XYZ> cellLumens;  // flat, per ReceiverSet cell
+  long photons = 0, segments = 0;
+};
+
+class IlluminanceTracer final {
+ public:
+  IlluminanceTracer(const Scene& scene, const EmbreeScene& embree, const ReceiverSet& receivers);
+  [[nodiscard]] IlluminancePass tracePass(uint64_t seed, long pass, long photons) const;
+  [[nodiscard]] const ReceiverSet& receivers() const { return receivers_; }
+
+ private:
+  void traceChunk(uint64_t seed, uint64_t first, long count, double photonsInPass, std::vector<ReceiverDeposit>& out,
+                  long& segments) const;
+  const Scene& scene_;
+  const EmbreeScene& embree_;
+  const ReceiverSet& receivers_;
+  LightSampler lights_;
+  WalkSettings walk_;
+};
+
+// The receivers as one progressive estimate. A pass's tallies travel as the flat cells' XYZ
+// lumens followed by the segments traced. Its noise is the largest of the receivers' (each the
+// RMS relative standard error over its lit cells, the images' measure: imageNoise).
+class IlluminanceEstimate final : public ProgressiveEstimate {
+ public:
+  IlluminanceEstimate(const IlluminanceTracer& tracer, uint64_t seed, long photonsPerPass);
+  PassTally trace(long pass) override;
+  void add(const PassTally& pass) override;
+  [[nodiscard]] long passes() const override { return acc_.front().passes(); }
+  [[nodiscard]] long photons() const override { return acc_.front().photons(); }
+  [[nodiscard]] double noise() const override { return noise_; }
+  // One per receiver, in the scene's order (checkpoints restore them; then call refresh()).
+  [[nodiscard]] std::vector<ImageAccumulator>& accumulators() { return acc_; }
+  [[nodiscard]] const std::vector<ImageAccumulator>& accumulators() const { return acc_; }
+  void refresh();
+  [[nodiscard]] long ownSegments() const { return ownSegments_; }
+
+ private:
+  const IlluminanceTracer& tracer_;
+  uint64_t seed_;
+  long photonsPerPass_;
+  std::vector<ImageAccumulator> acc_;
+  long ownSegments_ = 0;
+  double noise_ = INFINITY;
+};
+
+// One receiver's map and its figures. Uniformity is min/mean over all cells (U₀ of lighting
+// practice).
+struct IlluminanceMap {
+  std::string name;
+  int cellsU = 0, cellsV = 0;
+  double widthMm = 0, heightMm = 0;
+  std::vector<Vec2d> cellCentreMm;        // along right, up from the centre
+  std::vector<double> X, Y, Z, relNoise;  // lx (Y: illuminance), row-major from the top-left cell
+  double meanLx = 0, minLx = 0, maxLx = 0, uniformity = 0;
+  double fluxLm = 0, fluxSigmaLm = 0;  // on the receiver
+  double noise = INFINITY;
+  long passes = 0, photons = 0;
+};
+IlluminanceMap illuminanceMap(const ReceiverSet& receivers, size_t r, const ImageAccumulator& acc);
+
+}  // namespace lampyris

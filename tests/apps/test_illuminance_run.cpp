@@ -1,0 +1,154 @@
+// Illuminance receivers and the sun through `lampyris run`: the maps' files with their header
+// and units, the figures in run.json (uniformity = min/mean), a run resumed from its checkpoint
+// and one under mpirun ending bit-identical to one uninterrupted process, and every new key's bad
+// input refused with exit 2 and one line naming the file and line.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "cli.h"
+#include "test_dir.h"
+
+namespace lampyris {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kScene = R"(version: 1
+sources:
+  - {name: led, position: [0, 0, 500], axis: [0, 0, -1], flux_lm: 1000, distribution: lambertian,
+     spectrum: {peak_nm: 555, fwhm_nm: 20}}
+detectors:
+  illuminance:
+    - name: floor
+      rectangle: {center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0], size: [1000, 800]}
+      pixels: [10, 8]
+trace: {photons_per_pass: 20000, min_passes: 2, max_passes: 6, seed: 5}
+)";
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+
+}  // namespace
+
+TEST(IlluminanceRun, WritesTheMapAndItsFigures) {
+  const auto dir = testing::testDir("illuminance_run");
+  const std::string scene = testing::writeText(dir / "scene.yaml", kScene);
+  const auto r = testing::runLampyris("run " + scene + " --out " + (dir / "out").string(), dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("floor: mean"), std::string::npos) << r.out;
+  const std::string csv = testing::slurp(dir / "out" / "illuminance_floor.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "u_mm,v_mm,illuminance_lx,rel_noise");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 80);
+  EXPECT_EQ(csv.substr(csv.find('\n') + 1, 9), "-450,350,") << "first row: the top-left cell's centre";
+  EXPECT_TRUE(fs::exists(dir / "out" / "illuminance_floor.exr"));
+  const YAML::Node run = YAML::LoadFile((dir / "out" / "run.json").string());
+  const YAML::Node m = run["illuminance"][0];
+  ASSERT_TRUE(m.IsMap());
+  EXPECT_EQ(m["name"].as<std::string>(), "floor");
+  const double mean = m["mean_lx"].as<double>(), lo = m["min_lx"].as<double>(), hi = m["max_lx"].as<double>();
+  EXPECT_NEAR(m["uniformity_min_mean"].as<double>(), lo / mean, 1e-9);
+  EXPECT_LT(lo, mean);
+  // At the centre E = I₀/h² = (1000/π)/0.25 lx; every cell is below it, the corners far below.
+  EXPECT_LT(hi, 1000 / M_PI / 0.25);
+  EXPECT_GT(hi, 0.9 * 1000 / M_PI / 0.25);
+  EXPECT_EQ(run["illuminance_stage"]["passes"].as<long>(), m["passes"].as<long>());
+}
+
+// Stopped early by a loose noise target, then resumed to the pass limit: the same map as one
+// run straight to the limit, bit for bit; and the same again from two MPI ranks.
+TEST(IlluminanceRun, ResumesAndRunsUnderMpiBitIdentical) {
+  const auto dir = testing::testDir("illuminance_resume");
+  const std::string scene = testing::writeText(dir / "scene.yaml", kScene);
+  const auto whole = testing::runLampyris("run " + scene + " --target-noise 0 --out " + (dir / "whole").string(), dir);
+  ASSERT_EQ(whole.exitCode, 0) << whole.err;
+  const std::string expected = testing::slurp(dir / "whole" / "illuminance_floor.csv");
+  const auto cut = dir / "cut";
+  ASSERT_EQ(testing::runLampyris("run " + scene + " --target-noise 0.5 --out " + cut.string(), dir).exitCode, 0);
+  const long firstPasses = YAML::LoadFile((cut / "run.json").string())["illuminance_stage"]["passes"].as<long>();
+  EXPECT_LT(firstPasses, 6);
+  const auto resumed = testing::runLampyris("run " + scene + " --target-noise 0 --resume --out " + cut.string(), dir);
+  ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
+  const YAML::Node stage = YAML::LoadFile((cut / "run.json").string())["illuminance_stage"];
+  EXPECT_EQ(stage["resumed_from_pass"].as<long>(), firstPasses);
+  EXPECT_EQ(stage["passes"].as<long>(), 6);
+  EXPECT_EQ(testing::slurp(cut / "illuminance_floor.csv"), expected);
+  if (!testing::builtWithMpi()) GTEST_SKIP() << "built without MPI: the mpirun half not run";
+  const auto mpi = testing::runLampyrisUnderMpi(
+      2, "run " + scene + " --target-noise 0 --threads 1 --out " + (dir / "mpi").string(), dir);
+  ASSERT_EQ(mpi.exitCode, 0) << mpi.err;
+  EXPECT_EQ(testing::slurp(dir / "mpi" / "illuminance_floor.csv"), expected);
+}
+
+namespace {
+
+struct BadCase {
+  const char* name;
+  const char* from;
+  const char* to;
+  const char* expectInMessage;
+  int line;
+};
+
+const std::string kSun =
+    R"(  - {name: sun, type: sun, direction: [0, 0.5, -1], illuminance_lx: 100000, angular_diameter_deg: 0.53}
+)";
+
+const BadCase kCases[] = {
+    {"receiver_unknown_key", "pixels: [10, 8]", "pixels: [10, 8]\n      cells: 3", "unknown key 'cells'", 11},
+    {"receiver_zero_normal", "normal: [0, 0, 1]", "normal: [0, 0, 0]", "zero normal", 9},
+    {"receiver_up_along_normal", "up: [0, 1, 0]", "up: [0, 0, 2]", "along the normal", 9},
+    {"receiver_negative_size", "size: [1000, 800]", "size: [1000, -800]", "size that is not positive", 9},
+    {"receiver_zero_pixels", "pixels: [10, 8]", "pixels: [0, 8]", "whole numbers in 1–4096", 10},
+    {"receiver_fractional_pixels", "pixels: [10, 8]", "pixels: [10, 8.5]", "whole numbers in 1–4096", 10},
+    {"receiver_missing_rectangle",
+     "      rectangle: {center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0], size: [1000, 800]}\n", "",
+     "missing key 'rectangle'", 8},
+    {"receiver_bad_name", "name: floor", "name: a/b", "usable in a file name", 8},
+    {"receiver_duplicate_name", "      pixels: [10, 8]\n",
+     "      pixels: [10, 8]\n    - {name: floor, rectangle: {center: [0, 0, 1], normal: [0, 0, 1], up: [0, 1, 0], "
+     "size: [1, 1]}, pixels: [1, 1]}\n",
+     "second receiver named 'floor'", 11},
+    {"illuminance_not_a_list",
+     "    - name: floor\n      rectangle: {center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0], size: [1000, 800]}\n"
+     "      pixels: [10, 8]\n",
+     "    name: floor\n", "not a non-empty list", 8},
+    {"sun_zero_direction", "direction: [0, 0.5, -1]", "direction: [0, 0, 0]", "zero direction", 5},
+    {"sun_negative_illuminance", "illuminance_lx: 100000", "illuminance_lx: -1", "positive illuminance", 5},
+    {"sun_angular_diameter", "angular_diameter_deg: 0.53", "angular_diameter_deg: 30", "(0, 10]", 5},
+    {"sun_unknown_key", "angular_diameter_deg: 0.53", "angular_diameter: 0.53", "unknown key 'angular_diameter'", 5},
+    {"sun_led_key", "angular_diameter_deg: 0.53", "flux_lm: 5", "unknown key 'flux_lm'", 5},
+};
+
+}  // namespace
+
+class BadIlluminanceInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadIlluminanceInput, ExitsTwoWithOneLineAndNoOutput) {
+  const BadCase& c = GetParam();
+  const auto dir = testing::testDir(std::string("bad_illuminance_") + c.name);
+  const std::string withSun = replace(kScene, "     spectrum: {peak_nm: 555, fwhm_nm: 20}}\n",
+                                      "     spectrum: {peak_nm: 555, fwhm_nm: 20}}\n" + kSun);
+  const std::string scene = testing::writeText(dir / "scene.yaml", replace(withSun, c.from, c.to));
+  const auto out = dir / "out";
+  const auto r = testing::runLampyris("run " + scene + " --out " + out.string(), dir);
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(c.expectInMessage), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("scene.yaml:" + std::to_string(c.line) + ":"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out / "run.json"));
+  EXPECT_FALSE(fs::exists(out / "illuminance_floor.csv"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, BadIlluminanceInput, ::testing::ValuesIn(kCases),
+                         [](const auto& param) { return std::string(param.param.name); });
+
+}  // namespace lampyris
