@@ -63,6 +63,32 @@ TEST(IlluminanceRun, WritesTheMapAndItsFigures) {
   EXPECT_EQ(run["illuminance_stage"]["passes"].as<long>(), m["passes"].as<long>());
 }
 
+// The sun alone over a receiver facing it: the plan names its photon disk, the map is Eₙ within
+// 5 of its reported standard errors.
+TEST(IlluminanceRun, SunOverAReceiver) {
+  const auto dir = testing::testDir("illuminance_sun");
+  const std::string scene = testing::writeText(dir / "scene.yaml", R"(version: 1
+sources:
+  - {name: sun, type: sun, direction: [0, 0, -1], illuminance_lx: 50000}
+detectors:
+  illuminance:
+    - {name: plate, rectangle: {center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0], size: [100, 100]}, pixels: [1, 1]}
+trace: {photons_per_pass: 20000, min_passes: 2, max_passes: 8, seed: 5}
+)");
+  const auto r = testing::runLampyris("run " + scene + " --out " + (dir / "out").string(), dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const YAML::Node run = YAML::LoadFile((dir / "out" / "run.json").string());
+  bool named = false;
+  for (const auto& note : run["plan"]["notes"])
+    named = named || note.as<std::string>().find("the sun, 50000 lx") != std::string::npos;
+  EXPECT_TRUE(named) << "the plan names the sun";
+  const std::string csv = testing::slurp(dir / "out" / "illuminance_plate.csv");
+  const std::string row = csv.substr(csv.find('\n') + 1);
+  const double lx = std::stod(row.substr(row.find(',', row.find(',') + 1) + 1));
+  const double rel = std::stod(row.substr(row.rfind(',') + 1));
+  EXPECT_NEAR(lx, 50000, 5 * rel * lx);
+}
+
 // Stopped early by a loose noise target, then resumed to the pass limit: the same map as one
 // run straight to the limit, bit for bit; and the same again from two MPI ranks.
 TEST(IlluminanceRun, ResumesAndRunsUnderMpiBitIdentical) {
