@@ -187,3 +187,56 @@ TEST(Illuminance, ReceiversBlockNothingAndCountTheirFrontOnly) {
 }
 
 }  // namespace lampyris
+
+namespace lampyris {
+
+// A closed white sphere (integrating sphere, R = 100 mm, ρ = 0.8) with a Lambertian LED at its
+// centre facing up. On the wall of an ideal sphere the light a Lambertian wall element reflects
+// gives the same illuminance everywhere (cos θ cos θ′/d² = 1/(4R²)), so a point the LED does not
+// light directly receives the multiple-reflection gain E = Φ ρ / (A (1 − ρ)), A the (tessellated)
+// sphere's area; one reflection only would give ρ/(1 − ρ) = 4 times less. Five 10 × 10 mm
+// receivers tangent to the wall 1 mm inside it, below the LED's plane (the bottom pole and four
+// points at 30° south); 16 passes; each within 5 of the run's standard errors (t with 15 degrees
+// of freedom: false alarm < 1e-3 over the five).
+TEST(Illuminance, IntegratingSphereGainRhoOverOneMinusRho) {
+  std::string yaml =
+      "version: 1\nmaterials:\n  white: {type: lambert, reflectance: 0.8}\n"
+      "geometry:\n  - {name: sphere, shape: {type: sphere, center: [0, 0, 0], radius: 100}, material: white}\n"
+      "sources:\n  - {name: led, position: [0, 0, 0], axis: [0, 0, 1], flux_lm: 1000, distribution: lambertian,\n"
+      "     spectrum: {file: line.csv}}\n"
+      "detectors:\n  illuminance:\n";
+  for (int i = 0; i < 5; ++i) {
+    const double lat = i == 0 ? -kPi / 2 : -kPi / 6, lon = i * kPi / 2;
+    const Vec3d u{std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
+    char buf[300];
+    std::snprintf(buf, sizeof buf,
+                  "    - {name: w%d, rectangle: {center: [%.9f, %.9f, %.9f], normal: [%.9f, %.9f, %.9f], up: [%s],"
+                  " size: [10, 10]}, pixels: [1, 1]}\n",
+                  i, 99 * u.x, 99 * u.y, 99 * u.z, -u.x, -u.y, -u.z, i == 0 ? "0, 1, 0" : "0, 0, 1");
+    yaml += buf;
+  }
+  auto s = load("illuminance_sphere", yaml);
+  ASSERT_TRUE(s.embree);
+  ASSERT_EQ(s.scene.parts.size(), 1u);
+  double areaM2 = 0;
+  const Part& sphere = s.scene.parts[0];
+  for (const auto& t : sphere.triangles)
+    areaM2 += length(cross(sphere.positions[t[1]] - sphere.positions[t[0]],
+                           sphere.positions[t[2]] - sphere.positions[t[0]])) /
+              2 * 1e-6;
+  const ReceiverSet rs(s.scene.illuminance);
+  const IlluminanceTracer tracer(s.scene, *s.embree, rs);
+  IlluminanceEstimate est(tracer, 13, 12000);
+  DriverOptions d;
+  d.minPasses = d.maxPasses = 16;
+  d.targetNoise = 0;
+  d.maxSeconds = 1e9;
+  runProgressive(est, d);
+  const double expected = kFlux * 0.8 / (areaM2 * (1 - 0.8));
+  for (size_t r = 0; r < rs.size(); ++r) {
+    const IlluminanceMap m = illuminanceMap(rs, r, est.accumulators()[r]);
+    EXPECT_NEAR(m.Y[0], expected, 5 * m.relNoise[0] * m.Y[0]) << m.name;
+  }
+}
+
+}  // namespace lampyris
