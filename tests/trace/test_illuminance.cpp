@@ -78,6 +78,15 @@ testing::LoadedScene load(const std::string& name, const std::string& yaml) {
   return testing::loadInline(dir, yaml);
 }
 
+// Exactly `passes` passes on the one driver.
+void runPasses(IlluminanceEstimate& estimate, long passes) {
+  DriverOptions d;
+  d.minPasses = d.maxPasses = passes;
+  d.targetNoise = 0;
+  d.maxSeconds = 1e9;
+  runProgressive(estimate, d);
+}
+
 }  // namespace
 
 TEST(Illuminance, ViewFactorClosedFormMatchesAMidpointSum) {
@@ -128,11 +137,7 @@ TEST(Illuminance, EstimateGivesLuxWithHonestNoise) {
   const ReceiverSet rs(s.scene.illuminance);
   const IlluminanceTracer tracer(s.scene, *s.embree, rs);
   IlluminanceEstimate est(tracer, 3, 25000);
-  DriverOptions d;
-  d.minPasses = d.maxPasses = 16;
-  d.targetNoise = 0;
-  d.maxSeconds = 1e9;
-  runProgressive(est, d);
+  runPasses(est, 16);
   const IlluminanceMap m = illuminanceMap(rs, 0, est.accumulators()[0]);
   const std::vector<double> p = floorShares();
   const double cellM2 = 0.1 * 0.1, photons = 16.0 * 25000;
@@ -186,10 +191,6 @@ TEST(Illuminance, ReceiversBlockNothingAndCountTheirFrontOnly) {
   EXPECT_EQ(flux(2), 0) << "a receiver facing away counts nothing";
 }
 
-}  // namespace lampyris
-
-namespace lampyris {
-
 // A closed white sphere (integrating sphere, R = 100 mm, ρ = 0.8) with a Lambertian LED at its
 // centre facing up. On the wall of an ideal sphere the light a Lambertian wall element reflects
 // gives the same illuminance everywhere (cos θ cos θ′/d² = 1/(4R²)), so a point the LED does not
@@ -227,11 +228,7 @@ TEST(Illuminance, IntegratingSphereGainRhoOverOneMinusRho) {
   const ReceiverSet rs(s.scene.illuminance);
   const IlluminanceTracer tracer(s.scene, *s.embree, rs);
   IlluminanceEstimate est(tracer, 13, 12000);
-  DriverOptions d;
-  d.minPasses = d.maxPasses = 16;
-  d.targetNoise = 0;
-  d.maxSeconds = 1e9;
-  runProgressive(est, d);
+  runPasses(est, 16);
   const double expected = kFlux * 0.8 / (areaM2 * (1 - 0.8));
   for (size_t r = 0; r < rs.size(); ++r) {
     const IlluminanceMap m = illuminanceMap(rs, r, est.accumulators()[r]);
