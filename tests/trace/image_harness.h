@@ -55,7 +55,7 @@ inline double spreadOverPredictedNoise(const LoadedScene& s, const ImageDetector
     observed += std::max(0.0, (sum2[i] - seeds * mean * mean) / (seeds - 1));
     predicted += predictedVar[i];
   }
-  return predicted > 0 ? std::sqrt(observed / predicted) : INFINITY;
+  return predicted > 0 ? std::sqrt(observed / predicted) : double(INFINITY);
 }
 
 }  // namespace lampyris::testing
