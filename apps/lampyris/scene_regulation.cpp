@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "lampyris/regulation/checker.h"
+#include "report_images.h"
 #include "version.h"
 
 namespace lampyris::app {
@@ -54,7 +55,8 @@ ReportContext reportContextOf(const RunOutcome& outcome, const std::string& scen
               {"estimated seconds to the noise target", std::to_string(s.secondsToTarget)},
               {"lampyris", kLampyrisVersion}};
   for (size_t i = 0; i < outcome.imagePngs.size() && i < outcome.images.size(); ++i)  // the PNGs as written
-    ctx.images.push_back({"image '" + outcome.images[i].name + "'", outcome.imagePngs[i]});
+    ctx.images.push_back(
+        reportImageOf(outcome.images[i], std::filesystem::path(outcome.imagePngs[i]).parent_path().string()));
   return ctx;
 }
 

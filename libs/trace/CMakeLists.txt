@@ -2,5 +2,5 @@ file(GLOB TRACE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(lampyris_trace ${TRACE_SOURCES})
 target_include_directories(lampyris_trace PUBLIC include)
 # Only libs/trace includes Embree (STYLE.md).
-target_link_libraries(lampyris_trace PUBLIC lampyris::scene TBB::tbb PRIVATE embree OpenEXR::OpenEXR lampyris::warnings)
+target_link_libraries(lampyris_trace PUBLIC lampyris::scene TBB::tbb PRIVATE embree OpenEXR::OpenEXR ZLIB::ZLIB lampyris::warnings)
 add_library(lampyris::trace ALIAS lampyris_trace)

@@ -85,7 +85,7 @@ TEST(ReportHtml, SelfContainedWithVerdictPointsPlotsAndImage) {
   ReportContext ctx;
   ctx.title = "Test lamp";
   ctx.runPlan = "forward tracing only <no camera>";
-  ctx.images = {{"lit at H-V", png}};
+  ctx.images = {{"image 'hv'", {{"lit at H-V", png}}, {{"noise", "1.5 %"}}}};
   ctx.info = {{"threads", "2"}};
   auto html = reportHtml(f.verdicts, f.grid, ctx);
   ASSERT_TRUE(html.ok()) << html.error().toString();
@@ -110,7 +110,7 @@ TEST(ReportHtml, SelfContainedWithVerdictPointsPlotsAndImage) {
   EXPECT_EQ(external, 0);
   EXPECT_EQ(s.find("<script"), std::string::npos);
   // A missing image is an error, not a page with a hole.
-  ctx.images = {{"missing", (dir / "none.png").string()}};
+  ctx.images = {{"image 'x'", {{"missing", (dir / "none.png").string()}}, {}}};
   EXPECT_FALSE(reportHtml(f.verdicts, f.grid, ctx).ok());
   // writeReports writes both files whole.
   ctx.images.clear();

@@ -24,7 +24,9 @@ h1{font-size:22px;margin-bottom:4px} h2{font-size:17px;margin-top:28px;border-bo
 table{border-collapse:collapse;font-size:13px} td,th{border:1px solid #ddd;padding:3px 7px;text-align:right}
 th{background:#f0f0f0} td.l,th.l{text-align:left}
 span.v{padding:1px 6px;border-radius:3px;color:white;font-size:12px}
-.small{font-size:12px;color:#555} pre{background:#f6f6f6;padding:8px;font-size:12px;overflow-x:auto}
+.small{font-size:12px;color:#555} h3{font-size:15px;margin-bottom:6px}
+figure.image-view{margin:0 0 14px 0} figure.image-view img{display:block;image-rendering:pixelated}
+figcaption{font-size:12px;color:#555;max-width:760px;margin-top:4px} pre{background:#f6f6f6;padding:8px;font-size:12px;overflow-x:auto}
 )css";
 
 std::string badge(Verdict v) { return "<span class='v " + toString(v) + "'>" + toString(v) + "</span>"; }
@@ -137,16 +139,31 @@ std::string colourSection(const Verdicts& v) {
          "the boundary lines.</p>\n";
 }
 
+Result<std::string> embeddedPng(const ReportContext::ImageView& view) {
+  auto bytes = readWholeFile(view.pngPath);
+  if (!bytes) return bytes.error().withContext("while embedding an image in report.html");
+  if (bytes->size() < 8 || bytes->compare(0, 8, "\x89PNG\r\n\x1a\n") != 0)
+    return makeError(view.pngPath, 0, "found a file that is not a PNG (no PNG signature), expected a PNG image");
+  return "<figure class='image-view'><img alt='" + htmlEscape(view.caption) + "' src='data:image/png;base64," +
+         detail::base64(*bytes) + "'/><figcaption>" + htmlEscape(view.caption) + "</figcaption></figure>\n";
+}
+
 Result<std::string> imagesSection(const ReportContext& ctx) {
   if (ctx.images.empty()) return std::string();
   std::string s = "<h2>Lit appearance</h2>\n";
   for (const auto& im : ctx.images) {
-    auto bytes = readWholeFile(im.pngPath);
-    if (!bytes) return bytes.error().withContext("while embedding an image in report.html");
-    if (bytes->size() < 8 || bytes->compare(0, 8, "\x89PNG\r\n\x1a\n") != 0)
-      return makeError(im.pngPath, 0, "found a file that is not a PNG (no PNG signature), expected a PNG image");
-    s += "<figure><img alt='" + htmlEscape(im.caption) + "' src='data:image/png;base64," + detail::base64(*bytes) +
-         "'/><figcaption>" + htmlEscape(im.caption) + "</figcaption></figure>\n";
+    s += "<section class='image'>\n<h3>" + htmlEscape(im.title) + "</h3>\n";
+    for (const auto& view : im.views) {
+      LAMPYRIS_ASSIGN_OR_RETURN(auto figure, embeddedPng(view));
+      s += figure;
+    }
+    if (!im.figures.empty()) {
+      s += "<table class='image-figures'>\n";
+      for (const auto& [k, val] : im.figures)
+        s += "<tr><th class='l'>" + htmlEscape(k) + "</th><td>" + htmlEscape(val) + "</td></tr>\n";
+      s += "</table>\n";
+    }
+    s += "</section>\n";
   }
   return s;
 }

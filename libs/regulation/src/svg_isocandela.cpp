@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "lampyris/core/display_colour.h"
 #include "report_text.h"
 #include "svg_plots.h"
 
@@ -57,16 +58,11 @@ Field2D blockAverage(const IntensityGrid& g, int maxH, int maxV) {
   return f;
 }
 
-// Viridis-like ramp for t in [0, 1].
+// The project's false-colour map (viridis) for t in [0, 1], as #rrggbb.
 std::string ramp(double t) {
-  static const double stops[5][3] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
-  t = std::clamp(t, 0.0, 1.0) * 4;
-  const int i = std::min(3, int(t));
-  const double f = t - i;
+  const Rgb8 c = falseColour(t);
   char buf[8];
-  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", int(stops[i][0] + f * (stops[i + 1][0] - stops[i][0])),
-                int(stops[i][1] + f * (stops[i + 1][1] - stops[i][1])),
-                int(stops[i][2] + f * (stops[i + 1][2] - stops[i][2])));
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c[0], c[1], c[2]);
   return buf;
 }
 

@@ -14,7 +14,9 @@
 // report.html: one self-contained page (no external resource, no script): the verdict at the
 // top, an isocandela plot in (H, V) with every test point coloured by verdict, the table of
 // points, groups and rules, the CIE 1931 diagram with the boundary and the lamp's (x, y), the
-// lit-appearance images (PNG embedded as base64) and the caller's context (run plan, settings,
+// lit-appearance images (each view a PNG embedded as base64, shown pixel for pixel, with its
+// caption, in a <figure class='image-view'>; the figures in <table class='image-figures'>) and
+// the caller's context (run plan, settings,
 // versions, times).
 #include <string>
 #include <utility>
@@ -32,10 +34,18 @@ struct ReportContext {
   // versions, times ("seconds": "42.1"). Values are text.
   std::vector<std::pair<std::string, std::string>> info;
   std::string runPlan;  // preformatted text (the run plan as printed), may be empty
-  struct Image {
+  // A lit-appearance image: its views (PNG files, embedded; a missing file is an error), each
+  // with its caption (what it shows, at which exposure or scale, in cd/m²), and its figures
+  // (uniformity, noise: label and value with its unit), shown as a table beside the views.
+  struct ImageView {
     std::string caption, pngPath;
   };
-  std::vector<Image> images;  // lit-appearance PNGs to embed; missing files are an error
+  struct Image {
+    std::string title;  // "image 'hv'"
+    std::vector<ImageView> views;
+    std::vector<std::pair<std::string, std::string>> figures;
+  };
+  std::vector<Image> images;
 };
 
 std::string reportJson(const Verdicts& verdicts, const ReportContext& context);

@@ -1,0 +1,15 @@
+#pragma once
+// An image as report.html shows it: its two views (true colour, false-colour luminance) with
+// captions that state the exposure and the cd/m² scale, and its figures (luminance, uniformity,
+// noise, how it was made), every number with its unit.
+#include <string>
+
+#include "lampyris/regulation/report.h"
+#include "lampyris/trace/image_render.h"
+
+namespace lampyris::app {
+
+// `dir`: where writeImageFiles put the image's PNGs.
+regulation::ReportContext::Image reportImageOf(const ImageResult& image, const std::string& dir);
+
+}  // namespace lampyris::app

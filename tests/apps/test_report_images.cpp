@@ -1,0 +1,130 @@
+// Issue 16 item 5 and acceptance 3: `lampyris evaluate` with an image writes report.html that
+// embeds the image's two views (true colour, false-colour luminance), each with its scale bar
+// and a caption stating the exposure and the scale in cd/m² as run.json records them, beside
+// the image's uniformity and noise; and headless Chromium, rendering the page, shows both views
+// pixel for pixel.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "chromium.h"
+#include "cli.h"
+#include "png_read.h"
+#include "trace_harness.h"
+
+namespace lampyris {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A red LED under a diffuser, seen face-on: 48 × 48 pixels of 1 mm, a few passes.
+const char* kScene =
+    "version: 1\n"
+    "geometry:\n"
+    "  - shape: {type: rectangle, center: [0, 0, 6], normal: [0, 0, 1], up: [0, 1, 0], size: [40, 40]}\n"
+    "    material: diffuser\n"
+    "materials:\n  diffuser: {type: lambert, reflectance: 0.2, transmittance: 0.7}\n"
+    "sources:\n  - {name: led, position: [0, 0, 0], axis: [0, 0, 1], up: [0, 1, 0], emitter_mm: [1, 1], flux_lm: 20,\n"
+    "     distribution: lambertian, spectrum: {peak_nm: 625, fwhm_nm: 18}}\n"
+    "detectors:\n"
+    "  intensity: {axis: [0, 0, 1], up: [0, 1, 0], right: [1, 0, 0], h_deg: [-45, 45, 5], v_deg: [-15, 15, 5]}\n"
+    "  images:\n    - {name: front, view: {h_deg: 0, v_deg: 0}, center: [0, 0, 6], pixels: [48, 48], pixel_mm: 1}\n"
+    "regulation: {standard: UN-R148, function: stop, category: S1, color: red}\n"
+    "trace: {photons_per_pass: 20000, min_passes: 2, max_passes: 3, max_seconds: 60}\n";
+
+// RFC 4648 base64, as a data URI carries a file.
+std::string base64(const std::string& bytes) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    const size_t n = std::min<size_t>(3, bytes.size() - i);
+    uint32_t v = 0;
+    for (size_t k2 = 0; k2 < 3; ++k2) v = v << 8 | (k2 < n ? (unsigned char)bytes[i + k2] : 0u);
+    for (size_t c = 0; c < 4; ++c) out += c <= n ? k[(v >> (18 - 6 * c)) & 63] : '=';
+  }
+  return out;
+}
+
+std::string g4(double v, int significant = 4) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", significant, v);
+  return buf;
+}
+
+// Where `part` appears pixel for pixel (every channel within 2) in `page`; (-1, -1) if nowhere.
+std::pair<int, int> findIn(const testing::PngImage& page, const testing::PngImage& part) {
+  auto same = [&](int px, int py, int x, int y) {
+    const auto a = page.at(px, py), b = part.at(x, y);
+    return std::abs(a[0] - b[0]) <= 2 && std::abs(a[1] - b[1]) <= 2 && std::abs(a[2] - b[2]) <= 2;
+  };
+  for (int y0 = 0; y0 + part.height <= page.height; ++y0)
+    for (int x0 = 0; x0 + part.width <= page.width; ++x0) {
+      bool match = true;
+      for (int y = 0; y < part.height && match; ++y)
+        for (int x = 0; x < part.width && match; ++x) match = same(x0 + x, y0 + y, x, y);
+      if (match) return {x0, y0};
+    }
+  return {-1, -1};
+}
+
+}  // namespace
+
+TEST(ReportImages, EvaluateEmbedsBothViewsWithTheirScaleAndFigures) {
+  const auto dir = testing::testDir("report_images");
+  const auto out = dir / "out";
+  const std::string scene = testing::writeText(dir / "scene.yaml", kScene);
+  const auto r = testing::runLampyris("evaluate " + scene + " --out " + out.string(), dir);
+  ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 1) << r.exitCode << ": " << r.err;
+  const std::string html = testing::slurp(out / "report.html");
+  const YAML::Node image = YAML::LoadFile((out / "run.json").string())["images"][0];
+  const YAML::Node preview = image["preview"];
+  ASSERT_TRUE(preview.IsMap()) << "run.json records the preview's exposure and scale";
+  const double white = preview["white_cd_m2"].as<double>(), top = preview["luminance_bar_max_cd_m2"].as<double>();
+  EXPECT_GT(top, 0);
+  // A red LED: display white is brighter than the red pixels' luminance (r reaches 1 at about a
+  // sixth of it), so the exposure is several times the luminance scale.
+  EXPECT_GT(white, 2 * top);
+  EXPECT_GE(preview["true_colour_bar_max_cd_m2"].as<double>(), white);
+  // Both PNGs, byte for byte, as data URIs: the page needs no file beside it.
+  for (const char* png : {"image_front.png", "image_front_luminance.png"}) {
+    const std::string bytes = testing::slurp(out / png);
+    ASSERT_FALSE(bytes.empty()) << png;
+    EXPECT_NE(html.find("src='data:image/png;base64," + base64(bytes) + "'"), std::string::npos) << png;
+    const testing::PngImage decoded = testing::readPng(out / png);
+    ASSERT_TRUE(decoded.ok) << png;
+    EXPECT_EQ(decoded.width, 48 * preview["pixel_scale"].as<int>()) << png;  // 8 × 8 screen pixels per pixel
+    EXPECT_GT(decoded.height, 48 * preview["pixel_scale"].as<int>()) << png << ": the scale bar is below";
+  }
+  EXPECT_EQ(preview["pixel_scale"].as<int>(), 8);
+  // The captions state the exposure and the scale as run.json has them, in cd/m².
+  EXPECT_NE(html.find("exposed so that display white is " + g4(white) + " cd/m²"), std::string::npos);
+  EXPECT_NE(html.find("linear from 0 to " + g4(top) + " cd/m², ticks every " +
+                      g4(preview["luminance_bar_tick_cd_m2"].as<double>()) + " cd/m²"),
+            std::string::npos);
+  // The figures: uniformity and noise as run.json has them.
+  EXPECT_NE(html.find("<th class='l'>uniformity min/max, lit pixels</th><td>" +
+                      g4(image["uniformity_min_max"].as<double>(), 3) + "</td>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<td>" + g4(100 * image["noise"].as<double>(), 3) + " %</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td>" + g4(image["mean_cd_m2"].as<double>()) + " cd/m²</td>"), std::string::npos);
+
+  // Acceptance 3: the page as Chromium shows it holds both views, scale bars included, exactly.
+  if (!fs::exists(testing::kChromium)) GTEST_SKIP() << "Debian's chromium is not installed: the page was not rendered";
+  const auto shot = dir / "page.png";
+  ASSERT_EQ(testing::screenshotInChromium(out / "report.html", dir, 1100, 9000, shot), 0)
+      << testing::slurp(dir / "screenshot.log");
+  const testing::PngImage page = testing::readPng(shot);
+  ASSERT_TRUE(page.ok) << "Chromium's screenshot is no 8-bit RGB(A) PNG";
+  std::pair<int, int> last{-1, -1};
+  for (const char* png : {"image_front.png", "image_front_luminance.png"}) {
+    const auto at = findIn(page, testing::readPng(out / png));
+    EXPECT_GE(at.first, 0) << png << " is not shown pixel for pixel in the rendered page";
+    EXPECT_GT(at.second, last.second) << png << ": the views follow each other down the page";
+    last = at;
+  }
+}
+
+}  // namespace lampyris
