@@ -1,5 +1,6 @@
 #include "report_images.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "lampyris/trace/image_output.h"
@@ -9,37 +10,42 @@ namespace lampyris::app {
 
 namespace {
 
+// `significant` digits, without an exponent up to 10^15 (212500, not 2.125e+05).
 std::string num(double v, int significant = 4) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.*g", significant, v);
+  char buf[64];
+  if (std::isfinite(v) && std::abs(v) >= std::pow(10.0, significant) && std::abs(v) < 1e15) {
+    const double unit = std::pow(10.0, std::floor(std::log10(std::abs(v))) + 1 - significant);
+    std::snprintf(buf, sizeof buf, "%.0f", std::round(v / unit) * unit);
+  } else {
+    std::snprintf(buf, sizeof buf, "%.*g", significant, v);
+  }
   return buf;
 }
 
 std::string enlargement(const ImagePreview& p) {
-  return p.pixelScale == 1 ? "shown pixel for pixel"
-                           : "each image pixel shown as " + std::to_string(p.pixelScale) + " × " +
+  return p.pixelScale == 1 ? "Shown pixel for pixel"
+                           : "Each image pixel shown as " + std::to_string(p.pixelScale) + " × " +
                                  std::to_string(p.pixelScale) + " screen pixels (nearest neighbour)";
 }
 
-std::string ticks(const BarScale& bar) {
-  return "0 to " + num(bar.topCdM2) + " cd/m², ticks every " + num(bar.tickCdM2) + " cd/m²";
-}
+std::string ticks(const BarScale& bar) { return "ticks every " + num(bar.tickCdM2) + " cd/m²"; }
 
 std::string trueColourCaption(const ImagePreview& p) {
+  const std::string white = num(p.whiteCdM2) + " cd/m²";
   return "True colour: sRGB (IEC 61966-2-1, D65 white) from the image's CIE XYZ, exposed so that display white is " +
-         num(p.whiteCdM2) +
-         " cd/m² (chosen so that 99 % of the lit pixels show without clipping); a pixel's screen luminance is its "
-         "luminance over " +
-         num(p.whiteCdM2) +
-         " cd/m², brighter colours keep their hue. Scale bar: the grey a white surface of each luminance shows as, " +
-         ticks(p.trueColourBar) + ". " + enlargement(p) + ".";
+         white +
+         " (chosen so that 99 % of the lit pixels show without clipping): a pixel shows with relative screen "
+         "luminance Y / " +
+         white +
+         "; colours too bright for the screen are dimmed whole, keeping their hue. Scale bar: the grey a white "
+         "surface of each luminance shows as, from 0 to " +
+         num(p.trueColourBar.topCdM2) + " cd/m², " + ticks(p.trueColourBar) + ". " + enlargement(p) + ".";
 }
 
 std::string luminanceCaption(const ImagePreview& p) {
-  return "Luminance in false colour (viridis), linear from " + ticks(p.luminanceBar) +
-         " (the 99th percentile of the lit pixels' luminance rounded up to a tick); brighter pixels show the top "
-         "colour. " +
-         enlargement(p) + ".";
+  return "Luminance in false colour (viridis), linear from 0 to " + num(p.luminanceBar.topCdM2) +
+         " cd/m² (the 99th percentile of the lit pixels' luminance rounded up to a tick), " + ticks(p.luminanceBar) +
+         "; brighter pixels show the top colour. " + enlargement(p) + ".";
 }
 
 }  // namespace

@@ -257,8 +257,9 @@ void bindResult(py::module_& m) {
       .def(
           "save", [](const ResultPtr& r, const std::string& dir, std::optional<bool> report) { r->save(dir, report); },
           py::arg("dir"), py::arg("report") = py::none(),
-          "Writes the command line's files into dir: image_<name>.exr/.png, intensity.csv/.ies, run.json, and with "
-          "report (default: when the scene has a regulation and the run finished) report.json/.html, as evaluate does.")
+          "Writes the command line's files into dir: image_<name>.exr/.png/_luminance.png, intensity.csv/.ies, "
+          "run.json, and with report (default: when the scene has a regulation and the run finished) "
+          "report.json/.html, as evaluate does.")
       .def("__repr__", [](const ResultPtr& r) {
         const ProgressiveSummary& s = r->outcome().summary;
         return "Result(" + std::to_string(s.passes) + " passes, " + std::to_string(s.photons) + " photons, noise " +

@@ -6,7 +6,8 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
-#include <cstdio>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include "chromium.h"
@@ -48,10 +49,10 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
-std::string g4(double v, int significant = 4) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.*g", significant, v);
-  return buf;
+// The number written after the first `label` in `html`; NaN when the label is missing.
+double numberAfter(const std::string& html, const std::string& label) {
+  const size_t at = html.find(label);
+  return at == std::string::npos ? NAN : std::strtod(html.c_str() + at + label.size(), nullptr);
 }
 
 // Where `part` appears pixel for pixel (every channel within 2) in `page`; (-1, -1) if nowhere.
@@ -99,17 +100,24 @@ TEST(ReportImages, EvaluateEmbedsBothViewsWithTheirScaleAndFigures) {
     EXPECT_GT(decoded.height, 48 * preview["pixel_scale"].as<int>()) << png << ": the scale bar is below";
   }
   EXPECT_EQ(preview["pixel_scale"].as<int>(), 8);
-  // The captions state the exposure and the scale as run.json has them, in cd/m².
-  EXPECT_NE(html.find("exposed so that display white is " + g4(white) + " cd/m²"), std::string::npos);
-  EXPECT_NE(html.find("linear from 0 to " + g4(top) + " cd/m², ticks every " +
-                      g4(preview["luminance_bar_tick_cd_m2"].as<double>()) + " cd/m²"),
-            std::string::npos);
-  // The figures: uniformity and noise as run.json has them.
-  EXPECT_NE(html.find("<th class='l'>uniformity min/max, lit pixels</th><td>" +
-                      g4(image["uniformity_min_max"].as<double>(), 3) + "</td>"),
-            std::string::npos);
-  EXPECT_NE(html.find("<td>" + g4(100 * image["noise"].as<double>(), 3) + " %</td>"), std::string::npos);
-  EXPECT_NE(html.find("<td>" + g4(image["mean_cd_m2"].as<double>()) + " cd/m²</td>"), std::string::npos);
+  // The captions state the exposure and the scale as run.json has them (4 digits), in cd/m².
+  auto near = [](double shown, double recorded, double digits) {
+    return std::abs(shown - recorded) <= 0.5 * std::pow(10.0, 1 - digits) * std::abs(recorded);
+  };
+  const double tick = preview["luminance_bar_tick_cd_m2"].as<double>();
+  EXPECT_PRED3(near, numberAfter(html, "exposed so that display white is "), white, 4);
+  EXPECT_PRED3(near, numberAfter(html, "Luminance in false colour (viridis), linear from 0 to "), top, 4);
+  const std::string luminanceCaption = html.substr(html.find("Luminance in false colour"));
+  EXPECT_PRED3(near, numberAfter(luminanceCaption, "ticks every "), tick, 4);
+  // The figures: uniformity, noise and mean luminance as run.json has them.
+  auto figure = [&](const std::string& label) { return numberAfter(html, "<th class='l'>" + label + "</th><td>"); };
+  EXPECT_PRED3(near, figure("uniformity min/max, lit pixels"), image["uniformity_min_max"].as<double>(), 3);
+  EXPECT_PRED3(near, figure("uniformity min/mean, lit pixels"), image["uniformity_min_mean"].as<double>(), 3);
+  EXPECT_PRED3(near, figure("noise, rms relative standard error over lit pixels"), 100 * image["noise"].as<double>(),
+               3);
+  EXPECT_PRED3(near, figure("mean luminance, lit pixels"), image["mean_cd_m2"].as<double>(), 4);
+  EXPECT_NE(html.find(" %</td>"), std::string::npos);
+  EXPECT_NE(html.find(" cd/m²</td>"), std::string::npos);
 
   // Acceptance 3: the page as Chromium shows it holds both views, scale bars included, exactly.
   if (!fs::exists(testing::kChromium)) GTEST_SKIP() << "Debian's chromium is not installed: the page was not rendered";
