@@ -1,4 +1,4 @@
-// lampyris run SCENE --out DIR [--threads N] [--seed S] [--max-seconds T] [--target-noise E] [--resume]
+// lampyris run SCENE --out DIR [--threads N] [--seed S] [--max-seconds T] [--target-noise E] [--resume] [--snapshots]
 #include <cstdio>
 
 #include "command.h"
@@ -21,7 +21,8 @@ int runCommand(const std::vector<std::string>& args) {
 }
 
 const CommandRegistration registration{
-    {"run", "run SCENE --out DIR [--threads N] [--seed S] [--max-seconds T] [--target-noise E] [--resume]",
+    {"run",
+     "run SCENE --out DIR [--threads N] [--seed S] [--max-seconds T] [--target-noise E] [--resume] [--snapshots]",
      runCommand}};
 
 }  // namespace

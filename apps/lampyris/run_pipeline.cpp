@@ -21,6 +21,7 @@
 #include "lampyris/trace/image_output.h"
 #include "lampyris/trace/light.h"
 #include "mpi_world.h"
+#include "snapshots.h"
 #include "version.h"
 
 namespace lampyris::app {
@@ -194,8 +195,13 @@ Result<ImageResult> traceImage(RunOutcome& r, const RunOptions& o, const EmbreeS
       (void)writeImageCheckpoint(path, key, t);  // atomic: a killed run keeps its last round
   };
   io.progress = progressLine("image '" + image.name + "'", o);
+  SnapshotRecorder snapshots;
+  const bool withSnapshots = o.snapshots && o.writeFiles && world.isRoot();
+  if (withSnapshots)
+    io.afterPass = [&](long passes, double, const std::vector<double>& Y) { snapshots.afterPass(passes, Y); };
   auto result = renderImage(r.scene, embree, image, frame, io);
   endProgressLine();
+  if (result && withSnapshots && result->passes > 0) LAMPYRIS_TRY(snapshots.write(*result, o.outDir));
   return result;
 }
 
@@ -244,7 +250,8 @@ Status traceFarField(RunOutcome& r, const RunOptions& o, const EmbreeScene& embr
 }  // namespace
 
 Result<RunOptions> parseRunOptions(const std::vector<std::string>& args) {
-  auto a = Args::parse(args, {"--out", "--threads", "--seed", "--max-seconds", "--target-noise"}, {"--resume"});
+  auto a = Args::parse(args, {"--out", "--threads", "--seed", "--max-seconds", "--target-noise"},
+                       {"--resume", "--snapshots"});
   if (!a) return a.error();
   RunOptions o;
   if (a->positional().size() != 1)
@@ -277,6 +284,7 @@ Result<RunOptions> parseRunOptions(const std::vector<std::string>& args) {
     o.targetNoise = *v;
   }
   o.resume = a->has("--resume");
+  o.snapshots = a->has("--snapshots");
   return o;
 }
 

@@ -28,6 +28,7 @@ struct RunOptions {
   std::optional<uint64_t> seed;
   std::optional<double> maxSeconds, targetNoise;
   bool resume = false;
+  bool snapshots = false;  // --snapshots: each image's convergence in OUT/snapshots/ (snapshots.h)
   // Optional outside stop rule (the regulation's "every verdict decided").
   std::function<bool(const IntensityGrid&)> stopRule;
   // For a caller that keeps its scene between runs (the Python API):
@@ -57,7 +58,7 @@ struct RunOutcome {
 };
 
 // Parses the common options of run/evaluate: SCENE --out DIR [--threads N] [--seed S]
-// [--max-seconds T] [--target-noise E] [--resume].
+// [--max-seconds T] [--target-noise E] [--resume] [--snapshots].
 Result<RunOptions> parseRunOptions(const std::vector<std::string>& args);
 
 // Traces an already loaded scene (so `evaluate` reads it once). Under mpirun every rank calls

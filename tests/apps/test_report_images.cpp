@@ -2,13 +2,15 @@
 // embeds the image's two views (true colour, false-colour luminance), each with its scale bar
 // and a caption stating the exposure and the scale in cd/m² as run.json records them, beside
 // the image's uniformity and noise; and headless Chromium, rendering the page, shows both views
-// pixel for pixel.
+// pixel for pixel. `--snapshots` writes the image's convergence on the final image's scale.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <vector>
 
 #include "chromium.h"
 #include "cli.h"
@@ -133,6 +135,34 @@ TEST(ReportImages, EvaluateEmbedsBothViewsWithTheirScaleAndFigures) {
     EXPECT_GT(at.second, last.second) << png << ": the views follow each other down the page";
     last = at;
   }
+}
+
+// Five passes: frames after passes 1, 2, 4 and the last, 5; the last is the luminance PNG itself
+// (same image, same scale), and the first differs from it (one pass is noisier than five).
+TEST(Snapshots, FramesAtDoublingPassesOnTheFinalScale) {
+  const auto dir = testing::testDir("snapshots");
+  std::string text = kScene;
+  text.replace(text.find("min_passes: 2, max_passes: 3"), 28, "min_passes: 5, max_passes: 5");
+  const std::string scene = testing::writeText(dir / "scene.yaml", text);
+  const auto out = dir / "out";
+  const auto r = testing::runLampyris("run " + scene + " --snapshots --out " + out.string(), dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::vector<std::string> names;
+  for (const auto& f : fs::directory_iterator(out / "snapshots")) names.push_back(f.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"image_front_pass_000001.png", "image_front_pass_000002.png",
+                                             "image_front_pass_000004.png", "image_front_pass_000005.png"}));
+  const testing::PngImage last = testing::readPng(out / "snapshots" / "image_front_pass_000005.png");
+  const testing::PngImage first = testing::readPng(out / "snapshots" / "image_front_pass_000001.png");
+  const testing::PngImage luminance = testing::readPng(out / "image_front_luminance.png");
+  ASSERT_TRUE(last.ok && first.ok && luminance.ok);
+  EXPECT_EQ(last.rgb, luminance.rgb);
+  ASSERT_EQ(first.rgb.size(), last.rgb.size());
+  EXPECT_NE(first.rgb, last.rgb);
+  // Without the flag, no folder.
+  const auto plain = testing::runLampyris("run " + scene + " --out " + (dir / "plain").string(), dir);
+  ASSERT_EQ(plain.exitCode, 0) << plain.err;
+  EXPECT_FALSE(fs::exists(dir / "plain" / "snapshots"));
 }
 
 }  // namespace lampyris
