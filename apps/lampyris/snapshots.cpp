@@ -23,11 +23,12 @@ Status SnapshotRecorder::write(const ImageResult& final, const std::string& outD
   ImageResult frame;
   frame.width = final.width;
   frame.height = final.height;
-  auto writeFrame = [&](long passes, const std::vector<double>& Y) {
+  auto writeFrame = [&](long passes, const std::vector<double>& Y) -> Status {
     char name[64];
     std::snprintf(name, sizeof name, "_pass_%06ld.png", passes);
     frame.Y = Y;
-    return writeFileAtomically((dir / ("image_" + final.name + name)).string(), luminanceView(frame, scale).png());
+    LAMPYRIS_ASSIGN_OR_RETURN(auto png, luminanceView(frame, scale).png());
+    return writeFileAtomically((dir / ("image_" + final.name + name)).string(), png);
   };
   for (const auto& [passes, Y] : frames_)
     if (passes != final.passes) LAMPYRIS_TRY(writeFrame(passes, Y));

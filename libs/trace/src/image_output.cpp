@@ -68,11 +68,13 @@ Status writeImageExr(const ImageResult& img, const std::string& path) {
 }
 
 Status writeImagePng(const ImageResult& img, const std::string& path) {
-  return writeFileAtomically(path, trueColourView(img, previewOf(img)).png());
+  LAMPYRIS_ASSIGN_OR_RETURN(auto png, trueColourView(img, previewOf(img)).png());
+  return writeFileAtomically(path, png);
 }
 
 Status writeLuminancePng(const ImageResult& img, const std::string& path) {
-  return writeFileAtomically(path, luminanceView(img, previewOf(img)).png());
+  LAMPYRIS_ASSIGN_OR_RETURN(auto png, luminanceView(img, previewOf(img)).png());
+  return writeFileAtomically(path, png);
 }
 
 ImageFiles imageFiles(const std::string& dir, const std::string& name) {

@@ -1,8 +1,10 @@
 #include "lampyris/trace/image_preview.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "lampyris/trace/image_accumulator.h"
 
@@ -20,7 +22,10 @@ double litPercentile(const ImageResult& img, double q, Of of) {
   const ImageStats stats = imageStatistics(img.Y);
   std::vector<double> lit;
   for (size_t i = 0; i < img.Y.size(); ++i)
-    if (std::isfinite(img.Y[i]) && img.Y[i] > 0 && img.Y[i] >= stats.litThresholdCdM2) lit.push_back(of(i));
+    if (std::isfinite(img.Y[i]) && img.Y[i] > 0 && img.Y[i] >= stats.litThresholdCdM2) {
+      const double v = of(i);
+      if (std::isfinite(v)) lit.push_back(v);
+    }
   if (lit.empty()) return 0;
   std::sort(lit.begin(), lit.end());
   return lit[std::min(lit.size() - 1, size_t(q * double(lit.size())))];
@@ -40,10 +45,17 @@ BarScale barScaleOver(double top) {
   return {std::ceil(top / step * (1 - 1e-12)) * step, step};
 }
 
+// A tick label: %g with its exponent compact (1.5e6, 2e-5), so labels stay short.
 std::string label(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
+  std::string s = buf;
+  const size_t e = s.find('e');
+  if (e == std::string::npos) return s;
+  std::string exponent = s.substr(e + 1);
+  const bool negative = exponent[0] == '-';
+  exponent.erase(0, exponent.find_first_not_of("+-0"));
+  return s.substr(0, e + 1) + (negative ? "-" : "") + (exponent.empty() ? "0" : exponent);
 }
 
 // The bar under a view: `colourAt(t)` from its left end (t = 0, 0 cd/m²) to its right end

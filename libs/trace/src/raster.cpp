@@ -60,8 +60,6 @@ const char* glyph(char c) {
       return "001001010100100";
     case 'm':
       return "000111111101101";
-    case 'x':
-      return "000101010101000";
     default:
       return "000000000000000";
   }
@@ -98,7 +96,7 @@ void Raster::text(int x0, int y0, const std::string& s, int scale, Rgb8 c) {
   }
 }
 
-std::string Raster::png() const {
+Result<std::string> Raster::png() const {
   std::string raw;
   raw.reserve(size_t(h_) * (size_t(w_) * 3 + 1));
   for (int y = 0; y < h_; ++y) {
@@ -107,8 +105,10 @@ std::string Raster::png() const {
   }
   uLongf zSize = compressBound(uLong(raw.size()));
   std::string z(zSize, '\0');
-  compress2(reinterpret_cast<Bytef*>(z.data()), &zSize, reinterpret_cast<const Bytef*>(raw.data()), uLong(raw.size()),
-            6);  // cannot fail: the buffer has compressBound bytes
+  if (compress2(reinterpret_cast<Bytef*>(z.data()), &zSize, reinterpret_cast<const Bytef*>(raw.data()),
+                uLong(raw.size()), 6) != Z_OK)  // the buffer has compressBound bytes: only memory can run out
+    return Error{"", 0, 0,
+                 "cannot compress a " + std::to_string(w_) + " × " + std::to_string(h_) + " PNG: out of memory"};
   z.resize(zSize);
   std::string out = "\x89PNG\r\n\x1a\n";
   std::string ihdr;

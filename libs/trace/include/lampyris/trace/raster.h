@@ -1,11 +1,12 @@
 #pragma once
 // An 8-bit RGB raster for the PNG previews: pixels, filled rectangles, labels in a 3 × 5 pixel
-// font (digits and the few signs of a number with its unit: . e + - c d / m x), and its PNG
+// font (digits and the few signs of a number with its unit: . e + - c d / m), and its PNG
 // encoding (8-bit RGB, no interlace, deflate by zlib). Row-major from the top-left pixel.
 #include <string>
 #include <vector>
 
 #include "lampyris/core/display_colour.h"
+#include "lampyris/core/error.h"
 
 namespace lampyris {
 
@@ -21,7 +22,7 @@ class Raster final {
   // character advances 4 × scale. Characters outside the font are left blank.
   void text(int x0, int y0, const std::string& s, int scale, Rgb8 c);
   static int textWidth(const std::string& s, int scale) { return s.empty() ? 0 : int(s.size()) * 4 * scale - scale; }
-  [[nodiscard]] std::string png() const;
+  [[nodiscard]] Result<std::string> png() const;
 
  private:
   int w_, h_;
