@@ -32,6 +32,7 @@
 #include "lampyris/regulation/measured.h"
 #include "lampyris/regulation/report.h"
 #include "lampyris/scene/scene.h"
+#include "report_images.h"
 #include "version.h"
 
 namespace lampyris::app {
@@ -216,6 +217,7 @@ int runCheck(const std::vector<std::string>& args) {
     grid = std::move(*g);
     ctx.info.emplace_back("results", a.get("--results") + "/intensity.csv");
     grid.chromaticitySigma = runChromaticitySigma(a.get("--results"));
+    ctx.images = reportImagesOfResults(a.get("--results"));
     if (grid.chromaticitySigma == 0)
       ctx.info.emplace_back("colour noise",
                             "unknown (no intensity.chromaticity_sigma in run.json): colour judged without uncertainty");

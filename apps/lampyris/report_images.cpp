@@ -1,7 +1,12 @@
 #include "report_images.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <utility>
 
 #include "lampyris/trace/image_output.h"
 #include "lampyris/trace/image_preview.h"
@@ -48,11 +53,8 @@ std::string luminanceCaption(const ImagePreview& p) {
          "; brighter pixels show the top colour. " + enlargement(p) + ".";
 }
 
-}  // namespace
-
-regulation::ReportContext::Image reportImageOf(const ImageResult& img, const std::string& dir) {
-  const ImagePreview p = previewOf(img);
-  const ImageFiles files = imageFiles(dir, img.name);
+// The section of an image whose PNGs are `files`, drawn at preview `p`.
+regulation::ReportContext::Image reportImage(const ImageResult& img, const ImagePreview& p, const ImageFiles& files) {
   const ImageStats& s = img.stats;
   regulation::ReportContext::Image out;
   out.title = "image '" + img.name + "'";
@@ -72,6 +74,67 @@ regulation::ReportContext::Image reportImageOf(const ImageResult& img, const std
   if (img.pixelMm > 0)
     out.figures.push_back({"intensity from the image",
                            num(img.intensity.cd) + " ± " + num(img.intensity.sigma, 2) + " cd (1 standard error)"});
+  return out;
+}
+
+double numberOr(const YAML::Node& n, double missing) {
+  return n && n.IsScalar() ? n.as<double>() : missing;  // null (not finite when written): missing
+}
+
+// An images[] entry of run.json (image_output.h, writeImageJson) as the figures the report shows.
+std::optional<std::pair<ImageResult, ImagePreview>> imageOfRunJson(const YAML::Node& e) {
+  const YAML::Node preview = e["preview"];
+  if (!e["name"] || !preview || !preview.IsMap()) return std::nullopt;  // older run.json: no stated exposure
+  ImageResult img;
+  img.name = e["name"].as<std::string>();
+  img.width = e["width"].as<int>();
+  img.height = e["height"].as<int>();
+  img.pixelMm = numberOr(e["pixel_mm"], 0);
+  img.passes = e["passes"].as<long>();
+  img.photons = e["photons"].as<long>();
+  img.noise = numberOr(e["noise"], INFINITY);
+  img.seconds = numberOr(e["seconds"], NAN);
+  const std::string reason = e["stop_reason"].as<std::string>("");
+  for (StopReason r : {StopReason::NoiseTarget, StopReason::VerdictsDecided, StopReason::TimeLimit,
+                       StopReason::PassLimit, StopReason::Interrupted})
+    if (toString(r) == reason) img.reason = r;
+  img.stats.meanCdM2 = numberOr(e["mean_cd_m2"], NAN);
+  img.stats.maxCdM2 = numberOr(e["max_cd_m2"], NAN);
+  img.stats.uniformityMinMax = numberOr(e["uniformity_min_max"], NAN);
+  img.stats.uniformityMinMean = numberOr(e["uniformity_min_mean"], NAN);
+  img.stats.litPixels = e["lit_pixels"].as<long>(0);
+  img.stats.litThresholdCdM2 = numberOr(e["lit_threshold_cd_m2"], NAN);
+  img.intensity.cd = numberOr(e["intensity_cd"], NAN);
+  img.intensity.sigma = numberOr(e["intensity_sigma_cd"], NAN);
+  ImagePreview p;
+  p.whiteCdM2 = numberOr(preview["white_cd_m2"], NAN);
+  p.trueColourBar = {numberOr(preview["true_colour_bar_max_cd_m2"], NAN),
+                     numberOr(preview["true_colour_bar_tick_cd_m2"], NAN)};
+  p.luminanceBar = {numberOr(preview["luminance_bar_max_cd_m2"], NAN),
+                    numberOr(preview["luminance_bar_tick_cd_m2"], NAN)};
+  p.pixelScale = preview["pixel_scale"].as<int>(1);
+  return std::pair{img, p};
+}
+
+}  // namespace
+
+regulation::ReportContext::Image reportImageOf(const ImageResult& img, const std::string& dir) {
+  return reportImage(img, previewOf(img), imageFiles(dir, img.name));
+}
+
+std::vector<regulation::ReportContext::Image> reportImagesOfResults(const std::string& dir) {
+  std::vector<regulation::ReportContext::Image> out;
+  try {
+    for (const YAML::Node& e : YAML::LoadFile(dir + "/run.json")["images"]) {
+      const auto image = imageOfRunJson(e);
+      if (!image) continue;
+      const ImageFiles files = imageFiles(dir, image->first.name);
+      if (std::filesystem::exists(files.png) && std::filesystem::exists(files.luminancePng))
+        out.push_back(reportImage(image->first, image->second, files));
+    }
+  } catch (const YAML::Exception&) {
+    return {};  // no readable run.json: a report without images, as for a measured file
+  }
   return out;
 }
 

@@ -2,7 +2,8 @@
 // embeds the image's two views (true colour, false-colour luminance), each with its scale bar
 // and a caption stating the exposure and the scale in cd/m² as run.json records them, beside
 // the image's uniformity and noise; and headless Chromium, rendering the page, shows both views
-// pixel for pixel. `--snapshots` writes the image's convergence on the final image's scale.
+// pixel for pixel; `check --results` shows the same. `--snapshots` writes the image's convergence on the final image's
+// scale.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -120,6 +121,18 @@ TEST(ReportImages, EvaluateEmbedsBothViewsWithTheirScaleAndFigures) {
   EXPECT_PRED3(near, figure("mean luminance, lit pixels"), image["mean_cd_m2"].as<double>(), 4);
   EXPECT_NE(html.find(" %</td>"), std::string::npos);
   EXPECT_NE(html.find(" cd/m²</td>"), std::string::npos);
+
+  // `check --results` re-checks the run and shows the same images, figures and captions, from
+  // run.json and the PNGs.
+  const auto recheck = testing::runLampyris(
+      "check --results " + out.string() + " --scene " + scene + " --out " + (dir / "recheck").string(), dir);
+  ASSERT_TRUE(recheck.exitCode == 0 || recheck.exitCode == 1) << recheck.err;
+  auto imagesSection = [](const std::string& page) {
+    const size_t a = page.find("<h2>Lit appearance</h2>"), b = page.find("<h2>Run and settings</h2>");
+    return a == std::string::npos || b == std::string::npos ? std::string() : page.substr(a, b - a);
+  };
+  EXPECT_FALSE(imagesSection(html).empty());
+  EXPECT_EQ(imagesSection(testing::slurp(dir / "recheck" / "report.html")), imagesSection(html));
 
   // Acceptance 3: the page as Chromium shows it holds both views, scale bars included, exactly.
   if (!fs::exists(testing::kChromium)) GTEST_SKIP() << "Debian's chromium is not installed: the page was not rendered";
