@@ -64,7 +64,7 @@ double wilsonUpper(long k, long n, double z);
 Result<ToleranceSummary> studyTolerances(const Scene& scene, const SourceFarFieldAccumulator& far,
                                          const regulation::Regulation& reg);
 
-// tolerance.json (DESIGN.md section 3a) with the far field's run figures.
+// tolerance.json with the far field's run figures.
 std::string toleranceJson(const ToleranceSummary& s, const std::string& scenePath, const ProgressiveSummary& run,
                           double seconds);
 

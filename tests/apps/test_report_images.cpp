@@ -1,4 +1,4 @@
-// Issue 16 item 5 and acceptance 3: `lampyris evaluate` with an image writes report.html that
+// `lampyris evaluate` with an image writes report.html that
 // embeds the image's two views (true colour, false-colour luminance), each with its scale bar
 // and a caption stating the exposure and the scale in cd/m² as run.json records them, beside
 // the image's uniformity and noise; and headless Chromium, rendering the page, shows both views

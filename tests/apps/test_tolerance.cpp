@@ -1,4 +1,4 @@
-// Issue 19 acceptance 2 and the `tolerances:` keys: `lampyris tolerance` on one Lambertian LED
+// The `tolerances:` keys and `lampyris tolerance` on one Lambertian LED
 // whose flux bin straddles the UN R148 S1 stop lamp's H-V minimum gives the analytic yield (the
 // share of the bin table above the critical flux) within its 95 % interval; bad keys exit 2 with
 // file:line and no tolerance.json. Seeds fixed (tracer 3, tolerance samples 5); the interval's

@@ -1,4 +1,4 @@
-// Issue 19 acceptance 1: per-source far-field tallies recombined for other fluxes and colours
+// Per-source far-field tallies recombined for other fluxes and colours
 // against a re-trace and against the colour of the mixed spectrum. Seeds fixed; per-bin
 // comparisons use the family-wise false-alarm probability 1e-3 over the bins compared
 // (Bonferroni on t with passes − 1 dof), the chromaticity ones z = 3.29 (two-sided 1e-3).

@@ -170,7 +170,7 @@ Status loadEmission(LoadState& s, YamlMap& m, Source& src) {
   return {};
 }
 
-// Extension (DESIGN.md 3a): the sun {name, type: sun, direction, illuminance_lx,
+// Extension: the sun {name, type: sun, direction, illuminance_lx,
 // angular_diameter_deg, spectrum}; the spectrum defaults to a 5778 K blackbody.
 Result<Source> loadSun(LoadState& s, YamlMap& m, Source src) {
   SunParameters sun;

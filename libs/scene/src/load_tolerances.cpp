@@ -1,4 +1,4 @@
-// tolerances: {samples, seed, sources: {NAME: {flux_lm, chromaticity}}} (DESIGN.md section 3a).
+// tolerances: {samples, seed, sources: {NAME: {flux_lm, chromaticity}}}.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

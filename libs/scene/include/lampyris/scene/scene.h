@@ -73,7 +73,7 @@ struct RaySource {
   std::string description;
 };
 
-// Extension (DESIGN.md 3a): the sun, a distant source. Its photons start on a disk across the
+// Extension: the sun, a distant source. Its photons start on a disk across the
 // scene's bounds (the tracer sizes it); every point of the scene sees the sun's disk.
 struct SunParameters {
   Vec3d direction;                   // unit: the direction the sunlight travels
@@ -99,7 +99,7 @@ struct IntensityDetector {
   IntensityGrid grid;  // axes and convention; values empty
 };
 
-// Extension (DESIGN.md 3a): a rectangle that counts the light arriving on its normal side and
+// Extension: a rectangle that counts the light arriving on its normal side and
 // blocks nothing. Cells are row-major from the top-left one (toward −right and +up), as images.
 struct IlluminanceReceiver {
   std::string name;

@@ -1,5 +1,5 @@
 #pragma once
-// The scene's `tolerances:` block (DESIGN.md section 3a), read by `lampyris tolerance`: how
+// The scene's `tolerances:` block, read by `lampyris tolerance`: how
 // many Monte Carlo samples of the built lamp to draw, and per source the spread of its flux and
 // chromaticity (LED makers' flux and colour bins). Draws take uniform random numbers in [0, 1),
 // so a caller chooses the random streams (one per sample: common random numbers).

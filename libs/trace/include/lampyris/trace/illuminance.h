@@ -1,5 +1,5 @@
 #pragma once
-// Illuminance receivers (DESIGN.md 3a) by photon binning. A receiver is a rectangle that blocks
+// Illuminance receivers by photon binning. A receiver is a rectangle that blocks
 // nothing: every free flight of a forward photon (photon_walk.h's onSegment) that crosses its
 // plane inside it, travelling against its normal (arriving on the normal side), adds its flux to
 // the cell it crosses. A flight that ends on a surface lying in the receiver's plane (a receiver
