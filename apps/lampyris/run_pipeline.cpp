@@ -39,9 +39,23 @@ std::function<bool()> stopRequestOf(const RunOptions& o) {
   return [] { return gStopRequested.load(); };
 }
 
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+// SIGINT and SIGTERM ask the run to stop after its current pass while this lives (when
+// `catchThem`); the default handlers come back however the run ends.
+struct StopSignalsCaught {
+  explicit StopSignalsCaught(bool catchThem) : active(catchThem) {
+    if (!active) return;
+    std::signal(SIGINT, onStopSignal);
+    std::signal(SIGTERM, onStopSignal);
+  }
+  ~StopSignalsCaught() {
+    if (!active) return;
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+  }
+  StopSignalsCaught(const StopSignalsCaught&) = delete;
+  StopSignalsCaught& operator=(const StopSignalsCaught&) = delete;
+  bool active;
+};
 
 // Progress goes to a terminal only, never into CI logs.
 bool showProgress() { return ::isatty(2) && std::getenv("CI") == nullptr; }
@@ -75,9 +89,8 @@ Result<double> parseNumber(const std::string& flag, const std::string& text, dou
   return *v;
 }
 
-std::string runJson(const RunOutcome& r, const RunOptions& o, int threads) {
-  JsonWriter j;
-  j.beginObject();
+// run.json's versions, scene, plan and settings.
+void writeRunSetup(JsonWriter& j, const RunOutcome& r, const RunOptions& o, int threads) {
   j.field("lampyris_version", kLampyrisVersion);
   j.key("versions")
       .beginObject()
@@ -111,6 +124,12 @@ std::string runJson(const RunOutcome& r, const RunOptions& o, int threads) {
       .field("max_passes", t.maxPasses)
       .field("max_bounces", long(t.maxBounces));
   j.endObject();
+}
+
+std::string runJson(const RunOutcome& r, const RunOptions& o, int threads) {
+  JsonWriter j;
+  j.beginObject();
+  writeRunSetup(j, r, o, threads);
   const ProgressiveSummary& s = r.summary;
   j.field("resumed_from_pass", r.resumedFromPass);
   j.key("segments_per_rank").beginArray();
@@ -317,9 +336,8 @@ Result<RunOptions> parseRunOptions(const std::vector<std::string>& args) {
 }
 
 Result<RunOutcome> runScene(const RunOptions& o) {
-  auto scene = loadScene(o.scenePath);
-  if (!scene) return scene.error();
-  return runScene(o, std::move(*scene));
+  LAMPYRIS_ASSIGN_OR_RETURN(Scene scene, loadScene(o.scenePath));
+  return runScene(o, std::move(scene));
 }
 
 Result<RunOutcome> runScene(const RunOptions& o, Scene scene) {
@@ -327,6 +345,41 @@ Result<RunOutcome> runScene(const RunOptions& o, Scene scene) {
   LAMPYRIS_TRY(runSceneInto(r, o));
   return r;
 }
+
+namespace {
+
+// The images, one after another, each with its share of the time left.
+Status traceImages(RunOutcome& r, const RunOptions& o, const EmbreeScene& embree, uint64_t sceneHash,
+                   const std::function<double()>& secondsLeft, const std::function<bool()>& stopRequested) {
+  const MpiWorld& world = MpiWorld::instance();
+  for (size_t i = 0; i < r.scene.images.size() && !r.interrupted(); ++i) {
+    const std::string& name = r.scene.images[i].name;
+    if (world.broadcast(stopRequested() ? 1 : 0) != 0) {
+      r.interruptedIn = "before image '" + name + "'";
+      break;
+    }
+    ImageOptions io = imageOptionsFromScene(r.scene);
+    io.seed = o.seed.value_or(r.scene.trace.seed);
+    io.streamSalt = i;
+    // Rank 0's time budget on every rank: the ranks' stop decisions must agree.
+    io.maxSeconds = world.broadcast(std::max(1.0, secondsLeft() / double(r.scene.images.size() - i)));
+    if (o.targetNoise) io.targetNoise = *o.targetNoise;
+    io.interrupted = stopRequested;
+    const MpiExchange exchange(world);
+    if (world.size() > 1) io.exchange = &exchange;
+    LAMPYRIS_ASSIGN_OR_RETURN(ImageResult img, traceImage(r, o, embree, sceneHash, i, io));
+    if (img.reason == StopReason::Interrupted)
+      r.interruptedIn = "image '" + name + "' after pass " + std::to_string(img.passes);
+    if (r.interrupted() && img.passes == 0) break;  // stopped before its first pass: nothing to write
+    if (r.writesOutputs && o.writeFiles) LAMPYRIS_TRY(writeImageFiles(img, o.outDir));
+    if (o.writeFiles)
+      r.imagePngs.push_back((std::filesystem::path(o.outDir) / ("image_" + img.name + ".png")).string());
+    r.images.push_back(std::move(img));
+  }
+  return {};
+}
+
+}  // namespace
 
 Status runSceneInto(RunOutcome& r, const RunOptions& o) {
   r.writesOutputs = MpiWorld::instance().isRoot();
@@ -341,9 +394,7 @@ Status runSceneInto(RunOutcome& r, const RunOptions& o) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
   std::unique_ptr<EmbreeScene> built;
   if (!o.embree) {
-    auto b = EmbreeScene::build(r.scene);
-    if (!b) return b.error();
-    built = std::move(*b);
+    LAMPYRIS_ASSIGN_OR_RETURN(built, EmbreeScene::build(r.scene));
   }
   const EmbreeScene* embree = o.embree ? o.embree : built.get();
   const IntensityDetector* frame = r.scene.intensity ? &*r.scene.intensity : nullptr;
@@ -364,55 +415,22 @@ Status runSceneInto(RunOutcome& r, const RunOptions& o) {
   const size_t receiverStages = r.scene.illuminance.empty() ? 0 : 1;
   const double share = maxSeconds / double((r.plan.farField ? 1 : 0) + receiverStages + r.scene.images.size());
   // The scene file's fingerprint keys every checkpoint of this run (read once).
-  auto sceneText = o.writeFiles ? readWholeFile(o.scenePath) : Result<std::string>(std::string());
-  if (!sceneText) return sceneText.error();
-  const uint64_t sceneHash = fingerprint(*sceneText);
+  LAMPYRIS_ASSIGN_OR_RETURN(const std::string sceneText,
+                            o.writeFiles ? readWholeFile(o.scenePath) : Result<std::string>(std::string()));
+  const uint64_t sceneHash = fingerprint(sceneText);
   const std::function<bool()> stopRequested = stopRequestOf(o);
-  if (!o.interrupted) {
-    std::signal(SIGINT, onStopSignal);
-    std::signal(SIGTERM, onStopSignal);
-  }
+  const StopSignalsCaught signals(!o.interrupted);
   if (r.plan.farField) {
-    auto far = traceFarField(r, o, *embree, sceneHash, share);
-    if (!far) return far.error();
+    LAMPYRIS_TRY(traceFarField(r, o, *embree, sceneHash, share));
   }
   // Images share out their passes over the ranks (ImageOptions::allGather); rank 0 writes.
   // After a SIGINT/SIGTERM no stage starts (rank 0's signal decides, so all ranks agree): the
   // images not begun keep their checkpoints for --resume, and no empty image is written.
-  const MpiWorld& world = MpiWorld::instance();
   if (r.plan.farField && r.summary.reason == StopReason::Interrupted)
     r.interruptedIn = "the far field after pass " + std::to_string(r.summary.passes);
   if (receiverStages && !r.interrupted())
     LAMPYRIS_TRY(traceReceivers(r, o, *embree, sceneHash, secondsLeft, stopRequested));
-  for (size_t i = 0; i < r.scene.images.size() && !r.interrupted(); ++i) {
-    const std::string& name = r.scene.images[i].name;
-    if (world.broadcast(stopRequested() ? 1 : 0) != 0) {
-      r.interruptedIn = "before image '" + name + "'";
-      break;
-    }
-    ImageOptions io = imageOptionsFromScene(r.scene);
-    io.seed = o.seed.value_or(r.scene.trace.seed);
-    io.streamSalt = i;
-    // Rank 0's time budget on every rank: the ranks' stop decisions must agree.
-    io.maxSeconds = world.broadcast(std::max(1.0, secondsLeft() / double(r.scene.images.size() - i)));
-    if (o.targetNoise) io.targetNoise = *o.targetNoise;
-    io.interrupted = stopRequested;
-    const MpiExchange exchange(world);
-    if (world.size() > 1) io.exchange = &exchange;
-    auto img = traceImage(r, o, *embree, sceneHash, i, io);
-    if (!img) return img.error();
-    if (img->reason == StopReason::Interrupted)
-      r.interruptedIn = "image '" + name + "' after pass " + std::to_string(img->passes);
-    if (r.interrupted() && img->passes == 0) break;  // stopped before its first pass: nothing to write
-    if (r.writesOutputs && o.writeFiles) LAMPYRIS_TRY(writeImageFiles(*img, o.outDir));
-    if (o.writeFiles)
-      r.imagePngs.push_back((std::filesystem::path(o.outDir) / ("image_" + img->name + ".png")).string());
-    r.images.push_back(std::move(*img));
-  }
-  if (!o.interrupted) {
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
-  }
+  LAMPYRIS_TRY(traceImages(r, o, *embree, sceneHash, secondsLeft, stopRequested));
   if (!r.writesOutputs || !o.writeFiles) return {};
   return writeResultFiles(r, o);
 }

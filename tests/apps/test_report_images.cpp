@@ -55,7 +55,7 @@ std::string base64(const std::string& bytes) {
 // The number written after the first `label` in `html`; NaN when the label is missing.
 double numberAfter(const std::string& html, const std::string& label) {
   const size_t at = html.find(label);
-  return at == std::string::npos ? NAN : std::strtod(html.c_str() + at + label.size(), nullptr);
+  return at == std::string::npos ? double(NAN) : std::strtod(html.c_str() + at + label.size(), nullptr);
 }
 
 // Where `part` appears pixel for pixel (every channel within 2) in `page`; (-1, -1) if nowhere.
