@@ -17,6 +17,8 @@ namespace {
 
 constexpr uint64_t kCameraStream = 2;
 constexpr int kRowsPerBlock = 8;
+constexpr long kPilotPass = 1L << 40;  // the guiding pilot's streams, apart from every pass's
+constexpr double kGuideFloor = 0.2;    // the share of photons that stay uniform in direction
 
 // One pass of camera paths and photons into `image` (one XYZ per pixel).
 struct PassRunner {
@@ -30,6 +32,7 @@ struct PassRunner {
   WalkSettings walk;
   uint64_t seed;
   long largestGroup = 0;
+  std::vector<DirectionGuide> guides;  // one per light; empty: unguided photons
 
   PassRunner(const Scene& s, const EmbreeScene& e, const ImageCamera& c, const ImageOptions& o, const ImagePlan& p)
       : scene(s),
@@ -75,8 +78,34 @@ struct PassRunner {
     largestGroup = std::max(largestGroup, long(points.size()));
     const VisibilityGrid surfaces(points, false);
     const VisibilityGrid volumes = plan.media ? VisibilityGrid(points, true) : VisibilityGrid();
-    PhotonGatherInput in{&points, &surfaces, &volumes};
+    PhotonGatherInput in{&points, &surfaces, &volumes, guides.empty() ? nullptr : &guides};
     gatherPhotons(scene, embree, lights, nodes, in, seed, pass, opt.photonsPerPass, walk, image);
+  }
+
+  // A pilot of its own streams (not counted): one camera pass, up to the visibility-point cap,
+  // and one pass of photons, whose usefulness by direction cell guides every later pass's
+  // photons. Each rank computes the same pilot, so passes stay reproducible.
+  void learnGuides() {
+    const CameraTracer tracer(scene, embree, camera, nodes, lights, cameraSettings(opt, plan, 0));
+    std::vector<VisibilityPoint> points;
+    std::vector<XYZ> ignored(size_t(camera.width()) * size_t(camera.height()));
+    for (int first = 0; first < camera.height() && long(points.size()) < opt.maxVisibilityPoints;
+         first += kRowsPerBlock) {
+      const int rows = std::min(kRowsPerBlock, camera.height() - first);
+      std::vector<std::vector<VisibilityPoint>> rowPoints(static_cast<size_t>(rows));
+      tbb::parallel_for(0, rows,
+                        [&](int r) { traceRow(tracer, kPilotPass, first + r, rowPoints[size_t(r)], ignored); });
+      for (auto& rp : rowPoints) points.insert(points.end(), rp.begin(), rp.end());
+    }
+    if (points.empty()) return;
+    const VisibilityGrid surfaces(points, false);
+    const VisibilityGrid volumes = plan.media ? VisibilityGrid(points, true) : VisibilityGrid();
+    const PhotonGatherInput in{&points, &surfaces, &volumes, nullptr};
+    const std::vector<double> use =
+        photonUsefulness(scene, embree, lights, nodes, in, seed, kPilotPass, opt.photonsPerPass, walk);
+    const size_t cells = size_t(DirectionGuide::kCells);
+    for (size_t l = 0; l < lights.size(); ++l)
+      guides.emplace_back(std::span<const double>(use).subspan(l * cells, cells), kGuideFloor);
   }
 
   // Rows in blocks traced in parallel; a group of rows is closed (and its photons traced) when
@@ -157,6 +186,20 @@ DriverOptions driverOptions(const ImageOptions& o) {
   return d;
 }
 
+std::string guideNote(const std::string& image, const Light& light, const DirectionGuide& g, long pilotPhotons) {
+  char buf[240];
+  if (g.active())
+    std::snprintf(buf, sizeof buf,
+                  "image '%s': photons of %s guided by a pilot of %ld photons: %.0f %% of them into the %.1f %% of "
+                  "directions that reached what the camera sees, %.0f %% spread over all",
+                  image.c_str(), light.describe().substr(0, light.describe().find(':')).c_str(), pilotPhotons,
+                  100 * (1 - kGuideFloor), 100 * g.areaOfNinetyPercent(), 100 * kGuideFloor);
+  else
+    std::snprintf(buf, sizeof buf, "image '%s': photons of %s unguided (its pilot photons reached nothing seen)",
+                  image.c_str(), light.describe().substr(0, light.describe().find(':')).c_str());
+  return buf;
+}
+
 }  // namespace
 
 double radiusShrink(double alpha, long pass) {
@@ -197,6 +240,7 @@ ImageOptions imageOptionsFromScene(const Scene& scene) {
   o.maxBounces = t.maxBounces;
   o.samplesPerPixel = int(t.samplesPerPixel);
   o.radiusAlpha = t.radiusAlpha;
+  o.guidePhotons = t.guidePhotons;
   return o;
 }
 
@@ -220,6 +264,11 @@ Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, c
 
   const auto t0 = std::chrono::steady_clock::now();
   PassRunner runner(scene, embree, camera, opt, out.plan);
+  if (out.plan.photonPass && opt.guidePhotons) {
+    runner.learnGuides();
+    for (size_t l = 0; l < runner.guides.size(); ++l)
+      out.plan.notes.push_back(guideNote(image.name, runner.lights.light(l), runner.guides[l], opt.photonsPerPass));
+  }
   const size_t pixels = size_t(out.width) * size_t(out.height);
   ImageAccumulator acc(pixels, camera.pixelAreaM2());
   if (opt.resumeFrom) {

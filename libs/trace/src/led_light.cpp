@@ -14,7 +14,9 @@ LedLight::LedLight(const Source& source)
       spectrum_(source.spectrum),
       die_{source.position, source.frame, source.emitterWidthMm, source.emitterHeightMm} {}
 
-PhotonSample LedLight::sampleLe(Rng& rng) const {
+PhotonSample LedLight::sampleLe(Rng& rng) const { return sampleGuidedLe(rng, DirectionGuide()); }
+
+PhotonSample LedLight::sampleGuidedLe(Rng& rng, const DirectionGuide& guide) const {
   const Source& s = source_;
   PhotonSample ph;
   double spectralWeight = 0;
@@ -22,9 +24,12 @@ PhotonSample LedLight::sampleLe(Rng& rng) const {
   const double ex = (rng.uniform() - 0.5) * s.emitterWidthMm, ey = (rng.uniform() - 0.5) * s.emitterHeightMm;
   ph.origin = s.position + s.frame.x * ex + s.frame.y * ey;
   double angularWeight = 0;
-  const double u1 = rng.uniform(), u2 = rng.uniform();
+  const double a = rng.uniform(), b = rng.uniform();
+  double u1 = 0, u2 = 0;
+  const double guideWeight = guide.warp(a, b, u1, u2);
   ph.direction = normalize(s.frame.fromLocal(s.profile->sample(u1, u2, &angularWeight)));
-  ph.lumens = s.fluxLm * angularWeight * spectralWeight;
+  ph.lumens = s.fluxLm * angularWeight * spectralWeight * guideWeight;
+  ph.guideCell = DirectionGuide::cellOf(u1, u2);
   return ph;
 }
 

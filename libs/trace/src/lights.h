@@ -26,6 +26,7 @@ class LedLight final : public Light {
   explicit LedLight(const Source& source);
   double fluxLm() const override { return source_.fluxLm; }
   PhotonSample sampleLe(Rng& rng) const override;
+  PhotonSample sampleGuidedLe(Rng& rng, const DirectionGuide& guide) const override;
   LightSample sampleLi(const Vec3d& x, const LightNumbers& u) const override;
   double pdfLi(const Vec3d& x, const Vec3d& wiWorld) const override;
   std::optional<Emission> emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax, double u) const override;

@@ -116,10 +116,42 @@ void gatherPhotons(const Scene& scene, const EmbreeScene& embree, const LightSam
                    const WalkSettings& walk, std::vector<XYZ>& pixelXyz) {
   runChunks(photons, pixelXyz, [&](uint64_t i, std::vector<PixelDeposit>& out) {
     Rng rng(seed, kImagePhotonStream, uint64_t(pass) * uint64_t(photons) + i);
-    const PhotonSample ph = lights.sampleLe(rng, double(photons));
+    const PhotonSample ph = lights.sampleLe(rng, double(photons), in.guides);
     GatherVisitor v{scene, nodes, in, out, cmf(ph.nm) * ph.lumens, ph.nm};
     walkPhoton(scene, embree, rng, ph.origin, ph.direction, ph.nm, walk, v);
   });
+}
+
+std::vector<double> photonUsefulness(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
+                                     const SpectralNodes& nodes, const PhotonGatherInput& in, uint64_t seed, long pass,
+                                     long photons, const WalkSettings& walk) {
+  const size_t cells = size_t(DirectionGuide::kCells), values = cells * lights.size();
+  const long chunks = (photons + kChunk - 1) / kChunk;
+  std::vector<std::vector<double>> perChunk(static_cast<size_t>(chunks));
+  const std::vector<DirectionGuide> uniform(lights.size());
+  PhotonGatherInput unguided = in;
+  unguided.guides = &uniform;  // uniform numbers, but each photon names its cell
+  tbb::parallel_for(0L, chunks, [&](long c) {
+    std::vector<double>& sums = perChunk[size_t(c)];
+    sums.assign(values, 0);
+    std::vector<PixelDeposit> out;
+    const long first = c * kChunk, count = std::min(kChunk, photons - first);
+    for (long i = 0; i < count; ++i) {
+      Rng rng(seed, kImagePhotonStream, uint64_t(pass) * uint64_t(photons) + uint64_t(first + i));
+      const PhotonSample ph = lights.sampleLe(rng, double(photons), unguided.guides);
+      out.clear();
+      GatherVisitor v{scene, nodes, unguided, out, cmf(ph.nm) * ph.lumens, ph.nm};
+      walkPhoton(scene, embree, rng, ph.origin, ph.direction, ph.nm, walk, v);
+      if (ph.guideCell < 0) continue;
+      double y = 0;
+      for (const auto& d : out) y += d.xyz.Y;
+      sums[size_t(ph.light) * cells + size_t(ph.guideCell)] += y;
+    }
+  });
+  std::vector<double> total(values, 0);
+  for (const auto& sums : perChunk)  // chunk order: independent of the threads
+    for (size_t k = 0; k < values; ++k) total[k] += sums[k];
+  return total;
 }
 
 void binPhotonsIntoImage(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,

@@ -156,6 +156,7 @@ struct TraceSettings {
                                           // 0: the run plan chooses
   long maxVisibilityPoints = 10'000'000;  // per camera pass (memory bound), ≥ 1000
   double radiusAlpha = 1;                 // integration-radius reduction per pass (SPPM's α), in (0, 1]
+  bool guidePhotons = true;               // image photons aimed where a pilot found them useful
 
   // The first setting outside its range, or nothing when all are valid (as Ceres'
   // Solver::Options::IsValid): settings are refused, never clamped.

@@ -29,6 +29,8 @@ struct ImageOptions {
   // radius² × ∏_{k=1..p} (k + α)/(k + 1), so the blur of the mean over passes vanishes as
   // passes grow; 1 keeps the radius fixed. In (0, 1].
   double radiusAlpha = 1;
+  // Photons aimed, after a pilot, where they reach visibility points (direction_guide.h).
+  bool guidePhotons = true;
   long maxVisibilityPoints = 10'000'000;
   int maxBounces = 1000;
   double forwardConeDeg = 2.0;  // ForwardOnly acceptance half-angle

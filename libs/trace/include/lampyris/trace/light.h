@@ -27,6 +27,7 @@
 #include "lampyris/core/sobol.h"
 #include "lampyris/core/spectrum.h"
 #include "lampyris/scene/scene.h"
+#include "lampyris/trace/direction_guide.h"
 
 namespace lampyris {
 
@@ -35,6 +36,7 @@ struct PhotonSample {
   double nm = 0;
   double lumens = 0;   // luminous weight: the photon carries lumens·cmf(nm)
   uint32_t light = 0;  // index of the light in the sampler (= the scene's source index)
+  int guideCell = -1;  // the cell of its direction numbers (DirectionGuide::cellOf); -1: not guidable
 };
 
 struct LightSample {
@@ -71,6 +73,10 @@ class Light {
   virtual ~Light() = default;
   [[nodiscard]] virtual double fluxLm() const = 0;
   [[nodiscard]] virtual PhotonSample sampleLe(Rng& rng) const = 0;
+  // A photon whose two direction numbers follow `guide` (its weight divided by the guide's
+  // density) and which names their cell; lights whose photons are not warped from two numbers
+  // (ray files, the sun) draw as sampleLe does.
+  [[nodiscard]] virtual PhotonSample sampleGuidedLe(Rng& rng, const DirectionGuide&) const { return sampleLe(rng); }
   [[nodiscard]] virtual LightSample sampleLi(const Vec3d& x, const LightNumbers& u) const = 0;
   [[nodiscard]] virtual double pdfLi(const Vec3d& x, const Vec3d& wiWorld) const = 0;
   [[nodiscard]] virtual std::optional<Emission> emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax,
@@ -94,10 +100,12 @@ class LightSampler final {
   [[nodiscard]] const Light& light(size_t i) const { return *lights_[i]; }
   // A photon of a pass of `photonsInPass`: its lumens already divided by the pass size and the
   // choice's probability, so a pass sums to the total flux.
-  [[nodiscard]] PhotonSample sampleLe(Rng& rng, double photonsInPass) const {
+  // With `guides` (one per light), photons follow them (sampleGuidedLe).
+  [[nodiscard]] PhotonSample sampleLe(Rng& rng, double photonsInPass,
+                                      const std::vector<DirectionGuide>* guides = nullptr) const {
     double p = 1;
     const size_t i = pick(rng, &p);
-    PhotonSample ph = lights_[i]->sampleLe(rng);
+    PhotonSample ph = guides ? lights_[i]->sampleGuidedLe(rng, (*guides)[i]) : lights_[i]->sampleLe(rng);
     ph.lumens /= p * photonsInPass;
     ph.light = uint32_t(i);
     return ph;

@@ -25,12 +25,20 @@ struct PhotonGatherInput {
   const std::vector<VisibilityPoint>* points = nullptr;
   const VisibilityGrid* surfaceGrid = nullptr;
   const VisibilityGrid* volumeGrid = nullptr;  // null or empty: no media
+  const std::vector<DirectionGuide>* guides = nullptr;  // one per light; null: unguided photons
 };
 
 // Adds the photon pass of `photons` photons (pass `pass`) to `pixelXyz` (one per pixel).
 void gatherPhotons(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
                    const SpectralNodes& nodes, const PhotonGatherInput& in, uint64_t seed, long pass, long photons,
                    const WalkSettings& walk, std::vector<XYZ>& pixelXyz);
+
+// What the photons of a pass brought to the visibility points (their Y deposits, summed) by the
+// cell of their direction numbers: DirectionGuide::kCells values per light, light after light
+// (the pilot that guides later passes). Sums independent of the threads.
+std::vector<double> photonUsefulness(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
+                                     const SpectralNodes& nodes, const PhotonGatherInput& in, uint64_t seed, long pass,
+                                     long photons, const WalkSettings& walk);
 
 // Forward only (orthographic): photons leaving the lamp within `coneDeg` of the view direction
 // are binned at the pixel their last vertex projects to: L = ΣΦ·cmf / (A_pixel·Ω_cone).
