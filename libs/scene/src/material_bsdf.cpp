@@ -4,18 +4,14 @@
 #include <cmath>
 #include <cstdio>
 
+#include "lampyris/core/text.h"
+
 #include "lampyris/bsdf/models.h"
 #include "lampyris/scene/scene.h"
 
 namespace lampyris {
 
 namespace {
-
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 double smallest(const Spectrum& s) {
   if (s.isConstant()) return s(550);
@@ -28,28 +24,29 @@ Status checkFactor(const Material& m, const Spectrum& s, const char* key) {
   if (lo < 0 || hi > 1 + 1e-9 || !std::isfinite(lo) || !std::isfinite(hi))
     return Error{"", 0, 0,
                  "material '" + m.name + "': found " + key + " " +
-                     (s.isConstant() ? number(hi) : "from " + number(lo) + " to " + number(hi)) +
+                     (s.isConstant() ? toShortString(hi) : "from " + toShortString(lo) + " to " + toShortString(hi)) +
                      ", expected a value in [0, 1]"};
   return {};
 }
 
 Status checkAtLeast(const Material& m, double v, double lo, bool strictly, const char* key, const char* expected) {
   if (std::isfinite(v) && (strictly ? v > lo : v >= lo)) return {};
-  return Error{"", 0, 0, "material '" + m.name + "': found " + key + " " + number(v) + ", expected " + expected};
+  return Error{"", 0, 0, "material '" + m.name + "': found " + key + " " + toShortString(v) + ", expected " + expected};
 }
 
 Status checkDielectric(const Material& m) {
   const double n = smallest(m.ior);
   if (!(n >= 1))
-    return Error{"", 0, 0, "material '" + m.name + "': found ior " + number(n) + ", expected a refractive index ≥ 1"};
+    return Error{"", 0, 0,
+                 "material '" + m.name + "': found ior " + toShortString(n) + ", expected a refractive index ≥ 1"};
   LAMPYRIS_TRY(checkAtLeast(m, m.parameters.alpha, 0, false, "alpha", "a roughness ≥ 0 (0: smooth)"));
   LAMPYRIS_TRY(
       checkAtLeast(m, smallest(m.medium.absorptionPerMm), 0, false, "absorption_per_mm", "a coefficient ≥ 0 per mm"));
   LAMPYRIS_TRY(checkAtLeast(m, m.medium.scatteringPerMm, 0, false, "scattering_per_mm", "a coefficient ≥ 0 per mm"));
   if (!(m.medium.g > -1 && m.medium.g < 1))
-    return Error{
-        "", 0, 0,
-        "material '" + m.name + "': found medium g " + number(m.medium.g) + ", expected an anisotropy in (−1, 1)"};
+    return Error{"", 0, 0,
+                 "material '" + m.name + "': found medium g " + toShortString(m.medium.g) +
+                     ", expected an anisotropy in (−1, 1)"};
   return {};
 }
 
@@ -74,8 +71,9 @@ Result<std::unique_ptr<Bsdf>> abg(const Material& m) {
   LAMPYRIS_TRY(checkAtLeast(m, p.B, 0, true, "B", "a number > 0"));
   LAMPYRIS_TRY(checkAtLeast(m, p.g, 0, false, "g", "a number ≥ 0"));
   if (!(p.specular >= 0 && p.specular <= 1))
-    return Error{"", 0, 0,
-                 "material '" + m.name + "': found specular " + number(p.specular) + ", expected a fraction in [0, 1]"};
+    return Error{
+        "", 0, 0,
+        "material '" + m.name + "': found specular " + toShortString(p.specular) + ", expected a fraction in [0, 1]"};
   return makeAbg(p.A, p.B, p.g, p.specular);
 }
 

@@ -4,17 +4,13 @@
 #include <climits>
 #include <cstdio>
 
+#include "lampyris/core/text.h"
+
 #include "loader_detail.h"
 
 namespace lampyris {
 
 namespace {
-
-std::string formatted(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 // Whole-number settings against a lower or an upper bound.
 std::optional<InvalidSetting> below(const char* key, long value, long bound, const char* why = "") {
@@ -36,13 +32,14 @@ std::optional<InvalidSetting> TraceSettings::invalid() const {
   if (std::none_of(std::begin(kMethods), std::end(kMethods), [&](const char* k) { return method == k; }))
     return InvalidSetting{"method", "found method '" + method + "', expected auto, forward, backward or bidirectional"};
   if (!(targetNoise > 0 && targetNoise < 1))
-    return InvalidSetting{"target_noise",
-                          "found target_noise = " + formatted(targetNoise) + ", expected a relative error in (0, 1)"};
+    return InvalidSetting{
+        "target_noise", "found target_noise = " + toShortString(targetNoise) + ", expected a relative error in (0, 1)"};
   if (!(radiusAlpha > 0 && radiusAlpha <= 1))
-    return InvalidSetting{"radius_alpha",
-                          "found radius_alpha = " + formatted(radiusAlpha) + ", expected a reduction factor in (0, 1]"};
+    return InvalidSetting{"radius_alpha", "found radius_alpha = " + toShortString(radiusAlpha) +
+                                              ", expected a reduction factor in (0, 1]"};
   if (!(maxSeconds > 0))
-    return InvalidSetting{"max_seconds", "found max_seconds = " + formatted(maxSeconds) + ", expected a positive time"};
+    return InvalidSetting{"max_seconds",
+                          "found max_seconds = " + toShortString(maxSeconds) + ", expected a positive time"};
   const std::optional<InvalidSetting> checks[] = {
       below("photons_per_pass", photonsPerPass, 1),
       below("max_passes", maxPasses, 1),
@@ -77,11 +74,11 @@ Status readCount(LoadState& s, YamlMap& m, const char* key, long& value, bool na
 }  // namespace
 
 Status loadTrace(LoadState& s, const YAML::Node& node) {
-  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(node, s.ctx, "'trace'",
-                                                  {"method", "target_noise", "max_seconds", "seed", "photons_per_pass",
-                                                   "min_passes", "max_passes", "max_bounces", "backward_depth",
-                                                   "samples_per_pixel", "max_visibility_points", "radius_alpha",
-                                                   "guide_photons"}));
+  LAMPYRIS_ASSIGN_OR_RETURN(
+      auto m, YamlMap::from(node, s.ctx, "'trace'",
+                            {"method", "target_noise", "max_seconds", "seed", "photons_per_pass", "min_passes",
+                             "max_passes", "max_bounces", "backward_depth", "samples_per_pixel",
+                             "max_visibility_points", "radius_alpha", "guide_photons"}));
   TraceSettings& t = s.scene.trace;
   LAMPYRIS_ASSIGN_OR_RETURN(t.method, m.string("method", t.method));
   LAMPYRIS_ASSIGN_OR_RETURN(t.targetNoise, m.number("target_noise", t.targetNoise));

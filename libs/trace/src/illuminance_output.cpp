@@ -1,17 +1,11 @@
 #include "lampyris/trace/illuminance_output.h"
 
-#include <OpenEXR/ImfChannelList.h>
-#include <OpenEXR/ImfFrameBuffer.h>
-#include <OpenEXR/ImfHeader.h>
-#include <OpenEXR/ImfOutputFile.h>
-#include <OpenEXR/ImfStandardAttributes.h>
-#include <OpenEXR/ImfStringAttribute.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include "lampyris/core/text.h"
+#include "xyz_exr.h"
 
 namespace lampyris {
 
@@ -27,36 +21,10 @@ std::string illuminanceCsv(const IlluminanceMap& m) {
 }
 
 Status writeIlluminanceExr(const IlluminanceMap& m, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  try {
-    Imf::Header header(m.cellsU, m.cellsV);
-    for (const char* c : {"X", "Y", "Z"}) header.channels().insert(c, Imf::Channel(Imf::FLOAT));
-    header.insert("units", Imf::StringAttribute("lx"));
-    header.insert("cellWidthMm", Imf::FloatAttribute(float(m.widthMm / m.cellsU)));
-    header.insert("cellHeightMm", Imf::FloatAttribute(float(m.heightMm / m.cellsV)));
-    std::vector<float> X(m.X.begin(), m.X.end()), Y(m.Y.begin(), m.Y.end()), Z(m.Z.begin(), m.Z.end());
-    Imf::FrameBuffer fb;
-    const size_t xs = sizeof(float), ys = sizeof(float) * size_t(m.cellsU);
-    fb.insert("X", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(X.data()), xs, ys));
-    fb.insert("Y", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(Y.data()), xs, ys));
-    fb.insert("Z", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(Z.data()), xs, ys));
-    {
-      Imf::OutputFile file(tmp.c_str(), header);
-      file.setFrameBuffer(fb);
-      file.writePixels(m.cellsV);
-    }
-  } catch (const std::exception& e) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    return Error{path, 0, 0, std::string("cannot write the OpenEXR map: ") + e.what()};
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    return Error{path, 0, 0, "cannot write the file: " + ec.message()};
-  }
-  return {};
+  ExrAttributes a;
+  a.strings = {{"units", "lx"}};
+  a.floats = {{"cellWidthMm", float(m.widthMm / m.cellsU)}, {"cellHeightMm", float(m.heightMm / m.cellsV)}};
+  return writeXyzExr(path, m.cellsU, m.cellsV, m.X, m.Y, m.Z, a, "map");
 }
 
 Status writeIlluminanceFiles(const IlluminanceMap& m, const std::string& dir) {

@@ -1,12 +1,5 @@
 #include "lampyris/trace/image_output.h"
 
-#include <OpenEXR/ImfChannelList.h>
-#include <OpenEXR/ImfFrameBuffer.h>
-#include <OpenEXR/ImfHeader.h>
-#include <OpenEXR/ImfOutputFile.h>
-#include <OpenEXR/ImfStandardAttributes.h>
-#include <OpenEXR/ImfStringAttribute.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -15,56 +8,15 @@
 
 #include "lampyris/core/text.h"
 #include "lampyris/trace/image_preview.h"
+#include "xyz_exr.h"
 
 namespace lampyris {
 
-namespace {
-
-Status renameInto(const std::string& tmp, const std::string& path) {
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    return Error{path, 0, 0, "cannot write the file: " + ec.message()};
-  }
-  return {};
-}
-
-}  // namespace
-
 Status writeImageExr(const ImageResult& img, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  try {
-    Imf::Header header(img.width, img.height);
-    header.channels().insert("X", Imf::Channel(Imf::FLOAT));
-    header.channels().insert("Y", Imf::Channel(Imf::FLOAT));
-    header.channels().insert("Z", Imf::Channel(Imf::FLOAT));
-    header.insert("pixelMm", Imf::FloatAttribute(float(img.pixelMm)));
-    header.insert("units", Imf::StringAttribute("cd/m2"));
-    header.insert("method", Imf::StringAttribute(toString(img.plan.method)));
-    const size_t n = size_t(img.width) * size_t(img.height);
-    std::vector<float> X(n), Y(n), Z(n);
-    for (size_t i = 0; i < n; ++i) {
-      X[i] = float(img.X[i]);
-      Y[i] = float(img.Y[i]);
-      Z[i] = float(img.Z[i]);
-    }
-    Imf::FrameBuffer fb;
-    const size_t xs = sizeof(float), ys = sizeof(float) * size_t(img.width);
-    fb.insert("X", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(X.data()), xs, ys));
-    fb.insert("Y", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(Y.data()), xs, ys));
-    fb.insert("Z", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(Z.data()), xs, ys));
-    {
-      Imf::OutputFile file(tmp.c_str(), header);
-      file.setFrameBuffer(fb);
-      file.writePixels(img.height);
-    }
-  } catch (const std::exception& e) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    return Error{path, 0, 0, std::string("cannot write the OpenEXR image: ") + e.what()};
-  }
-  return renameInto(tmp, path);
+  ExrAttributes a;
+  a.floats = {{"pixelMm", float(img.pixelMm)}};
+  a.strings = {{"units", "cd/m2"}, {"method", toString(img.plan.method)}};
+  return writeXyzExr(path, img.width, img.height, img.X, img.Y, img.Z, a, "image");
 }
 
 Status writeImagePng(const ImageResult& img, const std::string& path) {

@@ -14,7 +14,10 @@ LedLight::LedLight(const Source& source)
       spectrum_(source.spectrum),
       die_{source.position, source.frame, source.emitterWidthMm, source.emitterHeightMm} {}
 
-PhotonSample LedLight::sampleLe(Rng& rng) const { return sampleGuidedLe(rng, DirectionGuide()); }
+PhotonSample LedLight::sampleLe(Rng& rng) const {
+  static const DirectionGuide unguided;  // built once, not per photon
+  return sampleGuidedLe(rng, unguided);
+}
 
 PhotonSample LedLight::sampleGuidedLe(Rng& rng, const DirectionGuide& guide) const {
   const Source& s = source_;
