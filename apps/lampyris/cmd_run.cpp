@@ -24,13 +24,14 @@ int runCommand(const std::vector<std::string>& args) {
                 outcome->illuminance.empty() ? "part irradiance" : "illuminance", i.passes, double(i.photons),
                 i.noise * 100, i.seconds, toString(i.reason).c_str());
     for (const auto& m : outcome->illuminance)
-      std::printf("  %s: mean %.4g lx, min %.4g lx, max %.4g lx, uniformity (min/mean) %.3g\n", m.name.c_str(),
-                  m.meanLx, m.minLx, m.maxLx, m.uniformity);
+      std::printf("  %s: mean %.4g lx, min %.4g lx, max %.4g lx, uniformity (min/mean) %.3g (%s)\n", m.name.c_str(),
+                  m.meanLx, m.minLx, m.maxLx, m.uniformity, toString(m.method).c_str());
     if (outcome->partIrradiance)
       for (const auto& q : outcome->partIrradiance->parts)
-        std::printf("  %s: absorbed %.4g W, peak %.4g W/m² at (%.4g, %.4g, %.4g) mm in %.3g mm patches (noise %.3g%%)\n",
-                    q.part.c_str(), q.absorbedW, q.peakWm2, q.peakAtMm.x, q.peakAtMm.y, q.peakAtMm.z,
-                    outcome->partIrradiance->patchMm, q.relNoise() * 100);
+        std::printf(
+            "  %s: absorbed %.4g W, peak %.4g W/m² at (%.4g, %.4g, %.4g) mm in %.3g mm patches (noise %.3g%%)\n",
+            q.part.c_str(), q.absorbedW, q.peakWm2, q.peakAtMm.x, q.peakAtMm.y, q.peakAtMm.z,
+            outcome->partIrradiance->patchMm, q.relNoise() * 100);
   }
   if (outcome->interrupted()) return reportInterrupted(*outcome);
   return kExitOk;

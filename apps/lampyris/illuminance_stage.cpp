@@ -1,9 +1,11 @@
 #include "illuminance_stage.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "checkpoint.h"
 #include "lampyris/trace/illuminance_output.h"
+#include "lampyris/trace/receiver_camera_pass.h"
 #include "mpi_world.h"
 #include "path_class_checkpoint.h"
 #include "run_pipeline.h"
@@ -11,6 +13,10 @@
 namespace lampyris::app {
 
 namespace {
+
+// The photons of the pilot that resolves `auto` receivers (chooseReceiverMethods): a pass's, at
+// most this many.
+constexpr long kMethodPilotPhotons = 200000;
 
 // Accumulator i's checkpoint: receiver i's, or after the receivers part irradiance's.
 struct CheckpointOf {
@@ -22,11 +28,13 @@ CheckpointOf checkpointOf(const IlluminanceTracer& tracer, size_t i, const RunOp
   const ReceiverSet& rs = tracer.receivers();
   const bool receiver = i < rs.size();
   const std::string file = receiver ? "checkpoint_illuminance_" + rs.receiver(i).name : "checkpoint_part_irradiance";
-  const size_t cells =
-      receiver ? size_t(rs.receiver(i).cellsU) * size_t(rs.receiver(i).cellsV) : tracer.parts()->cellCount();
-  return {
-      (std::filesystem::path(o.outDir) / (file + ".lampyris")).string(),
-      {sceneHash, seed, photonsPerPass, cells, receiver ? "illuminance " + rs.receiver(i).name : "part irradiance"}};
+  const size_t cells = receiver ? rs.cellsOf(i) : tracer.parts()->cellCount();
+  // A bidirectional receiver's tallies are not a binned one's: its key says so.
+  const std::string label = !receiver      ? "part irradiance"
+                            : rs.binned(i) ? "illuminance " + rs.receiver(i).name
+                                           : "illuminance " + rs.receiver(i).name + " (bidirectional)";
+  return {(std::filesystem::path(o.outDir) / (file + ".lampyris")).string(),
+          {sceneHash, seed, photonsPerPass, cells, label}};
 }
 
 std::vector<PathClassAccumulator*> pathsOf(IlluminanceEstimate& e) {
@@ -46,7 +54,7 @@ Status restore(IlluminanceEstimate& e, const IlluminanceTracer& tracer, const Ru
     LAMPYRIS_ASSIGN_OR_RETURN(ImageTallies t, parseImageCheckpoint(bytes, c.path, c.key));
     if (r > 0 && t.passes != e.accumulators()[0].passes())
       return Error{c.path, 0, 0, "checkpoint at another pass than the first one's, expected the same to resume"};
-    e.accumulators()[r].restore(t);
+    if (auto restored = e.restore(r, t); !restored) return Error{c.path, 0, 0, restored.error().message};
   }
   if (!e.pathClasses().empty())
     LAMPYRIS_TRY(restorePathClasses(
@@ -63,13 +71,23 @@ Result<IlluminanceStage> traceIlluminance(const Scene& scene, const RunOptions& 
                                           uint64_t sceneHash, double maxSeconds,
                                           const std::function<void(const DriverProgress&)>& progress,
                                           const std::function<bool()>& interrupted) {
-  const ReceiverSet receivers(scene.illuminance);
+  const TraceSettings& t = scene.trace;
+  const uint64_t seed = o.seed.value_or(t.seed);
+  IlluminanceStage out;
+  std::vector<IlluminanceReceiver> resolved = scene.illuminance;
+  const auto choices = chooseReceiverMethods(scene, embree, seed, std::min(t.photonsPerPass, kMethodPilotPhotons));
+  for (size_t r = 0; r < resolved.size(); ++r) {
+    resolved[r].method = choices[r].method;
+    out.notes.push_back(choices[r].note);
+  }
+  const ReceiverSet receivers(resolved);
   std::optional<PartPatches> parts;
   if (scene.partIrradiance) parts.emplace(scene, *scene.partIrradiance);
   const IlluminanceTracer tracer(scene, embree, receivers, parts ? &*parts : nullptr);
-  const TraceSettings& t = scene.trace;
-  const uint64_t seed = o.seed.value_or(t.seed);
   IlluminanceEstimate estimate(tracer, seed, t.photonsPerPass);
+  for (size_t r = 0; r < receivers.size(); ++r)
+    if (const ReceiverCameraPass* c = estimate.cameraPass(r))
+      out.notes.insert(out.notes.end(), c->plan().notes.begin(), c->plan().notes.end());
   const MpiWorld& world = MpiWorld::instance();
   if (o.resume && o.writeFiles) LAMPYRIS_TRY(restore(estimate, tracer, o, sceneHash, seed, t.photonsPerPass));
   DriverOptions d;
@@ -96,11 +114,10 @@ Result<IlluminanceStage> traceIlluminance(const Scene& scene, const RunOptions& 
   const MpiExchange exchange(world);
   if (world.size() > 1) d.exchange = &exchange;
   LAMPYRIS_TRY(d.validate());
-  IlluminanceStage out;
   out.summary = runProgressive(estimate, d);
   for (size_t r = 0; r < receivers.size(); ++r) {
     out.maps.push_back(illuminanceMap(receivers, r, estimate.accumulators()[r]));
-    if (!estimate.pathClasses().empty())
+    if (!estimate.pathClasses().empty() && receivers.binned(r))
       out.maps.back().pathClasses = pathClassReport(estimate.pathClasses()[r], scene, true);
   }
   if (parts) out.parts = partIrradiance(*parts, *estimate.partAccumulator());

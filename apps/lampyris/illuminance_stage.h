@@ -1,7 +1,10 @@
 #pragma once
-// The illuminance receivers' and part irradiance's stage of `lampyris run`: forward photons pass
-// after pass (their own random streams; one pass feeds both) until the noise target, the time
-// share or an interrupt, shared out over MPI ranks as the far field is. After every round each
+// The illuminance receivers' and part irradiance's stage of `lampyris run`: each receiver's
+// method resolved first (chooseReceiverMethods: `auto` by a pilot of photons), then forward
+// photons pass after pass (their own random streams; one pass feeds binned receivers and parts)
+// with, in the same passes, each bidirectional receiver's camera pass and photons
+// (receiver_camera_pass.h), until the noise target, the time share or an interrupt, shared out
+// over MPI ranks as the far field is. After every round each
 // receiver's tallies are checkpointed in checkpoint_illuminance_<name>.lampyris, part
 // irradiance's in checkpoint_part_irradiance.lampyris (the image checkpoint's format, keyed by
 // the receiver's name or "part irradiance" and the cell count); --resume continues from them.
@@ -22,6 +25,7 @@ struct RunOutcome;
 
 struct IlluminanceStage {
   std::vector<IlluminanceMap> maps;  // in the scene's order
+  std::vector<std::string> notes;    // for the run plan: each receiver's method and why, its camera pass
   std::optional<PartIrradianceResult> parts;
   DriverSummary summary;
   std::vector<long> segmentsPerRank;  // rank 0's copy

@@ -174,7 +174,6 @@ std::string runJson(const RunOutcome& r, const RunOptions& o, int threads) {
   return j.str() + "\n";
 }
 
-
 // One image, checkpointed after every round in checkpoint_image_<name>.lampyris. With --resume
 // it continues from that file; an image the stopped run had not begun starts from pass 0.
 Result<ImageResult> traceImage(RunOutcome& r, const RunOptions& o, const EmbreeScene& embree, uint64_t sceneHash,
@@ -267,6 +266,7 @@ Status traceReceivers(RunOutcome& r, const RunOptions& o, const EmbreeScene& emb
   auto stage = traceIlluminance(r.scene, o, embree, sceneHash, seconds, progressLine("illuminance", o), stopRequested);
   endProgressLine();
   if (!stage) return stage.error();
+  r.plan.notes.insert(r.plan.notes.end(), stage->notes.begin(), stage->notes.end());
   r.illuminance = std::move(stage->maps);
   r.partIrradiance = std::move(stage->parts);
   r.illuminanceSummary = stage->summary;

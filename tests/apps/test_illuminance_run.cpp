@@ -1,7 +1,8 @@
 // Illuminance receivers and the sun through `lampyris run`: the maps' files with their header
 // and units, the figures in run.json (uniformity = min/mean), a run resumed from its checkpoint
-// and one under mpirun ending bit-identical to one uninterrupted process, and every new key's bad
-// input refused with exit 2 and one line naming the file and line.
+// and one under mpirun ending bit-identical to one uninterrupted process (photon binning and a
+// bidirectional receiver), `auto`'s choice of method, and every new key's bad input refused with
+// exit 2 and one line naming the file and line.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -31,6 +32,63 @@ detectors:
       pixels: [10, 8]
 trace: {photons_per_pass: 20000, min_passes: 2, max_passes: 6, seed: 5}
 )";
+
+// An LED facing a white ceiling; `desk` below is lit only by the ceiling, `above` (between the LED
+// and the ceiling, facing down) only directly. `method` is desk's.
+std::string ceilingScene(const std::string& method) {
+  return R"(version: 1
+materials:
+  white: {type: lambert, reflectance: 0.8}
+geometry:
+  - {name: ceiling, shape: {type: rectangle, center: [0, 0, 2000], normal: [0, 0, -1], up: [0, 1, 0], size: [4000, 4000]},
+     material: white}
+sources:
+  - {name: led, position: [0, 0, 1200], axis: [0, 0, 1], flux_lm: 1000, distribution: lambertian,
+     spectrum: {peak_nm: 555, fwhm_nm: 20}}
+detectors:
+  illuminance:
+    - {name: desk, rectangle: {center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0], size: [2000, 1500]},
+       pixels: [8, 6], method: )" +
+         method + R"(}
+    - {name: above, rectangle: {center: [0, 0, 1600], normal: [0, 0, -1], up: [0, 1, 0], size: [400, 400]},
+       pixels: [2, 2]}
+trace: {photons_per_pass: 20000, min_passes: 2, max_passes: 6, seed: 5}
+)";
+}
+
+// Stopped early by a loose noise target, then resumed to the pass limit: `csv` the same as one
+// run straight to the limit, bit for bit; and the same again from two MPI ranks.
+void expectResumeAndMpiBitIdentical(const std::string& name, const std::string& sceneText, const std::string& csv) {
+  const auto dir = testing::testDir(name);
+  const std::string scene = testing::writeText(dir / "scene.yaml", sceneText);
+  const auto whole = testing::runLampyris("run " + scene + " --target-noise 0 --out " + (dir / "whole").string(), dir);
+  ASSERT_EQ(whole.exitCode, 0) << whole.err;
+  const std::string expected = testing::slurp(dir / "whole" / csv);
+  const auto cut = dir / "cut";
+  ASSERT_EQ(testing::runLampyris("run " + scene + " --target-noise 0.5 --out " + cut.string(), dir).exitCode, 0);
+  const long firstPasses = YAML::LoadFile((cut / "run.json").string())["illuminance_stage"]["passes"].as<long>();
+  EXPECT_LT(firstPasses, 6);
+  const auto resumed = testing::runLampyris("run " + scene + " --target-noise 0 --resume --out " + cut.string(), dir);
+  ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
+  const YAML::Node stage = YAML::LoadFile((cut / "run.json").string())["illuminance_stage"];
+  EXPECT_EQ(stage["resumed_from_pass"].as<long>(), firstPasses);
+  EXPECT_EQ(stage["passes"].as<long>(), 6);
+  EXPECT_EQ(testing::slurp(cut / csv), expected);
+  if (!testing::builtWithMpi()) GTEST_SKIP() << "built without MPI: the mpirun half not run";
+  const auto mpi = testing::runLampyrisUnderMpi(
+      2, "run " + scene + " --target-noise 0 --threads 1 --out " + (dir / "mpi").string(), dir);
+  ASSERT_EQ(mpi.exitCode, 0) << mpi.err;
+  EXPECT_EQ(testing::slurp(dir / "mpi" / csv), expected);
+}
+
+// run.json's plan notes that mention `receiver`.
+std::string notesOn(const YAML::Node& run, const std::string& receiver) {
+  std::string out;
+  for (const auto& note : run["plan"]["notes"])
+    if (note.as<std::string>().find("receiver '" + receiver + "'") != std::string::npos)
+      out += note.as<std::string>() + "\n";
+  return out;
+}
 
 }  // namespace
 
@@ -91,29 +149,36 @@ trace: {photons_per_pass: 20000, min_passes: 2, max_passes: 8, seed: 5}
   EXPECT_NEAR(lx, 50000, 5 * rel * lx);
 }
 
-// Stopped early by a loose noise target, then resumed to the pass limit: the same map as one
-// run straight to the limit, bit for bit; and the same again from two MPI ranks.
 TEST(IlluminanceRun, ResumesAndRunsUnderMpiBitIdentical) {
-  const auto dir = testing::testDir("illuminance_resume");
-  const std::string scene = testing::writeText(dir / "scene.yaml", kScene);
-  const auto whole = testing::runLampyris("run " + scene + " --target-noise 0 --out " + (dir / "whole").string(), dir);
-  ASSERT_EQ(whole.exitCode, 0) << whole.err;
-  const std::string expected = testing::slurp(dir / "whole" / "illuminance_floor.csv");
-  const auto cut = dir / "cut";
-  ASSERT_EQ(testing::runLampyris("run " + scene + " --target-noise 0.5 --out " + cut.string(), dir).exitCode, 0);
-  const long firstPasses = YAML::LoadFile((cut / "run.json").string())["illuminance_stage"]["passes"].as<long>();
-  EXPECT_LT(firstPasses, 6);
-  const auto resumed = testing::runLampyris("run " + scene + " --target-noise 0 --resume --out " + cut.string(), dir);
-  ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
-  const YAML::Node stage = YAML::LoadFile((cut / "run.json").string())["illuminance_stage"];
-  EXPECT_EQ(stage["resumed_from_pass"].as<long>(), firstPasses);
-  EXPECT_EQ(stage["passes"].as<long>(), 6);
-  EXPECT_EQ(testing::slurp(cut / "illuminance_floor.csv"), expected);
-  if (!testing::builtWithMpi()) GTEST_SKIP() << "built without MPI: the mpirun half not run";
-  const auto mpi = testing::runLampyrisUnderMpi(
-      2, "run " + scene + " --target-noise 0 --threads 1 --out " + (dir / "mpi").string(), dir);
-  ASSERT_EQ(mpi.exitCode, 0) << mpi.err;
-  EXPECT_EQ(testing::slurp(dir / "mpi" / "illuminance_floor.csv"), expected);
+  expectResumeAndMpiBitIdentical("illuminance_resume", kScene, "illuminance_floor.csv");
+}
+
+TEST(IlluminanceRun, BidirectionalReceiverResumesAndRunsUnderMpiBitIdentical) {
+  expectResumeAndMpiBitIdentical("illuminance_bidir_resume", ceilingScene("bidirectional"), "illuminance_desk.csv");
+}
+
+// `auto` takes the receiver lit through the diffuse ceiling bidirectionally and the one lit
+// directly by photon binning, and says why in the plan; the maps say how they were computed.
+TEST(IlluminanceRun, AutoChoosesBidirectionalWhereTheLightArrivesDiffusely) {
+  const auto dir = testing::testDir("illuminance_auto");
+  const std::string scene = testing::writeText(dir / "scene.yaml", ceilingScene("auto"));
+  const auto r = testing::runLampyris("run " + scene + " --out " + (dir / "out").string(), dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const YAML::Node run = YAML::LoadFile((dir / "out" / "run.json").string());
+  EXPECT_EQ(run["illuminance"][0]["method"].as<std::string>(), "bidirectional");
+  EXPECT_EQ(run["illuminance"][1]["method"].as<std::string>(), "photons");
+  EXPECT_NE(notesOn(run, "desk")
+                .find("bidirectional (auto: of a pilot of 20000 photons, 100 % of its flux arrived "
+                      "after a diffuse event"),
+            std::string::npos)
+      << notesOn(run, "desk");
+  EXPECT_NE(notesOn(run, "above")
+                .find("photons (auto: of a pilot of 20000 photons, 0 % of its flux arrived after a "
+                      "diffuse event, 100 % directly"),
+            std::string::npos)
+      << notesOn(run, "above");
+  EXPECT_NE(r.out.find("desk: mean"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(bidirectional)"), std::string::npos) << r.out;
 }
 
 namespace {
@@ -146,6 +211,11 @@ const testing::BadInputCase kCases[] = {
     {"sun_angular_diameter", "angular_diameter_deg: 0.53", "angular_diameter_deg: 30", "(0, 10]", 5},
     {"sun_unknown_key", "angular_diameter_deg: 0.53", "angular_diameter: 0.53", "unknown key 'angular_diameter'", 5},
     {"sun_led_key", "angular_diameter_deg: 0.53", "flux_lm: 5", "unknown key 'flux_lm'", 5},
+    {"receiver_unknown_method", "pixels: [10, 8]", "pixels: [10, 8]\n      method: sideways",
+     "found method 'sideways', expected auto, photons or bidirectional", 11},
+    {"receiver_method_case", "pixels: [10, 8]", "pixels: [10, 8]\n      method: Bidirectional",
+     "found method 'Bidirectional', expected auto, photons or bidirectional", 11},
+    {"receiver_method_not_text", "pixels: [10, 8]", "pixels: [10, 8]\n      method: [photons]", "method", 11},
 };
 
 }  // namespace
@@ -155,7 +225,8 @@ class BadIlluminanceInput : public ::testing::TestWithParam<testing::BadInputCas
 TEST_P(BadIlluminanceInput, ExitsTwoWithOneLineAndNoOutput) {
   const std::string withSun = testing::replaceOnce(kScene, "     spectrum: {peak_nm: 555, fwhm_nm: 20}}\n",
                                                    "     spectrum: {peak_nm: 555, fwhm_nm: 20}}\n" + kSun);
-  testing::expectBadInput("run", withSun, GetParam(), testing::testDir(std::string("bad_illuminance_") + GetParam().name),
+  testing::expectBadInput("run", withSun, GetParam(),
+                          testing::testDir(std::string("bad_illuminance_") + GetParam().name),
                           {"run.json", "illuminance_floor.csv"});
 }
 

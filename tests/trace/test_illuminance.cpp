@@ -1,6 +1,6 @@
-// Illuminance receivers (illuminance.h) against analytic answers. A point Lambertian LED at
-// height h over a plane gives E = I₀ cos⁴θ / h²; its flux on a rectangle is the point-to-
-// rectangle view factor (closed form, checked here against a fine midpoint sum), so each cell's
+// Illuminance receivers by photon binning (illuminance.h) against analytic answers. A point
+// Lambertian LED at height h over a plane gives E = I₀ cos⁴θ / h²; its flux on a rectangle is the
+// point-to-rectangle view factor (closed form, checked here against a fine midpoint sum), so each cell's
 // expected share of the photons is exact. With a one-cell spectrum every photon carries the same
 // luminous weight, so a cell's flux divided by that weight is a multinomial count: Pearson's χ²
 // over the cells (and the rest of the sphere) tests the whole map at a stated significance.
@@ -8,83 +8,26 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 
+#include "illuminance_scenes.h"
 #include "lampyris/core/statistics.h"
-#include "lampyris/trace/illuminance.h"
-#include "trace_harness.h"
 
 namespace lampyris {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using testing::floorShares;
+using testing::kFlux;
+using testing::kHeight;
+using testing::ledScene;
+using testing::rectangleShare;
+using testing::rectangleShareNumeric;
+using testing::runPasses;
 
-// Share of a point Lambertian source's flux (facing the plane, height h) on [0, x]×[0, y] of
-// the plane, the source above the origin; signed for negative x or y (inclusion–exclusion).
-double cornerShare(double x, double y, double h) {
-  const double a = std::abs(x) / h, b = std::abs(y) / h;
-  const double sa = std::sqrt(1 + a * a), sb = std::sqrt(1 + b * b);
-  const double f = (a / sa * std::atan(b / sa) + b / sb * std::atan(a / sb)) / (2 * kPi);
-  return (x < 0 ? -1 : 1) * (y < 0 ? -1 : 1) * f;
-}
-double rectangleShare(double x0, double x1, double y0, double y1, double h) {
-  return cornerShare(x1, y1, h) - cornerShare(x0, y1, h) - cornerShare(x1, y0, h) + cornerShare(x0, y0, h);
-}
-
-// The same by a midpoint sum of E/Φ = cos⁴θ/(π h²) (an independent check of the closed form).
-double rectangleShareNumeric(double x0, double x1, double y0, double y1, double h, int n) {
-  double sum = 0;
-  const double dx = (x1 - x0) / n, dy = (y1 - y0) / n;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const double x = x0 + (i + 0.5) * dx, y = y0 + (j + 0.5) * dy, c2 = h * h / (h * h + x * x + y * y);
-      sum += c2 * c2 / (kPi * h * h) * dx * dy;
-    }
-  return sum;
-}
-
-constexpr double kHeight = 500, kFlux = 1000;
-
-// The LED 500 mm above the origin, looking down; a 0.25 nm box spectrum (one cell of the
-// wavelength sampler: every photon has the same luminous weight). `receivers` and `geometry`
-// are YAML list items.
-std::string ledScene(const std::string& receivers, const std::string& geometry = "") {
-  return "version: 1\n" + geometry +
-         "sources:\n"
-         "  - {name: led, position: [0, 0, 500], axis: [0, 0, -1], flux_lm: 1000, distribution: lambertian,\n"
-         "     spectrum: {file: line.csv}}\n"
-         "detectors:\n  illuminance:\n" +
-         receivers;
-}
-
-const char* kFloor =
-    "    - {name: floor, rectangle: {center: [100, -50, 0], normal: [0, 0, 1], up: [0, 1, 0], size: [1000, 800]},\n"
-    "       pixels: [10, 8]}\n";
-
-// Expected share of the flux per cell of the floor (row-major from the top-left: +y, −x).
-std::vector<double> floorShares() {
-  std::vector<double> p;
-  const double x0 = 100 - 500, y1 = -50 + 400, d = 100;
-  for (int row = 0; row < 8; ++row)
-    for (int col = 0; col < 10; ++col)
-      p.push_back(rectangleShare(x0 + col * d, x0 + (col + 1) * d, y1 - (row + 1) * d, y1 - row * d, kHeight));
-  return p;
-}
+const std::string kFloor = testing::floorReceiver();
 
 testing::LoadedScene load(const std::string& name, const std::string& yaml) {
-  const auto dir = testing::testDir(name);
-  testing::writeText(dir / "line.csv", "nm,value\n555,1\n555.25,1\n");
-  return testing::loadInline(dir, yaml);
-}
-
-// Exactly `passes` passes on the one driver.
-void runPasses(IlluminanceEstimate& estimate, long passes) {
-  DriverOptions d;
-  d.minPasses = d.maxPasses = passes;
-  d.targetNoise = 0;
-  d.maxSeconds = 1e9;
-  runProgressive(estimate, d);
+  return testing::loadWithLine(name, yaml);
 }
 
 }  // namespace
@@ -159,7 +102,7 @@ TEST(Illuminance, EstimateGivesLuxWithHonestNoise) {
 // Receivers block nothing, count only light arriving on their normal side, and count what
 // lands on a surface in their plane (a receiver laid on a floor, here an absorbing one).
 TEST(Illuminance, ReceiversBlockNothingAndCountTheirFrontOnly) {
-  const std::string receivers = std::string(kFloor) +
+  const std::string receivers = kFloor +
                                 "    - {name: above, rectangle: {center: [0, 0, 250], normal: [0, 0, 1], up: [0, 1, 0],"
                                 " size: [300, 300]}, pixels: [1, 1]}\n"
                                 "    - {name: back, rectangle: {center: [0, 0, 250], normal: [0, 0, -1], up: [0, 1, 0],"
@@ -200,31 +143,10 @@ TEST(Illuminance, ReceiversBlockNothingAndCountTheirFrontOnly) {
 // points at 30° south); 16 passes; each within 5 of the run's standard errors (t with 15 degrees
 // of freedom: false alarm < 1e-3 over the five).
 TEST(Illuminance, IntegratingSphereGainRhoOverOneMinusRho) {
-  std::string yaml =
-      "version: 1\nmaterials:\n  white: {type: lambert, reflectance: 0.8}\n"
-      "geometry:\n  - {name: sphere, shape: {type: sphere, center: [0, 0, 0], radius: 100}, material: white}\n"
-      "sources:\n  - {name: led, position: [0, 0, 0], axis: [0, 0, 1], flux_lm: 1000, distribution: lambertian,\n"
-      "     spectrum: {file: line.csv}}\n"
-      "detectors:\n  illuminance:\n";
-  for (int i = 0; i < 5; ++i) {
-    const double lat = i == 0 ? -kPi / 2 : -kPi / 6, lon = i * kPi / 2;
-    const Vec3d u{std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
-    char buf[300];
-    std::snprintf(buf, sizeof buf,
-                  "    - {name: w%d, rectangle: {center: [%.9f, %.9f, %.9f], normal: [%.9f, %.9f, %.9f], up: [%s],"
-                  " size: [10, 10]}, pixels: [1, 1]}\n",
-                  i, 99 * u.x, 99 * u.y, 99 * u.z, -u.x, -u.y, -u.z, i == 0 ? "0, 1, 0" : "0, 0, 1");
-    yaml += buf;
-  }
-  auto s = load("illuminance_sphere", yaml);
+  auto s = load("illuminance_sphere", testing::sphereScene());
   ASSERT_TRUE(s.embree);
   ASSERT_EQ(s.scene.parts.size(), 1u);
-  double areaM2 = 0;
-  const Part& sphere = s.scene.parts[0];
-  for (const auto& t : sphere.triangles)
-    areaM2 += length(cross(sphere.positions[t[1]] - sphere.positions[t[0]],
-                           sphere.positions[t[2]] - sphere.positions[t[0]])) /
-              2 * 1e-6;
+  const double areaM2 = testing::partAreaM2(s.scene.parts[0]);
   const ReceiverSet rs(s.scene.illuminance);
   const IlluminanceTracer tracer(s.scene, *s.embree, rs);
   IlluminanceEstimate est(tracer, 13, 12000);

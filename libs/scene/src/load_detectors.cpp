@@ -128,8 +128,8 @@ Status loadReceiverRectangle(LoadState& s, const YAML::Node& n, IlluminanceRecei
 
 // One illuminance receiver {name, rectangle, pixels}; names are unique (they name the files).
 Status loadReceiver(LoadState& s, const YAML::Node& n, size_t index) {
-  LAMPYRIS_ASSIGN_OR_RETURN(auto m,
-                            YamlMap::from(n, s.ctx, "an illuminance receiver", {"name", "rectangle", "pixels"}));
+  LAMPYRIS_ASSIGN_OR_RETURN(
+      auto m, YamlMap::from(n, s.ctx, "an illuminance receiver", {"name", "rectangle", "pixels", "method"}));
   IlluminanceReceiver r;
   LAMPYRIS_ASSIGN_OR_RETURN(r.name, m.string("name", "receiver" + std::to_string(index + 1)));
   if (r.name.empty() || r.name.find_first_of("/\\:*?\"<>|") != std::string::npos)
@@ -148,6 +148,12 @@ Status loadReceiver(LoadState& s, const YAML::Node& n, size_t index) {
                                              "along right, cells along up]");
   r.cellsU = int(px[0]);
   r.cellsV = int(px[1]);
+  LAMPYRIS_ASSIGN_OR_RETURN(const std::string method, m.string("method", "auto"));
+  for (ReceiverMethod k : {ReceiverMethod::Auto, ReceiverMethod::Photons, ReceiverMethod::Bidirectional})
+    if (method == toString(k)) r.method = k;
+  if (method != toString(r.method))
+    return s.ctx.error(m.node("method"), "receiver '" + r.name + "': found method '" + method +
+                                             "', expected auto, photons or bidirectional");
   m.finish();
   s.scene.illuminance.push_back(r);
   return {};
@@ -175,7 +181,8 @@ Status loadPartIrradiance(LoadState& s, const YAML::Node& n) {
         names += (i ? ", " : "") + (i < 5 ? "'" + s.scene.parts[i].name + "'" : std::string("…"));
       return s.ctx.error(m.node("parts")[k], "part_irradiance: found pattern '" + d.patterns[k] +
                                                  "' matching no part, expected a pattern for one of the parts' "
-                                                 "names (" + (names.empty() ? "none" : names) + ")");
+                                                 "names (" +
+                                                 (names.empty() ? "none" : names) + ")");
     }
   }
   for (size_t i = 0; i < chosen.size(); ++i)
@@ -188,7 +195,8 @@ Status loadPartIrradiance(LoadState& s, const YAML::Node& n) {
 }  // namespace
 
 Status loadDetectors(LoadState& s, const YAML::Node& node) {
-  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(node, s.ctx, "'detectors'", {"intensity", "images", "illuminance", "part_irradiance"}));
+  LAMPYRIS_ASSIGN_OR_RETURN(
+      auto m, YamlMap::from(node, s.ctx, "'detectors'", {"intensity", "images", "illuminance", "part_irradiance"}));
   if (m.has("intensity")) LAMPYRIS_TRY(loadIntensity(s, m.node("intensity")));
   if (m.has("images")) {
     YAML::Node list = m.node("images");

@@ -87,6 +87,18 @@ double Source::luminanceAlongAxisCdM2() const {
   return fluxLm * profile->density({0, 0, 1}) / areaM2;
 }
 
+std::string toString(ReceiverMethod m) {
+  switch (m) {
+    case ReceiverMethod::Auto:
+      return "auto";
+    case ReceiverMethod::Photons:
+      return "photons";
+    case ReceiverMethod::Bidirectional:
+      return "bidirectional";
+  }
+  return "unknown";
+}
+
 double Scene::totalFluxLm() const {
   double f = 0;
   for (const auto& s : sources) f += s.fluxLm;

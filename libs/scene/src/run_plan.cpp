@@ -28,7 +28,8 @@ RunPlan planRun(const Scene& scene) {
   }
   if (!scene.illuminance.empty())
     p.notes.push_back(std::to_string(scene.illuminance.size()) +
-                      " illuminance receiver(s): forward photons binned where their flights cross them");
+                      " illuminance receiver(s): forward photons binned where their flights cross them, or "
+                      "bidirectionally from their cells (each receiver's method is noted as its stage starts)");
   if (scene.partIrradiance) {
     char patch[40];
     std::snprintf(patch, sizeof patch, "%g mm", scene.partIrradiance->patchMm);

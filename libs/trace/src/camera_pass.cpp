@@ -1,5 +1,6 @@
 #include "lampyris/trace/camera_pass.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <numbers>
@@ -11,6 +12,9 @@ namespace lampyris {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+// A receiver's paths start this far off its plane along its normal, relative to the point's
+// coordinates and the cell's size: past the float error of a surface the receiver lies on.
+constexpr double kReceiverLift = 1e-5;
 
 // Beer–Lambert absorption over a length, per spectral node.
 void absorb(SpectralValues& T, const Medium& m, double lengthMm, const SpectralNodes& nodes) {
@@ -96,8 +100,33 @@ void CameraTracer::tracePath(uint32_t pixel, double weight, PathSampler& rng, st
   path.dir = ray.dir;
   path.T.fill(float(weight));
   path.nmGeometry = nodes_.nm(std::min(kSpectralNodes - 1, int(rng.uniform() * kSpectralNodes)));
+  if (camera_.receiver()) startOnReceiver(path, rng, primary);
   for (int bounce = 0; bounce < settings_.walk.maxBounces; ++bounce)
     if (!step(path, bounce, rng, points, primary)) return;
+}
+
+// E = ∫ L cos θ dω: with directions drawn by cos θ/π, each carries π·L. The shadow ray counts
+// the light that arrives directly, on the receiver's normal side only.
+void CameraTracer::startOnReceiver(Path& path, PathSampler& rng, XYZ& primary) const {
+  Frame f;
+  f.x = camera_.right();
+  f.y = camera_.up();
+  f.z = camera_.toObserver();
+  const Vec3d& p = path.o;
+  path.o = p + f.z * (kReceiverLift * (std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) + camera_.pixelMm()));
+  const LightSample ls = lights_.sampleLi(path.o, rng);
+  const double cosTheta = dot(ls.wiWorld, f.z);
+  if (ls.weight > 0 && cosTheta > 0 &&
+      !embree_.occluded(Vec3f(path.o), Vec3f(ls.wiWorld), float(ls.distanceMm * (1 - 1e-6))))
+    addDirect(primary, cmf(ls.nm) * (path.weight * ls.weight * cosTheta));
+  const double u1 = rng.uniform(), u2 = rng.uniform();
+  path.dir = normalize(f.fromLocal(sampleCosineHemisphere(u1, u2)));
+  path.T.fill(float(kPi * path.weight));
+  path.nonDelta = 1;
+}
+
+bool CameraTracer::lastPoint(const Path& path) const {
+  return path.nonDelta + 1 >= settings_.depth + (camera_.receiver() ? 1 : 0);
 }
 
 bool CameraTracer::step(Path& path, int bounce, PathSampler& rng, std::vector<VisibilityPoint>& points,
@@ -128,7 +157,7 @@ bool CameraTracer::step(Path& path, int bounce, PathSampler& rng, std::vector<Vi
 bool CameraTracer::volumeVertex(Path& path, const Vec3d& x, const Material& inside, PathSampler& rng,
                                 std::vector<VisibilityPoint>& points, XYZ& primary) const {
   directInMedium(x, -path.dir, inside, path.T, rng, primary);
-  const bool isLast = path.nonDelta + 1 >= settings_.depth;
+  const bool isLast = lastPoint(path);
   if (settings_.storePoints) {
     VisibilityPoint vp;
     vp.p = x;
@@ -182,7 +211,7 @@ bool CameraTracer::nonSpecularVertex(const Path& path, const Material& mat, cons
   vp.throughput = PackedSpectrum::pack(t);
   vp.pixel = path.pixel;
   vp.material = hit.material;
-  vp.last = path.nonDelta + 1 >= settings_.depth;
+  vp.last = lastPoint(path);
   points.push_back(vp);
   return vp.last;
 }

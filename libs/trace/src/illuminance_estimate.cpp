@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "lampyris/trace/illuminance.h"
+#include "lampyris/trace/receiver_camera_pass.h"
 
 namespace lampyris {
 
@@ -27,15 +28,32 @@ void addPartPass(const PartPatches& parts, const double* patchWatts, long photon
 IlluminanceEstimate::IlluminanceEstimate(const IlluminanceTracer& tracer, uint64_t seed, long photonsPerPass)
     : tracer_(tracer), seed_(seed), photonsPerPass_(photonsPerPass) {
   const ReceiverSet& rs = tracer.receivers();
-  for (size_t r = 0; r < rs.size(); ++r)
-    acc_.emplace_back(size_t(rs.receiver(r).cellsU) * size_t(rs.receiver(r).cellsV), rs.cellAreaM2(r));
+  ImageOptions cameraOptions = imageOptionsFromScene(tracer.scene());
+  cameraOptions.seed = seed;
+  cameraOptions.photonsPerPass = photonsPerPass;
+  for (size_t r = 0; r < rs.size(); ++r) {
+    acc_.emplace_back(rs.cellsOf(r), rs.cellAreaM2(r));
+    cameras_.emplace_back(rs.binned(r) ? nullptr
+                                       : std::make_unique<ReceiverCameraPass>(tracer.scene(), tracer.embree(),
+                                                                              rs.receiver(r), r, cameraOptions));
+    if (cameras_.back()) acc_.back().setSamplesPerPixel(cameras_.back()->samplesPerCell());
+  }
   if (tracer.parts()) acc_.emplace_back(tracer.parts()->cellCount(), 1.0);
   if (tracer.keepsPathClasses()) paths_.resize(rs.size());
 }
 
+IlluminanceEstimate::~IlluminanceEstimate() = default;
+
 PassTally IlluminanceEstimate::trace(long pass) {
-  const IlluminancePass p = tracer_.tracePass(seed_, pass, photonsPerPass_);
+  IlluminancePass p = tracer_.tracePass(seed_, pass, photonsPerPass_);
   ownSegments_ += p.segments;
+  const ReceiverSet& rs = tracer_.receivers();
+  for (size_t r = 0; r < rs.size(); ++r) {
+    if (!cameras_[r]) continue;
+    std::vector<XYZ> lux(rs.cellsOf(r));
+    p.photons += cameras_[r]->trace(pass, lux);
+    for (size_t i = 0; i < lux.size(); ++i) p.cellLumens[rs.firstCell(r) + i] = lux[i] * rs.cellAreaM2(r);
+  }
   PassTally t;
   t.photons = p.photons;
   t.values.reserve(3 * p.cellLumens.size() + p.patchWatts.size() + 1);
@@ -73,6 +91,16 @@ void IlluminanceEstimate::add(const PassTally& pass) {
   refresh();
 }
 
+Status IlluminanceEstimate::restore(size_t i, const ImageTallies& t) {
+  if (t.sumY.size() != acc_[i].tallies().sumY.size())
+    return Error{"", 0, 0,
+                 "the checkpoint holds another cell count, expected " + std::to_string(acc_[i].tallies().sumY.size())};
+  if (t.samplesPerPixel != acc_[i].tallies().samplesPerPixel)
+    return Error{"", 0, 0, "the checkpoint was traced with other paths per cell, expected the same to resume"};
+  acc_[i].restore(t);
+  return {};
+}
+
 void IlluminanceEstimate::refresh() {
   noise_ = 0;
   for (size_t r = 0; r < tracer_.receivers().size(); ++r) noise_ = std::max(noise_, acc_[r].noise());
@@ -102,6 +130,7 @@ IlluminanceMap illuminanceMap(const ReceiverSet& rs, size_t r, const ImageAccumu
   m.noise = acc.noise();
   m.passes = acc.passes();
   m.photons = acc.photons();
+  m.method = rs.method(r);
   return m;
 }
 

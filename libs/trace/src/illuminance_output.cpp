@@ -55,7 +55,7 @@ Status writeIlluminanceFiles(const IlluminanceMap& m, const std::string& dir) {
 
 void writeIlluminanceJson(JsonWriter& j, const IlluminanceMap& m) {
   j.beginObject();
-  j.field("name", m.name).field("cells_u", m.cellsU).field("cells_v", m.cellsV);
+  j.field("name", m.name).field("method", toString(m.method)).field("cells_u", m.cellsU).field("cells_v", m.cellsV);
   j.field("width_mm", m.widthMm).field("height_mm", m.heightMm);
   j.field("passes", m.passes).field("photons", m.photons).field("noise", m.noise);
   j.field("noise_measure", "rms rel. standard error of the lit cells (≥ 5% of the 99.5th percentile)");

@@ -66,7 +66,26 @@ Result<ImageCamera> ImageCamera::make(const Scene& scene, const ImageDetector& i
   return c;
 }
 
+ImageCamera ImageCamera::forReceiver(const IlluminanceReceiver& r) {
+  ImageCamera c;
+  c.orthographic_ = false;
+  c.receiver_ = true;
+  c.width_ = r.cellsU;
+  c.height_ = r.cellsV;
+  c.cellMm_[0] = r.widthMm / r.cellsU;
+  c.cellMm_[1] = r.heightMm / r.cellsV;
+  c.pixelMm_ = std::sqrt(c.cellMm_[0] * c.cellMm_[1]);
+  c.center_ = r.center;
+  c.right_ = r.frame.x;
+  c.up_ = r.frame.y;
+  c.toObserver_ = r.frame.z;
+  return c;
+}
+
 CameraRay ImageCamera::generate(double x, double y) const {
+  if (receiver_)
+    return {center_ + right_ * ((x - width_ * 0.5) * cellMm_[0]) + up_ * ((height_ * 0.5 - y) * cellMm_[1]),
+            toObserver_};
   if (orthographic_) {
     const Vec3d onPlane = center_ + right_ * ((x - width_ * 0.5) * pixelMm_) + up_ * ((height_ * 0.5 - y) * pixelMm_);
     return {onPlane + toObserver_ * backOff_, -toObserver_};

@@ -51,13 +51,18 @@ void PassRunner::traceRow(const CameraTracer& tracer, long pass, int row, std::v
   }
 }
 
-void PassRunner::gather(long pass, const std::vector<VisibilityPoint>& points, std::vector<XYZ>& image) {
-  if (!plan.photonPass || points.empty()) return;
+// A receiver's photons run even when its paths stored no point (a mirror may still light it),
+// and bin it in the first group only (each group traces the whole pass's photons again).
+long PassRunner::gather(long pass, const std::vector<VisibilityPoint>& points, bool firstGroup,
+                        std::vector<XYZ>& image) {
+  const bool bins = receivers && firstGroup;
+  if (!plan.photonPass || (points.empty() && !bins)) return 0;
   largestGroup = std::max(largestGroup, long(points.size()));
   const VisibilityGrid surfaces(points, false);
   const VisibilityGrid volumes = plan.media ? VisibilityGrid(points, true) : VisibilityGrid();
-  PhotonGatherInput in{&points, &surfaces, &volumes, guides.empty() ? nullptr : &guides};
+  PhotonGatherInput in{&points, &surfaces, &volumes, guides.empty() ? nullptr : &guides, bins ? receivers : nullptr};
   gatherPhotons(scene, embree, lights, nodes, in, seed, pass, opt.photonsPerPass, walk, image);
+  return opt.photonsPerPass;
 }
 
 // Rows in blocks traced in parallel; a group of rows is closed (and its photons traced) when
@@ -77,17 +82,13 @@ long PassRunner::run(long pass, std::vector<XYZ>& image) {
     tbb::parallel_for(0, rows, [&](int r) { traceRow(tracer, pass, first + r, rowPoints[size_t(r)], image); });
     for (auto& rp : rowPoints) {
       if (!group.empty() && long(group.size() + rp.size()) > opt.maxVisibilityPoints) {
-        gather(pass, group, image);
-        photons += plan.photonPass ? opt.photonsPerPass : 0;
+        photons += gather(pass, group, photons == 0, image);
         group.clear();
       }
       group.insert(group.end(), rp.begin(), rp.end());
     }
   }
-  if (!group.empty()) {
-    gather(pass, group, image);
-    photons += plan.photonPass ? opt.photonsPerPass : 0;
-  }
+  photons += gather(pass, group, photons == 0, image);
   return photons;
 }
 

@@ -7,6 +7,7 @@
 #include "lampyris/trace/direction_guide.h"
 #include "lampyris/trace/image_render.h"
 #include "lampyris/trace/pixel_samples.h"
+#include "lampyris/trace/receiver_set.h"
 #include "lampyris/trace/spectral_nodes.h"
 
 namespace lampyris::image_pass {
@@ -32,6 +33,9 @@ struct PassRunner {
   std::vector<DirectionGuide> guides;  // one per light; empty: unguided photons
   SampleAllocation samples;            // per pixel; empty: plan.samplesPerPixel everywhere
   int pilotSamples = 0;                // per pixel in the pilot; 0: no pilot
+  // A bidirectional receiver's own cells (the camera is its): the first photon group of a pass
+  // also bins what reaches it through specular surfaces only (photon_gather.h).
+  const ReceiverSet* receivers = nullptr;
 
   PassRunner(const Scene& s, const EmbreeScene& e, const ImageCamera& c, const ImageOptions& o, const ImagePlan& p);
   [[nodiscard]] size_t pixels() const { return size_t(camera.width()) * size_t(camera.height()); }
@@ -46,7 +50,13 @@ struct PassRunner {
  private:
   void traceRow(const CameraTracer& tracer, long pass, int row, std::vector<VisibilityPoint>& points,
                 std::vector<XYZ>& image) const;
-  void gather(long pass, const std::vector<VisibilityPoint>& points, std::vector<XYZ>& image);
+  // The photons of one group of rows; returns how many it traced.
+  long gather(long pass, const std::vector<VisibilityPoint>& points, bool firstGroup, std::vector<XYZ>& image);
 };
+
+// For the run plan, what the pilot found: how `who` ("image 'hv'") guides each light's photons,
+// and how the adaptive allocation spread the camera samples.
+std::string guideNote(const std::string& who, const Light& light, const DirectionGuide& guide, long pilotPhotons);
+std::string allocationNote(const std::string& who, const PassRunner& runner);
 
 }  // namespace lampyris::image_pass

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "image_pass.h"
 #include "lampyris/core/sobol.h"
@@ -99,6 +100,33 @@ void PassRunner::runPilot() {
     const int floor = std::max(1, plan.samplesPerPixel / 4), cap = std::min(65535, 128 * plan.samplesPerPixel);
     samples = allocatePixelSamples(pilotPixels(slot, n, W, H), long(pixels()) * plan.samplesPerPixel, floor, cap);
   }
+}
+
+std::string guideNote(const std::string& who, const Light& light, const DirectionGuide& g, long pilotPhotons) {
+  const std::string name = light.describe().substr(0, light.describe().find(':'));
+  char buf[320];
+  if (g.active())
+    std::snprintf(buf, sizeof buf,
+                  "%s: photons of %s guided by a pilot of %ld photons: %.0f %% of them into the %.1f %% of "
+                  "directions that reached what the camera sees, %.0f %% spread over all",
+                  who.c_str(), name.c_str(), pilotPhotons, 100 * (1 - kGuideFloor), 100 * g.areaOfNinetyPercent(),
+                  100 * kGuideFloor);
+  else
+    std::snprintf(buf, sizeof buf, "%s: photons of %s unguided (its pilot photons reached nothing seen)", who.c_str(),
+                  name.c_str());
+  return buf;
+}
+
+std::string allocationNote(const std::string& who, const PassRunner& r) {
+  const SampleAllocation& a = r.samples;
+  const auto [lo, hi] = std::minmax_element(a.perPixel.begin(), a.perPixel.end());
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "%s: adaptive camera samples from a pilot of %d per pixel: %d to %d per pixel and pass "
+                "(mean %.1f), most where the pilot's %ld lit pixels vary most",
+                who.c_str(), r.pilotSamples, int(*lo), int(*hi), double(a.total) / double(a.perPixel.size()),
+                a.litPixels);
+  return buf;
 }
 
 }  // namespace lampyris::image_pass

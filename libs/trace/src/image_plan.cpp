@@ -8,6 +8,8 @@ namespace lampyris {
 
 namespace {
 
+constexpr int kReceiverSamplesPerCell = 16;
+
 bool anyScatteringMedium(const Scene& scene) {
   for (const auto& m : scene.materials)
     if (m->medium.scatters()) return true;
@@ -122,6 +124,35 @@ ImagePlan planImage(const Scene& scene, const EmbreeScene& embree, const ImageDe
   if (p.method != ImageMethod::ForwardOnly)
     p.notes.push_back(
         who + (p.media && p.photonPass ? "volume visibility points in scattering media" : "no volume estimate"));
+  return p;
+}
+
+ImagePlan planReceiver(const Scene& scene, const IlluminanceReceiver& receiver, int requestedSamples) {
+  ImagePlan p;
+  p.media = anyScatteringMedium(scene);
+  bool scatters = p.media;
+  for (const auto& part : scene.parts)
+    for (uint32_t m : part.triangleMaterial) scatters = scatters || !scene.materials[m]->absorbs();
+  const std::string who = "receiver '" + receiver.name + "': ";
+  if (scatters) {
+    p.method = ImageMethod::Bidirectional;
+    p.photonPass = true;
+    p.notes.push_back(who +
+                      "bidirectional: paths from its cells (direct light by shadow rays), photons gathered "
+                      "where they first meet a diffuse surface or a medium, photons through specular surfaces "
+                      "only binned");
+  } else {
+    p.method = ImageMethod::BackwardOnly;
+    p.notes.push_back(who +
+                      "bidirectional, lit only directly (nothing scatters light): shadow rays alone, no "
+                      "photon pass");
+  }
+  // A receiver has few cells beside an image's pixels, and each of its paths sees a whole
+  // hemisphere: more paths per cell than an image's per pixel cost little beside the photons.
+  p.samplesPerPixel = requestedSamples >= 1 ? requestedSamples : kReceiverSamplesPerCell;
+  p.notes.push_back(who + std::to_string(p.samplesPerPixel) +
+                    " stratified paths per cell and pass (Owen-scrambled Sobol" +
+                    (requestedSamples >= 1 ? ", samples_per_pixel)" : ", the plan's choice)"));
   return p;
 }
 

@@ -58,32 +58,6 @@ DriverOptions driverOptions(const ImageOptions& o) {
   return d;
 }
 
-std::string guideNote(const std::string& image, const Light& light, const DirectionGuide& g, long pilotPhotons) {
-  char buf[240];
-  if (g.active())
-    std::snprintf(buf, sizeof buf,
-                  "image '%s': photons of %s guided by a pilot of %ld photons: %.0f %% of them into the %.1f %% of "
-                  "directions that reached what the camera sees, %.0f %% spread over all",
-                  image.c_str(), light.describe().substr(0, light.describe().find(':')).c_str(), pilotPhotons,
-                  100 * (1 - image_pass::kGuideFloor), 100 * g.areaOfNinetyPercent(), 100 * image_pass::kGuideFloor);
-  else
-    std::snprintf(buf, sizeof buf, "image '%s': photons of %s unguided (its pilot photons reached nothing seen)",
-                  image.c_str(), light.describe().substr(0, light.describe().find(':')).c_str());
-  return buf;
-}
-
-std::string allocationNote(const std::string& image, const PassRunner& r) {
-  const SampleAllocation& a = r.samples;
-  const auto [lo, hi] = std::minmax_element(a.perPixel.begin(), a.perPixel.end());
-  char buf[320];
-  std::snprintf(buf, sizeof buf,
-                "image '%s': adaptive camera samples from a pilot of %d per pixel: %d to %d per pixel and pass "
-                "(mean %.1f), most where the pilot's %ld lit pixels vary most",
-                image.c_str(), r.pilotSamples, int(*lo), int(*hi), double(a.total) / double(a.perPixel.size()),
-                a.litPixels);
-  return buf;
-}
-
 }  // namespace
 
 double radiusShrink(double alpha, long pass) {
@@ -151,8 +125,10 @@ Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, c
   PassRunner runner(scene, embree, camera, opt, out.plan);
   runner.runPilot();
   for (size_t l = 0; l < runner.guides.size(); ++l)
-    out.plan.notes.push_back(guideNote(image.name, runner.lights.light(l), runner.guides[l], opt.photonsPerPass));
-  if (!runner.samples.perPixel.empty()) out.plan.notes.push_back(allocationNote(image.name, runner));
+    out.plan.notes.push_back(image_pass::guideNote("image '" + image.name + "'", runner.lights.light(l),
+                                                   runner.guides[l], opt.photonsPerPass));
+  if (!runner.samples.perPixel.empty())
+    out.plan.notes.push_back(image_pass::allocationNote("image '" + image.name + "'", runner));
   const size_t pixels = size_t(out.width) * size_t(out.height);
   ImageAccumulator acc(pixels, camera.pixelAreaM2());
   acc.setSamplesPerPixel(runner.samples.perPixel);

@@ -31,6 +31,7 @@ struct GatherVisitor {
   XYZ carried;  // lumens·cmf(λ) as emitted
   double nm;
   bool allDelta = true;
+  long flights = 0;
 
   void onSurface(const SurfaceHit& hit, const Vec3d& wo, double throughput, int bounce) {
     if (bounce < 1 || !in.surfaceGrid->holds(hit.material)) return;
@@ -63,6 +64,13 @@ struct GatherVisitor {
       out.push_back({vp.pixel, carried * k});
       assert(isFinite(out.back().xyz) && "photon pass: a NaN or Inf reached a volume deposit");
     });
+  }
+  void onSegment(const Vec3d& o, const Vec3d& dir, double lengthMm, double throughput) {
+    if (flights++ == 0 || !allDelta || !in.receivers) return;  // direct flights are the shadow rays'
+    const long c = in.receivers->crossing(0, o, dir, lengthMm);
+    if (c < 0) return;
+    out.push_back({uint32_t(c), carried * (throughput / in.receivers->cellAreaM2(0))});
+    assert(isFinite(out.back().xyz) && "photon pass: a NaN or Inf reached a receiver deposit");
   }
   void onBsdfSample(unsigned flags) { allDelta = allDelta && (flags & kSpecular) != 0; }
   void onMediumScatter(const Vec3d&, const Vec3d&, double, uint32_t) { allDelta = false; }

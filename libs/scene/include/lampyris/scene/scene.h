@@ -119,12 +119,18 @@ struct IntensityDetector {
 
 // Extension: a rectangle that counts the light arriving on its normal side and
 // blocks nothing. Cells are row-major from the top-left one (toward −right and +up), as images.
+// How a receiver is computed: by photon binning, bidirectionally (a camera pass from its cells,
+// photons gathered at what they see), or as the run's pilot finds better (docs/scene-file.md).
+enum class ReceiverMethod { Auto, Photons, Bidirectional };
+std::string toString(ReceiverMethod m);
+
 struct IlluminanceReceiver {
   std::string name;
   Vec3d center;                      // mm
   Frame frame;                       // x = right (= up × normal), y = up, z = normal
   double widthMm = 0, heightMm = 0;  // along right, along up
   int cellsU = 0, cellsV = 0;        // along right, along up
+  ReceiverMethod method = ReceiverMethod::Auto;
 };
 
 // Extension: absorbed power on the parts whose names match `patterns` (globs), in

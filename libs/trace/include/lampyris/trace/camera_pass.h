@@ -12,6 +12,11 @@
 // - an earlier point gathers only photons whose every interaction was a delta lobe (caustics),
 //   the path's own continuation finding the rest.
 // Plain backward mode (no photons) stores nothing and never stops at a depth.
+// A receiver camera's path (image_camera.h) starts on the receiver as on a white Lambertian
+// surface: direct light there by a shadow ray, then a cosine-distributed direction that counts
+// as its first non-delta sample (so dies its rays cross are never counted, the shadow ray has
+// them) and not toward the depth (its first stored point has k = 1 and the depth is D + 1).
+// Its pixel values are then illuminance, lx, not luminance.
 #include <vector>
 
 #include "lampyris/core/cie.h"
@@ -51,6 +56,11 @@ class CameraTracer final {
 
  private:
   struct Path;
+  // A receiver's first vertex (see the header's rules): direct light, then the path's first
+  // direction.
+  void startOnReceiver(Path& path, PathSampler& rng, XYZ& primary) const;
+  // Does a point stored now end the path's depth?
+  [[nodiscard]] bool lastPoint(const Path& path) const;
   // One step of a path: false when it ends.
   bool step(Path& path, int bounce, PathSampler& rng, std::vector<VisibilityPoint>& points, XYZ& primary) const;
   bool volumeVertex(Path& path, const Vec3d& x, const Material& inside, PathSampler& rng,

@@ -1,6 +1,6 @@
 #pragma once
-// Illuminance receivers by photon binning, and in the same photon pass the absorption on parts
-// (part_irradiance.h). A receiver is a rectangle that blocks
+// Illuminance receivers by photon binning or bidirectionally, and in the photon pass the
+// absorption on parts (part_irradiance.h). A receiver is a rectangle that blocks
 // nothing: every free flight of a forward photon (photon_walk.h's onSegment) that crosses its
 // plane inside it, travelling against its normal (arriving on the normal side), adds its flux to
 // the cell it crosses. A flight that ends on a surface lying in the receiver's plane (a receiver
@@ -12,7 +12,11 @@
 // Photons use their own random streams (seed, kIlluminanceStream, p·N + i) in chunks of
 // kForwardChunk traced on all cores and merged in chunk order: as the far field, a pass is
 // bit-identical for any thread count and whichever process traces it.
+// A bidirectional receiver (receiver_camera_pass.h) is left out of the binning: its cells get
+// what its own camera pass and photons find, in the same passes of the same estimate.
+#include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "lampyris/trace/forward_tracer.h"
@@ -20,36 +24,23 @@
 #include "lampyris/trace/part_irradiance.h"
 #include "lampyris/trace/path_class_report.h"
 #include "lampyris/trace/progressive.h"
+#include "lampyris/trace/receiver_set.h"
 
 namespace lampyris {
 
 constexpr uint64_t kIlluminanceStream = 4;
 
-// The receivers' cells in one flat array: receiver after receiver, each row-major from its
-// top-left cell (toward −right and +up).
-class ReceiverSet final {
- public:
-  explicit ReceiverSet(const std::vector<IlluminanceReceiver>& receivers);
-  [[nodiscard]] size_t size() const { return receivers_.size(); }
-  [[nodiscard]] const IlluminanceReceiver& receiver(size_t r) const { return receivers_[r]; }
-  [[nodiscard]] size_t firstCell(size_t r) const { return first_[r]; }
-  [[nodiscard]] size_t cellCount() const { return first_.back(); }
-  [[nodiscard]] double cellAreaM2(size_t r) const;
-  // The flat index of the cell of receiver r that [o, o + lengthMm·dir) crosses toward the
-  // receiver's front (lengthMm may be INFINITY); −1 when it does not.
-  [[nodiscard]] long crossing(size_t r, const Vec3d& o, const Vec3d& dir, double lengthMm) const;
-  // The centre of cell `cell` (within receiver r) relative to the receiver's centre: along
-  // right (x) and up (y), mm.
-  [[nodiscard]] Vec2d cellCentreMm(size_t r, size_t cell) const;
+class ReceiverCameraPass;
 
- private:
-  std::vector<IlluminanceReceiver> receivers_;
-  std::vector<size_t> first_;  // size() + 1 entries
-};
+// How the light a photon brings to a receiver got there: straight from its source, through
+// specular surfaces only (delta lobes: mirrors, smooth dielectrics), or after at least one
+// diffuse event (a non-delta lobe or a scattering in a medium).
+enum Arrival : uint8_t { kArrivedDirect, kArrivedSpecular, kArrivedDiffuse };
 
 // One photon flight's flux on one cell (flat index).
 struct ReceiverDeposit {
   uint32_t cell;
+  uint8_t arrival;  // Arrival
   XYZ lumens;
 };
 
@@ -66,6 +57,8 @@ struct IlluminancePass {
   // With `trace: path_classes`: per receiver, its lumens by path class (u, v: the crossed
   // cell's centre, mm); empty otherwise.
   std::vector<PathTally> classes;
+  // Per receiver, its lumens (Y) by Arrival.
+  std::vector<std::array<double, 3>> arrivedLm;
 };
 
 class IlluminanceTracer final {
@@ -73,7 +66,10 @@ class IlluminanceTracer final {
   // With `parts`, the same photons' absorption on them is tallied too.
   IlluminanceTracer(const Scene& scene, const EmbreeScene& embree, const ReceiverSet& receivers,
                     const PartPatches* parts = nullptr);
+  // No photons (an empty pass) when no receiver is binned and there are no parts.
   [[nodiscard]] IlluminancePass tracePass(uint64_t seed, long pass, long photons) const;
+  [[nodiscard]] const Scene& scene() const { return scene_; }
+  [[nodiscard]] const EmbreeScene& embree() const { return embree_; }
   [[nodiscard]] const ReceiverSet& receivers() const { return receivers_; }
   [[nodiscard]] const PartPatches* parts() const { return parts_; }
   [[nodiscard]] bool keepsPathClasses() const { return pathVisits_ > 0; }
@@ -82,6 +78,7 @@ class IlluminanceTracer final {
   // One chunk's tallies; `classes` per receiver, empty when path classes are off.
   struct ChunkOut {
     std::vector<ReceiverDeposit> cells;
+    std::vector<std::array<double, 3>> arrived;  // per receiver, lumens by Arrival
     std::vector<PatchDeposit> patches;
     std::vector<PathTally> classes;
     long segments = 0;
@@ -96,14 +93,18 @@ class IlluminanceTracer final {
   int pathVisits_ = 0;  // 0: no path classes
 };
 
-// The receivers (and part irradiance) as one progressive estimate. A pass's tallies travel as
-// the flat cells' XYZ lumens, the patches' watts, the segments traced, then (with path classes)
-// each receiver's PathTally (packPathTally). Its noise is the largest of the receivers' (each the
-// RMS relative standard error over its lit cells, the images' measure: imageNoise) and part
-// irradiance's (partIrradianceNoise).
+// The receivers (and part irradiance) as one progressive estimate. A pass is the tracer's photon
+// pass and, for each bidirectional receiver, its camera pass with its photons (made here from the
+// scene's image settings, ImageOptions). A pass's tallies travel as the flat cells' XYZ lumens
+// (a bidirectional receiver's lx times the cell's area), the patches' watts, the segments
+// traced, then (with path classes) each receiver's PathTally (packPathTally); its photons are all
+// it traced. Its noise is the largest of the receivers' (each the RMS relative standard error
+// over its lit cells, the images' measure: imageNoise) and part irradiance's
+// (partIrradianceNoise). Path classes are kept for binned receivers only.
 class IlluminanceEstimate final : public ProgressiveEstimate {
  public:
   IlluminanceEstimate(const IlluminanceTracer& tracer, uint64_t seed, long photonsPerPass);
+  ~IlluminanceEstimate() override;
   PassTally trace(long pass) override;
   void add(const PassTally& pass) override;
   [[nodiscard]] long passes() const override { return acc_.front().passes(); }
@@ -117,13 +118,19 @@ class IlluminanceEstimate final : public ProgressiveEstimate {
   // Per receiver, its path classes (empty when the tracer keeps none).
   [[nodiscard]] std::vector<PathClassAccumulator>& pathClasses() { return paths_; }
   [[nodiscard]] const std::vector<PathClassAccumulator>& pathClasses() const { return paths_; }
+  // Accumulator i from a checkpoint: refused when its cells or (bidirectional) its paths per
+  // cell differ from this run's. Then call refresh().
+  [[nodiscard]] Status restore(size_t i, const ImageTallies& tallies);
   void refresh();
   [[nodiscard]] long ownSegments() const { return ownSegments_; }
+  // Receiver r's camera pass; null for a binned receiver.
+  [[nodiscard]] const ReceiverCameraPass* cameraPass(size_t r) const { return cameras_[r].get(); }
 
  private:
   const IlluminanceTracer& tracer_;
   uint64_t seed_;
   long photonsPerPass_;
+  std::vector<std::unique_ptr<ReceiverCameraPass>> cameras_;  // per receiver
   std::vector<ImageAccumulator> acc_;
   std::vector<PathClassAccumulator> paths_;
   long ownSegments_ = 0;
@@ -142,8 +149,26 @@ struct IlluminanceMap {
   double fluxLm = 0, fluxSigmaLm = 0;  // on the receiver
   double noise = INFINITY;
   long passes = 0, photons = 0;
-  std::optional<PathClassReport> pathClasses;  // with `trace: path_classes`
+  ReceiverMethod method = ReceiverMethod::Photons;  // how it was computed
+  std::optional<PathClassReport> pathClasses;       // with `trace: path_classes`, binned receivers
 };
 IlluminanceMap illuminanceMap(const ReceiverSet& receivers, size_t r, const ImageAccumulator& acc);
+
+// Each receiver's method, its `auto` resolved: photons when path classes are kept (only binning
+// keeps them), else by a pilot of `pilotPhotons` binned photons (own streams, the same on every
+// process and resume): bidirectional when at least kBidirectionalShare of the receiver's pilot
+// flux arrived after a diffuse event, since a camera path from the receiver finds that light
+// where it was scattered, while binning waits for photons to cross the cell; photon binning when
+// the light comes mostly directly or through specular surfaces (a lens, a reflector), or when
+// no pilot photon reached the receiver.
+constexpr double kBidirectionalShare = 0.5;
+struct ReceiverChoice {
+  ReceiverMethod method = ReceiverMethod::Photons;  // never Auto
+  bool piloted = false;
+  std::array<double, 3> share{};  // of the pilot's flux on the receiver, by Arrival (piloted only)
+  std::string note;               // one line for the run plan: the method and why
+};
+std::vector<ReceiverChoice> chooseReceiverMethods(const Scene& scene, const EmbreeScene& embree, uint64_t seed,
+                                                  long pilotPhotons);
 
 }  // namespace lampyris

@@ -7,6 +7,11 @@
 // and along every free flight inside a scattering medium, at every volume point whose sphere
 // the flight crosses (chord ℓ),
 //   ΔXYZ_pixel = T_cam(λ)·p(cos θ)·ΔΦ·cmf(λ)·ℓ / (4πR³/3)                   [track-length estimate]
+// With a bidirectional receiver (`receivers`, its cells the pixels), every free flight of a
+// photon that has had interactions, all of them delta lobes, and that crosses the receiver
+// toward its front adds ΔΦ·cmf(λ)/A_cell (lx) to the cell it crosses: that light reaches the
+// receiver through specular surfaces only, where no camera path from the receiver finds it
+// (its shadow ray has the direct light, its visibility points the light after a diffuse event).
 // Chunks of photons run in parallel; their deposits are merged in chunk order, so a pass is
 // bit-identical for any thread count.
 #include <vector>
@@ -15,6 +20,7 @@
 #include "lampyris/trace/image_camera.h"
 #include "lampyris/trace/light.h"
 #include "lampyris/trace/photon_walk.h"
+#include "lampyris/trace/receiver_set.h"
 #include "lampyris/trace/visibility_points.h"
 
 namespace lampyris {
@@ -26,6 +32,7 @@ struct PhotonGatherInput {
   const VisibilityGrid* surfaceGrid = nullptr;
   const VisibilityGrid* volumeGrid = nullptr;           // null or empty: no media
   const std::vector<DirectionGuide>* guides = nullptr;  // one per light; null: unguided photons
+  const ReceiverSet* receivers = nullptr;               // one bidirectional receiver; null: an image
 };
 
 // Adds the photon pass of `photons` photons (pass `pass`) to `pixelXyz` (one per pixel).

@@ -1,0 +1,4 @@
+# Photon binning against bidirectional illuminance receivers: noise after the same time.
+# Run: bench_illuminance [seconds-per-method] [scene.yaml]
+add_executable(bench_illuminance bench_illuminance.cpp)
+target_link_libraries(bench_illuminance PRIVATE lampyris::trace lampyris::warnings)

@@ -1,0 +1,142 @@
+// Bidirectional illuminance receivers (receiver_camera_pass.h) against analytic answers and
+// against photon binning of the same scenes: direct light alone (shadow rays), the integrating
+// sphere's multiple reflections (visibility points), and a receiver lit only through a diffuse
+// ceiling. Each check is a z-score against the run's own standard errors (Student t with the
+// passes' degrees of freedom), its false-alarm rate stated; fixed seeds throughout.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "illuminance_scenes.h"
+#include "lampyris/trace/receiver_camera_pass.h"
+
+namespace lampyris {
+
+namespace {
+
+using testing::kFlux;
+using testing::runPasses;
+
+// A scene traced with one method, exactly `passes` passes of `photons`.
+// (Held by pointer: the tracer keeps references to the scene and the receivers.)
+struct Traced {
+  std::unique_ptr<testing::LoadedScene> s;
+  std::unique_ptr<ReceiverSet> rs;
+  std::unique_ptr<IlluminanceTracer> tracer;
+  std::unique_ptr<IlluminanceEstimate> est;
+  [[nodiscard]] IlluminanceMap map(size_t r) const { return illuminanceMap(*rs, r, est->accumulators()[r]); }
+};
+Traced traceScene(const std::string& name, const std::string& yaml, uint64_t seed, long photons, long passes) {
+  Traced t{std::make_unique<testing::LoadedScene>(testing::loadWithLine(name, yaml)), nullptr, nullptr, nullptr};
+  if (!t.s->embree) return t;
+  t.rs = std::make_unique<ReceiverSet>(t.s->scene.illuminance);
+  t.tracer = std::make_unique<IlluminanceTracer>(t.s->scene, *t.s->embree, *t.rs);
+  t.est = std::make_unique<IlluminanceEstimate>(*t.tracer, seed, photons);
+  runPasses(*t.est, passes);
+  return t;
+}
+
+// An LED 1.2 m up facing a white ceiling (ρ = 0.8, 4 × 4 m, 2 m up); a 2 × 2 m receiver of
+// 10 × 10 cells on the ground below facing up, lit only by the ceiling.
+std::string ceilingScene(const std::string& method) {
+  return "version: 1\nmaterials:\n  white: {type: lambert, reflectance: 0.8}\n"
+         "geometry:\n  - {name: ceiling, shape: {type: rectangle, center: [0, 0, 2000], normal: [0, 0, -1],"
+         " up: [0, 1, 0], size: [4000, 4000]}, material: white}\n"
+         "sources:\n  - {name: led, position: [0, 0, 1200], axis: [0, 0, 1], flux_lm: 1000, distribution: lambertian,\n"
+         "     spectrum: {file: line.csv}}\n"
+         "detectors:\n  illuminance:\n"
+         "    - {name: desk, rectangle: {center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0], size: [2000, 2000]},"
+         " pixels: [10, 10], method: " +
+         method + "}\n";
+}
+
+}  // namespace
+
+// The LED over a plane with nothing else in the scene: the plan traces shadow rays alone, no
+// photons. 32 passes; each of the 80 cells within 5 of its standard errors of Φ·share/A_cell
+// (t with 31 degrees of freedom: P(|t| > 5) = 2e-5 per cell, 2e-3 over the map), and the errors
+// honest: the cells' mean z² within [0.5, 2] (its expectation 31/29 = 1.07).
+TEST(IlluminanceBidirectional, LambertianLedOverAPlaneByShadowRays) {
+  auto s = testing::loadWithLine("illuminance_bidir_cos4", testing::ledScene(testing::floorReceiver("bidirectional")));
+  ASSERT_TRUE(s.embree);
+  const ReceiverSet rs(s.scene.illuminance);
+  ASSERT_FALSE(rs.binned(0));
+  const IlluminanceTracer tracer(s.scene, *s.embree, rs);
+  IlluminanceEstimate est(tracer, 3, 25000);
+  ASSERT_NE(est.cameraPass(0), nullptr);
+  EXPECT_EQ(est.cameraPass(0)->plan().method, ImageMethod::BackwardOnly) << "nothing scatters: shadow rays alone";
+  runPasses(est, 32);
+  EXPECT_EQ(est.photons(), 0) << "no photon pass";
+  const IlluminanceMap m = illuminanceMap(rs, 0, est.accumulators()[0]);
+  EXPECT_EQ(m.method, ReceiverMethod::Bidirectional);
+  const std::vector<double> p = testing::floorShares();
+  ASSERT_EQ(m.Y.size(), p.size());
+  double z2 = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const double expectedLx = kFlux * p[i] / rs.cellAreaM2(0), sigma = m.relNoise[i] * m.Y[i];
+    ASSERT_GT(sigma, 0) << "cell " << i;
+    const double z = (m.Y[i] - expectedLx) / sigma;
+    EXPECT_LT(std::abs(z), 5) << "cell " << i << ": " << m.Y[i] << " lx, expected " << expectedLx;
+    z2 += z * z / double(p.size());
+  }
+  EXPECT_GT(z2, 0.5);
+  EXPECT_LT(z2, 2.0);
+}
+
+// The integrating sphere traced bidirectionally. The ideal sphere gives E = E_direct + ρΦ/(A(1 − ρ))
+// on its wall: E_direct = 0 for the five receivers below the LED's plane, Φ·share/A_cell at the
+// top pole (the view factor of its 10 × 10 mm cell from the LED 99 mm away), A the tessellated
+// sphere's area (the receivers lie 1 mm inside the wall, which moves the reflected part by at
+// most 0.3 %, by quadrature, well inside the tolerance). 16 passes of 12 000 photons; each
+// receiver within 5 of its standard errors of E (t with 15 degrees of freedom: false alarm
+// 1e-3 over the six), and within 5 combined standard errors of photon binning's estimate of the
+// same scene with the same photons.
+TEST(IlluminanceBidirectional, IntegratingSphereGainMatchesTheoryAndPhotonBinning) {
+  const Traced b = traceScene("illuminance_bidir_sphere", testing::sphereScene("bidirectional", true), 13, 12000, 16);
+  const Traced p = traceScene("illuminance_photon_sphere", testing::sphereScene("photons", true), 13, 12000, 16);
+  ASSERT_TRUE(b.est && p.est);
+  ASSERT_EQ(b.rs->size(), 6u);
+  EXPECT_EQ(b.est->cameraPass(0)->plan().method, ImageMethod::Bidirectional);
+  const double reflected = kFlux * 0.8 / (testing::partAreaM2(b.s->scene.parts[0]) * (1 - 0.8));
+  const double direct = kFlux * testing::rectangleShare(-5, 5, -5, 5, 99) / b.rs->cellAreaM2(5);
+  for (size_t r = 0; r < b.rs->size(); ++r) {
+    const IlluminanceMap mb = b.map(r), mp = p.map(r);
+    const double expected = reflected + (mb.name == "top" ? direct : 0.0);
+    const double sb = mb.relNoise[0] * mb.Y[0], sp = mp.relNoise[0] * mp.Y[0];
+    EXPECT_NEAR(mb.Y[0], expected, 5 * sb) << mb.name << ": bidirectional against theory";
+    EXPECT_NEAR(mb.Y[0], mp.Y[0], 5 * std::hypot(sb, sp)) << mb.name << ": bidirectional against photon binning";
+    std::printf("%s: bidirectional %.5g lx ± %.2g %%, photons %.5g lx ± %.2g %%, theory %.5g lx\n", mb.name.c_str(),
+                mb.Y[0], 100 * mb.relNoise[0], mp.Y[0], 100 * mp.relNoise[0], expected);
+  }
+}
+
+// A receiver lit only through a diffuse ceiling, both ways with the same photons per pass and
+// passes (24: t with 23 degrees of freedom). They agree: the flux on the receiver within 5
+// combined standard errors, and per cell the mean over the 100 cells of the squared difference
+// in combined standard errors within [0.5, 2] (its expectation 23/21 = 1.10 if both errors are
+// honest and neither method biased). At equal photons the bidirectional map is the less noisy
+// (the ratio is printed; its cost per pass is the bench's, tests/bench/illuminance).
+TEST(IlluminanceBidirectional, CeilingLitReceiverAgreesWithPhotonBinningAndIsLessNoisy) {
+  const Traced b = traceScene("illuminance_bidir_ceiling", ceilingScene("bidirectional"), 21, 20000, 24);
+  const Traced p = traceScene("illuminance_photon_ceiling", ceilingScene("photons"), 21, 20000, 24);
+  ASSERT_TRUE(b.est && p.est);
+  const IlluminanceMap mb = b.map(0), mp = p.map(0);
+  EXPECT_NEAR(mb.fluxLm, mp.fluxLm, 5 * std::hypot(mb.fluxSigmaLm, mp.fluxSigmaLm));
+  double z2 = 0;
+  for (size_t i = 0; i < mb.Y.size(); ++i) {
+    const double sb = mb.relNoise[i] * mb.Y[i], sp = mp.relNoise[i] * mp.Y[i];
+    ASSERT_GT(sb * sp, 0) << "cell " << i;
+    z2 += std::pow((mb.Y[i] - mp.Y[i]) / std::hypot(sb, sp), 2) / double(mb.Y.size());
+  }
+  EXPECT_GT(z2, 0.5);
+  EXPECT_LT(z2, 2.0);
+  EXPECT_LT(mb.noise, mp.noise);
+  std::printf(
+      "ceiling-lit receiver: flux %.5g ± %.2g lm bidirectional, %.5g ± %.2g lm photons; noise %.3g %% against "
+      "%.3g %% (ratio %.3g), mean z² %.3g\n",
+      mb.fluxLm, mb.fluxSigmaLm, mp.fluxLm, mp.fluxSigmaLm, 100 * mb.noise, 100 * mp.noise, mp.noise / mb.noise, z2);
+}
+
+}  // namespace lampyris
