@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "bad_input.h"
+#include "ceiling_lit.h"
 #include "cli.h"
 #include "png_read.h"
 #include "test_dir.h"
@@ -33,27 +34,14 @@ detectors:
 trace: {photons_per_pass: 20000, min_passes: 2, max_passes: 6, seed: 5}
 )";
 
-// An LED facing a white ceiling; `desk` below is lit only by the ceiling, `above` (between the LED
-// and the ceiling, facing down) only directly. `method` is desk's.
+// The desk lit only through a white ceiling (ceiling_lit.h), with `method`; `above`, between the
+// LED and the ceiling facing down, lit only directly.
 std::string ceilingScene(const std::string& method) {
-  return R"(version: 1
-materials:
-  white: {type: lambert, reflectance: 0.8}
-geometry:
-  - {name: ceiling, shape: {type: rectangle, center: [0, 0, 2000], normal: [0, 0, -1], up: [0, 1, 0], size: [4000, 4000]},
-     material: white}
-sources:
-  - {name: led, position: [0, 0, 1200], axis: [0, 0, 1], flux_lm: 1000, distribution: lambertian,
-     spectrum: {peak_nm: 555, fwhm_nm: 20}}
-detectors:
-  illuminance:
-    - {name: desk, rectangle: {center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0], size: [2000, 1500]},
-       pixels: [8, 6], method: )" +
-         method + R"(}
-    - {name: above, rectangle: {center: [0, 0, 1600], normal: [0, 0, -1], up: [0, 1, 0], size: [400, 400]},
-       pixels: [2, 2]}
-trace: {photons_per_pass: 20000, min_passes: 2, max_passes: 6, seed: 5}
-)";
+  return testing::ceilingLitScene(
+      testing::deskReceiver(method) +
+          "    - {name: above, rectangle: {center: [0, 0, 1600], normal: [0, 0, -1], up: [0, 1, 0], size: [400, 400]},"
+          " pixels: [2, 2]}\n",
+      "{peak_nm: 555, fwhm_nm: 20}", "photons_per_pass: 20000, min_passes: 2, max_passes: 6, seed: 5");
 }
 
 // Stopped early by a loose noise target, then resumed to the pass limit: `csv` the same as one

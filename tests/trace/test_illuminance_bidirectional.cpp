@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "ceiling_lit.h"
 #include "illuminance_scenes.h"
 #include "lampyris/trace/receiver_camera_pass.h"
 
@@ -38,28 +39,24 @@ Traced traceScene(const std::string& name, const std::string& yaml, uint64_t see
   return t;
 }
 
-// An LED 1.2 m up facing a white ceiling (ρ = 0.8, 4 × 4 m, 2 m up); a 2 × 2 m receiver of
-// 10 × 10 cells on the ground below facing up, lit only by the ceiling.
 std::string ceilingScene(const std::string& method) {
-  return "version: 1\nmaterials:\n  white: {type: lambert, reflectance: 0.8}\n"
-         "geometry:\n  - {name: ceiling, shape: {type: rectangle, center: [0, 0, 2000], normal: [0, 0, -1],"
-         " up: [0, 1, 0], size: [4000, 4000]}, material: white}\n"
-         "sources:\n  - {name: led, position: [0, 0, 1200], axis: [0, 0, 1], flux_lm: 1000, distribution: lambertian,\n"
-         "     spectrum: {file: line.csv}}\n"
-         "detectors:\n  illuminance:\n"
-         "    - {name: desk, rectangle: {center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0], size: [2000, 2000]},"
-         " pixels: [10, 10], method: " +
-         method + "}\n";
+  return testing::ceilingLitScene(testing::deskReceiver(method), "{file: line.csv}");
 }
 
 }  // namespace
 
-// The LED over a plane with nothing else in the scene: the plan traces shadow rays alone, no
-// photons. 32 passes; each of the 80 cells within 5 of its standard errors of Φ·share/A_cell
+// The LED over a plane, the receiver laid on an absorbing floor (its paths start off the floor,
+// which must neither hide nor block them); nothing scatters, so the plan traces shadow rays
+// alone, no photons. 32 passes; each of the 80 cells within 5 of its standard errors of Φ·share/A_cell
 // (t with 31 degrees of freedom: P(|t| > 5) = 2e-5 per cell, 2e-3 over the map), and the errors
 // honest: the cells' mean z² within [0.5, 2] (its expectation 31/29 = 1.07).
 TEST(IlluminanceBidirectional, LambertianLedOverAPlaneByShadowRays) {
-  auto s = testing::loadWithLine("illuminance_bidir_cos4", testing::ledScene(testing::floorReceiver("bidirectional")));
+  const std::string ground =
+      "materials:\n  black: {type: absorber}\n"
+      "geometry:\n  - {name: ground, shape: {type: rectangle, center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0],"
+      " size: [3000, 3000]}, material: black}\n";
+  auto s = testing::loadWithLine("illuminance_bidir_cos4",
+                                 testing::ledScene(testing::floorReceiver("bidirectional"), ground));
   ASSERT_TRUE(s.embree);
   const ReceiverSet rs(s.scene.illuminance);
   ASSERT_FALSE(rs.binned(0));

@@ -10,26 +10,12 @@
 #include <filesystem>
 #include <fstream>
 
+#include "ceiling_lit.h"
 #include "lampyris/trace/illuminance.h"
 
 using namespace lampyris;
 
 namespace {
-
-const char* kCeiling = R"(version: 1
-materials:
-  white: {type: lambert, reflectance: 0.8}
-geometry:
-  - {name: ceiling, shape: {type: rectangle, center: [0, 0, 2000], normal: [0, 0, -1], up: [0, 1, 0], size: [4000, 4000]},
-     material: white}
-sources:
-  - {name: led, position: [0, 0, 1200], axis: [0, 0, 1], flux_lm: 1000, distribution: lambertian,
-     spectrum: {peak_nm: 555, fwhm_nm: 20}}
-detectors:
-  illuminance:
-    - {name: desk, rectangle: {center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0], size: [2000, 2000]}, pixels: [10, 10]}
-trace: {photons_per_pass: 20000, seed: 21}
-)";
 
 struct Outcome {
   std::vector<double> noise;  // per receiver
@@ -66,7 +52,8 @@ int main(int argc, char** argv) {
     const auto dir = std::filesystem::temp_directory_path() / "lampyris_bench_illuminance";
     std::filesystem::create_directories(dir);
     path = (dir / "scene.yaml").string();
-    std::ofstream(path) << kCeiling;
+    std::ofstream(path) << testing::ceilingLitScene(testing::deskReceiver("auto"), "{peak_nm: 555, fwhm_nm: 20}",
+                                                    "photons_per_pass: 20000, seed: 21");
   }
   auto scene = loadScene(path);
   if (!scene) return std::fprintf(stderr, "%s\n", scene.error().toString().c_str()), 2;
