@@ -111,8 +111,8 @@ TEST(IlluminanceRun, WritesTheMapAndItsFigures) {
   EXPECT_EQ(run["illuminance_stage"]["passes"].as<long>(), m["passes"].as<long>());
 }
 
-// The sun alone over a receiver facing it: the plan names its photon disk, the map is Eₙ within
-// 5 of its reported standard errors.
+// The sun alone over a receiver facing it, binned: the plan names its photon disk, the map is Eₙ
+// within 5 of its reported standard errors (bidirectionally: test_sun.cpp).
 TEST(IlluminanceRun, SunOverAReceiver) {
   const auto dir = testing::testDir("illuminance_sun");
   const std::string scene = testing::writeText(dir / "scene.yaml", R"(version: 1
@@ -120,7 +120,8 @@ sources:
   - {name: sun, type: sun, direction: [0, 0, -1], illuminance_lx: 50000}
 detectors:
   illuminance:
-    - {name: plate, rectangle: {center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0], size: [100, 100]}, pixels: [1, 1]}
+    - {name: plate, rectangle: {center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0], size: [100, 100]}, pixels: [1, 1],
+       method: photons}
 trace: {photons_per_pass: 20000, min_passes: 2, max_passes: 8, seed: 5}
 )");
   const auto r = testing::runLampyris("run " + scene + " --out " + (dir / "out").string(), dir);
@@ -138,35 +139,59 @@ trace: {photons_per_pass: 20000, min_passes: 2, max_passes: 8, seed: 5}
 }
 
 TEST(IlluminanceRun, ResumesAndRunsUnderMpiBitIdentical) {
-  expectResumeAndMpiBitIdentical("illuminance_resume", kScene, "illuminance_floor.csv");
+  const std::string photons = testing::replaceOnce(kScene, "pixels: [10, 8]", "pixels: [10, 8]\n      method: photons");
+  expectResumeAndMpiBitIdentical("illuminance_resume", photons, "illuminance_floor.csv");
 }
 
 TEST(IlluminanceRun, BidirectionalReceiverResumesAndRunsUnderMpiBitIdentical) {
   expectResumeAndMpiBitIdentical("illuminance_bidir_resume", ceilingScene("bidirectional"), "illuminance_desk.csv");
 }
 
-// `auto` takes the receiver lit through the diffuse ceiling bidirectionally and the one lit
-// directly by photon binning, and says why in the plan; the maps say how they were computed.
-TEST(IlluminanceRun, AutoChoosesBidirectionalWhereTheLightArrivesDiffusely) {
+// `auto` takes the receivers lit through the diffuse ceiling and directly bidirectionally, one lit
+// through a mirror alone by photon binning, and says why in the plan; the maps say how they were
+// computed.
+TEST(IlluminanceRun, AutoChoosesTheMethodByHowTheLightArrives) {
   const auto dir = testing::testDir("illuminance_auto");
   const std::string scene = testing::writeText(dir / "scene.yaml", ceilingScene("auto"));
   const auto r = testing::runLampyris("run " + scene + " --out " + (dir / "out").string(), dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const YAML::Node run = YAML::LoadFile((dir / "out" / "run.json").string());
   EXPECT_EQ(run["illuminance"][0]["method"].as<std::string>(), "bidirectional");
-  EXPECT_EQ(run["illuminance"][1]["method"].as<std::string>(), "photons");
+  EXPECT_EQ(run["illuminance"][1]["method"].as<std::string>(), "bidirectional");
   EXPECT_NE(notesOn(run, "desk")
                 .find("bidirectional (auto: of a pilot of 20000 photons, 100 % of its flux arrived "
                       "after a diffuse event"),
             std::string::npos)
       << notesOn(run, "desk");
   EXPECT_NE(notesOn(run, "above")
-                .find("photons (auto: of a pilot of 20000 photons, 0 % of its flux arrived after a "
-                      "diffuse event, 100 % directly"),
+                .find("bidirectional (auto: of a pilot of 20000 photons, 0 % of its flux arrived "
+                      "after a diffuse event, 100 % directly"),
             std::string::npos)
       << notesOn(run, "above");
   EXPECT_NE(r.out.find("desk: mean"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("(bidirectional)"), std::string::npos) << r.out;
+  // The LED over a mirror, the receiver between them facing the mirror: its light comes through
+  // the mirror alone.
+  const std::string mirrored = testing::writeText(dir / "mirror.yaml", R"(version: 1
+materials:
+  mirror: {type: mirror, reflectance: 0.9}
+geometry:
+  - {name: mirror, shape: {type: rectangle, center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0], size: [2000, 2000]},
+     material: mirror}
+sources:
+  - {name: led, position: [0, 0, 500], axis: [0, 0, -1], flux_lm: 1000, distribution: lambertian,
+     spectrum: {peak_nm: 555, fwhm_nm: 20}}
+detectors:
+  illuminance:
+    - {name: over_mirror, rectangle: {center: [0, 0, 250], normal: [0, 0, -1], up: [0, 1, 0], size: [400, 400]},
+       pixels: [4, 4]}
+trace: {photons_per_pass: 20000, min_passes: 2, max_passes: 4, seed: 5}
+)");
+  ASSERT_EQ(testing::runLampyris("run " + mirrored + " --out " + (dir / "mirror").string(), dir).exitCode, 0);
+  const YAML::Node viaMirror = YAML::LoadFile((dir / "mirror" / "run.json").string());
+  EXPECT_EQ(viaMirror["illuminance"][0]["method"].as<std::string>(), "photons");
+  EXPECT_NE(notesOn(viaMirror, "over_mirror").find("100 % through specular surfaces only"), std::string::npos)
+      << notesOn(viaMirror, "over_mirror");
 }
 
 namespace {
@@ -203,7 +228,8 @@ const testing::BadInputCase kCases[] = {
      "found method 'sideways', expected auto, photons or bidirectional", 11},
     {"receiver_method_case", "pixels: [10, 8]", "pixels: [10, 8]\n      method: Bidirectional",
      "found method 'Bidirectional', expected auto, photons or bidirectional", 11},
-    {"receiver_method_not_text", "pixels: [10, 8]", "pixels: [10, 8]\n      method: [photons]", "method", 11},
+    {"receiver_method_not_text", "pixels: [10, 8]", "pixels: [10, 8]\n      method: [photons]",
+     "found a list for 'method', expected text", 11},
 };
 
 }  // namespace

@@ -46,9 +46,9 @@ inline std::vector<double> floorShares() {
 
 // The closed white sphere (R = 100 mm, ρ = 0.8) with a Lambertian LED at its centre facing up
 // (+z), and 10 × 10 mm receivers of one cell tangent to the wall 1 mm inside it, facing the
-// centre: w0 at the bottom pole, w1–w4 at 30° south (none lit directly) and, with `withTop`,
-// "top" at the top pole on the LED's axis.
-inline std::string sphereScene(const std::string& method = "", bool withTop = false) {
+// centre: w0 at the bottom pole, w1–w4 at 30° south (none lit directly; the first `walls` of
+// them) and, with `withTop`, "top" at the top pole on the LED's axis.
+inline std::string sphereScene(const std::string& method = "", bool withTop = false, int walls = 5) {
   std::string yaml =
       "version: 1\nmaterials:\n  white: {type: lambert, reflectance: 0.8}\n"
       "geometry:\n  - {name: sphere, shape: {type: sphere, center: [0, 0, 0], radius: 100}, material: white}\n"
@@ -56,7 +56,7 @@ inline std::string sphereScene(const std::string& method = "", bool withTop = fa
       "     spectrum: {file: line.csv}}\n"
       "detectors:\n  illuminance:\n";
   const std::string how = method.empty() ? "" : ", method: " + method;
-  for (int i = 0; i < 5; ++i) {
+  for (int i = 0; i < walls; ++i) {
     const double lat = i == 0 ? -std::numbers::pi / 2 : -std::numbers::pi / 6, lon = i * std::numbers::pi / 2;
     const Vec3d u{std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
     char buf[300];
@@ -72,6 +72,30 @@ inline std::string sphereScene(const std::string& method = "", bool withTop = fa
         " pixels: [1, 1]" +
         how + "}\n";
   return yaml;
+}
+
+// In the sphere of sphereScene (radius R mm, reflectance ρ, flux Φ lm): the illuminance (lx) at a
+// point p facing n inside it from the first reflection of the LED's direct light (Φ/π cos γ/R² on
+// the upper hemisphere, reflected by ρ, Lambertian), by a midpoint quadrature over that
+// hemisphere of ρ/π E_d cos θ_p cos θ_q / d². On the wall itself it is ρΦ/(4πR²), the ideal
+// sphere's; 1 mm inside it, about 1 % more below the LED's plane and 3 % less at the top pole.
+inline double sphereFirstReflectionLx(const Vec3d& p, const Vec3d& n, double R, double rho, double flux) {
+  constexpr int kTheta = 600, kPhi = 1200;
+  const double dTheta = std::numbers::pi / 2 / kTheta, dPhi = 2 * std::numbers::pi / kPhi, m2 = 1e-6;
+  double sum = 0;
+  for (int i = 0; i < kTheta; ++i) {
+    const double theta = (i + 0.5) * dTheta, ed = flux / std::numbers::pi * std::cos(theta) / (R * R * m2);
+    for (int j = 0; j < kPhi; ++j) {
+      const double phi = (j + 0.5) * dPhi;
+      const Vec3d q{R * std::sin(theta) * std::cos(phi), R * std::sin(theta) * std::sin(phi), R * std::cos(theta)};
+      const Vec3d d = q - p;
+      const double dist2 = dot(d, d), dist = std::sqrt(dist2);
+      const double cosP = dot(d, n) / dist, cosQ = dot(q, d) / (R * dist);  // the wall's normal is −q/R
+      if (cosP > 0 && cosQ > 0)
+        sum += rho / std::numbers::pi * ed * cosP * cosQ / (dist2 * m2) * R * R * std::sin(theta) * dTheta * dPhi * m2;
+    }
+  }
+  return sum;
 }
 
 // The area of a part's triangles, m².

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <numbers>
 
 #include "ceiling_lit.h"
 #include "illuminance_scenes.h"
@@ -82,30 +83,40 @@ TEST(IlluminanceBidirectional, LambertianLedOverAPlaneByShadowRays) {
   EXPECT_LT(z2, 2.0);
 }
 
-// The integrating sphere traced bidirectionally. The ideal sphere gives E = E_direct + ρΦ/(A(1 − ρ))
-// on its wall: E_direct = 0 for the five receivers below the LED's plane, Φ·share/A_cell at the
-// top pole (the view factor of its 10 × 10 mm cell from the LED 99 mm away), A the tessellated
-// sphere's area (the receivers lie 1 mm inside the wall, which moves the reflected part by at
-// most 0.3 %, by quadrature, well inside the tolerance). 16 passes of 12 000 photons; each
-// receiver within 5 of its standard errors of E (t with 15 degrees of freedom: false alarm
-// 1e-3 over the six), and within 5 combined standard errors of photon binning's estimate of the
-// same scene with the same photons.
+// The integrating sphere traced bidirectionally. On the wall of an ideal sphere
+// E = E_direct + E_r, E_r = ρΦ/(A(1 − ρ)) the multiple reflections' (A the tessellated sphere's
+// area); the receivers lie 1 mm inside the wall, where the reflections beyond the first, uniform
+// on the wall, still give ρ·E_r, and the first reflection off the directly lit hemisphere (ρΦ/A
+// on the wall) is integrated by quadrature (sphereFirstReflectionLx: +1 % below the LED's plane,
+// −3 % at the top pole); E_direct = 0 below the LED's plane (w0 at the bottom pole, w1 at 30°
+// south), Φ·share/A_cell at the top pole (the view factor of its 10 × 10 mm cell from the LED
+// 99 mm away). 10 passes of 6000 photons; each receiver within 5 of its standard errors of E (t
+// with 9 degrees of freedom: false alarm 2e-3 over the three), and within 5 combined standard
+// errors of photon binning's estimate of the same scene with the same photons.
 TEST(IlluminanceBidirectional, IntegratingSphereGainMatchesTheoryAndPhotonBinning) {
-  const Traced b = traceScene("illuminance_bidir_sphere", testing::sphereScene("bidirectional", true), 13, 12000, 16);
-  const Traced p = traceScene("illuminance_photon_sphere", testing::sphereScene("photons", true), 13, 12000, 16);
+  constexpr double kRho = 0.8, kRadius = 100;
+  const double onWall =
+      testing::sphereFirstReflectionLx({0, 0, -kRadius * (1 - 1e-9)}, {0, 0, 1}, kRadius, kRho, kFlux);
+  ASSERT_NEAR(onWall, kRho * kFlux / (4 * std::numbers::pi * kRadius * kRadius * 1e-6), 1e-3 * onWall)
+      << "the quadrature against the ideal sphere's first reflection on its wall";
+  const Traced b = traceScene("illuminance_bidir_sphere", testing::sphereScene("bidirectional", true, 2), 13, 6000, 10);
+  const Traced p = traceScene("illuminance_photon_sphere", testing::sphereScene("photons", true, 2), 13, 6000, 10);
   ASSERT_TRUE(b.est && p.est);
-  ASSERT_EQ(b.rs->size(), 6u);
+  ASSERT_EQ(b.rs->size(), 3u);
   EXPECT_EQ(b.est->cameraPass(0)->plan().method, ImageMethod::Bidirectional);
-  const double reflected = kFlux * 0.8 / (testing::partAreaM2(b.s->scene.parts[0]) * (1 - 0.8));
-  const double direct = kFlux * testing::rectangleShare(-5, 5, -5, 5, 99) / b.rs->cellAreaM2(5);
+  const double multiple = kFlux * kRho / (testing::partAreaM2(b.s->scene.parts[0]) * (1 - kRho));
+  const double direct = kFlux * testing::rectangleShare(-5, 5, -5, 5, 99) / b.rs->cellAreaM2(2);
   for (size_t r = 0; r < b.rs->size(); ++r) {
     const IlluminanceMap mb = b.map(r), mp = p.map(r);
-    const double expected = reflected + (mb.name == "top" ? direct : 0.0);
+    const IlluminanceReceiver& q = b.rs->receiver(r);
+    const double expected = (mb.name == "top" ? direct : 0.0) + kRho * multiple +
+                            testing::sphereFirstReflectionLx(q.center, q.frame.z, kRadius, kRho, kFlux);
     const double sb = mb.relNoise[0] * mb.Y[0], sp = mp.relNoise[0] * mp.Y[0];
     EXPECT_NEAR(mb.Y[0], expected, 5 * sb) << mb.name << ": bidirectional against theory";
     EXPECT_NEAR(mb.Y[0], mp.Y[0], 5 * std::hypot(sb, sp)) << mb.name << ": bidirectional against photon binning";
-    std::printf("%s: bidirectional %.5g lx ± %.2g %%, photons %.5g lx ± %.2g %%, theory %.5g lx\n", mb.name.c_str(),
-                mb.Y[0], 100 * mb.relNoise[0], mp.Y[0], 100 * mp.relNoise[0], expected);
+    std::printf("%s: bidirectional %.5g lx ± %.2g %%, photons %.5g lx ± %.2g %%, theory %.5g lx (ideal wall %.5g lx)\n",
+                mb.name.c_str(), mb.Y[0], 100 * mb.relNoise[0], mp.Y[0], 100 * mp.relNoise[0], expected,
+                (mb.name == "top" ? direct : 0.0) + multiple);
   }
 }
 

@@ -1,17 +1,16 @@
 // The sun (type: sun) against analytic answers: a plate at angle θ to the sunlight receives
 // E = Eₙ cos θ; a paraboloid mirror of reflectance ρ facing the sun sends ρ Eₙ × its aperture
 // area (the tessellated mirror's area projected along its axis) onto a receiver at its focus; the
-// direct light the camera pass draws gives Eₙ cos θ too. With a one-cell spectrum every photon
-// has the same luminous weight, so fluxes are binomial counts: each check at 5 of their standard
-// errors (false alarm < 6e-7 each), fixed seeds.
+// direct light the camera pass draws gives Eₙ cos θ too, and so do bidirectional receivers. With a one-cell spectrum
+// every photon has the same luminous weight, so fluxes are binomial counts: each check at 5 of their standard errors
+// (false alarm < 6e-7 each), fixed seeds.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "lampyris/trace/illuminance.h"
+#include "illuminance_scenes.h"
 #include "lampyris/trace/light.h"
-#include "trace_harness.h"
 
 namespace lampyris {
 
@@ -19,6 +18,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kSunLx = 100000;
+constexpr double kTilts[] = {0, 30, 60, 80};  // degrees
 
 testing::LoadedScene load(const std::string& name, const std::string& yaml) {
   const auto dir = testing::testDir(name);
@@ -44,8 +44,9 @@ void expectBinomial(double observed, double expected, double photonLumens, long 
 }  // namespace
 
 // Four 100 × 100 mm receivers at 0°, 30°, 60° and 80° to sunlight travelling along −z, one of
-// them lying on a white Lambertian plate (what the plate reflects leaves its front: not counted).
-TEST(Sun, TiltedPlateReceivesEnCosTheta) {
+// them lying on a white Lambertian plate (what the plate reflects leaves its front: not counted);
+// `method` theirs ("" for the default).
+std::string tiltedPlates(const std::string& method) {
   std::string yaml =
       "version: 1\nmaterials:\n  white: {type: lambert, reflectance: 0.8}\n"
       "geometry:\n  - {name: plate, shape: {type: rectangle, center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0],"
@@ -53,17 +54,21 @@ TEST(Sun, TiltedPlateReceivesEnCosTheta) {
       "sources:\n  - {name: sun, type: sun, direction: [0, 0, -1], illuminance_lx: 100000, spectrum: {file: "
       "line.csv}}\n"
       "detectors:\n  illuminance:\n";
-  const double angles[] = {0, 30, 60, 80};
   for (int i = 0; i < 4; ++i) {
-    const double t = angles[i] * kPi / 180;
+    const double t = kTilts[i] * kPi / 180;
     char buf[300];
     std::snprintf(buf, sizeof buf,
                   "    - {name: r%d, rectangle: {center: [%d, 0, %g], normal: [%.12f, 0, %.12f], up: [0, 1, 0],"
-                  " size: [100, 100]}, pixels: [2, 2]}\n",
-                  i, 250 * i, i == 0 ? 0.0 : 40.0, std::sin(t), std::cos(t));
+                  " size: [100, 100]}, pixels: [2, 2]%s}\n",
+                  i, 250 * i, i == 0 ? 0.0 : 40.0, std::sin(t), std::cos(t),
+                  method.empty() ? "" : (", method: " + method).c_str());
     yaml += buf;
   }
-  auto s = load("sun_tilted", yaml);
+  return yaml;
+}
+
+TEST(Sun, TiltedPlateReceivesEnCosTheta) {
+  auto s = load("sun_tilted", tiltedPlates(""));
   ASSERT_TRUE(s.embree);
   const ReceiverSet rs(s.scene.illuminance);
   const IlluminanceTracer tracer(s.scene, *s.embree, rs);
@@ -71,9 +76,31 @@ TEST(Sun, TiltedPlateReceivesEnCosTheta) {
   const IlluminancePass pass = tracer.tracePass(5, 0, n);
   const double photonLumens = LightSampler(s.scene).totalFluxLm() / double(n);
   for (int i = 0; i < 4; ++i) {
-    const double expected = kSunLx * std::cos(angles[i] * kPi / 180) * 0.1 * 0.1;  // lx × m²
+    const double expected = kSunLx * std::cos(kTilts[i] * kPi / 180) * 0.1 * 0.1;  // lx × m²
     expectBinomial(receiverFlux(rs, pass, size_t(i)), expected, photonLumens, n,
-                   "receiver at " + std::to_string(int(angles[i])) + "°");
+                   "receiver at " + std::to_string(int(kTilts[i])) + "°");
+  }
+}
+
+// The same plates traced bidirectionally: shadow rays to the sun's disk (the plate's reflections
+// leave the receiver lying on it through its front, and the other receivers' paths see nothing
+// but sky). Every cell Eₙ cos θ within 5 of its standard errors (t with 7 degrees of freedom:
+// false alarm 1e-3 per cell, 2 % over the 16; a one-cell spectrum makes every sample's luminous
+// weight alike, so the errors are nearly nil) plus 1e-9 of E for rounding, as the direct light
+// below.
+TEST(Sun, TiltedPlateBidirectionally) {
+  auto s = load("sun_tilted_bidirectional", tiltedPlates("bidirectional"));
+  ASSERT_TRUE(s.embree);
+  const ReceiverSet rs(s.scene.illuminance);
+  const IlluminanceTracer tracer(s.scene, *s.embree, rs);
+  IlluminanceEstimate est(tracer, 5, 20000);
+  testing::runPasses(est, 8);
+  for (size_t i = 0; i < 4; ++i) {
+    const IlluminanceMap m = illuminanceMap(rs, i, est.accumulators()[i]);
+    const double expected = kSunLx * std::cos(kTilts[i] * kPi / 180);
+    for (size_t c = 0; c < m.Y.size(); ++c)
+      EXPECT_NEAR(m.Y[c], expected, 5 * m.relNoise[c] * m.Y[c] + 1e-9 * expected)
+          << "receiver at " << kTilts[i] << "°, cell " << c;
   }
 }
 

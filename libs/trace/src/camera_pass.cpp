@@ -113,7 +113,7 @@ void CameraTracer::startOnReceiver(Path& path, PathSampler& rng, XYZ& primary) c
   f.y = camera_.up();
   f.z = camera_.toObserver();
   const Vec3d& p = path.o;
-  path.o = p + f.z * (kReceiverLift * (std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) + camera_.pixelMm()));
+  path.o = p + f.z * (kReceiverLift * (std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) + camera_.cellSideMm()));
   const LightSample ls = lights_.sampleLi(path.o, rng);
   const double cosTheta = dot(ls.wiWorld, f.z);
   if (ls.weight > 0 && cosTheta > 0 &&
@@ -201,7 +201,10 @@ bool CameraTracer::nonSpecularVertex(const Path& path, const Material& mat, cons
   vp.setFrame(f);
   vp.ng = PackedUnitVector::pack(hit.ng);
   vp.wo = PackedUnitVector::pack(woLocal);
-  vp.radius = float(settings_.radiusScale * integrationRadius(camera_.footprintMm(path.pathMm), woLocal.z));
+  // A receiver's discs keep their area on slanted surfaces: its paths see whole hemispheres, no
+  // pixel's footprint stretches there, and grazing discs would only gather more of one photon.
+  const double cosSeen = camera_.receiver() ? 1.0 : woLocal.z;
+  vp.radius = float(settings_.radiusScale * integrationRadius(camera_.footprintMm(path.pathMm), cosSeen));
   // Photons land only on the part of the disc that is surface: at an edge the estimate
   // divides by that part's area (folded into the throughput), not the disc's.
   SpectralValues t = path.T;

@@ -1,5 +1,6 @@
 #include "lampyris/trace/image_camera.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -66,7 +67,7 @@ Result<ImageCamera> ImageCamera::make(const Scene& scene, const ImageDetector& i
   return c;
 }
 
-ImageCamera ImageCamera::forReceiver(const IlluminanceReceiver& r) {
+ImageCamera ImageCamera::forReceiver(const IlluminanceReceiver& r, int pathsPerCell) {
   ImageCamera c;
   c.orthographic_ = false;
   c.receiver_ = true;
@@ -74,7 +75,9 @@ ImageCamera ImageCamera::forReceiver(const IlluminanceReceiver& r) {
   c.height_ = r.cellsV;
   c.cellMm_[0] = r.widthMm / r.cellsU;
   c.cellMm_[1] = r.heightMm / r.cellsV;
-  c.pixelMm_ = std::sqrt(c.cellMm_[0] * c.cellMm_[1]);
+  const double n = std::max(1, pathsPerCell), paths = n * double(r.cellsU) * double(r.cellsV);
+  c.pixelMm_ = std::sqrt(c.cellMm_[0] * c.cellMm_[1] * kReceiverDiscArea / n);
+  c.pixelAngle_ = std::sqrt(kReceiverOverlap * std::numbers::pi / paths);
   c.center_ = r.center;
   c.right_ = r.frame.x;
   c.up_ = r.frame.y;

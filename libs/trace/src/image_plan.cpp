@@ -1,5 +1,7 @@
 #include "lampyris/trace/image_plan.h"
 
+#include <algorithm>
+
 #include "lampyris/core/sobol.h"
 
 #include "lampyris/trace/camera_pass.h"
@@ -8,7 +10,7 @@ namespace lampyris {
 
 namespace {
 
-constexpr int kReceiverSamplesPerCell = 16;
+constexpr long kReceiverPathsPerCell[2] = {16, 1024};  // the plan's range
 
 bool anyScatteringMedium(const Scene& scene) {
   for (const auto& m : scene.materials)
@@ -127,7 +129,8 @@ ImagePlan planImage(const Scene& scene, const EmbreeScene& embree, const ImageDe
   return p;
 }
 
-ImagePlan planReceiver(const Scene& scene, const IlluminanceReceiver& receiver, int requestedSamples) {
+ImagePlan planReceiver(const Scene& scene, const IlluminanceReceiver& receiver, int requestedSamples,
+                       long photonsPerPass) {
   ImagePlan p;
   p.media = anyScatteringMedium(scene);
   bool scatters = p.media;
@@ -148,8 +151,11 @@ ImagePlan planReceiver(const Scene& scene, const IlluminanceReceiver& receiver, 
                       "photon pass");
   }
   // A receiver has few cells beside an image's pixels, and each of its paths sees a whole
-  // hemisphere: more paths per cell than an image's per pixel cost little beside the photons.
-  p.samplesPerPixel = requestedSamples >= 1 ? requestedSamples : kReceiverSamplesPerCell;
+  // hemisphere: many paths per cell, stratified, cost about what the photons do (a camera path
+  // traces about as many rays as a photon) and take most of the noise away.
+  const long cells = long(receiver.cellsU) * long(receiver.cellsV);
+  const long balanced = std::clamp(photonsPerPass / cells, kReceiverPathsPerCell[0], kReceiverPathsPerCell[1]);
+  p.samplesPerPixel = requestedSamples >= 1 ? requestedSamples : int(balanced);
   p.notes.push_back(who + std::to_string(p.samplesPerPixel) +
                     " stratified paths per cell and pass (Owen-scrambled Sobol" +
                     (requestedSamples >= 1 ? ", samples_per_pixel)" : ", the plan's choice)"));

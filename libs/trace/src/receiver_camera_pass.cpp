@@ -11,15 +11,15 @@ constexpr uint64_t kReceiverSalt = uint64_t(1) << 32;
 
 struct ReceiverCameraPass::State {
   ReceiverSet cells;
-  ImageCamera camera;
   ImageOptions options;
   ImagePlan plan;
-  image_pass::PassRunner runner;  // holds the four above
+  ImageCamera camera;
+  image_pass::PassRunner runner;  // holds the three above
   State(const Scene& s, const EmbreeScene& e, const IlluminanceReceiver& r, ImageOptions o)
       : cells({r}),
-        camera(ImageCamera::forReceiver(r)),
         options(std::move(o)),
-        plan(planReceiver(s, r, options.samplesPerPixel)),
+        plan(planReceiver(s, r, options.samplesPerPixel, options.photonsPerPass)),
+        camera(ImageCamera::forReceiver(r, plan.samplesPerPixel)),
         runner(s, e, camera, options, plan) {}
 };
 

@@ -61,8 +61,8 @@ std::vector<ReceiverChoice> chooseReceiverMethods(const Scene& scene, const Embr
     }
     c.piloted = true;
     for (size_t a = 0; a < 3; ++a) c.share[a] = arrived[r][a] / total;
-    c.method =
-        c.share[kArrivedDiffuse] >= kBidirectionalShare ? ReceiverMethod::Bidirectional : ReceiverMethod::Photons;
+    const double found = c.share[kArrivedDirect] + c.share[kArrivedDiffuse];  // by shadow rays and gathers
+    c.method = found >= kBidirectionalShare ? ReceiverMethod::Bidirectional : ReceiverMethod::Photons;
     c.note = who(q) + toString(c.method) + " (auto: " + sharesText(c.share, pilotPhotons) + ")";
   }
   return out;

@@ -157,10 +157,12 @@ IlluminanceMap illuminanceMap(const ReceiverSet& receivers, size_t r, const Imag
 // Each receiver's method, its `auto` resolved: photons when path classes are kept (only binning
 // keeps them), else by a pilot of `pilotPhotons` binned photons (own streams, the same on every
 // process and resume): bidirectional when at least kBidirectionalShare of the receiver's pilot
-// flux arrived after a diffuse event, since a camera path from the receiver finds that light
-// where it was scattered, while binning waits for photons to cross the cell; photon binning when
-// the light comes mostly directly or through specular surfaces (a lens, a reflector), or when
-// no pilot photon reached the receiver.
+// flux arrived directly or after a diffuse event, the light its shadow rays and visibility
+// points find (shadow rays give direct light almost without noise; a visibility point gathers
+// every photon that lands on the wall it sees, where binning waits for photons to cross the
+// cell); photon binning when the light comes mostly through specular surfaces alone (a lens, a
+// reflector), which bidirectional receivers bin too, so that its camera paths would cost without
+// helping, or when no pilot photon reached the receiver.
 constexpr double kBidirectionalShare = 0.5;
 struct ReceiverChoice {
   ReceiverMethod method = ReceiverMethod::Photons;  // never Auto

@@ -14,6 +14,9 @@
 // generate gives a point of the rectangle and its normal, where the camera pass starts a path
 // as on a white Lambertian surface (CameraTracer).
 // Image coordinates (x, y) are in pixels from the top-left corner of pixel (0, 0).
+#include <algorithm>
+#include <cmath>
+
 #include "lampyris/core/error.h"
 #include "lampyris/scene/scene.h"
 
@@ -25,14 +28,24 @@ struct CameraRay {
 
 class ImageCamera final {
  public:
+  static constexpr double kReceiverDiscArea = 16, kReceiverOverlap = 4;
   static Result<ImageCamera> make(const Scene& scene, const ImageDetector& image, const IntensityDetector* frame);
-  static ImageCamera forReceiver(const IlluminanceReceiver& receiver);
+  // A receiver's camera for `pathsPerCell` paths per cell and pass (see footprintMm).
+  static ImageCamera forReceiver(const IlluminanceReceiver& receiver, int pathsPerCell);
   [[nodiscard]] CameraRay generate(double x, double y) const;
   // Width (mm) of a pixel's footprint across the ray after a path length t (mm) from the
-  // camera: pixel_mm for orthographic images, t times the pixel's angle for perspective ones,
-  // the side of a square of the cell's area for a receiver (whose paths see a whole hemisphere:
-  // the integration discs then have the cell's area where they are seen face on).
-  [[nodiscard]] double footprintMm(double t) const { return orthographic_ || receiver_ ? pixelMm_ : t * pixelAngle_; }
+  // camera: pixel_mm for orthographic images, t times the pixel's angle for perspective ones.
+  // A receiver's paths each see a whole hemisphere, so its footprint is a choice between
+  // blur, noise and the gather's cost, and the larger of two: near it, a cell's n paths share
+  // out kReceiverDiscArea cell areas (seen face on, their discs then cover that many cells'
+  // worth of what they see, however many paths a cell has: more paths stratify its directions
+  // more finely at the same cost per photon); far from it, as a perspective camera's pixels share
+  // its field, its n·cells paths share the hemisphere's π sr (cosine-weighted), each disc
+  // kReceiverOverlap times its share (they overlap about that many times on what they see, so
+  // that a receiver of few cells gathers nearly every photon landing where it looks).
+  [[nodiscard]] double footprintMm(double t) const {
+    return orthographic_ ? pixelMm_ : receiver_ ? std::max(pixelMm_, t * pixelAngle_) : t * pixelAngle_;
+  }
   // Orthographic only: where a world point falls in image coordinates.
   void project(const Vec3d& p, double* x, double* y) const;
 
@@ -44,6 +57,8 @@ class ImageCamera final {
   [[nodiscard]] const Vec3d& right() const { return right_; }
   [[nodiscard]] const Vec3d& up() const { return up_; }
   [[nodiscard]] double pixelMm() const { return pixelMm_; }
+  // A receiver's: the side of a square of its cells' area, mm.
+  [[nodiscard]] double cellSideMm() const { return std::sqrt(cellMm_[0] * cellMm_[1]); }
   // Area of one pixel on the image plane, m² (orthographic; a receiver's cell; 0 for perspective).
   [[nodiscard]] double pixelAreaM2() const {
     return receiver_ ? cellMm_[0] * cellMm_[1] * 1e-6 : orthographic_ ? pixelMm_ * pixelMm_ * 1e-6 : 0.0;

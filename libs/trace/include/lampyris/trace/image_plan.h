@@ -35,8 +35,10 @@ ImagePlan planImage(const Scene& scene, const EmbreeScene& embree, const ImageDe
 // A bidirectional illuminance receiver's plan (its camera is ImageCamera::forReceiver): a camera
 // pass from its cells with a photon pass, or the shadow rays alone when nothing in the scene
 // scatters light (every part absorbs, no medium: light can only arrive directly). Paths per
-// cell and pass: `requestedSamples` when ≥ 1 (trace: samples_per_pixel), else the plan's choice.
-ImagePlan planReceiver(const Scene& scene, const IlluminanceReceiver& receiver, int requestedSamples);
+// cell and pass: `requestedSamples` when ≥ 1 (trace: samples_per_pixel), else the plan's choice:
+// as many paths in a pass as it has photons (`photonsPerPass`), 16 to 1024 per cell.
+ImagePlan planReceiver(const Scene& scene, const IlluminanceReceiver& receiver, int requestedSamples,
+                       long photonsPerPass);
 
 // Camera samples per pixel and pass: `requested` when ≥ 1, else the plan's choice (more where
 // the camera pass alone carries the image, fewer where photons share the work), with a note.
