@@ -18,7 +18,7 @@ using namespace lampyris;
 namespace {
 
 struct Outcome {
-  std::vector<double> noise;  // per receiver
+  std::vector<double> noise, meanLx;  // per receiver
   long passes = 0, photons = 0;
   double seconds = 0;
 };
@@ -37,7 +37,10 @@ Outcome traceFor(const Scene& scene, const EmbreeScene& embree, ReceiverMethod m
   runProgressive(est, d);
   Outcome o;
   o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  for (size_t r = 0; r < rs.size(); ++r) o.noise.push_back(est.accumulators()[r].noise());
+  for (size_t r = 0; r < rs.size(); ++r) {
+    o.noise.push_back(est.accumulators()[r].noise());
+    o.meanLx.push_back(illuminanceMap(rs, r, est.accumulators()[r]).meanLx);
+  }
   o.passes = est.passes();
   o.photons = est.photons();
   return o;
@@ -63,14 +66,15 @@ int main(int argc, char** argv) {
   const Outcome p = traceFor(*scene, **embree, ReceiverMethod::Photons, seconds);
   const Outcome b = traceFor(*scene, **embree, ReceiverMethod::Bidirectional, seconds);
   std::printf(
-      "| receiver | method | passes | photons | seconds | noise | noise ratio | time ratio for equal noise |\n");
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+      "| receiver | method | passes | photons | seconds | mean lx | noise | noise ratio | time ratio for equal noise "
+      "|\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
   for (size_t r = 0; r < scene->illuminance.size(); ++r) {
     const char* name = scene->illuminance[r].name.c_str();
-    std::printf("| %s | photons | %ld | %.3g | %.1f | %.3g %% | 1 | 1 |\n", name, p.passes, double(p.photons),
-                p.seconds, 100 * p.noise[r]);
-    std::printf("| %s | bidirectional | %ld | %.3g | %.1f | %.3g %% | %.3g | %.3g |\n", name, b.passes,
-                double(b.photons), b.seconds, 100 * b.noise[r], p.noise[r] / b.noise[r],
+    std::printf("| %s | photons | %ld | %.3g | %.1f | %.5g | %.3g %% | 1 | 1 |\n", name, p.passes, double(p.photons),
+                p.seconds, p.meanLx[r], 100 * p.noise[r]);
+    std::printf("| %s | bidirectional | %ld | %.3g | %.1f | %.5g | %.3g %% | %.3g | %.3g |\n", name, b.passes,
+                double(b.photons), b.seconds, b.meanLx[r], 100 * b.noise[r], p.noise[r] / b.noise[r],
                 p.noise[r] * p.noise[r] * p.seconds / (b.noise[r] * b.noise[r] * b.seconds));
   }
   return 0;
