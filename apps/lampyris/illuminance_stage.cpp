@@ -85,9 +85,11 @@ Result<IlluminanceStage> traceIlluminance(const Scene& scene, const RunOptions& 
   if (scene.partIrradiance) parts.emplace(scene, *scene.partIrradiance);
   const IlluminanceTracer tracer(scene, embree, receivers, parts ? &*parts : nullptr);
   IlluminanceEstimate estimate(tracer, seed, t.photonsPerPass);
-  for (size_t r = 0; r < receivers.size(); ++r)
-    if (const ReceiverCameraPass* c = estimate.cameraPass(r))
-      out.notes.insert(out.notes.end(), c->plan().notes.begin(), c->plan().notes.end());
+  if (const ReceiverCameraPasses* c = estimate.cameraPasses()) {
+    for (size_t r = 0; r < receivers.size(); ++r)
+      if (const ImagePlan* plan = c->plan(r)) out.notes.insert(out.notes.end(), plan->notes.begin(), plan->notes.end());
+    out.notes.insert(out.notes.end(), c->photonNotes().begin(), c->photonNotes().end());
+  }
   const MpiWorld& world = MpiWorld::instance();
   if (o.resume && o.writeFiles) LAMPYRIS_TRY(restore(estimate, tracer, o, sceneHash, seed, t.photonsPerPass));
   DriverOptions d;

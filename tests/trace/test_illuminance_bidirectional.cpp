@@ -63,8 +63,9 @@ TEST(IlluminanceBidirectional, LambertianLedOverAPlaneByShadowRays) {
   ASSERT_FALSE(rs.binned(0));
   const IlluminanceTracer tracer(s.scene, *s.embree, rs);
   IlluminanceEstimate est(tracer, 3, 25000);
-  ASSERT_NE(est.cameraPass(0), nullptr);
-  EXPECT_EQ(est.cameraPass(0)->plan().method, ImageMethod::BackwardOnly) << "nothing scatters: shadow rays alone";
+  ASSERT_NE(est.cameraPasses(), nullptr);
+  ASSERT_NE(est.cameraPasses()->plan(0), nullptr);
+  EXPECT_EQ(est.cameraPasses()->plan(0)->method, ImageMethod::BackwardOnly) << "nothing scatters: shadow rays alone";
   runPasses(est, 32);
   EXPECT_EQ(est.photons(), 0) << "no photon pass";
   const IlluminanceMap m = illuminanceMap(rs, 0, est.accumulators()[0]);
@@ -103,7 +104,8 @@ TEST(IlluminanceBidirectional, IntegratingSphereGainMatchesTheoryAndPhotonBinnin
   const Traced p = traceScene("illuminance_photon_sphere", testing::sphereScene("photons", true, 2), 13, 6000, 10);
   ASSERT_TRUE(b.est && p.est);
   ASSERT_EQ(b.rs->size(), 3u);
-  EXPECT_EQ(b.est->cameraPass(0)->plan().method, ImageMethod::Bidirectional);
+  ASSERT_NE(b.est->cameraPasses(), nullptr);
+  EXPECT_EQ(b.est->cameraPasses()->plan(0)->method, ImageMethod::Bidirectional);
   const double multiple = kFlux * kRho / (testing::partAreaM2(b.s->scene.parts[0]) * (1 - kRho));
   const double direct = kFlux * testing::rectangleShare(-5, 5, -5, 5, 99) / b.rs->cellAreaM2(2);
   for (size_t r = 0; r < b.rs->size(); ++r) {

@@ -1,7 +1,9 @@
 # A room lit by one downlight (the seed's figure 1b): 4 m × 3 m × 2.8 m, white walls and ceiling
 # (ρ = 0.8), a grey floor (ρ = 0.3), a 3000 lm Lambertian LED at the ceiling's centre. The floor
 # receiver lies on the floor (what lands on it is counted) and a desk-height one, 0.75 m up,
-# blocks nothing. Run: lampyris run scene.yaml --out out
+# blocks nothing. Both are traced bidirectionally (method auto: most of their light arrives
+# directly or after a diffuse reflection; the plan notes in run.json give the shares).
+# Run: lampyris run scene.yaml --out out
 version: 1
 units: m
 materials:

@@ -31,12 +31,11 @@ IlluminanceEstimate::IlluminanceEstimate(const IlluminanceTracer& tracer, uint64
   ImageOptions cameraOptions = imageOptionsFromScene(tracer.scene());
   cameraOptions.seed = seed;
   cameraOptions.photonsPerPass = photonsPerPass;
+  cameras_ = std::make_unique<ReceiverCameraPasses>(tracer.scene(), tracer.embree(), rs, cameraOptions);
+  if (cameras_->empty()) cameras_.reset();
   for (size_t r = 0; r < rs.size(); ++r) {
     acc_.emplace_back(rs.cellsOf(r), rs.cellAreaM2(r));
-    cameras_.emplace_back(rs.binned(r) ? nullptr
-                                       : std::make_unique<ReceiverCameraPass>(tracer.scene(), tracer.embree(),
-                                                                              rs.receiver(r), r, cameraOptions));
-    if (cameras_.back()) acc_.back().setSamplesPerPixel(cameras_.back()->samplesPerCell());
+    if (cameras_) acc_.back().setSamplesPerPixel(cameras_->samplesPerCell(r));
   }
   if (tracer.parts()) acc_.emplace_back(tracer.parts()->cellCount(), 1.0);
   if (tracer.keepsPathClasses()) paths_.resize(rs.size());
@@ -48,11 +47,12 @@ PassTally IlluminanceEstimate::trace(long pass) {
   IlluminancePass p = tracer_.tracePass(seed_, pass, photonsPerPass_);
   ownSegments_ += p.segments;
   const ReceiverSet& rs = tracer_.receivers();
-  for (size_t r = 0; r < rs.size(); ++r) {
-    if (!cameras_[r]) continue;
-    std::vector<XYZ> lux(rs.cellsOf(r));
-    p.photons += cameras_[r]->trace(pass, lux);
-    for (size_t i = 0; i < lux.size(); ++i) p.cellLumens[rs.firstCell(r) + i] = lux[i] * rs.cellAreaM2(r);
+  if (cameras_) {
+    std::vector<XYZ> lux(rs.cellCount());
+    p.photons += cameras_->trace(pass, lux);
+    for (size_t r = 0; r < rs.size(); ++r)
+      for (size_t i = rs.firstCell(r); i < rs.firstCell(r + 1) && !rs.binned(r); ++i)
+        p.cellLumens[i] = lux[i] * rs.cellAreaM2(r);
   }
   PassTally t;
   t.photons = p.photons;

@@ -65,29 +65,38 @@ long PassRunner::gather(long pass, const std::vector<VisibilityPoint>& points, b
   return opt.photonsPerPass;
 }
 
-// Rows in blocks traced in parallel; a group of rows is closed (and its photons traced) when
-// the next row would take it past the visibility-point cap.
-long PassRunner::run(long pass, std::vector<XYZ>& image) {
-  if (plan.method == ImageMethod::ForwardOnly) {
-    binPhotonsIntoImage(scene, embree, lights, camera, opt.forwardConeDeg, seed, pass, opt.photonsPerPass, walk, image);
-    return opt.photonsPerPass;
-  }
+void PassRunner::traceRows(long pass, std::vector<XYZ>& image,
+                           const std::function<void(std::vector<VisibilityPoint>&)>& take) const {
   const CameraTracer tracer(scene, embree, camera, nodes, lights, cameraSettings(pass));
-  long photons = 0;
-  std::vector<VisibilityPoint> group;
   const int H = camera.height();
   for (int first = 0; first < H; first += kRowsPerBlock) {
     const int rows = std::min(kRowsPerBlock, H - first);
     std::vector<std::vector<VisibilityPoint>> rowPoints(static_cast<size_t>(rows));
     tbb::parallel_for(0, rows, [&](int r) { traceRow(tracer, pass, first + r, rowPoints[size_t(r)], image); });
-    for (auto& rp : rowPoints) {
-      if (!group.empty() && long(group.size() + rp.size()) > opt.maxVisibilityPoints) {
-        photons += gather(pass, group, photons == 0, image);
-        group.clear();
-      }
-      group.insert(group.end(), rp.begin(), rp.end());
-    }
+    for (auto& rp : rowPoints) take(rp);
   }
+}
+
+void PassRunner::traceCamera(long pass, std::vector<XYZ>& image, std::vector<VisibilityPoint>& points) const {
+  traceRows(pass, image, [&](std::vector<VisibilityPoint>& rp) { points.insert(points.end(), rp.begin(), rp.end()); });
+}
+
+// A group of rows is closed (and its photons traced) when the next row would take it past the
+// visibility-point cap.
+long PassRunner::run(long pass, std::vector<XYZ>& image) {
+  if (plan.method == ImageMethod::ForwardOnly) {
+    binPhotonsIntoImage(scene, embree, lights, camera, opt.forwardConeDeg, seed, pass, opt.photonsPerPass, walk, image);
+    return opt.photonsPerPass;
+  }
+  long photons = 0;
+  std::vector<VisibilityPoint> group;
+  traceRows(pass, image, [&](std::vector<VisibilityPoint>& rp) {
+    if (!group.empty() && long(group.size() + rp.size()) > opt.maxVisibilityPoints) {
+      photons += gather(pass, group, photons == 0, image);
+      group.clear();
+    }
+    group.insert(group.end(), rp.begin(), rp.end());
+  });
   photons += gather(pass, group, photons == 0, image);
   return photons;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // One image pass (camera paths in groups of rows, each group followed by its photons) and the
 // pilot that precedes the passes (image_pilot.cpp): private to image_render.cpp's estimate.
+#include <functional>
 #include <vector>
 
 #include "lampyris/trace/camera_pass.h"
@@ -33,9 +34,12 @@ struct PassRunner {
   std::vector<DirectionGuide> guides;  // one per light; empty: unguided photons
   SampleAllocation samples;            // per pixel; empty: plan.samplesPerPixel everywhere
   int pilotSamples = 0;                // per pixel in the pilot; 0: no pilot
-  // A bidirectional receiver's own cells (the camera is its): the first photon group of a pass
-  // also bins what reaches it through specular surfaces only (photon_gather.h).
+  // Bidirectional receivers (their cells the pixels): the first photon group of a pass also
+  // bins what reaches them through specular surfaces only (photon_gather.h).
   const ReceiverSet* receivers = nullptr;
+  // The pilot's photon usefulness (photonUsefulness: DirectionGuide::kCells per light), kept
+  // when it guides the photons.
+  std::vector<double> pilotUsefulness;
 
   PassRunner(const Scene& s, const EmbreeScene& e, const ImageCamera& c, const ImageOptions& o, const ImagePlan& p);
   [[nodiscard]] size_t pixels() const { return size_t(camera.width()) * size_t(camera.height()); }
@@ -46,12 +50,19 @@ struct PassRunner {
   // the photon guides (opt.guidePhotons, with a photon pass) and the samples per pixel
   // (opt.adaptiveSampling).
   void runPilot();
+  // The camera pass of `pass` alone: direct light into `image`, every visibility point appended
+  // to `points` (no cap: a receiver's, whose points go to a photon pass shared with others).
+  void traceCamera(long pass, std::vector<XYZ>& image, std::vector<VisibilityPoint>& points) const;
+  // The photons of one group of points (a whole pass's photons); returns how many it traced.
+  long gather(long pass, const std::vector<VisibilityPoint>& points, bool firstGroup, std::vector<XYZ>& image);
 
  private:
   void traceRow(const CameraTracer& tracer, long pass, int row, std::vector<VisibilityPoint>& points,
                 std::vector<XYZ>& image) const;
-  // The photons of one group of rows; returns how many it traced.
-  long gather(long pass, const std::vector<VisibilityPoint>& points, bool firstGroup, std::vector<XYZ>& image);
+  // The camera pass of `pass` in blocks of rows traced in parallel, each row's points handed to
+  // `take` in row order.
+  void traceRows(long pass, std::vector<XYZ>& image,
+                 const std::function<void(std::vector<VisibilityPoint>&)>& take) const;
 };
 
 // For the run plan, what the pilot found: how `who` ("image 'hv'") guides each light's photons,

@@ -84,11 +84,11 @@ void PassRunner::runPilot() {
     const VisibilityGrid volumes = plan.media ? VisibilityGrid(points, true) : VisibilityGrid();
     const PhotonGatherInput in{&points, &surfaces, &volumes, nullptr};
     if (guide) {
-      const std::vector<double> use = photonUsefulness(scene, embree, lights, nodes, in, seed, kPilotPass,
-                                                       opt.photonsPerPass, walk, adapt ? &slot : nullptr);
+      pilotUsefulness = photonUsefulness(scene, embree, lights, nodes, in, seed, kPilotPass, opt.photonsPerPass, walk,
+                                         adapt ? &slot : nullptr);
       const size_t cells = size_t(DirectionGuide::kCells);
       for (size_t l = 0; l < lights.size(); ++l)
-        guides.emplace_back(std::span<const double>(use).subspan(l * cells, cells), kGuideFloor);
+        guides.emplace_back(std::span<const double>(pilotUsefulness).subspan(l * cells, cells), kGuideFloor);
     } else {
       gatherPhotons(scene, embree, lights, nodes, in, seed, kPilotPass, opt.photonsPerPass, walk, slot);
     }

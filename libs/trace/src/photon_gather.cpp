@@ -67,10 +67,13 @@ struct GatherVisitor {
   }
   void onSegment(const Vec3d& o, const Vec3d& dir, double lengthMm, double throughput) {
     if (flights++ == 0 || !allDelta || !in.receivers) return;  // direct flights are the shadow rays'
-    const long c = in.receivers->crossing(0, o, dir, lengthMm);
-    if (c < 0) return;
-    out.push_back({uint32_t(c), carried * (throughput / in.receivers->cellAreaM2(0))});
-    assert(isFinite(out.back().xyz) && "photon pass: a NaN or Inf reached a receiver deposit");
+    for (size_t r = 0; r < in.receivers->size(); ++r) {
+      if (in.receivers->binned(r)) continue;
+      const long c = in.receivers->crossing(r, o, dir, lengthMm);
+      if (c < 0) continue;
+      out.push_back({uint32_t(c), carried * (throughput / in.receivers->cellAreaM2(r))});
+      assert(isFinite(out.back().xyz) && "photon pass: a NaN or Inf reached a receiver deposit");
+    }
   }
   void onBsdfSample(unsigned flags) { allDelta = allDelta && (flags & kSpecular) != 0; }
   void onMediumScatter(const Vec3d&, const Vec3d&, double, uint32_t) { allDelta = false; }

@@ -30,7 +30,7 @@ namespace lampyris {
 
 constexpr uint64_t kIlluminanceStream = 4;
 
-class ReceiverCameraPass;
+class ReceiverCameraPasses;
 
 // How the light a photon brings to a receiver got there: straight from its source, through
 // specular surfaces only (delta lobes: mirrors, smooth dielectrics), or after at least one
@@ -94,13 +94,12 @@ class IlluminanceTracer final {
 };
 
 // The receivers (and part irradiance) as one progressive estimate. A pass is the tracer's photon
-// pass and, for each bidirectional receiver, its camera pass with its photons (made here from the
-// scene's image settings, ImageOptions). A pass's tallies travel as the flat cells' XYZ lumens
-// (a bidirectional receiver's lx times the cell's area), the patches' watts, the segments
-// traced, then (with path classes) each receiver's PathTally (packPathTally); its photons are all
-// it traced. Its noise is the largest of the receivers' (each the RMS relative standard error
-// over its lit cells, the images' measure: imageNoise) and part irradiance's
-// (partIrradianceNoise). Path classes are kept for binned receivers only.
+// pass and the bidirectional receivers' camera passes with their shared photons
+// (ReceiverCameraPasses, made here from the scene's image settings, ImageOptions). A pass's tallies travel as the flat
+// cells' XYZ lumens (a bidirectional receiver's lx times the cell's area), the patches' watts, the segments traced,
+// then (with path classes) each receiver's PathTally (packPathTally); its photons are all it traced. Its noise is the
+// largest of the receivers' (each the RMS relative standard error over its lit cells, the images' measure: imageNoise)
+// and part irradiance's (partIrradianceNoise). Path classes are kept for binned receivers only.
 class IlluminanceEstimate final : public ProgressiveEstimate {
  public:
   IlluminanceEstimate(const IlluminanceTracer& tracer, uint64_t seed, long photonsPerPass);
@@ -123,14 +122,14 @@ class IlluminanceEstimate final : public ProgressiveEstimate {
   [[nodiscard]] Status restore(size_t i, const ImageTallies& tallies);
   void refresh();
   [[nodiscard]] long ownSegments() const { return ownSegments_; }
-  // Receiver r's camera pass; null for a binned receiver.
-  [[nodiscard]] const ReceiverCameraPass* cameraPass(size_t r) const { return cameras_[r].get(); }
+  // The bidirectional receivers' camera passes; null when every receiver is binned.
+  [[nodiscard]] const ReceiverCameraPasses* cameraPasses() const { return cameras_.get(); }
 
  private:
   const IlluminanceTracer& tracer_;
   uint64_t seed_;
   long photonsPerPass_;
-  std::vector<std::unique_ptr<ReceiverCameraPass>> cameras_;  // per receiver
+  std::unique_ptr<ReceiverCameraPasses> cameras_;
   std::vector<ImageAccumulator> acc_;
   std::vector<PathClassAccumulator> paths_;
   long ownSegments_ = 0;

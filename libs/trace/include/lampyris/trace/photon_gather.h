@@ -7,9 +7,10 @@
 // and along every free flight inside a scattering medium, at every volume point whose sphere
 // the flight crosses (chord ℓ),
 //   ΔXYZ_pixel = T_cam(λ)·p(cos θ)·ΔΦ·cmf(λ)·ℓ / (4πR³/3)                   [track-length estimate]
-// With a bidirectional receiver (`receivers`, its cells the pixels), every free flight of a
-// photon that has had interactions, all of them delta lobes, and that crosses the receiver
-// toward its front adds ΔΦ·cmf(λ)/A_cell (lx) to the cell it crosses: that light reaches the
+// With bidirectional receivers (the receivers of `receivers` it does not bin, their flat cells
+// the pixels), every free flight of a photon that has had interactions, all of them delta lobes,
+// and that crosses such a receiver toward its front adds ΔΦ·cmf(λ)/A_cell (lx) to the cell it
+// crosses: that light reaches the
 // receiver through specular surfaces only, where no camera path from the receiver finds it
 // (its shadow ray has the direct light, its visibility points the light after a diffuse event).
 // Chunks of photons run in parallel; their deposits are merged in chunk order, so a pass is
@@ -32,7 +33,7 @@ struct PhotonGatherInput {
   const VisibilityGrid* surfaceGrid = nullptr;
   const VisibilityGrid* volumeGrid = nullptr;           // null or empty: no media
   const std::vector<DirectionGuide>* guides = nullptr;  // one per light; null: unguided photons
-  const ReceiverSet* receivers = nullptr;               // one bidirectional receiver; null: an image
+  const ReceiverSet* receivers = nullptr;               // with bidirectional receivers; null: an image
 };
 
 // Adds the photon pass of `photons` photons (pass `pass`) to `pixelXyz` (one per pixel).
