@@ -5,6 +5,7 @@
 // passes' degrees of freedom), its false-alarm rate stated; fixed seeds throughout.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -72,16 +73,20 @@ TEST(IlluminanceBidirectional, LambertianLedOverAPlaneByShadowRays) {
   EXPECT_EQ(m.method, ReceiverMethod::Bidirectional);
   const std::vector<double> p = testing::floorShares();
   ASSERT_EQ(m.Y.size(), p.size());
-  double z2 = 0;
+  double z2 = 0, zMax = 0, relMax = 0;
   for (size_t i = 0; i < p.size(); ++i) {
     const double expectedLx = kFlux * p[i] / rs.cellAreaM2(0), sigma = m.relNoise[i] * m.Y[i];
     ASSERT_GT(sigma, 0) << "cell " << i;
     const double z = (m.Y[i] - expectedLx) / sigma;
     EXPECT_LT(std::abs(z), 5) << "cell " << i << ": " << m.Y[i] << " lx, expected " << expectedLx;
     z2 += z * z / double(p.size());
+    zMax = std::max(zMax, std::abs(z));
+    relMax = std::max(relMax, m.relNoise[i]);
   }
   EXPECT_GT(z2, 0.5);
   EXPECT_LT(z2, 2.0);
+  std::printf("LED over a plane by shadow rays: mean z² %.3g, largest |z| %.3g, largest rel. noise %.2g\n", z2, zMax,
+              relMax);
 }
 
 // The integrating sphere traced bidirectionally. On the wall of an ideal sphere
