@@ -1,5 +1,7 @@
 #include "lampyris/trace/image_plan.h"
 
+#include <algorithm>
+
 #include "lampyris/core/sobol.h"
 
 #include "lampyris/trace/camera_pass.h"
@@ -7,6 +9,8 @@
 namespace lampyris {
 
 namespace {
+
+constexpr long kReceiverPathsPerCell[2] = {16, 1024};  // the plan's range
 
 bool anyScatteringMedium(const Scene& scene) {
   for (const auto& m : scene.materials)
@@ -122,6 +126,39 @@ ImagePlan planImage(const Scene& scene, const EmbreeScene& embree, const ImageDe
   if (p.method != ImageMethod::ForwardOnly)
     p.notes.push_back(
         who + (p.media && p.photonPass ? "volume visibility points in scattering media" : "no volume estimate"));
+  return p;
+}
+
+ImagePlan planReceiver(const Scene& scene, const IlluminanceReceiver& receiver, int requestedSamples,
+                       long photonsPerPass) {
+  ImagePlan p;
+  p.media = anyScatteringMedium(scene);
+  bool scatters = p.media;
+  for (const auto& part : scene.parts)
+    for (uint32_t m : part.triangleMaterial) scatters = scatters || !scene.materials[m]->absorbs();
+  const std::string who = "receiver '" + receiver.name + "': ";
+  if (scatters) {
+    p.method = ImageMethod::Bidirectional;
+    p.photonPass = true;
+    p.notes.push_back(who +
+                      "bidirectional: paths from its cells (direct light by shadow rays), photons gathered "
+                      "where they first meet a diffuse surface or a medium, photons through specular surfaces "
+                      "only binned");
+  } else {
+    p.method = ImageMethod::BackwardOnly;
+    p.notes.push_back(who +
+                      "bidirectional, lit only directly (nothing scatters light): shadow rays alone, no "
+                      "photon pass");
+  }
+  // A receiver has few cells beside an image's pixels, and each of its paths sees a whole
+  // hemisphere: many paths per cell, stratified, cost about what the photons do (a camera path
+  // traces about as many rays as a photon) and take most of the noise away.
+  const long cells = long(receiver.cellsU) * long(receiver.cellsV);
+  const long balanced = std::clamp(photonsPerPass / cells, kReceiverPathsPerCell[0], kReceiverPathsPerCell[1]);
+  p.samplesPerPixel = requestedSamples >= 1 ? requestedSamples : int(balanced);
+  p.notes.push_back(who + std::to_string(p.samplesPerPixel) +
+                    " stratified paths per cell and pass (Owen-scrambled Sobol" +
+                    (requestedSamples >= 1 ? ", samples_per_pixel)" : ", the plan's choice)"));
   return p;
 }
 
