@@ -185,6 +185,12 @@ Result<ImageResult> traceImage(RunOutcome& r, const RunOptions& o, const EmbreeS
                                image.name};
   const std::string path =
       (std::filesystem::path(o.outDir) / ("checkpoint_image_" + image.name + ".lampyris")).string();
+  // With path classes, theirs beside it (checkpoint_paths_image_<name>.lampyris).
+  const bool paths = r.scene.trace.pathClasses.on;
+  PathClassAccumulator classes;
+  const std::string pathsPath = pathClassCheckpointPath(o.outDir, "image_" + image.name);
+  const ImageCheckpointKey pathsKey = pathClassCheckpointKey("image_" + image.name, 1, sceneHash, io.seed, io.photonsPerPass);
+  if (paths) io.pathClasses = &classes;
   ImageTallies restored;
   if (o.resume && o.writeFiles && world.broadcast(world.isRoot() && std::filesystem::exists(path) ? 1 : 0) == 1) {
     auto bytes = readBytesOnRoot(path, world);
@@ -193,10 +199,12 @@ Result<ImageResult> traceImage(RunOutcome& r, const RunOptions& o, const EmbreeS
     if (!t) return t.error();
     restored = std::move(*t);
     io.resumeFrom = &restored;
+    if (paths) LAMPYRIS_TRY(restorePathClasses(pathsPath, pathsKey, {&classes}, restored.passes));
   }
   io.checkpoint = [&](const ImageTallies& t) {
-    if (o.writeFiles && world.isRoot())
-      (void)writeImageCheckpoint(path, key, t);  // atomic: a killed run keeps its last round
+    if (!o.writeFiles || !world.isRoot()) return;
+    (void)writeImageCheckpoint(path, key, t);  // atomic: a killed run keeps its last round
+    if (paths) (void)writePathClassCheckpoint(pathsPath, pathsKey, {&classes});
   };
   io.progress = progressLine("image '" + image.name + "'", o);
   SnapshotRecorder snapshots;

@@ -6,6 +6,7 @@
 #include "api_result.h"
 #include "bindings.h"
 #include "conversions.h"
+#include "receiver_views.h"
 
 namespace lampyris::python {
 
@@ -33,20 +34,31 @@ std::vector<double> cellCentres(int cells, double sizeMm, bool topDown) {
   return out;
 }
 
-py::dict pathClassRow(const PathClassReport::Row& row, bool onReceiver) {
+// A class's row; on an image (its measure the mean luminance it adds) in cd/m² and pixels.
+py::dict pathClassRow(const PathClassReport::Row& row, const PathClassReport& report) {
   py::dict d;
   d["name"] = row.name;
   d["parts"] = row.parts;
   d["events"] = row.events;
+  d["share"] = row.result.share;
+  if (report.measure == PathClassReport::Measure::ImageLuminance) {
+    d["mean_luminance_cd_m2"] = row.result.lm;
+    d["sigma_cd_m2"] = row.result.sigmaLm;
+    if (report.cdPerImageLuminance > 0) d["intensity_cd"] = row.result.lm * report.cdPerImageLuminance;
+    d["centroid_px"] = py::make_tuple(row.result.uMm, row.result.vMm);
+    d["rms_radius_px"] = row.result.rmsMm;
+    return d;
+  }
   d["lm"] = row.result.lm;
   d["sigma_lm"] = row.result.sigmaLm;
-  d["share"] = row.result.share;
-  if (onReceiver) {
+  if (report.onReceiver) {
     d["centroid_mm"] = py::make_tuple(row.result.uMm, row.result.vMm);
     d["rms_radius_mm"] = row.result.rmsMm;
   }
   return d;
 }
+
+}  // namespace
 
 py::object pathClassesOf(const std::optional<PathClassReport>& report) {
   if (!report) return py::none();
@@ -54,14 +66,17 @@ py::object pathClassesOf(const std::optional<PathClassReport>& report) {
   d["max_visits"] = report->maxVisits;
   d["classes"] = report->classes;
   d["passes"] = report->passes;
-  d["total_lm"] = report->totalLm;
+  const bool image = report->measure == PathClassReport::Measure::ImageLuminance;
+  d[image ? "total_mean_luminance_cd_m2" : "total_lm"] = report->totalLm;
   py::list top;
-  for (const auto& row : report->top) top.append(pathClassRow(row, report->onReceiver));
+  for (const auto& row : report->top) top.append(pathClassRow(row, *report));
   d["top"] = top;
-  d["other_lm"] = report->otherLm;
+  d[image ? "other_mean_luminance_cd_m2" : "other_lm"] = report->otherLm;
   d["other_share"] = report->otherShare;
   return d;
 }
+
+namespace {
 
 void bindIlluminance(py::module_& m) {
   py::class_<IlluminanceView>(m, "Illuminance",
@@ -163,6 +178,8 @@ py::dict pathClassesByDetector(const ResultPtr& r) {
   if (r->outcome().farFieldPathClasses) d["far_field"] = pathClassesOf(r->outcome().farFieldPathClasses);
   for (const auto& map : r->outcome().illuminance)
     if (map.pathClasses) d[py::str(map.name)] = pathClassesOf(map.pathClasses);
+  for (const auto& img : r->outcome().images)
+    if (img.pathClasses) d[py::str("image:" + img.name)] = pathClassesOf(img.pathClasses);
   return d;
 }
 

@@ -152,6 +152,10 @@ void bindImage(py::module_& m) {
                                return v.image().pixelMm > 0 ? py::object(py::float_(v.image().intensity.sigma))
                                                             : py::none();
                              })
+      .def_property_readonly(
+          "path_classes", [](const ImageView& v) { return pathClassesOf(v.image().pathClasses); },
+          "With trace: path_classes, the image's light by the parts it went through: per class the mean "
+          "luminance it adds over the image (cd/m²), its share, where it lands (pixels); else None.")
       .def_property_readonly("passes", [](const ImageView& v) { return v.image().passes; })
       .def_property_readonly("photons", [](const ImageView& v) { return v.image().photons; })
       .def_property_readonly(
@@ -216,7 +220,8 @@ void bindResult(py::module_& m) {
           "Absorbed power on the chosen parts (as part_irradiance.csv), None without detectors.part_irradiance.")
       .def_property_readonly(
           "path_classes", &pathClassesByDetector,
-          "With trace: path_classes, each detector's flux by path class ('far_field' and the receivers' names).")
+          "With trace: path_classes, each detector's light by path class ('far_field', the receivers' names, "
+          "'image:<name>').")
       .def_property_readonly(
           "passes", [](const ResultPtr& r) { return r->outcome().summary.passes; }, "Far-field passes.")
       .def_property_readonly(

@@ -3,6 +3,7 @@
 #include <pybind11/pybind11.h>
 
 #include <memory>
+#include <optional>
 
 #include "api_result.h"
 
@@ -14,7 +15,10 @@ namespace py = pybind11;
 py::dict illuminanceOf(const std::shared_ptr<ApiResult>& r);
 // None without detectors.part_irradiance; else {parts: {name: {absorbed_w, ...}}, patch_mm, ...}.
 py::object partIrradianceOf(const std::shared_ptr<ApiResult>& r);
-// {"far_field" or receiver name: {total_lm, top: [...], ...}} for the detectors that kept classes.
+// {"far_field", a receiver's name or "image:<name>": {total_lm (images: total_mean_luminance_cd_m2),
+// top: [...], ...}} for the detectors that kept classes.
 py::dict pathClassesByDetector(const std::shared_ptr<ApiResult>& r);
+// One detector's classes as a dict (as run.json's "path_classes"), None without them.
+py::object pathClassesOf(const std::optional<PathClassReport>& report);
 
 }  // namespace lampyris::python

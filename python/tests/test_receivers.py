@@ -124,3 +124,27 @@ def test_none_without_part_irradiance(tmp_path):
     assert result.part_irradiance is None and result.path_classes == {}
     assert result.illuminance["floor"].path_classes is None
     assert "floor" in repr(result.illuminance["floor"])
+
+
+def test_an_image_lists_its_light_by_path_class(tmp_path):
+    """A white plate under the LED, seen by a perspective camera: all its light is one diffuse
+    reflection on the plate, one class holding the whole image; its figure is the mean luminance
+    over the image (cd/m²), and where it lands a pixel position."""
+    text = (
+        PLATE.replace("black: {type: absorber}", "white: {type: lambert, reflectance: 0.8}")
+        .replace("material: black", "material: white")
+        .replace("  part_irradiance: {parts: [Plate], patch_mm: 50}\n",
+                 "  images:\n    - {name: top, position: [0, -300, 300], look_at: [0, 0, 0], fov_deg: 30, pixels: [24, 16]}\n")
+        .replace("min_passes: 30, max_passes: 30", "min_passes: 2, max_passes: 2")
+        .replace("photons_per_pass: 20000", "photons_per_pass: 2000, samples_per_pixel: 2")
+    )
+    result = lampyris.Scene.load(str(write_scene(tmp_path, text))).run(threads=0)
+    image = result.images["top"]
+    classes = image.path_classes
+    assert classes == result.path_classes["image:top"]
+    assert [c["name"] for c in classes["top"]] == ["Plate"] and classes["other_share"] == 0
+    assert classes["top"][0]["share"] == pytest.approx(1, rel=1e-12)
+    assert classes["total_mean_luminance_cd_m2"] == pytest.approx(float(np.mean(image.luminance_cd_m2)), rel=1e-9)
+    x, y = classes["top"][0]["centroid_px"]
+    assert 0 < x < 24 and 0 < y < 16
+    assert "intensity_cd" not in classes["top"][0]  # a perspective image has no intensity

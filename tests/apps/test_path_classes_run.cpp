@@ -1,6 +1,7 @@
 // Stray-light path classes through `lampyris run`: run.json lists, under an illuminance receiver
 // and the far field, the classes named by their parts with flux, noise and share, adding up to
 // the detector's flux;
+// an image lists its light by class the same way, as mean luminance over the image;
 // a run stopped early and resumed from its checkpoints, and one under mpirun, list the same
 // classes with the same figures, bit for bit, as one uninterrupted process; a bad path_classes
 // setting ends the run with exit 2 and one line naming it.
@@ -42,6 +43,33 @@ std::string pathClassesOf(const std::filesystem::path& out) {
   const YAML::Node run = YAML::LoadFile((out / "run.json").string());
   YAML::Emitter e;
   e << run["intensity"]["path_classes"] << run["illuminance"][0]["path_classes"];
+  return e.c_str();
+}
+
+// The slab over a white plate seen from above (tests/trace/test_image_path_classes.cpp has the
+// physics), as an image only.
+const std::string kImageScene = R"(version: 1
+materials:
+  glass: {type: dielectric, ior: 1.5}
+  white: {type: lambert, reflectance: 0.8}
+geometry:
+  - {name: Slab, shape: {type: box, min: [-100, -100, -10], max: [100, 100, 0]}, material: glass}
+  - {name: Plate, shape: {type: box, min: [-75, -75, -16], max: [75, 75, -15]}, material: white}
+sources:
+  - {name: sun, type: sun, direction: [0.866025403784, 0, -0.5], illuminance_lx: 100000,
+     angular_diameter_deg: 0.01, spectrum: {peak_nm: 555, fwhm_nm: 20}}
+detectors:
+  intensity: {axis: [0, 0, 1], up: [0, 1, 0], right: [1, 0, 0], h_deg: [-1, 1, 1], v_deg: [-1, 1, 1]}
+  images:
+    - {name: top, view: {h_deg: 0, v_deg: 0}, center: [0, 0, -15], pixels: [16, 16], pixel_mm: 3.75}
+trace: {photons_per_pass: 20000, samples_per_pixel: 4, min_passes: 2, max_passes: 6, seed: 5,
+        path_classes: {top: 3}}
+)";
+
+std::string imagePathClassesOf(const std::filesystem::path& out) {
+  const YAML::Node run = YAML::LoadFile((out / "run.json").string());
+  YAML::Emitter e;
+  e << run["images"][0]["path_classes"];
   return e.c_str();
 }
 
@@ -105,6 +133,42 @@ TEST(PathClassesRun, ResumeAndMpiGiveTheSameClassesBitForBit) {
       2, "run " + scene + " --target-noise 0 --threads 1 --out " + (dir / "mpi").string(), dir);
   ASSERT_EQ(mpi.exitCode, 0) << mpi.err;
   EXPECT_EQ(pathClassesOf(dir / "mpi"), expected);
+}
+
+TEST(PathClassesRun, AnImageListsItsLightByClassAndResumesBitForBit) {
+  const auto dir = testing::testDir("path_classes_image");
+  const std::string scene = testing::writeText(dir / "scene.yaml", kImageScene);
+  const auto whole = testing::runLampyris("run " + scene + " --target-noise 0 --out " + (dir / "whole").string(), dir);
+  ASSERT_EQ(whole.exitCode, 0) << whole.err;
+  const YAML::Node img = YAML::LoadFile((dir / "whole" / "run.json").string())["images"][0];
+  const YAML::Node p = img["path_classes"];
+  ASSERT_TRUE(p.IsMap());
+  EXPECT_EQ(p["passes"].as<long>(), img["passes"].as<long>());
+  ASSERT_EQ(p["top"].size(), 3u);
+  EXPECT_EQ(p["top"][0]["path"].as<std::string>(), "Slab → Plate → Slab");
+  const double total = p["total_mean_luminance_cd_m2"].as<double>();
+  double sum = p["other_mean_luminance_cd_m2"].as<double>();
+  for (const auto& c : p["top"]) {
+    sum += c["mean_luminance_cd_m2"].as<double>();
+    EXPECT_NEAR(c["intensity_cd"].as<double>() / c["mean_luminance_cd_m2"].as<double>(), 256 * 3.75e-3 * 3.75e-3, 1e-12);
+    EXPECT_TRUE(c["centroid_x_px"].IsDefined());
+  }
+  EXPECT_NEAR(sum, total, 1e-9 * total);
+  // The image's intensity is the sum of its classes' (an orthographic image: I = Σ L·A).
+  EXPECT_NEAR(total * 256 * 3.75e-3 * 3.75e-3, img["intensity_cd"].as<double>(), 1e-9 * img["intensity_cd"].as<double>());
+  const std::string expected = imagePathClassesOf(dir / "whole");
+  const auto cut = dir / "cut";
+  ASSERT_EQ(testing::runLampyris("run " + scene + " --target-noise 0.9 --out " + cut.string(), dir).exitCode, 0);
+  EXPECT_LT(YAML::LoadFile((cut / "run.json").string())["images"][0]["passes"].as<long>(), 6);
+  ASSERT_TRUE(std::filesystem::exists(cut / "checkpoint_paths_image_top.lampyris"));
+  const auto resumed = testing::runLampyris("run " + scene + " --target-noise 0 --resume --out " + cut.string(), dir);
+  ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
+  EXPECT_EQ(imagePathClassesOf(cut), expected);
+  if (!testing::builtWithMpi()) GTEST_SKIP() << "built without MPI: the mpirun half not run";
+  const auto mpi = testing::runLampyrisUnderMpi(
+      2, "run " + scene + " --target-noise 0 --threads 1 --out " + (dir / "mpi").string(), dir);
+  ASSERT_EQ(mpi.exitCode, 0) << mpi.err;
+  EXPECT_EQ(imagePathClassesOf(dir / "mpi"), expected);
 }
 
 const testing::BadInputCase kBadCases[] = {

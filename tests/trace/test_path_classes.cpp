@@ -14,6 +14,7 @@
 
 #include "lampyris/trace/illuminance.h"
 #include "lampyris/trace/light.h"
+#include "fresnel_formula.h"
 #include "trace_harness.h"
 
 namespace lampyris {
@@ -112,14 +113,6 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kSunLx = 100000, kIncidenceDeg = 60, kIor = 1.5;
 
-// Unpolarised Fresnel reflectance from air into n at incidence θ.
-double fresnel(double thetaDeg, double n) {
-  const double ci = std::cos(thetaDeg * kPi / 180), si = std::sin(thetaDeg * kPi / 180);
-  const double ct = std::sqrt(1 - si * si / (n * n));
-  const double rs = (ci - n * ct) / (ci + n * ct), rp = (n * ci - ct) / (n * ci + ct);
-  return (rs * rs + rp * rp) / 2;
-}
-
 // A 200 × 200 × 10 mm slab, its top at z = 0; sunlight along (sin θ, 0, −cos θ); a 150 × 150 mm
 // receiver facing up 5 mm under the slab's centre (past the slab's edges no light reaches it
 // but through the top face), and one beside the slab in the open sun.
@@ -170,7 +163,7 @@ TEST(PathClasses, SlabGhostCarriesItsFresnelShareUnderItsClass) {
   const IlluminancePass pass = tracer.tracePass(3, 0, n);
   ASSERT_EQ(pass.classes.size(), 2u);
   const double photonLumens = LightSampler(s.scene).totalFluxLm() / double(n);
-  const double R = fresnel(kIncidenceDeg, kIor), T = 1 - R;
+  const double R = testing::unpolarisedFresnel(kIncidenceDeg, kIor), T = 1 - R;
   const double incident = kSunLx * std::cos(kIncidenceDeg * kPi / 180) * 0.15 * 0.15;  // lm without the slab
   auto expectBinomial = [&](double observed, double expected, const char* what) {
     const double p = expected / (photonLumens * double(n));
@@ -263,7 +256,7 @@ TEST(PathClasses, FarFieldSeparatesTheGhostFromTheDirectLightInOneBin) {
   for (const XYZ& b : pass.binLumens) inGrid += b.Y;
   EXPECT_NEAR(sum, inGrid, 1e-12 * sum);
   const double photonLumens = LightSampler(s.scene).totalFluxLm() / double(n);
-  const double R = fresnel(kIncidenceDeg, kIor), T = 1 - R;
+  const double R = testing::unpolarisedFresnel(kIncidenceDeg, kIor), T = 1 - R;
   const double top = kSunLx * std::cos(kIncidenceDeg * kPi / 180) * 0.2 * 0.2;
   const PathClass ghost = follow(6, {{0, kTransmit}, {0, kReflect}, {0, kReflect}, {0, kTransmit}});
   const double expected = top * T * T * R * R, p = expected / (photonLumens * double(n));

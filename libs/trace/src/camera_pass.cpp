@@ -43,6 +43,8 @@ struct CameraTracer::Path {
   double pathMm = 0;
   int nonDelta = 0, deltaSinceNonDelta = 0;
   double weight = 1;  // the pixel's share this sample carries (T starts at it)
+  PathTracker visits{1};                // the parts touched, eye first (with path classes)
+  CameraPathClasses* classes = nullptr;  // null: no path classes
   [[nodiscard]] bool diesCount(bool backward) const { return nonDelta == 0 || (backward && deltaSinceNonDelta > 0); }
 };
 
@@ -63,8 +65,22 @@ CameraTracer::CameraTracer(const Scene& scene, const EmbreeScene& embree, const 
   assert(settings_.validate().ok() && "camera pass: settings out of range (validate them first)");
 }
 
-void CameraTracer::directAtSurface(const SurfaceHit& hit, const Frame& f, const Vec3d& woLocal, const Material& mat,
-                                   const SpectralValues& T, double extinction, PathSampler& rng, XYZ& primary) const {
+void CameraTracer::deposit(const Path& path, XYZ& primary, const XYZ& c, VertexEvent at) const {
+  addDirect(primary, c);
+  if (!path.classes) return;
+  const uint32_t W = uint32_t(camera_.width());
+  const double pixels = double(W) * double(camera_.height());
+  const PathClass key = joinPathClasses(PathClass{}, path.visits.current(), at, settings_.pathVisits);
+  path.classes->tally[key].add(c.Y / pixels, double(path.pixel % W) + 0.5, double(path.pixel / W) + 0.5);
+}
+
+void CameraTracer::noteCameraSide(const Path& path) {
+  if (path.classes) path.classes->points.push_back(path.visits.current());
+}
+
+void CameraTracer::directAtSurface(const Path& path, const Frame& f, const Vec3d& woLocal, const Material& mat,
+                                   double extinction, PathSampler& rng, XYZ& primary) const {
+  const SurfaceHit& hit = path.last;
   const LightSample ls = lights_.sampleLi(hit.p, rng);
   if (!(ls.weight > 0)) return;
   const Vec3d wiLocal = f.toLocal(ls.wiWorld);
@@ -73,23 +89,27 @@ void CameraTracer::directAtSurface(const SurfaceHit& hit, const Frame& f, const 
   if (embree_.occluded(spawnOrigin(hit, ls.wiWorld), Vec3f(ls.wiWorld), float(ls.distanceMm * (1 - 1e-6)))) return;
   // An unoccluded source seen from inside a medium lies inside it too: attenuate by extinction.
   const double tr = extinction > 0 ? std::exp(-extinction * ls.distanceMm) : 1.0;
-  addDirect(primary, cmf(ls.nm) * (ls.weight * fr * absCosTheta(wiLocal) * tr * nodes_.interpolate(T, ls.nm)));
+  const bool sameSide = dot(ls.wiWorld, hit.ng) * dot(path.dir, hit.ng) < 0;  // the camera's ray arrives along −wo
+  deposit(path, primary, cmf(ls.nm) * (ls.weight * fr * absCosTheta(wiLocal) * tr * nodes_.interpolate(path.T, ls.nm)),
+          sameSide ? VertexEvent::Reflected : VertexEvent::Transmitted);
 }
 
-void CameraTracer::directInMedium(const Vec3d& x, const Vec3d& toCamera, const Material& inside,
-                                  const SpectralValues& T, PathSampler& rng, XYZ& primary) const {
+void CameraTracer::directInMedium(const Path& path, const Vec3d& x, const Material& inside, PathSampler& rng,
+                                  XYZ& primary) const {
+  const Vec3d toCamera = -path.dir;
   const LightSample ls = lights_.sampleLi(x, rng);
   if (!(ls.weight > 0)) return;
   if (embree_.occluded(Vec3f(x), Vec3f(ls.wiWorld), float(ls.distanceMm * (1 - 1e-6)))) return;
   const double extinction = inside.medium.absorptionPerMm(ls.nm) + inside.medium.scatteringPerMm;
   // Light travels along −wi and leaves toward the camera: the phase angle is between them.
   const double phase = henyeyGreensteinPdf(dot(-ls.wiWorld, toCamera), inside.medium.g);
-  addDirect(primary,
-            cmf(ls.nm) * (ls.weight * phase * std::exp(-extinction * ls.distanceMm) * nodes_.interpolate(T, ls.nm)));
+  deposit(path, primary,
+          cmf(ls.nm) * (ls.weight * phase * std::exp(-extinction * ls.distanceMm) * nodes_.interpolate(path.T, ls.nm)),
+          VertexEvent::None);
 }
 
 void CameraTracer::tracePath(uint32_t pixel, double weight, PathSampler& rng, std::vector<VisibilityPoint>& points,
-                             XYZ& primary, uint32_t tally) const {
+                             XYZ& primary, uint32_t tally, CameraPathClasses* classes) const {
   const uint32_t W = uint32_t(camera_.width());
   const double x = double(pixel % W) + rng.uniform(), y = double(pixel / W) + rng.uniform();
   const CameraRay ray = camera_.generate(x, y);
@@ -100,6 +120,10 @@ void CameraTracer::tracePath(uint32_t pixel, double weight, PathSampler& rng, st
   path.dir = ray.dir;
   path.T.fill(float(weight));
   path.nmGeometry = nodes_.nm(std::min(kSpectralNodes - 1, int(rng.uniform() * kSpectralNodes)));
+  if (classes && settings_.pathVisits > 0) {
+    path.classes = classes;
+    path.visits = PathTracker(settings_.pathVisits);
+  }
   if (camera_.receiver()) startOnReceiver(path, rng, primary);
   for (int bounce = 0; bounce < settings_.walk.maxBounces; ++bounce)
     if (!step(path, bounce, rng, points, primary)) return;
@@ -118,7 +142,7 @@ void CameraTracer::startOnReceiver(Path& path, PathSampler& rng, XYZ& primary) c
   const double cosTheta = dot(ls.wiWorld, f.z);
   if (ls.weight > 0 && cosTheta > 0 &&
       !embree_.occluded(Vec3f(path.o), Vec3f(ls.wiWorld), float(ls.distanceMm * (1 - 1e-6))))
-    addDirect(primary, cmf(ls.nm) * (path.weight * ls.weight * cosTheta));
+    deposit(path, primary, cmf(ls.nm) * (path.weight * ls.weight * cosTheta), VertexEvent::None);
   const double u1 = rng.uniform(), u2 = rng.uniform();
   path.dir = normalize(f.fromLocal(sampleCosineHemisphere(u1, u2)));
   path.T.fill(float(kPi * path.weight));
@@ -145,7 +169,7 @@ bool CameraTracer::step(Path& path, int bounce, PathSampler& rng, std::vector<Vi
   }
   if (path.diesCount(settings_.backward))
     lights_.forEachEmission(Vec3d(of), path.dir, segment, rng, [&](const Emission& e) {
-      addDirect(primary, cmf(e.nm) * (e.weight * nodes_.interpolate(path.T, e.nm)));
+      deposit(path, primary, cmf(e.nm) * (e.weight * nodes_.interpolate(path.T, e.nm)), VertexEvent::None);
     });
   if (std::isfinite(segment)) path.pathMm += segment;
   if (scattered) return volumeVertex(path, Vec3d(of) + path.dir * segment, *inside, rng, points, primary);
@@ -156,7 +180,7 @@ bool CameraTracer::step(Path& path, int bounce, PathSampler& rng, std::vector<Vi
 
 bool CameraTracer::volumeVertex(Path& path, const Vec3d& x, const Material& inside, PathSampler& rng,
                                 std::vector<VisibilityPoint>& points, XYZ& primary) const {
-  directInMedium(x, -path.dir, inside, path.T, rng, primary);
+  directInMedium(path, x, inside, rng, primary);
   const bool isLast = lastPoint(path);
   if (settings_.storePoints) {
     VisibilityPoint vp;
@@ -175,6 +199,7 @@ bool CameraTracer::volumeVertex(Path& path, const Vec3d& x, const Material& insi
     vp.volume = true;
     vp.last = isLast;
     points.push_back(vp);
+    noteCameraSide(path);
     if (isLast) return false;
   }
   path.dir = scatterInMedium(path.dir, inside.medium.g, rng);
@@ -194,7 +219,7 @@ bool CameraTracer::nonSpecularVertex(const Path& path, const Material& mat, cons
   const Vec3d woLocal = f.toLocal(wo);
   const double extinction =
       inside ? inside->medium.scatteringPerMm + inside->medium.absorptionPerMm(path.nmGeometry) : 0.0;
-  directAtSurface(hit, f, woLocal, mat, path.T, extinction, rng, primary);
+  directAtSurface(path, f, woLocal, mat, extinction, rng, primary);
   if (!settings_.storePoints) return false;
   VisibilityPoint vp;
   vp.p = hit.p;
@@ -216,6 +241,7 @@ bool CameraTracer::nonSpecularVertex(const Path& path, const Material& mat, cons
   vp.material = hit.material;
   vp.last = lastPoint(path);
   points.push_back(vp);
+  noteCameraSide(path);
   return vp.last;
 }
 
@@ -223,6 +249,7 @@ bool CameraTracer::surfaceVertex(Path& path, int bounce, const Material* inside,
                                  std::vector<VisibilityPoint>& points, XYZ& primary) const {
   const Material& mat = *scene_.materials[path.last.material];
   if (mat.absorbs()) return false;
+  if (path.classes) path.visits.hit(path.last.part);
   const Vec3d wo = -path.dir;
   const bool isLast = !mat.bsdf->isSpecularOnly() && nonSpecularVertex(path, mat, inside, rng, points, primary);
   SurfaceScatter s;
@@ -230,6 +257,7 @@ bool CameraTracer::surfaceVertex(Path& path, int bounce, const Material* inside,
   if (!scatterAtSurface(path.last, mat, wo, path.nmGeometry, TransportMode::Radiance, rng, s, &how)) return false;
   const bool delta = (s.flags & kSpecular) != 0;
   if (isLast && !delta) return false;  // the photons gathered at this point stand for the rest
+  if (path.classes) path.visits.scattered(s.flags);
   for (int k = 0; k < kSpectralNodes; ++k)
     path.T[size_t(k)] *= float(lobeWeightAt(s, how, mat, nodes_.nm(k), TransportMode::Radiance));
   if (delta) {

@@ -94,6 +94,7 @@ void writeImageJson(JsonWriter& j, const ImageResult& r) {
   j.field("luminance_bar_tick_cd_m2", preview.luminanceBar.tickCdM2);
   j.field("pixel_scale", preview.pixelScale).endObject();
   if (r.pixelMm > 0) j.field("intensity_cd", r.intensity.cd).field("intensity_sigma_cd", r.intensity.sigma);
+  if (r.pathClasses) writePathClassesJson(j, *r.pathClasses);
   j.key("plan").beginArray();
   for (const auto& n : r.plan.notes) j.value(n);
   j.endArray();

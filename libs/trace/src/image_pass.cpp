@@ -29,6 +29,7 @@ CameraSettings PassRunner::cameraSettings(long pass) const {
   cs.depth = opt.backwardDepth;
   cs.walk.maxBounces = opt.maxBounces;
   cs.radiusScale = opt.radiusScale * radiusShrink(opt.radiusAlpha, pass);
+  if (scene.trace.pathClasses.on) cs.pathVisits = scene.trace.pathClasses.maxVisits;
   return cs;
 }
 
@@ -36,7 +37,7 @@ CameraSettings PassRunner::cameraSettings(long pass) const {
 // own Owen scramble: stratified within the pass, independent between passes (so the spread of
 // passes stays an honest noise estimate). n is the allocation's (a fixed number per pixel).
 void PassRunner::traceRow(const CameraTracer& tracer, long pass, int row, std::vector<VisibilityPoint>& points,
-                          std::vector<XYZ>& image) const {
+                          std::vector<XYZ>& image, CameraPathClasses* classes) const {
   const int W = camera.width();
   for (int x = 0; x < W; ++x) {
     const uint32_t pixel = uint32_t(row * W + x);
@@ -46,7 +47,7 @@ void PassRunner::traceRow(const CameraTracer& tracer, long pass, int row, std::v
     for (int s = 0; s < n; ++s) {
       Rng rng(seed, kCameraStream, first + uint64_t(s));
       PathSampler sampler(uint32_t(s), scramble, rng);
-      tracer.tracePath(pixel, 1.0 / n, sampler, points, image[pixel]);
+      tracer.tracePath(pixel, 1.0 / n, sampler, points, image[pixel], CameraTracer::kTallyIsPixel, classes);
     }
   }
 }
@@ -54,50 +55,67 @@ void PassRunner::traceRow(const CameraTracer& tracer, long pass, int row, std::v
 // A receiver's photons run even when its paths stored no point (a mirror may still light it),
 // and bin it in the first group only (each group traces the whole pass's photons again).
 long PassRunner::gather(long pass, const std::vector<VisibilityPoint>& points, bool firstGroup,
-                        std::vector<XYZ>& image) {
+                        std::vector<XYZ>& image, const std::vector<PathClass>* pointClasses, PathTally* classes) {
   const bool bins = receivers && firstGroup;
   if (!plan.photonPass || (points.empty() && !bins)) return 0;
   largestGroup = std::max(largestGroup, long(points.size()));
   const VisibilityGrid surfaces(points, false);
   const VisibilityGrid volumes = plan.media ? VisibilityGrid(points, true) : VisibilityGrid();
   PhotonGatherInput in{&points, &surfaces, &volumes, guides.empty() ? nullptr : &guides, bins ? receivers : nullptr};
-  gatherPhotons(scene, embree, lights, nodes, in, seed, pass, opt.photonsPerPass, walk, image);
+  if (pointClasses && classes) {
+    in.pointClasses = pointClasses;
+    in.pathVisits = scene.trace.pathClasses.maxVisits;
+    in.imageWidth = camera.width();
+    in.imagePixels = double(pixels());
+  }
+  gatherPhotons(scene, embree, lights, nodes, in, seed, pass, opt.photonsPerPass, walk, image, classes);
   return opt.photonsPerPass;
 }
 
-void PassRunner::traceRows(long pass, std::vector<XYZ>& image,
-                           const std::function<void(std::vector<VisibilityPoint>&)>& take) const {
+void PassRunner::traceRows(long pass, std::vector<XYZ>& image, bool withClasses,
+                           const std::function<void(std::vector<VisibilityPoint>&, CameraPathClasses*)>& take) const {
   const CameraTracer tracer(scene, embree, camera, nodes, lights, cameraSettings(pass));
   const int H = camera.height();
   for (int first = 0; first < H; first += kRowsPerBlock) {
     const int rows = std::min(kRowsPerBlock, H - first);
     std::vector<std::vector<VisibilityPoint>> rowPoints(static_cast<size_t>(rows));
-    tbb::parallel_for(0, rows, [&](int r) { traceRow(tracer, pass, first + r, rowPoints[size_t(r)], image); });
-    for (auto& rp : rowPoints) take(rp);
+    std::vector<CameraPathClasses> rowClasses(withClasses ? size_t(rows) : 0);
+    tbb::parallel_for(0, rows, [&](int r) {
+      traceRow(tracer, pass, first + r, rowPoints[size_t(r)], image, withClasses ? &rowClasses[size_t(r)] : nullptr);
+    });
+    for (size_t r = 0; r < rowPoints.size(); ++r) take(rowPoints[r], withClasses ? &rowClasses[r] : nullptr);
   }
 }
 
 void PassRunner::traceCamera(long pass, std::vector<XYZ>& image, std::vector<VisibilityPoint>& points) const {
-  traceRows(pass, image, [&](std::vector<VisibilityPoint>& rp) { points.insert(points.end(), rp.begin(), rp.end()); });
+  traceRows(pass, image, false, [&](std::vector<VisibilityPoint>& rp, CameraPathClasses*) {
+    points.insert(points.end(), rp.begin(), rp.end());
+  });
 }
 
 // A group of rows is closed (and its photons traced) when the next row would take it past the
 // visibility-point cap.
-long PassRunner::run(long pass, std::vector<XYZ>& image) {
+long PassRunner::run(long pass, std::vector<XYZ>& image, PathTally* classes) {
   if (plan.method == ImageMethod::ForwardOnly) {
-    binPhotonsIntoImage(scene, embree, lights, camera, opt.forwardConeDeg, seed, pass, opt.photonsPerPass, walk, image);
+    binPhotonsIntoImage(scene, embree, lights, camera, opt.forwardConeDeg, seed, pass, opt.photonsPerPass, walk, image,
+                        classes, scene.trace.pathClasses.on ? scene.trace.pathClasses.maxVisits : 0);
     return opt.photonsPerPass;
   }
   long photons = 0;
   std::vector<VisibilityPoint> group;
-  traceRows(pass, image, [&](std::vector<VisibilityPoint>& rp) {
+  std::vector<PathClass> groupClasses;  // with `classes`: the camera side of each point
+  traceRows(pass, image, classes != nullptr, [&](std::vector<VisibilityPoint>& rp, CameraPathClasses* rc) {
     if (!group.empty() && long(group.size() + rp.size()) > opt.maxVisibilityPoints) {
-      photons += gather(pass, group, photons == 0, image);
+      photons += gather(pass, group, photons == 0, image, &groupClasses, classes);
       group.clear();
+      groupClasses.clear();
     }
     group.insert(group.end(), rp.begin(), rp.end());
+    if (!rc) return;
+    groupClasses.insert(groupClasses.end(), rc->points.begin(), rc->points.end());
+    for (const auto& [key, flux] : rc->tally) (*classes)[key] += flux;
   });
-  photons += gather(pass, group, photons == 0, image);
+  photons += gather(pass, group, photons == 0, image, &groupClasses, classes);
   return photons;
 }
 

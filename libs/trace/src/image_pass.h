@@ -44,8 +44,9 @@ struct PassRunner {
   PassRunner(const Scene& s, const EmbreeScene& e, const ImageCamera& c, const ImageOptions& o, const ImagePlan& p);
   [[nodiscard]] size_t pixels() const { return size_t(camera.width()) * size_t(camera.height()); }
   [[nodiscard]] CameraSettings cameraSettings(long pass) const;
-  // Pass `pass` into `image` (one XYZ per pixel); returns the photons it traced.
-  long run(long pass, std::vector<XYZ>& image);
+  // Pass `pass` into `image` (one XYZ per pixel), with `classes` (trace: path_classes) its
+  // light by path class (CameraPathClasses' measure); returns the photons it traced.
+  long run(long pass, std::vector<XYZ>& image, PathTally* classes = nullptr);
   // The pilot (own streams, not counted; the same on every process and every resume): learns
   // the photon guides (opt.guidePhotons, with a photon pass) and the samples per pixel
   // (opt.adaptiveSampling).
@@ -54,15 +55,17 @@ struct PassRunner {
   // to `points` (no cap: a receiver's, whose points go to a photon pass shared with others).
   void traceCamera(long pass, std::vector<XYZ>& image, std::vector<VisibilityPoint>& points) const;
   // The photons of one group of points (a whole pass's photons); returns how many it traced.
-  long gather(long pass, const std::vector<VisibilityPoint>& points, bool firstGroup, std::vector<XYZ>& image);
+  // With `pointClasses` (one per point) and `classes`, their path classes too.
+  long gather(long pass, const std::vector<VisibilityPoint>& points, bool firstGroup, std::vector<XYZ>& image,
+              const std::vector<PathClass>* pointClasses = nullptr, PathTally* classes = nullptr);
 
  private:
   void traceRow(const CameraTracer& tracer, long pass, int row, std::vector<VisibilityPoint>& points,
-                std::vector<XYZ>& image) const;
-  // The camera pass of `pass` in blocks of rows traced in parallel, each row's points handed to
-  // `take` in row order.
-  void traceRows(long pass, std::vector<XYZ>& image,
-                 const std::function<void(std::vector<VisibilityPoint>&)>& take) const;
+                std::vector<XYZ>& image, CameraPathClasses* classes) const;
+  // The camera pass of `pass` in blocks of rows traced in parallel, each row's points (and with
+  // `withClasses` its path classes, else null) handed to `take` in row order.
+  void traceRows(long pass, std::vector<XYZ>& image, bool withClasses,
+                 const std::function<void(std::vector<VisibilityPoint>&, CameraPathClasses*)>& take) const;
 };
 
 // For the run plan, what the pilot found: how `who` ("image 'hv'") guides each light's photons,

@@ -1,6 +1,7 @@
 #include "lampyris/trace/image_render.h"
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,23 +15,33 @@ namespace {
 using image_pass::PassRunner;
 
 // An image as a progressive estimate: a pass's tallies travel as X, Y, Z per pixel.
+// With path classes (`classes`), a pass's class tally travels after its pixels.
 class ImageEstimate final : public ProgressiveEstimate {
  public:
-  ImageEstimate(PassRunner& runner, ImageAccumulator& acc) : runner_(runner), acc_(acc), noise_(acc.noise()) {}
+  ImageEstimate(PassRunner& runner, ImageAccumulator& acc, PathClassAccumulator* classes)
+      : runner_(runner), acc_(acc), classes_(classes), noise_(acc.noise()) {}
   PassTally trace(long pass) override {
     std::vector<XYZ> image(acc_.tallies().sumY.size());
     PassTally t;
-    t.photons = runner_.run(pass, image);
+    PathTally classes;
+    t.photons = runner_.run(pass, image, classes_ ? &classes : nullptr);
     t.values.reserve(3 * image.size());
     for (const XYZ& p : image) t.values.insert(t.values.end(), {p.X, p.Y, p.Z});
+    if (classes_) packPathTally(classes, t.values);
     return t;
   }
   void add(const PassTally& pass) override {
-    std::vector<XYZ> image(pass.values.size() / 3);
+    std::vector<XYZ> image(acc_.tallies().sumY.size());
     for (size_t i = 0; i < image.size(); ++i)
       image[i] = XYZ{pass.values[3 * i], pass.values[3 * i + 1], pass.values[3 * i + 2]};
     acc_.add(image, pass.photons);
     noise_ = acc_.noise();
+    if (!classes_) return;
+    size_t at = 3 * image.size();
+    PathTally classes;
+    [[maybe_unused]] const bool read = readPathTally(pass.values, at, classes);
+    assert(read && "image pass: its path classes did not travel with its pixels");
+    classes_->addPass(classes);
   }
   [[nodiscard]] long passes() const override { return acc_.passes(); }
   [[nodiscard]] long photons() const override { return acc_.photons(); }
@@ -39,6 +50,7 @@ class ImageEstimate final : public ProgressiveEstimate {
  private:
   PassRunner& runner_;
   ImageAccumulator& acc_;
+  PathClassAccumulator* classes_;
   double noise_;
 };
 
@@ -140,7 +152,15 @@ Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, c
                    who + "the checkpoint was traced with other samples per pixel, expected the same to resume"};
     acc.restore(*opt.resumeFrom);
   }
-  ImageEstimate estimate(runner, acc);
+  PathClassAccumulator ownClasses;
+  PathClassAccumulator* classes = nullptr;
+  if (scene.trace.pathClasses.on)
+    classes = opt.pathClasses ? opt.pathClasses : &ownClasses;
+  if (classes && classes->passes() != acc.passes())
+    return Error{"", 0, 0,
+                 who + "the path classes hold " + std::to_string(classes->passes()) + " passes, expected " +
+                     std::to_string(acc.passes()) + " as the checkpoint"};
+  ImageEstimate estimate(runner, acc, classes);
   DriverOptions d = driverOptions(opt);
   d.afterRound = [&] {
     if (opt.checkpoint) opt.checkpoint(acc.tallies());
@@ -162,6 +182,11 @@ Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, c
   out.stats = imageStatistics(out.Y);
   out.samplesPerPixel = runner.samples.perPixel;
   out.pilotSamples = runner.pilotSamples;
+  if (classes) {
+    out.pathClasses = pathClassReport(*classes, scene, false);
+    out.pathClasses->measure = PathClassReport::Measure::ImageLuminance;
+    out.pathClasses->cdPerImageLuminance = double(pixels) * camera.pixelAreaM2() * (camera.orthographic() ? 1 : 0);
+  }
   return out;
 }
 

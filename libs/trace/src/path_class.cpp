@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "lampyris/bsdf/bsdf.h"
 
@@ -30,6 +31,59 @@ void PathTracker::scattered(unsigned lobeFlags) {
   uint8_t& n = current_.events[v];
   if (n < kMaxVisitEvents && (lobeFlags & kReflection)) current_.reflected[v] |= uint16_t(1u << n);
   if (n <= kMaxVisitEvents) ++n;
+}
+
+namespace {
+
+// A visit while classes are joined: its part and events, R bits from the first event.
+struct JoinedVisit {
+  uint32_t part = 0;
+  uint32_t reflected = 0;
+  int events = 0;  // kMaxVisitEvents + 1: more than are kept
+};
+
+// Appends `v`, as the same visit when it is on the last one's part.
+void appendVisit(std::vector<JoinedVisit>& out, const JoinedVisit& v) {
+  if (out.empty() || out.back().part != v.part) {
+    out.push_back(v);
+    return;
+  }
+  JoinedVisit& last = out.back();
+  const int kept = std::min(last.events, kMaxVisitEvents);
+  if (last.events <= kMaxVisitEvents) last.reflected |= (v.reflected << kept) & 0xFFFFu;
+  last.events = std::min(kMaxVisitEvents + 1, last.events + v.events);
+}
+
+JoinedVisit visitOf(const PathClass& c, size_t i, bool backward) {
+  JoinedVisit v{c.part[i], c.reflected[i], c.events[i]};
+  if (!backward) return v;
+  const int n = std::min<int>(v.events, kMaxVisitEvents);
+  uint32_t bits = 0;
+  for (int k = 0; k < n; ++k)
+    if ((v.reflected >> k) & 1u) bits |= 1u << (n - 1 - k);
+  v.reflected = bits;
+  return v;
+}
+
+}  // namespace
+
+PathClass joinPathClasses(const PathClass& light, const PathClass& camera, VertexEvent at, int maxVisits) {
+  std::vector<JoinedVisit> visits;
+  visits.reserve(size_t(light.visits + camera.visits + 1));
+  for (size_t i = 0; i < light.visits; ++i) appendVisit(visits, visitOf(light, i, false));
+  // A camera side cut short has lost the visits next to the vertex: no event to place there.
+  if (at != VertexEvent::None && camera.visits > 0 && !camera.more)
+    appendVisit(visits, JoinedVisit{camera.part[camera.visits - 1u], at == VertexEvent::Reflected ? 1u : 0u, 1});
+  for (size_t i = camera.visits; i-- > 0;) appendVisit(visits, visitOf(camera, i, true));
+  PathClass out;
+  out.more = light.more || camera.more || int(visits.size()) > maxVisits;
+  out.visits = uint8_t(std::min<size_t>(visits.size(), size_t(std::clamp(maxVisits, 0, kMaxPathVisits))));
+  for (size_t i = 0; i < out.visits; ++i) {
+    out.part[i] = visits[i].part;
+    out.reflected[i] = uint16_t(visits[i].reflected);
+    out.events[i] = uint8_t(visits[i].events);
+  }
+  return out;
 }
 
 void PathFlux::add(double lumens, double u, double v) {

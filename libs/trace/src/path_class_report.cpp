@@ -36,27 +36,44 @@ PathClassReport pathClassReport(const PathClassAccumulator& acc, const Scene& sc
   return out;
 }
 
+namespace {
+
+// A class's figure and where it lands, in the report's measure.
+void writeClassFigures(JsonWriter& j, const PathClassReport& r, const PathClassResult& c) {
+  if (r.measure == PathClassReport::Measure::ImageLuminance) {
+    j.field("mean_luminance_cd_m2", c.lm).field("mean_luminance_sigma_cd_m2", c.sigmaLm);
+    if (r.cdPerImageLuminance > 0)
+      j.field("intensity_cd", c.lm * r.cdPerImageLuminance).field("intensity_sigma_cd", c.sigmaLm * r.cdPerImageLuminance);
+  } else {
+    j.field("flux_lm", c.lm).field("flux_sigma_lm", c.sigmaLm);
+  }
+  j.field("rel_noise", c.lm > 0 ? c.sigmaLm / c.lm : double(INFINITY)).field("share", c.share);
+  if (r.measure == PathClassReport::Measure::ImageLuminance)
+    j.field("centroid_x_px", c.uMm).field("centroid_y_px", c.vMm).field("rms_radius_px", c.rmsMm);
+  else if (r.onReceiver)
+    j.field("centroid_u_mm", c.uMm).field("centroid_v_mm", c.vMm).field("rms_radius_mm", c.rmsMm);
+}
+
+}  // namespace
+
 void writePathClassesJson(JsonWriter& j, const PathClassReport& r) {
+  const bool image = r.measure == PathClassReport::Measure::ImageLuminance;
   j.key("path_classes").beginObject();
   j.field("max_visits", r.maxVisits).field("classes_seen", long(r.classes)).field("passes", r.passes);
-  j.field("total_lm", r.totalLm);
+  j.field(image ? "total_mean_luminance_cd_m2" : "total_lm", r.totalLm);
   j.key("top").beginArray();
   for (const auto& row : r.top) {
-    const PathClassResult& c = row.result;
     j.beginObject().field("path", row.name);
     j.key("parts").beginArray();
     for (const auto& p : row.parts) j.value(p);
     j.endArray().key("events").beginArray();
     for (const auto& e : row.events) j.value(e);
-    j.endArray().field("more_visits", c.key.more);
-    j.field("flux_lm", c.lm).field("flux_sigma_lm", c.sigmaLm);
-    j.field("rel_noise", c.lm > 0 ? c.sigmaLm / c.lm : double(INFINITY)).field("share", c.share);
-    if (r.onReceiver)
-      j.field("centroid_u_mm", c.uMm).field("centroid_v_mm", c.vMm).field("rms_radius_mm", c.rmsMm);
+    j.endArray().field("more_visits", row.result.key.more);
+    writeClassFigures(j, r, row.result);
     j.endObject();
   }
   j.endArray();
-  j.field("other_lm", r.otherLm).field("other_share", r.otherShare);
+  j.field(image ? "other_mean_luminance_cd_m2" : "other_lm", r.otherLm).field("other_share", r.otherShare);
   j.endObject();
 }
 

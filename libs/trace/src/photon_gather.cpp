@@ -32,8 +32,17 @@ struct GatherVisitor {
   double nm;
   bool allDelta = true;
   long flights = 0;
+  PathTracker* path = nullptr;  // with path classes: the photon's parts, and where they count
+  PathTally* classes = nullptr;
 
+  void countClass(const VisibilityPoint& vp, const XYZ& xyz, VertexEvent at) const {
+    const PathClass& cameraSide = (*in.pointClasses)[size_t(&vp - in.points->data())];
+    const PathClass key = joinPathClasses(path->current(), cameraSide, at, in.pathVisits);
+    const uint32_t W = uint32_t(in.imageWidth);
+    (*classes)[key].add(xyz.Y / in.imagePixels, double(vp.pixel % W) + 0.5, double(vp.pixel / W) + 0.5);
+  }
   void onSurface(const SurfaceHit& hit, const Vec3d& wo, double throughput, int bounce) {
+    if (path) path->hit(hit.part);
     if (bounce < 1 || !in.surfaceGrid->holds(hit.material)) return;
     const XYZ flux = carried * throughput;
     in.surfaceGrid->forEachContaining(hit.p, [&](const VisibilityPoint& vp) {
@@ -47,6 +56,7 @@ struct GatherVisitor {
       const double k = fr * nodes.interpolate(vp.throughput, nm) * kMm2PerM2 / (kPi * r * r);
       out.push_back({vp.pixel, flux * k});
       assert(isFinite(out.back().xyz) && "photon pass: a NaN or Inf reached an image deposit");
+      if (path) countClass(vp, out.back().xyz, wiLocal.z * vp.wo.unpack().z > 0 ? VertexEvent::Reflected : VertexEvent::Transmitted);
     });
   }
   void onMediumSegment(const Vec3d& from, const Vec3d& dir, double len, double throughput, uint32_t medium,
@@ -63,6 +73,7 @@ struct GatherVisitor {
                        (4.0 / 3.0 * kPi * r * r * r);
       out.push_back({vp.pixel, carried * k});
       assert(isFinite(out.back().xyz) && "photon pass: a NaN or Inf reached a volume deposit");
+      if (path) countClass(vp, out.back().xyz, VertexEvent::None);
     });
   }
   void onSegment(const Vec3d& o, const Vec3d& dir, double lengthMm, double throughput) {
@@ -75,7 +86,10 @@ struct GatherVisitor {
       assert(isFinite(out.back().xyz) && "photon pass: a NaN or Inf reached a receiver deposit");
     }
   }
-  void onBsdfSample(unsigned flags) { allDelta = allDelta && (flags & kSpecular) != 0; }
+  void onBsdfSample(unsigned flags) {
+    allDelta = allDelta && (flags & kSpecular) != 0;
+    if (path) path->scattered(flags);
+  }
   void onMediumScatter(const Vec3d&, const Vec3d&, double, uint32_t) { allDelta = false; }
   void onEscape(const Vec3d&, double) {}
   void onEnd(PhotonEnd, double) {}
@@ -87,7 +101,15 @@ struct BinVisitor {
   std::vector<PixelDeposit>& out;
   XYZ carried;
   Vec3d lastPoint;
-  void onSurface(const SurfaceHit& hit, const Vec3d&, double, int) { lastPoint = hit.p; }
+  PathTracker* path = nullptr;  // with path classes: the photon's parts, and where they count
+  PathTally* classes = nullptr;
+  void onSurface(const SurfaceHit& hit, const Vec3d&, double, int) {
+    lastPoint = hit.p;
+    if (path) path->hit(hit.part);
+  }
+  void onBsdfSample(unsigned flags) {
+    if (path) path->scattered(flags);
+  }
   void onMediumScatter(const Vec3d& at, const Vec3d&, double, uint32_t) { lastPoint = at; }
   void onEscape(const Vec3d& dir, double throughput) {
     if (dot(dir, camera.toObserver()) < cosCone) return;
@@ -96,6 +118,9 @@ struct BinVisitor {
     if (!(x >= 0 && y >= 0 && x < camera.width() && y < camera.height())) return;
     out.push_back({uint32_t(int(y) * camera.width() + int(x)), carried * (throughput * scale)});
     assert(isFinite(out.back().xyz) && "forward image: a NaN or Inf reached a pixel deposit");
+    if (path)
+      (*classes)[path->current()].add(out.back().xyz.Y / (double(camera.width()) * double(camera.height())),
+                                      std::floor(x) + 0.5, std::floor(y) + 0.5);
   }
   void onEnd(PhotonEnd, double) {}
 };
@@ -103,20 +128,28 @@ struct BinVisitor {
 // Chunks of photons in parallel, a batch at a time; each batch's deposits are merged in chunk
 // order before the next batch starts, so memory stays bounded by one batch (a photon may add to
 // dozens of points) and the sums do not depend on the threads.
+// With `classes`, each chunk's path classes are merged the same way.
 template <typename MakeAndWalk>
-void runChunks(long photons, std::vector<XYZ>& pixelXyz, MakeAndWalk&& traceOne) {
+void runChunks(long photons, std::vector<XYZ>& pixelXyz, PathTally* classes, MakeAndWalk&& traceOne) {
   const long chunks = (photons + kChunk - 1) / kChunk;
-  std::vector<std::vector<PixelDeposit>> deposits(static_cast<size_t>(std::min(chunks, kChunksPerBatch)));
+  const size_t slots = static_cast<size_t>(std::min(chunks, kChunksPerBatch));
+  std::vector<std::vector<PixelDeposit>> deposits(slots);
+  std::vector<PathTally> chunkClasses(classes ? slots : 0);
   for (long firstChunk = 0; firstChunk < chunks; firstChunk += kChunksPerBatch) {
     const long batch = std::min(kChunksPerBatch, chunks - firstChunk);
     tbb::parallel_for(0L, batch, [&](long b) {
       auto& out = deposits[size_t(b)];
       out.clear();
+      PathTally* tally = classes ? &chunkClasses[size_t(b)] : nullptr;
+      if (tally) tally->clear();
       const long first = (firstChunk + b) * kChunk, count = std::min(kChunk, photons - first);
-      for (long i = 0; i < count; ++i) traceOne(uint64_t(first + i), out);
+      for (long i = 0; i < count; ++i) traceOne(uint64_t(first + i), out, tally);
     });
-    for (long b = 0; b < batch; ++b)  // fixed order: sums independent of the threads
+    for (long b = 0; b < batch; ++b) {  // fixed order: sums independent of the threads
       for (const auto& d : deposits[size_t(b)]) pixelXyz[d.pixel] += d.xyz;
+      if (classes)
+        for (const auto& [key, flux] : chunkClasses[size_t(b)]) (*classes)[key] += flux;
+    }
   }
 }
 
@@ -124,13 +157,20 @@ void runChunks(long photons, std::vector<XYZ>& pixelXyz, MakeAndWalk&& traceOne)
 
 void gatherPhotons(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
                    const SpectralNodes& nodes, const PhotonGatherInput& in, uint64_t seed, long pass, long photons,
-                   const WalkSettings& walk, std::vector<XYZ>& pixelXyz) {
-  runChunks(photons, pixelXyz, [&](uint64_t i, std::vector<PixelDeposit>& out) {
-    Rng rng(seed, kImagePhotonStream, uint64_t(pass) * uint64_t(photons) + i);
-    const PhotonSample ph = lights.sampleLe(rng, double(photons), in.guides);
-    GatherVisitor v{scene, nodes, in, out, cmf(ph.nm) * ph.lumens, ph.nm};
-    walkPhoton(scene, embree, rng, ph.origin, ph.direction, ph.nm, walk, v);
-  });
+                   const WalkSettings& walk, std::vector<XYZ>& pixelXyz, PathTally* classes) {
+  const bool keepClasses = classes && in.pointClasses && in.pathVisits > 0;
+  runChunks(photons, pixelXyz, keepClasses ? classes : nullptr,
+            [&](uint64_t i, std::vector<PixelDeposit>& out, PathTally* tally) {
+              Rng rng(seed, kImagePhotonStream, uint64_t(pass) * uint64_t(photons) + i);
+              const PhotonSample ph = lights.sampleLe(rng, double(photons), in.guides);
+              GatherVisitor v{scene, nodes, in, out, cmf(ph.nm) * ph.lumens, ph.nm};
+              PathTracker tracker(std::max(1, in.pathVisits));
+              if (tally) {
+                v.path = &tracker;
+                v.classes = tally;
+              }
+              walkPhoton(scene, embree, rng, ph.origin, ph.direction, ph.nm, walk, v);
+            });
 }
 
 std::vector<double> photonUsefulness(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
@@ -171,15 +211,22 @@ std::vector<double> photonUsefulness(const Scene& scene, const EmbreeScene& embr
 
 void binPhotonsIntoImage(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
                          const ImageCamera& camera, double coneDeg, uint64_t seed, long pass, long photons,
-                         const WalkSettings& walk, std::vector<XYZ>& pixelXyz) {
+                         const WalkSettings& walk, std::vector<XYZ>& pixelXyz, PathTally* classes,
+                         int pathVisits) {
   const double cosCone = std::cos(coneDeg * kPi / 180);
   const double scale = 1.0 / (camera.pixelAreaM2() * 2 * kPi * (1 - cosCone));
-  runChunks(photons, pixelXyz, [&](uint64_t i, std::vector<PixelDeposit>& out) {
-    Rng rng(seed, kImagePhotonStream, uint64_t(pass) * uint64_t(photons) + i);
-    const PhotonSample ph = lights.sampleLe(rng, double(photons));
-    BinVisitor v{camera, cosCone, scale, out, cmf(ph.nm) * ph.lumens, ph.origin};
-    walkPhoton(scene, embree, rng, ph.origin, ph.direction, ph.nm, walk, v);
-  });
+  runChunks(photons, pixelXyz, pathVisits > 0 ? classes : nullptr,
+            [&](uint64_t i, std::vector<PixelDeposit>& out, PathTally* tally) {
+              Rng rng(seed, kImagePhotonStream, uint64_t(pass) * uint64_t(photons) + i);
+              const PhotonSample ph = lights.sampleLe(rng, double(photons));
+              BinVisitor v{camera, cosCone, scale, out, cmf(ph.nm) * ph.lumens, ph.origin};
+              PathTracker tracker(std::max(1, pathVisits));
+              if (tally) {
+                v.path = &tracker;
+                v.classes = tally;
+              }
+              walkPhoton(scene, embree, rng, ph.origin, ph.direction, ph.nm, walk, v);
+            });
 }
 
 }  // namespace lampyris

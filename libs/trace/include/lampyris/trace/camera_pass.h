@@ -17,12 +17,15 @@
 // as its first non-delta sample (so dies its rays cross are never counted, the shadow ray has
 // them) and not toward the depth (its first stored point has k = 1 and the depth is D + 1).
 // Its pixel values are then illuminance, lx, not luminance.
+// With `pathVisits` > 0 (trace: path_classes) a path also follows the parts it touches, and
+// each stored point carries its camera side (CameraPathClasses) for the photons to join.
 #include <vector>
 
 #include "lampyris/core/cie.h"
 #include "lampyris/trace/embree_scene.h"
 #include "lampyris/trace/image_camera.h"
 #include "lampyris/trace/light.h"
+#include "lampyris/trace/path_class.h"
 #include "lampyris/trace/path_vertex.h"
 #include "lampyris/trace/surface_hit.h"
 #include "lampyris/trace/visibility_points.h"
@@ -35,8 +38,17 @@ struct CameraSettings {
   int depth = 1;            // backward depth D ≥ 1
   WalkSettings walk;        // bounce limit and roulette, as the photons'
   double radiusScale = 1;   // integration radius relative to the footprint's (less blur, more noise), > 0
+  int pathVisits = 0;       // stray-light path classes: the visits kept (0: none)
   // The first setting out of range, named with its value and bound.
   [[nodiscard]] Status validate() const;
+};
+
+// A camera pass's stray-light share (or a row's): its primary light by path class, as the mean
+// luminance it adds over the image (Y / pixels, cd/m²) at the pixel's centre (x, y in pixels),
+// and the camera side of each visibility point stored, in the points' order.
+struct CameraPathClasses {
+  PathTally tally;
+  std::vector<PathClass> points;
 };
 
 class CameraTracer final {
@@ -50,8 +62,9 @@ class CameraTracer final {
   // wavelength, then its first decisions; camera paths draw every number from it. The points
   // carry `tally` as their pixel when given (a pilot that keeps every sample apart).
   static constexpr uint32_t kTallyIsPixel = UINT32_MAX;
+  // With settings().pathVisits > 0, `classes` (if given) gets the path's path classes.
   void tracePath(uint32_t pixel, double weight, PathSampler& sampler, std::vector<VisibilityPoint>& points,
-                 XYZ& primary, uint32_t tally = kTallyIsPixel) const;
+                 XYZ& primary, uint32_t tally = kTallyIsPixel, CameraPathClasses* classes = nullptr) const;
   [[nodiscard]] const CameraSettings& settings() const { return settings_; }
 
  private:
@@ -71,16 +84,20 @@ class CameraTracer final {
   // is the path's last (its continuation only through delta lobes).
   bool nonSpecularVertex(const Path& path, const Material& mat, const Material* inside, PathSampler& rng,
                          std::vector<VisibilityPoint>& points, XYZ& primary) const;
-  void directAtSurface(const SurfaceHit& hit, const Frame& f, const Vec3d& woLocal, const Material& mat,
-                       const SpectralValues& T, double mediumExtinction, PathSampler& rng, XYZ& primary) const;
+  void directAtSurface(const Path& path, const Frame& f, const Vec3d& woLocal, const Material& mat,
+                       double mediumExtinction, PathSampler& rng, XYZ& primary) const;
+  // Adds a primary deposit, and with path classes its class (the light met the path at `at`).
+  void deposit(const Path& path, XYZ& primary, const XYZ& c, VertexEvent at) const;
+  // A visibility point just stored: its camera side, with path classes.
+  static void noteCameraSide(const Path& path);
   // The fraction of the disc of `radius` about a surface point that lies on surfaces facing as
   // its own does: 1 inside its triangle or when six probe rays near the rim find surface, else
   // by 16 probe rays over the disc.
   double surfaceFraction(const SurfaceHit& hit, const Frame& f, double radius, Rng& rng) const;
   // The fraction of the ball of `radius` about x (in a medium) that lies inside it, by 16 probe rays.
   double insideFraction(const Vec3d& x, double radius, Rng& rng) const;
-  void directInMedium(const Vec3d& x, const Vec3d& toCamera, const Material& inside, const SpectralValues& T,
-                      PathSampler& rng, XYZ& primary) const;
+  void directInMedium(const Path& path, const Vec3d& x, const Material& inside, PathSampler& rng,
+                      XYZ& primary) const;
 
   const Scene& scene_;
   const EmbreeScene& embree_;

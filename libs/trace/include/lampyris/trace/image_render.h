@@ -5,12 +5,14 @@
 // the noise target, the time limit or the pass limit. How the method is chosen: image_plan.h;
 // how passes are summed and their noise estimated: image_accumulator.h.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "lampyris/trace/embree_scene.h"
 #include "lampyris/trace/image_accumulator.h"
 #include "lampyris/trace/image_plan.h"
+#include "lampyris/trace/path_class_report.h"
 #include "lampyris/trace/progressive.h"
 
 namespace lampyris {
@@ -46,6 +48,10 @@ struct ImageOptions {
   // resumeFrom continues a stopped image at its next pass (same scene and settings).
   std::function<void(const ImageTallies&)> checkpoint;
   const ImageTallies* resumeFrom = nullptr;
+  // With `trace: path_classes`: where the image's classes are summed (the caller checkpoints
+  // and restores it beside the tallies: it must hold as many passes as resumeFrom); null: the
+  // image keeps its own.
+  PathClassAccumulator* pathClasses = nullptr;
   // The first option out of range, named with its value and bound.
   [[nodiscard]] Status validate() const;
 };
@@ -73,6 +79,9 @@ struct ImageResult {
   // everywhere. pilotSamples: per pixel in the pilot (0: none).
   std::vector<uint16_t> samplesPerPixel;
   int pilotSamples = 0;
+  // With `trace: path_classes`: the image's light by the parts it went through (bidirectional
+  // images, backward and forward), as the mean luminance each class adds over the image.
+  std::optional<PathClassReport> pathClasses;
 };
 
 // Pass p's radius factor for radius reduction α (1 at p = 0 and for α = 1).

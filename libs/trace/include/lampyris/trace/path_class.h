@@ -58,6 +58,19 @@ class PathTracker final {
   bool lastCounted_ = false;  // the last hit belongs to a kept visit
 };
 
+// What light did at the vertex where a camera path meets it (a visibility point, the surface a
+// shadow ray leaves): left on the side it arrived from (Reflected) or through (Transmitted);
+// None where no surface event joins them (light seen along a camera ray, a point in a medium).
+enum class VertexEvent { None, Reflected, Transmitted };
+
+// The class of light that reached a camera path, in the light's order: `light` is its side from
+// the source to the vertex (empty for light straight from a source), `camera` the camera path's
+// visits in its own order, from the eye out (a PathTracker's). With an event, both end at the
+// vertex's part and the vertex joins them into one visit; the camera side is read backward,
+// each visit's events too. Neighbouring visits on one part become one; past `maxVisits` the
+// class keeps its first visits and "+ more".
+PathClass joinPathClasses(const PathClass& light, const PathClass& camera, VertexEvent at, int maxVisits);
+
 // One class's light on a detector in one pass: lumens, and lumens·u, ·v, ·u², ·v² (mm).
 struct PathFlux {
   double lm = 0, lmU = 0, lmV = 0, lmUU = 0, lmVV = 0;

@@ -13,6 +13,9 @@
 // crosses: that light reaches the
 // receiver through specular surfaces only, where no camera path from the receiver finds it
 // (its shadow ray has the direct light, its visibility points the light after a diffuse event).
+// With the camera side of each point (`pointClasses`, CameraPathClasses::points) and a tally, each
+// deposit is also counted under its path class: the photon's parts joined with the point's
+// camera side (path_class.h), Y / pixels at the pixel's centre, as the camera pass counts.
 // Chunks of photons run in parallel; their deposits are merged in chunk order, so a pass is
 // bit-identical for any thread count.
 #include <vector>
@@ -20,6 +23,7 @@
 #include "lampyris/core/cie.h"
 #include "lampyris/trace/image_camera.h"
 #include "lampyris/trace/light.h"
+#include "lampyris/trace/path_class.h"
 #include "lampyris/trace/photon_walk.h"
 #include "lampyris/trace/receiver_set.h"
 #include "lampyris/trace/visibility_points.h"
@@ -34,12 +38,17 @@ struct PhotonGatherInput {
   const VisibilityGrid* volumeGrid = nullptr;           // null or empty: no media
   const std::vector<DirectionGuide>* guides = nullptr;  // one per light; null: unguided photons
   const ReceiverSet* receivers = nullptr;               // with bidirectional receivers; null: an image
+  const std::vector<PathClass>* pointClasses = nullptr;  // with path classes: one per point
+  int pathVisits = 0;                                    // with pointClasses: the visits kept
+  int imageWidth = 1;                                    // with pointClasses: pixels per row
+  double imagePixels = 1;                                // with pointClasses: pixels in the image
 };
 
-// Adds the photon pass of `photons` photons (pass `pass`) to `pixelXyz` (one per pixel).
+// Adds the photon pass of `photons` photons (pass `pass`) to `pixelXyz` (one per pixel), and
+// with in.pointClasses its path classes to *classes.
 void gatherPhotons(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
                    const SpectralNodes& nodes, const PhotonGatherInput& in, uint64_t seed, long pass, long photons,
-                   const WalkSettings& walk, std::vector<XYZ>& pixelXyz);
+                   const WalkSettings& walk, std::vector<XYZ>& pixelXyz, PathTally* classes = nullptr);
 
 // What the photons of a pass brought to the visibility points (their Y deposits, summed) by the
 // cell of their direction numbers: DirectionGuide::kCells values per light, light after light
@@ -50,9 +59,11 @@ std::vector<double> photonUsefulness(const Scene& scene, const EmbreeScene& embr
                                      long photons, const WalkSettings& walk, std::vector<XYZ>* pixelXyz = nullptr);
 
 // Forward only (orthographic): photons leaving the lamp within `coneDeg` of the view direction
-// are binned at the pixel their last vertex projects to: L = ΣΦ·cmf / (A_pixel·Ω_cone).
+// are binned at the pixel their last vertex projects to: L = ΣΦ·cmf / (A_pixel·Ω_cone). With
+// `classes` and pathVisits > 0, each deposit also under the photon's path class (as above).
 void binPhotonsIntoImage(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
                          const ImageCamera& camera, double coneDeg, uint64_t seed, long pass, long photons,
-                         const WalkSettings& walk, std::vector<XYZ>& pixelXyz);
+                         const WalkSettings& walk, std::vector<XYZ>& pixelXyz, PathTally* classes = nullptr,
+                         int pathVisits = 0);
 
 }  // namespace lampyris
