@@ -3,13 +3,15 @@
 // area (the tessellated mirror's area projected along its axis) onto a receiver at its focus; the
 // direct light the camera pass draws gives Eₙ cos θ too, and so do bidirectional receivers. With a one-cell spectrum
 // every photon has the same luminous weight, so fluxes are binomial counts: each check at 5 of their standard errors
-// (false alarm < 6e-7 each), fixed seeds.
+// (false alarm < 6e-7 each), fixed seeds. A camera that sees the sun in a mirror sees its disk's
+// luminance L = Eₙ/(π sin²(δ/2)) times the mirror's reflectance, and nothing 1° beside it.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
 #include "illuminance_scenes.h"
+#include "lampyris/trace/image_render.h"
 #include "lampyris/trace/light.h"
 
 namespace lampyris {
@@ -164,6 +166,37 @@ TEST(Sun, DirectLightGivesEnCosTheta) {
   const double mean = sum / n, se = std::sqrt(std::max(0.0, sum2 / n - mean * mean) / n);
   EXPECT_NEAR(mean, kSunLx * 0.5, 5 * se + 1e-9 * kSunLx);
   EXPECT_EQ(lights.pdfLi({0, 0, 0}, {0, 0, -1}), 0) << "no sunlight from below";
+}
+
+// Sunlight along (sin 30°, 0, −cos 30°) on a flat mirror (ρ = 0.9) facing +z; orthographic
+// views from 30° (the mirror direction), 30.2° (the reflected rays 0.2° from the disk's centre,
+// inside its 0.265° radius) and 31° (outside it) in the x–z plane. With a one-node spectrum
+// every camera path carries the same luminance: no noise to allow for, only the rounding of the
+// paths' single-precision throughputs (1e-5).
+TEST(Sun, SeenInAMirrorWithItsDisksLuminance) {
+  auto s = load("sun_in_a_mirror",
+                "version: 1\nmaterials:\n  chrome: {type: mirror, reflectance: 0.9}\n"
+                "geometry:\n  - {name: mirror, shape: {type: rectangle, center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0],"
+                " size: [100, 100]}, material: chrome}\n"
+                "sources:\n  - {name: sun, type: sun, direction: [0.5, 0, -0.866025403784439], illuminance_lx: 100000,"
+                " spectrum: {file: line.csv}}\n"
+                "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], right: [1, 0, 0], h_deg: [-1, 1, 1], v_deg: [-1, 1, 1]}\n"
+                "  images:\n"
+                "    - {name: on, view: {h_deg: 30, v_deg: 0}, center: [0, 0, 0], pixels: [8, 8], pixel_mm: 5}\n"
+                "    - {name: inside, view: {h_deg: 30.2, v_deg: 0}, center: [0, 0, 0], pixels: [8, 8], pixel_mm: 5}\n"
+                "    - {name: beside, view: {h_deg: 31, v_deg: 0}, center: [0, 0, 0], pixels: [8, 8], pixel_mm: 5}\n");
+  ASSERT_TRUE(s.embree);
+  const double sinHalf = std::sin(0.53 / 2 * kPi / 180);
+  const double expected = 0.9 * kSunLx / (kPi * sinHalf * sinHalf);
+  for (size_t i = 0; i < 3; ++i) {
+    ImageOptions o = imageOptionsFromScene(s.scene);
+    o.samplesPerPixel = 4;
+    o.minPasses = o.maxPasses = 2;
+    o.targetNoise = 0;
+    auto img = renderImage(s.scene, *s.embree, s.scene.images[i], &*s.scene.intensity, o);
+    ASSERT_TRUE(img) << img.error().toString();
+    for (double y : img->Y) EXPECT_NEAR(y, i < 2 ? expected : 0, 1e-5 * expected) << s.scene.images[i].name;
+  }
 }
 
 }  // namespace lampyris

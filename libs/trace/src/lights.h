@@ -85,7 +85,8 @@ class RayFileLight final : public Light {
 // scene's bounds and wide enough that every point in them receives the whole cone, in directions
 // uniform within the cone (half-angle δ/2 about `direction`); its flux is Eₙ times the disk's
 // area, so a plane facing the sun inside the bounds receives Eₙ. Direct light draws a direction
-// within the cone, at no finite distance. A camera does not see the disk (no area).
+// within the cone, at no finite distance. A camera ray that leaves the scene within the cone
+// (straight or through mirrors and glass) sees the disk's luminance L = Eₙ / (π sin²(δ/2)).
 class SunLight final : public Light {
  public:
   SunLight(const Source& source, const Bounds3d& sceneBounds);
@@ -93,10 +94,8 @@ class SunLight final : public Light {
   PhotonSample sampleLe(Rng& rng) const override;
   LightSample sampleLi(const Vec3d& x, const LightNumbers& u) const override;
   double pdfLi(const Vec3d& x, const Vec3d& wiWorld) const override;
-  std::optional<Emission> emittedAlong(const Vec3d&, const Vec3d&, double, double) const override {
-    return std::nullopt;
-  }
-  bool hasArea() const override { return false; }
+  std::optional<Emission> emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax, double u) const override;
+  bool hasArea() const override { return true; }  // seen at no finite distance
   std::string describe() const override;
   [[nodiscard]] double diskRadiusMm() const { return diskRadiusMm_; }
 

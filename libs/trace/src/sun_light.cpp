@@ -54,6 +54,16 @@ double SunLight::pdfLi(const Vec3d&, const Vec3d& wi) const {
   return uniformConePdf(cosHalfAngle_, dot(-wi, source_.frame.z));
 }
 
+std::optional<Emission> SunLight::emittedAlong(const Vec3d&, const Vec3d& dir, double tMax, double u) const {
+  if (std::isfinite(tMax) || dot(-dir, source_.frame.z) < cosHalfAngle_) return std::nullopt;
+  Emission e;
+  double weightPerLumen = 0;
+  e.nm = spectrum_.sample(u, &weightPerLumen);
+  // A uniform disk of half-angle α gives Eₙ = L·π·sin²α at normal incidence.
+  e.weight = source_.sun->illuminanceLx / (kPi * (1 - cosHalfAngle_ * cosHalfAngle_)) * weightPerLumen;
+  return e;
+}
+
 std::string SunLight::describe() const {
   char buf[200];
   std::snprintf(buf, sizeof buf,
