@@ -21,7 +21,7 @@ int GridAxis::binOf(double a) const {
 }
 
 std::string GridAxis::toString() const {
-  return "[" + std::to_string(start) + ", " + std::to_string(stop) + ", " + std::to_string(step) + "] deg";
+  return "[" + toShortString(start) + ", " + toShortString(stop) + ", " + toShortString(step) + "] deg";
 }
 
 void IntensityGrid::resize() {
