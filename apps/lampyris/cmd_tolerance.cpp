@@ -4,10 +4,12 @@
 // re-traced with the nominal run's photons (tolerance_retrace.h), checked against the
 // regulation; tolerance.json, tolerance_samples.csv and report.json/report.html (the nominal
 // lamp and the tolerance section) written. Exit 0 when the yield's 95 % lower bound is at least
-// --min-yield (default 0.99), 1 otherwise, 2 on bad input.
+// --min-yield (default 0.99), 1 otherwise, 2 on bad input. Under mpirun the ranks share the
+// nominal run's passes and then the samples (tolerance_study.h); rank 0 writes and prints.
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -56,6 +58,8 @@ Result<ProgressiveSummary> traceSources(const Scene& scene, const RunOptions& o,
   d.maxPasses = t.maxPasses;
   d.targetNoise = o.targetNoise.value_or(t.targetNoise);
   d.maxSeconds = o.maxSeconds.value_or(t.maxSeconds);
+  const MpiExchange exchange(MpiWorld::instance());
+  if (MpiWorld::instance().size() > 1) d.exchange = &exchange;
   LAMPYRIS_TRY(d.validate());
   return runSourceFarField(tracer, acc, o.seed.value_or(t.seed), t.photonsPerPass, d);
 }
@@ -64,15 +68,21 @@ Result<ProgressiveSummary> traceSources(const Scene& scene, const RunOptions& o,
 // anything (the scene is moved per sample and put back).
 Result<ToleranceSummary> study(Scene& scene, const regulation::Regulation& reg, const SourceFarFieldAccumulator& far,
                                const SampleTraceBudget& budget, ToleranceRunInfo& info) {
-  if (!scene.tolerances->retraces()) return studyTolerances(scene, far, reg);
+  const MpiWorld& world = MpiWorld::instance();
+  SampleSplit split{world.rank(), world.size(), [&](const std::vector<double>& v) { return world.allGather(v); }};
+  if (!scene.tolerances->retraces()) return studyTolerances(scene, far, reg, split);
+  LAMPYRIS_ASSIGN_OR_RETURN(const regulation::Verdicts nominal, regulation::check(reg, far.nominal()));
   SampleRetracer retracer(scene, budget);
   auto s = studyTolerances(
       scene, reg, [&](Rng& rng, std::vector<double>& values) { return retracer.trace(rng, values); },
-      retracedVariables(*scene.tolerances));
-  info.retracedSamples = retracer.samplesTraced();
+      retracedVariables(*scene.tolerances), nominal, split);
+  // Every rank's share of the re-tracing: samples summed, the slowest rank's seconds.
+  for (const auto& r : world.allGather({double(retracer.samplesTraced()), retracer.seconds()})) {
+    info.retracedSamples += long(r[0]);
+    info.retraceSeconds = std::max(info.retraceSeconds, r[1]);
+  }
   info.passesPerSample = budget.passes;
   info.photonsPerPass = budget.photonsPerPass;
-  info.retraceSeconds = retracer.seconds();
   return s;
 }
 
@@ -111,9 +121,6 @@ int toleranceCommand(const std::vector<std::string>& argsIn) {
   auto options = parseRunOptions(args);
   if (!options) return fail(options.error());
   if (options->resume) return fail("option --resume: tolerance has no checkpoint to resume from");
-  if (MpiWorld::instance().size() > 1)
-    return fail("tolerance runs on one process: found " + std::to_string(MpiWorld::instance().size()) +
-                " MPI ranks, expected 1 (run it without mpirun)");
   auto scene = loadScene(options->scenePath);
   if (!scene) return fail(scene.error());
   if (!scene->tolerances)
@@ -134,9 +141,11 @@ int toleranceCommand(const std::vector<std::string>& argsIn) {
   if (!summary) return fail(summary.error());
   info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   info.cpuSeconds = double(std::clock() - cpuStart) / CLOCKS_PER_SEC;
+  const ToleranceSummary& s = *summary;
+  const int exitCode = s.yieldLo >= *minYield ? kExitOk : kExitCheckFailed;
+  if (!MpiWorld::instance().isRoot()) return exitCode;
   if (Status w = writeOutputs(options->outDir, options->scenePath, *summary, info, *reg, far); !w)
     return fail(w.error());
-  const ToleranceSummary& s = *summary;
   std::printf("%s: yield %.4f (95 %% interval %.4f … %.4f) over %ld samples: %ld pass, %ld fail, %ld undecided%s%s\n",
               std::filesystem::path(options->scenePath).filename().string().c_str(), s.yield(), s.yieldLo, s.yieldHi,
               s.samples, s.passed, s.failed, s.undecided,
@@ -145,8 +154,12 @@ int toleranceCommand(const std::vector<std::string>& argsIn) {
               run->noise * 100, run->seconds);
   if (info.retracedSamples > 0)
     std::printf("; %ld samples re-traced with the same photons, %.1f s", info.retracedSamples, info.retraceSeconds);
-  std::printf("; total %.1f s (CPU %.1f s)\n", info.seconds, info.cpuSeconds);
-  return s.yieldLo >= *minYield ? kExitOk : kExitCheckFailed;
+  std::printf("; total %.1f s (CPU %.1f s", info.seconds, info.cpuSeconds);
+  if (MpiWorld::instance().size() > 1)
+    std::printf(" on rank 0 of %d)\n", MpiWorld::instance().size());
+  else
+    std::printf(")\n");
+  return exitCode;
 }
 
 const CommandRegistration registration{

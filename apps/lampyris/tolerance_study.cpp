@@ -133,19 +133,59 @@ std::vector<Sensitivity> rankEffects(const std::vector<ToleranceVariable>& vars,
   return out;
 }
 
-void addOthers(const Verdicts& v, std::vector<ItemCount>& others) {
-  if (others.empty()) {
-    for (const auto& g : v.groups) others.push_back({"group " + g.name});
-    for (const auto& r : v.rules) others.push_back({r.name});
-    others.push_back({"colour"});
-  }
-  size_t i = 0;
-  for (const auto& g : v.groups) count(g.verdict, others[i].passed, others[i].failed, others[i].undecided), ++i;
-  for (const auto& r : v.rules) count(r.verdict, others[i].passed, others[i].failed, others[i].undecided), ++i;
-  if (v.color.verdict != Verdict::NotChecked)
-    count(v.color.verdict, others[i].passed, others[i].failed, others[i].undecided);
-  else
-    ++others[i].passed;  // no colour requirement: nothing to fail
+// The groups, rules and colour of a check, by name (what ItemCount counts).
+std::vector<ItemCount> othersOf(const Verdicts& v) {
+  std::vector<ItemCount> others;
+  for (const auto& g : v.groups) others.push_back({"group " + g.name});
+  for (const auto& r : v.rules) others.push_back({r.name});
+  others.push_back({"colour"});
+  return others;
+}
+
+// Their verdicts in othersOf's order; no colour requirement counts as a pass (nothing to fail).
+std::vector<Verdict> otherVerdicts(const Verdicts& v) {
+  std::vector<Verdict> out;
+  for (const auto& g : v.groups) out.push_back(g.verdict);
+  for (const auto& r : v.rules) out.push_back(r.verdict);
+  out.push_back(v.color.verdict != Verdict::NotChecked ? v.color.verdict : Verdict::Pass);
+  return out;
+}
+
+// One sample's outcome as numbers (what the ranks exchange): its index, its drawn values, its
+// verdict, per point the verdict and intensity (cd), the other items' verdicts.
+void encodeSample(long k, const std::vector<double>& values, const Verdicts& v, std::vector<double>& out) {
+  out.push_back(double(k));
+  out.push_back(double(values.size()));
+  out.insert(out.end(), values.begin(), values.end());
+  out.push_back(double(int(v.verdict)));
+  out.push_back(double(v.points.size()));
+  for (const auto& p : v.points) out.insert(out.end(), {double(int(p.verdict)), p.valueCd});
+  const std::vector<Verdict> others = otherVerdicts(v);
+  out.push_back(double(others.size()));
+  for (Verdict o : others) out.push_back(double(int(o)));
+}
+
+struct DecodedSample {
+  long k = 0;
+  std::vector<double> values;
+  Verdict verdict = Verdict::Undecided;
+  std::vector<std::pair<Verdict, double>> points;
+  std::vector<Verdict> others;
+};
+
+// Reads one encodeSample record at `at` (moved past it).
+DecodedSample decodeSample(const std::vector<double>& in, size_t& at) {
+  DecodedSample d;
+  d.k = long(in[at++]);
+  const size_t nv = size_t(in[at++]);
+  d.values.assign(in.begin() + long(at), in.begin() + long(at + nv));
+  at += nv;
+  d.verdict = Verdict(int(in[at++]));
+  const size_t np = size_t(in[at++]);
+  for (size_t i = 0; i < np; ++i, at += 2) d.points.push_back({Verdict(int(in[at])), in[at + 1]});
+  const size_t no = size_t(in[at++]);
+  for (size_t i = 0; i < no; ++i) d.others.push_back(Verdict(int(in[at++])));
+  return d;
 }
 
 // The item with the fewest passes (ties: the most fails); "" when every item always passes.
@@ -174,8 +214,55 @@ double wilsonUpper(long k, long n, double z) {
   return std::min(1.0, (p + z2n / 2 + z * std::sqrt(p * (1 - p) / double(n) + z2n / (4 * double(n)))) / (1 + z2n));
 }
 
+namespace {
+
+// This rank's samples (k ≡ rank mod ranks), each checked and encoded.
+Result<std::vector<double>> studyShare(const Scene& scene, const Regulation& reg, const SampleFarField& farOf,
+                                       const SampleSplit& split) {
+  std::vector<double> out;
+  std::vector<SourceScale> scales;
+  std::vector<double> values;
+  for (long k = split.rank; k < scene.tolerances->samples; k += split.ranks) {
+    Rng rng(scene.tolerances->seed, kToleranceStream, uint64_t(k));
+    drawSample(scene, rng, scales, values);
+    LAMPYRIS_ASSIGN_OR_RETURN(const SourceFarFieldAccumulator* far, farOf(rng, values));
+    LAMPYRIS_ASSIGN_OR_RETURN(const Verdicts v, check(reg, far->combine(scales)));
+    encodeSample(k, values, v, out);
+  }
+  return out;
+}
+
+// Every rank's records on every rank, in sample order; a rank that failed sends {-1}, and then
+// every rank fails (that one with its own error).
+Result<std::vector<DecodedSample>> gatherSamples(const Result<std::vector<double>>& mine, const SampleSplit& split) {
+  std::vector<double> sent = mine ? *mine : std::vector<double>{-1};
+  std::vector<std::vector<double>> all{sent};
+  if (split.ranks > 1) {
+    const std::vector<std::vector<double>> sizes = split.allGather({double(sent.size())});
+    size_t longest = 0;
+    for (const auto& n : sizes) longest = std::max(longest, size_t(n[0]));
+    sent.push_back(double(sent.size()));  // the record length, last, past the padding
+    sent.resize(longest + 1, 0);
+    sent.back() = double(mine ? mine->size() : 1);
+    all = split.allGather(sent);
+    for (auto& a : all) a.resize(size_t(a.back()));
+  }
+  if (!mine) return mine.error();
+  std::vector<DecodedSample> out;
+  for (const auto& a : all) {
+    if (a.size() == 1 && a[0] == -1)
+      return Error{"", 0, 0, "tolerance: another MPI rank failed (its message above), expected every rank to finish"};
+    for (size_t at = 0; at < a.size();) out.push_back(decodeSample(a, at));
+  }
+  std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.k < y.k; });
+  return out;
+}
+
+}  // namespace
+
 Result<ToleranceSummary> studyTolerances(const Scene& scene, const Regulation& reg, const SampleFarField& farOf,
-                                         const std::vector<ToleranceVariable>& extra) {
+                                         const std::vector<ToleranceVariable>& extra, const Verdicts& nominal,
+                                         const SampleSplit& split) {
   if (!scene.tolerances) return Error{scene.path, 0, 0, "found no `tolerances:` block, expected one for tolerance"};
   LAMPYRIS_TRY(checkChromaticityMovable(scene));
   ToleranceSummary s;
@@ -183,22 +270,19 @@ Result<ToleranceSummary> studyTolerances(const Scene& scene, const Regulation& r
   s.variables = variablesOf(*scene.tolerances);
   s.variables.insert(s.variables.end(), extra.begin(), extra.end());
   for (const auto& p : reg.points) s.points.push_back({p});
-  std::vector<SourceScale> scales;
-  std::vector<double> values;
-  for (long k = 0; k < s.samples; ++k) {
-    Rng rng(scene.tolerances->seed, kToleranceStream, uint64_t(k));
-    drawSample(scene, rng, scales, values);
-    LAMPYRIS_ASSIGN_OR_RETURN(const SourceFarFieldAccumulator* far, farOf(rng, values));
-    s.drawn.push_back(values);
-    auto v = check(reg, far->combine(scales));
-    if (!v) return v.error();
-    count(v->verdict, s.passed, s.failed, s.undecided);
-    s.verdicts.push_back(v->verdict);
-    for (size_t i = 0; i < v->points.size(); ++i) {
-      count(v->points[i].verdict, s.points[i].passed, s.points[i].failed, s.points[i].undecided);
-      s.points[i].valuesCd.push_back(v->points[i].valueCd);
+  s.others = othersOf(nominal);
+  LAMPYRIS_ASSIGN_OR_RETURN(const std::vector<DecodedSample> samples,
+                            gatherSamples(studyShare(scene, reg, farOf, split), split));
+  for (const DecodedSample& d : samples) {
+    s.drawn.push_back(d.values);
+    count(d.verdict, s.passed, s.failed, s.undecided);
+    s.verdicts.push_back(d.verdict);
+    for (size_t i = 0; i < d.points.size(); ++i) {
+      count(d.points[i].first, s.points[i].passed, s.points[i].failed, s.points[i].undecided);
+      s.points[i].valuesCd.push_back(d.points[i].second);
     }
-    addOthers(*v, s.others);
+    for (size_t i = 0; i < d.others.size() && i < s.others.size(); ++i)
+      count(d.others[i], s.others[i].passed, s.others[i].failed, s.others[i].undecided);
   }
   for (PointSpread& p : s.points) {
     p.p05Cd = quantile(p.valuesCd, 0.05);
@@ -213,9 +297,11 @@ Result<ToleranceSummary> studyTolerances(const Scene& scene, const Regulation& r
 }
 
 Result<ToleranceSummary> studyTolerances(const Scene& scene, const SourceFarFieldAccumulator& far,
-                                         const Regulation& reg) {
+                                         const Regulation& reg, const SampleSplit& split) {
+  LAMPYRIS_ASSIGN_OR_RETURN(const Verdicts nominal, check(reg, far.nominal()));
   return studyTolerances(
-      scene, reg, [&](Rng&, std::vector<double>&) -> Result<const SourceFarFieldAccumulator*> { return &far; }, {});
+      scene, reg, [&](Rng&, std::vector<double>&) -> Result<const SourceFarFieldAccumulator*> { return &far; }, {},
+      nominal, split);
 }
 
 }  // namespace lampyris::app

@@ -11,6 +11,9 @@
 //   is neither a pass nor a fail. The yield is passed / samples; its 95 % interval is Wilson's,
 //   with the undecided counted as fails for the lower bound and as passes for the upper one, so
 //   it covers both the sampling over tolerances and the tracer's own noise.
+// - Under MPI the samples are shared out (SampleSplit): rank r studies the samples k with
+//   k mod ranks = r, and every rank then holds all of them in sample order, so the summary is
+//   the one process's, bit for bit.
 // - Sensitivity of a point: per drawn variable, the change of the point's intensity per
 //   standard deviation of that variable over the samples (cov(v, I) / σ_v, cd, the regression
 //   slope), and the spread: the standard deviation of the part of I a parabola in that variable
@@ -73,11 +76,21 @@ double wilsonUpper(long k, long n, double z);
 // draws; it appends what else it draws to `values` (`extra` variables of studyTolerances).
 using SampleFarField = std::function<Result<const SourceFarFieldAccumulator*>(Rng& rng, std::vector<double>& values)>;
 
-// Draws the samples of scene.tolerances and checks each recombination of its far field.
+// How the samples are shared out over processes: this one is `rank` of `ranks`, and
+// allGather gives every process every process's numbers in rank order (all of one call the
+// same length). The default: one process, no exchange.
+struct SampleSplit {
+  int rank = 0, ranks = 1;
+  std::function<std::vector<std::vector<double>>(const std::vector<double>&)> allGather;
+};
+
+// Draws the samples of scene.tolerances and checks each recombination of its far field;
+// `nominal` (the nominal lamp's check) names the groups and rules the samples count.
 Result<ToleranceSummary> studyTolerances(const Scene& scene, const regulation::Regulation& reg,
-                                         const SampleFarField& farOf, const std::vector<ToleranceVariable>& extra);
+                                         const SampleFarField& farOf, const std::vector<ToleranceVariable>& extra,
+                                         const regulation::Verdicts& nominal, const SampleSplit& split = {});
 // Every sample recombined from one far field (flux and colour only).
 Result<ToleranceSummary> studyTolerances(const Scene& scene, const SourceFarFieldAccumulator& far,
-                                         const regulation::Regulation& reg);
+                                         const regulation::Regulation& reg, const SampleSplit& split = {});
 
 }  // namespace lampyris::app

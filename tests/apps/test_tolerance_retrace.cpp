@@ -181,19 +181,31 @@ TEST(ToleranceRetrace, CommonRandomNumbersCancelTheNoiseOfSmallDifferences) {
 // the same within 1e-7 across samples (the same photons, a weight ∝ R; the CSV's 9 digits and
 // the tallies' rounding, against a trace noise of 2 %), and equal to the analytic value within
 // 4 σ of the bin's binomial noise.
+namespace {
+
+// A Lambertian LED of 100 lm over a 400 mm mirror (R = 0.7) whose reflectance the tolerances
+// draw in [0.5, 0.9], 4 passes of `photons`; `tolerances` the block's other lines.
+std::string mirrorScene(long photons, const std::string& tolerances) {
+  return "version: 1\ngeometry:\n  - {name: Mirror, shape: {type: rectangle, center: [0, 0, -5], normal: [0, 0, 1], up: "
+         "[0, 1, 0], size: [400, 400]}, material: mir}\n"
+         "materials:\n  mir: {type: mirror, reflectance: 0.7}\n"
+         "sources:\n  - {name: led, type: led, position: [0, 0, 0], axis: [0, 0, -1], up: [0, 1, 0], emitter_mm: [1, 1], "
+         "flux_lm: 100,\n     distribution: lambertian, spectrum: {peak_nm: 625, fwhm_nm: 18}}\n"
+         "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], h_deg: [-45, 45, 5], v_deg: [-15, 15, 5], "
+         "convention: vertical_polar}\n"
+         "regulation: {standard: UN-R148, function: stop, category: S1, color: red}\n"
+         "trace: {seed: 3, photons_per_pass: " +
+         std::to_string(photons) +
+         ", min_passes: 4, max_passes: 4, target_noise: 1e-9, max_seconds: 1e9}\n"
+         "tolerances:\n" +
+         tolerances + "  materials:\n    mir: {reflectance: {uniform: [0.5, 0.9]}}\n";
+}
+
+}  // namespace
+
 TEST(ToleranceRetrace, MirrorReflectanceToleranceIsProportional) {
   const auto dir = testing::testDir("tolerance_reflectance");
-  const std::string scene =
-      "version: 1\ngeometry:\n  - {name: Mirror, shape: {type: rectangle, center: [0, 0, -5], normal: [0, 0, 1], up: "
-      "[0, 1, 0], size: [400, 400]}, material: mir}\n"
-      "materials:\n  mir: {type: mirror, reflectance: 0.7}\n"
-      "sources:\n  - {name: led, type: led, position: [0, 0, 0], axis: [0, 0, -1], up: [0, 1, 0], emitter_mm: [1, 1], "
-      "flux_lm: 100,\n     distribution: lambertian, spectrum: {peak_nm: 625, fwhm_nm: 18}}\n"
-      "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], h_deg: [-45, 45, 5], v_deg: [-15, 15, 5], "
-      "convention: vertical_polar}\n"
-      "regulation: {standard: UN-R148, function: stop, category: S1, color: red}\n"
-      "trace: {seed: 3, photons_per_pass: 100000, min_passes: 4, max_passes: 4, target_noise: 1e-9, max_seconds: 1e9}\n"
-      "tolerances:\n  samples: 6\n  seed: 7\n  materials:\n    mir: {reflectance: {uniform: [0.5, 0.9]}}\n";
+  const std::string scene = mirrorScene(100'000, "  samples: 6\n  seed: 7\n");
   const std::string path = testing::writeText(dir / "scene.yaml", scene);
   const auto r = testing::runLampyris("tolerance " + path + " --out " + (dir / "out").string(), dir);
   ASSERT_NE(r.exitCode, 2) << r.out << r.err;
@@ -217,6 +229,29 @@ TEST(ToleranceRetrace, MirrorReflectanceToleranceIsProportional) {
     EXPECT_NEAR(cd / R, perR, 4 * relNoise * perR) << "sample " << k << ", R " << R;
   }
   EXPECT_GT(hi - lo, 0.2) << "the draws should span much of [0.5, 0.9]";
+}
+
+// Under mpirun the ranks share the nominal run's passes and then the samples (5 samples over 2
+// ranks: 3 and 2), and rank 0 writes the one process's samples and yield, bit for bit.
+TEST(ToleranceRetrace, MpiRanksShareTheSamplesAndGiveTheOneProcessResult) {
+  if (!testing::builtWithMpi()) GTEST_SKIP() << "built without MPI";
+  const auto dir = testing::testDir("tolerance_mpi");
+  const std::string scene =
+      mirrorScene(20'000, "  samples: 5\n  seed: 7\n  sources:\n    led: {flux_lm: {normal: [100, 5]}}\n");
+  const std::string path = testing::writeText(dir / "scene.yaml", scene);
+  const auto one = testing::runLampyris("tolerance " + path + " --threads 1 --out " + (dir / "one").string(), dir);
+  ASSERT_NE(one.exitCode, 2) << one.out << one.err;
+  const auto two = testing::runLampyrisUnderMpi(2, "tolerance " + path + " --threads 1 --out " + (dir / "two").string(), dir);
+  ASSERT_EQ(two.exitCode, one.exitCode) << two.out << two.err;
+  EXPECT_EQ(testing::slurp(dir / "two" / "tolerance_samples.csv"), testing::slurp(dir / "one" / "tolerance_samples.csv"));
+  const YAML::Node a = YAML::LoadFile((dir / "one" / "tolerance.json").string());
+  const YAML::Node b = YAML::LoadFile((dir / "two" / "tolerance.json").string());
+  for (const char* key : {"yield", "points", "first_to_fail"}) {
+    YAML::Emitter ea, eb;
+    ea << a[key];
+    eb << b[key];
+    EXPECT_EQ(std::string(eb.c_str()), std::string(ea.c_str())) << key;
+  }
 }
 
 // The re-traced keys' bad values: exit 2, the scene's file:line, what was found, no output.
