@@ -186,7 +186,9 @@ TEST(ImagePathClasses, PanelSeenThroughASlabIsClassedByTheCameraPaths) {
       ASSERT_NE(c, nullptr) << toString(method) << ": no class " << name;
       std::printf("  %-13s %-16s %10.4f ± %.4f cd/m² (expected %.4f)\n", toString(method).c_str(), name.c_str(), c->lm,
                   c->sigmaLm, expected);
-      EXPECT_NEAR(c->lm, expected, 5 * c->sigmaLm) << toString(method) << " " << name;
+      // A camera path that splits at the slab's faces carries the direct class with no noise at
+      // all: then only the single-precision throughputs' rounding (1e-6) is left.
+      EXPECT_NEAR(c->lm, expected, 5 * c->sigmaLm + 1e-6 * expected) << toString(method) << " " << name;
       EXPECT_LT(c->sigmaLm, 0.1 * expected) << toString(method) << " " << name;
     }
     EXPECT_NEAR(r.totalLm, meanOf(img->Y), 1e-9 * meanOf(img->Y)) << toString(method);
