@@ -150,7 +150,9 @@ TEST(PathClassesRun, AnImageListsItsLightByClassAndResumesBitForBit) {
   double sum = p["other_mean_luminance_cd_m2"].as<double>();
   for (const auto& c : p["top"]) {
     sum += c["mean_luminance_cd_m2"].as<double>();
-    EXPECT_NEAR(c["intensity_cd"].as<double>() / c["mean_luminance_cd_m2"].as<double>(), 256 * 3.75e-3 * 3.75e-3, 1e-12);
+    // I = L̄·N·A_pixel, each figure as run.json writes it (10 significant digits).
+    EXPECT_NEAR(c["intensity_cd"].as<double>() / c["mean_luminance_cd_m2"].as<double>(), 256 * 3.75e-3 * 3.75e-3,
+                1e-8 * 256 * 3.75e-3 * 3.75e-3);
     EXPECT_TRUE(c["centroid_x_px"].IsDefined());
   }
   EXPECT_NEAR(sum, total, 1e-9 * total);
