@@ -36,6 +36,9 @@ class FlatEmitterLight final : public Light {
   LightSample sampleLi(const Vec3d& x, const LightNumbers& u) const override;
   double pdfLi(const Vec3d& x, const Vec3d& wiWorld) const override;
   std::optional<Emission> emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax, double u) const override;
+  bool crossedBy(const Vec3d& o, const Vec3d& dir, double tMax) const override {
+    return hasArea() && emitter_.cross(o, dir, tMax).has_value();
+  }
   bool hasArea() const override { return emitter_.area() > 0; }
   std::string describe() const override;
 
@@ -61,6 +64,9 @@ class RayFileLight final : public Light {
   LightSample sampleLi(const Vec3d& x, const LightNumbers& u) const override;
   double pdfLi(const Vec3d&, const Vec3d&) const override { return 0; }
   std::optional<Emission> emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax, double u) const override;
+  bool crossedBy(const Vec3d& o, const Vec3d& dir, double tMax) const override {
+    return hasArea() && footprint_.cross(o, dir, tMax).has_value();
+  }
   bool hasArea() const override { return footprint_.area() > 0; }
   std::string describe() const override;
   // Relative intensity of the direction histogram (per sr, integrates to 1), source frame.
@@ -96,6 +102,7 @@ class SunLight final : public Light {
   std::optional<Emission> emittedAlong(const Vec3d&, const Vec3d&, double, double) const override {
     return std::nullopt;
   }
+  bool crossedBy(const Vec3d&, const Vec3d&, double) const override { return false; }
   bool hasArea() const override { return false; }
   std::string describe() const override;
   [[nodiscard]] double diskRadiusMm() const { return diskRadiusMm_; }

@@ -81,6 +81,8 @@ class Light {
   [[nodiscard]] virtual double pdfLi(const Vec3d& x, const Vec3d& wiWorld) const = 0;
   [[nodiscard]] virtual std::optional<Emission> emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax,
                                                              double u) const = 0;
+  // Does the segment cross the emitting area (would emittedAlong find it, its profile aside)?
+  [[nodiscard]] virtual bool crossedBy(const Vec3d& o, const Vec3d& dir, double tMax) const = 0;
   // Does emittedAlong ever find anything (an emitting area a camera ray can cross)?
   [[nodiscard]] virtual bool hasArea() const = 0;
   // For the run plan: how photons and direct light sample this light.
@@ -124,12 +126,13 @@ class LightSampler final {
   // The density in solid angle of sampleLi's direction at x, over all lights.
   [[nodiscard]] double pdfLi(const Vec3d& x, const Vec3d& wiWorld) const;
   // f(const Emission&) for every light whose emitting area the segment crosses, each with a
-  // wavelength of its own (one number per light with an area).
+  // wavelength of its own: one number per light crossed, none for those missed, so that a camera
+  // path's stratified numbers go to the decisions it takes (its lobes, the dies it sees).
   template <typename Random, typename F>
   void forEachEmission(const Vec3d& o, const Vec3d& dir, double tMax, Random& rng, F&& f) const {
     if (!anyArea_) return;
     for (const auto& l : lights_)
-      if (l->hasArea())
+      if (l->hasArea() && l->crossedBy(o, dir, tMax))
         if (const auto e = l->emittedAlong(o, dir, tMax, rng.uniform())) f(*e);
   }
   [[nodiscard]] bool anyArea() const { return anyArea_; }
