@@ -1,6 +1,7 @@
 #include "lampyris/trace/camera_pass.h"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <numbers>
@@ -15,6 +16,13 @@ constexpr double kPi = std::numbers::pi;
 // A receiver's paths start this far off its plane along its normal, relative to the point's
 // coordinates and the cell's size: past the float error of a surface the receiver lies on.
 constexpr double kReceiverLift = 1e-5;
+// Dielectric lobes are split (both followed) before a path's first non-delta vertex while the
+// smaller branch carries at least this share of the sample (reflections of a few per cent: the
+// ghost images of the dies), and at most kMaxBranches are pending.
+constexpr double kSplitAbove = 0.01;
+constexpr int kMaxBranches = 8;
+// The footprint by ray differentials stays within this factor of the path-length one.
+constexpr double kDifferentialRange = 8;
 
 // Beer–Lambert absorption over a length, per spectral node.
 void absorb(SpectralValues& T, const Medium& m, double lengthMm, const SpectralNodes& nodes) {
@@ -26,6 +34,25 @@ void absorb(SpectralValues& T, const Medium& m, double lengthMm, const SpectralN
 void addDirect(XYZ& primary, const XYZ& c) {
   assert(isFinite(c) && "camera pass: a NaN or Inf reached a direct-light deposit");
   primary += c;
+}
+
+// The integration radius at a surface point: the disc of the pixel's footprint there, by the ray
+// differentials while the path has come through specular bounces only, else (or when they
+// failed) by the path length (integrationRadius).
+double footprintRadius(const ImageCamera& camera, const RayDifferential& rd, bool viaSpecularOnly, double pathMm,
+                       double cosSeen) {
+  const double byLength = integrationRadius(camera.footprintMm(pathMm), cosSeen);
+  if (!rd.valid || !viaSpecularOnly) return byLength;
+  const double r = std::sqrt(rd.footprintAreaMm2() / kPi);
+  return r > 0 && std::isfinite(r) ? std::clamp(r, byLength / kDifferentialRange, byLength * kDifferentialRange)
+                                   : byLength;
+}
+
+// eta = n_transmitted / n_incident of a refraction from wo about n (outward, as the bounce's).
+double refractionEta(const Material& mat, const Vec3d& wo, const Vec3d& n, double nm) {
+  const SpecularInterface* si = mat.bsdf->specularInterface();
+  const double ior = si ? (*si->spectrum)(nm) : 1.0;
+  return dot(wo, n) > 0 ? ior : 1 / ior;
 }
 
 }  // namespace
@@ -41,9 +68,18 @@ struct CameraTracer::Path {
   bool fromSurface = false;
   SurfaceHit last;
   double pathMm = 0;
+  RayDifferential rd;  // the pixel's footprint, while only specular bounces came before
   int nonDelta = 0, deltaSinceNonDelta = 0;
   double weight = 1;  // the pixel's share this sample carries (T starts at it)
+  double rouletteBase = 1;  // the throughput roulette measures losses from: weight × the split shares taken
+  int bounce = 0;
   [[nodiscard]] bool diesCount(bool backward) const { return nonDelta == 0 || (backward && deltaSinceNonDelta > 0); }
+};
+
+// The branches split off a path (splitAtDielectric), traced after it, last split first.
+struct CameraTracer::Branches {
+  std::array<Path, kMaxBranches> paths;
+  int size = 0;
 };
 
 Status CameraSettings::validate() const {
@@ -96,13 +132,19 @@ void CameraTracer::tracePath(uint32_t pixel, double weight, PathSampler& rng, st
   Path path;
   path.pixel = tally == kTallyIsPixel ? pixel : tally;
   path.weight = weight;
+  path.rouletteBase = weight;
   path.o = ray.origin;
   path.dir = ray.dir;
+  path.rd = cameraDifferentials(camera_, ray);
   path.T.fill(float(weight));
   path.nmGeometry = nodes_.nm(std::min(kSpectralNodes - 1, int(rng.uniform() * kSpectralNodes)));
   if (camera_.receiver()) startOnReceiver(path, rng, primary);
-  for (int bounce = 0; bounce < settings_.walk.maxBounces; ++bounce)
-    if (!step(path, bounce, rng, points, primary)) return;
+  Branches pending;
+  for (;;) {
+    while (path.bounce < settings_.walk.maxBounces && step(path, rng, points, primary, pending)) ++path.bounce;
+    if (pending.size == 0) return;
+    path = pending.paths[size_t(--pending.size)];
+  }
 }
 
 // E = ∫ L cos θ dω: with directions drawn by cos θ/π, each carries π·L. The shadow ray counts
@@ -129,8 +171,9 @@ bool CameraTracer::lastPoint(const Path& path) const {
   return path.nonDelta + 1 >= settings_.depth + (camera_.receiver() ? 1 : 0);
 }
 
-bool CameraTracer::step(Path& path, int bounce, PathSampler& rng, std::vector<VisibilityPoint>& points,
-                        XYZ& primary) const {
+bool CameraTracer::step(Path& path, PathSampler& rng, std::vector<VisibilityPoint>& points, XYZ& primary,
+                        Branches& pending) const {
+  const int bounce = path.bounce;
   const Vec3f of = path.fromSurface ? spawnOrigin(path.last, path.dir) : Vec3f(path.o);
   const RayHit h = embree_.intersect(of, Vec3f(path.dir));
   if (bounce == 0) enterSolidLeftByFirstRay(scene_, embree_, h, path.dir, path.media);  // a camera inside a lens
@@ -148,10 +191,12 @@ bool CameraTracer::step(Path& path, int bounce, PathSampler& rng, std::vector<Vi
       addDirect(primary, cmf(e.nm) * (e.weight * nodes_.interpolate(path.T, e.nm)));
     });
   if (std::isfinite(segment)) path.pathMm += segment;
+  if (scattered) path.rd.valid = false;
   if (scattered) return volumeVertex(path, Vec3d(of) + path.dir * segment, *inside, rng, points, primary);
   if (!h.hit) return false;
   path.last = makeSurfaceHit(scene_, embree_, h);
-  return surfaceVertex(path, bounce, inside, rng, points, primary);
+  path.rd.transfer(path.dir, h.t, path.last.ng);
+  return surfaceVertex(path, inside, rng, points, primary, pending);
 }
 
 bool CameraTracer::volumeVertex(Path& path, const Vec3d& x, const Material& inside, PathSampler& rng,
@@ -204,7 +249,8 @@ bool CameraTracer::nonSpecularVertex(const Path& path, const Material& mat, cons
   // A receiver's discs keep their area on slanted surfaces: its paths see whole hemispheres, no
   // pixel's footprint stretches there, and grazing discs would only gather more of one photon.
   const double cosSeen = camera_.receiver() ? 1.0 : woLocal.z;
-  vp.radius = float(settings_.radiusScale * integrationRadius(camera_.footprintMm(path.pathMm), cosSeen));
+  vp.radius =
+      float(settings_.radiusScale * footprintRadius(camera_, path.rd, path.nonDelta == 0, path.pathMm, cosSeen));
   // Photons land only on the part of the disc that is surface: at an edge the estimate
   // divides by that part's area (folded into the throughput), not the disc's.
   SpectralValues t = path.T;
@@ -219,11 +265,43 @@ bool CameraTracer::nonSpecularVertex(const Path& path, const Material& mat, cons
   return vp.last;
 }
 
-bool CameraTracer::surfaceVertex(Path& path, int bounce, const Material* inside, PathSampler& rng,
-                                 std::vector<VisibilityPoint>& points, XYZ& primary) const {
+// Both lobes of a dielectric followed, each with its share (SplitLobes), the reflection as a
+// pending branch: no roulette here, each branch's later losses count from its share.
+bool CameraTracer::splitAtDielectric(Path& path, const Material& mat, Branches& pending) const {
+  if (path.nonDelta > 0 || pending.size == kMaxBranches || !mat.isDielectric) return false;
+  SplitLobes lobes;
+  const Vec3d wo = -path.dir;
+  if (!splitDielectric(path.last, mat, wo, path.nmGeometry, nodes_, TransportMode::Radiance, lobes)) return false;
+  const double level = double(spectralMax(path.T)) / path.weight;
+  if (level * std::min(double(spectralMax(lobes.reflectedShare)), double(spectralMax(lobes.refractedShare))) <
+      kSplitAbove)
+    return false;
+  auto follow = [&](Path& p, const SurfaceScatter& s, const SpectralValues& share) {
+    for (int k = 0; k < kSpectralNodes; ++k) p.T[size_t(k)] *= share[size_t(k)];
+    p.rouletteBase *= double(spectralMax(share));
+    ++p.deltaSinceNonDelta;
+    crossInterface(p.media, mat, p.last, wo, s.flags);
+    p.dir = normalize(s.wi);
+    const bool refracted = (s.flags & kTransmission) != 0;
+    p.rd.bounce(p.last, embree_.triangle(p.last.part, p.last.triangle), lobes.n, wo, p.dir, refracted,
+                refracted ? refractionEta(mat, wo, lobes.n, p.nmGeometry) : 1.0);
+    p.fromSurface = true;
+  };
+  Path& branch = pending.paths[size_t(pending.size++)];
+  branch = path;
+  follow(branch, lobes.reflected, lobes.reflectedShare);
+  ++branch.bounce;
+  follow(path, lobes.refracted, lobes.refractedShare);
+  return true;
+}
+
+bool CameraTracer::surfaceVertex(Path& path, const Material* inside, PathSampler& rng,
+                                 std::vector<VisibilityPoint>& points, XYZ& primary, Branches& pending) const {
   const Material& mat = *scene_.materials[path.last.material];
   if (mat.absorbs()) return false;
+  const int bounce = path.bounce;
   const Vec3d wo = -path.dir;
+  if (mat.bsdf->isSpecularOnly() && splitAtDielectric(path, mat, pending)) return true;
   const bool isLast = !mat.bsdf->isSpecularOnly() && nonSpecularVertex(path, mat, inside, rng, points, primary);
   SurfaceScatter s;
   ScatterRecord how;
@@ -232,6 +310,12 @@ bool CameraTracer::surfaceVertex(Path& path, int bounce, const Material* inside,
   if (isLast && !delta) return false;  // the photons gathered at this point stand for the rest
   for (int k = 0; k < kSpectralNodes; ++k)
     path.T[size_t(k)] *= float(lobeWeightAt(s, how, mat, nodes_.nm(k), TransportMode::Radiance));
+  const bool refracted = (s.flags & kTransmission) != 0;
+  if (delta && how.specularInterface)
+    path.rd.bounce(path.last, embree_.triangle(path.last.part, path.last.triangle), how.n, wo, normalize(s.wi),
+                   refracted, refracted ? refractionEta(mat, wo, how.n, path.nmGeometry) : 1.0);
+  else
+    path.rd.valid = false;
   if (delta) {
     ++path.deltaSinceNonDelta;
   } else {
@@ -240,7 +324,7 @@ bool CameraTracer::surfaceVertex(Path& path, int bounce, const Material* inside,
   }
   crossInterface(path.media, mat, path.last, wo, s.flags);
   // Russian roulette on the largest node, relative to the pixel's share.
-  const double level = double(spectralMax(path.T)) / path.weight;
+  const double level = double(spectralMax(path.T)) / path.rouletteBase;
   if (!(level > 0)) return false;
   const double survive = rouletteFactor(settings_.walk, bounce, level, rng);
   if (survive == 0) return false;

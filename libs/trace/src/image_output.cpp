@@ -78,6 +78,7 @@ void writeImageJson(JsonWriter& j, const ImageResult& r) {
   writeCameraSamplesJson(j, r);
   j.key("integration_radius").beginObject();
   j.field("unit", "pixel footprint").field("mean_over_passes", r.radiusScaleMean).field("last_pass", r.radiusScaleLast);
+  j.field("points_mean_mm", r.pointRadiusMeanMm).field("points_p95_mm", r.pointRadiusP95Mm);
   j.endObject();
   j.key("passes_per_rank").beginArray();
   for (long n : r.passesPerRank) j.value(n);

@@ -3,11 +3,40 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "lampyris/core/sobol.h"
 #include "lampyris/trace/photon_gather.h"
 
 namespace lampyris::image_pass {
+
+namespace {
+constexpr double kRadiusBinFloorMm = 1e-6, kRadiusBinRatio = 1.01;
+constexpr size_t kRadiusBins = 4096;  // up to 1e-6·1.01^4096 ≈ 5e11 mm
+}  // namespace
+
+void RadiusTally::add(const std::vector<VisibilityPoint>& points) {
+  if (bins.empty()) bins.assign(kRadiusBins, 0);
+  const double perBin = 1 / std::log(kRadiusBinRatio);
+  for (const VisibilityPoint& vp : points) {
+    const double r = double(vp.radius);
+    sumMm += r;
+    ++count;
+    const double b = std::floor(std::log(std::max(r, kRadiusBinFloorMm) / kRadiusBinFloorMm) * perBin);
+    ++bins[std::min(kRadiusBins - 1, size_t(std::max(0.0, b)))];
+  }
+}
+
+double RadiusTally::quantileMm(double q) const {
+  if (count == 0) return 0;
+  const double want = q * double(count);
+  long below = 0;
+  for (size_t b = 0; b < bins.size(); ++b) {
+    below += bins[b];
+    if (double(below) >= want) return kRadiusBinFloorMm * std::pow(kRadiusBinRatio, double(b + 1));
+  }
+  return kRadiusBinFloorMm * std::pow(kRadiusBinRatio, double(bins.size()));
+}
 
 PassRunner::PassRunner(const Scene& s, const EmbreeScene& e, const ImageCamera& c, const ImageOptions& o,
                        const ImagePlan& p)
@@ -58,6 +87,7 @@ long PassRunner::gather(long pass, const std::vector<VisibilityPoint>& points, b
   const bool bins = receivers && firstGroup;
   if (!plan.photonPass || (points.empty() && !bins)) return 0;
   largestGroup = std::max(largestGroup, long(points.size()));
+  radii.add(points);
   const VisibilityGrid surfaces(points, false);
   const VisibilityGrid volumes = plan.media ? VisibilityGrid(points, true) : VisibilityGrid();
   PhotonGatherInput in{&points, &surfaces, &volumes, guides.empty() ? nullptr : &guides, bins ? receivers : nullptr};

@@ -20,6 +20,18 @@ constexpr long kPilotPass = 1L << 40;  // the pilot's photon streams, apart from
 constexpr double kGuideFloor = 0.2;    // the share of photons that stay uniform in direction
 constexpr int kSampleBits = 16;        // a pixel's samples of a pass: at most 2^16 (stream index bits)
 
+// The integration radii of the visibility points photons were gathered at: their mean, and
+// their distribution in bins 1 % wide in log radius (from 1 nm), for percentiles.
+struct RadiusTally {
+  double sumMm = 0;
+  long count = 0;
+  std::vector<long> bins;
+  void add(const std::vector<VisibilityPoint>& points);
+  [[nodiscard]] double meanMm() const { return count > 0 ? sumMm / double(count) : 0.0; }
+  // The radius below which a fraction q of the points lie (to the bins' 1 %), mm.
+  [[nodiscard]] double quantileMm(double q) const;
+};
+
 struct PassRunner {
   const Scene& scene;
   const EmbreeScene& embree;
@@ -31,6 +43,7 @@ struct PassRunner {
   WalkSettings walk;
   uint64_t seed;
   long largestGroup = 0;
+  RadiusTally radii;
   std::vector<DirectionGuide> guides;  // one per light; empty: unguided photons
   SampleAllocation samples;            // per pixel; empty: plan.samplesPerPixel everywhere
   int pilotSamples = 0;                // per pixel in the pilot; 0: no pilot

@@ -158,6 +158,8 @@ Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, c
   out.radiusScaleLast = opt.radiusScale * radiusShrink(opt.radiusAlpha, std::max(0L, s.passes - 1));
   for (long p = 0; p < s.passes; ++p) out.radiusScaleMean += opt.radiusScale * radiusShrink(opt.radiusAlpha, p);
   out.radiusScaleMean /= double(std::max(1L, s.passes));
+  out.pointRadiusMeanMm = runner.radii.meanMm();
+  out.pointRadiusP95Mm = runner.radii.quantileMm(0.95);
   acc.fill(out.X, out.Y, out.Z, out.relNoise, out.intensity);
   out.stats = imageStatistics(out.Y);
   out.samplesPerPixel = runner.samples.perPixel;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "lampyris/bsdf/fresnel.h"
 #include "lampyris/core/sampling.h"
 
 namespace lampyris {
@@ -121,6 +122,36 @@ double lobeWeightAt(const SurfaceScatter& s, const ScatterRecord& how, const Mat
     if (b && b->flags == s.flags) v = b->weight;
   }
   return std::isfinite(v) ? v : 0.0;
+}
+
+namespace {
+// A fixed lobe number: 0 always reflects (uLobe < F), just below 1 refracts unless F is 1.
+struct FixedLobe {
+  double u;
+  double uniform() const { return u; }
+};
+}  // namespace
+
+bool splitDielectric(const SurfaceHit& hit, const Material& mat, const Vec3d& wo, double nm, const SpectralNodes& nodes,
+                     TransportMode mode, SplitLobes& out) {
+  const SpecularInterface* si = mat.bsdf->specularInterface();
+  if (!si || si->kind != SpecularInterface::Kind::Dielectric) return false;
+  FixedLobe reflect{0.0}, refract{std::nextafter(1.0, 0.0)};
+  ScatterRecord how;
+  if (!scatter<true>(hit, mat, wo, nm, mode, reflect, out.reflected, &how) ||
+      !scatter<false>(hit, mat, wo, nm, mode, refract, out.refracted, nullptr) ||
+      !(out.reflected.flags & kReflection) || !(out.refracted.flags & kTransmission))
+    return false;
+  out.n = how.n;
+  const double c = dot(wo, how.n), cosI = std::min(std::abs(c), 1.0);
+  for (int k = 0; k < kSpectralNodes; ++k) {
+    const double ior = (*si->spectrum)(nodes.nm(k)), eta = c > 0 ? ior : 1 / ior;
+    const double sin2T = (1 - cosI * cosI) / (eta * eta);
+    const double F = sin2T >= 1 ? 1.0 : fresnelDielectricFromCosines(cosI, std::sqrt(1 - sin2T), eta);
+    out.reflectedShare[size_t(k)] = float(F);
+    out.refractedShare[size_t(k)] = float((1 - F) * (mode == TransportMode::Radiance ? 1 / (eta * eta) : 1.0));
+  }
+  return true;
 }
 
 Frame interactionFrame(const SurfaceHit& hit, const Vec3d& wo, bool twoSided, bool* flipped) {

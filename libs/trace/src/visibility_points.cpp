@@ -1,6 +1,32 @@
 #include "lampyris/trace/visibility_points.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace lampyris {
+
+namespace {
+
+// Cells of twice the median radius, so that a photon's lookup tests about the points that can
+// hold it even when a few radii are far larger (footprints magnified by curved optics, grazing
+// views); grown while the points' boxes would fill more than kEntriesPerPoint cells each on
+// average, and never under a sixteenth of the largest diameter (no point in more than 33³ cells).
+constexpr double kEntriesPerPoint = 12;
+
+double cellSide(const std::vector<VisibilityPoint>& points, const std::vector<uint32_t>& chosen, double maxR) {
+  std::vector<float> r(chosen.size());
+  for (size_t i = 0; i < chosen.size(); ++i) r[i] = points[chosen[i]].radius;
+  std::nth_element(r.begin(), r.begin() + ptrdiff_t(r.size() / 2), r.end());
+  double cell = std::max(2 * double(r[r.size() / 2]), maxR / 8);
+  for (;;) {
+    double entries = 0;
+    for (float ri : r) entries += std::pow(std::floor(2 * double(ri) / cell) + 2, 3);
+    if (entries <= kEntriesPerPoint * double(r.size()) || cell >= 2 * maxR) return std::min(cell, 2 * maxR);
+    cell *= 1.5;
+  }
+}
+
+}  // namespace
 
 VisibilityGrid::VisibilityGrid(const std::vector<VisibilityPoint>& points, bool volume) : points_(&points) {
   std::vector<uint32_t> chosen;
@@ -13,7 +39,7 @@ VisibilityGrid::VisibilityGrid(const std::vector<VisibilityPoint>& points, bool 
     maxR = std::max(maxR, double(points[i].radius));
   }
   if (chosen.empty() || !(maxR > 0)) return;
-  cell_ = 2 * maxR;
+  cell_ = cellSide(points, chosen, maxR);
   inverseCell_ = 1 / cell_;
   origin_ = b.lo - Vec3d{maxR, maxR, maxR};
   const size_t buckets = std::max<size_t>(1024, chosen.size() * 2);

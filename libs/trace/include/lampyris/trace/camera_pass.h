@@ -12,6 +12,10 @@
 // - an earlier point gathers only photons whose every interaction was a delta lobe (caustics),
 //   the path's own continuation finding the rest.
 // Plain backward mode (no photons) stores nothing and never stops at a depth.
+// Before its first non-delta vertex a path splits at smooth dielectrics: it follows both the
+// reflection and the refraction, each with its Fresnel share per node (splitDielectric), while
+// the smaller share is at least 1 % of the sample; so the few-per-cent reflections in a lens
+// (ghost images of the dies) reach every sample of a pixel instead of being rare bright ones.
 // A receiver camera's path (image_camera.h) starts on the receiver as on a white Lambertian
 // surface: direct light there by a shadow ray, then a cosine-distributed direction that counts
 // as its first non-delta sample (so dies its rays cross are never counted, the shadow ray has
@@ -24,6 +28,7 @@
 #include "lampyris/trace/image_camera.h"
 #include "lampyris/trace/light.h"
 #include "lampyris/trace/path_vertex.h"
+#include "lampyris/trace/ray_differential.h"
 #include "lampyris/trace/surface_hit.h"
 #include "lampyris/trace/visibility_points.h"
 
@@ -56,17 +61,21 @@ class CameraTracer final {
 
  private:
   struct Path;
+  struct Branches;
   // A receiver's first vertex (see the header's rules): direct light, then the path's first
   // direction.
   void startOnReceiver(Path& path, PathSampler& rng, XYZ& primary) const;
   // Does a point stored now end the path's depth?
   [[nodiscard]] bool lastPoint(const Path& path) const;
   // One step of a path: false when it ends.
-  bool step(Path& path, int bounce, PathSampler& rng, std::vector<VisibilityPoint>& points, XYZ& primary) const;
+  bool step(Path& path, PathSampler& rng, std::vector<VisibilityPoint>& points, XYZ& primary, Branches& pending) const;
   bool volumeVertex(Path& path, const Vec3d& x, const Material& inside, PathSampler& rng,
                     std::vector<VisibilityPoint>& points, XYZ& primary) const;
-  bool surfaceVertex(Path& path, int bounce, const Material* inside, PathSampler& rng,
-                     std::vector<VisibilityPoint>& points, XYZ& primary) const;
+  bool surfaceVertex(Path& path, const Material* inside, PathSampler& rng, std::vector<VisibilityPoint>& points,
+                     XYZ& primary, Branches& pending) const;
+  // Splits the path at a dielectric (both lobes, header rules): true if it did, the reflection
+  // then pending.
+  bool splitAtDielectric(Path& path, const Material& mat, Branches& pending) const;
   // Direct light and the visibility point at a non-specular surface vertex; true if the point
   // is the path's last (its continuation only through delta lobes).
   bool nonSpecularVertex(const Path& path, const Material& mat, const Material* inside, PathSampler& rng,

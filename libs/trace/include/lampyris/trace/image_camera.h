@@ -57,6 +57,7 @@ class ImageCamera final {
   [[nodiscard]] const Vec3d& right() const { return right_; }
   [[nodiscard]] const Vec3d& up() const { return up_; }
   [[nodiscard]] double pixelMm() const { return pixelMm_; }
+  [[nodiscard]] double pixelAngle() const { return pixelAngle_; }  // perspective: a pixel's width over its distance
   // A receiver's: the side of a square of its cells' area, mm.
   [[nodiscard]] double cellSideMm() const { return std::sqrt(cellMm_[0] * cellMm_[1]); }
   // Area of one pixel on the image plane, m² (orthographic; a receiver's cell; 0 for perspective).

@@ -67,6 +67,9 @@ struct ImageResult {
   // Integration radii relative to the pixel footprint: the mean over the passes (the blur of
   // the result) and the last pass's.
   double radiusScaleMean = 0, radiusScaleLast = 0;
+  // The integration radii at the visibility points this process gathered photons at (every
+  // pass, every group), mm: their mean and 95th percentile, the blur bound in length (0: none).
+  double pointRadiusMeanMm = 0, pointRadiusP95Mm = 0;
   StopReason reason = StopReason::PassLimit;
   ImageIntensity intensity;  // orthographic images only
   // Camera samples of each pixel in every pass (adaptive sampling); empty: plan.samplesPerPixel

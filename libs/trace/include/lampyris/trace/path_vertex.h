@@ -16,6 +16,7 @@
 #include "lampyris/core/rng.h"
 #include "lampyris/core/sampling.h"
 #include "lampyris/core/sobol.h"
+#include "lampyris/trace/spectral_nodes.h"
 #include "lampyris/trace/surface_hit.h"
 
 namespace lampyris {
@@ -131,6 +132,20 @@ bool scatterAtSurface(const SurfaceHit& hit, const Material& mat, const Vec3d& w
 // ignored).
 double lobeWeightAt(const SurfaceScatter& s, const ScatterRecord& how, const Material& mat, double nm,
                     TransportMode mode);
+
+// A smooth dielectric's two lobes followed at once (a camera path's splitting): each lobe's
+// direction and flags as scatterAtSurface gives them at nm when it chooses that lobe, and its
+// share at each node λk: F(λk) for the reflection, (1 − F(λk))·(1/η(λk)² for radiance) for the
+// refraction, so the two branches together carry the expectation of one sampled choice.
+struct SplitLobes {
+  SurfaceScatter reflected, refracted;
+  Vec3d n;  // the normal the reflection used (ScatterRecord::n)
+  SpectralValues reflectedShare{}, refractedShare{};
+};
+// False (out undefined) when the material is no dielectric interface or only one lobe is left
+// at nm (total internal reflection, grazing incidence).
+bool splitDielectric(const SurfaceHit& hit, const Material& mat, const Vec3d& wo, double nm, const SpectralNodes& nodes,
+                     TransportMode mode, SplitLobes& out);
 
 // The BSDF frame at a hit: shading normal, unless it disagrees with the geometric one about
 // which side wo is on (grazing hits on coarse meshes); z faces wo on two-sided surfaces.

@@ -45,8 +45,8 @@ struct VisibilityPoint {
   }
 };
 
-// Cells of side ≥ the largest radius; each point is listed in every cell its sphere's box
-// overlaps. Buckets in one array (counts, prefix sums, entries): built once per pass, read
+// Cells of about twice the median radius (visibility_points.cpp); each point is listed in every
+// cell its sphere's box overlaps. Buckets in one array (counts, prefix sums, entries): built once per pass, read
 // by every photon thread without locks. The lookups take the visitor as a template argument:
 // they run several times per photon, an indirect call each would cost as much as the test.
 class VisibilityGrid final {
