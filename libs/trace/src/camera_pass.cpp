@@ -97,6 +97,10 @@ CameraTracer::CameraTracer(const Scene& scene, const EmbreeScene& embree, const 
                            const SpectralNodes& nodes, const LightSampler& lights, CameraSettings settings)
     : scene_(scene), embree_(embree), camera_(camera), nodes_(nodes), lights_(lights), settings_(settings) {
   assert(settings_.validate().ok() && "camera pass: settings out of range (validate them first)");
+  specularAtNodes_.resize(scene.materials.size());
+  for (size_t m = 0; m < scene.materials.size(); ++m)
+    if (const SpecularInterface* si = scene.materials[m]->bsdf->specularInterface())
+      for (int k = 0; k < kSpectralNodes; ++k) specularAtNodes_[m][size_t(k)] = float((*si->spectrum)(nodes.nm(k)));
 }
 
 void CameraTracer::directAtSurface(const SurfaceHit& hit, const Frame& f, const Vec3d& woLocal, const Material& mat,
@@ -271,7 +275,9 @@ bool CameraTracer::splitAtDielectric(Path& path, const Material& mat, Branches& 
   if (path.nonDelta > 0 || pending.size == kMaxBranches || !mat.isDielectric) return false;
   SplitLobes lobes;
   const Vec3d wo = -path.dir;
-  if (!splitDielectric(path.last, mat, wo, path.nmGeometry, nodes_, TransportMode::Radiance, lobes)) return false;
+  if (!splitDielectric(path.last, mat, wo, path.nmGeometry, specularAtNodes_[path.last.material],
+                       TransportMode::Radiance, lobes))
+    return false;
   const double level = double(spectralMax(path.T)) / path.weight;
   if (level * std::min(double(spectralMax(lobes.reflectedShare)), double(spectralMax(lobes.refractedShare))) <
       kSplitAbove)
@@ -308,8 +314,12 @@ bool CameraTracer::surfaceVertex(Path& path, const Material* inside, PathSampler
   if (!scatterAtSurface(path.last, mat, wo, path.nmGeometry, TransportMode::Radiance, rng, s, &how)) return false;
   const bool delta = (s.flags & kSpecular) != 0;
   if (isLast && !delta) return false;  // the photons gathered at this point stand for the rest
-  for (int k = 0; k < kSpectralNodes; ++k)
-    path.T[size_t(k)] *= float(lobeWeightAt(s, how, mat, nodes_.nm(k), TransportMode::Radiance));
+  const SpecularInterface* si = mat.bsdf->specularInterface();
+  if (si && si->kind == SpecularInterface::Kind::Mirror)  // the reflectance at each node
+    for (int k = 0; k < kSpectralNodes; ++k) path.T[size_t(k)] *= specularAtNodes_[path.last.material][size_t(k)];
+  else
+    for (int k = 0; k < kSpectralNodes; ++k)
+      path.T[size_t(k)] *= float(lobeWeightAt(s, how, mat, nodes_.nm(k), TransportMode::Radiance));
   const bool refracted = (s.flags & kTransmission) != 0;
   if (delta && how.specularInterface)
     path.rd.bounce(path.last, embree_.triangle(path.last.part, path.last.triangle), how.n, wo, normalize(s.wi),

@@ -132,8 +132,8 @@ struct FixedLobe {
 };
 }  // namespace
 
-bool splitDielectric(const SurfaceHit& hit, const Material& mat, const Vec3d& wo, double nm, const SpectralNodes& nodes,
-                     TransportMode mode, SplitLobes& out) {
+bool splitDielectric(const SurfaceHit& hit, const Material& mat, const Vec3d& wo, double nm,
+                     const SpectralValues& iorAtNodes, TransportMode mode, SplitLobes& out) {
   const SpecularInterface* si = mat.bsdf->specularInterface();
   if (!si || si->kind != SpecularInterface::Kind::Dielectric) return false;
   FixedLobe reflect{0.0}, refract{std::nextafter(1.0, 0.0)};
@@ -145,7 +145,7 @@ bool splitDielectric(const SurfaceHit& hit, const Material& mat, const Vec3d& wo
   out.n = how.n;
   const double c = dot(wo, how.n), cosI = std::min(std::abs(c), 1.0);
   for (int k = 0; k < kSpectralNodes; ++k) {
-    const double ior = (*si->spectrum)(nodes.nm(k)), eta = c > 0 ? ior : 1 / ior;
+    const double ior = double(iorAtNodes[size_t(k)]), eta = c > 0 ? ior : 1 / ior;
     const double sin2T = (1 - cosI * cosI) / (eta * eta);
     const double F = sin2T >= 1 ? 1.0 : fresnelDielectricFromCosines(cosI, std::sqrt(1 - sin2T), eta);
     out.reflectedShare[size_t(k)] = float(F);

@@ -97,6 +97,9 @@ class CameraTracer final {
   const SpectralNodes& nodes_;
   const LightSampler& lights_;
   CameraSettings settings_;
+  // Per material with a specular interface: its spectrum (a mirror's reflectance, a
+  // dielectric's index) at the nodes, so a specular vertex does not look it up 16 times.
+  std::vector<SpectralValues> specularAtNodes_;
 };
 
 // Radius (mm) of the integration sphere for a footprint of width w seen at cos θ: the disc has

@@ -142,10 +142,10 @@ struct SplitLobes {
   Vec3d n;  // the normal the reflection used (ScatterRecord::n)
   SpectralValues reflectedShare{}, refractedShare{};
 };
-// False (out undefined) when the material is no dielectric interface or only one lobe is left
-// at nm (total internal reflection, grazing incidence).
-bool splitDielectric(const SurfaceHit& hit, const Material& mat, const Vec3d& wo, double nm, const SpectralNodes& nodes,
-                     TransportMode mode, SplitLobes& out);
+// `iorAtNodes`: the material's index at the nodes. False (out undefined) when the material is no
+// dielectric interface or only one lobe is left at nm (total internal reflection, grazing).
+bool splitDielectric(const SurfaceHit& hit, const Material& mat, const Vec3d& wo, double nm,
+                     const SpectralValues& iorAtNodes, TransportMode mode, SplitLobes& out);
 
 // The BSDF frame at a hit: shading normal, unless it disagrees with the geometric one about
 // which side wo is on (grazing hits on coarse meshes); z faces wo on two-sided surfaces.
