@@ -98,9 +98,11 @@ CameraTracer::CameraTracer(const Scene& scene, const EmbreeScene& embree, const 
     : scene_(scene), embree_(embree), camera_(camera), nodes_(nodes), lights_(lights), settings_(settings) {
   assert(settings_.validate().ok() && "camera pass: settings out of range (validate them first)");
   specularAtNodes_.resize(scene.materials.size());
-  for (size_t m = 0; m < scene.materials.size(); ++m)
-    if (const SpecularInterface* si = scene.materials[m]->bsdf->specularInterface())
+  for (size_t m = 0; m < scene.materials.size(); ++m) {
+    const Bsdf* bsdf = scene.materials[m]->bsdf.get();  // null: an absorber
+    if (const SpecularInterface* si = bsdf ? bsdf->specularInterface() : nullptr)
       for (int k = 0; k < kSpectralNodes; ++k) specularAtNodes_[m][size_t(k)] = float((*si->spectrum)(nodes.nm(k)));
+  }
 }
 
 void CameraTracer::directAtSurface(const SurfaceHit& hit, const Frame& f, const Vec3d& woLocal, const Material& mat,
