@@ -54,8 +54,8 @@ double SunLight::pdfLi(const Vec3d&, const Vec3d& wi) const {
   return uniformConePdf(cosHalfAngle_, dot(-wi, source_.frame.z));
 }
 
-std::optional<Emission> SunLight::emittedAlong(const Vec3d&, const Vec3d& dir, double tMax, double u) const {
-  if (std::isfinite(tMax) || dot(-dir, source_.frame.z) < cosHalfAngle_) return std::nullopt;
+std::optional<Emission> SunLight::emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax, double u) const {
+  if (!crossedBy(o, dir, tMax)) return std::nullopt;
   Emission e;
   double weightPerLumen = 0;
   e.nm = spectrum_.sample(u, &weightPerLumen);
