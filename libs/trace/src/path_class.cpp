@@ -1,6 +1,7 @@
 #include "lampyris/trace/path_class.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -42,13 +43,20 @@ struct JoinedVisit {
   int events = 0;  // kMaxVisitEvents + 1: more than are kept
 };
 
+// The visits of a join in order: at most both sides' and the vertex's, no allocation (a join
+// runs at every deposit of a run with path classes).
+struct JoinedVisits {
+  std::array<JoinedVisit, 2 * kMaxPathVisits + 1> items;
+  size_t size = 0;
+};
+
 // Appends `v`, as the same visit when it is on the last one's part.
-void appendVisit(std::vector<JoinedVisit>& out, const JoinedVisit& v) {
-  if (out.empty() || out.back().part != v.part) {
-    out.push_back(v);
+void appendVisit(JoinedVisits& out, const JoinedVisit& v) {
+  if (out.size == 0 || out.items[out.size - 1].part != v.part) {
+    out.items[out.size++] = v;
     return;
   }
-  JoinedVisit& last = out.back();
+  JoinedVisit& last = out.items[out.size - 1];
   const int kept = std::min(last.events, kMaxVisitEvents);
   if (last.events <= kMaxVisitEvents) last.reflected |= (v.reflected << kept) & 0xFFFFu;
   last.events = std::min(kMaxVisitEvents + 1, last.events + v.events);
@@ -68,20 +76,19 @@ JoinedVisit visitOf(const PathClass& c, size_t i, bool backward) {
 }  // namespace
 
 PathClass joinPathClasses(const PathClass& light, const PathClass& camera, VertexEvent at, int maxVisits) {
-  std::vector<JoinedVisit> visits;
-  visits.reserve(size_t(light.visits + camera.visits + 1));
+  JoinedVisits visits;
   for (size_t i = 0; i < light.visits; ++i) appendVisit(visits, visitOf(light, i, false));
   // A camera side cut short has lost the visits next to the vertex: no event to place there.
   if (at != VertexEvent::None && camera.visits > 0 && !camera.more)
     appendVisit(visits, JoinedVisit{camera.part[camera.visits - 1u], at == VertexEvent::Reflected ? 1u : 0u, 1});
   for (size_t i = camera.visits; i-- > 0;) appendVisit(visits, visitOf(camera, i, true));
   PathClass out;
-  out.more = light.more || camera.more || int(visits.size()) > maxVisits;
-  out.visits = uint8_t(std::min<size_t>(visits.size(), size_t(std::clamp(maxVisits, 0, kMaxPathVisits))));
+  out.more = light.more || camera.more || int(visits.size) > maxVisits;
+  out.visits = uint8_t(std::min(visits.size, size_t(std::clamp(maxVisits, 0, kMaxPathVisits))));
   for (size_t i = 0; i < out.visits; ++i) {
-    out.part[i] = visits[i].part;
-    out.reflected[i] = uint16_t(visits[i].reflected);
-    out.events[i] = uint8_t(visits[i].events);
+    out.part[i] = visits.items[i].part;
+    out.reflected[i] = uint16_t(visits.items[i].reflected);
+    out.events[i] = uint8_t(visits.items[i].events);
   }
   return out;
 }

@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "lampyris/core/cie.h"
 #include "lampyris/core/sampling.h"
@@ -164,9 +165,9 @@ void gatherPhotons(const Scene& scene, const EmbreeScene& embree, const LightSam
               Rng rng(seed, kImagePhotonStream, uint64_t(pass) * uint64_t(photons) + i);
               const PhotonSample ph = lights.sampleLe(rng, double(photons), in.guides);
               GatherVisitor v{scene, nodes, in, out, cmf(ph.nm) * ph.lumens, ph.nm};
-              PathTracker tracker(std::max(1, in.pathVisits));
+              std::optional<PathTracker> tracker;  // only with path classes: none per photon otherwise
               if (tally) {
-                v.path = &tracker;
+                v.path = &tracker.emplace(in.pathVisits);
                 v.classes = tally;
               }
               walkPhoton(scene, embree, rng, ph.origin, ph.direction, ph.nm, walk, v);
@@ -220,9 +221,9 @@ void binPhotonsIntoImage(const Scene& scene, const EmbreeScene& embree, const Li
               Rng rng(seed, kImagePhotonStream, uint64_t(pass) * uint64_t(photons) + i);
               const PhotonSample ph = lights.sampleLe(rng, double(photons));
               BinVisitor v{camera, cosCone, scale, out, cmf(ph.nm) * ph.lumens, ph.origin};
-              PathTracker tracker(std::max(1, pathVisits));
+              std::optional<PathTracker> tracker;
               if (tally) {
-                v.path = &tracker;
+                v.path = &tracker.emplace(pathVisits);
                 v.classes = tally;
               }
               walkPhoton(scene, embree, rng, ph.origin, ph.direction, ph.nm, walk, v);
