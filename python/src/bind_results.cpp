@@ -159,6 +159,9 @@ void bindImage(py::module_& m) {
       .def_property_readonly("passes", [](const ImageView& v) { return v.image().passes; })
       .def_property_readonly("photons", [](const ImageView& v) { return v.image().photons; })
       .def_property_readonly(
+          "photons_per_pass", [](const ImageView& v) { return v.image().photonsPerPass; },
+          "Photons of each group of a pass (the plan's balance, or image_photons_per_pass); 0 without photons.")
+      .def_property_readonly(
           "noise", [](const ImageView& v) { return finiteOrNone(v.image().noise); },
           "RMS relative error over the lit pixels.")
       .def_property_readonly("seconds", [](const ImageView& v) { return v.image().seconds; })

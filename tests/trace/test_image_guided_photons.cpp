@@ -22,6 +22,7 @@ TEST(ImageGuidedPhotons, GuidedEqualsUnguidedWithinNoiseAndHasLessOfIt) {
   ImageOptions guided = testing::fixedPasses(ImageMethod::Bidirectional, passes, 100000, 4, 21);
   ImageOptions unguided = testing::fixedPasses(ImageMethod::Bidirectional, passes, 100000, 4, 22);
   unguided.guidePhotons = false;
+  guided.imagePhotonsPerPass = unguided.imagePhotonsPerPass = 100000;  // equal photons, not the plan's balance
   const auto g = testing::render(s, s.scene.images[0], guided);
   const auto u = testing::render(s, s.scene.images[0], unguided);
   ASSERT_EQ(g.Y.size(), size_t(pixels * pixels));

@@ -42,6 +42,7 @@ std::optional<InvalidSetting> TraceSettings::invalid() const {
                           "found max_seconds = " + toShortString(maxSeconds) + ", expected a positive time"};
   const std::optional<InvalidSetting> checks[] = {
       below("photons_per_pass", photonsPerPass, 1),
+      below("image_photons_per_pass", imagePhotonsPerPass, 0),
       below("max_passes", maxPasses, 1),
       below("min_passes", minPasses, std::min(2L, maxPasses), " (the noise estimate needs two passes)"),
       above("min_passes", minPasses, maxPasses, " (= max_passes)"),
@@ -100,7 +101,7 @@ Status loadPathClasses(LoadState& s, YamlMap& trace, TraceSettings::PathClasses&
 Status loadTrace(LoadState& s, const YAML::Node& node) {
   LAMPYRIS_ASSIGN_OR_RETURN(
       auto m, YamlMap::from(node, s.ctx, "'trace'",
-                            {"method", "target_noise", "max_seconds", "seed", "photons_per_pass", "min_passes",
+                            {"method", "target_noise", "max_seconds", "seed", "photons_per_pass", "image_photons_per_pass", "min_passes",
                              "max_passes", "max_bounces", "backward_depth", "samples_per_pixel",
                              "max_visibility_points", "radius_alpha", "guide_photons", "adaptive_sampling",
                              "path_classes"}));
@@ -116,6 +117,7 @@ Status loadTrace(LoadState& s, const YAML::Node& node) {
   t.seed = uint64_t(seed);
   long bounces = t.maxBounces, depth = t.backwardDepth, spp = t.samplesPerPixel;
   LAMPYRIS_TRY(readCount(s, m, "photons_per_pass", t.photonsPerPass, false));
+  LAMPYRIS_TRY(readCount(s, m, "image_photons_per_pass", t.imagePhotonsPerPass, false));
   LAMPYRIS_TRY(readCount(s, m, "max_passes", t.maxPasses, false));
   // Without min_passes, the default stops at max_passes.
   if (!m.has("min_passes")) t.minPasses = std::min(t.minPasses, t.maxPasses);
@@ -128,8 +130,8 @@ Status loadTrace(LoadState& s, const YAML::Node& node) {
   t.backwardDepth = int(depth);
   t.samplesPerPixel = int(spp);
   // Left out (0), the plan chooses; written, it must be a count.
-  if (const auto bad = m.has("samples_per_pixel") ? below("samples_per_pixel", spp, 1) : std::nullopt)
-    return s.ctx.error(m.node("samples_per_pixel"), bad->message);
+  for (const auto& [key, value] : {std::pair{"samples_per_pixel", spp}, {"image_photons_per_pass", t.imagePhotonsPerPass}})
+    if (const auto bad = m.has(key) ? below(key, value, 1) : std::nullopt) return s.ctx.error(m.node(key), bad->message);
   if (const auto bad = t.invalid()) return s.ctx.error(m.has(bad->key) ? m.node(bad->key) : node, bad->message);
   LAMPYRIS_TRY(loadPathClasses(s, m, t.pathClasses));
   m.finish();

@@ -175,7 +175,14 @@ Result<std::unique_ptr<EmbreeScene>> EmbreeScene::build(const Scene& scene) {
 
 EmbreeScene::~EmbreeScene() = default;
 
+namespace {
+thread_local long raysCast = 0;
+}  // namespace
+
+long EmbreeScene::raysCastOnThisThread() { return raysCast; }
+
 RayHit EmbreeScene::intersect(const Vec3f& o, const Vec3f& d, float tMax) const {
+  ++raysCast;
   RayHit h;
   if (!isFinite(o) || !isFinite(d)) return h;
   RTCIntersectContext ctx;
@@ -193,6 +200,7 @@ RayHit EmbreeScene::intersect(const Vec3f& o, const Vec3f& d, float tMax) const 
 }
 
 bool EmbreeScene::occluded(const Vec3f& o, const Vec3f& d, float tMax) const {
+  ++raysCast;
   if (!isFinite(o) || !isFinite(d)) return false;
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);

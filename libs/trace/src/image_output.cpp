@@ -73,7 +73,8 @@ void writeImageJson(JsonWriter& j, const ImageResult& r) {
   j.beginObject();
   j.field("name", r.name).field("method", toString(r.plan.method)).field("photon_pass", r.plan.photonPass);
   j.field("width", r.width).field("height", r.height).field("pixel_mm", r.pixelMm);
-  j.field("passes", r.passes).field("photons", r.photons).field("visibility_points", r.visibilityPoints);
+  j.field("passes", r.passes).field("photons", r.photons).field("photons_per_pass", r.photonsPerPass);
+  j.field("visibility_points", r.visibilityPoints);
   j.field("resumed_from_pass", r.resumedFromPass).field("samples_per_pixel", r.plan.samplesPerPixel);
   writeCameraSamplesJson(j, r);
   j.key("integration_radius").beginObject();

@@ -47,7 +47,8 @@ PassRunner::PassRunner(const Scene& s, const EmbreeScene& e, const ImageCamera& 
       plan(p),
       lights(s),
       nodes(s),
-      seed(o.seed + o.streamSalt * 0x9E3779B97F4A7C15ull) {
+      seed(o.seed + o.streamSalt * 0x9E3779B97F4A7C15ull),
+      photonsPerPass(o.photonsPerPass) {
   walk.maxBounces = o.maxBounces;
 }
 
@@ -98,8 +99,8 @@ long PassRunner::gather(long pass, const std::vector<VisibilityPoint>& points, b
     in.imageWidth = camera.width();
     in.imagePixels = double(pixels());
   }
-  gatherPhotons(scene, embree, lights, nodes, in, seed, pass, opt.photonsPerPass, walk, image, classes);
-  return opt.photonsPerPass;
+  gatherPhotons(scene, embree, lights, nodes, in, seed, pass, photonsPerPass, walk, image, classes);
+  return photonsPerPass;
 }
 
 void PassRunner::traceRows(long pass, std::vector<XYZ>& image, bool withClasses,
@@ -127,9 +128,9 @@ void PassRunner::traceCamera(long pass, std::vector<XYZ>& image, std::vector<Vis
 // visibility-point cap.
 long PassRunner::run(long pass, std::vector<XYZ>& image, PathTally* classes) {
   if (plan.method == ImageMethod::ForwardOnly) {
-    binPhotonsIntoImage(scene, embree, lights, camera, opt.forwardConeDeg, seed, pass, opt.photonsPerPass, walk, image,
+    binPhotonsIntoImage(scene, embree, lights, camera, opt.forwardConeDeg, seed, pass, photonsPerPass, walk, image,
                         classes, scene.trace.pathClasses.on ? scene.trace.pathClasses.maxVisits : 0);
-    return opt.photonsPerPass;
+    return photonsPerPass;
   }
   long photons = 0;
   std::vector<VisibilityPoint> group;

@@ -2,11 +2,13 @@
 // One image pass (camera paths in groups of rows, each group followed by its photons) and the
 // pilot that precedes the passes (image_pilot.cpp): private to image_render.cpp's estimate.
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "lampyris/trace/camera_pass.h"
 #include "lampyris/trace/direction_guide.h"
 #include "lampyris/trace/image_render.h"
+#include "lampyris/trace/photon_balance.h"
 #include "lampyris/trace/pixel_samples.h"
 #include "lampyris/trace/receiver_set.h"
 #include "lampyris/trace/spectral_nodes.h"
@@ -53,6 +55,11 @@ struct PassRunner {
   // The pilot's photon usefulness (photonUsefulness: DirectionGuide::kCells per light), kept
   // when it guides the photons.
   std::vector<double> pilotUsefulness;
+  // Photons a pass traces beside the camera paths: opt.photonsPerPass unless the caller sets it
+  // (an image takes the pilot's `balance`).
+  long photonsPerPass;
+  bool wantsBalance = false;             // the pilot runs for the balance alone (images)
+  std::optional<PhotonBalance> balance;  // with a pilot that traced photons (photon_balance.h)
 
   PassRunner(const Scene& s, const EmbreeScene& e, const ImageCamera& c, const ImageOptions& o, const ImagePlan& p);
   [[nodiscard]] size_t pixels() const { return size_t(camera.width()) * size_t(camera.height()); }
@@ -61,8 +68,8 @@ struct PassRunner {
   // light by path class (CameraPathClasses' measure); returns the photons it traced.
   long run(long pass, std::vector<XYZ>& image, PathTally* classes = nullptr);
   // The pilot (own streams, not counted; the same on every process and every resume): learns
-  // the photon guides (opt.guidePhotons, with a photon pass) and the samples per pixel
-  // (opt.adaptiveSampling).
+  // the photon guides (opt.guidePhotons, with a photon pass), the samples per pixel
+  // (opt.adaptiveSampling) and, with a photon pass, the photon balance (also alone: wantsBalance).
   void runPilot();
   // The camera pass of `pass` alone: direct light into `image`, every visibility point appended
   // to `points` (no cap: a receiver's, whose points go to a photon pass shared with others).

@@ -13,6 +13,7 @@
 #include "image_pass.h"
 #include "lampyris/core/sobol.h"
 #include "lampyris/trace/photon_gather.h"
+#include "lampyris/trace/photon_balance.h"
 
 namespace lampyris::image_pass {
 
@@ -50,21 +51,33 @@ PilotPixels pilotPixels(const std::vector<XYZ>& slot, int n, int W, int H) {
   return p;
 }
 
+
+// Per pixel, the Y of its n slots summed over n (the pixel's pilot estimate).
+std::vector<double> pixelY(const std::vector<XYZ>& slot, int n, size_t pixels) {
+  std::vector<double> y(pixels, 0);
+  for (size_t i = 0; i < pixels; ++i)
+    for (int s = 0; s < n; ++s) y[i] += slot[i * size_t(n) + size_t(s)].Y / n;
+  return y;
+}
+
 }  // namespace
 
 void PassRunner::runPilot() {
   const bool guide = opt.guidePhotons && plan.photonPass;
   const bool adapt = opt.adaptiveSampling && plan.method != ImageMethod::ForwardOnly && plan.samplesPerPixel > 1;
-  if (!guide && !adapt) return;
+  if (!guide && !adapt && !(wantsBalance && plan.photonPass)) return;
   const int W = camera.width(), H = camera.height();
   const int n = pilotSamples = pilotSamplesPerPixel(plan.samplesPerPixel, pixels());
   std::vector<XYZ> slot(pixels() * size_t(n));
   std::vector<VisibilityPoint> points;
   const CameraTracer tracer(scene, embree, camera, nodes, lights, cameraSettings(0));
+  long cameraRays = 0;
   for (int first = 0; first < H; first += kRowsPerBlock) {
     const int rows = std::min(kRowsPerBlock, H - first);
     std::vector<std::vector<VisibilityPoint>> rowPoints(static_cast<size_t>(rows));
+    std::vector<long> rowRays(static_cast<size_t>(rows), 0);
     tbb::parallel_for(0, rows, [&](int r) {
+      const long raysBefore = EmbreeScene::raysCastOnThisThread();
       for (int x = 0; x < W; ++x) {
         const uint32_t pixel = uint32_t((first + r) * W + x);
         for (int s = 0; s < n; ++s) {
@@ -74,32 +87,51 @@ void PassRunner::runPilot() {
           tracer.tracePath(pixel, 1.0, sampler, rowPoints[size_t(r)], slot[k], k);
         }
       }
+      rowRays[size_t(r)] = EmbreeScene::raysCastOnThisThread() - raysBefore;
     });
+    for (long rays : rowRays) cameraRays += rays;
     // Past the visibility-point cap the pilot keeps only the samples' direct light.
     for (auto& rp : rowPoints)
       if (long(points.size() + rp.size()) <= opt.maxVisibilityPoints) points.insert(points.end(), rp.begin(), rp.end());
   }
-  if (plan.photonPass && !points.empty()) {
+  PhotonPassProbe probe{n, std::vector<double>(pixels(), 0.0), 0};
+  const std::vector<double> directY = pixelY(slot, n, pixels());
+  const bool photons = plan.photonPass && !points.empty();
+  if (photons) {
     const VisibilityGrid surfaces(points, false);
     const VisibilityGrid volumes = plan.media ? VisibilityGrid(points, true) : VisibilityGrid();
     const PhotonGatherInput in{&points, &surfaces, &volumes, nullptr};
     if (guide) {
-      pilotUsefulness = photonUsefulness(scene, embree, lights, nodes, in, seed, kPilotPass, opt.photonsPerPass, walk,
-                                         adapt ? &slot : nullptr);
+      pilotUsefulness =
+          photonUsefulness(scene, embree, lights, nodes, in, seed, kPilotPass, opt.photonsPerPass, walk, &slot, &probe);
       const size_t cells = size_t(DirectionGuide::kCells);
       for (size_t l = 0; l < lights.size(); ++l)
         guides.emplace_back(std::span<const double>(pilotUsefulness).subspan(l * cells, cells), kGuideFloor);
     } else {
-      gatherPhotons(scene, embree, lights, nodes, in, seed, kPilotPass, opt.photonsPerPass, walk, slot);
+      gatherPhotons(scene, embree, lights, nodes, in, seed, kPilotPass, opt.photonsPerPass, walk, slot, nullptr,
+                    &probe);
     }
   }
+  const PilotPixels pilot = pilotPixels(slot, n, W, H);
   if (adapt) {
     // A quarter of the uniform count everywhere: no pixel's noise grows more than twofold, and
     // a rare bright path in a dark pixel (a sliver of a die image the pilot missed) weighs no
     // more than four times what it would with uniform samples.
     const int floor = std::max(1, plan.samplesPerPixel / 4), cap = std::min(65535, 128 * plan.samplesPerPixel);
-    samples = allocatePixelSamples(pilotPixels(slot, n, W, H), long(pixels()) * plan.samplesPerPixel, floor, cap);
+    samples = allocatePixelSamples(pilot, long(pixels()) * plan.samplesPerPixel, floor, cap);
   }
+  if (!photons) return;
+  std::vector<double> photonY = pixelY(slot, n, pixels());
+  for (size_t i = 0; i < photonY.size(); ++i) {
+    photonY[i] -= directY[i];
+    probe.oddY[i] /= n;
+  }
+  PhotonBalanceInput in;
+  in.shares = measurePhotonNoiseShares(pilot, photonY, probe.oddY, samples, plan.samplesPerPixel);
+  in.pilotPhotons = opt.photonsPerPass;
+  in.cameraRaysPerPass = double(cameraRays) * double(plan.samplesPerPixel) / double(n);
+  in.pilotPhotonRays = double(probe.rays);
+  balance = balancePhotons(in, photonFloor(opt.photonsPerPass), opt.photonsPerPass);
 }
 
 std::string guideNote(const std::string& who, const Light& light, const DirectionGuide& g, long pilotPhotons) {

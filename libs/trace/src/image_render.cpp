@@ -70,6 +70,24 @@ DriverOptions driverOptions(const ImageOptions& o) {
   return d;
 }
 
+// The image's photons per pass: image_photons_per_pass when set, else the pilot's balance, else
+// photons_per_pass (forward images; a pilot whose camera left no visibility point), with a note.
+void choosePhotons(PassRunner& runner, ImagePlan& plan, const std::string& imageName) {
+  const ImageOptions& o = runner.opt;
+  const std::string who = "image '" + imageName + "'";
+  if (!plan.photonPass && plan.method != ImageMethod::ForwardOnly) return;
+  if (o.imagePhotonsPerPass >= 1) {
+    runner.photonsPerPass = o.imagePhotonsPerPass;
+    plan.notes.push_back(who + ": " + std::to_string(o.imagePhotonsPerPass) + " photons per pass (image_photons_per_pass)");
+  } else if (runner.balance) {
+    runner.photonsPerPass = runner.balance->photonsPerPass;
+    plan.notes.push_back(balanceNote(who, *runner.balance, o.photonsPerPass));
+  } else {
+    plan.notes.push_back(who + ": " + std::to_string(o.photonsPerPass) + " photons per pass (photons_per_pass" +
+                         (plan.method == ImageMethod::ForwardOnly ? ")" : "; the pilot's points met no photon)"));
+  }
+}
+
 }  // namespace
 
 double radiusShrink(double alpha, long pass) {
@@ -85,6 +103,8 @@ Status ImageOptions::validate() const {
   if (!(radiusScale > 0) || !std::isfinite(radiusScale))
     return optionOutOfRange("radius_scale", radiusScale, "a finite number > 0");
   if (!(radiusAlpha > 0 && radiusAlpha <= 1)) return optionOutOfRange("radius_alpha", radiusAlpha, "in (0, 1]");
+  if (imagePhotonsPerPass < 0)
+    return optionOutOfRange("image_photons_per_pass", double(imagePhotonsPerPass), "≥ 1, or 0 for the plan's choice");
   if (maxVisibilityPoints < 1) return optionOutOfRange("max_visibility_points", double(maxVisibilityPoints), "≥ 1");
   if (maxBounces < 1) return optionOutOfRange("max_bounces", maxBounces, "≥ 1");
   if (!(forwardConeDeg > 0 && forwardConeDeg < 90))
@@ -101,6 +121,7 @@ ImageOptions imageOptionsFromScene(const Scene& scene) {
                                            : ImageMethod::Auto;
   o.seed = t.seed;
   o.photonsPerPass = t.photonsPerPass;
+  o.imagePhotonsPerPass = t.imagePhotonsPerPass;
   o.minPasses = t.minPasses;
   o.maxPasses = t.maxPasses;
   o.targetNoise = t.targetNoise;
@@ -135,7 +156,9 @@ Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, c
 
   const auto t0 = std::chrono::steady_clock::now();
   PassRunner runner(scene, embree, camera, opt, out.plan);
+  runner.wantsBalance = true;
   runner.runPilot();
+  choosePhotons(runner, out.plan, image.name);
   for (size_t l = 0; l < runner.guides.size(); ++l)
     out.plan.notes.push_back(image_pass::guideNote("image '" + image.name + "'", runner.lights.light(l),
                                                    runner.guides[l], opt.photonsPerPass));
@@ -175,6 +198,8 @@ Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, c
   out.reason = s.reason;
   out.seconds = secondsSince(t0);
   out.visibilityPoints = runner.largestGroup;
+  out.photonBalance = runner.balance;
+  out.photonsPerPass = out.plan.photonPass || out.plan.method == ImageMethod::ForwardOnly ? runner.photonsPerPass : 0;
   out.radiusScaleLast = opt.radiusScale * radiusShrink(opt.radiusAlpha, std::max(0L, s.passes - 1));
   for (long p = 0; p < s.passes; ++p) out.radiusScaleMean += opt.radiusScale * radiusShrink(opt.radiusAlpha, p);
   out.radiusScaleMean /= double(std::max(1L, s.passes));

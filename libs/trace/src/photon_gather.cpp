@@ -130,24 +130,37 @@ struct BinVisitor {
 // order before the next batch starts, so memory stays bounded by one batch (a photon may add to
 // dozens of points) and the sums do not depend on the threads.
 // With `classes`, each chunk's path classes are merged the same way.
+// A chunk's deposits into the pixels, and into the probe's odd half when the chunk is odd.
+void addChunk(long chunk, const std::vector<PixelDeposit>& deposits, std::vector<XYZ>& pixelXyz,
+              PhotonPassProbe* probe) {
+  for (const auto& d : deposits) pixelXyz[d.pixel] += d.xyz;
+  if (!probe || chunk % 2 == 0) return;
+  for (const auto& d : deposits) probe->oddY[d.pixel / uint32_t(probe->slotsPerPixel)] += d.xyz.Y;
+}
+
 template <typename MakeAndWalk>
-void runChunks(long photons, std::vector<XYZ>& pixelXyz, PathTally* classes, MakeAndWalk&& traceOne) {
+void runChunks(long photons, std::vector<XYZ>& pixelXyz, PathTally* classes, PhotonPassProbe* probe,
+               MakeAndWalk&& traceOne) {
   const long chunks = (photons + kChunk - 1) / kChunk;
   const size_t slots = static_cast<size_t>(std::min(chunks, kChunksPerBatch));
   std::vector<std::vector<PixelDeposit>> deposits(slots);
   std::vector<PathTally> chunkClasses(classes ? slots : 0);
+  std::vector<long> rays(slots, 0);
   for (long firstChunk = 0; firstChunk < chunks; firstChunk += kChunksPerBatch) {
     const long batch = std::min(kChunksPerBatch, chunks - firstChunk);
     tbb::parallel_for(0L, batch, [&](long b) {
+      const long raysBefore = EmbreeScene::raysCastOnThisThread();
       auto& out = deposits[size_t(b)];
       out.clear();
       PathTally* tally = classes ? &chunkClasses[size_t(b)] : nullptr;
       if (tally) tally->clear();
       const long first = (firstChunk + b) * kChunk, count = std::min(kChunk, photons - first);
       for (long i = 0; i < count; ++i) traceOne(uint64_t(first + i), out, tally);
+      rays[size_t(b)] = EmbreeScene::raysCastOnThisThread() - raysBefore;
     });
     for (long b = 0; b < batch; ++b) {  // fixed order: sums independent of the threads
-      for (const auto& d : deposits[size_t(b)]) pixelXyz[d.pixel] += d.xyz;
+      addChunk(firstChunk + b, deposits[size_t(b)], pixelXyz, probe);
+      if (probe) probe->rays += rays[size_t(b)];
       if (classes)
         for (const auto& [key, flux] : chunkClasses[size_t(b)]) (*classes)[key] += flux;
     }
@@ -158,9 +171,10 @@ void runChunks(long photons, std::vector<XYZ>& pixelXyz, PathTally* classes, Mak
 
 void gatherPhotons(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
                    const SpectralNodes& nodes, const PhotonGatherInput& in, uint64_t seed, long pass, long photons,
-                   const WalkSettings& walk, std::vector<XYZ>& pixelXyz, PathTally* classes) {
+                   const WalkSettings& walk, std::vector<XYZ>& pixelXyz, PathTally* classes,
+                   PhotonPassProbe* probe) {
   const bool keepClasses = classes && in.pointClasses && in.pathVisits > 0;
-  runChunks(photons, pixelXyz, keepClasses ? classes : nullptr,
+  runChunks(photons, pixelXyz, keepClasses ? classes : nullptr, probe,
             [&](uint64_t i, std::vector<PixelDeposit>& out, PathTally* tally) {
               Rng rng(seed, kImagePhotonStream, uint64_t(pass) * uint64_t(photons) + i);
               const PhotonSample ph = lights.sampleLe(rng, double(photons), in.guides);
@@ -176,7 +190,8 @@ void gatherPhotons(const Scene& scene, const EmbreeScene& embree, const LightSam
 
 std::vector<double> photonUsefulness(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
                                      const SpectralNodes& nodes, const PhotonGatherInput& in, uint64_t seed, long pass,
-                                     long photons, const WalkSettings& walk, std::vector<XYZ>* pixelXyz) {
+                                     long photons, const WalkSettings& walk, std::vector<XYZ>* pixelXyz,
+                                     PhotonPassProbe* probe) {
   const size_t cells = size_t(DirectionGuide::kCells), values = cells * lights.size();
   const long chunks = (photons + kChunk - 1) / kChunk;
   std::vector<std::vector<double>> perChunk(static_cast<size_t>(chunks));
@@ -184,7 +199,9 @@ std::vector<double> photonUsefulness(const Scene& scene, const EmbreeScene& embr
   const std::vector<DirectionGuide> uniform(lights.size());
   PhotonGatherInput unguided = in;
   unguided.guides = &uniform;  // uniform numbers, but each photon names its cell
+  std::vector<long> rays(static_cast<size_t>(chunks), 0);
   tbb::parallel_for(0L, chunks, [&](long c) {
+    const long raysBefore = EmbreeScene::raysCastOnThisThread();
     std::vector<double>& sums = perChunk[size_t(c)];
     sums.assign(values, 0);
     std::vector<PixelDeposit> out;
@@ -201,12 +218,14 @@ std::vector<double> photonUsefulness(const Scene& scene, const EmbreeScene& embr
       for (const auto& d : out) y += d.xyz.Y;
       sums[size_t(ph.light) * cells + size_t(ph.guideCell)] += y;
     }
+    rays[size_t(c)] = EmbreeScene::raysCastOnThisThread() - raysBefore;
   });
   std::vector<double> total(values, 0);
   for (const auto& sums : perChunk)  // chunk order: independent of the threads
     for (size_t k = 0; k < values; ++k) total[k] += sums[k];
-  for (const auto& deposits : kept)
-    for (const auto& d : deposits) (*pixelXyz)[d.pixel] += d.xyz;
+  for (size_t c = 0; c < kept.size(); ++c) addChunk(long(c), kept[c], *pixelXyz, probe);
+  for (long r : rays)
+    if (probe) probe->rays += r;
   return total;
 }
 
@@ -216,7 +235,7 @@ void binPhotonsIntoImage(const Scene& scene, const EmbreeScene& embree, const Li
                          int pathVisits) {
   const double cosCone = std::cos(coneDeg * kPi / 180);
   const double scale = 1.0 / (camera.pixelAreaM2() * 2 * kPi * (1 - cosCone));
-  runChunks(photons, pixelXyz, pathVisits > 0 ? classes : nullptr,
+  runChunks(photons, pixelXyz, pathVisits > 0 ? classes : nullptr, nullptr,
             [&](uint64_t i, std::vector<PixelDeposit>& out, PathTally* tally) {
               Rng rng(seed, kImagePhotonStream, uint64_t(pass) * uint64_t(photons) + i);
               const PhotonSample ph = lights.sampleLe(rng, double(photons));

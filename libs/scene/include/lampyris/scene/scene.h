@@ -187,6 +187,8 @@ struct TraceSettings {
   uint64_t seed = 1;
   // Extensions of the contract (optional keys):
   long photonsPerPass = 1'000'000;        // ≥ 1
+  long imagePhotonsPerPass = 0;           // an image's photons per pass, ≥ 1; 0: the run plan
+                                          // chooses (at most photonsPerPass)
   long minPasses = 4;                     // ≤ maxPasses and ≥ 2: the noise estimate needs two
                                           // passes (1 only when maxPasses is 1)
   long maxPasses = 1'000'000;             // ≥ 1

@@ -45,6 +45,9 @@ class EmbreeScene final {
   [[nodiscard]] RayHit intersect(const Vec3f& origin, const Vec3f& dir, float tMax = INFINITY) const;
   // True when anything lies on the open segment (shadow rays).
   [[nodiscard]] bool occluded(const Vec3f& origin, const Vec3f& dir, float tMax) const;
+  // Rays this thread has cast so far (intersect and occluded, every scene): a deterministic
+  // measure of a task's cost, read before and after it (the image pilot's, photon_balance.h).
+  [[nodiscard]] static long raysCastOnThisThread();
 
   // Float vertices exactly as Embree sees them.
   [[nodiscard]] const std::vector<Vec3f>& vertices(uint32_t part) const { return vertices_[part]; }

@@ -13,6 +13,7 @@
 #include "lampyris/trace/image_accumulator.h"
 #include "lampyris/trace/image_plan.h"
 #include "lampyris/trace/path_class_report.h"
+#include "lampyris/trace/photon_balance.h"
 #include "lampyris/trace/progressive.h"
 
 namespace lampyris {
@@ -21,7 +22,11 @@ struct ImageOptions {
   ImageMethod method = ImageMethod::Auto;
   uint64_t seed = 1;
   uint64_t streamSalt = 0;  // distinct per image of one run (e.g. its index)
+  // The photons of the pilot and, for an image with a photon pass, the most a pass traces: the
+  // plan balances them against the camera samples from the pilot (photon_balance.h), unless
+  // imagePhotonsPerPass ≥ 1 fixes them.
   long photonsPerPass = 1'000'000;
+  long imagePhotonsPerPass = 0;
   int samplesPerPixel = 0;  // ≥ 1, or 0 for the plan's choice (choosePixelSamples)
   long minPasses = 4, maxPasses = 1'000'000;
   double targetNoise = 0.01, maxSeconds = 120;
@@ -67,6 +72,8 @@ struct ImageResult {
   ImagePlan plan;
   ImageStats stats;
   long passes = 0, photons = 0, visibilityPoints = 0;  // visibility points: largest group
+  long photonsPerPass = 0;                             // of each group of a pass (0: no photon pass)
+  std::optional<PhotonBalance> photonBalance;          // what the pilot measured for that choice
   std::vector<long> passesPerRank;                     // how the passes were shared out (one entry per MPI rank)
   long resumedFromPass = 0;                            // passes taken from a checkpoint
   double noise = INFINITY, seconds = 0;

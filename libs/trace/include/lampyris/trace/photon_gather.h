@@ -44,19 +44,31 @@ struct PhotonGatherInput {
   double imagePixels = 1;                                // with pointClasses: pixels in the image
 };
 
+// What the image pilot learns of its photon pass beside the deposits (photon_balance.h): the
+// rays it cast, and per pixel the Y its odd chunks of photons deposited (a deposit's tally
+// index over slotsPerPixel is its pixel). The odd and even chunks are independent halves of
+// the pass: their difference measures the photons' share of a pixel's noise.
+struct PhotonPassProbe {
+  int slotsPerPixel = 1;
+  std::vector<double> oddY;  // per pixel, sized by the caller
+  long rays = 0;
+};
+
 // Adds the photon pass of `photons` photons (pass `pass`) to `pixelXyz` (one per pixel), and
-// with in.pointClasses its path classes to *classes.
+// with in.pointClasses its path classes to *classes; with `probe`, fills it in.
 void gatherPhotons(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
                    const SpectralNodes& nodes, const PhotonGatherInput& in, uint64_t seed, long pass, long photons,
-                   const WalkSettings& walk, std::vector<XYZ>& pixelXyz, PathTally* classes = nullptr);
+                   const WalkSettings& walk, std::vector<XYZ>& pixelXyz, PathTally* classes = nullptr,
+                   PhotonPassProbe* probe = nullptr);
 
 // What the photons of a pass brought to the visibility points (their Y deposits, summed) by the
 // cell of their direction numbers: DirectionGuide::kCells values per light, light after light
 // (the pilot that guides later passes). Sums independent of the threads. With `pixelXyz`, the
-// deposits are also added to it, as gatherPhotons does.
+// deposits are also added to it, as gatherPhotons does, and with `probe` it is filled in.
 std::vector<double> photonUsefulness(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
                                      const SpectralNodes& nodes, const PhotonGatherInput& in, uint64_t seed, long pass,
-                                     long photons, const WalkSettings& walk, std::vector<XYZ>* pixelXyz = nullptr);
+                                     long photons, const WalkSettings& walk, std::vector<XYZ>* pixelXyz = nullptr,
+                                     PhotonPassProbe* probe = nullptr);
 
 // Forward only (orthographic): photons leaving the lamp within `coneDeg` of the view direction
 // are binned at the pixel their last vertex projects to: L = ΣΦ·cmf / (A_pixel·Ω_cone). With
