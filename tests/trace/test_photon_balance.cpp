@@ -118,42 +118,45 @@ TEST(PhotonBalance, KeepsWithinItsBoundsAndTakesTheCapWithoutAMeasure) {
 // value over lit pixels changes by Q_ph·N₀·(1/N₁ − 1/N₂)/lit, whatever the camera's share. Both
 // images share their seed (the same camera samples); their variances are taken relative to the
 // analytic luminance. The pilot's photons are many (its pixel means, which its relative
-// variances divide by, within ~3 %). The measured change has the spread of 8 passes over ~200
-// pixels (~5 %), the pilot's estimate from one pass of halves about 10 %: within 30 %.
+// variances divide by, within ~3 %). With uniform samples the passes' photon noise is the
+// pilot's; with adaptive ones a pixel given fewer samples averages its photons over fewer
+// spheres (here 1.37 times the variance), which the pilot's slot-by-slot halves predict. The
+// measured change has the spread of 8 passes over ~200 pixels (~5 %), the pilot's estimate from
+// one pass of halves about 10 %: within 30 %.
 TEST(PhotonBalance, PilotHalvesMeasureThePhotonsShareOfTheNoise) {
   auto s = testing::loadInline(testing::testDir("photon_balance_halves"), sceneWithDirectLed(0));
   ASSERT_TRUE(s.embree);
   const long passes = 8, n0 = 2'000'000, n1 = 100'000, n2 = 1'000'000;
-  ImageOptions few = balancedPasses(passes, n0, 3), many = few;
-  // Uniform samples, as in the pilot: with adaptive ones a pixel given fewer samples than the
-  // pilot's averages its photons over fewer spheres (here 1.37 times the photon variance).
-  few.adaptiveSampling = many.adaptiveSampling = false;
-  few.imagePhotonsPerPass = n1;
-  many.imagePhotonsPerPass = n2;
-  const auto a = testing::render(s, s.scene.images[0], few);
-  const auto b = testing::render(s, s.scene.images[0], many);
-  ASSERT_TRUE(a.photonBalance.has_value());
-  EXPECT_EQ(a.photonsPerPass, n1);
-  EXPECT_EQ(b.photonsPerPass, n2);
-  const PhotonNoiseShares& q = a.photonBalance->shares;
-  ASSERT_GT(q.litPixels, 100);
-  double change = 0;
-  long lit = 0;
-  for (int py = 0; py < kPixels; ++py)
-    for (int px = 0; px < kPixels; ++px) {
-      const double exact = exactLuminance(px, py);
-      if (!(exact > 0.05 * kBrightest)) continue;
-      const size_t i = size_t(py * kPixels + px);
-      const auto perPass = [&](const ImageResult& r) { return std::pow(r.relNoise[i] * r.Y[i] / exact, 2) * passes; };
-      change += perPass(a) - perPass(b);
-      ++lit;
-    }
-  const double measured = change / double(lit);
-  const double predicted = q.photons / double(q.litPixels) * double(n0) * (1.0 / n1 - 1.0 / n2);
-  std::printf("per-pass relative variance over %ld lit pixels: change from %ld to %ld photons %.4g, predicted by "
-              "the pilot's halves %.4g (ratio %.3f); camera share %.3g\n",
-              lit, n1, n2, measured, predicted, measured / predicted, q.camera / double(q.litPixels));
-  EXPECT_NEAR(measured / predicted, 1, 0.3);
+  for (const bool adaptive : {false, true}) {
+    ImageOptions few = balancedPasses(passes, n0, 3), many = few;
+    few.adaptiveSampling = many.adaptiveSampling = adaptive;
+    few.imagePhotonsPerPass = n1;
+    many.imagePhotonsPerPass = n2;
+    const auto a = testing::render(s, s.scene.images[0], few);
+    const auto b = testing::render(s, s.scene.images[0], many);
+    ASSERT_TRUE(a.photonBalance.has_value());
+    EXPECT_EQ(a.photonsPerPass, n1);
+    EXPECT_EQ(b.photonsPerPass, n2);
+    const PhotonNoiseShares& q = a.photonBalance->shares;
+    ASSERT_GT(q.litPixels, 100);
+    double change = 0;
+    long lit = 0;
+    for (int py = 0; py < kPixels; ++py)
+      for (int px = 0; px < kPixels; ++px) {
+        const double exact = exactLuminance(px, py);
+        if (!(exact > 0.05 * kBrightest)) continue;
+        const size_t i = size_t(py * kPixels + px);
+        const auto perPass = [&](const ImageResult& r) { return std::pow(r.relNoise[i] * r.Y[i] / exact, 2) * passes; };
+        change += perPass(a) - perPass(b);
+        ++lit;
+      }
+    const double measured = change / double(lit);
+    const double predicted = q.photons / double(q.litPixels) * double(n0) * (1.0 / n1 - 1.0 / n2);
+    std::printf("%s samples, per-pass relative variance over %ld lit pixels: change from %ld to %ld photons %.4g, "
+                "predicted by the pilot's halves %.4g (ratio %.3f)\n",
+                adaptive ? "adaptive" : "uniform", lit, n1, n2, measured, predicted, measured / predicted);
+    EXPECT_NEAR(measured / predicted, 1, 0.3) << (adaptive ? "adaptive" : "uniform");
+  }
 }
 
 // Photons alone light the diffuser: they carry most of the noise and the plan keeps many (guided
@@ -179,6 +182,16 @@ TEST(PhotonBalance, FollowsThePhotonsShareAndKeepsTheImageUnbiased) {
               withDirect.photonsPerPass, 100 * withDirect.photonBalance->photonShareOfNoise);
   EXPECT_GT(onlyPhotons.photonBalance->photonShareOfNoise, 0.3);
   EXPECT_LT(withDirect.photonsPerPass, onlyPhotons.photonsPerPass / 2);
+  // The camera's share: the pilot's prediction of the whole noise at photons_per_pass, where the
+  // photons' share is small (guided or not), against that image's own noise measure (the spread
+  // of its 12 passes over ~200 pixels: a few per cent).
+  const PhotonNoiseShares& q = withDirect.photonBalance->shares;
+  const double predicted = (q.camera + q.photons) / double(q.litPixels);
+  const double measured = atCap.noise * atCap.noise * double(passes);
+  std::printf("with a direct LED at %ld photons, per-pass relative variance over lit pixels: %.4g measured, %.4g "
+              "predicted (the photons' share %.4g)\n",
+              n0, measured, predicted, q.photons / double(q.litPixels));
+  EXPECT_NEAR(measured / predicted, 1, 0.3);
   bool noted = false;
   for (const auto& n : withDirect.plan.notes) noted = noted || n.find("photons per pass (the plan's choice") != std::string::npos;
   EXPECT_TRUE(noted) << "the plan says how many photons a pass takes";

@@ -52,14 +52,6 @@ PilotPixels pilotPixels(const std::vector<XYZ>& slot, int n, int W, int H) {
 }
 
 
-// Per pixel, the Y of its n slots summed over n (the pixel's pilot estimate).
-std::vector<double> pixelY(const std::vector<XYZ>& slot, int n, size_t pixels) {
-  std::vector<double> y(pixels, 0);
-  for (size_t i = 0; i < pixels; ++i)
-    for (int s = 0; s < n; ++s) y[i] += slot[i * size_t(n) + size_t(s)].Y / n;
-  return y;
-}
-
 }  // namespace
 
 void PassRunner::runPilot() {
@@ -94,8 +86,9 @@ void PassRunner::runPilot() {
     for (auto& rp : rowPoints)
       if (long(points.size() + rp.size()) <= opt.maxVisibilityPoints) points.insert(points.end(), rp.begin(), rp.end());
   }
-  PhotonPassProbe probe{n, std::vector<double>(pixels(), 0.0), 0};
-  const std::vector<double> directY = pixelY(slot, n, pixels());
+  PhotonPassProbe probe{std::vector<float>(slot.size(), 0.0f), 0};
+  PilotSlots kept{n, std::vector<float>(slot.size()), {}};
+  for (size_t k = 0; k < slot.size(); ++k) kept.cameraY[k] = float(slot[k].Y);
   const bool photons = plan.photonPass && !points.empty();
   if (photons) {
     const VisibilityGrid surfaces(points, false);
@@ -121,13 +114,9 @@ void PassRunner::runPilot() {
     samples = allocatePixelSamples(pilot, long(pixels()) * plan.samplesPerPixel, floor, cap);
   }
   if (!photons) return;
-  std::vector<double> photonY = pixelY(slot, n, pixels());
-  for (size_t i = 0; i < photonY.size(); ++i) {
-    photonY[i] -= directY[i];
-    probe.oddY[i] /= n;
-  }
+  kept.oddPhotonY = std::move(probe.oddY);
   PhotonBalanceInput in;
-  in.shares = measurePhotonNoiseShares(pilot, photonY, probe.oddY, samples, plan.samplesPerPixel);
+  in.shares = measurePhotonNoiseShares(kept, slot, samples, plan.samplesPerPixel);
   in.pilotPhotons = opt.photonsPerPass;
   in.cameraRaysPerPass = double(cameraRays) * double(plan.samplesPerPixel) / double(n);
   in.pilotPhotonRays = double(probe.rays);

@@ -20,22 +20,37 @@ long twoSignificantDigits(double n) {
 }
 }  // namespace
 
-PhotonNoiseShares measurePhotonNoiseShares(const PilotPixels& pilot, const std::vector<double>& photonY,
-                                           const std::vector<double>& oddPhotonY, const SampleAllocation& samples,
-                                           int uniformSamples) {
+PhotonNoiseShares measurePhotonNoiseShares(const PilotSlots& slots, const std::vector<XYZ>& whole,
+                                           const SampleAllocation& samples, int uniformSamples) {
+  const size_t n = size_t(slots.samplesPerPixel), pixels = whole.size() / n;
+  std::vector<double> mean(pixels, 0);
+  for (size_t i = 0; i < pixels; ++i)
+    for (size_t s = 0; s < n; ++s) mean[i] += whole[i * n + s].Y / double(n);
+  const ImageStats stats = imageStatistics(mean);
   PhotonNoiseShares q;
-  const ImageStats stats = imageStatistics(pilot.meanY);
-  double spread = 0;
-  for (size_t i = 0; i < pilot.meanY.size(); ++i) {
-    const double m = pilot.meanY[i];
+  double camera = 0, spread = 0;
+  for (size_t i = 0; i < pixels; ++i) {
+    const double m = mean[i];
     if (!(m > 0) || m < stats.litThresholdCdM2) continue;
     ++q.litPixels;
-    const double s = pilot.spreadY[i] / m;
-    spread += s * s / double(std::max(1, samples.at(i, uniformSamples)));
-    const double halves = (photonY[i] - 2 * oddPhotonY[i]) / m;
-    q.photons += halves * halves;
+    double sumD = 0, sumD2 = 0, sumY2 = 0;
+    for (size_t s = 0; s < n; ++s) {
+      const size_t k = i * n + s;
+      const double d = whole[k].Y - double(slots.cameraY[k]) - 2 * double(slots.oddPhotonY[k]);
+      sumD += d;
+      sumD2 += d * d;
+      sumY2 += whole[k].Y * whole[k].Y;
+    }
+    const double slotVar = sumD2 / double(n), pixelVar = sumD * sumD / double(n * n);
+    const double shared = (pixelVar - slotVar / double(n)) / (1 - 1 / double(n)), alone = slotVar - shared;
+    const double spread2 = (sumY2 - double(n) * m * m) / double(n - 1);
+    const double k = double(std::max(1, samples.at(i, uniformSamples)));
+    q.photons += (shared + alone / k) / (m * m);
+    camera += (spread2 - alone) / k / (m * m);
+    spread += spread2 / k / (m * m);
   }
-  q.camera = std::max(spread - q.photons, kLeastCameraShare * spread);
+  q.photons = std::max(0.0, q.photons);
+  q.camera = std::max(camera, kLeastCameraShare * spread);
   return q;
 }
 

@@ -135,7 +135,7 @@ void addChunk(long chunk, const std::vector<PixelDeposit>& deposits, std::vector
               PhotonPassProbe* probe) {
   for (const auto& d : deposits) pixelXyz[d.pixel] += d.xyz;
   if (!probe || chunk % 2 == 0) return;
-  for (const auto& d : deposits) probe->oddY[d.pixel / uint32_t(probe->slotsPerPixel)] += d.xyz.Y;
+  for (const auto& d : deposits) probe->oddY[d.pixel] += float(d.xyz.Y);
 }
 
 template <typename MakeAndWalk>

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "lampyris/core/cie.h"
 #include "lampyris/trace/pixel_samples.h"
 
 namespace lampyris {
@@ -28,14 +29,24 @@ struct PhotonNoiseShares {
   long litPixels = 0;
 };
 
-// The pilot's pixels (its samples' mean and spread, photon part included), the photon part of
-// each pixel's pilot estimate (cd/m²) and that of the odd half of the pilot's photon chunks (an
-// independent half: Var ≈ (photon − 2·odd)²), and the samples per pixel a pass will take.
-// The spread of the samples also holds the photon noise where their points gather different
-// photons: the camera share is the spread's less the photons', at least 1 % of the spread's.
-PhotonNoiseShares measurePhotonNoiseShares(const PilotPixels& pilot, const std::vector<double>& photonY,
-                                           const std::vector<double>& oddPhotonY, const SampleAllocation& samples,
-                                           int uniformSamples);
+// The pilot's samples kept apart (slot = pixel·n + s, n per pixel): each one's Y from the camera
+// (direct light, before the photons), its whole Y, and the Y of the odd half of the pilot's
+// photon chunks. Per slot the halves' difference d = photons − 2·odd has the variance of the
+// slot's photon part, and the pixel mean of d that of the pixel's; from the two, the part of the
+// photon noise its samples share (their spheres overlap and meet the same photons) and the part
+// each has alone. A pass's photon variance of a pixel with k samples is then
+//     V_ph(k) = shared + alone/k,
+// and its camera variance the samples' spread less the photons' "alone" part, over k.
+struct PilotSlots {
+  int samplesPerPixel = 2;                  // ≥ 2
+  std::vector<float> cameraY, oddPhotonY;  // per slot, cd/m²
+};
+
+// Q_cam and Q_ph over the pilot's lit pixels (imageStatistics' threshold on the pilot's means),
+// for the samples per pixel a pass will take, each relative to the pixel's pilot mean; `whole`
+// holds each slot's whole XYZ.
+PhotonNoiseShares measurePhotonNoiseShares(const PilotSlots& slots, const std::vector<XYZ>& whole,
+                                           const SampleAllocation& samples, int uniformSamples);
 
 struct PhotonBalanceInput {
   PhotonNoiseShares shares;

@@ -45,12 +45,11 @@ struct PhotonGatherInput {
 };
 
 // What the image pilot learns of its photon pass beside the deposits (photon_balance.h): the
-// rays it cast, and per pixel the Y its odd chunks of photons deposited (a deposit's tally
-// index over slotsPerPixel is its pixel). The odd and even chunks are independent halves of
-// the pass: their difference measures the photons' share of a pixel's noise.
+// rays it cast, and per tally (the pilot's samples kept apart) the Y its odd chunks of photons
+// deposited. The odd and even chunks are independent halves of the pass: their difference
+// measures the photons' share of the noise.
 struct PhotonPassProbe {
-  int slotsPerPixel = 1;
-  std::vector<double> oddY;  // per pixel, sized by the caller
+  std::vector<float> oddY;  // per tally, sized by the caller
   long rays = 0;
 };
 
