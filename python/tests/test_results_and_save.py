@@ -81,3 +81,23 @@ def test_image_arrays(runs):
     # I = Σ L·A over the orthographic image (pixel area in m²).
     assert image.intensity_cd == pytest.approx(image.luminance_cd_m2.sum() * (1.25e-3) ** 2, rel=1e-9)
     assert image.luminance_cd_m2.max() > 0 and image.passes == 4
+
+
+def test_image_photons_per_pass_are_the_plans_or_the_files(runs, tmp_path):
+    folder, result = runs
+    with open(folder / "cli" / "run.json") as f:
+        cli_image = json.load(f)["images"][0]
+    # The cup lamp's image sees only its mirror and lens: no photon pass, no photons.
+    assert not cli_image["photon_pass"] and cli_image["photons_per_pass"] == 0
+    assert result.images["front"].photons_per_pass == 0
+    # A grey back wall makes it bidirectional: the plan balances its photons (at most the file's
+    # 20 000 a pass), or image_photons_per_pass fixes them; photons of every group of every pass.
+    grey = SCENE.replace("black: {type: absorber}", "black: {type: lambert, reflectance: 0.05}")
+    scene = lampyris.Scene.load(str(write_scene(tmp_path, grey)))
+    planned = scene.run(stop_when_decided=True).images["front"]
+    assert 1000 <= planned.photons_per_pass <= 20_000 and planned.photons % planned.photons_per_pass == 0
+    scene.trace.image_photons_per_pass = 3000
+    fixed = scene.run(stop_when_decided=True).images["front"]
+    assert fixed.photons_per_pass == 3000 and fixed.photons % 3000 == 0
+    with pytest.raises(lampyris.InputError, match="image_photons_per_pass"):
+        scene.trace.image_photons_per_pass = -1

@@ -34,6 +34,11 @@ const BadSetting kBad[] = {
     {"  radius_alpha: 1.5\n", "radius_alpha", "found radius_alpha = 1.5, expected a reduction factor in (0, 1]"},
     {"  photons_per_pass: -5\n", "photons_per_pass", "found photons_per_pass = -5, expected at least 1"},
     {"  photons_per_pass: 0\n", "photons_per_pass", "found photons_per_pass = 0, expected at least 1"},
+    {"  image_photons_per_pass: 0\n", "image_photons_per_pass", "found image_photons_per_pass = 0, expected at least 1"},
+    {"  image_photons_per_pass: -3\n", "image_photons_per_pass",
+     "found image_photons_per_pass = -3, expected at least 1"},
+    {"  image_photons_per_pass: many\n", "image_photons_per_pass",
+     "found 'many' for 'image_photons_per_pass', expected a whole number"},
     {"  min_passes: 5\n  max_passes: 3\n", "min_passes", "found min_passes = 5, expected at most 3 (= max_passes)"},
     {"  min_passes: 1\n", "min_passes",
      "found min_passes = 1, expected at least 2 (the noise estimate needs two passes)"},
@@ -91,6 +96,16 @@ TEST(TraceSettings, ValuesAtTheirBoundsAreKeptAsGiven) {
     EXPECT_EQ(s->trace.backwardDepth, c.backwardDepth);
     EXPECT_EQ(s->trace.samplesPerPixel, c.samplesPerPixel);
   }
+}
+
+// image_photons_per_pass: left out, the plan balances an image's photons (0); written, kept.
+TEST(TraceSettings, ImagePhotonsPerPassAreThePlansUnlessGiven) {
+  auto plan = loadSceneText("image_photons_plan", sceneWithTrace("  photons_per_pass: 50000\n"));
+  ASSERT_TRUE(plan.ok()) << plan.error().toString();
+  EXPECT_EQ(plan->trace.imagePhotonsPerPass, 0);
+  auto fixed = loadSceneText("image_photons_fixed", sceneWithTrace("  image_photons_per_pass: 7000\n"));
+  ASSERT_TRUE(fixed.ok()) << fixed.error().toString();
+  EXPECT_EQ(fixed->trace.imagePhotonsPerPass, 7000);
 }
 
 // path_classes: off by default; true, or a mapping (on), with its defaults or as given.
