@@ -8,3 +8,9 @@ target_link_libraries(bench_images PRIVATE lampyris::trace lampyris::warnings)
 add_executable(bench_mirror_lit bench_mirror_lit.cpp)
 target_include_directories(bench_mirror_lit PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(bench_mirror_lit PRIVATE lampyris::trace lampyris::warnings)
+
+# The sample lamp's image to its noise target: photons_per_pass every pass against the plan's
+# photon balance, in the same run. Run: bench_lamp_image [scene.yaml]
+add_executable(bench_lamp_image bench_lamp_image.cpp)
+target_link_libraries(bench_lamp_image PRIVATE lampyris::trace lampyris::warnings)
+target_compile_definitions(bench_lamp_image PRIVATE LAMPYRIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

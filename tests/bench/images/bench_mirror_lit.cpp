@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
     auto r = renderImage(*scene, **embree, scene->images[0], &*scene->intensity, o);
     if (!r) return std::fprintf(stderr, "%s\n", r.error().toString().c_str()), 2;
     std::printf("| %s | %ld | %.2f | %.2f | %ld | %.2f %% | %.3f |\n", alpha < 1 ? "alpha 2/3" : "fixed",
-                o.photonsPerPass, reachedWall, reachedCpu, r->passes, last * 100, r->radiusScaleMean);
+                r->photonsPerPass, reachedWall, reachedCpu, r->passes, last * 100, r->radiusScaleMean);
   }
   return 0;
 }
