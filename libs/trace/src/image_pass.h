@@ -80,6 +80,7 @@ struct PassRunner {
               const std::vector<PathClass>* pointClasses = nullptr, PathTally* classes = nullptr);
 
  private:
+  long tracePilotCamera(int n, std::vector<XYZ>& slot, std::vector<VisibilityPoint>& points) const;
   void traceRow(const CameraTracer& tracer, long pass, int row, std::vector<VisibilityPoint>& points,
                 std::vector<XYZ>& image, CameraPathClasses* classes) const;
   // The camera pass of `pass` in blocks of rows traced in parallel, each row's points (and with

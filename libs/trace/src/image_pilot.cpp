@@ -51,17 +51,12 @@ PilotPixels pilotPixels(const std::vector<XYZ>& slot, int n, int W, int H) {
   return p;
 }
 
-
 }  // namespace
 
-void PassRunner::runPilot() {
-  const bool guide = opt.guidePhotons && plan.photonPass;
-  const bool adapt = opt.adaptiveSampling && plan.method != ImageMethod::ForwardOnly && plan.samplesPerPixel > 1;
-  if (!guide && !adapt && !(wantsBalance && plan.photonPass)) return;
+// The pilot's camera pass: n samples per pixel, each into its own slot (pixel·n + s), their
+// points up to the cap; returns the rays it cast.
+long PassRunner::tracePilotCamera(int n, std::vector<XYZ>& slot, std::vector<VisibilityPoint>& points) const {
   const int W = camera.width(), H = camera.height();
-  const int n = pilotSamples = pilotSamplesPerPixel(plan.samplesPerPixel, pixels());
-  std::vector<XYZ> slot(pixels() * size_t(n));
-  std::vector<VisibilityPoint> points;
   const CameraTracer tracer(scene, embree, camera, nodes, lights, cameraSettings(0));
   long cameraRays = 0;
   for (int first = 0; first < H; first += kRowsPerBlock) {
@@ -86,6 +81,17 @@ void PassRunner::runPilot() {
     for (auto& rp : rowPoints)
       if (long(points.size() + rp.size()) <= opt.maxVisibilityPoints) points.insert(points.end(), rp.begin(), rp.end());
   }
+  return cameraRays;
+}
+
+void PassRunner::runPilot() {
+  const bool guide = opt.guidePhotons && plan.photonPass;
+  const bool adapt = opt.adaptiveSampling && plan.method != ImageMethod::ForwardOnly && plan.samplesPerPixel > 1;
+  if (!guide && !adapt && !(wantsBalance && plan.photonPass)) return;
+  const int n = pilotSamples = pilotSamplesPerPixel(plan.samplesPerPixel, pixels());
+  std::vector<XYZ> slot(pixels() * size_t(n));
+  std::vector<VisibilityPoint> points;
+  const long cameraRays = tracePilotCamera(n, slot, points);
   PhotonPassProbe probe{std::vector<float>(slot.size(), 0.0f), 0};
   PilotSlots kept{n, std::vector<float>(slot.size()), {}};
   for (size_t k = 0; k < slot.size(); ++k) kept.cameraY[k] = float(slot[k].Y);
@@ -105,13 +111,13 @@ void PassRunner::runPilot() {
                     &probe);
     }
   }
-  const PilotPixels pilot = pilotPixels(slot, n, W, H);
   if (adapt) {
     // A quarter of the uniform count everywhere: no pixel's noise grows more than twofold, and
     // a rare bright path in a dark pixel (a sliver of a die image the pilot missed) weighs no
     // more than four times what it would with uniform samples.
     const int floor = std::max(1, plan.samplesPerPixel / 4), cap = std::min(65535, 128 * plan.samplesPerPixel);
-    samples = allocatePixelSamples(pilot, long(pixels()) * plan.samplesPerPixel, floor, cap);
+    samples = allocatePixelSamples(pilotPixels(slot, n, camera.width(), camera.height()),
+                                   long(pixels()) * plan.samplesPerPixel, floor, cap);
   }
   if (!photons) return;
   kept.oddPhotonY = std::move(probe.oddY);
