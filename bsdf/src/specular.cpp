@@ -58,19 +58,13 @@ std::optional<BsdfSample> sampleSpecularInterface(const SpecularInterface& si, c
   if (si.kind == SpecularInterface::Kind::Mirror)
     return BsdfSample{mirrored, (*si.spectrum)(nm), 0, kReflection | kSpecular, 1};
   // Reflection with probability F, so the weight of either branch is 1.
-  const bool entering = c > 0;
-  const double ior = (*si.spectrum)(nm), eta = entering ? ior : 1.0 / ior;  // n_transmitted / n_incident
-  const double cosI = std::min(std::abs(c), 1.0);
-  const double sin2T = (1 - cosI * cosI) / (eta * eta);
-  if (sin2T >= 1) return BsdfSample{mirrored, 1.0, 0, kReflection | kSpecular, 1};  // total internal reflection
-  const double cosT = std::sqrt(1 - sin2T);
-  if (uLobe < fresnelDielectricFromCosines(cosI, cosT, eta))
-    return BsdfSample{mirrored, 1.0, 0, kReflection | kSpecular, 1};
+  const DielectricFresnel d = dielectricFresnel(c, (*si.spectrum)(nm));
+  if (d.totalInternalReflection || uLobe < d.F) return BsdfSample{mirrored, 1.0, 0, kReflection | kSpecular, 1};
   // wi = -wo/η + (cosI/η − cosT)·n, with n on wo's side.
-  const Vec3d side = entering ? n : -n;
-  const double invEta = 1 / eta;
-  const Vec3d wi = normalize(wo * -invEta + side * (cosI * invEta - cosT));
-  const double weight = mode == TransportMode::Radiance ? invEta * invEta : 1.0;
+  const double eta = d.eta, invEta = 1 / eta;
+  const Vec3d side = c > 0 ? n : -n;
+  const Vec3d wi = normalize(wo * -invEta + side * (d.cosI * invEta - d.cosT));
+  const double weight = mode == TransportMode::Radiance ? d.radianceScale() : 1.0;
   return BsdfSample{wi, weight, 0, kTransmission | kSpecular, eta};
 }
 

@@ -24,10 +24,11 @@ constexpr int kMaxBranches = 8;
 // The footprint by ray differentials stays within this factor of the path-length one.
 constexpr double kDifferentialRange = 8;
 
-// Beer–Lambert absorption over a length, per spectral node.
-void absorb(SpectralValues& T, const Medium& m, double lengthMm, const SpectralNodes& nodes) {
+// Beer–Lambert absorption over a length, per spectral node, from the medium's absorption
+// coefficients there (1/mm).
+void absorb(SpectralValues& T, const SpectralTable& absorptionPerMm, double lengthMm) {
   if (!std::isfinite(lengthMm)) return;
-  for (int k = 0; k < kSpectralNodes; ++k) T[size_t(k)] *= float(std::exp(-m.absorptionPerMm(nodes.nm(k)) * lengthMm));
+  for (int k = 0; k < kSpectralNodes; ++k) T[size_t(k)] *= float(std::exp(-absorptionPerMm[size_t(k)] * lengthMm));
 }
 
 // Every direct-light deposit is checked in debug builds (assert): no NaN or Inf reaches a pixel.
@@ -100,10 +101,13 @@ CameraTracer::CameraTracer(const Scene& scene, const EmbreeScene& embree, const 
     : scene_(scene), embree_(embree), camera_(camera), nodes_(nodes), lights_(lights), settings_(settings) {
   assert(settings_.validate().ok() && "camera pass: settings out of range (validate them first)");
   specularAtNodes_.resize(scene.materials.size());
+  absorptionAtNodes_.resize(scene.materials.size());
   for (size_t m = 0; m < scene.materials.size(); ++m) {
-    const Bsdf* bsdf = scene.materials[m]->bsdf.get();  // null: an absorber
+    const Material& mat = *scene.materials[m];
+    const Bsdf* bsdf = mat.bsdf.get();  // null: an absorber
     if (const SpecularInterface* si = bsdf ? bsdf->specularInterface() : nullptr)
-      for (int k = 0; k < kSpectralNodes; ++k) specularAtNodes_[m][size_t(k)] = float((*si->spectrum)(nodes.nm(k)));
+      specularAtNodes_[m] = nodes.tabulate([&](double nm) { return (*si->spectrum)(nm); });
+    absorptionAtNodes_[m] = nodes.tabulate([&](double nm) { return mat.medium.absorptionPerMm(nm); });
   }
 }
 
@@ -214,7 +218,7 @@ bool CameraTracer::step(Path& path, PathSampler& rng, std::vector<VisibilityPoin
     const Flight flight = flyThroughMedium(inside->medium, segment, rng);
     segment = flight.lengthMm;
     scattered = flight.scatters;
-    absorb(path.T, inside->medium, segment, nodes_);
+    absorb(path.T, absorptionAtNodes_[path.media.top()], segment);
   }
   if (path.diesCount(settings_.backward))
     lights_.forEachEmission(Vec3d(of), path.dir, segment, rng, [&](const Emission& e) {
@@ -330,6 +334,22 @@ bool CameraTracer::splitAtDielectric(Path& path, const Material& mat, Branches& 
   return true;
 }
 
+// The sampled lobe's weight at each node: a mirror's reflectance, a smooth dielectric's lobe
+// from the index at the nodes (`specular`), any other lobe by lobeWeightAt.
+void CameraTracer::scaleByLobeWeights(SpectralValues& T, const SurfaceScatter& s, const ScatterRecord& how,
+                                      const Material& mat, const SpectralTable& specular) const {
+  const SpecularInterface* si = how.specularInterface ? mat.bsdf->specularInterface() : nullptr;
+  if (si && si->kind == SpecularInterface::Kind::Mirror) {
+    for (int k = 0; k < kSpectralNodes; ++k) T[size_t(k)] *= float(specular[size_t(k)]);
+  } else if (si) {
+    const SpectralTable w = dielectricLobeWeights(s, how, specular, TransportMode::Radiance);
+    for (int k = 0; k < kSpectralNodes; ++k) T[size_t(k)] *= float(w[size_t(k)]);
+  } else {
+    for (int k = 0; k < kSpectralNodes; ++k)
+      T[size_t(k)] *= float(lobeWeightAt(s, how, mat, nodes_.nm(k), TransportMode::Radiance));
+  }
+}
+
 bool CameraTracer::surfaceVertex(Path& path, const Material* inside, PathSampler& rng,
                                  std::vector<VisibilityPoint>& points, XYZ& primary, Branches& pending) const {
   const Material& mat = *scene_.materials[path.last.material];
@@ -345,12 +365,7 @@ bool CameraTracer::surfaceVertex(Path& path, const Material* inside, PathSampler
   const bool delta = (s.flags & kSpecular) != 0;
   if (isLast && !delta) return false;  // the photons gathered at this point stand for the rest
   if (path.classes) path.visits.scattered(s.flags);
-  const SpecularInterface* si = mat.bsdf->specularInterface();
-  if (si && si->kind == SpecularInterface::Kind::Mirror)  // the reflectance at each node
-    for (int k = 0; k < kSpectralNodes; ++k) path.T[size_t(k)] *= specularAtNodes_[path.last.material][size_t(k)];
-  else
-    for (int k = 0; k < kSpectralNodes; ++k)
-      path.T[size_t(k)] *= float(lobeWeightAt(s, how, mat, nodes_.nm(k), TransportMode::Radiance));
+  scaleByLobeWeights(path.T, s, how, mat, specularAtNodes_[path.last.material]);
   const bool refracted = (s.flags & kTransmission) != 0;
   if (delta && how.specularInterface)
     path.rd.bounce(path.last, embree_.triangle(path.last.part, path.last.triangle), how.n, wo, normalize(s.wi),

@@ -34,8 +34,9 @@ LightSampler::LightSampler(const Scene& scene) {
       lights_.push_back(makeLight(s));
     flux.push_back(lights_.back()->fluxLm());
     totalFlux_ += flux.back();
-    anyArea_ = anyArea_ || lights_.back()->hasArea();
+    if (lights_.back()->hasArea()) emitters_.push_back({lights_.back().get(), lights_.back()->emittingBall()});
   }
+  anyArea_ = !emitters_.empty();
   pick_ = Distribution1D(flux);
   for (double f : flux) probability_.push_back(totalFlux_ > 0 ? f / totalFlux_ : 0.0);
 }

@@ -21,6 +21,8 @@ struct FlatEmitter {
     double t, cosE;
   };
   [[nodiscard]] std::optional<Crossing> cross(const Vec3d& o, const Vec3d& dir, double tMax) const;
+  // The ball about its centre through its corners: every crossing lies in it.
+  [[nodiscard]] EmittingBall ball() const { return {center, 0.5 * std::hypot(width, height)}; }
 };
 
 // An LED die (a point when its size is zero) or an emitting surface (type: surface): a flat
@@ -40,6 +42,7 @@ class FlatEmitterLight final : public Light {
     return hasArea() && emitter_.cross(o, dir, tMax).has_value();
   }
   bool hasArea() const override { return emitter_.area() > 0; }
+  EmittingBall emittingBall() const override { return emitter_.ball(); }
   std::string describe() const override;
 
  private:
@@ -68,6 +71,7 @@ class RayFileLight final : public Light {
     return hasArea() && footprint_.cross(o, dir, tMax).has_value();
   }
   bool hasArea() const override { return footprint_.area() > 0; }
+  EmittingBall emittingBall() const override { return footprint_.ball(); }
   std::string describe() const override;
   // Relative intensity of the direction histogram (per sr, integrates to 1), source frame.
   [[nodiscard]] double directionDensity(const Vec3d& dirLocal) const;

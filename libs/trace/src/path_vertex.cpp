@@ -124,6 +124,21 @@ double lobeWeightAt(const SurfaceScatter& s, const ScatterRecord& how, const Mat
   return std::isfinite(v) ? v : 0.0;
 }
 
+SpectralTable dielectricLobeWeights(const SurfaceScatter& s, const ScatterRecord& how, const SpectralTable& iorAtNodes,
+                                    TransportMode mode) {
+  SpectralTable w{};
+  const double c = dot(how.wo, how.n);
+  if (c == 0) return w;  // as sampleSpecularInterface: no lobe for wo in the surface
+  const bool reflected = (s.flags & kReflection) != 0;
+  for (int k = 0; k < kSpectralNodes; ++k) {
+    const DielectricFresnel d = dielectricFresnel(c, iorAtNodes[size_t(k)]);
+    const bool reflects = d.totalInternalReflection || how.uLobe < d.F;
+    const double v = reflects || mode != TransportMode::Radiance ? 1.0 : d.radianceScale();
+    w[size_t(k)] = reflects == reflected && std::isfinite(v) ? v : 0.0;
+  }
+  return w;
+}
+
 namespace {
 // A fixed lobe number: 0 always reflects (uLobe < F), just below 1 refracts unless F is 1.
 struct FixedLobe {
@@ -133,7 +148,7 @@ struct FixedLobe {
 }  // namespace
 
 bool splitDielectric(const SurfaceHit& hit, const Material& mat, const Vec3d& wo, double nm,
-                     const SpectralValues& iorAtNodes, TransportMode mode, SplitLobes& out) {
+                     const SpectralTable& iorAtNodes, TransportMode mode, SplitLobes& out) {
   const SpecularInterface* si = mat.bsdf->specularInterface();
   if (!si || si->kind != SpecularInterface::Kind::Dielectric) return false;
   FixedLobe reflect{0.0}, refract{std::nextafter(1.0, 0.0)};
@@ -143,13 +158,11 @@ bool splitDielectric(const SurfaceHit& hit, const Material& mat, const Vec3d& wo
       !(out.reflected.flags & kReflection) || !(out.refracted.flags & kTransmission))
     return false;
   out.n = how.n;
-  const double c = dot(wo, how.n), cosI = std::min(std::abs(c), 1.0);
+  const double c = dot(wo, how.n);
   for (int k = 0; k < kSpectralNodes; ++k) {
-    const double ior = double(iorAtNodes[size_t(k)]), eta = c > 0 ? ior : 1 / ior;
-    const double sin2T = (1 - cosI * cosI) / (eta * eta);
-    const double F = sin2T >= 1 ? 1.0 : fresnelDielectricFromCosines(cosI, std::sqrt(1 - sin2T), eta);
-    out.reflectedShare[size_t(k)] = float(F);
-    out.refractedShare[size_t(k)] = float((1 - F) * (mode == TransportMode::Radiance ? 1 / (eta * eta) : 1.0));
+    const DielectricFresnel d = dielectricFresnel(c, iorAtNodes[size_t(k)]);
+    out.reflectedShare[size_t(k)] = float(d.F);
+    out.refractedShare[size_t(k)] = float((1 - d.F) * (mode == TransportMode::Radiance ? d.radianceScale() : 1.0));
   }
   return true;
 }

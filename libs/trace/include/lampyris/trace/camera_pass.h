@@ -89,6 +89,9 @@ class CameraTracer final {
   // Splits the path at a dielectric (both lobes, header rules): true if it did, the reflection
   // then pending.
   bool splitAtDielectric(Path& path, const Material& mat, Branches& pending) const;
+  // Multiplies T by the weight at each node of the lobe a surface scatter sampled (lobeWeightAt).
+  void scaleByLobeWeights(SpectralValues& T, const SurfaceScatter& s, const ScatterRecord& how, const Material& mat,
+                          const SpectralTable& specular) const;
   // Direct light and the visibility point at a non-specular surface vertex; true if the point
   // is the path's last (its continuation only through delta lobes).
   bool nonSpecularVertex(const Path& path, const Material& mat, const Material* inside, PathSampler& rng,
@@ -116,7 +119,9 @@ class CameraTracer final {
   CameraSettings settings_;
   // Per material with a specular interface: its spectrum (a mirror's reflectance, a
   // dielectric's index) at the nodes, so a specular vertex does not look it up 16 times.
-  std::vector<SpectralValues> specularAtNodes_;
+  std::vector<SpectralTable> specularAtNodes_;
+  // Per material: its medium's absorption coefficient at the nodes (1/mm), for the segments inside it.
+  std::vector<SpectralTable> absorptionAtNodes_;
 };
 
 // Radius (mm) of the integration sphere for a footprint of width w seen at cos θ: the disc has

@@ -17,6 +17,7 @@
 //    open segment [o, o + tMax·dir), seen along −dir, its wavelength from the number u: LED
 //    dies are not geometry, rays cross them. Nothing when the segment misses it.
 // Lights are immutable after construction and safe to share between threads.
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -55,6 +56,26 @@ struct Emission {
   double weight = 0;  // luminance = weight·cmf(nm), cd/m²
 };
 
+// A ball about a light's emitting area (centre and radius, mm; an infinite radius: no bound, as
+// the sun's), so that a camera segment far from every die costs a few multiplications per light.
+struct EmittingBall {
+  Vec3d center;
+  double radiusMm = INFINITY;
+  // False only when the open segment [o, o + tMax·dir) certainly misses the ball: its nearest
+  // point lies beyond the radius by more than the float error of that test and of crossedBy
+  // (1e-9 of the coordinates' scale; `invDirLength2` = 1/|dir|²).
+  [[nodiscard]] bool reachedBy(const Vec3d& o, const Vec3d& dir, double invDirLength2, double tMax) const {
+    const Vec3d v = center - o;
+    double t = dot(v, dir) * invDirLength2;
+    t = t < 0 ? 0 : (t > tMax ? tMax : t);
+    const Vec3d d = v - dir * t;
+    const double slack = 1e-9 * (std::abs(center.x) + std::abs(center.y) + std::abs(center.z) + std::abs(v.x) +
+                                 std::abs(v.y) + std::abs(v.z) + radiusMm);
+    const double reach = radiusMm + slack;
+    return !(dot(d, d) > reach * reach);
+  }
+};
+
 // A source's spectrum as a wavelength sampler whose weights give, per lumen, the XYZ the
 // light carries: E[weight·cmf(nm)] = XYZ of one lumen of that spectrum.
 class SpectralEmission {
@@ -85,6 +106,8 @@ class Light {
   [[nodiscard]] virtual bool crossedBy(const Vec3d& o, const Vec3d& dir, double tMax) const = 0;
   // Does emittedAlong ever find anything (an emitting area a camera ray can cross)?
   [[nodiscard]] virtual bool hasArea() const = 0;
+  // A ball that holds every point where crossedBy finds the light (default: no bound).
+  [[nodiscard]] virtual EmittingBall emittingBall() const { return {}; }
   // For the run plan: how photons and direct light sample this light.
   [[nodiscard]] virtual std::string describe() const = 0;
 };
@@ -131,9 +154,10 @@ class LightSampler final {
   template <typename Random, typename F>
   void forEachEmission(const Vec3d& o, const Vec3d& dir, double tMax, Random& rng, F&& f) const {
     if (!anyArea_) return;
-    for (const auto& l : lights_)
-      if (l->hasArea() && l->crossedBy(o, dir, tMax))
-        if (const auto e = l->emittedAlong(o, dir, tMax, rng.uniform())) f(*e);
+    const double invDirLength2 = 1 / dot(dir, dir);
+    for (const Emitter& l : emitters_)
+      if (l.ball.reachedBy(o, dir, invDirLength2, tMax) && l.light->crossedBy(o, dir, tMax))
+        if (const auto e = l.light->emittedAlong(o, dir, tMax, rng.uniform())) f(*e);
   }
   [[nodiscard]] bool anyArea() const { return anyArea_; }
 
@@ -150,6 +174,12 @@ class LightSampler final {
     return size_t(index);
   }
   std::vector<std::unique_ptr<Light>> lights_;
+  // The lights with an emitting area, in the lights' order, each with its ball.
+  struct Emitter {
+    const Light* light;
+    EmittingBall ball;
+  };
+  std::vector<Emitter> emitters_;
   Distribution1D pick_;
   std::vector<double> probability_;
   double totalFlux_ = 0;

@@ -132,6 +132,12 @@ bool scatterAtSurface(const SurfaceHit& hit, const Material& mat, const Vec3d& w
 // ignored).
 double lobeWeightAt(const SurfaceScatter& s, const ScatterRecord& how, const Material& mat, double nm,
                     TransportMode mode);
+// lobeWeightAt at every node for a smooth dielectric's sampled lobe, from the material's index
+// there (`iorAtNodes`, at the same wavelengths): at each node the lobe the same number uLobe
+// chooses there (reflection if uLobe < F(λk), always under total internal reflection), its
+// weight 1 (1/η(λk)² for a refraction in radiance mode), 0 where that lobe is not the sampled one.
+SpectralTable dielectricLobeWeights(const SurfaceScatter& s, const ScatterRecord& how, const SpectralTable& iorAtNodes,
+                                    TransportMode mode);
 
 // A smooth dielectric's two lobes followed at once (a camera path's splitting): each lobe's
 // direction and flags as scatterAtSurface gives them at nm when it chooses that lobe, and its
@@ -145,7 +151,7 @@ struct SplitLobes {
 // `iorAtNodes`: the material's index at the nodes. False (out undefined) when the material is no
 // dielectric interface or only one lobe is left at nm (total internal reflection, grazing).
 bool splitDielectric(const SurfaceHit& hit, const Material& mat, const Vec3d& wo, double nm,
-                     const SpectralValues& iorAtNodes, TransportMode mode, SplitLobes& out);
+                     const SpectralTable& iorAtNodes, TransportMode mode, SplitLobes& out);
 
 // The BSDF frame at a hit: shading normal, unless it disagrees with the geometric one about
 // which side wo is on (grazing hits on coarse meshes); z faces wo on two-sided surfaces.

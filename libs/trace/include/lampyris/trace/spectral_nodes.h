@@ -14,11 +14,21 @@ namespace lampyris {
 
 constexpr int kSpectralNodes = 16;
 using SpectralValues = std::array<float, kSpectralNodes>;
+// A material's property at the nodes (an index, a reflectance, an absorption coefficient), looked
+// up once per pass, in full precision: a vertex computes from it as from the spectrum itself.
+using SpectralTable = std::array<double, kSpectralNodes>;
 
 class SpectralNodes final {
  public:
   explicit SpectralNodes(const Scene& scene);
   [[nodiscard]] double nm(int k) const { return nm_[size_t(k)]; }
+  // f(λk) at every node k.
+  template <typename F>
+  [[nodiscard]] SpectralTable tabulate(F&& f) const {
+    SpectralTable t{};
+    for (int k = 0; k < kSpectralNodes; ++k) t[size_t(k)] = f(nm_[size_t(k)]);
+    return t;
+  }
   // Monotone cubic (Fritsch–Butland tangents, as PCHIP) in λ between nodes, the end values held
   // outside them; `Values` is SpectralValues or anything indexable like it (PackedSpectrum).
   // It never overshoots its neighbours (so stays ≥ 0) and is exact where the throughput is
