@@ -44,8 +44,12 @@ void RayDifferential::bounce(const SurfaceHit& hit, const TriangleRecord& tri, c
   const Vec3d nn = n * side;
   const bool shading = tri.smooth && std::abs(dot(n, hit.ns)) > 1 - 1e-9;
   const double sign = side * (dot(n, hit.ns) < 0 ? -1.0 : 1.0);
-  const Vec3d dndx = shading ? shadingNormalChange(tri, hit, dpdx) * sign : Vec3d{};
-  const Vec3d dndy = shading ? shadingNormalChange(tri, hit, dpdy) * sign : Vec3d{};
+  Vec3d dndx{}, dndy{};
+  if (shading) {
+    const ShadingNormalChanges dn = shadingNormalChanges(tri, hit, dpdx, dpdy);
+    dndx = dn.dx * sign;
+    dndy = dn.dy * sign;
+  }
   if (refracted && !(std::abs(dot(wi, nn)) > kGrazing)) {
     valid = false;
     return;
@@ -73,7 +77,8 @@ RayDifferential cameraDifferentials(const ImageCamera& camera, const CameraRay& 
   return rd;
 }
 
-Vec3d shadingNormalChange(const TriangleRecord& tri, const SurfaceHit& hit, const Vec3d& dp) {
+ShadingNormalChanges shadingNormalChanges(const TriangleRecord& tri, const SurfaceHit& hit, const Vec3d& dpdx,
+                                          const Vec3d& dpdy) {
   if (!tri.smooth) return {};
   const Vec3d v0(tri.v0), e1 = Vec3d(tri.v1) - v0, e2 = Vec3d(tri.v2) - v0;
   const double a = dot(e1, e1), b = dot(e1, e2), c = dot(e2, e2), det = a * c - b * b;
@@ -84,19 +89,23 @@ Vec3d shadingNormalChange(const TriangleRecord& tri, const SurfaceHit& hit, cons
     *b1 = (c * q1 - b * q2) / det;
     *b2 = (a * q2 - b * q1) / det;
   };
-  double b1 = 0, b2 = 0, d1 = 0, d2 = 0;
+  double b1 = 0, b2 = 0;
   barycentrics(hit.p - v0, &b1, &b2);
-  barycentrics(dp, &d1, &d2);
   const Vec3d n0(tri.n0), n1(tri.n1), n2(tri.n2);
-  Vec3d N = n0 + (n1 - n0) * b1 + (n2 - n0) * b2, dN = (n1 - n0) * d1 + (n2 - n0) * d2;
-  if (dot(N, hit.ng) < 0) {  // the hit's shading normal is on ng's side (surface_hit)
-    N = -N;
-    dN = -dN;
-  }
+  Vec3d N = n0 + (n1 - n0) * b1 + (n2 - n0) * b2;
+  // The hit's shading normal is on ng's side (surface_hit): so is N, and its change with it.
+  const double side = dot(N, hit.ng) < 0 ? -1.0 : 1.0;
+  N = N * side;
   const double len = length(N);
   if (!(len > 0)) return {};
   const Vec3d ns = N * (1 / len);
-  return (dN - ns * dot(ns, dN)) * (1 / len);
+  auto change = [&](const Vec3d& dp) {
+    double d1 = 0, d2 = 0;
+    barycentrics(dp, &d1, &d2);
+    const Vec3d dN = ((n1 - n0) * d1 + (n2 - n0) * d2) * side;
+    return (dN - ns * dot(ns, dN)) * (1 / len);
+  };
+  return {change(dpdx), change(dpdy)};
 }
 
 }  // namespace lampyris

@@ -35,8 +35,13 @@ struct RayDifferential {
 // sees a hemisphere: no pixel footprint to follow).
 RayDifferential cameraDifferentials(const ImageCamera& camera, const CameraRay& ray);
 
-// The change of a hit's unit shading normal for a displacement dp in its triangle's plane, from
-// the vertex normals (zero on a flat triangle).
-Vec3d shadingNormalChange(const TriangleRecord& tri, const SurfaceHit& hit, const Vec3d& dp);
+// The change of a hit's unit shading normal for the displacements dpdx and dpdy in its
+// triangle's plane, from the vertex normals (zero on a flat triangle): the triangle's set-up
+// done once for both.
+struct ShadingNormalChanges {
+  Vec3d dx, dy;
+};
+ShadingNormalChanges shadingNormalChanges(const TriangleRecord& tri, const SurfaceHit& hit, const Vec3d& dpdx,
+                                          const Vec3d& dpdy);
 
 }  // namespace lampyris
