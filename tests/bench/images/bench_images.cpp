@@ -177,7 +177,7 @@ int main(int argc, char** argv) {
     std::printf(
         "\n%s (radius alpha %.2f): %ld passes in %.1f s wall (%ld photons, %d samples per pixel a pass; plan: "
         "%s)\n  cpu_s    rel_rmse\n",
-        toString(run.method).c_str(), run.alpha, r->passes, r->seconds, o.photonsPerPass, o.samplesPerPixel,
+        toString(run.method).c_str(), run.alpha, r->passes, r->seconds, r->photonsPerPass, r->plan.samplesPerPixel,
         r->plan.notes.front().c_str());
     for (size_t i = 0; i < run.curve.seconds.size(); i += std::max<size_t>(1, run.curve.seconds.size() / 12))
       std::printf("  %7.2f  %.4f\n", run.curve.seconds[i], run.curve.rmse[i]);
