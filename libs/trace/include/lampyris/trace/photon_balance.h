@@ -67,9 +67,12 @@ struct PhotonBalance {
 // (no lit pixel, no ray).
 PhotonBalance balancePhotons(const PhotonBalanceInput& in, long floor, long cap);
 
-// The plan's bounds on an image's photons per pass: the scene's photons_per_pass at most, a
-// hundredth of it (and 1000) at least, so pixels darker than the noise measure's lit ones keep photons.
+// The plan's bounds on an image's photons per pass, from the scene's photons_per_pass: a
+// hundredth of it (and 1000) at least, so that pixels darker than the noise measure's lit ones
+// keep photons; four times it at most, so that a pass (and min_passes of them, which a time
+// limit does not cut) stays within a few times what the file asked for.
 long photonFloor(long photonsPerPass);
+long photonCap(long photonsPerPass);
 
 // For the run plan: "image 'hv': 5000 photons per pass (…)".
 std::string balanceNote(const std::string& who, const PhotonBalance& b, long photonsPerPass);
