@@ -168,7 +168,7 @@ void bindTrace(py::module_& m) {
       "Time limit of a run, s.");
   bindCount(c, "seed", &TraceSettings::seed, 0, "Seed of the random streams: a fixed seed reproduces a run.");
   bindCount(c, "photons_per_pass", &TraceSettings::photonsPerPass, 1,
-            "Photons per pass (an image with a photon pass balances its own: a hundredth to four times this).");
+            "Photons per pass (for an image with a photon pass: at most this many, the plan's choice).");
   bindCount(c, "image_photons_per_pass", &TraceSettings::imagePhotonsPerPass, 0,
             "An image's photons per pass (0: the plan balances them against the camera samples).");
   bindCount(c, "min_passes", &TraceSettings::minPasses, 2, "Passes before the noise target may stop a run.");

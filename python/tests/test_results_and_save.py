@@ -90,13 +90,12 @@ def test_image_photons_per_pass_are_the_plans_or_the_files(runs, tmp_path):
     # The cup lamp's image sees only its mirror and lens: no photon pass, no photons.
     assert not cli_image["photon_pass"] and cli_image["photons_per_pass"] == 0
     assert result.images["front"].photons_per_pass == 0
-    # A grey back wall makes it bidirectional: the plan balances its photons (from 1000 to four
-    # times the file's 20 000 a pass), or image_photons_per_pass fixes them; photons of every
-    # group of every pass.
+    # A grey back wall makes it bidirectional: the plan balances its photons (at most the file's
+    # 20 000 a pass), or image_photons_per_pass fixes them; photons of every group of every pass.
     grey = SCENE.replace("black: {type: absorber}", "black: {type: lambert, reflectance: 0.05}")
     scene = lampyris.Scene.load(str(write_scene(tmp_path, grey)))
     planned = scene.run(stop_when_decided=True).images["front"]
-    assert 1000 <= planned.photons_per_pass <= 80_000 and planned.photons % planned.photons_per_pass == 0
+    assert 1000 <= planned.photons_per_pass <= 20_000 and planned.photons % planned.photons_per_pass == 0
     scene.trace.image_photons_per_pass = 3000
     fixed = scene.run(stop_when_decided=True).images["front"]
     assert fixed.photons_per_pass == 3000 and fixed.photons % 3000 == 0

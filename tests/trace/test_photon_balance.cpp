@@ -104,11 +104,11 @@ TEST(PhotonBalance, KeepsWithinItsBoundsAndTakesTheCapWithoutAMeasure) {
   in.pilotPhotons = 500000;
   in.cameraRaysPerPass = 1e6;
   in.pilotPhotonRays = 2.5e6;
-  EXPECT_EQ(balancePhotons(in, photonFloor(500000), photonCap(500000)).photonsPerPass, 5000) << "a hundredth at least";
+  EXPECT_EQ(balancePhotons(in, photonFloor(500000), 500000).photonsPerPass, 5000) << "a hundredth at least";
   in.shares = {1e-9, 1, 50};
-  EXPECT_EQ(balancePhotons(in, photonFloor(500000), photonCap(500000)).photonsPerPass, 2000000) << "four times at most";
+  EXPECT_EQ(balancePhotons(in, photonFloor(500000), 500000).photonsPerPass, 500000) << "photons_per_pass at most";
   in.shares = {};  // no lit pixel
-  EXPECT_EQ(balancePhotons(in, photonFloor(500000), photonCap(500000)).photonsPerPass, 2000000);
+  EXPECT_EQ(balancePhotons(in, photonFloor(500000), 500000).photonsPerPass, 500000);
   EXPECT_EQ(photonFloor(20000), 1000);
   EXPECT_EQ(photonFloor(300), 300);
 }
@@ -167,7 +167,7 @@ TEST(PhotonBalance, PilotHalvesMeasureThePhotonsShareOfTheNoise) {
 // photons_per_pass (image_photons_per_pass fixed), pixel by pixel within their joint noise
 // (family-wise false alarm 1e-3); the first a pixel or more inside its edges (the spheres blur them).
 TEST(PhotonBalance, FollowsThePhotonsShareAndKeepsTheImageUnbiased) {
-  const long passes = 12, n0 = 50000;
+  const long passes = 12, n0 = 200000;
   auto lit = testing::loadInline(testing::testDir("photon_balance_mirror"), sceneWithDirectLed(0));
   auto both = testing::loadInline(testing::testDir("photon_balance_direct"), sceneWithDirectLed(20000));
   ASSERT_TRUE(lit.embree && both.embree);

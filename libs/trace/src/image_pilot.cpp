@@ -126,7 +126,7 @@ void PassRunner::runPilot() {
   in.pilotPhotons = opt.photonsPerPass;
   in.cameraRaysPerPass = double(cameraRays) * double(plan.samplesPerPixel) / double(n);
   in.pilotPhotonRays = double(probe.rays);
-  balance = balancePhotons(in, photonFloor(opt.photonsPerPass), photonCap(opt.photonsPerPass));
+  balance = balancePhotons(in, photonFloor(opt.photonsPerPass), opt.photonsPerPass);
 }
 
 std::string guideNote(const std::string& who, const Light& light, const DirectionGuide& g, long pilotPhotons) {

@@ -11,7 +11,7 @@ namespace lampyris {
 namespace {
 constexpr double kLeastCameraShare = 0.01;  // of the samples' spread: the camera share's floor
 constexpr long kFewestPhotons = 1000;
-constexpr long kFloorDivisor = 100, kCapFactor = 4;
+constexpr long kFloorDivisor = 100;
 
 long twoSignificantDigits(double n) {
   if (!(n >= 1)) return 1;
@@ -76,12 +76,10 @@ long photonFloor(long photonsPerPass) {
   return std::min(photonsPerPass, std::max(kFewestPhotons, photonsPerPass / kFloorDivisor));
 }
 
-long photonCap(long photonsPerPass) { return kCapFactor * photonsPerPass; }
-
 std::string balanceNote(const std::string& who, const PhotonBalance& b, long photonsPerPass) {
   char buf[320];
   std::snprintf(buf, sizeof buf,
-                "%s: %ld photons per pass (the plan's choice from the pilot, photons_per_pass %ld): the "
+                "%s: %ld photons per pass (the plan's choice from the pilot, at most photons_per_pass %ld): the "
                 "photons carry %.2g %% of the noise over lit pixels and %.2g %% of the rays of a pass",
                 who.c_str(), b.photonsPerPass, photonsPerPass, 100 * b.photonShareOfNoise, 100 * b.photonShareOfRays);
   return buf;

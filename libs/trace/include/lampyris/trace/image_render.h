@@ -22,9 +22,9 @@ struct ImageOptions {
   ImageMethod method = ImageMethod::Auto;
   uint64_t seed = 1;
   uint64_t streamSalt = 0;  // distinct per image of one run (e.g. its index)
-  // The photons of the pilot and, for an image with a photon pass, the measure of a pass's: the
-  // plan balances them against the camera samples from the pilot (photon_balance.h: from a
-  // hundredth to four times these), unless imagePhotonsPerPass ≥ 1 fixes them.
+  // The photons of the pilot and, for an image with a photon pass, the most a pass traces: the
+  // plan balances them against the camera samples from the pilot (photon_balance.h), unless
+  // imagePhotonsPerPass ≥ 1 fixes them.
   long photonsPerPass = 1'000'000;
   long imagePhotonsPerPass = 0;
   int samplesPerPixel = 0;  // ≥ 1, or 0 for the plan's choice (choosePixelSamples)

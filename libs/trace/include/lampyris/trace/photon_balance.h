@@ -67,12 +67,13 @@ struct PhotonBalance {
 // (no lit pixel, no ray).
 PhotonBalance balancePhotons(const PhotonBalanceInput& in, long floor, long cap);
 
-// The plan's bounds on an image's photons per pass, from the scene's photons_per_pass: a
-// hundredth of it (and 1000) at least, so that pixels darker than the noise measure's lit ones
-// keep photons; four times it at most, so that a pass (and min_passes of them, which a time
-// limit does not cut) stays within a few times what the file asked for.
+// The plan's bounds on an image's photons per pass: a hundredth of the scene's photons_per_pass
+// (and 1000) at least, so pixels darker than the noise measure's lit ones keep photons; the
+// scene's photons_per_pass at most. Rays underprice photons whose gathers deposit at many
+// points: on a lamp's phantom image under the sun, four times the photons made a pass 2.7 times
+// longer where the rays said 1.2. Capped, an error of that kind can only leave a pass with more
+// photons than the best, never with more than the file asked for.
 long photonFloor(long photonsPerPass);
-long photonCap(long photonsPerPass);
 
 // For the run plan: "image 'hv': 5000 photons per pass (…)".
 std::string balanceNote(const std::string& who, const PhotonBalance& b, long photonsPerPass);
