@@ -96,7 +96,8 @@ std::string plateUnderSlabScene() {
          "trace: {path_classes: {max_visits: 6, top: 12}}\n";
 }
 
-// Exactly `passes` passes of `photons` photons and `samples` camera samples per pixel.
+// Exactly `passes` passes of `samples` camera samples per pixel, with `photons` photons in the
+// pilot and at most that many a pass (the plan's balance).
 ImageOptions fixedPasses(const Scene& scene, ImageMethod method, long passes, long photons, int samples,
                          uint64_t seed) {
   ImageOptions o = imageOptionsFromScene(scene);
@@ -108,6 +109,17 @@ ImageOptions fixedPasses(const Scene& scene, ImageMethod method, long passes, lo
   o.targetNoise = 0;
   o.maxSeconds = 1e9;
   return o;
+}
+
+// The plate-under-slab scene, in a folder of its own, as `fixedPasses` renders it.
+Result<ImageResult> renderPlateUnderSlab(const std::string& folder, ImageMethod method, long passes, long photons,
+                                         int samples, uint64_t seed) {
+  const auto dir = testing::testDir(folder);
+  testing::writeText(dir / "line.csv", "nm,value\n555,1\n555.25,1\n");
+  auto s = testing::loadInline(dir, plateUnderSlabScene());
+  if (!s.embree) return Error{"", 0, 0, "the plate-under-slab scene did not load"};
+  const ImageOptions o = fixedPasses(s.scene, method, passes, photons, samples, seed);
+  return renderImage(s.scene, *s.embree, s.scene.images[0], &*s.scene.intensity, o);
 }
 
 double meanOf(const std::vector<double>& v) {
@@ -125,12 +137,7 @@ const PathClassResult* findClass(const PathClassReport& r, const std::string& na
 }  // namespace
 
 TEST(ImagePathClasses, PlateUnderASlabSeparatesBothGhostsByTheirFresnelShares) {
-  const auto dir = testing::testDir("image_path_classes_slab");
-  testing::writeText(dir / "line.csv", "nm,value\n555,1\n555.25,1\n");
-  auto s = testing::loadInline(dir, plateUnderSlabScene());
-  ASSERT_TRUE(s.embree);
-  const ImageOptions o = fixedPasses(s.scene, ImageMethod::Auto, 16, 100'000, 64, 11);
-  auto img = renderImage(s.scene, *s.embree, s.scene.images[0], &*s.scene.intensity, o);
+  auto img = renderPlateUnderSlab("image_path_classes_slab", ImageMethod::Auto, 16, 100'000, 64, 11);
   ASSERT_TRUE(img) << img.error().toString();
   ASSERT_TRUE(img->pathClasses);
   const PathClassReport& r = *img->pathClasses;
@@ -198,12 +205,7 @@ TEST(ImagePathClasses, PanelSeenThroughASlabIsClassedByTheCameraPaths) {
 // Forward-only images class their photons too (the photon's own parts, in its order), and every
 // binned deposit has its class.
 TEST(ImagePathClasses, ForwardOnlyImageClassesAddUpToTheImage) {
-  const auto dir = testing::testDir("image_path_classes_forward");
-  testing::writeText(dir / "line.csv", "nm,value\n555,1\n555.25,1\n");
-  auto s = testing::loadInline(dir, plateUnderSlabScene());
-  ASSERT_TRUE(s.embree);
-  const ImageOptions o = fixedPasses(s.scene, ImageMethod::ForwardOnly, 2, 200'000, 1, 1);
-  auto img = renderImage(s.scene, *s.embree, s.scene.images[0], &*s.scene.intensity, o);
+  auto img = renderPlateUnderSlab("image_path_classes_forward", ImageMethod::ForwardOnly, 2, 200'000, 1, 1);
   ASSERT_TRUE(img) << img.error().toString();
   ASSERT_EQ(img->plan.method, ImageMethod::ForwardOnly);
   ASSERT_TRUE(img->pathClasses);

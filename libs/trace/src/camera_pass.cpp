@@ -114,10 +114,9 @@ CameraTracer::CameraTracer(const Scene& scene, const EmbreeScene& embree, const 
 void CameraTracer::deposit(const Path& path, XYZ& primary, const XYZ& c, VertexEvent at) const {
   addDirect(primary, c);
   if (!path.classes) return;
-  const uint32_t W = uint32_t(camera_.width());
-  const double pixels = double(W) * double(camera_.height());
   const PathClass key = joinPathClasses(PathClass{}, path.visits.current(), at, settings_.pathVisits);
-  path.classes->tally[key].add(c.Y / pixels, double(path.pixel % W) + 0.5, double(path.pixel / W) + 0.5);
+  addToImageClass(path.classes->tally, key, c.Y, path.pixel, uint32_t(camera_.width()),
+                  double(camera_.width()) * double(camera_.height()));
 }
 
 void CameraTracer::noteCameraSide(const Path& path) {

@@ -58,7 +58,7 @@ struct PassRunner {
   // Photons a pass traces beside the camera paths: opt.photonsPerPass unless the caller sets it
   // (an image takes the pilot's `balance`).
   long photonsPerPass;
-  bool wantsBalance = false;             // the pilot runs for the balance alone (images)
+  bool wantsBalance = false;             // an image: the pilot measures the balance (and runs for it alone)
   std::optional<PhotonBalance> balance;  // with a pilot that traced photons (photon_balance.h)
 
   PassRunner(const Scene& s, const EmbreeScene& e, const ImageCamera& c, const ImageOptions& o, const ImagePlan& p);

@@ -87,14 +87,17 @@ long PassRunner::tracePilotCamera(int n, std::vector<XYZ>& slot, std::vector<Vis
 void PassRunner::runPilot() {
   const bool guide = opt.guidePhotons && plan.photonPass;
   const bool adapt = opt.adaptiveSampling && plan.method != ImageMethod::ForwardOnly && plan.samplesPerPixel > 1;
-  if (!guide && !adapt && !(wantsBalance && plan.photonPass)) return;
+  const bool balancing = wantsBalance && plan.photonPass;
+  if (!guide && !adapt && !balancing) return;
   const int n = pilotSamples = pilotSamplesPerPixel(plan.samplesPerPixel, pixels());
   std::vector<XYZ> slot(pixels() * size_t(n));
   std::vector<VisibilityPoint> points;
   const long cameraRays = tracePilotCamera(n, slot, points);
-  PhotonPassProbe probe{std::vector<float>(slot.size(), 0.0f), 0};
-  PilotSlots kept{n, std::vector<float>(slot.size()), {}};
-  for (size_t k = 0; k < slot.size(); ++k) kept.cameraY[k] = float(slot[k].Y);
+  // For the balance: each sample's camera part, and the odd half of the photons (probe).
+  PhotonPassProbe probe{std::vector<float>(balancing ? slot.size() : 0, 0.0f), 0};
+  PilotSlots kept{n, std::vector<float>(probe.oddY.size()), {}};
+  for (size_t k = 0; k < kept.cameraY.size(); ++k) kept.cameraY[k] = float(slot[k].Y);
+  PhotonPassProbe* measure = balancing ? &probe : nullptr;
   const bool photons = plan.photonPass && !points.empty();
   if (photons) {
     const VisibilityGrid surfaces(points, false);
@@ -102,13 +105,13 @@ void PassRunner::runPilot() {
     const PhotonGatherInput in{&points, &surfaces, &volumes, nullptr};
     if (guide) {
       pilotUsefulness =
-          photonUsefulness(scene, embree, lights, nodes, in, seed, kPilotPass, opt.photonsPerPass, walk, &slot, &probe);
+          photonUsefulness(scene, embree, lights, nodes, in, seed, kPilotPass, opt.photonsPerPass, walk, &slot, measure);
       const size_t cells = size_t(DirectionGuide::kCells);
       for (size_t l = 0; l < lights.size(); ++l)
         guides.emplace_back(std::span<const double>(pilotUsefulness).subspan(l * cells, cells), kGuideFloor);
     } else {
       gatherPhotons(scene, embree, lights, nodes, in, seed, kPilotPass, opt.photonsPerPass, walk, slot, nullptr,
-                    &probe);
+                    measure);
     }
   }
   if (adapt) {
@@ -119,7 +122,7 @@ void PassRunner::runPilot() {
     samples = allocatePixelSamples(pilotPixels(slot, n, camera.width(), camera.height()),
                                    long(pixels()) * plan.samplesPerPixel, floor, cap);
   }
-  if (!photons) return;
+  if (!photons || !balancing) return;
   kept.oddPhotonY = std::move(probe.oddY);
   PhotonBalanceInput in;
   in.shares = measurePhotonNoiseShares(kept, slot, samples, plan.samplesPerPixel);

@@ -101,6 +101,10 @@ void PathFlux::add(double lumens, double u, double v) {
   lmVV += lumens * v * v;
 }
 
+void addToImageClass(PathTally& tally, const PathClass& key, double Y, uint32_t pixel, uint32_t width, double pixels) {
+  tally[key].add(Y / pixels, double(pixel % width) + 0.5, double(pixel / width) + 0.5);
+}
+
 PathFlux& PathFlux::operator+=(const PathFlux& o) {
   lm += o.lm;
   lmU += o.lmU;

@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 #include <optional>
 
 #include "lampyris/core/cie.h"
@@ -39,8 +40,7 @@ struct GatherVisitor {
   void countClass(const VisibilityPoint& vp, const XYZ& xyz, VertexEvent at) const {
     const PathClass& cameraSide = (*in.pointClasses)[size_t(&vp - in.points->data())];
     const PathClass key = joinPathClasses(path->current(), cameraSide, at, in.pathVisits);
-    const uint32_t W = uint32_t(in.imageWidth);
-    (*classes)[key].add(xyz.Y / in.imagePixels, double(vp.pixel % W) + 0.5, double(vp.pixel / W) + 0.5);
+    addToImageClass(*classes, key, xyz.Y, vp.pixel, uint32_t(in.imageWidth), in.imagePixels);
   }
   void onSurface(const SurfaceHit& hit, const Vec3d& wo, double throughput, int bounce) {
     if (path) path->hit(hit.part);
@@ -120,16 +120,12 @@ struct BinVisitor {
     out.push_back({uint32_t(int(y) * camera.width() + int(x)), carried * (throughput * scale)});
     assert(isFinite(out.back().xyz) && "forward image: a NaN or Inf reached a pixel deposit");
     if (path)
-      (*classes)[path->current()].add(out.back().xyz.Y / (double(camera.width()) * double(camera.height())),
-                                      std::floor(x) + 0.5, std::floor(y) + 0.5);
+      addToImageClass(*classes, path->current(), out.back().xyz.Y, out.back().pixel, uint32_t(camera.width()),
+                      double(camera.width()) * double(camera.height()));
   }
   void onEnd(PhotonEnd, double) {}
 };
 
-// Chunks of photons in parallel, a batch at a time; each batch's deposits are merged in chunk
-// order before the next batch starts, so memory stays bounded by one batch (a photon may add to
-// dozens of points) and the sums do not depend on the threads.
-// With `classes`, each chunk's path classes are merged the same way.
 // A chunk's deposits into the pixels, and into the probe's odd half when the chunk is odd.
 void addChunk(long chunk, const std::vector<PixelDeposit>& deposits, std::vector<XYZ>& pixelXyz,
               PhotonPassProbe* probe) {
@@ -138,6 +134,19 @@ void addChunk(long chunk, const std::vector<PixelDeposit>& deposits, std::vector
   for (const auto& d : deposits) probe->oddY[d.pixel] += float(d.xyz.Y);
 }
 
+// With path classes (`tally`), a photon's visitor follows its parts in `tracker` and counts its
+// deposits there; without, it has no tracker (nothing per photon).
+template <typename Visitor>
+void trackClasses(Visitor& v, std::optional<PathTracker>& tracker, PathTally* tally, int visits) {
+  if (!tally) return;
+  v.path = &tracker.emplace(visits);
+  v.classes = tally;
+}
+
+// Chunks of photons in parallel, a batch at a time; each batch's deposits are merged in chunk
+// order before the next batch starts, so memory stays bounded by one batch (a photon may add to
+// dozens of points) and the sums do not depend on the threads.
+// With `classes`, each chunk's path classes are merged the same way; with `probe`, it is filled in.
 template <typename MakeAndWalk>
 void runChunks(long photons, std::vector<XYZ>& pixelXyz, PathTally* classes, PhotonPassProbe* probe,
                MakeAndWalk&& traceOne) {
@@ -179,11 +188,8 @@ void gatherPhotons(const Scene& scene, const EmbreeScene& embree, const LightSam
               Rng rng(seed, kImagePhotonStream, uint64_t(pass) * uint64_t(photons) + i);
               const PhotonSample ph = lights.sampleLe(rng, double(photons), in.guides);
               GatherVisitor v{scene, nodes, in, out, cmf(ph.nm) * ph.lumens, ph.nm};
-              std::optional<PathTracker> tracker;  // only with path classes: none per photon otherwise
-              if (tally) {
-                v.path = &tracker.emplace(in.pathVisits);
-                v.classes = tally;
-              }
+              std::optional<PathTracker> tracker;
+              trackClasses(v, tracker, tally, in.pathVisits);
               walkPhoton(scene, embree, rng, ph.origin, ph.direction, ph.nm, walk, v);
             });
 }
@@ -224,8 +230,7 @@ std::vector<double> photonUsefulness(const Scene& scene, const EmbreeScene& embr
   for (const auto& sums : perChunk)  // chunk order: independent of the threads
     for (size_t k = 0; k < values; ++k) total[k] += sums[k];
   for (size_t c = 0; c < kept.size(); ++c) addChunk(long(c), kept[c], *pixelXyz, probe);
-  for (long r : rays)
-    if (probe) probe->rays += r;
+  if (probe) probe->rays += std::accumulate(rays.begin(), rays.end(), 0L);
   return total;
 }
 
@@ -241,10 +246,7 @@ void binPhotonsIntoImage(const Scene& scene, const EmbreeScene& embree, const Li
               const PhotonSample ph = lights.sampleLe(rng, double(photons));
               BinVisitor v{camera, cosCone, scale, out, cmf(ph.nm) * ph.lumens, ph.origin};
               std::optional<PathTracker> tracker;
-              if (tally) {
-                v.path = &tracker.emplace(pathVisits);
-                v.classes = tally;
-              }
+              trackClasses(v, tracker, tally, pathVisits);
               walkPhoton(scene, embree, rng, ph.origin, ph.direction, ph.nm, walk, v);
             });
 }

@@ -79,6 +79,10 @@ struct PathFlux {
 };
 using PathTally = std::map<PathClass, PathFlux>;  // one detector, one pass (or a chunk of one)
 
+// An image's light of one class from a deposit of luminance Y (cd/m²) in a pixel: the mean
+// luminance it adds over the image's `pixels`, at the pixel's centre (u, v in pixels).
+void addToImageClass(PathTally& tally, const PathClass& key, double Y, uint32_t pixel, uint32_t width, double pixels);
+
 // Appends `tally` to `values` as numbers; readPathTally reads it back from values[at...] and
 // moves `at` past it (false when the numbers are not a tally).
 void packPathTally(const PathTally& tally, std::vector<double>& values);
