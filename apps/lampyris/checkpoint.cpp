@@ -9,10 +9,14 @@
 namespace lampyris::app {
 
 namespace {
-// 3: with the pass totals; 4 (and image 2): a checksum closes the file; image 3: the camera
-// samples per pixel; numbers 1: a stage's path classes (writeNumbersCheckpoint).
-constexpr char kMagic[8] = {'L', 'M', 'P', 'Y', 'C', 'K', 'P', '4'};
-constexpr char kImageMagic[8] = {'L', 'M', 'P', 'Y', 'I', 'M', 'G', '3'};
+// 3: with the pass totals; 4 (and image 2): a checksum closes the file; 5: the passes' batches
+// (4 is still read: its passes have none, so the noise stays the passes' spread); image 3: the
+// camera samples per pixel; image 4: the passes' batches (3 is still read, as passes without
+// batches); numbers 1: a stage's path classes (writeNumbersCheckpoint).
+constexpr char kMagic[8] = {'L', 'M', 'P', 'Y', 'C', 'K', 'P', '5'};
+constexpr char kMagic4[8] = {'L', 'M', 'P', 'Y', 'C', 'K', 'P', '4'};
+constexpr char kImageMagic[8] = {'L', 'M', 'P', 'Y', 'I', 'M', 'G', '4'};
+constexpr char kImageMagic3[8] = {'L', 'M', 'P', 'Y', 'I', 'M', 'G', '3'};
 constexpr char kNumbersMagic[8] = {'L', 'M', 'P', 'Y', 'N', 'U', 'M', '1'};
 
 template <typename T>
@@ -119,6 +123,10 @@ Status writeCheckpoint(const std::string& path, const CheckpointKey& key, const 
   for (double v : far.totals.sum) put(out, v);
   for (const auto& row : far.totals.products)
     for (double v : row) put(out, v);
+  putVector(out, far.sumQ);
+  for (const auto& row : far.totalsQ)
+    for (double v : row) put(out, v);
+  for (long v : {far.photons, far.batches, far.batchedPasses}) put(out, int64_t(v));
   appendChecksum(out);
   return writeFileAtomically(path, out);
 }
@@ -131,8 +139,9 @@ Result<Checkpoint> readCheckpoint(const std::string& path, const CheckpointKey& 
 
 Result<Checkpoint> parseCheckpoint(const std::string& bytes, const std::string& path, const CheckpointKey& key) {
   Reader r(bytes, path);
-  if (!r.skipSignature(kMagic))
-    return Error{path, 0, 0, "byte 0: found no Lampyris checkpoint signature of this version, expected LMPYCKP4"};
+  const bool version4 = r.skipSignature(kMagic4);
+  if (!version4 && !r.skipSignature(kMagic))
+    return Error{path, 0, 0, "byte 0: found no Lampyris checkpoint signature of this version, expected LMPYCKP5"};
   if (!checksumHolds(bytes)) return damaged(path);
   CheckpointKey k;
   int64_t ppp = 0, passes = 0;
@@ -159,6 +168,16 @@ Result<Checkpoint> parseCheckpoint(const std::string& bytes, const std::string& 
   for (auto& row : cp.far.totals.products)
     for (double& v : row)
       if (!r.get(v)) return r.error("checkpoint truncated in its pass totals");
+  if (version4) return cp;
+  if (!r.getVector(cp.far.sumQ, bins, true)) return r.error("checkpoint truncated in its batches");
+  for (auto& row : cp.far.totalsQ)
+    for (double& v : row)
+      if (!r.get(v)) return r.error("checkpoint truncated in its batches");
+  for (long* v : {&cp.far.photons, &cp.far.batches, &cp.far.batchedPasses}) {
+    int64_t n = 0;
+    if (!r.get(n)) return r.error("checkpoint truncated in its batches");
+    *v = long(n);
+  }
   return cp;
 }
 
@@ -170,6 +189,9 @@ Status writeImageCheckpoint(const std::string& path, const ImageCheckpointKey& k
   for (double v : {t.sumI.X, t.sumI.Y, t.sumI.Z, t.sumII.X, t.sumII.Y, t.sumII.Z}) put(out, v);
   for (const auto* v : {&t.sumX, &t.sumY, &t.sumZ, &t.sumYY}) putVector(out, *v);
   putVector(out, t.samplesPerPixel);
+  putVector(out, t.sumQ);
+  put(out, t.sumQI);
+  for (long v : {t.batchPhotons, t.batches, t.batchedPasses}) put(out, int64_t(v));
   appendChecksum(out);
   return writeFileAtomically(path, out);
 }
@@ -177,8 +199,9 @@ Status writeImageCheckpoint(const std::string& path, const ImageCheckpointKey& k
 Result<ImageTallies> parseImageCheckpoint(const std::string& bytes, const std::string& path,
                                           const ImageCheckpointKey& key) {
   Reader r(bytes, path);
-  if (!r.skipSignature(kImageMagic))
-    return Error{path, 0, 0, "byte 0: found no Lampyris image checkpoint signature of this version, expected LMPYIMG3"};
+  const bool version3 = r.skipSignature(kImageMagic3);
+  if (!version3 && !r.skipSignature(kImageMagic))
+    return Error{path, 0, 0, "byte 0: found no Lampyris image checkpoint signature of this version, expected LMPYIMG4"};
   if (!checksumHolds(bytes)) return damaged(path);
   LAMPYRIS_TRY(checkImageKey(r, path, key, "image", "seed, photons per pass, pixels or image"));
   int64_t passes = 0, photons = 0;
@@ -192,6 +215,13 @@ Result<ImageTallies> parseImageCheckpoint(const std::string& bytes, const std::s
   for (auto* v : {&t.sumX, &t.sumY, &t.sumZ, &t.sumYY})
     if (!r.getVector(*v, pixels)) return r.error("image checkpoint truncated or of another size");
   if (!r.getVector(t.samplesPerPixel, pixels, true)) return r.error("image checkpoint truncated or of another size");
+  if (version3) return t;
+  if (!r.getVector(t.sumQ, pixels, true) || !r.get(t.sumQI)) return r.error("image checkpoint truncated in its batches");
+  for (long* v : {&t.batchPhotons, &t.batches, &t.batchedPasses}) {
+    int64_t n = 0;
+    if (!r.get(n)) return r.error("image checkpoint truncated in its batches");
+    *v = long(n);
+  }
   return t;
 }
 

@@ -137,6 +137,19 @@ double runChromaticitySigma(const std::string& dir) {
   }
 }
 
+// How the run in DIR estimated its noise (run.json intensity.noise_method); none when not said.
+NoiseMethod runNoiseMethod(const std::string& dir) {
+  try {
+    const YAML::Node m = YAML::LoadFile(dir + "/run.json")["intensity"]["noise_method"];
+    if (!m || !m.IsScalar()) return NoiseMethod::None;
+    const std::string name = m.as<std::string>();
+    if (name == "batches") return NoiseMethod::Batches;
+    if (name == "pass_spread") return NoiseMethod::PassSpread;
+  } catch (const YAML::Exception&) {
+  }
+  return NoiseMethod::None;
+}
+
 Result<IntensityGrid> measuredGrid(const Args& a, const Regulation& reg) {
   const bool ies = a.has("--ies");
   const std::string path = ies ? a.get("--ies") : a.get("--ldt");
@@ -217,6 +230,7 @@ int runCheck(const std::vector<std::string>& args) {
     grid = std::move(*g);
     ctx.info.emplace_back("results", a.get("--results") + "/intensity.csv");
     grid.chromaticitySigma = runChromaticitySigma(a.get("--results"));
+    grid.noiseMethod = runNoiseMethod(a.get("--results"));
     ctx.images = reportImagesOfResults(a.get("--results"));
     if (grid.chromaticitySigma == 0)
       ctx.info.emplace_back("colour noise",

@@ -166,7 +166,11 @@ std::string runJson(const RunOutcome& r, const RunOptions& o, int threads) {
         .beginObject()
         .field("convention", toString(r.intensity->convention))
         .field("max_cd", peak)
-        .field("chromaticity_sigma", r.intensity->chromaticitySigma);
+        .field("chromaticity_sigma", r.intensity->chromaticitySigma)
+        .field("noise_method", toString(r.intensity->noiseMethod))
+        .field("noise_dof", r.intensity->noiseDof)
+        .field("interval", "ci95_low_cd, ci95_high_cd in intensity.csv: value -/+ t*rel_noise*value, t the Student "
+                           "quantile at 0.975 for noise_dof degrees of freedom");
     if (r.farFieldPathClasses) writePathClassesJson(j, *r.farFieldPathClasses);
     j.endObject();
   }

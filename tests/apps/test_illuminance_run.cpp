@@ -87,7 +87,7 @@ TEST(IlluminanceRun, WritesTheMapAndItsFigures) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("floor: mean"), std::string::npos) << r.out;
   const std::string csv = testing::slurp(dir / "out" / "illuminance_floor.csv");
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "u_mm,v_mm,illuminance_lx,rel_noise");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "u_mm,v_mm,illuminance_lx,rel_noise,ci95_low_lx,ci95_high_lx");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 80);
   EXPECT_EQ(csv.substr(csv.find('\n') + 1, 9), "-450,350,") << "first row: the top-left cell's centre";
   EXPECT_TRUE(fs::exists(dir / "out" / "illuminance_floor.exr"));

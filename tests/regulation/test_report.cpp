@@ -149,9 +149,11 @@ std::string significant(double v, int digits) {
 }
 std::string percent(double margin) { return significant(100 * margin, 3) + " %"; }
 
-// The page shows, for every point, the value, its ± (z·σ), the margin and its ±, as the
-// conventions define them (checker.h), computed here from the grid the fixture made: a point
-// at half its minimum shows −50 %, one on its minimum with 5 % noise 0 % ± 9.8 %, the others
+// The page shows, for every point, the value, its interval, the margin and its ±, as the
+// conventions define them (checker.h), computed here from the grid the fixture made: the
+// interval of a photon tally with n = 1/rel_noise² effective photons, λ = n + z²/2 ± z√(n + z²/4)
+// times value/n (a noiseless point: [value, value]); a point at half its minimum shows −50 %,
+// one on its minimum with 5 % noise 0 % ± 9.81 % (z·σ·√(1 + (z·0.05/2)²)), the others
 // value/min − 1 or 1 − value/max, whichever is smaller. Group totals are the sums of their
 // points' values; the lamp's chromaticity is the grid's.
 TEST(ReportHtml, TablesShowEveryValueMarginAndNoise) {
@@ -173,14 +175,17 @@ TEST(ReportHtml, TablesShowEveryValueMarginAndNoise) {
     EXPECT_EQ(cells[3], p.minCd > 0 ? significant(p.minCd, 4) : "–") << p.name;
     EXPECT_EQ(cells[4], std::isfinite(p.maxCd) ? significant(p.maxCd, 4) : "–") << p.name;
     EXPECT_EQ(cells[5], significant(value, 4)) << p.name;
-    EXPECT_EQ(cells[6], significant(z * noise * value, 2)) << p.name;
+    const double n = noise > 0 ? 1 / (noise * noise) : 0, root = z * std::sqrt(n + z * z / 4);
+    const double low = noise > 0 ? (n + z * z / 2 - root) * value / n : value;
+    const double high = noise > 0 ? (n + z * z / 2 + root) * value / n : value;
+    EXPECT_EQ(cells[6], significant(low, 4) + " – " + significant(high, 4)) << p.name;
     EXPECT_EQ(cells[7], percent(margin)) << p.name;
-    EXPECT_EQ(cells[8], percent(z * noise * value / limit)) << p.name;
+    EXPECT_EQ(cells[8], percent(0.5 * (high - low) / limit)) << p.name;
     EXPECT_EQ(cells[9], toString(f.verdicts.points[i].verdict)) << p.name;
   }
   EXPECT_EQ(cellsOfRow(*html, "<tr id='point-0'")[7], "-50 %");
   EXPECT_EQ(cellsOfRow(*html, "<tr id='point-1'")[7], "0 %");
-  EXPECT_EQ(cellsOfRow(*html, "<tr id='point-1'")[8], "9.8 %");
+  EXPECT_EQ(cellsOfRow(*html, "<tr id='point-1'")[8], "9.81 %");
   for (const Group& g : f.reg.groups) {
     double total = 0;
     for (int k : g.points) total += testing::valueAt(f.grid, f.reg.points[size_t(k)].at);

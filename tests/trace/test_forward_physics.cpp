@@ -319,11 +319,18 @@ TEST(ForwardPhysics, RelNoiseEqualsTheSpreadBetweenIndependentRuns) {
   }
 }
 
-// After one pass the spread between passes is not known yet: neither is the colour's noise.
-TEST(ForwardPhysics, ChromaticityNoiseIsUnknownAfterOnePass) {
+// After one pass the noise is known from the pass's batches of 256 photons: 4000 photons make
+// 16 batches, so 15 degrees of freedom, for every bin and for the colour.
+TEST(ForwardPhysics, NoiseIsKnownAfterOnePassFromItsBatches) {
   const auto r = traceScene(testDir("colour_noise_one_pass"),
                             lambertianScene(10, "", "h_deg: [-175, 175, 10], v_deg: [-85, 85, 10]"), 4000, 1);
-  EXPECT_TRUE(std::isinf(r.grid.chromaticitySigma));
+  EXPECT_EQ(r.grid.noiseMethod, NoiseMethod::Batches);
+  EXPECT_EQ(r.grid.noiseDof, 15);
+  EXPECT_TRUE(std::isfinite(r.grid.chromaticitySigma));
+  EXPECT_GT(r.grid.chromaticitySigma, 0);
+  const auto& g = r.grid;
+  const size_t axis = g.index(g.h.binOf(0), g.v.binOf(0));
+  EXPECT_TRUE(std::isfinite(g.relNoise[axis]) && g.relNoise[axis] > 0);
 }
 }  // namespace lampyris
 

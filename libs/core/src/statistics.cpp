@@ -1,5 +1,6 @@
 #include "lampyris/core/statistics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -86,6 +87,40 @@ double normalQuantile(double p) {
     (0.5 * std::erfc(-mid / std::sqrt(2.0)) < p ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
+}
+
+double studentQuantile(double p, double dof) {
+  if (!std::isfinite(dof)) return normalQuantile(p);
+  if (p == 0.5) return 0;
+  const double tail = 2 * std::min(p, 1 - p);  // P(|T| > t) for the |quantile|
+  double lo = 0, hi = 1;
+  while (studentTwoSidedTail(hi, dof) > tail && hi < 1e12) hi *= 2;
+  for (int i = 0; i < 200 && hi - lo > 1e-10 * std::max(1.0, hi); ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (studentTwoSidedTail(mid, dof) > tail ? lo : hi) = mid;
+  }
+  const double t = 0.5 * (lo + hi);
+  return p > 0.5 ? t : -t;
+}
+
+double intervalFactor(double confidence, double dof) { return studentQuantile(0.5 + 0.5 * confidence, dof); }
+
+double dofOfIntervalFactor(double factor, double confidence) {
+  if (!(factor > intervalFactor(confidence, INFINITY) * (1 + 1e-9))) return INFINITY;
+  double lo = 1e-3, hi = 1e9;  // the factor falls as the dof rise
+  if (intervalFactor(confidence, lo) < factor) return lo;
+  for (int i = 0; i < 200 && hi / lo > 1 + 1e-9; ++i) {
+    const double mid = std::sqrt(lo * hi);
+    (intervalFactor(confidence, mid) > factor ? lo : hi) = mid;
+  }
+  return std::sqrt(lo * hi);
+}
+
+Interval photonTallyInterval(double value, double sigma, double k) {
+  if (!(value > 0) || !(sigma > 0)) return {value, value};
+  const double w = sigma * sigma / value;  // the weight of one effective photon
+  const double centre = value + 0.5 * w * k * k, half = k * std::sqrt(sigma * sigma + 0.25 * w * w * k * k);
+  return {std::max(0.0, centre - half), centre + half};
 }
 
 double sidakThreshold(double alpha, int tests) { return 1 - std::pow(1 - alpha, 1.0 / tests); }

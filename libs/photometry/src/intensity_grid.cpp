@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <map>
 
+#include "lampyris/core/statistics.h"
 #include "lampyris/core/text.h"
 
 namespace lampyris {
@@ -37,16 +38,41 @@ double IntensityGrid::binSolidAngle(int ih, int iv) const {
   return cellSolidAngle(convention, hc - h.step / 2, hc + h.step / 2, vc - v.step / 2, vc + v.step / 2);
 }
 
+std::string toString(NoiseMethod m) {
+  switch (m) {
+    case NoiseMethod::Batches:
+      return "batches";
+    case NoiseMethod::PassSpread:
+      return "pass_spread";
+    case NoiseMethod::None:
+      break;
+  }
+  return "none";
+}
+
+std::pair<double, double> IntensityGrid::interval(size_t i, double confidence) const {
+  const double value = Y[i], rel = i < relNoise.size() ? relNoise[i] : 0;
+  if (!std::isfinite(rel)) return {0.0, INFINITY};
+  const Interval in = photonTallyInterval(value, rel * std::abs(value), intervalFactor(confidence, noiseDof));
+  return {in.low, in.high};
+}
+
+namespace {
+constexpr const char* kCsvHeader = "h_deg,v_deg,intensity_cd,x,y,rel_noise,ci95_low_cd,ci95_high_cd";
+constexpr const char* kOldCsvHeader = "h_deg,v_deg,intensity_cd,x,y,rel_noise";
+}  // namespace
+
 std::string intensityCsv(const IntensityGrid& g) {
-  std::string out = "h_deg,v_deg,intensity_cd,x,y,rel_noise\n";
-  char buf[160];
+  std::string out = std::string(kCsvHeader) + "\n";
+  char buf[224];
   for (int iv = 0; iv < g.v.count(); ++iv)
     for (int ih = 0; ih < g.h.count(); ++ih) {
       const size_t i = g.index(ih, iv);
       const double s = g.X[i] + g.Y[i] + g.Z[i];
       const double x = s > 0 ? g.X[i] / s : 0, y = s > 0 ? g.Y[i] / s : 0;
-      std::snprintf(buf, sizeof buf, "%.6g,%.6g,%.9g,%.6f,%.6f,%.6g\n", g.h.at(ih), g.v.at(iv), g.Y[i], x, y,
-                    g.relNoise[i]);
+      const auto [low, high] = g.interval(i);
+      std::snprintf(buf, sizeof buf, "%.6g,%.6g,%.9g,%.6f,%.6f,%.6g,%.9g,%.9g\n", g.h.at(ih), g.v.at(iv), g.Y[i], x, y,
+                    g.relNoise[i], low, high);
       out += buf;
     }
   return out;
@@ -55,10 +81,12 @@ std::string intensityCsv(const IntensityGrid& g) {
 Result<IntensityGrid> readIntensityCsv(const std::string& path, AngleConvention convention) {
   LAMPYRIS_ASSIGN_OR_RETURN(auto text, readWholeFile(path));
   auto lines = splitLines(text);
-  if (lines.empty() || trim(lines[0]) != "h_deg,v_deg,intensity_cd,x,y,rel_noise")
-    return makeError(path, 1, "found a header other than h_deg,v_deg,intensity_cd,x,y,rel_noise");
+  const bool withIntervals = !lines.empty() && trim(lines[0]) == kCsvHeader;
+  if (lines.empty() || (!withIntervals && trim(lines[0]) != kOldCsvHeader))
+    return makeError(path, 1, std::string("found a header other than ") + kCsvHeader + " (or " + kOldCsvHeader + ")");
+  const size_t columns = withIntervals ? 8 : 6;
   struct Row {
-    double h, v, cd, x, y, noise;
+    double h, v, cd, x, y, noise, high;
   };
   std::vector<Row> rows;
   for (size_t i = 1; i < lines.size(); ++i) {
@@ -67,9 +95,10 @@ Result<IntensityGrid> readIntensityCsv(const std::string& path, AngleConvention 
     std::vector<double> d;
     for (auto s : f)
       if (auto x = parseDouble(s)) d.push_back(*x);
-    if (f.size() != 6 || d.size() != 6)
-      return makeError(path, int(i + 1), "found '" + std::string(lines[i]) + "', expected six numbers");
-    rows.push_back({d[0], d[1], d[2], d[3], d[4], d[5]});
+    if (f.size() != columns || d.size() != columns)
+      return makeError(path, int(i + 1),
+                       "found '" + std::string(lines[i]) + "', expected " + (withIntervals ? "eight" : "six") + " numbers");
+    rows.push_back({d[0], d[1], d[2], d[3], d[4], d[5], withIntervals ? d[7] : 0.0});
   }
   if (rows.empty()) return makeError(path, 2, "found no rows, expected a grid");
   std::map<double, int> hs, vs;
@@ -87,6 +116,13 @@ Result<IntensityGrid> readIntensityCsv(const std::string& path, AngleConvention 
   g.v = axisOf(vs);
   g.convention = convention;
   g.resize();
+  bool dofKnown = false;
+  for (const auto& r : rows) {
+    const double sigma = r.noise * r.cd;
+    if (!withIntervals || dofKnown || !(sigma > 0) || !std::isfinite(sigma) || !std::isfinite(r.high)) continue;
+    g.noiseDof = dofOfIntervalFactor((r.high - r.cd) / sigma);  // the high end is never clamped
+    dofKnown = true;
+  }
   for (const auto& r : rows) {
     const int ih = g.h.binOf(r.h), iv = g.v.binOf(r.v);
     if (ih < 0 || iv < 0) return makeError(path, 0, "found a row off the regular grid");

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 #include <numeric>
+#include <tuple>
 #include <utility>
 
 #include "lampyris/core/statistics.h"
@@ -32,17 +33,17 @@ namespace {
 constexpr double kCentreToleranceDeg = 1e-6;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The verdict of one limit for value ± halfWidth. Non-finite half widths are undecided.
-Verdict minVerdict(double value, double halfWidth, double limit) {
-  if (!std::isfinite(halfWidth)) return Verdict::Undecided;
-  if (value - halfWidth >= limit) return Verdict::Pass;
-  if (value + halfWidth < limit) return Verdict::Fail;
+// The verdict of one limit for the interval [low, high]. A non-finite end is undecided.
+Verdict minVerdict(double low, double high, double limit) {
+  if (!std::isfinite(low) || !std::isfinite(high)) return Verdict::Undecided;
+  if (low >= limit) return Verdict::Pass;
+  if (high < limit) return Verdict::Fail;
   return Verdict::Undecided;
 }
-Verdict maxVerdict(double value, double halfWidth, double limit) {
-  if (!std::isfinite(halfWidth)) return Verdict::Undecided;
-  if (value + halfWidth <= limit) return Verdict::Pass;
-  if (value - halfWidth > limit) return Verdict::Fail;
+Verdict maxVerdict(double low, double high, double limit) {
+  if (!std::isfinite(low) || !std::isfinite(high)) return Verdict::Undecided;
+  if (high <= limit) return Verdict::Pass;
+  if (low > limit) return Verdict::Fail;
   return Verdict::Undecided;
 }
 
@@ -59,16 +60,20 @@ Verdict either(Verdict a, Verdict b) {
   return Verdict::Undecided;
 }
 
+// A bin's value and its interval at the check's confidence (IntensityGrid::interval, the one
+// intensity.csv states); halfWidth is the interval's half width, z·σ where it is symmetric.
 struct Sample {
-  double value = 0, relNoise = 0, halfWidth = 0;
+  double value = 0, relNoise = 0, low = 0, high = 0, halfWidth = 0;
 };
 
-Sample sampleAt(const IntensityGrid& g, int ih, int iv, double z) {
+Sample sampleAt(const IntensityGrid& g, int ih, int iv, double confidence) {
   const size_t i = g.index(ih, iv);
   Sample s;
   s.value = g.Y[i];
   s.relNoise = i < g.relNoise.size() ? g.relNoise[i] : 0;
-  s.halfWidth = std::isfinite(s.relNoise) && s.relNoise >= 0 ? z * s.relNoise * std::abs(s.value) : kInf;
+  std::tie(s.low, s.high) = g.interval(i, confidence);
+  s.halfWidth = std::isfinite(s.relNoise) && s.relNoise >= 0 ? 0.5 * (s.high - s.low) : kInf;
+  if (!std::isfinite(s.relNoise)) s.high = kInf;
   return s;
 }
 
@@ -121,20 +126,22 @@ void setMargin(PointResult& r) {
   }
 }
 
-Result<std::vector<PointResult>> checkPoints(const Regulation& reg, const IntensityGrid& g, double z) {
+Result<std::vector<PointResult>> checkPoints(const Regulation& reg, const IntensityGrid& g, double confidence) {
   std::vector<PointResult> out;
   for (const auto& p : reg.points) {
     int ih, iv;
     if (!binCentredOn(g, p.at, ih, iv)) return noBinError(p.at, "test point " + p.name, g);
-    const Sample s = sampleAt(g, ih, iv, z);
+    const Sample s = sampleAt(g, ih, iv, confidence);
     PointResult r;
     r.point = p;
     r.valueCd = s.value;
     r.relNoise = s.relNoise;
     r.halfWidthCd = s.halfWidth;
+    r.lowCd = s.low;
+    r.highCd = s.high;
     setMargin(r);
-    const Verdict lo = p.minCd > 0 ? minVerdict(s.value, s.halfWidth, p.minCd) : Verdict::Pass;
-    const Verdict hi = std::isfinite(p.maxCd) ? maxVerdict(s.value, s.halfWidth, p.maxCd) : Verdict::Pass;
+    const Verdict lo = p.minCd > 0 ? minVerdict(s.low, s.high, p.minCd) : Verdict::Pass;
+    const Verdict hi = std::isfinite(p.maxCd) ? maxVerdict(s.low, s.high, p.maxCd) : Verdict::Pass;
     r.verdict = both(lo, hi);
     out.push_back(r);
   }
@@ -156,7 +163,7 @@ std::vector<GroupResult> checkGroups(const Regulation& reg, const std::vector<Po
     r.halfWidthCd = std::sqrt(var);
     r.margin = r.totalCd / r.minTotalCd - 1;
     r.marginHalfWidth = r.halfWidthCd / r.minTotalCd;
-    r.verdict = minVerdict(r.totalCd, r.halfWidthCd, r.minTotalCd);
+    r.verdict = minVerdict(r.totalCd - r.halfWidthCd, r.totalCd + r.halfWidthCd, r.minTotalCd);
     out.push_back(r);
   }
   return out;
@@ -169,9 +176,8 @@ void applyGroupAlternative(const Regulation& reg, std::vector<PointResult>& poin
   if (reg.pointRule != PointRule::GroupAlternative) return;
   for (auto& r : points) {
     if (r.point.group < 0 || r.verdict == Verdict::Pass) continue;
-    const Verdict lo = r.point.minCd > 0 ? minVerdict(r.valueCd, r.halfWidthCd, r.point.minCd) : Verdict::Pass;
-    const Verdict hi =
-        std::isfinite(r.point.maxCd) ? maxVerdict(r.valueCd, r.halfWidthCd, r.point.maxCd) : Verdict::Pass;
+    const Verdict lo = r.point.minCd > 0 ? minVerdict(r.lowCd, r.highCd, r.point.minCd) : Verdict::Pass;
+    const Verdict hi = std::isfinite(r.point.maxCd) ? maxVerdict(r.lowCd, r.highCd, r.point.maxCd) : Verdict::Pass;
     const Verdict combined = both(either(lo, groups[size_t(r.point.group)].verdict), hi);
     r.passedViaGroup = combined == Verdict::Pass && lo != Verdict::Pass;
     r.verdict = combined;
@@ -183,7 +189,7 @@ struct RuleAccumulator {
   RuleResult r;
   bool any = false;
   void add(const HV& at, const Sample& s, double limit, bool isMin) {
-    const Verdict v = isMin ? minVerdict(s.value, s.halfWidth, limit) : maxVerdict(s.value, s.halfWidth, limit);
+    const Verdict v = isMin ? minVerdict(s.low, s.high, limit) : maxVerdict(s.low, s.high, limit);
     const double margin = isMin ? s.value / limit - 1 : 1 - s.value / limit;
     ++r.directions;
     if (v == Verdict::Fail) ++r.failed;
@@ -203,7 +209,7 @@ struct RuleAccumulator {
   }
 };
 
-Result<RuleResult> checkField(const Regulation& reg, const IntensityGrid& g, double z) {
+Result<RuleResult> checkField(const Regulation& reg, const IntensityGrid& g, double confidence) {
   RuleAccumulator acc;
   acc.r.name = "field_of_visibility";
   acc.r.description = "Field of geometric visibility: " + reg.field.description + " (" + reg.field.cite + ") [" +
@@ -211,14 +217,14 @@ Result<RuleResult> checkField(const Regulation& reg, const IntensityGrid& g, dou
   for (const auto& at : reg.field.points) {
     int ih, iv;
     if (!binCentredOn(g, at, ih, iv)) return noBinError(at, "field-of-visibility direction", g);
-    const Sample s = sampleAt(g, ih, iv, z);
+    const Sample s = sampleAt(g, ih, iv, confidence);
     acc.add(at, s, reg.field.minCd, true);
   }
   return acc.finish();
 }
 
 // UN section 4.8.3.1(b): in no direction may the intensity exceed the maximum.
-RuleResult checkMaxEverywhere(const Regulation& reg, const IntensityGrid& g, double z) {
+RuleResult checkMaxEverywhere(const Regulation& reg, const IntensityGrid& g, double confidence) {
   RuleAccumulator acc;
   acc.r.name = "maximum_everywhere";
   std::string bands;
@@ -240,7 +246,7 @@ RuleResult checkMaxEverywhere(const Regulation& reg, const IntensityGrid& g, dou
           limit = b.maxCd;
           break;
         }
-      if (std::isfinite(limit)) acc.add(at, sampleAt(g, ih, iv, z), limit, false);
+      if (std::isfinite(limit)) acc.add(at, sampleAt(g, ih, iv, confidence), limit, false);
     }
   return acc.finish();
 }
@@ -267,7 +273,8 @@ ColorResult checkColor(const Regulation& reg, const IntensityGrid& g, const Chec
   c.verdict = Verdict::Pass;
   for (const auto& cond : reg.color.evaluate(c.x, c.y)) {
     // A distance to a line is a unit-normal projection, so its σ is colorSigma.
-    ColorResult::Line l{cond.name, cond.line, cond.distance, minVerdict(cond.distance, z * c.sigma, 0)};
+    const double half = z * c.sigma;
+    ColorResult::Line l{cond.name, cond.line, cond.distance, minVerdict(cond.distance - half, cond.distance + half, 0)};
     c.verdict = both(c.verdict, l.verdict);
     c.lines.push_back(l);
   }
@@ -307,15 +314,17 @@ Result<Verdicts> check(const Regulation& reg, const IntensityGrid& g, const Chec
   Verdicts v;
   v.regulation = reg;
   v.options = o;
-  v.z = normalQuantile(0.5 + 0.5 * o.confidence);
-  LAMPYRIS_ASSIGN_OR_RETURN(v.points, checkPoints(reg, g, v.z));
+  v.noiseDof = g.noiseDof;
+  v.noiseMethod = g.noiseMethod;
+  v.z = intervalFactor(o.confidence, g.noiseDof);
+  LAMPYRIS_ASSIGN_OR_RETURN(v.points, checkPoints(reg, g, o.confidence));
   v.groups = checkGroups(reg, v.points);
   applyGroupAlternative(reg, v.points, v.groups);
   if (reg.hasField) {
-    LAMPYRIS_ASSIGN_OR_RETURN(auto field, checkField(reg, g, v.z));
+    LAMPYRIS_ASSIGN_OR_RETURN(auto field, checkField(reg, g, o.confidence));
     v.rules.push_back(field);
   }
-  if (!reg.maxEverywhere.empty()) v.rules.push_back(checkMaxEverywhere(reg, g, v.z));
+  if (!reg.maxEverywhere.empty()) v.rules.push_back(checkMaxEverywhere(reg, g, o.confidence));
   v.color = checkColor(reg, g, o, v.z);
   v.verdict = lampVerdict(v);
   return v;

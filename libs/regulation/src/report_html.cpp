@@ -58,7 +58,7 @@ std::string pointTable(const Verdicts& v) {
   std::string s =
       "<h2>Test points</h2>\n<table id='points'><tr><th class='l'>point</th><th>H (deg)</th><th>V (deg)</th><th>min "
       "(cd)</th><th>max (cd)</th>"
-      "<th>value (cd)</th><th>± (cd)</th><th>margin</th><th>±</th><th class='l'>verdict</th><th "
+      "<th>value (cd)</th><th>interval (cd)</th><th>margin</th><th>±</th><th class='l'>verdict</th><th "
       "class='l'>basis</th></tr>\n";
   for (size_t i = 0; i < v.points.size(); ++i) {
     const auto& p = v.points[i];
@@ -72,7 +72,7 @@ std::string pointTable(const Verdicts& v) {
          fmt(p.point.at.hDeg) + "</td><td>" + fmt(p.point.at.vDeg) + "</td><td>" +
          (p.point.minCd > 0 ? fmt(p.point.minCd) : "–") + "</td><td>" +
          (std::isfinite(p.point.maxCd) ? fmt(p.point.maxCd) : "–") + "</td><td>" + fmt(p.valueCd) + "</td><td>" +
-         fmt(p.halfWidthCd, 2) + "</td><td>" + pct(p.margin) + "</td><td>" + pct(p.marginHalfWidth) +
+         fmt(p.lowCd) + " – " + fmt(p.highCd) + "</td><td>" + pct(p.margin) + "</td><td>" + pct(p.marginHalfWidth) +
          "</td><td class='l'>" + badge(p.verdict) + "</td><td class='l small'>" + htmlEscape(basis) + "</td></tr>\n";
   }
   return s + "</table>\n";
@@ -201,10 +201,7 @@ std::string contextSection(const Verdicts& v, const IntensityGrid& g, const Repo
   row("angle convention", lampyris::toString(g.convention));
   row("grid H", g.h.toString());
   row("grid V", g.v.toString());
-  char conf[120];
-  std::snprintf(conf, sizeof conf, "%g %% two-sided, z = %.4f (normal approximation, σ = rel_noise × value)",
-                100 * v.options.confidence, v.z);
-  row("confidence", conf);
+  row("confidence", confidenceLine(v));
   row("margin", "value/min − 1 for a minimum, 1 − value/max for a maximum; positive passes");
   for (const auto& [k, val] : ctx.info) row(k, val);
   s += "</table>\n";
@@ -213,6 +210,19 @@ std::string contextSection(const Verdicts& v, const IntensityGrid& g, const Repo
 }
 
 }  // namespace
+
+std::string confidenceLine(const Verdicts& v) {
+  char conf[240];
+  const double pct = 100 * v.options.confidence;
+  if (v.noiseMethod == NoiseMethod::None || !std::isfinite(v.noiseDof))
+    std::snprintf(conf, sizeof conf, "%g %% two-sided, z = %.4f (%s)", pct, v.z,
+                  v.noiseMethod == NoiseMethod::None ? "no noise: measured values" : "normal quantile");
+  else
+    std::snprintf(conf, sizeof conf, "%g %% two-sided, t = %.4f (Student t, %.0f degrees of freedom: σ = rel_noise × value from %s)",
+                  pct, v.z, v.noiseDof,
+                  v.noiseMethod == NoiseMethod::Batches ? "the photon batches of every pass" : "the spread of the passes");
+  return conf;
+}
 
 Result<std::string> reportHtml(const Verdicts& v, const IntensityGrid& g, const ReportContext& ctx) {
   LAMPYRIS_ASSIGN_OR_RETURN(auto images, imagesSection(ctx));

@@ -31,7 +31,8 @@ std::string pointJson(const PointResult& p) {
                  field("v_deg", jsonNumber(p.point.at.vDeg)), field("min_cd", jsonNumber(p.point.minCd)),
                  field("max_cd", jsonNumber(p.point.maxCd)), field("nominal_min_cd", jsonNumber(p.point.nominalMinCd)),
                  field("value_cd", jsonNumber(p.valueCd)), field("rel_noise", jsonNumber(p.relNoise)),
-                 field("half_width_cd", jsonNumber(p.halfWidthCd)), field("margin", jsonNumber(p.margin)),
+                 field("half_width_cd", jsonNumber(p.halfWidthCd)), field("ci_low_cd", jsonNumber(p.lowCd)),
+                 field("ci_high_cd", jsonNumber(p.highCd)), field("margin", jsonNumber(p.margin)),
                  field("margin_half_width", jsonNumber(p.marginHalfWidth)),
                  field("margin_of", jsonString(p.governedByMax ? "max" : "min")),
                  field("verdict", jsonString(toString(p.verdict))),
@@ -100,10 +101,12 @@ std::string reportJson(const Verdicts& v, const ReportContext& ctx) {
       field("regulation", regulation),
       field("confidence", jsonNumber(v.options.confidence)),
       field("z", jsonNumber(v.z)),
+      field("noise_method", jsonString(lampyris::toString(v.noiseMethod))),
+      field("noise_dof", std::isfinite(v.noiseDof) ? jsonNumber(v.noiseDof) : "null"),
       field("margin_definition",
-            jsonString(
-                "value/min - 1 for a minimum, 1 - value/max for a maximum (positive passes); half widths are z*sigma "
-                "of a normal approximation, sigma = rel_noise*value, group sigma root-sum-square")),
+            jsonString("value/min - 1 for a minimum, 1 - value/max for a maximum (positive passes); half widths are "
+                       "z*sigma, z the Student t quantile of the confidence for noise_dof degrees of freedom (null: "
+                       "the normal quantile), sigma = rel_noise*value, group sigma root-sum-square")),
       field("points", array(v.points, pointJson)),
       field("zones", array(v.groups, zoneJson)),
       field("rules", array(v.rules, ruleJson)),

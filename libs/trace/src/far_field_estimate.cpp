@@ -20,6 +20,22 @@ EnergyBalance unpackEnergy(const double* v) {
   return e;
 }
 
+void packBatches(const PassBatches& b, std::vector<double>& v) {
+  v.insert(v.end(), {double(b.photons), double(b.batches)});
+  for (const auto& row : b.totalSquares) v.insert(v.end(), row.begin(), row.end());
+  v.insert(v.end(), b.binSquares.begin(), b.binSquares.end());
+}
+
+PassBatches unpackBatches(const double* v, size_t bins) {
+  PassBatches b;
+  b.photons = long(v[0]);
+  b.batches = long(v[1]);
+  for (size_t i = 0; i < 3; ++i)
+    for (size_t j = 0; j < 3; ++j) b.totalSquares[i][j] = v[2 + 3 * i + j];
+  b.binSquares.assign(v + 11, v + 11 + bins);
+  return b;
+}
+
 FarFieldEstimate::FarFieldEstimate(const ForwardTracer& tracer, FarFieldAccumulator& acc, uint64_t seed,
                                    long photonsPerPass, EnergyBalance start)
     : tracer_(tracer), acc_(acc), seed_(seed), photonsPerPass_(photonsPerPass), energy_(start) {
@@ -35,19 +51,21 @@ PassTally FarFieldEstimate::trace(long pass) {
   t.values.reserve(3 * p.binLumens.size() + kEnergyFields);
   for (const XYZ& b : p.binLumens) t.values.insert(t.values.end(), {b.X, b.Y, b.Z});
   packEnergy(p.energy, t.values);
+  packBatches(p.batches, t.values);
   if (tracer_.keepsPathClasses()) packPathTally(p.classes, t.values);
   return t;
 }
 
 void FarFieldEstimate::add(const PassTally& pass) {
   const size_t bins = acc_.binCount();
-  assert(pass.values.size() >= 3 * bins + kEnergyFields && "far field: a pass of another grid");
+  assert(pass.values.size() >= 3 * bins + kEnergyFields + batchFields(bins) && "far field: a pass of another grid");
   std::vector<XYZ> lumens(bins);
   for (size_t i = 0; i < bins; ++i) lumens[i] = XYZ{pass.values[3 * i], pass.values[3 * i + 1], pass.values[3 * i + 2]};
-  acc_.addPass(lumens);
+  const PassBatches batches = unpackBatches(pass.values.data() + 3 * bins + kEnergyFields, bins);
+  acc_.addPass(lumens, &batches);
   energy_ += unpackEnergy(pass.values.data() + 3 * bins);
   if (tracer_.keepsPathClasses()) {
-    size_t at = 3 * bins + kEnergyFields;
+    size_t at = 3 * bins + kEnergyFields + batchFields(bins);
     PathTally tally;
     [[maybe_unused]] const bool read = readPathTally(pass.values, at, tally);
     assert(read && "far field: a pass without the path classes it should carry");

@@ -3,8 +3,12 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
+#include <optional>
+
+#include "lampyris/trace/batch_moments.h"
 
 namespace lampyris {
 
@@ -82,7 +86,8 @@ ForwardTracer::ForwardTracer(const Scene& scene, const EmbreeScene& embree, cons
 }
 
 void ForwardTracer::traceChunk(uint64_t seed, uint64_t first, long count, double photonsInPass,
-                               std::vector<FarFieldDeposit>& out, EnergyBalance& energy, PathTally* classes) const {
+                               std::vector<FarFieldDeposit>& out, EnergyBalance& energy, PathTally* classes,
+                               std::vector<uint32_t>* batchEnds) const {
   PathTracker tracker(std::max(1, pathVisits_));
   for (long i = 0; i < count; ++i) {
     Rng rng(seed, kForwardStream, first + uint64_t(i));
@@ -91,35 +96,120 @@ void ForwardTracer::traceChunk(uint64_t seed, uint64_t first, long count, double
     energy.emitted += v.carried.Y;
     if (!classes) {
       walkPhoton(scene_, embree_, rng, ph.origin, ph.direction, ph.nm, walk_, v);
-      continue;
+    } else {
+      tracker.reset();
+      FarFieldPathVisitor pv{v, tracker, *classes};
+      walkPhoton(scene_, embree_, rng, ph.origin, ph.direction, ph.nm, walk_, pv);
     }
-    tracker.reset();
-    FarFieldPathVisitor pv{v, tracker, *classes};
-    walkPhoton(scene_, embree_, rng, ph.origin, ph.direction, ph.nm, walk_, pv);
+    if (batchEnds && ((i + 1) % kBatchPhotons == 0 || i + 1 == count)) batchEnds->push_back(uint32_t(out.size()));
   }
 }
+
+namespace {
+
+// One chunk's deposits into the pass's bins, and its batches (kBatchPhotons photons each, the
+// last one the rest) into the pass's batch squares.
+void addChunk(const std::vector<FarFieldDeposit>& deposits, const std::vector<uint32_t>& batchEnds, long photons,
+              ForwardPass& out, BatchSquares& squares) {
+  size_t d = 0;
+  for (size_t b = 0; b < batchEnds.size(); ++b) {
+    XYZ total;
+    for (; d < batchEnds[b]; ++d) {
+      const FarFieldDeposit& e = deposits[d];
+      out.binLumens[size_t(e.bin)] += XYZ{e.X, e.Y, e.Z};
+      squares.add(size_t(e.bin), e.Y);
+      total += XYZ{e.X, e.Y, e.Z};
+    }
+    const long n = b + 1 < batchEnds.size() ? kBatchPhotons : photons - long(b) * kBatchPhotons;
+    squares.endChunk(n);
+    const std::array<double, 3> t{total.X, total.Y, total.Z};
+    for (size_t i = 0; i < 3; ++i)
+      for (size_t j = 0; j < 3; ++j) out.batches.totalSquares[i][j] += t[i] * t[j] / double(n);
+  }
+}
+
+// The per-source batches of one chunk (ForwardPass::sourcePairSquares), with a scratch of S
+// values per bin kept zero between batches.
+struct SourceBatches {
+  size_t sources;
+  std::vector<double> value;  // [bin · S + source], the batch's Y
+  std::vector<char> seen;
+  std::vector<uint32_t> touched;
+  std::vector<double> totals;  // [3 · source + X/Y/Z]
+  SourceBatches(size_t s, size_t bins) : sources(s), value(s * bins, 0.0), seen(bins, 0), totals(3 * s, 0.0) {}
+  void add(const FarFieldDeposit& e) {
+    if (!seen[size_t(e.bin)]) {
+      seen[size_t(e.bin)] = 1;
+      touched.push_back(uint32_t(e.bin));
+    }
+    value[size_t(e.bin) * sources + e.source] += e.Y;
+    for (size_t c = 0; c < 3; ++c) totals[3 * e.source + c] += c == 0 ? e.X : c == 1 ? e.Y : e.Z;
+  }
+  void endBatch(double n, ForwardPass& out) {
+    for (const uint32_t bin : touched) {
+      double* v = &value[size_t(bin) * sources];
+      size_t pair = 0;
+      for (size_t a = 0; a < sources; ++a)
+        for (size_t b = a; b < sources; ++b) out.sourcePairSquares[pair++][bin] += v[a] * v[b] / n;
+      std::fill(v, v + sources, 0.0);
+      seen[bin] = 0;
+    }
+    touched.clear();
+    const size_t m = totals.size();
+    for (size_t i = 0; i < m; ++i)
+      for (size_t j = 0; j < m; ++j) out.sourceTotalSquares[i * m + j] += totals[i] * totals[j] / n;
+    std::fill(totals.begin(), totals.end(), 0.0);
+  }
+};
+
+void addSourceChunk(const std::vector<FarFieldDeposit>& deposits, const std::vector<uint32_t>& batchEnds, long photons,
+                    SourceBatches& batches, ForwardPass& out) {
+  size_t d = 0;
+  for (size_t b = 0; b < batchEnds.size(); ++b) {
+    for (; d < batchEnds[b]; ++d) {
+      const FarFieldDeposit& e = deposits[d];
+      out.sourceBinLumens[e.source][size_t(e.bin)] += XYZ{e.X, e.Y, e.Z};
+      batches.add(e);
+    }
+    batches.endBatch(double(b + 1 < batchEnds.size() ? kBatchPhotons : photons - long(b) * kBatchPhotons), out);
+  }
+}
+
+}  // namespace
 
 ForwardPass ForwardTracer::tracePass(uint64_t seed, long pass, long photons) const {
   const long chunks = (photons + kForwardChunk - 1) / kForwardChunk;
   std::vector<std::vector<FarFieldDeposit>> deposits(static_cast<size_t>(chunks));
+  std::vector<std::vector<uint32_t>> batchEnds(static_cast<size_t>(chunks));
   std::vector<EnergyBalance> energies(static_cast<size_t>(chunks));
   std::vector<PathTally> classes(keepsPathClasses() ? size_t(chunks) : 0);
+  auto countOf = [&](long c) { return std::min(kForwardChunk, photons - c * kForwardChunk); };
   tbb::parallel_for(0L, chunks, [&](long c) {
-    const long first = c * kForwardChunk, count = std::min(kForwardChunk, photons - first);
-    deposits[size_t(c)].reserve(size_t(count));
-    traceChunk(seed, uint64_t(pass) * uint64_t(photons) + uint64_t(first), count, double(photons), deposits[size_t(c)],
-               energies[size_t(c)], classes.empty() ? nullptr : &classes[size_t(c)]);
+    deposits[size_t(c)].reserve(size_t(countOf(c)));
+    traceChunk(seed, uint64_t(pass) * uint64_t(photons) + uint64_t(c * kForwardChunk), countOf(c), double(photons),
+               deposits[size_t(c)], energies[size_t(c)], classes.empty() ? nullptr : &classes[size_t(c)],
+               &batchEnds[size_t(c)]);
   });
   ForwardPass out;
   out.photons = photons;
   out.binLumens.assign(binning_.binCount(), XYZ{});
-  if (perSource_) out.sourceBinLumens.assign(lights_.size(), std::vector<XYZ>(binning_.binCount()));
+  const size_t sources = lights_.size(), bins = binning_.binCount();
+  std::optional<SourceBatches> sourceBatches;
+  if (perSource_) {
+    out.sourceBinLumens.assign(sources, std::vector<XYZ>(bins));
+    out.sourcePairSquares.assign(sources * (sources + 1) / 2, std::vector<double>(bins, 0.0));
+    out.sourceTotalSquares.assign(9 * sources * sources, 0.0);
+    sourceBatches.emplace(sources, bins);
+  }
+  BatchSquares squares(bins);
   for (size_t c = 0; c < deposits.size(); ++c) {  // fixed order: the sums do not depend on the threads
-    for (const auto& d : deposits[c]) out.binLumens[size_t(d.bin)] += XYZ{d.X, d.Y, d.Z};
-    if (perSource_)
-      for (const auto& d : deposits[c]) out.sourceBinLumens[d.source][size_t(d.bin)] += XYZ{d.X, d.Y, d.Z};
+    addChunk(deposits[c], batchEnds[c], countOf(long(c)), out, squares);
+    if (perSource_) addSourceChunk(deposits[c], batchEnds[c], countOf(long(c)), *sourceBatches, out);
     out.energy += energies[c];
   }
+  out.batches.photons = photons;
+  out.batches.batches = squares.batches();
+  out.batches.binSquares = squares.squares();
   for (const PathTally& chunk : classes)  // chunk order, as the bins
     for (const auto& [key, flux] : chunk) out.classes[key] += flux;
   return out;

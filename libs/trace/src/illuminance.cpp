@@ -65,6 +65,9 @@ IlluminanceTracer::IlluminanceTracer(const Scene& scene, const EmbreeScene& embr
     : scene_(scene), embree_(embree), receivers_(receivers), parts_(parts), lights_(scene) {
   walk_.maxBounces = scene.trace.maxBounces;
   if (scene.trace.pathClasses.on) pathVisits_ = scene.trace.pathClasses.maxVisits;
+  for (size_t r = 0; r < receivers.size(); ++r) cellOwner_.resize(receivers.firstCell(r + 1), uint32_t(r));
+  if (parts)
+    for (size_t k = 0; k < parts->partCount(); ++k) patchOwner_.resize(parts->firstPatch(k + 1), uint32_t(k));
 }
 
 void IlluminanceTracer::traceChunk(uint64_t seed, uint64_t first, long count, double photonsInPass,
@@ -88,6 +91,32 @@ void IlluminanceTracer::traceChunk(uint64_t seed, uint64_t first, long count, do
                       keepClasses ? &tracker : nullptr,
                       keepClasses ? &out.classes : nullptr};
     walkPhoton(scene_, embree_, rng, ph.origin, ph.direction, ph.nm, walk_, v);
+    if ((i + 1) % kBatchPhotons == 0 || i + 1 == count) {
+      out.cellEnds.push_back(uint32_t(out.cells.size()));
+      out.patchEnds.push_back(uint32_t(out.patches.size()));
+    }
+  }
+}
+
+// A chunk's batches into the pass's squares: each cell's and its receiver's total lumens, each
+// patch's and its part's total watts.
+void IlluminanceTracer::addBatches(const ChunkOut& c, long photons, BatchSquares& cells, BatchSquares& patches) const {
+  const size_t cellCount = receivers_.cellCount(), patchCount = parts_ ? parts_->patchCount() : 0;
+  size_t d = 0, e = 0;
+  for (size_t b = 0; b < c.cellEnds.size(); ++b) {
+    for (; d < c.cellEnds[b]; ++d) {
+      const ReceiverDeposit& x = c.cells[d];
+      cells.add(x.cell, x.lumens.Y);
+      cells.add(cellCount + cellOwner_[x.cell], x.lumens.Y);
+    }
+    for (; e < c.patchEnds[b]; ++e) {
+      const PatchDeposit& x = c.patches[e];
+      patches.add(x.patch, x.watts);
+      patches.add(patchCount + patchOwner_[x.patch], x.watts);
+    }
+    const long n = b + 1 < c.cellEnds.size() ? kBatchPhotons : photons - long(b) * kBatchPhotons;
+    cells.endChunk(n);
+    patches.endChunk(n);
   }
 }
 
@@ -113,7 +142,11 @@ IlluminancePass IlluminanceTracer::tracePass(uint64_t seed, long pass, long phot
   out.patchWatts.assign(parts_ ? parts_->patchCount() : 0, 0.0);
   if (keepsPathClasses()) out.classes.assign(receivers_.size(), PathTally{});
   out.arrivedLm.assign(receivers_.size(), {});
-  for (const ChunkOut& c : chunkOut) {  // fixed order: the sums do not depend on the threads
+  BatchSquares cellSquares(receivers_.cellCount() + receivers_.size());
+  BatchSquares patchSquares(parts_ ? parts_->cellCount() : 0);
+  for (size_t k = 0; k < chunkOut.size(); ++k) {  // fixed order: the sums do not depend on the threads
+    const ChunkOut& c = chunkOut[k];
+    addBatches(c, std::min(kForwardChunk, photons - long(k) * kForwardChunk), cellSquares, patchSquares);
     for (const ReceiverDeposit& d : c.cells) out.cellLumens[d.cell] += d.lumens;
     for (size_t r = 0; r < c.arrived.size(); ++r)
       for (size_t a = 0; a < 3; ++a) out.arrivedLm[r][a] += c.arrived[r][a];
@@ -122,6 +155,9 @@ IlluminancePass IlluminanceTracer::tracePass(uint64_t seed, long pass, long phot
       for (const auto& [key, flux] : c.classes[r]) out.classes[r][key] += flux;
     out.segments += c.segments;
   }
+  out.batches = cellSquares.batches();
+  out.cellSquares = cellSquares.squares();
+  out.patchSquares = patchSquares.squares();
   return out;
 }
 

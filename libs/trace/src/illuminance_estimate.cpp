@@ -9,9 +9,14 @@ namespace lampyris {
 
 namespace {
 
-// A pass's patch watts as part irradiance's cells: W/m² per patch, then W per part.
-void addPartPass(const PartPatches& parts, const double* patchWatts, long photons, ImageAccumulator& acc) {
+// A pass's patch watts as part irradiance's cells: W/m² per patch, then W per part; `squares`
+// (W², patches then parts) its batches of `photons` photons (the accumulator's total mixes W/m²
+// and W: it has no use, nor its batches).
+void addPartPass(const PartPatches& parts, const double* patchWatts, const double* squares, long batches, long photons,
+                 long passPhotons, ImageAccumulator& acc) {
   std::vector<XYZ> cells(parts.cellCount());
+  PixelBatches b{photons, batches, std::vector<double>(squares, squares + parts.cellCount()), 0.0};
+  for (size_t i = 0; i < parts.patchCount(); ++i) b.squares[i] /= parts.patchAreaM2(i) * parts.patchAreaM2(i);
   for (size_t k = 0; k < parts.partCount(); ++k) {
     double total = 0;
     for (size_t i = parts.firstPatch(k); i < parts.firstPatch(k + 1); ++i) {
@@ -20,7 +25,15 @@ void addPartPass(const PartPatches& parts, const double* patchWatts, long photon
     }
     cells[parts.patchCount() + k].Y = total;
   }
-  acc.add(cells, photons);
+  acc.add(cells, passPhotons, &b);
+}
+
+// A binned receiver's batches in lux² (cells) and lm² (its total), from the pass's lm² squares.
+PixelBatches receiverBatches(const ReceiverSet& rs, size_t r, const double* squares, long batches, long photons) {
+  const double perM2 = 1 / rs.cellAreaM2(r);
+  PixelBatches b{photons, batches, {}, squares[rs.cellCount() + r]};
+  for (size_t i = rs.firstCell(r); i < rs.firstCell(r + 1); ++i) b.squares.push_back(squares[i] * perM2 * perM2);
+  return b;
 }
 
 }  // namespace
@@ -60,6 +73,11 @@ PassTally IlluminanceEstimate::trace(long pass) {
   for (const XYZ& c : p.cellLumens) t.values.insert(t.values.end(), {c.X, c.Y, c.Z});
   t.values.insert(t.values.end(), p.patchWatts.begin(), p.patchWatts.end());
   t.values.push_back(double(p.segments));
+  t.values.push_back(double(p.batches));
+  p.cellSquares.resize(rs.cellCount() + rs.size());  // empty when the pass traced no photons
+  p.patchSquares.resize(tracer_.parts() ? tracer_.parts()->cellCount() : 0);
+  t.values.insert(t.values.end(), p.cellSquares.begin(), p.cellSquares.end());
+  t.values.insert(t.values.end(), p.patchSquares.begin(), p.patchSquares.end());
   for (const PathTally& c : p.classes) packPathTally(c, t.values);
   return t;
 }
@@ -68,9 +86,13 @@ void IlluminanceEstimate::add(const PassTally& pass) {
   const ReceiverSet& rs = tracer_.receivers();
   const PartPatches* parts = tracer_.parts();
   const size_t patches = parts ? parts->patchCount() : 0;
-  assert(pass.values.size() >= 3 * rs.cellCount() + patches + 1 && "illuminance: a pass of other receivers or parts");
-  assert((!paths_.empty() || pass.values.size() == 3 * rs.cellCount() + patches + 1) &&
+  const size_t squaresAt = 3 * rs.cellCount() + patches + 2;  // past the cells, patches, segments, batches
+  const size_t end = squaresAt + rs.cellCount() + rs.size() + (parts ? parts->cellCount() : 0);
+  assert(pass.values.size() >= end && "illuminance: a pass of other receivers or parts");
+  assert((!paths_.empty() || pass.values.size() == end) &&
          "illuminance: a pass with path classes the estimate does not keep");
+  const long batches = long(pass.values[squaresAt - 1]);
+  const long photons = tracer_.receivers().anyBinned() || parts ? photonsPerPass_ : 0;
   for (size_t r = 0; r < rs.size(); ++r) {
     const double perM2 = 1 / rs.cellAreaM2(r);  // lm per cell → lx
     std::vector<XYZ> lux(acc_[r].tallies().sumY.size());
@@ -78,10 +100,17 @@ void IlluminanceEstimate::add(const PassTally& pass) {
       const double* v = &pass.values[3 * (rs.firstCell(r) + i)];
       lux[i] = XYZ{v[0], v[1], v[2]} * perM2;
     }
-    acc_[r].add(lux, pass.photons);
+    if (!rs.binned(r)) {
+      acc_[r].add(lux, pass.photons);
+      continue;
+    }
+    const PixelBatches b = receiverBatches(rs, r, &pass.values[squaresAt], batches, photons);
+    acc_[r].add(lux, pass.photons, &b);
   }
-  if (parts) addPartPass(*parts, &pass.values[3 * rs.cellCount()], pass.photons, acc_.back());
-  size_t at = 3 * rs.cellCount() + patches + 1;  // past the cells, the patches and the segments
+  if (parts)
+    addPartPass(*parts, &pass.values[3 * rs.cellCount()], &pass.values[squaresAt + rs.cellCount() + rs.size()], batches,
+                photons, pass.photons, acc_.back());
+  size_t at = end;  // past the cells, the patches, the segments and the batches
   for (PathClassAccumulator& a : paths_) {
     PathTally tally;
     [[maybe_unused]] const bool read = readPathTally(pass.values, at, tally);
@@ -105,6 +134,14 @@ void IlluminanceEstimate::refresh() {
   noise_ = 0;
   for (size_t r = 0; r < tracer_.receivers().size(); ++r) noise_ = std::max(noise_, acc_[r].noise());
   if (tracer_.parts()) noise_ = std::max(noise_, partIrradianceNoise(*tracer_.parts(), acc_.back()));
+}
+
+Interval IlluminanceMap::interval(size_t i, double confidence) const {
+  const double value = Y[i], rel = relNoise[i];
+  if (!(value > 0) || !std::isfinite(rel) || !(noiseDof > 0)) return {0.0, INFINITY};
+  const double k = intervalFactor(confidence, noiseDof), sigma = rel * value;
+  if (method != ReceiverMethod::Bidirectional) return photonTallyInterval(value, sigma, k);
+  return {std::max(0.0, value - k * sigma), value + k * sigma};
 }
 
 IlluminanceMap illuminanceMap(const ReceiverSet& rs, size_t r, const ImageAccumulator& acc) {
@@ -131,6 +168,8 @@ IlluminanceMap illuminanceMap(const ReceiverSet& rs, size_t r, const ImageAccumu
   m.passes = acc.passes();
   m.photons = acc.photons();
   m.method = rs.method(r);
+  m.noiseMethod = acc.batched() ? NoiseMethod::Batches : NoiseMethod::PassSpread;
+  m.noiseDof = acc.noiseDof();
   return m;
 }
 

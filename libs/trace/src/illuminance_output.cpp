@@ -11,11 +11,13 @@
 namespace lampyris {
 
 std::string illuminanceCsv(const IlluminanceMap& m) {
-  std::string out = "u_mm,v_mm,illuminance_lx,rel_noise\n";
-  char buf[160];
+  std::string out = "u_mm,v_mm,illuminance_lx,rel_noise,ci95_low_lx,ci95_high_lx\n";
+  char buf[224];
   for (size_t i = 0; i < m.Y.size(); ++i) {
     const double noise = m.Y[i] > 0 ? m.relNoise[i] : double(INFINITY);  // no light yet: unknown, not exact
-    std::snprintf(buf, sizeof buf, "%.6g,%.6g,%.9g,%.6g\n", m.cellCentreMm[i].x, m.cellCentreMm[i].y, m.Y[i], noise);
+    const Interval in = m.interval(i);
+    std::snprintf(buf, sizeof buf, "%.6g,%.6g,%.9g,%.6g,%.9g,%.9g\n", m.cellCentreMm[i].x, m.cellCentreMm[i].y, m.Y[i],
+                  noise, in.low, in.high);
     out += buf;
   }
   return out;
@@ -62,6 +64,7 @@ void writeIlluminanceJson(JsonWriter& j, const IlluminanceMap& m) {
   j.field("mean_lx", m.meanLx).field("min_lx", m.minLx).field("max_lx", m.maxLx);
   j.field("uniformity_min_mean", m.uniformity);
   j.field("flux_lm", m.fluxLm).field("flux_sigma_lm", m.fluxSigmaLm);
+  j.field("noise_method", toString(m.noiseMethod)).field("noise_dof", m.noiseDof);
   if (m.pathClasses) writePathClassesJson(j, *m.pathClasses);
   j.endObject();
 }

@@ -4,6 +4,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "lampyris/trace/batch_moments.h"
+
 namespace lampyris {
 
 ImageAccumulator::ImageAccumulator(size_t pixels, double pixelAreaM2) : areaM2_(pixelAreaM2) {
@@ -11,7 +13,16 @@ ImageAccumulator::ImageAccumulator(size_t pixels, double pixelAreaM2) : areaM2_(
   t_.sumY = t_.sumZ = t_.sumYY = t_.sumX;
 }
 
-void ImageAccumulator::add(const std::vector<XYZ>& pass, long photons) {
+void ImageAccumulator::add(const std::vector<XYZ>& pass, long photons, const PixelBatches* batches) {
+  if (batches && batches->batches > 0) {
+    assert(batches->squares.size() == pass.size() && "image: batches of another size");
+    if (t_.sumQ.size() != pass.size()) t_.sumQ.assign(pass.size(), 0.0);
+    for (size_t i = 0; i < pass.size(); ++i) t_.sumQ[i] += batches->squares[i];
+    t_.sumQI += batches->totalSquares;
+    t_.batchPhotons += batches->photons;
+    t_.batches += batches->batches;
+    ++t_.batchedPasses;
+  }
   XYZ total;
   for (size_t i = 0; i < pass.size(); ++i) {
     assert(isFinite(pass[i]) && "image: a NaN or Inf reached a pixel of a pass (camera or photon pass)");
@@ -34,20 +45,37 @@ std::vector<double> ImageAccumulator::mean(const std::vector<double>& sum) const
   return m;
 }
 
+bool ImageAccumulator::batched() const {
+  return t_.passes > 0 && t_.batchedPasses == t_.passes && t_.batches >= 2 && t_.sumQ.size() == t_.sumY.size();
+}
+
+double ImageAccumulator::noiseDof() const {
+  return batched() ? double(t_.batches - 1) : double(std::max(0L, t_.passes - 1));
+}
+
+// Var of the mean of a tally from its sums over the passes: the batches', or the passes' spread.
+double ImageAccumulator::varianceOfMean(double sum, double sum2, double squares) const {
+  const double n = double(t_.passes);
+  if (batched()) return batchVarianceOfMean(sum, squares, double(t_.batchPhotons), double(t_.batches), n);
+  const double m = sum / n;
+  return std::max(0.0, (sum2 - n * m * m) / (n - 1)) / n;
+}
+
 std::vector<double> ImageAccumulator::relNoise() const {
   std::vector<double> r(t_.sumY.size(), 0.0);
-  if (t_.passes < 2) return r;
+  if (!(noiseDof() > 0)) return r;
   const double n = double(t_.passes);
   for (size_t i = 0; i < r.size(); ++i) {
     const double m = t_.sumY[i] / n;
     if (!(m > 0)) continue;
-    const double var = std::max(0.0, (t_.sumYY[i] - n * m * m) / (n - 1));
-    r[i] = std::sqrt(var / n) / m;
+    r[i] = std::sqrt(varianceOfMean(t_.sumY[i], t_.sumYY[i], batched() ? t_.sumQ[i] : 0.0)) / m;
   }
   return r;
 }
 
-double ImageAccumulator::noise() const { return t_.passes > 1 ? imageNoise(meanY(), relNoise()) : double(INFINITY); }
+double ImageAccumulator::noise() const {
+  return noiseDof() > 0 ? imageNoise(meanY(), relNoise()) : double(INFINITY);
+}
 
 void ImageAccumulator::fill(std::vector<double>& X, std::vector<double>& Y, std::vector<double>& Z,
                             std::vector<double>& rel, ImageIntensity& intensity) const {
@@ -61,6 +89,7 @@ void ImageAccumulator::fill(std::vector<double>& X, std::vector<double>& Y, std:
     *sigma = t_.passes > 1 ? std::sqrt(std::max(0.0, (sum2 - n * *mean * *mean) / (n - 1)) / n) : 0.0;
   };
   meanAndError(t_.sumI.Y, t_.sumII.Y, &intensity.cd, &intensity.sigma);
+  if (batched()) intensity.sigma = std::sqrt(varianceOfMean(t_.sumI.Y, t_.sumII.Y, t_.sumQI));
   meanAndError(t_.sumI.X, t_.sumII.X, &intensity.X, &intensity.sigmaX);
   meanAndError(t_.sumI.Z, t_.sumII.Z, &intensity.Z, &intensity.sigmaZ);
 }

@@ -85,6 +85,7 @@ void writeImageJson(JsonWriter& j, const ImageResult& r) {
   for (long n : r.passesPerRank) j.value(n);
   j.endArray();
   j.field("noise", r.noise).field("seconds", r.seconds).field("stop_reason", toString(r.reason));
+  j.field("noise_method", "pass_spread").field("noise_dof", r.noiseDof);
   j.field("mean_cd_m2", r.stats.meanCdM2).field("max_cd_m2", r.stats.maxCdM2);
   j.field("uniformity_min_max", r.stats.uniformityMinMax).field("uniformity_min_mean", r.stats.uniformityMinMean);
   j.field("lit_pixels", r.stats.litPixels).field("lit_threshold_cd_m2", r.stats.litThresholdCdM2);

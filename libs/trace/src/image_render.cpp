@@ -206,6 +206,7 @@ Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, c
   out.pointRadiusMeanMm = runner.radii.meanMm();
   out.pointRadiusP95Mm = runner.radii.quantileMm(0.95);
   acc.fill(out.X, out.Y, out.Z, out.relNoise, out.intensity);
+  out.noiseDof = acc.noiseDof();
   out.stats = imageStatistics(out.Y);
   out.samplesPerPixel = runner.samples.perPixel;
   out.pilotSamples = runner.pilotSamples;

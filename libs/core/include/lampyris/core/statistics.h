@@ -23,6 +23,32 @@ double studentTwoSidedTail(double t, double dof);
 // Φ⁻¹(p) of the standard normal distribution (bisection on erfc, to 1e-12).
 double normalQuantile(double p);
 
+// The p-quantile of Student's t with `dof` degrees of freedom (p in (0, 1); infinite dof gives
+// normalQuantile). Bisection on studentTwoSidedTail, to 1e-10.
+double studentQuantile(double p, double dof);
+
+// The factor k of a two-sided interval estimate ± k·σ̂ at `confidence` when σ̂ is estimated with
+// `dof` degrees of freedom: the Student t quantile at (1 + confidence) / 2 (the normal quantile
+// for infinite dof). Every interval the program reports uses it.
+double intervalFactor(double confidence, double dof);
+
+// The interval value ± … of a tally of photon weights at interval factor k (intervalFactor):
+// the score interval of a Poisson count with the tally's effective number of photons
+// n = (value/σ)² (Kish), λ ∈ n + k²/2 ± k·√(n + k²/4), scaled back by the weight σ²/value per
+// effective photon. With many photons it is value ± k·σ; with few it lies higher (a sum of a few
+// photons falls below its mean more often than above), and keeps its coverage where the
+// symmetric one loses it (measured in tests/trace/test_interval_coverage.cpp). The low end is
+// at least 0; a value of 0 or σ of 0 gives [value, value].
+struct Interval {
+  double low = 0, high = 0;
+};
+Interval photonTallyInterval(double value, double sigma, double k);
+
+// The degrees of freedom whose 95 % factor is `factor` (the inverse of intervalFactor(0.95, ·)),
+// for results read back from a file that states intervals rather than their degrees of freedom;
+// infinite when `factor` is at or below the normal quantile.
+double dofOfIntervalFactor(double factor, double confidence = 0.95);
+
 // Per-test threshold keeping the family-wise significance `alpha` over `tests` independent
 // tests (Šidák): 1 − (1 − alpha)^(1/tests).
 double sidakThreshold(double alpha, int tests);

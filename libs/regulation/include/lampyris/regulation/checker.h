@@ -5,15 +5,18 @@
 // Conventions (stated once, used by the reports):
 // - The intensity at a test point is the grid bin centred on that point (within 1e-6 deg); it is
 //   never interpolated. A point with no bin centred on it is an error naming point and grid.
-// - Noise: a bin's standard error is rel_noise × value. The confidence interval is the normal
-//   approximation value ± z·σ with z = Φ⁻¹((1 + confidence) / 2) (1.96 at 95 %). A group total's
-//   σ is the root-sum-square of its points' σ (bins taken as independent).
-// - Verdict of a limit L: a minimum passes when value − z·σ ≥ L, fails when value + z·σ < L,
-//   and is undecided otherwise; a maximum passes when value + z·σ ≤ L, fails when
-//   value − z·σ > L. A value exactly on the limit with no noise passes ("at least", "not more").
+// - Noise: a bin's standard error is σ = rel_noise × value, estimated with the grid's noiseDof
+//   degrees of freedom; z is the Student t quantile at (1 + confidence) / 2 for those degrees
+//   of freedom (core intervalFactor; the normal 1.96 at 95 % for infinite ones). A bin's
+//   interval [low, high] is IntensityGrid::interval, the one intensity.csv states: value ± z·σ
+//   with many photons, the photon-tally score interval (core photonTallyInterval) with few. A
+//   group total's interval is total ± z·√(Σ half widths² / z²) (bins taken as independent).
+// - Verdict of a limit L: a minimum passes when low ≥ L, fails when high < L, and is undecided
+//   otherwise; a maximum passes when high ≤ L, fails when low > L. A value exactly on the limit
+//   with no noise passes ("at least", "not more").
 // - Margin: relative and signed so that positive passes: value / min − 1 for a minimum,
 //   1 − value / max for a maximum; a point's margin is that of its governing (smaller) limit.
-//   marginHalfWidth is z·σ expressed the same way (z·σ / min, or z·σ / max).
+//   marginHalfWidth is the interval's half width expressed the same way (/ min, or / max).
 // - A bin whose rel_noise is not finite is undecided for every limit.
 // - Values are luminous intensities: a grid with a NaN, infinite or negative X, Y or Z in any
 //   bin (the colour reads them all) is refused with an error naming the bin and, when it is
@@ -44,7 +47,8 @@ struct CheckOptions {
 struct PointResult {
   TestPoint point;
   double valueCd = 0, relNoise = 0;
-  double halfWidthCd = 0;  // z·σ
+  double halfWidthCd = 0;        // (high − low) / 2: z·σ where the interval is symmetric
+  double lowCd = 0, highCd = 0;  // the interval at the check's confidence
   double margin = 0, marginHalfWidth = 0;
   bool governedByMax = false;   // the margin is that of the maximum
   bool passedViaGroup = false;  // below its minimum, excused by its group total (PointRule::GroupAlternative)
@@ -86,7 +90,9 @@ struct ColorResult {
 struct Verdicts {
   Regulation regulation;
   CheckOptions options;
-  double z = 1.96;
+  double z = 1.96;  // the interval factor: Student t at (1 + confidence) / 2 with noiseDof
+  double noiseDof = INFINITY;
+  NoiseMethod noiseMethod = NoiseMethod::None;
   std::vector<PointResult> points;
   std::vector<GroupResult> groups;
   std::vector<RuleResult> rules;

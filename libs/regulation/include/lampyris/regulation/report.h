@@ -69,6 +69,9 @@ struct ReportContext {
 };
 
 std::string reportJson(const Verdicts& verdicts, const ReportContext& context);
+// The confidence the verdicts carry, as the report states it: level, interval factor, how the
+// noise was estimated and with how many degrees of freedom.
+std::string confidenceLine(const Verdicts& verdicts);
 Result<std::string> reportHtml(const Verdicts& verdicts, const IntensityGrid& grid, const ReportContext& context);
 
 // Writes DIR/report.json and DIR/report.html, each whole or not at all.

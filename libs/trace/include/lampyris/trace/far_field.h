@@ -1,7 +1,10 @@
 #pragma once
 // Far-field tallies: photons leaving the lamp binned by direction in the intensity grid.
 // I = ΣY / ΔΩ per bin per pass (lumens per steradian = cd). Passes are independent estimates;
-// their mean is the result and their spread the noise (standard error of the mean).
+// their mean is the result. Its noise comes from the passes' chunks as independent batches
+// (batch_moments.h: B − 1 degrees of freedom, hundreds after one pass) when every pass brought
+// its batches, else from the spread of the passes (P − 1 degrees of freedom); the grid says
+// which and its degrees of freedom, and every interval uses the Student t factor of those.
 #include <array>
 #include <vector>
 
@@ -27,14 +30,26 @@ struct EnergyBalance {
   EnergyBalance& operator+=(const EnergyBalance& o);
 };
 
+// One pass's chunks as batches (batch_moments.h), in lumens².
+struct PassBatches {
+  long photons = 0, batches = 0;
+  std::vector<double> binSquares;                       // per bin, Σ_c S_c² / n_c of Y
+  std::array<std::array<double, 3>, 3> totalSquares{};  // Σ_c t_c t_cᵀ / n_c, t_c a chunk's grid totals X, Y, Z
+};
+
 class FarFieldAccumulator {
  public:
   explicit FarFieldAccumulator(const IntensityDetector& detector);
-  // Adds one pass given as per-bin lumens (X, Y, Z), in bin order.
-  void addPass(const std::vector<XYZ>& passLumens);
+  // Adds one pass given as per-bin lumens (X, Y, Z), in bin order, with its batches when the
+  // tracer kept them (without, the noise falls back to the spread of the passes).
+  void addPass(const std::vector<XYZ>& passLumens, const PassBatches* batches = nullptr);
   [[nodiscard]] long passes() const { return passes_; }
-  // Mean intensity (cd) per bin with rel_noise from the spread between passes.
+  // Mean intensity (cd) per bin with rel_noise, its method and degrees of freedom.
   [[nodiscard]] IntensityGrid result() const;
+  // True when the noise comes from the batches (every pass brought them).
+  [[nodiscard]] bool batched() const { return passes_ > 0 && batchedPasses_ == passes_ && batches_ >= 2; }
+  // Degrees of freedom of every bin's noise and of the chromaticity's.
+  [[nodiscard]] double noiseDof() const;
   // Root mean square of rel_noise over the brightest 10% of lit bins (the stop criterion).
   [[nodiscard]] double noiseAtBrightest() const;
   [[nodiscard]] const IntensityDetector& detector() const { return detector_; }
@@ -42,8 +57,9 @@ class FarFieldAccumulator {
   [[nodiscard]] size_t binCount() const { return solidAngle_.size(); }
   [[nodiscard]] double solidAngle(size_t bin) const { return solidAngle_[bin]; }  // sr
 
-  // Standard errors of the lamp's chromaticity (x, y of all light in the grid) from the spread
-  // of the passes' grid totals (delta method); infinite before two passes or without light.
+  // Standard errors of the lamp's chromaticity (x, y of all light in the grid) from the
+  // covariance of the grid totals (batches, or the passes' spread; delta method); infinite
+  // while it cannot be told or without light.
   struct ChromaticityNoise {
     double sigmaX, sigmaY, covXY, worst;
   };  // worst: √(largest eigenvalue)
@@ -59,16 +75,26 @@ class FarFieldAccumulator {
     long passes;
     std::vector<double> sumX, sumY, sumZ, sumYY;
     TotalSums totals{};
+    // The batches (all empty or 0 when the passes brought none): per bin Σ S_c²/n_c of the
+    // intensity (cd²), the same of the grid totals (lm²), photons and batches in all, and how
+    // many passes brought theirs.
+    std::vector<double> sumQ;
+    std::array<std::array<double, 3>, 3> totalsQ{};
+    long photons = 0, batches = 0, batchedPasses = 0;
   };
-  [[nodiscard]] State state() const { return {passes_, sumX_, sumY_, sumZ_, sumYY_, totals_}; }
+  [[nodiscard]] State state() const;
   void restore(const State& s);
 
  private:
   IntensityDetector detector_;
   std::vector<double> solidAngle_;
+  [[nodiscard]] double varianceOfMean(size_t bin, double mean) const;  // cd²
   std::vector<double> sumX_, sumY_, sumZ_, sumYY_;  // per-pass intensities and their squares
   TotalSums totals_{};
   long passes_ = 0;
+  std::vector<double> sumQ_;                       // per bin, the batches' Σ S_c²/n_c (cd²)
+  std::array<std::array<double, 3>, 3> totalsQ_{};  // the same of the grid totals (lm²)
+  long photons_ = 0, batches_ = 0, batchedPasses_ = 0;
 };
 
 }  // namespace lampyris

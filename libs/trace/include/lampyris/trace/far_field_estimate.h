@@ -1,7 +1,8 @@
 #pragma once
 // The far field as a progressive estimate: forward photon passes binned into the intensity
 // grid (FarFieldAccumulator), with the passes' energy balance. A pass's tallies travel as the
-// per-bin XYZ followed by the energy balance (and, with path classes, the grid's PathTally).
+// per-bin XYZ followed by the energy balance, the pass's batches (packBatches) and, with path
+// classes, the grid's PathTally.
 #include <functional>
 
 #include "lampyris/trace/forward_tracer.h"
@@ -13,6 +14,11 @@ namespace lampyris {
 constexpr size_t kEnergyFields = 7;
 void packEnergy(const EnergyBalance& e, std::vector<double>& values);
 EnergyBalance unpackEnergy(const double* values);
+
+// A pass's batches as values: photons, batches, the 9 total squares, then one square per bin.
+constexpr size_t batchFields(size_t bins) { return 11 + bins; }
+void packBatches(const PassBatches& b, std::vector<double>& values);
+PassBatches unpackBatches(const double* values, size_t bins);
 
 class FarFieldEstimate final : public ProgressiveEstimate {
  public:

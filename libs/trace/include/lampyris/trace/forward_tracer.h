@@ -24,11 +24,21 @@ struct ForwardPass {
   long photons = 0;
   // With `trace: path_classes`: the lumens into the grid by path class (u, v unused); else empty.
   PathTally classes;
+  // The pass's chunks as batches, for its noise from this pass alone (batch_moments.h).
+  PassBatches batches;
+  // With sourceBinLumens, their batches: per pair of sources s ≤ t (in the order (0,0), (0,1),
+  // …, (1,1), …), per bin, Σ_c S_c^s S_c^t / n_c of Y; and of the batches' per-source grid totals
+  // (X, Y, Z of each source: 3S × 3S, row-major). Empty otherwise.
+  std::vector<std::vector<double>> sourcePairSquares;
+  std::vector<double> sourceTotalSquares;
 };
 
 // A pass is cut into chunks of kForwardChunk photons traced in parallel; their deposits are
-// added in chunk order.
+// added in chunk order. Within a chunk, every kBatchPhotons photons are a batch of the pass's
+// noise estimate (batch_moments.h): 78 batches in a pass of 20 000 photons.
 constexpr long kForwardChunk = 4096;
+constexpr long kBatchPhotons = 256;
+static_assert(kForwardChunk % kBatchPhotons == 0, "batches must not straddle chunks");
 
 class ForwardTracer final {
  public:
@@ -41,9 +51,11 @@ class ForwardTracer final {
   void keepPerSource(bool keep) { perSource_ = keep && lights_.size() > 1; }
   [[nodiscard]] bool keepsPathClasses() const { return pathVisits_ > 0; }
   // Trace one chunk [first, first + count) of a pass of `photonsInPass` photons into `out` (and,
-  // when given, its lumens into the grid by path class into `classes`).
+  // when given, its lumens into the grid by path class into `classes`, and the size of `out`
+  // after every kBatchPhotons photons and after the last into `batchEnds`).
   void traceChunk(uint64_t seed, uint64_t firstIndex, long count, double photonsInPass,
-                  std::vector<FarFieldDeposit>& out, EnergyBalance& energy, PathTally* classes = nullptr) const;
+                  std::vector<FarFieldDeposit>& out, EnergyBalance& energy, PathTally* classes = nullptr,
+                  std::vector<uint32_t>* batchEnds = nullptr) const;
 
  private:
   const Scene& scene_;

@@ -19,6 +19,8 @@
 #include <memory>
 #include <vector>
 
+#include "lampyris/core/statistics.h"
+#include "lampyris/trace/batch_moments.h"
 #include "lampyris/trace/forward_tracer.h"
 #include "lampyris/trace/image_accumulator.h"
 #include "lampyris/trace/part_irradiance.h"
@@ -59,6 +61,11 @@ struct IlluminancePass {
   std::vector<PathTally> classes;
   // Per receiver, its lumens (Y) by Arrival.
   std::vector<std::array<double, 3>> arrivedLm;
+  // The pass's batches (batch_moments.h), kBatchPhotons photons each: Σ S_c²/n_c of the cells'
+  // lumens (Y) then of each receiver's total (cellCount() + receivers entries, lm²), and of the
+  // patches' watts then of each part's total (patchCount() + partCount(), W²).
+  long batches = 0;
+  std::vector<double> cellSquares, patchSquares;
 };
 
 class IlluminanceTracer final {
@@ -82,7 +89,9 @@ class IlluminanceTracer final {
     std::vector<PatchDeposit> patches;
     std::vector<PathTally> classes;
     long segments = 0;
+    std::vector<uint32_t> cellEnds, patchEnds;  // sizes of `cells` and `patches` after each batch
   };
+  void addBatches(const ChunkOut& chunk, long photons, BatchSquares& cells, BatchSquares& patches) const;
   void traceChunk(uint64_t seed, uint64_t first, long count, double photonsInPass, ChunkOut& out) const;
   const Scene& scene_;
   const EmbreeScene& embree_;
@@ -91,6 +100,7 @@ class IlluminanceTracer final {
   LightSampler lights_;
   WalkSettings walk_;
   int pathVisits_ = 0;  // 0: no path classes
+  std::vector<uint32_t> cellOwner_, patchOwner_;  // the receiver of each cell, the part of each patch
 };
 
 // The receivers (and part irradiance) as one progressive estimate. A pass is the tracer's photon
@@ -149,6 +159,13 @@ struct IlluminanceMap {
   double noise = INFINITY;
   long passes = 0, photons = 0;
   ReceiverMethod method = ReceiverMethod::Photons;  // how it was computed
+  // How relNoise and fluxSigmaLm were estimated (binned: the photon batches; bidirectional: the
+  // spread of the passes) and with how many degrees of freedom.
+  NoiseMethod noiseMethod = NoiseMethod::PassSpread;
+  double noiseDof = 0;
+  // Cell i's interval at `confidence`: the photon-tally interval when binned, value ± t·σ when
+  // bidirectional (its cells are camera estimates); [0, ∞] while the noise is unknown.
+  [[nodiscard]] Interval interval(size_t i, double confidence = 0.95) const;
   std::optional<PathClassReport> pathClasses;       // with `trace: path_classes`, binned receivers
 };
 IlluminanceMap illuminanceMap(const ReceiverSet& receivers, size_t r, const ImageAccumulator& acc);

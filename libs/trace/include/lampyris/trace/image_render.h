@@ -69,6 +69,10 @@ struct ImageResult {
   double pixelMm = 0;            // orthographic; 0 for perspective
   std::vector<double> X, Y, Z;   // cd/m², row-major from the top-left pixel
   std::vector<double> relNoise;  // per pixel, of Y (0 where dark)
+  // The degrees of freedom of relNoise and of the intensity's sigma: passes − 1 (the visibility
+  // points of a pass are shared, so only passes are independent); intervals take the Student t
+  // factor of these (core intervalFactor).
+  double noiseDof = 0;
   ImagePlan plan;
   ImageStats stats;
   long passes = 0, photons = 0, visibilityPoints = 0;  // visibility points: largest group

@@ -8,6 +8,7 @@
 //     reflection through the surface or a transmission back;
 //   - Russian roulette, from one setting.
 // Directions are world space unless named *Local; wo points away from the surface.
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -47,17 +48,24 @@ struct WalkSettings {
   int maxBounces = 1000;
   int rouletteAfter = 3;        // bounces before Russian roulette may stop a path
   double rouletteBelow = 0.25;  // throughput (relative to the path's start) under which it does
+  double rouletteFloor = 0.1;   // the least survival probability (rouletteFactor)
 };
 
 // Russian roulette at `bounce` for a path at `level` of its starting throughput: 1 when it does
-// not apply, 0 when the path stops, else the factor (below/level) a survivor is scaled by, so
-// the estimate stays unbiased.
+// not apply, 0 when the path stops, else the factor 1/p a survivor is scaled by, so the
+// estimate stays unbiased. A path survives with p = level/below, brought back to below, but
+// never with less than rouletteFloor: without the floor a path at ρ⁴ of its start (four
+// reflections at ρ = 0.05) would survive once in 40 000 at 40 000 times its weight, and a run's
+// tallies (and their spread) would hold almost none of that light, understating its error; with
+// it a survivor carries at most 1/rouletteFloor times its weight, so its light is sampled as
+// often as it matters.
 // `Random` is Rng (photons) or PathSampler (camera paths): anything with uniform().
 template <typename Random>
 double rouletteFactor(const WalkSettings& ws, int bounce, double level, Random& rng) {
   if (bounce < ws.rouletteAfter || !(level < ws.rouletteBelow)) return 1.0;
-  if (rng.uniform() >= level / ws.rouletteBelow) return 0.0;
-  return ws.rouletteBelow / level;
+  const double p = std::max(level / ws.rouletteBelow, ws.rouletteFloor);
+  if (rng.uniform() >= p) return 0.0;
+  return 1.0 / p;
 }
 
 // A path that starts in free space (an LED, a camera) and whose first ray `h` leaves a

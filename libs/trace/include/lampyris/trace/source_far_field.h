@@ -10,10 +10,11 @@
 //    the optics is spectrally neutral over the source's spectrum; otherwise the first-order
 //    answer (each bin's X and Z of that source scaled as its emission's are).
 //
-// Noise: a combination's rel_noise and chromaticity sigma come from the spread of the same
-// passes combined. The photons of a pass pick their source at random, so the per-source tallies
-// of one pass are correlated: per bin the pass-to-pass products of every pair of sources' Y are
-// kept, and the products of every pair of sources' grid totals (X, Y, Z), so that every
+// Noise: a combination's rel_noise and chromaticity sigma come from the passes' batches
+// combined (batch_moments.h), or from the spread of the passes when a pass came without them.
+// The photons of a batch pick their source at random, so the per-source tallies are
+// correlated: per bin the products of every pair of sources' Y are kept (batch by batch, and
+// pass by pass), and the products of every pair of sources' grid totals (X, Y, Z), so that every
 // combination's noise is the one a run with those fluxes and the same photons would report.
 #include <vector>
 
@@ -32,8 +33,15 @@ SourceScale chromaticityScale(double x, double y, double xNew, double yNew);
 class SourceFarFieldAccumulator final {
  public:
   SourceFarFieldAccumulator(const IntensityDetector& detector, size_t sources);
-  // One pass: per source, per bin lumens (X, Y, Z), in bin order.
-  void addPass(const std::vector<std::vector<XYZ>>& sourceLumens);
+  // One pass's batches: per pair of sources (ForwardPass::sourcePairSquares' order) and bin,
+  // and the grid totals' (3S × 3S), lm².
+  struct Batches {
+    long photons = 0, batches = 0;
+    std::vector<std::vector<double>> pairSquares;
+    std::vector<double> totalSquares;
+  };
+  // One pass: per source, per bin lumens (X, Y, Z), in bin order, with its batches if any.
+  void addPass(const std::vector<std::vector<XYZ>>& sourceLumens, const Batches* batches = nullptr);
   [[nodiscard]] long passes() const { return passes_; }
   [[nodiscard]] size_t sources() const { return sources_; }
   [[nodiscard]] size_t binCount() const { return shape_.binCount(); }
@@ -47,6 +55,7 @@ class SourceFarFieldAccumulator final {
 
  private:
   [[nodiscard]] FarFieldAccumulator combined(const std::vector<SourceScale>& scales) const;
+  void addBatchesTo(FarFieldAccumulator::State& state, const std::vector<SourceScale>& scales) const;
   [[nodiscard]] size_t pair(size_t s, size_t t) const { return s * sources_ + t - s * (s + 1) / 2; }  // s ≤ t
   FarFieldAccumulator shape_;  // the grid, its solid angles and the combination's arithmetic
   size_t sources_;
@@ -55,6 +64,9 @@ class SourceFarFieldAccumulator final {
   std::vector<std::vector<double>> sumYY_;               // [pair(s, t)][bin]
   std::vector<double> totalSum_;                         // [3s + c]: Σ over passes of source s's total
   std::vector<std::vector<double>> totalProducts_;       // [3s + c][3t + d]
+  std::vector<std::vector<double>> sumQ_;                // [pair(s, t)][bin]: the batches' products, cd²
+  std::vector<double> totalQ_;                           // [(3s + c) · 3S + 3t + d]: the same of the totals, lm²
+  long photons_ = 0, batches_ = 0, batchedPasses_ = 0;
 };
 
 // The far field by forward passes that keep every source apart. The tracer must keep per-source
