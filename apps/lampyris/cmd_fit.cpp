@@ -1,7 +1,9 @@
-// `lampyris fit TABLE --model lambert+abg|lambert+ggx|ggx|abg --out FILE.fit.yaml`: fits a
-// measured BSDF table with Ceres and writes the .fit.yaml (docs/scene-file.md, "Output files") and, beside it,
-// FILE.fit.svg (measured against fitted in the plane of incidence). Both are written whole, and
-// only once the fit has succeeded. Warnings (energy excess, a poor fit) go to stderr.
+// `lampyris fit TABLE --model lambert+abg|lambert+ggx|ggx|abg --out FILE.fit.yaml [--max-iterations N]`:
+// fits a measured BSDF table with Ceres and writes the .fit.yaml (docs/scene-file.md, "Output
+// files") and, beside it, FILE.fit.svg (measured against fitted in the plane of incidence). Both
+// are written whole, and only once the fit has run. Warnings (energy excess, a poor fit, a fit
+// that did not converge) go to stderr. A fit whose kept start did not converge is a check that
+// fails: its files are written (for inspection, termination recorded) and the exit code is 1.
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -23,7 +25,7 @@ std::string plotPathFor(const std::string& out) {
 }
 
 int runFit(const std::vector<std::string>& args) {
-  auto parsed = Args::parse(args, {"--model", "--out"}, {});
+  auto parsed = Args::parse(args, {"--model", "--out", "--max-iterations"}, {});
   if (!parsed) return fail(parsed.error());
   if (parsed->positional().size() != 1)
     return fail("fit: found " + std::to_string(parsed->positional().size()) +
@@ -31,10 +33,18 @@ int runFit(const std::vector<std::string>& args) {
   if (!parsed->has("--out")) return fail("fit: found no --out, expected --out FILE.fit.yaml");
   auto model = parseFitModel(parsed->get("--model", "lambert+abg"));
   if (!model) return fail("fit: --model: " + model.error().message);
+  FitOptions options;
+  if (parsed->has("--max-iterations")) {
+    const auto n = parseInt(parsed->get("--max-iterations"));
+    if (!n || *n < 1 || *n > 1000000)
+      return fail("fit: option --max-iterations: found '" + parsed->get("--max-iterations") +
+                  "', expected a whole number 1 … 1000000");
+    options.maxIterations = int(*n);
+  }
   auto table = readMeasuredTable(parsed->positional()[0]);
   if (!table) return fail(table.error());
   for (const auto& w : table->warnings) std::fprintf(stderr, "lampyris: warning: %s\n", w.c_str());
-  auto fit = fitMeasuredTable(*table, *model);
+  auto fit = fitMeasuredTable(*table, *model, options);
   if (!fit) return fail(fit.error());
   for (const auto& w : fit->warnings) std::fprintf(stderr, "lampyris: warning: %s\n", w.c_str());
   const std::string out = parsed->get("--out");
@@ -43,11 +53,14 @@ int runFit(const std::vector<std::string>& args) {
   if (auto s = writeFileAtomically(plot, fitPlotSvg(*table, *fit)); !s) return fail(s.error());
   std::printf("%s: %s, rms_log %.4f, rms_rel %.4f over %d values; wrote %s and %s\n", table->file.c_str(),
               fitModelName(fit->model).c_str(), fit->rmsLog, fit->rmsRel, fit->points, out.c_str(), plot.c_str());
-  return kExitOk;
+  // The warning naming the termination and Ceres' message is among fit->warnings above.
+  return fit->converged() ? kExitOk : kExitCheckFailed;
 }
 
 const CommandRegistration kFit{
-    {"fit", "fit TABLE --model lambert+abg|lambert+ggx|ggx|abg --out FILE.fit.yaml   measured BSDF → fitted model",
+    {"fit",
+     "fit TABLE --model lambert+abg|lambert+ggx|ggx|abg --out FILE.fit.yaml [--max-iterations N]   measured BSDF → "
+     "fitted model",
      runFit}};
 
 }  // namespace

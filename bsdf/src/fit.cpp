@@ -98,31 +98,73 @@ std::vector<std::vector<double>> startsOf(FitModel m, const std::vector<Sample>&
   return starts;
 }
 
-double solve(FitModel m, const std::vector<Sample>& samples, double eps, std::vector<double>* p) {
+// One residual block per sample on the parameter block p, within the layout's bounds.
+void buildProblem(FitModel m, const std::vector<Sample>& samples, double eps, std::vector<double>* p,
+                  ceres::Problem* problem) {
   const ModelLayout layout = layoutOf(m);
   const int n = int(layout.names.size());
-  for (int k = 0; k < n; ++k)
-    (*p)[size_t(k)] = std::clamp((*p)[size_t(k)], layout.lower[size_t(k)], layout.upper[size_t(k)]);
-  ceres::Problem problem;
   for (const auto& s : samples) {
     auto* cost = new ceres::DynamicAutoDiffCostFunction<LogResidual, 4>(new LogResidual{m, s, eps});
     cost->AddParameterBlock(n);
     cost->SetNumResiduals(1);
-    problem.AddResidualBlock(cost, new ceres::CauchyLoss(1.0), p->data());
+    problem->AddResidualBlock(cost, new ceres::CauchyLoss(1.0), p->data());
   }
   for (int k = 0; k < n; ++k) {
-    problem.SetParameterLowerBound(p->data(), k, layout.lower[size_t(k)]);
-    problem.SetParameterUpperBound(p->data(), k, layout.upper[size_t(k)]);
+    problem->SetParameterLowerBound(p->data(), k, layout.lower[size_t(k)]);
+    problem->SetParameterUpperBound(p->data(), k, layout.upper[size_t(k)]);
   }
+}
+
+struct Solved {
+  double cost = INFINITY;
+  std::string termination, message;
+};
+
+Solved solve(FitModel m, const std::vector<Sample>& samples, double eps, const FitOptions& fitOptions,
+             std::vector<double>* p) {
+  const ModelLayout layout = layoutOf(m);
+  for (size_t k = 0; k < layout.names.size(); ++k) (*p)[k] = std::clamp((*p)[k], layout.lower[k], layout.upper[k]);
+  ceres::Problem problem;
+  buildProblem(m, samples, eps, p, &problem);
   ceres::Solver::Options options;
-  options.max_num_iterations = 200;
+  options.max_num_iterations = fitOptions.maxIterations;
   options.function_tolerance = 1e-12;
   options.parameter_tolerance = 1e-12;
   options.linear_solver_type = ceres::DENSE_QR;
   options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
-  return summary.final_cost;
+  return {summary.final_cost, ceres::TerminationTypeToString(summary.termination_type), summary.message};
+}
+
+// Σ r² of the weighted log residuals (without the loss) at p.
+double sumOfSquares(FitModel m, const std::vector<Sample>& samples, double eps, const std::vector<double>& p) {
+  double sum = 0;
+  for (const auto& s : samples)
+    sum += std::pow(s.weight * (std::log(modelValue(m, p.data(), s.wo, s.wi) + eps) - std::log(s.value + eps)), 2);
+  return sum;
+}
+
+// σ of each fitted coordinate: √diag(σ̂²·(JᵀJ)⁻¹) at p (fit.h, "Uncertainty"); NaN when the
+// Jacobian is rank deficient.
+std::vector<double> coordinateErrors(FitModel m, const std::vector<Sample>& samples, double eps,
+                                     std::vector<double> p) {
+  const size_t n = p.size();
+  std::vector<double> out(n, NAN);
+  if (samples.size() <= n) return out;
+  ceres::Problem problem;
+  buildProblem(m, samples, eps, &p, &problem);
+  ceres::Covariance::Options options;
+  options.algorithm_type = ceres::DENSE_SVD;
+  options.apply_loss_function = false;
+  ceres::Covariance covariance(options);
+  const std::vector<std::pair<const double*, const double*>> blocks{{p.data(), p.data()}};
+  if (!covariance.Compute(blocks, &problem)) return out;
+  std::vector<double> c(n * n);
+  if (!covariance.GetCovarianceBlock(p.data(), p.data(), c.data())) return out;
+  const double residualVariance = sumOfSquares(m, samples, eps, p) / double(samples.size() - n);
+  for (size_t k = 0; k < n; ++k) out[k] = std::sqrt(std::max(0.0, c[k * n + k]) * residualVariance);
+  return out;
 }
 
 std::vector<std::pair<std::string, double>> namedParameters(FitModel m, const std::vector<double>& p) {
@@ -138,7 +180,23 @@ std::vector<std::pair<std::string, double>> namedParameters(FitModel m, const st
   return out;
 }
 
+// σ of the parameters from those of the coordinates: σ_x = x·σ_ln x for a log coordinate.
+std::vector<std::pair<std::string, double>> namedErrors(FitModel m, const std::vector<double>& p,
+                                                        const std::vector<double>& sigma) {
+  auto out = namedParameters(m, p);
+  const auto layout = layoutOf(m);
+  for (size_t k = 0; k < out.size(); ++k)
+    out[k].second = layout.names[k].rfind("log_", 0) == 0 ? out[k].second * sigma[k] : sigma[k];
+  return out;
+}
+
 }  // namespace
+
+Status FitOptions::validate() const {
+  if (maxIterations < 1)
+    return makeError("", 0, "found max_iterations " + std::to_string(maxIterations) + ", expected a whole number ≥ 1");
+  return {};
+}
 
 Result<FitModel> parseFitModel(const std::string& name) {
   if (name == "lambert+abg") return FitModel::LambertAbg;
@@ -168,7 +226,15 @@ double FitResult::parameter(const std::string& key) const {
   return NAN;
 }
 
-Result<FitResult> fitMeasuredPoints(const std::vector<MeasuredPoint>& points, FitModel model) {
+double FitResult::standardError(const std::string& key) const {
+  for (const auto& [k, v] : standardErrors)
+    if (k == key) return v;
+  return NAN;
+}
+
+Result<FitResult> fitMeasuredPoints(const std::vector<MeasuredPoint>& points, FitModel model,
+                                    const FitOptions& options) {
+  LAMPYRIS_TRY(options.validate());
   std::vector<Sample> samples;
   double peak = 0;
   for (const auto& pt : points) {
@@ -185,17 +251,32 @@ Result<FitResult> fitMeasuredPoints(const std::vector<MeasuredPoint>& points, Fi
   const double eps = 1e-6 * peak;
   FitResult fit;
   fit.model = model;
-  double bestCost = INFINITY;
+  Solved bestSolved;
   std::vector<double> best;
   for (auto start : startsOf(model, samples)) {
-    const double cost = solve(model, samples, eps, &start);
+    const Solved solved = solve(model, samples, eps, options, &start);
     ++fit.starts;
-    if (cost < bestCost) {
-      bestCost = cost;
+    if (solved.cost < bestSolved.cost) {
+      bestSolved = solved;
       best = start;
     }
   }
+  if (best.empty())
+    return makeError("", 0, "found no finite cost in " + std::to_string(fit.starts) + " starts, expected a fit of " +
+                                fitModelName(model));
   fit.parameters = namedParameters(model, best);
+  fit.standardErrors = namedErrors(model, best, coordinateErrors(model, samples, eps, best));
+  fit.termination = bestSolved.termination;
+  fit.terminationMessage = bestSolved.message;
+  if (!fit.converged())
+    fit.warnings.push_back("the " + fitModelName(model) + " fit did not converge: Ceres ended with " +
+                           fit.termination + ": " + fit.terminationMessage);
+  for (const auto& error : fit.standardErrors)
+    if (!std::isfinite(error.second)) {
+      fit.warnings.push_back("the standard errors of the " + fitModelName(model) +
+                             " fit are unknown: its Jacobian is rank deficient (a parameter the data do not fix)");
+      break;
+    }
   double sumLog = 0, sumRel = 0;
   for (const auto& s : samples) {
     const double f = modelValue(model, best.data(), s.wo, s.wi);
@@ -224,7 +305,7 @@ Result<FitResult> fitMeasuredPoints(const std::vector<MeasuredPoint>& points, Fi
   return fit;
 }
 
-Result<FitResult> fitMeasuredTable(const MeasuredTable& table, FitModel model) {
+Result<FitResult> fitMeasuredTable(const MeasuredTable& table, FitModel model, const FitOptions& options) {
   if (table.klems)
     return makeError(table.file, 0,
                      "found an LBNL Klems system BSDF, expected surface-scatter data to fit (Klems matrices are traced "
@@ -238,7 +319,7 @@ Result<FitResult> fitMeasuredTable(const MeasuredTable& table, FitModel model) {
     if (p.nm == nm && p.thetaSDeg < 90) points.push_back(p);
   if (points.empty())
     return makeError(table.file, 0, "found no reflection values, expected a BRDF to fit (BTDF tables are not fitted)");
-  auto fit = fitMeasuredPoints(points, model);
+  auto fit = fitMeasuredPoints(points, model, options);
   if (!fit) return fit.error().withContext(table.file);
   fit->wavelengthNm = nm;
   fit->source = table.file;

@@ -42,6 +42,21 @@ std::string fitToYaml(const FitResult& fit) {
   out << YAML::Key << "parameters" << YAML::Value << YAML::BeginMap;
   for (const auto& [k, v] : fit.parameters) out << YAML::Key << k << YAML::Value << v;
   out << YAML::EndMap;
+  if (!fit.standardErrors.empty()) {
+    out << YAML::Key << "standard_errors" << YAML::Value << YAML::BeginMap;
+    for (const auto& [k, v] : fit.standardErrors) {
+      out << YAML::Key << k << YAML::Value;
+      if (std::isfinite(v))
+        out << v;
+      else
+        out << YAML::Null;  // not computed: rank-deficient Jacobian
+    }
+    out << YAML::EndMap;
+  }
+  if (!fit.termination.empty()) {
+    out << YAML::Key << "termination" << YAML::Value << fit.termination;
+    out << YAML::Key << "termination_message" << YAML::Value << fit.terminationMessage;
+  }
   out << YAML::Key << "rms_log" << YAML::Value << fit.rmsLog;
   out << YAML::Key << "rms_rel" << YAML::Value << fit.rmsRel;
   out << YAML::Key << "points" << YAML::Value << fit.points;
@@ -87,6 +102,24 @@ Status readParameters(YamlMap& root, FitResult& fit) {
   return {};
 }
 
+// `standard_errors` (optional: files written before it have none), a σ ≥ 0 or null per parameter.
+Status readStandardErrors(YamlMap& root, FitResult& fit) {
+  if (!root.has("standard_errors")) return {};
+  const YamlKeys keys = parameterKeys(fit.model);
+  LAMPYRIS_ASSIGN_OR_RETURN(auto errors, root.map("standard_errors", keys));
+  for (std::string_view k : keys) {
+    if (!errors.has(k)) continue;
+    if (errors.node(k).IsNull()) {
+      fit.standardErrors.emplace_back(std::string(k), std::nan(""));
+      continue;
+    }
+    LAMPYRIS_ASSIGN_OR_RETURN(const double v, errors.nonNegative(k));
+    fit.standardErrors.emplace_back(std::string(k), v);
+  }
+  errors.finish();
+  return {};
+}
+
 Status readIncidences(YamlMap& root, FitResult& fit) {
   if (!root.has("incidences")) return {};
   for (const auto& n : root.node("incidences")) {
@@ -108,8 +141,9 @@ Status readIncidences(YamlMap& root, FitResult& fit) {
 
 Result<FitResult> readFit(YamlContext& ctx, const YAML::Node& node) {
   LAMPYRIS_ASSIGN_OR_RETURN(auto root, YamlMap::from(node, ctx, "a .fit.yaml",
-                                                     {"model", "source", "wavelength_nm", "parameters", "rms_log",
-                                                      "rms_rel", "points", "starts", "incidences", "warnings"}));
+                                                     {"model", "source", "wavelength_nm", "parameters", "standard_errors",
+                                                      "termination", "termination_message", "rms_log", "rms_rel",
+                                                      "points", "starts", "incidences", "warnings"}));
   FitResult fit;
   if (!root.has("model"))
     return ctx.error(node, "found no 'model', expected one of lambert+abg, lambert+ggx, ggx, abg");
@@ -118,6 +152,9 @@ Result<FitResult> readFit(YamlContext& ctx, const YAML::Node& node) {
   if (!parsed) return ctx.error(root.node("model"), parsed.error().message);
   fit.model = *parsed;
   LAMPYRIS_TRY(readParameters(root, fit));
+  LAMPYRIS_TRY(readStandardErrors(root, fit));
+  LAMPYRIS_ASSIGN_OR_RETURN(fit.termination, root.string("termination", fit.termination));
+  LAMPYRIS_ASSIGN_OR_RETURN(fit.terminationMessage, root.string("termination_message", fit.terminationMessage));
   LAMPYRIS_ASSIGN_OR_RETURN(fit.rmsLog, root.number("rms_log", fit.rmsLog));
   LAMPYRIS_ASSIGN_OR_RETURN(fit.rmsRel, root.number("rms_rel", fit.rmsRel));
   LAMPYRIS_ASSIGN_OR_RETURN(fit.wavelengthNm, root.number("wavelength_nm", fit.wavelengthNm));

@@ -9,6 +9,15 @@
 // within bounds; the best of several starts is kept. Parameters are keyed as the scene's
 // material keys: `reflectance` (Lambert part), `A`, `B`, `g` (ABg), `alpha`, `ior` (GGX,
 // Fresnel-weighted by a dielectric of index ior).
+//
+// Uncertainty: the noise model behind the weights is ln f scattered with standard deviation
+// σ/√cos θs (every weighted residual of variance σ²), σ unknown and estimated from the residuals
+// at the optimum, σ̂² = Σ r² / (N − p). The standard errors are √diag(σ̂²·(JᵀJ)⁻¹) from
+// ceres::Covariance (J of the residuals without the loss, which is near-quadratic for residuals
+// ≪ 1), carried from the log coordinates to the parameters to first order (σ_A = A·σ_lnA). They
+// ignore the bounds: a parameter at its bound has no meaningful σ. The kept start's Ceres
+// termination (CONVERGENCE, NO_CONVERGENCE, FAILURE) is recorded; anything but CONVERGENCE
+// adds a warning naming it and Ceres' message.
 #include <memory>
 #include <string>
 #include <utility>
@@ -30,9 +39,22 @@ struct FitIncidence {
   double tisFitted = 0;    // the same integral of the fitted model (Monte Carlo, 1e5 samples)
 };
 
+// Solver settings of every start; validate() names the field, its value and the bound.
+struct FitOptions {
+  int maxIterations = 200;  // Ceres' max_num_iterations per start, ≥ 1
+  [[nodiscard]] Status validate() const;
+};
+
 struct FitResult {
   FitModel model = FitModel::Abg;
   std::vector<std::pair<std::string, double>> parameters;
+  // σ of each parameter (same keys, same order); empty when not computed (a .fit.yaml written
+  // before they were recorded), NaN where the covariance could not be computed.
+  std::vector<std::pair<std::string, double>> standardErrors;
+  // ceres::TerminationTypeToString of the kept start and Ceres' message; empty when unknown (an
+  // older .fit.yaml).
+  std::string termination, terminationMessage;
+  [[nodiscard]] bool converged() const { return termination.empty() || termination == "CONVERGENCE"; }
   double rmsLog = 0;  // √mean (ln f_fit − ln f)²
   double rmsRel = 0;  // √mean ((f_fit − f) / f)²
   int points = 0;
@@ -42,13 +64,15 @@ struct FitResult {
   std::vector<FitIncidence> incidences;
   std::vector<std::string> warnings;  // e.g. a poor fit
   [[nodiscard]] double parameter(const std::string& key) const;
+  [[nodiscard]] double standardError(const std::string& key) const;  // NaN when not known
 };
 
 constexpr double kPoorFitRmsLog = 0.25;  // above this the best fit is reported as poor
 
-Result<FitResult> fitMeasuredTable(const MeasuredTable& table, FitModel model);
+Result<FitResult> fitMeasuredTable(const MeasuredTable& table, FitModel model, const FitOptions& options = {});
 // Same on raw points (θs ≤ 90°), for synthetic tables in tests.
-Result<FitResult> fitMeasuredPoints(const std::vector<MeasuredPoint>& points, FitModel model);
+Result<FitResult> fitMeasuredPoints(const std::vector<MeasuredPoint>& points, FitModel model,
+                                    const FitOptions& options = {});
 
 // The analytic model of a fit (the `fitted` material).
 std::unique_ptr<Bsdf> makeFittedBsdf(const FitResult& fit);
