@@ -262,15 +262,16 @@ Result<FitResult> fitMeasuredPoints(const std::vector<MeasuredPoint>& points, Fi
     }
   }
   if (best.empty())
-    return makeError("", 0, "found no finite cost in " + std::to_string(fit.starts) + " starts, expected a fit of " +
-                                fitModelName(model));
+    return makeError(
+        "", 0,
+        "found no finite cost in " + std::to_string(fit.starts) + " starts, expected a fit of " + fitModelName(model));
   fit.parameters = namedParameters(model, best);
   fit.standardErrors = namedErrors(model, best, coordinateErrors(model, samples, eps, best));
   fit.termination = bestSolved.termination;
   fit.terminationMessage = bestSolved.message;
   if (!fit.converged())
-    fit.warnings.push_back("the " + fitModelName(model) + " fit did not converge: Ceres ended with " +
-                           fit.termination + ": " + fit.terminationMessage);
+    fit.warnings.push_back("the " + fitModelName(model) + " fit did not converge: Ceres ended with " + fit.termination +
+                           ": " + fit.terminationMessage);
   for (const auto& error : fit.standardErrors)
     if (!std::isfinite(error.second)) {
       fit.warnings.push_back("the standard errors of the " + fitModelName(model) +

@@ -140,10 +140,11 @@ Status readIncidences(YamlMap& root, FitResult& fit) {
 }
 
 Result<FitResult> readFit(YamlContext& ctx, const YAML::Node& node) {
-  LAMPYRIS_ASSIGN_OR_RETURN(auto root, YamlMap::from(node, ctx, "a .fit.yaml",
-                                                     {"model", "source", "wavelength_nm", "parameters", "standard_errors",
-                                                      "termination", "termination_message", "rms_log", "rms_rel",
-                                                      "points", "starts", "incidences", "warnings"}));
+  LAMPYRIS_ASSIGN_OR_RETURN(
+      auto root,
+      YamlMap::from(node, ctx, "a .fit.yaml",
+                    {"model", "source", "wavelength_nm", "parameters", "standard_errors", "termination",
+                     "termination_message", "rms_log", "rms_rel", "points", "starts", "incidences", "warnings"}));
   FitResult fit;
   if (!root.has("model"))
     return ctx.error(node, "found no 'model', expected one of lambert+abg, lambert+ggx, ggx, abg");

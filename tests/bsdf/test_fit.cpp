@@ -60,8 +60,8 @@ TEST(Fit, GivesBackTheParametersOfTheScriptsTables) {
     for (const auto& [key, truth] : t.truth) {
       const double sigma = fit->standardError(key), got = fit->parameter(key);
       ASSERT_TRUE(std::isfinite(sigma) && sigma > 0) << t.file << " " << key << "\n" << fitToYaml(*fit);
-      std::printf("%s %s: fitted %.9g, truth %g, sigma %.3g, (fitted - truth)/sigma %.2f\n", t.file, key.c_str(),
-                  got, truth, sigma, (got - truth) / sigma);
+      std::printf("%s %s: fitted %.9g, truth %g, sigma %.3g, (fitted - truth)/sigma %.2f\n", t.file, key.c_str(), got,
+                  truth, sigma, (got - truth) / sigma);
       EXPECT_LE(std::abs(got - truth), kSigmas * sigma)
           << t.file << " " << key << ": fitted " << got << " ± " << sigma << ", truth " << truth;
     }
@@ -108,8 +108,8 @@ TEST(Fit, StandardErrorsMatchTheSpreadOverNoisyTables) {
     const double q = (kSets - 1) * sampleVariance(fitted[i]) / sigma2, tail = chiSquareTail(q, kSets - 1);
     const double z = (mean - truth[i].second) / std::sqrt(sigma2 / kSets);
     std::printf("%s: spread/sigma %.3f (Q %.1f, P(χ²29 > Q) %.3f), mean %.6g vs truth %g (z %.2f)\n",
-                truth[i].first.c_str(), std::sqrt(sampleVariance(fitted[i]) / sigma2), q, tail, mean,
-                truth[i].second, z);
+                truth[i].first.c_str(), std::sqrt(sampleVariance(fitted[i]) / sigma2), q, tail, mean, truth[i].second,
+                z);
     EXPECT_TRUE(tail > alpha / 2 && tail < 1 - alpha / 2)
         << truth[i].first << ": spread over sets / reported σ = " << std::sqrt(sampleVariance(fitted[i]) / sigma2)
         << ", P(χ²29 > " << q << ") = " << tail;
@@ -127,7 +127,8 @@ TEST(Fit, TooFewIterationsReportNoConvergence) {
   EXPECT_EQ(fit->termination, "NO_CONVERGENCE") << fit->terminationMessage;
   EXPECT_FALSE(fit->converged());
   bool warned = false;
-  for (const auto& w : fit->warnings) warned = warned || w.find("did not converge: Ceres ended with NO_CONVERGENCE") != std::string::npos;
+  for (const auto& w : fit->warnings)
+    warned = warned || w.find("did not converge: Ceres ended with NO_CONVERGENCE") != std::string::npos;
   EXPECT_TRUE(warned) << fitToYaml(*fit);
   options.maxIterations = 0;
   const auto invalid = fitMeasuredTable(*table, FitModel::LambertAbg, options);
@@ -203,7 +204,8 @@ TEST(Fit, FittedMaterialRoundTripsAndPassesChecks) {
   EXPECT_EQ(reread->termination, fit->termination);
   EXPECT_EQ(reread->terminationMessage, fit->terminationMessage);
   ASSERT_EQ(reread->standardErrors.size(), 4u);
-  for (const auto& [key, sigma] : fit->standardErrors) EXPECT_NEAR(reread->standardError(key), sigma, 1e-7 * sigma) << key;
+  for (const auto& [key, sigma] : fit->standardErrors)
+    EXPECT_NEAR(reread->standardError(key), sigma, 1e-7 * sigma) << key;
   checkBsdf(**loaded);
 
   // A .fit.yaml written before standard errors and termination were recorded still reads (the
