@@ -6,12 +6,13 @@
 //   published one, shows as a miss of many σ;
 // - over 30 copies of a table with independent noise of the fit's noise model (fixed seed), the
 //   spread of the fitted parameters matches the reported σ (χ² with 29 dof) and their mean the
-//   script's parameters;
-// - a fit cut short reports NO_CONVERGENCE; the real surface-scatter tables fit better than
-//   their best Lambertian; the .fit.yaml round-trips into a `fitted` BSDF that passes the shared
+//   script's parameters (30 fits: about 4 s in Release);
+// - a fit cut short reports NO_CONVERGENCE; the real surface-scatter tables' fits converge and
+//   fit better than their best Lambertian; the .fit.yaml round-trips into a `fitted` BSDF that passes the shared
 //   checks, and a file written before standard errors and termination were recorded still reads.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -50,23 +51,33 @@ const ScriptTable kScriptTables[] = {
     {"lambert_ggx.csv", FitModel::LambertGgx, {{"reflectance", 0.5}, {"alpha", 0.15}, {"ior", 1.6}}},
 };
 
-TEST(Fit, GivesBackTheParametersOfTheScriptsTables) {
-  for (const auto& t : kScriptTables) {
-    const auto table = readMeasuredTable(kClosedForm + t.file);
-    ASSERT_TRUE(table.ok()) << table.error().toString();
-    const auto fit = fitMeasuredTable(*table, t.model);
-    ASSERT_TRUE(fit.ok()) << fit.error().toString();
-    EXPECT_EQ(fit->termination, "CONVERGENCE") << t.file << ": " << fit->terminationMessage;
-    for (const auto& [key, truth] : t.truth) {
-      const double sigma = fit->standardError(key), got = fit->parameter(key);
-      ASSERT_TRUE(std::isfinite(sigma) && sigma > 0) << t.file << " " << key << "\n" << fitToYaml(*fit);
-      std::printf("%s %s: fitted %.9g, truth %g, sigma %.3g, (fitted - truth)/sigma %.2f\n", t.file, key.c_str(), got,
-                  truth, sigma, (got - truth) / sigma);
-      EXPECT_LE(std::abs(got - truth), kSigmas * sigma)
-          << t.file << " " << key << ": fitted " << got << " ± " << sigma << ", truth " << truth;
-    }
+// One test per table (they take 0.5 to 3 s each in Release).
+class FitOfScriptTable : public ::testing::TestWithParam<ScriptTable> {};
+
+TEST_P(FitOfScriptTable, GivesBackTheScriptsParameters) {
+  const ScriptTable& t = GetParam();
+  const auto table = readMeasuredTable(kClosedForm + t.file);
+  ASSERT_TRUE(table.ok()) << table.error().toString();
+  const auto fit = fitMeasuredTable(*table, t.model);
+  ASSERT_TRUE(fit.ok()) << fit.error().toString();
+  EXPECT_EQ(fit->termination, "CONVERGENCE") << t.file << ": " << fit->terminationMessage;
+  for (const auto& [key, truth] : t.truth) {
+    const double sigma = fit->standardError(key), got = fit->parameter(key);
+    ASSERT_TRUE(std::isfinite(sigma) && sigma > 0) << t.file << " " << key << "\n" << fitToYaml(*fit);
+    std::printf("%s %s: fitted %.9g, truth %g, sigma %.3g, (fitted - truth)/sigma %.2f\n", t.file, key.c_str(), got,
+                truth, sigma, (got - truth) / sigma);
+    EXPECT_LE(std::abs(got - truth), kSigmas * sigma)
+        << t.file << " " << key << ": fitted " << got << " ± " << sigma << ", truth " << truth;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Fit, FitOfScriptTable, ::testing::ValuesIn(kScriptTables),
+                         [](const ::testing::TestParamInfo<ScriptTable>& info) {
+                           std::string name = info.param.file;
+                           for (char& c : name)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return name;
+                         });
 
 // The table's points with independent noise of the fit's noise model: ln f scattered by
 // s/√cos θs (fit.h, "Uncertainty"), Box–Muller on the counter RNG.
@@ -87,7 +98,8 @@ std::vector<MeasuredPoint> noisyCopy(const std::vector<MeasuredPoint>& points, d
 TEST(Fit, StandardErrorsMatchTheSpreadOverNoisyTables) {
   const auto table = readMeasuredTable(kClosedForm + "abg.csv");
   ASSERT_TRUE(table.ok()) << table.error().toString();
-  const auto& truth = kScriptTables[2].truth;
+  const auto& truth = kScriptTables[2].truth;  // abg.csv
+  ASSERT_STREQ(kScriptTables[2].file, "abg.csv");
   constexpr int kSets = 30;
   const double alpha = 1e-3 / 6, zBound = normalQuantile(1 - alpha / 2);
   std::vector<std::vector<double>> fitted(truth.size()), variances(truth.size());
@@ -160,6 +172,7 @@ TEST(Fit, RealSurfaceScatterTablesFit) {
       const auto fit = fitMeasuredTable(*table, m);
       ASSERT_TRUE(fit.ok()) << fit.error().toString();
       std::cout << "---- " << name << "\n" << fitToYaml(*fit);
+      EXPECT_EQ(fit->termination, "CONVERGENCE") << name << " " << fitModelName(m) << ": " << fit->terminationMessage;
       EXPECT_LT(fit->rmsLog, lambertBaseline(*table, fit->wavelengthNm)) << name << " " << fitModelName(m);
       // A fitted sum that returns more than it receives at some incidence must say so.
       bool excess = false, warned = false;
