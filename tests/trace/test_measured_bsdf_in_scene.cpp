@@ -13,7 +13,8 @@
 // Comparison: every bin where Φ·f·cos·ΔΩ is worth at least 500 of the run's 10⁶ photons, z
 // against the run's own noise within the family-wise threshold (α = 1e-3 over the bins compared,
 // t with P − 1 dof: a correct table fails with probability ≤ 0.1 %); no light where the BSDF has
-// none. Seed fixed (5). Each test traces 10⁶ photons, about 1.5 s in Release.
+// none. Seed fixed (5). Each test traces 10⁶ photons: 1.5 to 3.5 s in Release on a shared 2-core
+// machine.
 #include <gtest/gtest.h>
 
 #include <algorithm>
