@@ -5,14 +5,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <tuple>
+#include <unistd.h>
 
 #include "grid_maker.h"
 #include "lampyris/core/cie.h"
+#include "lampyris/core/text.h"
 #include "lampyris/regulation/checker.h"
 
 namespace lampyris::regulation {
 namespace {
 
+namespace fs = std::filesystem;
 using testing::dataDir;
 
 constexpr double kOnLine = 6e-4;  // corners are printed to 3 decimals
@@ -156,14 +161,133 @@ TEST(WhiteArea, NotchBetweenW1W5W6IsInside) {
   EXPECT_EQ(colourVerdict(reg, 1.0 / 3, 1.0 / 3), Verdict::Pass);
 }
 
-TEST(SelectiveYellow, CornersAndLines) {
-  // Selective yellow ([U] for signal lamps) is in the colour file too; check its data the same way.
-  auto r = loadRegulation({"UN-R148", "rear_position", "R1", "red"}, dataDir());
-  ASSERT_TRUE(r.ok());
-  // Not offered by any function: loading it for one is an error naming the colours offered.
+// Selective yellow is offered by no function, so the checker cannot load it from the data
+// folder as it stands: one offering it is made here, a copy of data/regulations whose rear fog
+// lamp F1 asks for selective_yellow (the colour file itself copied unchanged).
+Regulation selectiveYellow(const fs::path& dir) {
+  fs::create_directories(dir);
+  for (const auto& e : fs::directory_iterator(dataDir()))
+    fs::copy_file(e.path(), dir / e.path().filename(), fs::copy_options::overwrite_existing);
+  auto text = readWholeFile((dir / "un-r148_rear_fog.yaml").string());
+  EXPECT_TRUE(text.ok());
+  std::string s = text.ok() ? *text : "";
+  const std::string red = "{category: F1, colours: [red]";
+  const size_t at = s.find(red);
+  EXPECT_NE(at, std::string::npos);
+  if (at != std::string::npos) s.replace(at, red.size(), "{category: F1, colours: [selective_yellow]");
+  EXPECT_TRUE(writeFileAtomically((dir / "un-r148_rear_fog.yaml").string(), s).ok());
+  auto r = loadRegulation({"UN-R148", "rear_fog", "F1", "selective_yellow"}, dir.string());
+  EXPECT_TRUE(r.ok()) << r.error().toString();
+  return r.ok() ? *r : Regulation{};
+}
+
+// The limits as cited (UN R48 §2.29 as printed in the EU OJ copy; data/regulations/SOURCES.md
+// section 4.1), typed here from the citation, not read from the data: a·x + b·y ≥ c inside
+// (senses read from the corner points), and the corners SY1 … SY5.
+struct CitedLine {
+  const char* name;
+  double a, b, c;
+};
+constexpr CitedLine kSyLines[] = {{"SY12 green", 1.290, -1, 0.100},  // y ≤ 1.290x − 0.100
+                                  {"SY34 red", -0.580, 1, 0.138},    // y ≥ 0.138 + 0.580x
+                                  {"SY45 yellowish white", 0, 1, 0.440},
+                                  {"SY51 white", 1, 1, 0.940}};
+constexpr double kSyCorners[][2] = {{0.454, 0.486}, {0.480, 0.519}, {0.545, 0.454}, {0.521, 0.440}, {0.500, 0.440}};
+// Each corner's lines (index into kSyLines; −1: the spectral locus, not tested).
+constexpr int kSyCornerLines[][2] = {{3, 0}, {0, -1}, {-1, 1}, {1, 2}, {2, 3}};
+
+// The unit normal of a cited line pointing inside, and the signed distance of (x, y), inside > 0.
+void inward(const CitedLine& l, double& nx, double& ny) {
+  const double n = std::hypot(l.a, l.b);
+  nx = l.a / n;
+  ny = l.b / n;
+}
+double citedDistance(const CitedLine& l, double x, double y) { return (l.a * x + l.b * y - l.c) / std::hypot(l.a, l.b); }
+struct Vec2 {
+  double x, y;
+};
+
+// Corner k of the cited limits: the intersection of its two cited lines (or, on the spectral
+// locus, the printed corner moved onto its one line); `expect(x, y, inside, what)` is called
+// for the point at distance `delta` inside its line(s), and, for each line, for the point
+// `delta` outside that line and still `delta` inside the other (moved along the other line).
+template <typename Expect>
+void corner(size_t k, double delta, const Expect& expect) {
+  const std::string name = "SY" + std::to_string(k + 1);
+  const int i = kSyCornerLines[k][0] >= 0 ? kSyCornerLines[k][0] : kSyCornerLines[k][1];
+  const int j = kSyCornerLines[k][0] >= 0 ? kSyCornerLines[k][1] : -1;
+  const CitedLine& li = kSyLines[i];
+  double nix, niy;
+  inward(li, nix, niy);
+  if (j < 0) {
+    const double d = citedDistance(li, kSyCorners[k][0], kSyCorners[k][1]);
+    const double px = kSyCorners[k][0] - d * nix, py = kSyCorners[k][1] - d * niy;
+    expect(px + delta * nix, py + delta * niy, true, name + ", just inside");
+    expect(px - delta * nix, py - delta * niy, false, name + ", just outside " + li.name);
+    return;
+  }
+  const CitedLine& lj = kSyLines[j];
+  double njx, njy;
+  inward(lj, njx, njy);
+  const double det = li.a * lj.b - lj.a * li.b;
+  const double px = (li.c * lj.b - lj.c * li.b) / det, py = (li.a * lj.c - lj.a * li.c) / det;
+  const double cosAngle = nix * njx + niy * njy, k1 = delta / (1 + cosAngle);
+  const double inX = px + k1 * (nix + njx), inY = py + k1 * (niy + njy);  // delta inside both
+  expect(inX, inY, true, name + ", just inside");
+  for (const auto& [n, t, line] : {std::tuple{Vec2{nix, niy}, Vec2{-njy, njx}, li.name},
+                                   std::tuple{Vec2{njx, njy}, Vec2{-niy, nix}, lj.name}}) {
+    const double along = n.x * t.x + n.y * t.y;  // the other line's direction, against this one's normal
+    const double s = -2 * delta / along;
+    expect(inX + s * t.x, inY + s * t.y, false, name + ", just outside " + line);
+  }
+}
+
+// The loaded region against the citation, through the checker's verdict as well as contains():
+// 0.001 inside each cited line at the middle of its edge passes, 0.001 outside fails (a line
+// moved or turned by more than the printed precision fails one of them); and at each corner the
+// same 0.001 inside both its lines passes, and 0.001 outside either fails. The corners printed
+// to 3 decimals lie within 6e-4 of their lines (a check of the citation itself).
+TEST(SelectiveYellow, CornersAndLinesAgreeWithTheCitedLimits) {
+  // Not offered by any function of the data folder: loading it for one is an error naming the
+  // colours offered.
   auto bad = loadRegulation({"UN-R148", "rear_position", "R1", "selective_yellow"}, dataDir());
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().message.find("expected one of red"), std::string::npos) << bad.error().toString();
+  const fs::path dir = fs::temp_directory_path() / ("lampyris_selective_yellow_" + std::to_string(::getpid()));
+  const Regulation reg = selectiveYellow(dir);
+  fs::remove_all(dir);
+  ASSERT_FALSE(reg.color.empty());
+  EXPECT_EQ(reg.color.status, "U") << "which white limit applies to signal lamps is not confirmed";
+  ASSERT_EQ(reg.color.corners.size(), std::size(kSyCorners));
+  for (size_t k = 0; k < std::size(kSyCorners); ++k) {
+    EXPECT_NEAR(reg.color.corners[k].first, kSyCorners[k][0], 1e-12) << "SY" << k + 1;
+    EXPECT_NEAR(reg.color.corners[k].second, kSyCorners[k][1], 1e-12) << "SY" << k + 1;
+  }
+  const double delta = 1e-3;
+  auto expectSide = [&](double x, double y, bool inside, const std::string& what) {
+    SCOPED_TRACE(what + " at (" + std::to_string(x) + ", " + std::to_string(y) + ")");
+    EXPECT_EQ(reg.color.contains(x, y), inside);
+    EXPECT_EQ(toString(colourVerdict(reg, x, y)), toString(inside ? Verdict::Pass : Verdict::Fail));
+  };
+  for (size_t i = 0; i < std::size(kSyLines); ++i) {
+    const CitedLine& l = kSyLines[i];
+    std::vector<size_t> ends;  // the corners on this line
+    for (size_t k = 0; k < std::size(kSyCorners); ++k)
+      if (kSyCornerLines[k][0] == int(i) || kSyCornerLines[k][1] == int(i)) {
+        EXPECT_LT(std::abs(citedDistance(l, kSyCorners[k][0], kSyCorners[k][1])), 6e-4) << "SY" << k + 1 << " " << l.name;
+        ends.push_back(k);
+      }
+    ASSERT_EQ(ends.size(), 2u) << l.name;
+    double nx, ny;
+    inward(l, nx, ny);
+    double mx = (kSyCorners[ends[0]][0] + kSyCorners[ends[1]][0]) / 2, my = (kSyCorners[ends[0]][1] + kSyCorners[ends[1]][1]) / 2;
+    const double d = citedDistance(l, mx, my);
+    mx -= d * nx;  // onto the cited line
+    my -= d * ny;
+    expectSide(mx + delta * nx, my + delta * ny, true, std::string(l.name) + ", just inside");
+    expectSide(mx - delta * nx, my - delta * ny, false, std::string(l.name) + ", just outside");
+  }
+  for (size_t k = 0; k < std::size(kSyCorners); ++k) corner(k, delta, expectSide);
 }
 
 TEST(ColourUnknown, GridWithoutChromaticityIsNotChecked) {

@@ -97,13 +97,14 @@ TEST(ImageAdaptive, DieThroughMirrorIsUnbiasedAndLitPixelsBeatUniformSamples) {
 TEST(ImageAdaptive, PredictedNoiseEqualsSpreadOverSeeds) {
   auto s = testing::loadInline(testing::testDir("image_adaptive_seeds"), kImage.scene());
   ASSERT_TRUE(s.embree);
-  const double ratio = testing::spreadOverPredictedNoise(s, s.scene.images[0], 24,
-                                                         [](int k) { return options(true, 6, 500 + uint64_t(k)); });
-  // Pooled over the edge pixels (each with 23 degrees of freedom in the spread and 5 × 24 in the
-  // prediction), the ratio's own error is a few per cent; 1.3 is far outside it.
-  std::printf("observed spread / predicted standard error = %.3f\n", ratio);
-  EXPECT_GT(ratio, 1 / 1.3);
-  EXPECT_LT(ratio, 1.3);
+  const auto h = testing::spreadOverPredictedNoise(s, s.scene.images[0], 64, 6,
+                                                  [](int k) { return options(true, 6, 500 + uint64_t(k)); });
+  // Pooled over the edge pixels (the only ones with variance: 63 dof each in the spread and
+  // 64 × 5 in the prediction), the band an honest estimate stays in at false alarm 1e-3 comes
+  // from the F distribution of the two pooled variances (image_harness.h's NoiseHonesty): about
+  // ±10 % here (effective ν ≈ 620), narrow enough to fail a standard error from the passes'
+  // variance over P instead of P − 1 (ratio 1.12), which the former fixed factor 1.3 passed.
+  testing::expectHonestNoise(h);
 }
 
 }  // namespace lampyris

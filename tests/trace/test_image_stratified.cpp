@@ -60,17 +60,18 @@ TEST(ImageStratified, DieThroughMirrorIsUnbiasedAndEdgesBeatIndependentSamples) 
 TEST(ImageStratified, PredictedNoiseEqualsSpreadOverSeeds) {
   auto s = testing::loadInline(testing::testDir("image_stratified_seeds"), kImage.scene());
   ASSERT_TRUE(s.embree);
-  const double ratio = testing::spreadOverPredictedNoise(s, s.scene.images[0], 24, [](int k) {
+  const auto h = testing::spreadOverPredictedNoise(s, s.scene.images[0], 64, 6, [](int k) {
     ImageOptions o = testing::fixedPasses(ImageMethod::Auto, 6, 0, 8, 300 + uint64_t(k));
     o.adaptiveSampling = false;
     return o;
   });
-  // Pooled over the edge pixels (16, the only ones with variance; each with 23 degrees of freedom in the spread and
-  // 5 × 24 in the prediction) the ratio's own error is a few per cent: 1.3 is far outside it,
-  // and correlated passes (one scramble for all passes) would predict far too little.
-  std::printf("observed spread / predicted standard error = %.3f\n", ratio);
-  EXPECT_GT(ratio, 1 / 1.3);
-  EXPECT_LT(ratio, 1.3);
+  // Pooled over the edge pixels (16, the only ones with variance; each with 63 degrees of
+  // freedom in the spread and 5 × 64 in the prediction), the band an honest estimate stays in at
+  // false alarm 1e-3 comes from the F distribution of the two pooled variances (image_harness.h's
+  // NoiseHonesty): about −8 % … +8 % here (effective ν ≈ 990), narrow enough to fail a standard
+  // error from the passes' variance over P instead of P − 1 (ratio 1.14), which the former fixed
+  // factor 1.3 passed; correlated passes (one scramble for all passes) would predict far too little.
+  testing::expectHonestNoise(h);
 }
 
 }  // namespace lampyris

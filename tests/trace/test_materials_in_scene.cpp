@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "grid_compare.h"
@@ -42,10 +43,32 @@ TEST(MeasuredMaterial, LambertianTableTracesLikeLambert) {
   auto analytic = testing::traceScene(dir, plateScene("{type: lambert, reflectance: 0.6}"), 200000, passes, 11);
   auto measured = testing::traceScene(dir, plateScene("{type: measured, file: lambert.csv}"), 200000, passes, 12);
   EXPECT_GT(testing::expectGridsAgreeWithinNoise(analytic.grid, measured.grid, passes, "lambert", "measured"), 150);
-  // Both reflect ρ of what reaches the plate (all of it, nearly): ρ·Φ within noise.
-  const double total = analytic.summary.energy.escaped / passes,
-               totalMeasured = measured.summary.energy.escaped / passes;
-  EXPECT_NEAR(totalMeasured / total, 1.0, 0.01);
+  // Both reflect ρ of what reaches the plate into the same directions: the flux each grid holds
+  // (Σ I·Ω over the ±75° grid) agrees within their joint noise, σ of each the root-sum-square of
+  // its bins' (from the spread of its passes; a photon lands in one bin only, so the bins'
+  // covariances are negative and that σ is an upper bound), Student t with P − 1 dof at false
+  // alarm 1e-3. The bins' noise is the photons' (which reach the plate, and where the measured
+  // table sends them), about 0.1 % of the flux here: a 1 % bound would pass a table off by ten
+  // of its standard errors.
+  const auto fluxInGrid = [](const IntensityGrid& g, double& sigma) {
+    double flux = 0, var = 0;
+    for (int iv = 0; iv < g.v.count(); ++iv)
+      for (int ih = 0; ih < g.h.count(); ++ih) {
+        const size_t i = g.index(ih, iv);
+        flux += g.Y[i] * g.binSolidAngle(ih, iv);
+        var += std::pow(g.relNoise[i] * g.Y[i] * g.binSolidAngle(ih, iv), 2);
+      }
+    sigma = std::sqrt(var);
+    return flux;
+  };
+  double sigmaA = 0, sigmaM = 0;
+  const double fluxA = fluxInGrid(analytic.grid, sigmaA), fluxM = fluxInGrid(measured.grid, sigmaM);
+  const double z = (fluxM - fluxA) / std::hypot(sigmaA, sigmaM);
+  std::printf("flux in the grid: lambert %.4f ± %.4f lm, measured %.4f ± %.4f lm (z = %.2f); escaped %.4f, %.4f lm\n",
+              fluxA, sigmaA, fluxM, sigmaM, z, analytic.summary.energy.escaped / passes,
+              measured.summary.energy.escaped / passes);
+  EXPECT_LE(std::abs(z), familyThreshold(1, passes - 1));
+  EXPECT_LT(sigmaA, 0.01 * fluxA) << "too noisy to tell a per-cent error";
 }
 
 TEST(RayFileSource, RealTm25LedFarFieldEqualsItsRays) {

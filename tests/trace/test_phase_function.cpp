@@ -1,10 +1,14 @@
 // The Henyey–Greenstein phase function (core/sampling.h, the photon walk's and the camera pass's
-// scatterInMedium): its sampler follows henyeyGreensteinPdf() by the chi-square harness
-// (core/chi_square.h); the pdf integrates to 1 with mean cosine g; sample then invert gives back
-// the random numbers.
+// scatterInMedium), against its closed form written here, independently of the library:
+// p(cos θ) = (1 − g²) / (4π (1 + g² − 2g cos θ)^{3/2}). henyeyGreensteinPdf() equals it at many
+// angles and g; the sampler follows it by the chi-square harness (core/chi_square.h), each draw's
+// reported density being henyeyGreensteinPdf(); the pdf integrates to 1 with mean cosine g;
+// sample then invert gives back the random numbers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "lampyris/core/chi_square.h"
@@ -16,25 +20,52 @@ namespace lampyris {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-// Backward, isotropic (the g ≈ 0 branch), mild, strongly forward (the peak inside the first
-// cos θ cell), and just off the isotropic branch's cut.
-const std::vector<double> kGs{-0.7, 0.0, 0.3, 0.9, 2e-4};
+// Strongly and mildly backward, isotropic (the g ≈ 0 branch), just off the isotropic branch's
+// cut, mild, moderate and strongly forward (the peak inside the first cos θ cells).
+const std::vector<double> kGs{-0.9, -0.7, -0.3, 0.0, 2e-4, 0.3, 0.6, 0.9};
 
+// The closed form, per steradian (std::pow, not the library's d·√d).
+double closedForm(double cosTheta, double g) {
+  return (1 - g * g) / (4 * kPi * std::pow(1 + g * g - 2 * g * cosTheta, 1.5));
+}
+
+// Draws tested against the closed form; each draw reports the library's pdf, which the harness
+// checks against the closed form at the drawn point (1e-6 relative).
 testing::SamplerUnderTest henyeyGreensteinSampler(double g) {
   return {"Henyey-Greenstein g = " + std::to_string(g),
           testing::sphereDomain(),
           [g](Rng& rng) -> std::optional<testing::ChiSquareDraw> {
             const double u1 = rng.uniform(), u2 = rng.uniform();
-            return testing::ChiSquareDraw{sampleHenyeyGreenstein(g, u1, u2)};
+            const Vec3d w = sampleHenyeyGreenstein(g, u1, u2);
+            return testing::ChiSquareDraw{w, henyeyGreensteinPdf(w.z, g)};
           },
-          [g](const Vec3d& w) { return henyeyGreensteinPdf(w.z, g); },
+          [g](const Vec3d& w) { return closedForm(w.z, g); },
           {}};
 }
 
-// Family-wise significance 1 % over the values of g (Šidák); 64 cells in cos θ resolve the
-// forward peak of g = 0.9 (72 % of its mass within cos θ > 0.95; the default 16 cells would
-// put 84 % in one).
-TEST(HenyeyGreenstein, SamplerFollowsThePhaseFunction) {
+// The library's pdf against the closed form: 12 values of g from strongly backward to strongly
+// forward (both sides of the isotropic branch's cut at |g| = 1e-4, which the pdf must not
+// have), each at 401 angles including the poles. Both are exact formulas in double: 1e-12.
+TEST(HenyeyGreenstein, PdfEqualsTheClosedForm) {
+  double worst = 0;
+  for (const double g : {-0.99, -0.9, -0.5, -0.1, -1e-3, -5e-5, 0.0, 5e-5, 1e-3, 0.2, 0.8, 0.99}) {
+    for (int i = 0; i <= 400; ++i) {
+      const double mu = std::cos(kPi * i / 400.0), exact = closedForm(mu, g);
+      const double got = henyeyGreensteinPdf(mu, g);
+      worst = std::max(worst, std::abs(got - exact) / exact);
+      EXPECT_NEAR(got, exact, 1e-12 * exact) << "g " << g << ", cos θ " << mu;
+    }
+  }
+  std::printf("worst relative difference from the closed form: %.3g\n", worst);
+  // Two values by hand: isotropic 1/(4π); g = 0.5 straight ahead (1 − 0.25)/(4π · 0.125).
+  EXPECT_NEAR(henyeyGreensteinPdf(0.3, 0), 1 / (4 * kPi), 1e-15);
+  EXPECT_NEAR(henyeyGreensteinPdf(1, 0.5), 6 / (4 * kPi), 1e-14);
+}
+
+// Against the closed form. Family-wise significance 1 % over the values of g (Šidák); 64 cells
+// in cos θ resolve the forward peak of g = 0.9 (72 % of its mass within cos θ > 0.95; the
+// default 16 cells would put 84 % in one). 2·10⁵ draws a value, fixed seed (the harness's).
+TEST(HenyeyGreenstein, SamplerFollowsTheClosedForm) {
   testing::ChiSquareOptions o;
   o.cellsX = 8;
   o.cellsY = 64;
