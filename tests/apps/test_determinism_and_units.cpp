@@ -1,8 +1,10 @@
 // The same seed gives a bit-identical intensity.csv with 1 and with 2
-// threads; the same scene in millimetres and in metres gives the same candela within noise.
+// threads; the same scene in millimetres and in metres gives the same candela within noise:
+// every bin, the peak bin and the flux in the grid.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "cli.h"
 #include "cup_scene.h"
@@ -46,12 +48,29 @@ TEST(Units, MillimetresAndMetresGiveTheSameCandela) {
   // Welch-style: the difference of two independent estimates over its combined noise; dof of
   // the smaller sample (conservative).
   EXPECT_GT(testing::expectGridsAgreeWithinNoise(a, b, passes, "in mm", "in m"), 100);
-  double peakA = 0, peakB = 0;
-  for (size_t i = 0; i < a.Y.size(); ++i) {
-    peakA = std::max(peakA, a.Y[i]);
-    peakB = std::max(peakB, b.Y[i]);
-  }
-  EXPECT_NEAR(peakA / peakB, 1.0, 0.05);
+  // A wrong unit scale that moves every bin within its own noise still moves the peak bin and
+  // the flux in the grid (Σ I·Ω; σ the root-sum-square of the bins', an upper bound since a
+  // photon lands in one bin only): each within its joint noise, t with P − 1 dof, family-wise
+  // false alarm 1e-3 over the two. The peak is that of a + b: with equal noise, a − b is then
+  // independent of the choice (the peak of a alone would pick a's largest upward fluctuation).
+  size_t peak = 0;
+  double fluxA = 0, fluxB = 0, varA = 0, varB = 0;
+  for (int iv = 0; iv < a.v.count(); ++iv)
+    for (int ih = 0; ih < a.h.count(); ++ih) {
+      const size_t i = a.index(ih, iv);
+      if (a.Y[i] + b.Y[i] > a.Y[peak] + b.Y[peak]) peak = i;
+      const double omega = a.binSolidAngle(ih, iv);
+      fluxA += a.Y[i] * omega;
+      fluxB += b.Y[i] * omega;
+      varA += std::pow(a.relNoise[i] * a.Y[i] * omega, 2);
+      varB += std::pow(b.relNoise[i] * b.Y[i] * omega, 2);
+    }
+  const double t = familyThreshold(2, passes - 1);
+  const double sigmaPeak = std::hypot(a.relNoise[peak] * a.Y[peak], b.relNoise[peak] * b.Y[peak]);
+  std::printf("peak bin: %.3f cd in mm, %.3f cd in m (σ %.3f); flux in the grid %.4f, %.4f lm (σ %.4f); t %.2f\n",
+              a.Y[peak], b.Y[peak], sigmaPeak, fluxA, fluxB, std::sqrt(varA + varB), t);
+  EXPECT_LE(std::abs(a.Y[peak] - b.Y[peak]), t * sigmaPeak);
+  EXPECT_LE(std::abs(fluxA - fluxB), t * std::sqrt(varA + varB));
 }
 
 }  // namespace lampyris

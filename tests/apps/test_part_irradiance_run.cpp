@@ -14,6 +14,7 @@
 
 #include "bad_input.h"
 #include "cli.h"
+#include "lampyris/core/statistics.h"
 #include "test_dir.h"
 
 namespace lampyris {
@@ -43,11 +44,17 @@ trace: {photons_per_pass: 20000, min_passes: 2, max_passes: 6, seed: 5}
 // ȳ table outside Lampyris (numpy trapezoids, 50 nm – 1 mm); tests/trace checks the tracer's.
 constexpr double kSunLmPerW = 92.08;
 
+// The scene with exactly 16 passes (the noise's Student t then has 15 dof) of `photons`.
+std::string sixteenPasses(const std::string& scene, long photons) {
+  return testing::replaceOnce(scene, "photons_per_pass: 20000, min_passes: 2, max_passes: 6",
+                              "photons_per_pass: " + std::to_string(photons) + ", min_passes: 16, max_passes: 16");
+}
+
 }  // namespace
 
 TEST(PartIrradianceRun, WritesTheTableAndItsFigures) {
   const auto dir = testing::testDir("part_irradiance_run");
-  const std::string scene = testing::writeText(dir / "scene.yaml", kScene);
+  const std::string scene = testing::writeText(dir / "scene.yaml", sixteenPasses(kScene, 100000));
   const auto r = testing::runLampyris("run " + scene + " --out " + (dir / "out").string(), dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("Bezel: absorbed"), std::string::npos) << r.out;
@@ -58,18 +65,34 @@ TEST(PartIrradianceRun, WritesTheTableAndItsFigures) {
   const YAML::Node pi = run["part_irradiance"];
   ASSERT_TRUE(pi.IsMap());
   EXPECT_EQ(pi["patch_mm"].as<double>(), 5);
-  EXPECT_NEAR(1 / pi["watts_per_lumen"]["sun"].as<double>(), kSunLmPerW, 0.01 * kSunLmPerW);
+  // The app's efficacy against the independent integral, to the integral's 1e-3 (tests/trace
+  // checks the tracer's the same way); the watts below use the app's, so that they test the
+  // tracing alone.
+  const double wPerLm = pi["watts_per_lumen"]["sun"].as<double>();
+  EXPECT_NEAR(1 / wPerLm, kSunLmPerW, 1e-3 * kSunLmPerW);
   ASSERT_EQ(pi["parts"].size(), 3u);
   // The black housing absorbs all but the bezel's shadow (20 × 20 mm); the grey one, far off,
-  // half; the bezel's top all (what the grey housing reflects onto its side: < 0.1 %).
-  const double en = 100000 / kSunLmPerW;  // W/m²
+  // half; the bezel's top all. Each within t·σ, σ from the spread of the run's 16 passes (Student
+  // t, 15 dof, family-wise false alarm 1e-3 over the three parts), plus 1e-3·w for what the grey
+  // housing reflects onto the bezel's side: L = ρEₙ/π seen from the side facing it, 300–400 mm
+  // away and 20–25 mm above its plane, gives that side ≈ L·A·z/r³ ≈ 8e-4 Eₙ over its 100 mm²,
+  // 2e-4 of the bezel's top; the housings' figures have nothing of the kind (the grey one is
+  // coplanar with the black one, and the bezel is black).
+  const long passes = pi["passes"].as<long>();
+  ASSERT_EQ(passes, 16);
+  const double t = familyThreshold(3, double(passes - 1));
+  const double en = 100000 * wPerLm;  // W/m²
   auto expectPart = [&](const YAML::Node& p, const std::string& name, double w) {
     EXPECT_EQ(p["name"].as<std::string>(), name);
-    EXPECT_NEAR(p["absorbed_w"].as<double>(), w, 5 * p["absorbed_sigma_w"].as<double>() + 0.01 * w) << name;
+    EXPECT_NEAR(p["absorbed_w"].as<double>(), w, t * p["absorbed_sigma_w"].as<double>() + 1e-3 * w) << name;
   };
   expectPart(pi["parts"][0], "Housing_Left", en * (0.01 - 0.0004));
   expectPart(pi["parts"][1], "Housing_Right", 0.5 * en * 0.01);
   expectPart(pi["parts"][2], "Bezel", en * 0.0004);
+  // 1.6·10⁶ photons: the housings' σ 0.3–0.5 %, the bezel's (1 % of the photons) about 2 %.
+  for (int i : {0, 1})
+    EXPECT_LT(pi["parts"][i]["absorbed_sigma_w"].as<double>(), 0.006 * pi["parts"][i]["absorbed_w"].as<double>())
+        << "too noisy to tell a few per cent";
   EXPECT_EQ(run["illuminance_stage"]["passes"].as<long>(), pi["passes"].as<long>());
   EXPECT_TRUE(fs::exists(dir / "out" / "checkpoint_part_irradiance.lampyris"));
 }
@@ -116,8 +139,8 @@ TEST(PartIrradianceRun, ResumesAndRunsUnderMpiBitIdentical) {
 TEST(PartIrradianceRun, SunSweepTabulatesEveryPosition) {
   const auto dir = testing::testDir("sun_sweep_run");
   const std::string scene = testing::writeText(
-      dir / "scene.yaml", kScene + "sun_sweep: {elevation_deg: [30, 90], azimuth_deg: [-45, 45], axis: [0, -1, 0], "
-                                   "up: [0, 0, 1]}\n");
+      dir / "scene.yaml", sixteenPasses(kScene, 20000) + "sun_sweep: {elevation_deg: [30, 90], azimuth_deg: [-45, 45], "
+                                                         "axis: [0, -1, 0], up: [0, 0, 1]}\n");
   const auto r = testing::runLampyris("sun-sweep " + scene + " --out " + (dir / "out").string(), dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const std::string csv = testing::slurp(dir / "out" / "sun_sweep.csv");
@@ -126,15 +149,24 @@ TEST(PartIrradianceRun, SunSweepTabulatesEveryPosition) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 4 * 3);
   const YAML::Node json = YAML::LoadFile((dir / "out" / "sun_sweep.json").string());
   ASSERT_EQ(json["points"].size(), 4u);
-  const double en = 100000 / kSunLmPerW, deg = std::numbers::pi / 180;  // W/m²
+  // Each figure within t·σ, σ from the spread of the position's 16 passes of 2·10⁴ photons (the
+  // plate's about 1 %, the bezel's about 5 %: this checks the sweep's geometry, not per cents;
+  // WritesTheTableAndItsFigures checks the figures closer) (Student t, 15 dof,
+  // family-wise false alarm 1e-3 over the 8 figures), plus 1e-3·w for the grey housing's light
+  // on the bezel's sides (≤ 3e-4 of the bezel's, as in WritesTheTableAndItsFigures; the shadow
+  // falls on the black plate whole at these positions, so the plate's figure is exact). The
+  // efficacy is the app's (checked there against the independent integral).
+  const double t = familyThreshold(8, 15), deg = std::numbers::pi / 180;
   for (const auto& p : json["points"]) {
+    const double en = 100000 * p["part_irradiance"]["watts_per_lumen"]["sun"].as<double>();  // W/m²
+    EXPECT_EQ(p["part_irradiance"]["passes"].as<long>(), 16) << p["folder"];
     const double el = p["elevation_deg"].as<double>() * deg, az = p["azimuth_deg"].as<double>() * deg;
     const double seenMm2 = 400 * std::sin(el) + 100 * std::cos(el) * (std::abs(std::sin(az)) + std::abs(std::cos(az)));
     const YAML::Node plate = p["part_irradiance"]["parts"][0], bezel = p["part_irradiance"]["parts"][2];
     const double plateW = en * (1e4 * std::sin(el) - seenMm2) * 1e-6, bezelW = en * seenMm2 * 1e-6;
-    EXPECT_NEAR(plate["absorbed_w"].as<double>(), plateW, 5 * plate["absorbed_sigma_w"].as<double>() + 0.02 * plateW)
+    EXPECT_NEAR(plate["absorbed_w"].as<double>(), plateW, t * plate["absorbed_sigma_w"].as<double>() + 1e-3 * plateW)
         << p["folder"];
-    EXPECT_NEAR(bezel["absorbed_w"].as<double>(), bezelW, 5 * bezel["absorbed_sigma_w"].as<double>() + 0.02 * bezelW)
+    EXPECT_NEAR(bezel["absorbed_w"].as<double>(), bezelW, t * bezel["absorbed_sigma_w"].as<double>() + 1e-3 * bezelW)
         << p["folder"];
     EXPECT_TRUE(fs::exists(dir / "out" / p["folder"].as<std::string>() / "part_irradiance.csv"));
   }
