@@ -57,7 +57,9 @@ inline double fQuantile(double p, double d1, double d2) {
 // tr(Σ²) are estimated without bias from the seeds' Gram matrix (Wishart moments). The pooled
 // prediction averages K runs' variances of P − 1 dof each, of the same covariance shape:
 // ν_pred = ν·K(P − 1)/m. So ratio² follows F(ν, ν_pred), and the band is its two-sided
-// 1 − alpha interval, square-rooted.
+// 1 − alpha interval, square-rooted. ν itself is estimated (their ratio is not unbiased, and is
+// too high more often than not): the band's real false-alarm rate is above alpha, measured in
+// test_image_noise.cpp (40 seeds: 6 % at 0.05, 2 % at 0.01, 1 % at 0.002).
 struct NoiseHonesty {
   double ratio = INFINITY;
   double dofObserved = 0, dofPredicted = 0;
