@@ -5,9 +5,9 @@
 // image fails too. The plane's illuminance is E = (Φ/π) cos⁴θ / h², its luminance ρE/π; a
 // pixel's mean is ρ/π · Φ · (the LED's share of flux on the pixel's square) / A_pixel, the share
 // in closed form (lambertian_over_plane.h). The binning counts the flux leaving into the cone
-// over A_pixel · Ω_cone; from a Lambertian surface that flux is L · A · π sin²θc, so the image's
-// expected value is L · (1 + cos θc)/2 (0.9924 at the 10° cone used here, to bin 25 times the
-// photons of the default 2°). Checked within the image's own noise (the spread of its passes,
+// over A_pixel · π sin²θc, the flux a Lambertian surface of luminance L sends into it, so the
+// image's expected value is L (the 10° cone used here bins 25 times the photons of the default
+// 2°; over Ω_cone instead it would read L · (1 + cos θc)/2, 0.76 % low). Checked within the image's own noise (the spread of its passes,
 // Student t with P − 1 dof): every pixel expecting ≥ 20 photons a pass, and the image's sum
 // (σ the root-sum-square of the pixels': a photon lands in one pixel only, so their covariances
 // are negative and the sum's true σ is at most that), at family-wise false alarm 1e-3. Fixed seed.
@@ -56,8 +56,8 @@ double pixelShare(int px, int py) {
 
 // The pixel's exact mean luminance as the cone binning sees it, cd/m².
 double expectedLuminance(int px, int py) {
-  const double areaM2 = kPixelMm * kPixelMm * 1e-6, coneFactor = (1 + std::cos(kConeDeg * kPi / 180)) / 2;
-  return kRho / kPi * kFlux * pixelShare(px, py) / areaM2 * coneFactor;
+  const double areaM2 = kPixelMm * kPixelMm * 1e-6;
+  return kRho / kPi * kFlux * pixelShare(px, py) / areaM2;
 }
 
 }  // namespace

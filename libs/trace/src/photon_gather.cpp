@@ -98,7 +98,7 @@ struct GatherVisitor {
 
 struct BinVisitor {
   const ImageCamera& camera;
-  double cosCone, scale;  // scale = 1 / (A_pixel·Ω_cone)
+  double cosCone, scale;  // scale = 1 / (A_pixel·π sin²θc), the cone's projected solid angle
   std::vector<PixelDeposit>& out;
   XYZ carried;
   Vec3d lastPoint;
@@ -239,7 +239,7 @@ void binPhotonsIntoImage(const Scene& scene, const EmbreeScene& embree, const Li
                          const WalkSettings& walk, std::vector<XYZ>& pixelXyz, PathTally* classes,
                          int pathVisits) {
   const double cosCone = std::cos(coneDeg * kPi / 180);
-  const double scale = 1.0 / (camera.pixelAreaM2() * 2 * kPi * (1 - cosCone));
+  const double scale = 1.0 / (camera.pixelAreaM2() * kPi * (1 - cosCone * cosCone));
   runChunks(photons, pixelXyz, pathVisits > 0 ? classes : nullptr, nullptr,
             [&](uint64_t i, std::vector<PixelDeposit>& out, PathTally* tally) {
               Rng rng(seed, kImagePhotonStream, uint64_t(pass) * uint64_t(photons) + i);

@@ -70,7 +70,9 @@ std::vector<double> photonUsefulness(const Scene& scene, const EmbreeScene& embr
                                      PhotonPassProbe* probe = nullptr);
 
 // Forward only (orthographic): photons leaving the lamp within `coneDeg` of the view direction
-// are binned at the pixel their last vertex projects to: L = ΣΦ·cmf / (A_pixel·Ω_cone). With
+// are binned at the pixel their last vertex projects to: L = ΣΦ·cmf / (A_pixel·π sin²θc), the
+// cone's projected solid angle ∫cos θ dω about the view (the flux a surface of luminance L sends
+// through A_pixel into the cone; Ω_cone would read L·(1 + cos θc)/2, 3 % low at 20°). With
 // `classes` and pathVisits > 0, each deposit also under the photon's path class (as above).
 void binPhotonsIntoImage(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
                          const ImageCamera& camera, double coneDeg, uint64_t seed, long pass, long photons,
