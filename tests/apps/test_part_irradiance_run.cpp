@@ -59,7 +59,7 @@ TEST(PartIrradianceRun, WritesTheTableAndItsFigures) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("Bezel: absorbed"), std::string::npos) << r.out;
   const std::string csv = testing::slurp(dir / "out" / "part_irradiance.csv");
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "part,absorbed_w,peak_w_m2,peak_x_mm,peak_y_mm,peak_z_mm,rel_noise");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "part,absorbed_w,peak_w_m2,peak_x_mm,peak_y_mm,peak_z_mm,rel_noise,ci95_low_w,ci95_high_w");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3);
   const YAML::Node run = YAML::LoadFile((dir / "out" / "run.json").string());
   const YAML::Node pi = run["part_irradiance"];

@@ -12,14 +12,17 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <numbers>
 
 #include "coverage_tally.h"
 #include "far_field_exact.h"
 #include "illuminance_scenes.h"
 #include "image_harness.h"
+#include "blackbody_efficacy.h"
 #include "lampyris/core/statistics.h"
 #include "lit_plane.h"
+#include "mirror_lit_diffuser.h"
 #include "trace_harness.h"
 
 namespace lampyris {
@@ -94,24 +97,85 @@ CoverageTally receiverCoverage(const std::string& method, long passes, int seeds
   return tally;
 }
 
-// Every pixel's interval value ± t·σ (t for the image's passes − 1 degrees of freedom).
-CoverageTally imageCoverage(long passes, int seeds) {
-  auto s = testing::loadInline(testDir("coverage_image"), testing::lit_plane::planeScene());
+// 64 absorbing plates of 20 × 20 mm, tilted 0 to 63° about y, under the sun at 100 000 lx from
+// +z: each absorbs E cos θ A / K (W, K the sun spectrum's luminous efficacy). Every part's
+// interval (part_irradiance.csv's ci95 columns) over `seeds` seeds of `passes` passes.
+CoverageTally partIrradianceCoverage(long passes, int seeds, long photons) {
+  std::string yaml = "version: 1\nmaterials:\n  black: {type: absorber}\ngeometry:\n";
+  std::vector<double> exact;
+  const double k = testing::blackbodyEfficacy(5778);  // the sun's default spectrum, lm/W
+  for (int i = 0; i < 64; ++i) {
+    const double tilt = i * kPi / 180;
+    char buf[300];
+    std::snprintf(buf, sizeof buf,
+                  "  - {name: plate%d, shape: {type: rectangle, center: [%d, %d, 0], normal: [%.12f, 0, %.12f], up: "
+                  "[0, 1, 0], size: [20, 20]}, material: black}\n",
+                  i, 40 * (i % 8), 40 * (i / 8), std::sin(tilt), std::cos(tilt));
+    yaml += buf;
+    exact.push_back(1e5 * std::cos(tilt) * 4e-4 / k);
+  }
+  yaml += "sources:\n  - {name: sun, type: sun, direction: [0, 0, -1], illuminance_lx: 100000}\n"
+          "detectors:\n  part_irradiance: {parts: [\"plate*\"], patch_mm: 10}\n";
+  auto s = testing::loadInline(testDir("coverage_part_irradiance"), yaml);
+  CoverageTally tally;
+  if (!s.embree) return tally;
+  const ReceiverSet none(s.scene.illuminance);
+  const PartPatches patches(s.scene, *s.scene.partIrradiance);
+  const IlluminanceTracer tracer(s.scene, *s.embree, none, &patches);
+  for (int seed = 0; seed < seeds; ++seed) {
+    IlluminanceEstimate est(tracer, uint64_t(300 + seed), photons);
+    testing::runPasses(est, passes);
+    const PartIrradianceResult r = partIrradiance(patches, *est.partAccumulator());
+    tally.dof = r.noiseDof;
+    for (size_t i = 0; i < r.parts.size(); ++i) {
+      const Interval in = r.absorbedInterval(i);
+      tally.add(exact[i], r.parts[i].absorbedW, r.parts[i].absorbedSigmaW, in.low, in.high);
+    }
+  }
+  return tally;
+}
+
+// An image's pixels against their exact luminance, over `seeds` seeds: each pixel's interval
+// value ± t·σ (t for the image's passes − 1 degrees of freedom); `exact` < 0 leaves a pixel out.
+CoverageTally imageCoverage(const testing::LoadedScene& s, const std::function<ImageOptions(int)>& options, int seeds,
+                            const std::function<double(int, int)>& exact) {
   CoverageTally tally;
   if (!s.embree) return tally;
   for (int seed = 0; seed < seeds; ++seed) {
-    const auto r = testing::render(s, s.scene.images[0],
-                                   testing::fixedPasses(ImageMethod::Bidirectional, passes, 2000, 1, uint64_t(50 + seed)));
+    const auto r = testing::render(s, s.scene.images[0], options(seed));
     const double k = intervalFactor(0.95, r.noiseDof);
     tally.dof = r.noiseDof;
-    for (int py = 0; py < 16; ++py)
-      for (int px = 0; px < 16; ++px) {
-        const size_t i = size_t(py * 16 + px);
-        const double sigma = r.relNoise[i] * r.Y[i];
-        tally.add(testing::lit_plane::exactLuminance(px, py), r.Y[i], sigma, r.Y[i] - k * sigma, r.Y[i] + k * sigma);
+    for (int py = 0; py < r.height; ++py)
+      for (int px = 0; px < r.width; ++px) {
+        const size_t i = size_t(py * r.width + px);
+        const double want = exact(px, py), sigma = r.relNoise[i] * r.Y[i];
+        if (want >= 0) tally.add(want, r.Y[i], sigma, r.Y[i] - k * sigma, r.Y[i] + k * sigma);
       }
   }
   return tally;
+}
+
+// The lit plane seen by camera paths and shadow rays alone.
+CoverageTally backwardImageCoverage(long passes, int seeds) {
+  const auto s = testing::loadInline(testDir("coverage_image_backward"), testing::lit_plane::planeScene());
+  return imageCoverage(
+      s, [&](int seed) { return testing::fixedPasses(ImageMethod::BackwardOnly, passes, 0, 1, uint64_t(50 + seed)); },
+      seeds, testing::lit_plane::exactLuminance);
+}
+
+// The diffuser lit only through a mirror (mirror_lit_diffuser.h): all its light is the photons'.
+// 1 mm pixels over x in [−7, 7] mm, y in [2, 7] mm (the band beside the mirror's shadow); the
+// pixels on the lit square's edge (where the spheres blur it) are left out.
+CoverageTally bidirectionalImageCoverage(long passes, int seeds) {
+  using Lit = analytic::MirrorLitDiffuser;
+  const auto s = testing::loadInline(testDir("coverage_image_bidirectional"), Lit::scene("lit", 0, 4.5, 14, 5, 1));
+  return imageCoverage(
+      s,
+      [&](int seed) { return testing::fixedPasses(ImageMethod::Bidirectional, passes, 40000, 1, uint64_t(50 + seed)); },
+      seeds, [](int px, int py) {
+        if (px == 0 || px == 13 || py == 0 || py == 4) return -1.0;
+        return Lit::pixelLuminance(-7 + px, 6 - py, 1);
+      });
 }
 
 // The coverage lines of a tally: covered ≥ 94 % and within the binomial bound of 95 %; the mean
@@ -165,7 +229,23 @@ TEST(IntervalCoverage, BidirectionalReceiverAtFourAndSixteenPasses) {
 
 TEST(IntervalCoverage, BidirectionalImagePerPixelAtFourAndSixteenPasses) {
   for (const long passes : {4L, 16L}) {
-    expectHonest(imageCoverage(passes, 30), "bidirectional image, " + std::to_string(passes) + " passes");
+    expectHonest(bidirectionalImageCoverage(passes, 30), "bidirectional image, " + std::to_string(passes) + " passes");
+  }
+}
+
+// Backward images (camera paths and shadow rays alone): the same intervals as bidirectional ones.
+TEST(IntervalCoverage, BackwardImagePerPixelAtFourAndSixteenPasses) {
+  for (const long passes : {4L, 16L})
+    expectHonest(backwardImageCoverage(passes, 30),
+                 "backward image, " + std::to_string(passes) + " passes");
+}
+
+// Part irradiance: the absorbed powers' errors come from the photon batches.
+TEST(IntervalCoverage, PartIrradianceAtFourAndSixteenPasses) {
+  for (const long passes : {4L, 16L}) {
+    const CoverageTally t = partIrradianceCoverage(passes, 30, 20000);
+    expectHonest(t, "part irradiance, " + std::to_string(passes) + " passes of 20000");
+    EXPECT_LE(t.meanZ2(), 1.2);
   }
 }
 

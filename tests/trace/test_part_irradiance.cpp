@@ -6,13 +6,14 @@
 //  - a Lambertian LED at height h over an absorbing plate: the peak density is I₀/h² (the
 //    centre patch, within its cos⁴ fall-off), at the foot of the LED; the plate absorbs Φ times
 //    the view factor of the square.
-// Each figure is checked at 5 standard errors from the spread of 16 passes (Student t with 15
-// degrees of freedom: false alarm < 2e-4 each), fixed seeds.
+// Each figure is checked at 5 of its standard errors (from the photon batches of 16 passes,
+// hundreds of degrees of freedom: false alarm < 1e-6 each), fixed seeds.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
+#include "blackbody_efficacy.h"
 #include "lampyris/core/cie.h"
 #include "lampyris/trace/illuminance.h"
 #include "trace_harness.h"
@@ -25,20 +26,7 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kSunLx = 100000;
 constexpr long kPasses = 16;
 
-// Lumens per watt of a blackbody at T over all wavelengths: ∫ B ȳ dλ (0.05 nm steps over the
-// CIE table) × 683 over ∫ B dλ (log-spaced trapezoids from 50 nm to 1 mm).
-double blackbodyEfficacy(double kelvin) {
-  auto planck = [&](double nm) {
-    const double m = nm * 1e-9;
-    return 1 / (std::pow(m, 5) * std::expm1(1.4388e-2 / (m * kelvin)));
-  };
-  double luminous = 0;
-  for (double nm = 360; nm < 830; nm += 0.05) luminous += planck(nm + 0.025) * cmf(nm + 0.025).Y * 0.05;
-  double radiant = 0;
-  const double ratio = 1.0001;
-  for (double nm = 50; nm < 1e6; nm *= ratio) radiant += (planck(nm) + planck(nm * ratio)) / 2 * nm * (ratio - 1);
-  return kLumensPerWatt * luminous / radiant;
-}
+using testing::blackbodyEfficacy;
 
 PartIrradianceResult traceParts(const testing::LoadedScene& s, long photons, uint64_t seed) {
   const ReceiverSet none(s.scene.illuminance);

@@ -142,7 +142,9 @@ PartIrradianceResult partIrradiance(const PartPatches& pp, const ImageAccumulato
   r.passes = acc.passes();
   r.photons = acc.photons();
   const std::vector<double> mean = acc.meanY(), rel = acc.relNoise();
-  r.noise = r.passes < 2 ? double(INFINITY) : 0.0;
+  r.noiseMethod = acc.batched() ? NoiseMethod::Batches : NoiseMethod::PassSpread;
+  r.noiseDof = acc.noiseDof();
+  r.noise = r.noiseDof > 0 ? 0.0 : double(INFINITY);
   for (size_t k = 0; k < pp.partCount(); ++k) {
     PartIrradiance q;
     q.part = pp.partName(k);
@@ -159,10 +161,16 @@ PartIrradianceResult partIrradiance(const PartPatches& pp, const ImageAccumulato
       q.peakAtMm = pp.patchCentreMm(peak);
       q.peakPatchAreaMm2 = pp.patchAreaM2(peak) / kM2PerMm2;
     }
-    if (r.passes >= 2 && q.absorbedW > 0) r.noise = std::max(r.noise, q.relNoise());
+    if (r.noiseDof > 0 && q.absorbedW > 0) r.noise = std::max(r.noise, q.relNoise());
     r.parts.push_back(q);
   }
   return r;
+}
+
+Interval PartIrradianceResult::absorbedInterval(size_t k, double confidence) const {
+  const PartIrradiance& q = parts[k];
+  if (!(q.absorbedW > 0) || !std::isfinite(q.absorbedSigmaW) || !(noiseDof > 0)) return {0.0, INFINITY};
+  return photonTallyInterval(q.absorbedW, q.absorbedSigmaW, intervalFactor(confidence, noiseDof));
 }
 
 double partIrradianceNoise(const PartPatches& pp, const ImageAccumulator& acc) { return partIrradiance(pp, acc).noise; }
@@ -180,11 +188,13 @@ std::string csvText(const std::string& s) {
 }  // namespace
 
 std::string partIrradianceCsv(const PartIrradianceResult& r) {
-  std::string csv = "part,absorbed_w,peak_w_m2,peak_x_mm,peak_y_mm,peak_z_mm,rel_noise\n";
-  char buf[200];
-  for (const PartIrradiance& q : r.parts) {
-    std::snprintf(buf, sizeof buf, ",%.9g,%.9g,%.6g,%.6g,%.6g,%.6g\n", q.absorbedW, q.peakWm2, q.peakAtMm.x,
-                  q.peakAtMm.y, q.peakAtMm.z, q.relNoise());
+  std::string csv = "part,absorbed_w,peak_w_m2,peak_x_mm,peak_y_mm,peak_z_mm,rel_noise,ci95_low_w,ci95_high_w\n";
+  char buf[260];
+  for (size_t k = 0; k < r.parts.size(); ++k) {
+    const PartIrradiance& q = r.parts[k];
+    const Interval in = r.absorbedInterval(k);
+    std::snprintf(buf, sizeof buf, ",%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%.9g,%.9g\n", q.absorbedW, q.peakWm2, q.peakAtMm.x,
+                  q.peakAtMm.y, q.peakAtMm.z, q.relNoise(), in.low, in.high);
     csv += csvText(q.part) + buf;
   }
   return csv;
@@ -193,6 +203,7 @@ std::string partIrradianceCsv(const PartIrradianceResult& r) {
 void writePartIrradianceJson(JsonWriter& j, const PartIrradianceResult& r, const Scene& scene) {
   j.beginObject().field("patch_mm", r.patchMm).field("passes", r.passes).field("photons", r.photons);
   j.field("noise", r.noise).field("noise_measure", "largest rel. standard error of a part's absorbed W or peak W/m2");
+  j.field("noise_method", toString(r.noiseMethod)).field("noise_dof", r.noiseDof);
   j.field("watts_from", "lm / the source's luminous efficacy over its whole spectrum (grey parts)");
   j.key("watts_per_lumen").beginObject();
   for (const Source& s : scene.sources) j.field(s.name, s.wattsPerLumen);

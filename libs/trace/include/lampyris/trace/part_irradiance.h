@@ -22,6 +22,8 @@
 #include <vector>
 
 #include "lampyris/core/json_writer.h"
+#include "lampyris/core/statistics.h"
+#include "lampyris/photometry/intensity_grid.h"
 #include "lampyris/scene/scene.h"
 #include "lampyris/trace/image_accumulator.h"
 
@@ -77,6 +79,13 @@ struct PartIrradianceResult {
   double patchMm = 0;
   long passes = 0, photons = 0;
   double noise = INFINITY;
+  // How the errors were estimated (the photon batches of every pass, or the passes' spread) and
+  // their degrees of freedom.
+  NoiseMethod noiseMethod = NoiseMethod::PassSpread;
+  double noiseDof = 0;
+  // Part k's absorbed power's interval at `confidence` (a photon tally's, core
+  // photonTallyInterval); [0, ∞] while its error is unknown.
+  [[nodiscard]] Interval absorbedInterval(size_t k, double confidence = 0.95) const;
 };
 
 // The figures from the summed passes. The peak is the largest patch mean: with many patches of
@@ -86,8 +95,10 @@ PartIrradianceResult partIrradiance(const PartPatches& patches, const ImageAccum
 // none did, after two passes; INFINITY before two passes).
 double partIrradianceNoise(const PartPatches& patches, const ImageAccumulator& acc);
 
-// part_irradiance.csv: header part,absorbed_w,peak_w_m2,peak_x_mm,peak_y_mm,peak_z_mm,rel_noise,
-// one row per part; the peak's place is its patch's centre; rel_noise inf where nothing was absorbed.
+// part_irradiance.csv: header
+// part,absorbed_w,peak_w_m2,peak_x_mm,peak_y_mm,peak_z_mm,rel_noise,ci95_low_w,ci95_high_w, one
+// row per part; the peak's place is its patch's centre; rel_noise inf where nothing was absorbed;
+// the last two the absorbed power's 95 % interval.
 std::string partIrradianceCsv(const PartIrradianceResult& r);
 // run.json's "part_irradiance": patch size, passes, noise, each source's W/lm, per part its figures.
 void writePartIrradianceJson(JsonWriter& json, const PartIrradianceResult& r, const Scene& scene);
