@@ -135,6 +135,49 @@ CoverageTally partIrradianceCoverage(long passes, int seeds, long photons) {
   return tally;
 }
 
+// Path classes on four receivers, the quadrants of the floor of illuminance_scenes.h (1 m ×
+// 0.8 m under the 1000 lm LED, 2 × 2 cells each, a black ground beneath): all their light is the
+// direct class, Φ times the quadrant's share. Each class's interval flux ± t·σ, t for the
+// report's noise_dof (its passes − 1), over `seeds` seeds.
+CoverageTally pathClassCoverage(long passes, int seeds, long photons) {
+  const std::string ground =
+      "materials:\n  black: {type: absorber}\n"
+      "geometry:\n  - {name: ground, shape: {type: rectangle, center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0],"
+      " size: [3000, 3000]}, material: black}\n"
+      "trace: {path_classes: true}\n";
+  std::string receivers;
+  std::vector<double> exact;
+  for (int q = 0; q < 4; ++q) {
+    const double x0 = q % 2 == 0 ? -400 : 100, y0 = q < 2 ? -450 : -50;  // the floor's quadrants
+    char buf[240];
+    std::snprintf(buf, sizeof buf,
+                  "    - {name: q%d, rectangle: {center: [%g, %g, 0], normal: [0, 0, 1], up: [0, 1, 0], size: [500, "
+                  "400]}, pixels: [2, 2], method: photons}\n",
+                  q, x0 + 250, y0 + 200);
+    receivers += buf;
+    exact.push_back(testing::kFlux * testing::rectangleShare(x0, x0 + 500, y0, y0 + 400, testing::kHeight));
+  }
+  auto s = testing::loadWithLine("coverage_path_classes", testing::ledScene(receivers, ground));
+  CoverageTally tally;
+  if (!s.embree) return tally;
+  const ReceiverSet rs(s.scene.illuminance);
+  const IlluminanceTracer tracer(s.scene, *s.embree, rs);
+  for (int seed = 0; seed < seeds; ++seed) {
+    IlluminanceEstimate est(tracer, uint64_t(600 + seed), photons);
+    testing::runPasses(est, passes);
+    tally.dof = double(passes - 1);
+    const double k = intervalFactor(0.95, tally.dof);
+    for (size_t r = 0; r < rs.size(); ++r) {
+      const std::vector<PathClassResult> classes = est.pathClasses()[r].results();
+      if (classes.size() != 1) ADD_FAILURE() << "receiver " << r << ": " << classes.size() << " classes, expected 1";
+      if (classes.empty()) continue;
+      const PathClassResult& c = classes.front();
+      tally.add(exact[r], c.lm, c.sigmaLm, c.lm - k * c.sigmaLm, c.lm + k * c.sigmaLm);
+    }
+  }
+  return tally;
+}
+
 // An image's pixels against their exact luminance, over `seeds` seeds: each pixel's interval
 // value ± t·σ (t for the image's passes − 1 degrees of freedom); `exact` < 0 leaves a pixel out.
 CoverageTally imageCoverage(const testing::LoadedScene& s, const std::function<ImageOptions(int)>& options, int seeds,
@@ -247,6 +290,12 @@ TEST(IntervalCoverage, PartIrradianceAtFourAndSixteenPasses) {
     expectHonest(t, "part irradiance, " + std::to_string(passes) + " passes of 20000");
     EXPECT_LE(t.meanZ2(), 1.2);
   }
+}
+
+// Path classes: a class's flux has its passes' spread for error (Student t, passes − 1).
+TEST(IntervalCoverage, PathClassesAtFourAndSixteenPasses) {
+  for (const long passes : {4L, 16L})
+    expectHonest(pathClassCoverage(passes, 60, 5000), "path classes, " + std::to_string(passes) + " passes of 5000");
 }
 
 }  // namespace lampyris

@@ -60,6 +60,8 @@ void writePathClassesJson(JsonWriter& j, const PathClassReport& r) {
   const bool image = r.measure == PathClassReport::Measure::ImageLuminance;
   j.key("path_classes").beginObject();
   j.field("max_visits", r.maxVisits).field("classes_seen", long(r.classes)).field("passes", r.passes);
+  // A class's σ comes from the spread of the passes: Student t with passes − 1 for its intervals.
+  j.field("noise_method", "pass_spread").field("noise_dof", double(std::max(0L, r.passes - 1)));
   j.field(image ? "total_mean_luminance_cd_m2" : "total_lm", r.totalLm);
   j.key("top").beginArray();
   for (const auto& row : r.top) {
