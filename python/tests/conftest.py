@@ -8,6 +8,10 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[2]
 
+# The exit code the sanitizer runs give every ASan, LeakSanitizer and UBSan report
+# (.ci/sanitize-and-fuzz; tests/support/sanitizer_exit.h): not one of the CLI's own codes.
+SANITIZER_EXIT_CODE = 86
+
 
 @pytest.fixture(scope="session")
 def cli():
@@ -16,7 +20,10 @@ def cli():
     assert Path(exe).is_file(), f"no lampyris command at {exe} (set LAMPYRIS_EXE)"
 
     def run(*args):
-        return subprocess.run([exe, *map(str, args)], capture_output=True, text=True, env={**os.environ, "CI": "1"})
+        r = subprocess.run([exe, *map(str, args)], capture_output=True, text=True, env={**os.environ, "CI": "1"})
+        if r.returncode == SANITIZER_EXIT_CODE:  # whatever the test expects of the exit code
+            pytest.fail(f"a sanitizer stopped lampyris {' '.join(map(str, args))}:\n{r.stderr}", pytrace=False)
+        return r
 
     return run
 

@@ -80,7 +80,8 @@ bool waitForFile(const fs::path& path) {
 }
 
 // Starts `lampyris args...`, waits until `file` exists (a pass wrote its checkpoint), sends `sig`
-// and waits for the end: whether the file came, and the wait status.
+// and waits for the end: whether the file came, and the wait status. A sanitizer's exit code
+// fails the test with the child's stderr (sanitizer_exit.h).
 struct Stopped {
   bool fileCame = false;
   int status = 0;
@@ -93,6 +94,9 @@ Stopped signalOnceWritten(const std::vector<std::string>& args, const fs::path& 
   s.fileCame = waitForFile(file);
   ::kill(pid, sig);
   ::waitpid(pid, &s.status, 0);
+  testing::failIfSanitizerStopped(s.exitCode(),
+                                  "lampyris " + args.front() + " ... (signal " + std::to_string(sig) + ")",
+                                  testing::slurp(logDir / "bg_stderr.txt"));
   return s;
 }
 

@@ -11,6 +11,8 @@
 #include <sstream>
 #include <thread>
 
+#include "../support/sanitizer_exit.h"
+
 extern char** environ;
 
 namespace lampyris::cad::testing {
@@ -65,6 +67,9 @@ ChildResult runChild(const std::vector<std::string>& argv, double timeLimitSecon
   }
   r.out = slurp(outPath);
   r.err = slurp(errPath);
+  std::string command;
+  for (const std::string& a : argv) command += (command.empty() ? "" : " ") + a;
+  ::lampyris::testing::failIfSanitizerStopped(r.exitCode, command, r.err);
   return r;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Runs a program in a child process with a time limit, so a crash (signal) or a hang (timeout)
-// of the code under test is observed, not suffered. POSIX only.
+// of the code under test is observed, not suffered. POSIX only. A child that a sanitizer
+// stopped fails the running test with its stderr (tests/support/sanitizer_exit.h).
 #include <string>
 #include <vector>
 

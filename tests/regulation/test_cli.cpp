@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "../support/sanitizer_exit.h"
 #include "grid_maker.h"
 #include "lampyris/core/text.h"
 #include "lampyris/photometry/ies.h"
@@ -31,6 +32,7 @@ Exit lampyris(const std::string& args, const fs::path& dir) {
   e.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   auto text = readWholeFile(err);
   e.err = text.ok() ? *text : "";
+  lampyris::testing::failIfSanitizerStopped(e.code, "lampyris " + args, e.err);
   return e;
 }
 
@@ -165,8 +167,10 @@ TEST(CheckCommand, BadInputIsOneLineAndExitCode2) {
   const int status = std::system((env + LAMPYRIS_EXE + " check --results '" + dir.string() + "'" + kStopS1 + " 2> '" +
                                   (dir / "e.txt").string() + "'")
                                      .c_str());
+  const std::string err = readWholeFile((dir / "e.txt").string()).value();
+  lampyris::testing::failIfSanitizerStopped(WEXITSTATUS(status), "lampyris check (LAMPYRIS_DATA_DIR set)", err);
   EXPECT_EQ(WEXITSTATUS(status), 2);
-  EXPECT_NE(readWholeFile((dir / "e.txt").string()).value().find("nodata/regulations"), std::string::npos);
+  EXPECT_NE(err.find("nodata/regulations"), std::string::npos);
   fs::remove_all(dir);
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// Runs the `lampyris` binary as a user would and captures its exit code and output.
+// Runs the `lampyris` binary as a user would and captures its exit code and output. A child
+// that a sanitizer stopped fails the test (sanitizer_exit.h).
 #include <sys/wait.h>
 
 #include <array>
@@ -8,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include "sanitizer_exit.h"
 
 namespace lampyris::testing {
 
@@ -23,7 +26,8 @@ inline std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-// Runs `command` through the shell, its output captured in files of `scratch` named `prefix`….
+// Runs `command` through the shell, its output captured in files of `scratch` named `prefix`…;
+// a sanitizer's exit code fails the running test with the captured stderr.
 inline CliResult runCaptured(const std::string& command, const std::filesystem::path& scratch,
                              const std::string& prefix = "") {
   const auto outFile = scratch / (prefix + "stdout.txt"), errFile = scratch / (prefix + "stderr.txt");
@@ -33,6 +37,7 @@ inline CliResult runCaptured(const std::string& command, const std::filesystem::
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = slurp(outFile);
   r.err = slurp(errFile);
+  failIfSanitizerStopped(r.exitCode, command, r.err);
   return r;
 }
 
