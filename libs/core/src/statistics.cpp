@@ -123,6 +123,17 @@ Interval photonTallyInterval(double value, double sigma, double k) {
   return {std::max(0.0, centre - half), centre + half};
 }
 
+Interval tallyInterval(double value, double sigma, double dof, double confidence) {
+  if (!std::isfinite(sigma) || !(dof > 0)) return {0.0, INFINITY};
+  return photonTallyInterval(value, sigma, intervalFactor(confidence, dof));
+}
+
+Interval estimateInterval(double value, double sigma, double dof, double confidence) {
+  if (!std::isfinite(sigma) || !(dof > 0)) return {0.0, INFINITY};
+  const double half = intervalFactor(confidence, dof) * sigma;
+  return {std::max(0.0, value - half), value + half};
+}
+
 double sidakThreshold(double alpha, int tests) { return 1 - std::pow(1 - alpha, 1.0 / tests); }
 
 double familyThreshold(double comparisons, double dof, double alpha) {

@@ -50,11 +50,9 @@ std::string toString(NoiseMethod m) {
   return "none";
 }
 
-std::pair<double, double> IntensityGrid::interval(size_t i, double confidence) const {
-  const double value = Y[i], rel = i < relNoise.size() ? relNoise[i] : 0;
-  if (!std::isfinite(rel)) return {0.0, INFINITY};
-  const Interval in = photonTallyInterval(value, rel * std::abs(value), intervalFactor(confidence, noiseDof));
-  return {in.low, in.high};
+Interval IntensityGrid::interval(size_t i, double confidence) const {
+  const double rel = i < relNoise.size() ? relNoise[i] : 0;
+  return tallyInterval(Y[i], rel * std::abs(Y[i]), noiseDof, confidence);
 }
 
 namespace {
@@ -70,9 +68,9 @@ std::string intensityCsv(const IntensityGrid& g) {
       const size_t i = g.index(ih, iv);
       const double s = g.X[i] + g.Y[i] + g.Z[i];
       const double x = s > 0 ? g.X[i] / s : 0, y = s > 0 ? g.Y[i] / s : 0;
-      const auto [low, high] = g.interval(i);
+      const Interval in = g.interval(i);
       std::snprintf(buf, sizeof buf, "%.6g,%.6g,%.9g,%.6f,%.6f,%.6g,%.9g,%.9g\n", g.h.at(ih), g.v.at(iv), g.Y[i], x, y,
-                    g.relNoise[i], low, high);
+                    g.relNoise[i], in.low, in.high);
       out += buf;
     }
   return out;

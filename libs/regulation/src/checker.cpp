@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <limits>
 #include <numeric>
-#include <tuple>
 #include <utility>
 
 #include "lampyris/core/statistics.h"
@@ -71,9 +70,10 @@ Sample sampleAt(const IntensityGrid& g, int ih, int iv, double confidence) {
   Sample s;
   s.value = g.Y[i];
   s.relNoise = i < g.relNoise.size() ? g.relNoise[i] : 0;
-  std::tie(s.low, s.high) = g.interval(i, confidence);
-  s.halfWidth = std::isfinite(s.relNoise) && s.relNoise >= 0 ? 0.5 * (s.high - s.low) : kInf;
-  if (!std::isfinite(s.relNoise)) s.high = kInf;
+  const Interval in = g.interval(i, confidence);
+  s.low = in.low;
+  s.high = in.high;
+  s.halfWidth = 0.5 * (s.high - s.low);  // ∞ while the noise is unknown
   return s;
 }
 

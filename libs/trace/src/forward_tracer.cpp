@@ -143,7 +143,10 @@ struct SourceBatches {
       touched.push_back(uint32_t(e.bin));
     }
     value[size_t(e.bin) * sources + e.source] += e.Y;
-    for (size_t c = 0; c < 3; ++c) totals[3 * e.source + c] += c == 0 ? e.X : c == 1 ? e.Y : e.Z;
+    double* t = &totals[3 * e.source];
+    t[0] += e.X;
+    t[1] += e.Y;
+    t[2] += e.Z;
   }
   void endBatch(double n, ForwardPass& out) {
     for (const uint32_t bin : touched) {

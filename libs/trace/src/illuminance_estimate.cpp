@@ -137,11 +137,10 @@ void IlluminanceEstimate::refresh() {
 }
 
 Interval IlluminanceMap::interval(size_t i, double confidence) const {
-  const double value = Y[i], rel = relNoise[i];
-  if (!(value > 0) || !std::isfinite(rel) || !(noiseDof > 0)) return {0.0, INFINITY};
-  const double k = intervalFactor(confidence, noiseDof), sigma = rel * value;
-  if (method != ReceiverMethod::Bidirectional) return photonTallyInterval(value, sigma, k);
-  return {std::max(0.0, value - k * sigma), value + k * sigma};
+  if (!(Y[i] > 0)) return {0.0, INFINITY};  // no light yet: unknown, not exact
+  const double sigma = relNoise[i] * Y[i];
+  if (method != ReceiverMethod::Bidirectional) return tallyInterval(Y[i], sigma, noiseDof, confidence);
+  return estimateInterval(Y[i], sigma, noiseDof, confidence);
 }
 
 IlluminanceMap illuminanceMap(const ReceiverSet& rs, size_t r, const ImageAccumulator& acc) {

@@ -169,8 +169,8 @@ PartIrradianceResult partIrradiance(const PartPatches& pp, const ImageAccumulato
 
 Interval PartIrradianceResult::absorbedInterval(size_t k, double confidence) const {
   const PartIrradiance& q = parts[k];
-  if (!(q.absorbedW > 0) || !std::isfinite(q.absorbedSigmaW) || !(noiseDof > 0)) return {0.0, INFINITY};
-  return photonTallyInterval(q.absorbedW, q.absorbedSigmaW, intervalFactor(confidence, noiseDof));
+  if (!(q.absorbedW > 0)) return {0.0, INFINITY};  // nothing absorbed yet: unknown, not exact
+  return tallyInterval(q.absorbedW, q.absorbedSigmaW, noiseDof, confidence);
 }
 
 double partIrradianceNoise(const PartPatches& pp, const ImageAccumulator& acc) { return partIrradiance(pp, acc).noise; }

@@ -44,6 +44,13 @@ struct Interval {
 };
 Interval photonTallyInterval(double value, double sigma, double k);
 
+// The interval a result reports at `confidence` from its value, its standard error σ and the
+// degrees of freedom σ was estimated with; [0, ∞] while σ is not known (not finite, or no
+// degrees of freedom yet). For a tally of photon weights, photonTallyInterval at the Student
+// factor; for an estimate of another kind (a camera pass's), value ± t·σ, the low end at least 0.
+Interval tallyInterval(double value, double sigma, double dof, double confidence);
+Interval estimateInterval(double value, double sigma, double dof, double confidence);
+
 // The degrees of freedom whose 95 % factor is `factor` (the inverse of intervalFactor(0.95, ·)),
 // for results read back from a file that states intervals rather than their degrees of freedom;
 // infinite when `factor` is at or below the normal quantile.

@@ -5,10 +5,10 @@
 // tristimulus companions of Y = intensity, for chromaticity.
 #include <cmath>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "lampyris/core/error.h"
+#include "lampyris/core/statistics.h"
 #include "lampyris/photometry/goniometer.h"
 
 namespace lampyris {
@@ -47,7 +47,7 @@ struct IntensityGrid {
   [[nodiscard]] double intensity(int ih, int iv) const { return Y[index(ih, iv)]; }
   // Bin i's interval at `confidence`: value ± t·rel_noise·value, the low end at least 0;
   // [0, ∞] where the noise is unknown (rel_noise infinite).
-  [[nodiscard]] std::pair<double, double> interval(size_t i, double confidence = 0.95) const;
+  [[nodiscard]] Interval interval(size_t i, double confidence = 0.95) const;
 };
 
 // The contract's intensity.csv: header h_deg,v_deg,intensity_cd,x,y,rel_noise,ci95_low_cd,ci95_high_cd
