@@ -23,7 +23,7 @@ struct CoverageTally {
     if (sigma > 0) sumZ2 += (value - exact) * (value - exact) / (sigma * sigma);
   }
   [[nodiscard]] double coveredFraction() const { return compared > 0 ? double(covered) / double(compared) : 0.0; }
-  [[nodiscard]] double meanZ2() const { return compared > 0 ? sumZ2 / double(compared) : INFINITY; }
+  [[nodiscard]] double meanZ2() const { return compared > 0 ? sumZ2 / double(compared) : double(INFINITY); }
   // The least covered fraction an honest interval of `level` shows with 99.7 % probability
   // (3 binomial standard errors below the level).
   [[nodiscard]] double lowestHonestFraction(double level) const {

@@ -230,10 +230,15 @@ CoverageTally bidirectionalImageCoverage(long passes, int seeds) {
 // issue sets at the default 4 passes.
 void expectHonest(const CoverageTally& t, const std::string& what) {
   t.print(what);
-  if (t.dof > 1) EXPECT_GE(t.coveredFraction(), 0.94) << what;
+  if (t.dof > 1) {
+    EXPECT_GE(t.coveredFraction(), 0.94) << what;
+  }
   EXPECT_GE(t.coveredFraction(), t.lowestHonestFraction(0.95)) << what;
-  if (t.dof > 30) EXPECT_LE(t.meanZ2(), 1.2) << what;
-  else if (t.dof > 4) EXPECT_LE(t.meanZ2(), 1.2 * t.dof / (t.dof - 2)) << what;
+  if (t.dof > 30) {
+    EXPECT_LE(t.meanZ2(), 1.2) << what;
+  } else if (t.dof > 4) {
+    EXPECT_LE(t.meanZ2(), 1.2 * t.dof / (t.dof - 2)) << what;
+  }
 }
 
 }  // namespace

@@ -88,7 +88,7 @@ double lambertPolygon(const Vec3d& x, const Vec3d& n, const std::vector<Vec3d>& 
 
 TEST(Lights, AnLedsPhotonsCarryItsFluxAndColour) {
   const Source s = lambertianLed(1.0, 0.5, 42);
-  const auto light = makeLight(s);
+  const auto light = makeLight(s, {});
   Mean X, Y, Z;
   for (uint64_t i = 0; i < 400000; ++i) {
     Rng rng(3, 0, i);
@@ -108,7 +108,7 @@ TEST(Lights, AnLedsPhotonsCarryItsFluxAndColour) {
 
 TEST(Lights, SampleLiDirectionsHaveTheDensityPdfLiStates) {
   const Source s = lambertianLed(2.0, 1.0, 10);
-  const auto light = makeLight(s);
+  const auto light = makeLight(s, {});
   for (const Vec3d offset : {Vec3d{0, 0, 3}, Vec3d{1.5, -0.7, 2}, Vec3d{-4, 2, 1}}) {
     const Vec3d x = s.position + s.frame.fromLocal(offset);
     Mean inversePdf;
@@ -124,12 +124,12 @@ TEST(Lights, SampleLiDirectionsHaveTheDensityPdfLiStates) {
         << "at " << offset.x << ", " << offset.y << ", " << offset.z;
   }
   EXPECT_EQ(light->pdfLi(s.position + s.frame.z * 2.0, s.frame.z), 0) << "a direction away from the die";
-  EXPECT_EQ(makeLight(lambertianLed(0, 0, 1))->pdfLi(s.position + s.frame.z, -s.frame.z), 0) << "a point die";
+  EXPECT_EQ(makeLight(lambertianLed(0, 0, 1), {})->pdfLi(s.position + s.frame.z, -s.frame.z), 0) << "a point die";
 }
 
 TEST(Lights, DirectIlluminanceOfALambertianDieIsLambertsPolygonFormula) {
   const Source s = lambertianLed(2.0, 1.0, 10);
-  const auto light = makeLight(s);
+  const auto light = makeLight(s, {});
   const double L = s.fluxLm / (kPi * s.emitterWidthMm * s.emitterHeightMm * 1e-6);  // cd/m²
   // Points in front of the die on a plane tilted off it, which sees the whole die.
   for (const Vec3d offset : {Vec3d{0, 0, 1}, Vec3d{0.8, 0.3, 1.5}, Vec3d{-3, 1, 2}}) {
@@ -163,7 +163,7 @@ TEST(Lights, ARayFilesDirectLightMatchesItsRaysBinnedStraight) {
           "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], h_deg: [-10, 10, 10], v_deg: [-10, 10, 10]}\n"));
   ASSERT_TRUE(scene) << scene.error().toString();
   const Source& src = scene->sources[0];
-  const auto light = makeLight(src);
+  const auto light = makeLight(src, {});
   EXPECT_NE(light->describe().find("100000 rays"), std::string::npos) << light->describe();
   // A ray's luminous share: its flux, times ȳ(λ) when it carries its own wavelength.
   auto luminous = [&](const Ray& r) { return r.flux * (rays->hasWavelengths ? photopicV(r.wavelengthNm) : 1.0); };

@@ -146,9 +146,10 @@ TEST(PartIrradiance, LambertianLedPeakIsI0OverHSquared) {
   EXPECT_GT(q.peakWm2, 0.998 * peak - 5 * sigma) << "σ " << sigma << " W/m²";
   EXPECT_LT(q.peakWm2, peak + 5 * sigma);
   EXPECT_LT(q.peakRelNoise, 0.05);
-  // Near the foot E falls by 2(r/h)² only: within r = 12 mm (2.9 %) the patches are equal to
-  // within a few of their standard errors, and the largest mean may be any of them.
-  EXPECT_LT(std::hypot(q.peakAtMm.x, q.peakAtMm.y), 12) << "the peak near the LED's foot";
+  // Near the foot E falls by 2(r/h)² only, so the largest mean may be any patch whose E lies
+  // within a few of their standard errors of the peak's: within 4σ, r < h·√(4σ_rel/2).
+  const double reach = 100 * std::sqrt(4 * q.peakRelNoise / 2);
+  EXPECT_LT(std::hypot(q.peakAtMm.x, q.peakAtMm.y), reach) << "the peak near the LED's foot; σ " << q.peakRelNoise;
   // The square's view factor from a point above its centre: four corner rectangles of X = Y = 2.
   const double x = 2, f = 4 * (1 / (2 * kPi)) * 2 * (x / std::sqrt(1 + x * x) * std::atan(x / std::sqrt(1 + x * x)));
   EXPECT_NEAR(q.absorbedW, 100 * f * wPerLm, 5 * q.absorbedSigmaW);

@@ -113,7 +113,7 @@ sources:
   const double area = kPi * 25e-6;  // m²
   EXPECT_NEAR(src.fluxLm, kPi * 2000 * area, 1e-12 * src.fluxLm) << "Φ = π·L·A";
   EXPECT_NEAR(src.luminanceAlongAxisCdM2(), 2000, 1e-9);
-  const auto light = makeLight(src);
+  const auto light = makeLight(src, {});
   double sum = 0, sum2 = 0;
   long inner = 0;
   const long n = 200000;
@@ -150,7 +150,7 @@ sources:
     if (c % DirectionGuide::kCellsPerAxis < DirectionGuide::kCellsPerAxis / 4) usefulness[size_t(c)] = 10;
   const DirectionGuide guide(usefulness, 0.2);
   ASSERT_TRUE(guide.active());
-  const auto light = makeLight(s.scene.sources[0]);
+  const auto light = makeLight(s.scene.sources[0], {});
   double sum = 0, sum2 = 0;
   const long n = 200000;
   for (long i = 0; i < n; ++i) {
@@ -366,7 +366,7 @@ sources:
      luminance_cd_m2: 1000, distribution: lambertian, spectrum: {file: line.csv}}
 )");
   ASSERT_EQ(s.scene.sources.size(), 1u);
-  const auto light = makeLight(s.scene.sources[0]);
+  const auto light = makeLight(s.scene.sources[0], {});
   const double h = 8, r = 6;
   const Vec3d x{0, 0, h};
   double inv = 0, inv2 = 0, e = 0, e2 = 0;

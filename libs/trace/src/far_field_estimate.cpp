@@ -43,8 +43,9 @@ FarFieldEstimate::FarFieldEstimate(const ForwardTracer& tracer, FarFieldAccumula
   noise_ = acc.noiseAtBrightest();
 }
 
-PassTally FarFieldEstimate::trace(long pass) {
-  const ForwardPass p = tracer_.tracePass(seed_, pass, photonsPerPass_);
+PassTally FarFieldEstimate::trace(long pass) { return pack(tracer_.tracePass(seed_, pass, photonsPerPass_)); }
+
+PassTally FarFieldEstimate::pack(const ForwardPass& p) {
   ownSegments_ += p.energy.segments;
   PassTally t;
   t.photons = p.photons;

@@ -56,8 +56,9 @@ IlluminanceEstimate::IlluminanceEstimate(const IlluminanceTracer& tracer, uint64
 
 IlluminanceEstimate::~IlluminanceEstimate() = default;
 
-PassTally IlluminanceEstimate::trace(long pass) {
-  IlluminancePass p = tracer_.tracePass(seed_, pass, photonsPerPass_);
+PassTally IlluminanceEstimate::trace(long pass) { return pack(tracer_.tracePass(seed_, pass, photonsPerPass_), pass); }
+
+PassTally IlluminanceEstimate::pack(IlluminancePass p, long pass) {
   ownSegments_ += p.segments;
   const ReceiverSet& rs = tracer_.receivers();
   if (cameras_) {

@@ -106,16 +106,14 @@ long PassRunner::gather(long pass, const std::vector<VisibilityPoint>& points, b
 void PassRunner::traceRows(long pass, std::vector<XYZ>& image, bool withClasses,
                            const std::function<void(std::vector<VisibilityPoint>&, CameraPathClasses*)>& take) const {
   const CameraTracer tracer(scene, embree, camera, nodes, lights, cameraSettings(pass));
-  const int H = camera.height();
-  for (int first = 0; first < H; first += kRowsPerBlock) {
-    const int rows = std::min(kRowsPerBlock, H - first);
-    std::vector<std::vector<VisibilityPoint>> rowPoints(static_cast<size_t>(rows));
-    std::vector<CameraPathClasses> rowClasses(withClasses ? size_t(rows) : 0);
-    tbb::parallel_for(0, rows, [&](int r) {
-      traceRow(tracer, pass, first + r, rowPoints[size_t(r)], image, withClasses ? &rowClasses[size_t(r)] : nullptr);
-    });
-    for (size_t r = 0; r < rowPoints.size(); ++r) take(rowPoints[r], withClasses ? &rowClasses[r] : nullptr);
-  }
+  struct Row {
+    std::vector<VisibilityPoint> points;
+    CameraPathClasses classes;
+  };
+  traceRowBlocks<Row>(
+      camera.height(),
+      [&](int row, Row& out) { traceRow(tracer, pass, row, out.points, image, withClasses ? &out.classes : nullptr); },
+      [&](Row& out) { take(out.points, withClasses ? &out.classes : nullptr); });
 }
 
 void PassRunner::traceCamera(long pass, std::vector<XYZ>& image, std::vector<VisibilityPoint>& points) const {

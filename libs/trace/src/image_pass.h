@@ -11,14 +11,12 @@
 #include "lampyris/trace/photon_balance.h"
 #include "lampyris/trace/pixel_samples.h"
 #include "lampyris/trace/receiver_set.h"
+#include "lampyris/trace/rng_streams.h"
+#include "camera_blocks.h"
 #include "lampyris/trace/spectral_nodes.h"
 
 namespace lampyris::image_pass {
 
-constexpr uint64_t kCameraStream = 2;
-constexpr uint64_t kPilotCameraStream = 5;
-constexpr int kRowsPerBlock = 8;
-constexpr long kPilotPass = 1L << 40;  // the pilot's photon streams, apart from every pass's
 constexpr double kGuideFloor = 0.2;    // the share of photons that stay uniform in direction
 constexpr int kSampleBits = 16;        // a pixel's samples of a pass: at most 2^16 (stream index bits)
 

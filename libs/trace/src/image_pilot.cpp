@@ -56,32 +56,24 @@ PilotPixels pilotPixels(const std::vector<XYZ>& slot, int n, int W, int H) {
 // The pilot's camera pass: n samples per pixel, each into its own slot (pixel·n + s), their
 // points up to the cap; returns the rays it cast.
 long PassRunner::tracePilotCamera(int n, std::vector<XYZ>& slot, std::vector<VisibilityPoint>& points) const {
-  const int W = camera.width(), H = camera.height();
+  const int W = camera.width();
   const CameraTracer tracer(scene, embree, camera, nodes, lights, cameraSettings(0));
-  long cameraRays = 0;
-  for (int first = 0; first < H; first += kRowsPerBlock) {
-    const int rows = std::min(kRowsPerBlock, H - first);
-    std::vector<std::vector<VisibilityPoint>> rowPoints(static_cast<size_t>(rows));
-    std::vector<long> rowRays(static_cast<size_t>(rows), 0);
-    tbb::parallel_for(0, rows, [&](int r) {
-      const long raysBefore = EmbreeScene::raysCastOnThisThread();
-      for (int x = 0; x < W; ++x) {
-        const uint32_t pixel = uint32_t((first + r) * W + x);
-        for (int s = 0; s < n; ++s) {
-          const uint32_t k = pixel * uint32_t(n) + uint32_t(s);
-          Rng rng(seed, kPilotCameraStream, k);
-          PathSampler sampler(uint32_t(s), mixBits(seed, uint64_t(kPilotPass), pixel), rng);
-          tracer.tracePath(pixel, 1.0, sampler, rowPoints[size_t(r)], slot[k], k);
-        }
+  auto traceRow = [&](int row, std::vector<VisibilityPoint>& rowPoints) {
+    for (int x = 0; x < W; ++x) {
+      const uint32_t pixel = uint32_t(row * W + x);
+      for (int s = 0; s < n; ++s) {
+        const uint32_t k = pixel * uint32_t(n) + uint32_t(s);
+        Rng rng(seed, kPilotCameraStream, k);
+        PathSampler sampler(uint32_t(s), mixBits(seed, uint64_t(kPilotPass), pixel), rng);
+        tracer.tracePath(pixel, 1.0, sampler, rowPoints, slot[k], k);
       }
-      rowRays[size_t(r)] = EmbreeScene::raysCastOnThisThread() - raysBefore;
-    });
-    for (long rays : rowRays) cameraRays += rays;
-    // Past the visibility-point cap the pilot keeps only the samples' direct light.
-    for (auto& rp : rowPoints)
-      if (long(points.size() + rp.size()) <= opt.maxVisibilityPoints) points.insert(points.end(), rp.begin(), rp.end());
-  }
-  return cameraRays;
+    }
+  };
+  // Past the visibility-point cap the pilot keeps only the samples' direct light.
+  auto keep = [&](std::vector<VisibilityPoint>& rp) {
+    if (long(points.size() + rp.size()) <= opt.maxVisibilityPoints) points.insert(points.end(), rp.begin(), rp.end());
+  };
+  return traceRowBlocks<std::vector<VisibilityPoint>>(camera.height(), traceRow, keep);
 }
 
 void PassRunner::runPilot() {
@@ -133,7 +125,7 @@ void PassRunner::runPilot() {
 }
 
 std::string guideNote(const std::string& who, const Light& light, const DirectionGuide& g, long pilotPhotons) {
-  const std::string name = light.describe().substr(0, light.describe().find(':'));
+  const std::string name = "source '" + light.name() + "'";
   char buf[320];
   if (g.active())
     std::snprintf(buf, sizeof buf,

@@ -5,6 +5,7 @@
 #include "lampyris/core/sobol.h"
 
 #include "lampyris/trace/camera_pass.h"
+#include "lampyris/trace/rng_streams.h"
 
 namespace lampyris {
 
@@ -53,7 +54,7 @@ long probeVisibilityPoints(const Scene& scene, const EmbreeScene& embree, const 
   const int step = std::max(1, std::max(camera.width(), camera.height()) / 64);
   for (int y = 0; y < camera.height(); y += step)
     for (int x = 0; x < camera.width(); x += step) {
-      Rng rng(scene.trace.seed, 99, uint64_t(y) * uint64_t(camera.width()) + uint64_t(x));
+      Rng rng(scene.trace.seed, kProbeStream, uint64_t(y) * uint64_t(camera.width()) + uint64_t(x));
       PathSampler sampler(0, mixBits(scene.trace.seed, uint64_t(y), uint64_t(x)), rng);
       XYZ ignored;
       const size_t before = points.size();

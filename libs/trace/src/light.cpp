@@ -20,18 +20,17 @@ double SpectralEmission::sample(double u, double* weightPerLumen) const {
   return nm;
 }
 
-std::unique_ptr<Light> makeLight(const Source& source) {
+std::unique_ptr<Light> makeLight(const Source& source, const LightContext& context) {
+  if (source.sun) return std::make_unique<lights::SunLight>(source, context.sceneBounds);
   if (source.rays) return std::make_unique<lights::RayFileLight>(source);
   return std::make_unique<lights::FlatEmitterLight>(source);
 }
 
 LightSampler::LightSampler(const Scene& scene) {
   std::vector<double> flux;
+  const LightContext context{scene.bounds()};
   for (const auto& s : scene.sources) {
-    if (s.sun)  // the sun's photons start on a disk across the whole scene
-      lights_.push_back(std::make_unique<lights::SunLight>(s, scene.bounds()));
-    else
-      lights_.push_back(makeLight(s));
+    lights_.push_back(makeLight(s, context));
     flux.push_back(lights_.back()->fluxLm());
     totalFlux_ += flux.back();
     if (lights_.back()->hasArea()) emitters_.push_back({lights_.back().get(), lights_.back()->emittingBall()});

@@ -33,6 +33,7 @@ class FlatEmitterLight final : public Light {
  public:
   explicit FlatEmitterLight(const Source& source);
   double fluxLm() const override { return source_.fluxLm; }
+  const std::string& name() const override { return source_.name; }
   PhotonSample sampleLe(Rng& rng) const override;
   PhotonSample sampleGuidedLe(Rng& rng, const DirectionGuide& guide) const override;
   LightSample sampleLi(const Vec3d& x, const LightNumbers& u) const override;
@@ -63,6 +64,7 @@ class RayFileLight final : public Light {
  public:
   explicit RayFileLight(const Source& source);
   double fluxLm() const override { return source_.fluxLm; }
+  const std::string& name() const override { return source_.name; }
   PhotonSample sampleLe(Rng& rng) const override;
   LightSample sampleLi(const Vec3d& x, const LightNumbers& u) const override;
   double pdfLi(const Vec3d&, const Vec3d&) const override { return 0; }
@@ -101,6 +103,7 @@ class SunLight final : public Light {
  public:
   SunLight(const Source& source, const Bounds3d& sceneBounds);
   double fluxLm() const override { return fluxLm_; }
+  const std::string& name() const override { return source_.name; }
   PhotonSample sampleLe(Rng& rng) const override;
   LightSample sampleLi(const Vec3d& x, const LightNumbers& u) const override;
   double pdfLi(const Vec3d& x, const Vec3d& wiWorld) const override;

@@ -1,7 +1,5 @@
 #include "lampyris/trace/photon_gather.h"
 
-#include <tbb/parallel_for.h>
-
 #include <cassert>
 #include <cmath>
 #include <numbers>
@@ -10,6 +8,8 @@
 
 #include "lampyris/core/cie.h"
 #include "lampyris/core/sampling.h"
+#include "lampyris/trace/photon_engine.h"
+#include "lampyris/trace/rng_streams.h"
 
 namespace lampyris {
 
@@ -134,46 +134,110 @@ void addChunk(long chunk, const std::vector<PixelDeposit>& deposits, std::vector
   for (const auto& d : deposits) probe->oddY[d.pixel] += float(d.xyz.Y);
 }
 
-// With path classes (`tally`), a photon's visitor follows its parts in `tracker` and counts its
-// deposits there; without, it has no tracker (nothing per photon).
+// A chunk of an image's photons: its deposits and, with path classes, the photon's parts and
+// their classes.
+struct PixelChunk {
+  std::vector<PixelDeposit> deposits;
+  PathTally classes;
+  PathTracker tracker{1};
+};
+
+// With path classes (`classes`), a photon's visitor follows its parts in the chunk's tracker and
+// counts its deposits there; without, it has no tracker (nothing per photon).
 template <typename Visitor>
-void trackClasses(Visitor& v, std::optional<PathTracker>& tracker, PathTally* tally, int visits) {
-  if (!tally) return;
-  v.path = &tracker.emplace(visits);
-  v.classes = tally;
+Visitor& trackClasses(Visitor& v, PixelChunk& c, const PathTally* classes) {
+  if (!classes) return v;
+  c.tracker.reset();
+  v.path = &c.tracker;
+  v.classes = &c.classes;
+  return v;
 }
 
-// Chunks of photons in parallel, a batch at a time; each batch's deposits are merged in chunk
-// order before the next batch starts, so memory stays bounded by one batch (a photon may add to
-// dozens of points) and the sums do not depend on the threads.
-// With `classes`, each chunk's path classes are merged the same way; with `probe`, it is filled in.
-template <typename MakeAndWalk>
-void runChunks(long photons, std::vector<XYZ>& pixelXyz, PathTally* classes, PhotonPassProbe* probe,
-               MakeAndWalk&& traceOne) {
-  const long chunks = (photons + kChunk - 1) / kChunk;
-  const size_t slots = static_cast<size_t>(std::min(chunks, kChunksPerBatch));
-  std::vector<std::vector<PixelDeposit>> deposits(slots);
-  std::vector<PathTally> chunkClasses(classes ? slots : 0);
-  std::vector<long> rays(slots, 0);
-  for (long firstChunk = 0; firstChunk < chunks; firstChunk += kChunksPerBatch) {
-    const long batch = std::min(kChunksPerBatch, chunks - firstChunk);
-    tbb::parallel_for(0L, batch, [&](long b) {
-      const long raysBefore = EmbreeScene::raysCastOnThisThread();
-      auto& out = deposits[size_t(b)];
-      out.clear();
-      PathTally* tally = classes ? &chunkClasses[size_t(b)] : nullptr;
-      if (tally) tally->clear();
-      const long first = (firstChunk + b) * kChunk, count = std::min(kChunk, photons - first);
-      for (long i = 0; i < count; ++i) traceOne(uint64_t(first + i), out, tally);
-      rays[size_t(b)] = EmbreeScene::raysCastOnThisThread() - raysBefore;
-    });
-    for (long b = 0; b < batch; ++b) {  // fixed order: sums independent of the threads
-      addChunk(firstChunk + b, deposits[size_t(b)], pixelXyz, probe);
-      if (probe) probe->rays += rays[size_t(b)];
-      if (classes)
-        for (const auto& [key, flux] : chunkClasses[size_t(b)]) (*classes)[key] += flux;
-    }
+// The deposits of a pixel detector's chunks into the pixels, their classes into the tally and
+// their rays into the probe, in chunk order.
+struct PixelSink {
+  std::vector<XYZ>& pixelXyz;
+  PathTally* classes;
+  PhotonPassProbe* probe;
+  int pathVisits;
+  [[nodiscard]] PixelChunk newChunk() const {
+    return PixelChunk{.tracker = PathTracker(std::max(1, pathVisits))};
   }
+  void reduce(PixelChunk& c, const ChunkInfo& info) {
+    addChunk(info.index, c.deposits, pixelXyz, probe);
+    if (probe) probe->rays += info.rays;
+    if (classes)
+      for (const auto& [key, flux] : c.classes) (*classes)[key] += flux;
+  }
+};
+
+// The bidirectional photon pass: deposits at visibility points and bidirectional receivers.
+struct GatherDetector : PixelSink {
+  using Chunk = PixelChunk;
+  const Scene& scene;
+  const SpectralNodes& nodes;
+  const PhotonGatherInput& in;
+  [[nodiscard]] GatherVisitor visitor(Chunk& c, const PhotonSample& ph) const {
+    GatherVisitor v{scene, nodes, in, c.deposits, cmf(ph.nm) * ph.lumens, ph.nm};
+    return trackClasses(v, c, classes);
+  }
+};
+
+// A photon pass's deposits by the cell of each photon's direction numbers (the guides' pilot).
+struct UsefulnessChunk {
+  std::vector<double> sums;               // [light · cells + cell]
+  std::vector<PixelDeposit> photon, kept;  // this photon's deposits; all, when they are kept
+};
+struct UsefulnessDetector {
+  using Chunk = UsefulnessChunk;
+  const Scene& scene;
+  const SpectralNodes& nodes;
+  const PhotonGatherInput& in;
+  size_t values;
+  bool keep;
+  std::vector<double> total;
+  std::vector<XYZ>* pixelXyz;
+  PhotonPassProbe* probe;
+  [[nodiscard]] Chunk newChunk() const { return Chunk{std::vector<double>(values, 0.0), {}, {}}; }
+  [[nodiscard]] GatherVisitor visitor(Chunk& c, const PhotonSample& ph) const {
+    c.photon.clear();
+    return GatherVisitor{scene, nodes, in, c.photon, cmf(ph.nm) * ph.lumens, ph.nm};
+  }
+  void endPhoton(Chunk& c, const GatherVisitor&, const PhotonSample& ph) const {
+    if (keep) c.kept.insert(c.kept.end(), c.photon.begin(), c.photon.end());
+    if (ph.guideCell < 0) return;
+    double y = 0;
+    for (const auto& d : c.photon) y += d.xyz.Y;
+    c.sums[size_t(ph.light) * size_t(DirectionGuide::kCells) + size_t(ph.guideCell)] += y;
+  }
+  void reduce(Chunk& c, const ChunkInfo& info) {
+    for (size_t k = 0; k < values; ++k) total[k] += c.sums[k];
+    if (keep) addChunk(info.index, c.kept, *pixelXyz, probe);
+    if (probe) probe->rays += info.rays;
+  }
+};
+
+// Forward images: photons leaving within the cone, binned where their last vertex projects.
+struct BinDetector : PixelSink {
+  using Chunk = PixelChunk;
+  const ImageCamera& camera;
+  double cosCone, scale;
+  [[nodiscard]] BinVisitor visitor(Chunk& c, const PhotonSample& ph) const {
+    BinVisitor v{camera, cosCone, scale, c.deposits, cmf(ph.nm) * ph.lumens, ph.origin};
+    return trackClasses(v, c, classes);
+  }
+};
+
+// Image photon passes run a batch of chunks at a time: a photon may add to dozens of points, so
+// memory stays bounded by one batch.
+PhotonPassSpec imagePhotonPass(uint64_t seed, long pass, long photons, const std::vector<DirectionGuide>* guides) {
+  return {.seed = seed,
+          .stream = kImagePhotonStream,
+          .pass = pass,
+          .photons = photons,
+          .chunkPhotons = kChunk,
+          .chunksInFlight = kChunksPerBatch,
+          .guides = guides};
 }
 
 }  // namespace
@@ -183,55 +247,24 @@ void gatherPhotons(const Scene& scene, const EmbreeScene& embree, const LightSam
                    const WalkSettings& walk, std::vector<XYZ>& pixelXyz, PathTally* classes,
                    PhotonPassProbe* probe) {
   const bool keepClasses = classes && in.pointClasses && in.pathVisits > 0;
-  runChunks(photons, pixelXyz, keepClasses ? classes : nullptr, probe,
-            [&](uint64_t i, std::vector<PixelDeposit>& out, PathTally* tally) {
-              Rng rng(seed, kImagePhotonStream, uint64_t(pass) * uint64_t(photons) + i);
-              const PhotonSample ph = lights.sampleLe(rng, double(photons), in.guides);
-              GatherVisitor v{scene, nodes, in, out, cmf(ph.nm) * ph.lumens, ph.nm};
-              std::optional<PathTracker> tracker;
-              trackClasses(v, tracker, tally, in.pathVisits);
-              walkPhoton(scene, embree, rng, ph.origin, ph.direction, ph.nm, walk, v);
-            });
+  GatherDetector gather{{pixelXyz, keepClasses ? classes : nullptr, probe, in.pathVisits}, scene, nodes, in};
+  PhotonEngine(scene, embree, lights, walk).trace(imagePhotonPass(seed, pass, photons, in.guides), gather);
 }
 
 std::vector<double> photonUsefulness(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
                                      const SpectralNodes& nodes, const PhotonGatherInput& in, uint64_t seed, long pass,
                                      long photons, const WalkSettings& walk, std::vector<XYZ>* pixelXyz,
                                      PhotonPassProbe* probe) {
-  const size_t cells = size_t(DirectionGuide::kCells), values = cells * lights.size();
-  const long chunks = (photons + kChunk - 1) / kChunk;
-  std::vector<std::vector<double>> perChunk(static_cast<size_t>(chunks));
-  std::vector<std::vector<PixelDeposit>> kept(pixelXyz ? size_t(chunks) : 0);
+  const size_t values = size_t(DirectionGuide::kCells) * lights.size();
   const std::vector<DirectionGuide> uniform(lights.size());
   PhotonGatherInput unguided = in;
   unguided.guides = &uniform;  // uniform numbers, but each photon names its cell
-  std::vector<long> rays(static_cast<size_t>(chunks), 0);
-  tbb::parallel_for(0L, chunks, [&](long c) {
-    const long raysBefore = EmbreeScene::raysCastOnThisThread();
-    std::vector<double>& sums = perChunk[size_t(c)];
-    sums.assign(values, 0);
-    std::vector<PixelDeposit> out;
-    const long first = c * kChunk, count = std::min(kChunk, photons - first);
-    for (long i = 0; i < count; ++i) {
-      Rng rng(seed, kImagePhotonStream, uint64_t(pass) * uint64_t(photons) + uint64_t(first + i));
-      const PhotonSample ph = lights.sampleLe(rng, double(photons), unguided.guides);
-      out.clear();
-      GatherVisitor v{scene, nodes, unguided, out, cmf(ph.nm) * ph.lumens, ph.nm};
-      walkPhoton(scene, embree, rng, ph.origin, ph.direction, ph.nm, walk, v);
-      if (pixelXyz) kept[size_t(c)].insert(kept[size_t(c)].end(), out.begin(), out.end());
-      if (ph.guideCell < 0) continue;
-      double y = 0;
-      for (const auto& d : out) y += d.xyz.Y;
-      sums[size_t(ph.light) * cells + size_t(ph.guideCell)] += y;
-    }
-    rays[size_t(c)] = EmbreeScene::raysCastOnThisThread() - raysBefore;
-  });
-  std::vector<double> total(values, 0);
-  for (const auto& sums : perChunk)  // chunk order: independent of the threads
-    for (size_t k = 0; k < values; ++k) total[k] += sums[k];
-  for (size_t c = 0; c < kept.size(); ++c) addChunk(long(c), kept[c], *pixelXyz, probe);
-  if (probe) probe->rays += std::accumulate(rays.begin(), rays.end(), 0L);
-  return total;
+  UsefulnessDetector useful{scene, nodes, unguided, values, pixelXyz != nullptr, std::vector<double>(values, 0.0),
+                            pixelXyz, probe};
+  PhotonPassSpec spec = imagePhotonPass(seed, pass, photons, &uniform);
+  spec.chunksInFlight = 0;
+  PhotonEngine(scene, embree, lights, walk).trace(spec, useful);
+  return std::move(useful.total);
 }
 
 void binPhotonsIntoImage(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
@@ -240,15 +273,8 @@ void binPhotonsIntoImage(const Scene& scene, const EmbreeScene& embree, const Li
                          int pathVisits) {
   const double cosCone = std::cos(coneDeg * kPi / 180);
   const double scale = 1.0 / (camera.pixelAreaM2() * kPi * (1 - cosCone * cosCone));
-  runChunks(photons, pixelXyz, pathVisits > 0 ? classes : nullptr, nullptr,
-            [&](uint64_t i, std::vector<PixelDeposit>& out, PathTally* tally) {
-              Rng rng(seed, kImagePhotonStream, uint64_t(pass) * uint64_t(photons) + i);
-              const PhotonSample ph = lights.sampleLe(rng, double(photons));
-              BinVisitor v{camera, cosCone, scale, out, cmf(ph.nm) * ph.lumens, ph.origin};
-              std::optional<PathTracker> tracker;
-              trackClasses(v, tracker, tally, pathVisits);
-              walkPhoton(scene, embree, rng, ph.origin, ph.direction, ph.nm, walk, v);
-            });
+  BinDetector bin{{pixelXyz, pathVisits > 0 ? classes : nullptr, nullptr, pathVisits}, camera, cosCone, scale};
+  PhotonEngine(scene, embree, lights, walk).trace(imagePhotonPass(seed, pass, photons, nullptr), bin);
 }
 
 }  // namespace lampyris

@@ -2,12 +2,11 @@
 #include <cstdio>
 
 #include "lampyris/trace/illuminance.h"
+#include "lampyris/trace/rng_streams.h"
 
 namespace lampyris {
 
 namespace {
-
-constexpr long kPilotPass = 1L << 40;  // the pilot's photon streams, apart from every pass's
 
 std::string who(const IlluminanceReceiver& r) { return "receiver '" + r.name + "': "; }
 

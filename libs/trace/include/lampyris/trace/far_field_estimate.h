@@ -26,7 +26,12 @@ class FarFieldEstimate final : public ProgressiveEstimate {
   FarFieldEstimate(const ForwardTracer& tracer, FarFieldAccumulator& acc, uint64_t seed, long photonsPerPass,
                    EnergyBalance start = {});
   PassTally trace(long pass) override;
+  // A pass traced elsewhere (a photon pass shared with the receivers) as this estimate's tallies.
+  [[nodiscard]] PassTally pack(const ForwardPass& pass);
   void add(const PassTally& pass) override;
+  [[nodiscard]] const ForwardTracer& tracer() const { return tracer_; }
+  [[nodiscard]] uint64_t seed() const { return seed_; }
+  [[nodiscard]] long photonsPerPass() const { return photonsPerPass_; }
   [[nodiscard]] long passes() const override { return acc_.passes(); }
   [[nodiscard]] long photons() const override { return photons_; }
   [[nodiscard]] double noise() const override { return noise_; }

@@ -1,19 +1,18 @@
 #pragma once
-// Forward photon tracing for the far field. A pass traces N photons in fixed chunks on all
-// cores (oneTBB); each chunk's deposits are merged in chunk order, and photon i of pass p always
-// uses the random stream (seed, kForwardStream, p·N + i): a pass is bit-identical for any
-// thread count, and whichever process traces it.
+// Forward photon tracing for the far field: a pass is a photon pass of the engine
+// (photon_engine.h) on the forward stream (seed, kForwardStream, p·N + i), bit-identical for
+// any thread count and whichever process traces it. The receivers' tracer (illuminance.h) can
+// share it (traceForwardAndReceivers).
 #include <cstdint>
 #include <vector>
 
 #include "lampyris/trace/far_field.h"
 #include "lampyris/trace/light.h"
 #include "lampyris/trace/path_class.h"
-#include "lampyris/trace/photon_walk.h"
+#include "lampyris/trace/photon_engine.h"
+#include "lampyris/trace/rng_streams.h"
 
 namespace lampyris {
-
-constexpr uint64_t kForwardStream = 1;
 
 struct ForwardPass {
   std::vector<XYZ> binLumens;  // per bin of the grid
@@ -33,13 +32,6 @@ struct ForwardPass {
   std::vector<double> sourceTotalSquares;
 };
 
-// A pass is cut into chunks of kForwardChunk photons traced in parallel; their deposits are
-// added in chunk order. Within a chunk, every kBatchPhotons photons are a batch of the pass's
-// noise estimate (batch_moments.h): 78 batches in a pass of 20 000 photons.
-constexpr long kForwardChunk = 4096;
-constexpr long kBatchPhotons = 256;
-static_assert(kForwardChunk % kBatchPhotons == 0, "batches must not straddle chunks");
-
 class ForwardTracer final {
  public:
   ForwardTracer(const Scene& scene, const EmbreeScene& embree, const FarFieldAccumulator& binning);
@@ -50,12 +42,13 @@ class ForwardTracer final {
   // source the total is that source's tally and nothing more is kept.
   void keepPerSource(bool keep) { perSource_ = keep && lights_.size() > 1; }
   [[nodiscard]] bool keepsPathClasses() const { return pathVisits_ > 0; }
-  // Trace one chunk [first, first + count) of a pass of `photonsInPass` photons into `out` (and,
-  // when given, its lumens into the grid by path class into `classes`, and the size of `out`
-  // after every kBatchPhotons photons and after the last into `batchEnds`).
-  void traceChunk(uint64_t seed, uint64_t firstIndex, long count, double photonsInPass,
-                  std::vector<FarFieldDeposit>& out, EnergyBalance& energy, PathTally* classes = nullptr,
-                  std::vector<uint32_t>* batchEnds = nullptr) const;
+  [[nodiscard]] const Scene& scene() const { return scene_; }
+  [[nodiscard]] const EmbreeScene& embree() const { return embree_; }
+  [[nodiscard]] const FarFieldAccumulator& binning() const { return binning_; }
+  [[nodiscard]] const LightSampler& lights() const { return lights_; }
+  [[nodiscard]] const WalkSettings& walk() const { return walk_; }
+  [[nodiscard]] bool keepsPerSource() const { return perSource_; }
+  [[nodiscard]] int pathVisits() const { return pathVisits_; }
 
  private:
   const Scene& scene_;

@@ -9,9 +9,10 @@
 // (lx) per pass; the passes are summed per receiver in an ImageAccumulator (mean, per-cell
 // standard error from the spread of passes, total flux with its error).
 //
-// Photons use their own random streams (seed, kIlluminanceStream, p·N + i) in chunks of
-// kForwardChunk traced on all cores and merged in chunk order: as the far field, a pass is
-// bit-identical for any thread count and whichever process traces it.
+// Photons are the engine's forward photons (photon_engine.h, stream kForwardStream): the same
+// photons as the far field's, so that a scene with both traces them once
+// (traceForwardAndReceivers); a pass is bit-identical for any thread count and whichever
+// process traces it.
 // A bidirectional receiver (receiver_camera_pass.h) is left out of the binning: its cells get
 // what its own camera pass and photons find, in the same passes of the same estimate.
 #include <array>
@@ -29,8 +30,6 @@
 #include "lampyris/trace/receiver_set.h"
 
 namespace lampyris {
-
-constexpr uint64_t kIlluminanceStream = 4;
 
 class ReceiverCameraPasses;
 
@@ -80,19 +79,16 @@ class IlluminanceTracer final {
   [[nodiscard]] const ReceiverSet& receivers() const { return receivers_; }
   [[nodiscard]] const PartPatches* parts() const { return parts_; }
   [[nodiscard]] bool keepsPathClasses() const { return pathVisits_ > 0; }
+  [[nodiscard]] int pathVisits() const { return pathVisits_; }
+  // Whether a pass traces photons at all: a receiver is binned, or parts absorb.
+  [[nodiscard]] bool tracesPhotons() const;
+  [[nodiscard]] const LightSampler& lights() const { return lights_; }
+  [[nodiscard]] const WalkSettings& walk() const { return walk_; }
+  // The receiver of each flat cell, the part of each patch.
+  [[nodiscard]] const std::vector<uint32_t>& cellOwners() const { return cellOwner_; }
+  [[nodiscard]] const std::vector<uint32_t>& patchOwners() const { return patchOwner_; }
 
  private:
-  // One chunk's tallies; `classes` per receiver, empty when path classes are off.
-  struct ChunkOut {
-    std::vector<ReceiverDeposit> cells;
-    std::vector<std::array<double, 3>> arrived;  // per receiver, lumens by Arrival
-    std::vector<PatchDeposit> patches;
-    std::vector<PathTally> classes;
-    long segments = 0;
-    std::vector<uint32_t> cellEnds, patchEnds;  // sizes of `cells` and `patches` after each batch
-  };
-  void addBatches(const ChunkOut& chunk, long photons, BatchSquares& cells, BatchSquares& patches) const;
-  void traceChunk(uint64_t seed, uint64_t first, long count, double photonsInPass, ChunkOut& out) const;
   const Scene& scene_;
   const EmbreeScene& embree_;
   const ReceiverSet& receivers_;
@@ -115,7 +111,13 @@ class IlluminanceEstimate final : public ProgressiveEstimate {
   IlluminanceEstimate(const IlluminanceTracer& tracer, uint64_t seed, long photonsPerPass);
   ~IlluminanceEstimate() override;
   PassTally trace(long pass) override;
+  // Pass `pass` from its photon pass traced elsewhere (shared with the far field): the
+  // bidirectional receivers' camera passes are traced here.
+  [[nodiscard]] PassTally pack(IlluminancePass photons, long pass);
   void add(const PassTally& pass) override;
+  [[nodiscard]] const IlluminanceTracer& tracer() const { return tracer_; }
+  [[nodiscard]] uint64_t seed() const { return seed_; }
+  [[nodiscard]] long photonsPerPass() const { return photonsPerPass_; }
   [[nodiscard]] long passes() const override { return acc_.front().passes(); }
   [[nodiscard]] long photons() const override { return acc_.front().photons(); }
   [[nodiscard]] double noise() const override { return noise_; }

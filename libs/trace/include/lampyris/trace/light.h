@@ -93,6 +93,8 @@ class Light {
  public:
   virtual ~Light() = default;
   [[nodiscard]] virtual double fluxLm() const = 0;
+  // The scene source's name.
+  [[nodiscard]] virtual const std::string& name() const = 0;
   [[nodiscard]] virtual PhotonSample sampleLe(Rng& rng) const = 0;
   // A photon whose two direction numbers follow `guide` (its weight divided by the guide's
   // density) and which names their cell; lights whose photons are not warped from two numbers
@@ -112,8 +114,15 @@ class Light {
   [[nodiscard]] virtual std::string describe() const = 0;
 };
 
-// The light for a scene source, by its kind (LED with a profile, ray file, …).
-std::unique_ptr<Light> makeLight(const Source& source);
+// What a light may need of the scene it is in: the sun's photons start on a disk across the
+// whole scene (as pbrt's Light::Preprocess(bounds)).
+struct LightContext {
+  Bounds3d sceneBounds;
+};
+
+// The light for a scene source, of any kind (LED with a profile, emitting surface, ray file,
+// the sun).
+std::unique_ptr<Light> makeLight(const Source& source, const LightContext& context);
 
 // Picks lights in proportion to their flux, for photons and shadow rays alike. A scene with one
 // light spends no random number on the choice.

@@ -1,6 +1,6 @@
 #pragma once
 // The photon pass of the bidirectional tracer, and the forward-only image estimate.
-// Photons come from the same LightSampler as the far-field tracer and walk with walkPhoton. A photon
+// Photons are the photon engine's (photon_engine.h) on the image photon stream, from the same LightSampler as the far field's. A photon
 // that has had at least one interaction (so the primary luminance is not counted again) adds,
 // at every surface visibility point whose sphere holds its hit point (same side, same facing),
 //   ΔXYZ_pixel = T_cam(λ)·f(wo_cam, wi_photon, λ)·ΔΦ·cmf(λ) / (πR²)        [cd/m² with R in m]
@@ -29,8 +29,6 @@
 #include "lampyris/trace/visibility_points.h"
 
 namespace lampyris {
-
-constexpr uint64_t kImagePhotonStream = 3;
 
 struct PhotonGatherInput {
   const std::vector<VisibilityPoint>* points = nullptr;

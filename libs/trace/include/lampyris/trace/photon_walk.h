@@ -1,11 +1,12 @@
 #pragma once
-// One photon's random walk through the scene, shared by the far-field forward tracer and the
-// photon pass of the bidirectional tracer. The caller's Visitor sees what it needs:
+// One photon's random walk through the scene. The photon engine (photon_engine.h) is its only
+// caller; each detector's Visitor sees what it needs:
 //   void onEscape(const Vec3d& dirWorld, double throughput);      // left the scene
 //   void onSurface(const SurfaceHit&, const Vec3d& woWorld, double throughput, int bounce);
 //        // at every non-specular-capable surface vertex, before scattering (photon pass)
+//   void onMediumScatter(const Vec3d& at, const Vec3d& dir, double throughput, uint32_t medium);
 //   void onEnd(PhotonEnd why, double throughput);                 // absorbed / limit / roulette
-// and, only if the Visitor declares them (the bidirectional photon pass does):
+// and, only if the Visitor declares them (the concepts below):
 //   void onMediumSegment(const Vec3d& from, const Vec3d& dir, double length, double throughput,
 //                        uint32_t medium, int bounce);  // a free flight inside a scattering
 //        // medium, throughput at its start (before the absorption along it)
@@ -26,6 +27,7 @@
 // medium samples free flights with a Henyey–Greenstein phase function. A photon emitted inside
 // a dielectric solid starts inside it (enterSolidLeftByFirstRay).
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "lampyris/trace/path_vertex.h"
@@ -34,108 +36,154 @@ namespace lampyris {
 
 enum class PhotonEnd { Escaped, Absorbed, BounceLimit, Roulette, Leaked };
 
+template <typename V>
+concept SeesSegments = requires(V& v) { v.onSegment(Vec3d{}, Vec3d{}, 0.0, 0.0); };
+template <typename V>
+concept SeesMediumSegments = requires(V& v) { v.onMediumSegment(Vec3d{}, Vec3d{}, 0.0, 0.0, 0u, 0); };
+template <typename V>
+concept SeesBsdfSamples = requires(V& v) { v.onBsdfSample(0u); };
+template <typename V>
+concept SeesAbsorption = requires(V& v) { v.onAbsorbed(0.0); };
+template <typename V>
+concept LocatesAbsorption = requires(V& v, const SurfaceHit& h) { v.onAbsorbedAt(h, 0.0); };
+
+namespace walk_detail {
+
+// One walk's state; each step is a flight to the next event and what happens there.
+template <typename Visitor>
+class PhotonWalk {
+ public:
+  PhotonWalk(const Scene& scene, const EmbreeScene& embree, Rng& rng, const WalkSettings& ws, Visitor& visitor,
+             Vec3d origin, Vec3d dir, double nm)
+      : scene_(scene), embree_(embree), rng_(rng), ws_(ws), visitor_(visitor), origin_(origin), dir_(dir), nm_(nm),
+        o_(origin) {}
+
+  void run() {
+    for (int bounce = 0;; ++bounce) {
+      if (bounce >= ws_.maxBounces) {
+        visitor_.onEnd(PhotonEnd::BounceLimit, throughput_);
+        return;
+      }
+      if (!step(bounce)) return;
+    }
+  }
+
+ private:
+  enum class FlightEnd { ScatteredInMedium, ReachedSurface };
+
+  // One flight and its event; false when the photon's walk is over.
+  bool step(int bounce) {
+    if (fromSurface_) o_ = spawnOrigin(last_, dir_);
+    const RayHit h = embree_.intersect(o_, Vec3f(dir_));
+    if (bounce == 0) enterSolidLeftByFirstRay(scene_, embree_, h, dir_, media_);
+    throughputAtStart_ = throughput_;
+    bulkLost_ = 0;
+    if (!media_.empty() && flyThroughMedium(h, bounce) == FlightEnd::ScatteredInMedium) return true;
+    reportSegment(h.hit ? double(h.t) : double(INFINITY));
+    if (!h.hit) {
+      if (media_.empty())
+        visitor_.onEscape(dir_, throughput_);
+      else
+        visitor_.onEnd(PhotonEnd::Leaked, throughput_);  // left "inside" a solid: an open or misoriented part
+      return false;
+    }
+    return scatterAt(h, bounce);
+  }
+
+  // Inside a dielectric: absorption along the segment, and a free flight in a scattering medium.
+  FlightEnd flyThroughMedium(const RayHit& h, int bounce) {
+    const Material& inside = *scene_.materials[media_.top()];
+    if (absorptionOf_ != media_.top()) {
+      absorptionOf_ = media_.top();
+      absorptionPerMm_ = inside.medium.absorptionPerMm(nm_);
+    }
+    const double segment = h.hit ? h.t : double(INFINITY);
+    const lampyris::Flight flight = lampyris::flyThroughMedium(inside.medium, segment, rng_);
+    if constexpr (SeesMediumSegments<Visitor>)
+      if (inside.medium.scatters())
+        visitor_.onMediumSegment(Vec3d(o_), dir_, flight.lengthMm, throughput_, media_.top(), bounce);
+    if (std::isfinite(flight.lengthMm)) {
+      const double kept = std::exp(-absorptionPerMm_ * flight.lengthMm);
+      if constexpr (SeesAbsorption<Visitor>) visitor_.onAbsorbed(throughput_ * (1 - kept));
+      bulkLost_ = throughput_ * (1 - kept);
+      throughput_ *= kept;
+    }
+    if (!flight.scatters) return FlightEnd::ReachedSurface;
+    if (haveLast_ && bulkLost_ > 0) lostAt(last_, bulkLost_);
+    reportSegment(flight.lengthMm);
+    origin_ = Vec3d(o_) + dir_ * flight.lengthMm;
+    dir_ = scatterInMedium(dir_, inside.medium.g, rng_);
+    o_ = Vec3f(origin_);
+    fromSurface_ = false;
+    visitor_.onMediumScatter(origin_, dir_, throughput_, media_.top());
+    return FlightEnd::ScatteredInMedium;
+  }
+
+  // At the surface the flight reached: absorption, the BSDF's choice, roulette.
+  bool scatterAt(const RayHit& h, int bounce) {
+    last_ = makeSurfaceHit(scene_, embree_, h);
+    haveLast_ = true;
+    if (bulkLost_ > 0) lostAt(last_, bulkLost_);
+    const Material& mat = *scene_.materials[last_.material];
+    const Vec3d wo = -dir_;
+    visitor_.onSurface(last_, wo, throughput_, bounce);
+    if (mat.absorbs() || !scatterAtSurface(last_, mat, wo, nm_, TransportMode::Importance, rng_, scatter_)) {
+      lostAt(last_, throughput_);
+      visitor_.onEnd(PhotonEnd::Absorbed, throughput_);
+      return false;
+    }
+    if constexpr (SeesBsdfSamples<Visitor>) visitor_.onBsdfSample(scatter_.flags);
+    lostAt(last_, throughput_ * (1 - scatter_.weight));
+    if constexpr (SeesAbsorption<Visitor>) visitor_.onAbsorbed(throughput_ * (1 - scatter_.weight));
+    throughput_ *= scatter_.weight;
+    crossInterface(media_, mat, last_, wo, scatter_.flags);
+    if (const double survive = rouletteFactor(ws_, bounce, throughput_, rng_); survive != 1) {
+      if (survive == 0) {
+        visitor_.onEnd(PhotonEnd::Roulette, throughput_);
+        return false;
+      }
+      throughput_ *= survive;
+    }
+    dir_ = normalize(scatter_.wi);
+    fromSurface_ = true;
+    return true;
+  }
+
+  void reportSegment(double lengthMm) {
+    if constexpr (SeesSegments<Visitor>) visitor_.onSegment(Vec3d(o_), dir_, lengthMm, throughputAtStart_);
+  }
+  void lostAt(const SurfaceHit& where, double lost) {
+    if constexpr (LocatesAbsorption<Visitor>)
+      if (lost > 0) visitor_.onAbsorbedAt(where, lost);
+  }
+
+  const Scene& scene_;
+  const EmbreeScene& embree_;
+  Rng& rng_;
+  const WalkSettings& ws_;
+  Visitor& visitor_;
+  Vec3d origin_, dir_;
+  double nm_;
+  Vec3f o_;
+  double throughput_ = 1.0, throughputAtStart_ = 1.0;
+  double bulkLost_ = 0;  // absorbed along this flight inside a dielectric
+  MediumStack media_;
+  // The absorption coefficient of the medium the photon is in, at its wavelength: looked up
+  // when the photon enters another medium, not at every segment inside one.
+  uint32_t absorptionOf_ = UINT32_MAX;
+  double absorptionPerMm_ = 0;
+  bool fromSurface_ = false;
+  SurfaceHit last_;
+  bool haveLast_ = false;  // `last_` is a surface this photon met
+  SurfaceScatter scatter_;
+};
+
+}  // namespace walk_detail
+
 template <typename Visitor>
 void walkPhoton(const Scene& scene, const EmbreeScene& embree, Rng& rng, Vec3d origin, Vec3d dir, double nm,
                 const WalkSettings& ws, Visitor& visitor) {
-  double throughput = 1.0;
-  MediumStack media;
-  // The absorption coefficient of the medium the photon is in, at its wavelength: looked up
-  // when the photon enters another medium, not at every segment inside one.
-  uint32_t absorptionOf = UINT32_MAX;
-  double absorptionPerMm = 0;
-  Vec3f o(origin);
-  bool fromSurface = false;
-  SurfaceHit last;
-  bool haveLast = false;  // `last` is a surface this photon met
-  SurfaceScatter scatter;
-  constexpr bool kLocatesLosses = requires { visitor.onAbsorbedAt(last, 0.0); };
-  auto lostAt = [&](const SurfaceHit& where, double lost) {
-    if constexpr (kLocatesLosses)
-      if (lost > 0) visitor.onAbsorbedAt(where, lost);
-  };
-  for (int bounce = 0;; ++bounce) {
-    if (bounce >= ws.maxBounces) {
-      visitor.onEnd(PhotonEnd::BounceLimit, throughput);
-      return;
-    }
-    if (fromSurface) o = spawnOrigin(last, dir);
-    const RayHit h = embree.intersect(o, Vec3f(dir));
-    if (bounce == 0) enterSolidLeftByFirstRay(scene, embree, h, dir, media);
-    const double throughputAtStart = throughput;
-    double bulkLost = 0;  // absorbed along this flight inside a dielectric
-    auto reportSegment = [&](double lengthMm) {
-      if constexpr (requires { visitor.onSegment(origin, dir, 0.0, 0.0); })
-        visitor.onSegment(Vec3d(o), dir, lengthMm, throughputAtStart);
-    };
-    // Inside a dielectric: absorption along the segment, and free flights in a scattering medium.
-    if (!media.empty()) {
-      const Material& inside = *scene.materials[media.top()];
-      if (absorptionOf != media.top()) {
-        absorptionOf = media.top();
-        absorptionPerMm = inside.medium.absorptionPerMm(nm);
-      }
-      const double segment = h.hit ? h.t : double(INFINITY);
-      const Flight flight = flyThroughMedium(inside.medium, segment, rng);
-      if (inside.medium.scatters()) {
-        if constexpr (requires { visitor.onMediumSegment(origin, dir, 0.0, 0.0, 0u, 0); })
-          visitor.onMediumSegment(Vec3d(o), dir, flight.lengthMm, throughput, media.top(), bounce);
-      }
-      if (std::isfinite(flight.lengthMm)) {
-        const double kept = std::exp(-absorptionPerMm * flight.lengthMm);
-        if constexpr (requires { visitor.onAbsorbed(0.0); }) visitor.onAbsorbed(throughput * (1 - kept));
-        bulkLost = throughput * (1 - kept);
-        throughput *= kept;
-      }
-      if (flight.scatters) {
-        if (haveLast && bulkLost > 0) lostAt(last, bulkLost);
-        reportSegment(flight.lengthMm);
-        origin = Vec3d(o) + dir * flight.lengthMm;
-        dir = scatterInMedium(dir, inside.medium.g, rng);
-        o = Vec3f(origin);
-        fromSurface = false;
-        visitor.onMediumScatter(origin, dir, throughput, media.top());
-        continue;
-      }
-    }
-    reportSegment(h.hit ? double(h.t) : double(INFINITY));
-    if (!h.hit) {
-      if (media.empty())
-        visitor.onEscape(dir, throughput);
-      else
-        visitor.onEnd(PhotonEnd::Leaked, throughput);  // left "inside" a solid: an open or misoriented part
-      return;
-    }
-    last = makeSurfaceHit(scene, embree, h);
-    haveLast = true;
-    if (bulkLost > 0) lostAt(last, bulkLost);
-    const Material& mat = *scene.materials[last.material];
-    const Vec3d wo = -dir;
-    visitor.onSurface(last, wo, throughput, bounce);
-    if (mat.absorbs()) {
-      lostAt(last, throughput);
-      visitor.onEnd(PhotonEnd::Absorbed, throughput);
-      return;
-    }
-    if (!scatterAtSurface(last, mat, wo, nm, TransportMode::Importance, rng, scatter)) {
-      lostAt(last, throughput);
-      visitor.onEnd(PhotonEnd::Absorbed, throughput);
-      return;
-    }
-    if constexpr (requires { visitor.onBsdfSample(0u); }) visitor.onBsdfSample(scatter.flags);
-    lostAt(last, throughput * (1 - scatter.weight));
-    if constexpr (requires { visitor.onAbsorbed(0.0); }) visitor.onAbsorbed(throughput * (1 - scatter.weight));
-    throughput *= scatter.weight;
-    crossInterface(media, mat, last, wo, scatter.flags);
-    if (const double survive = rouletteFactor(ws, bounce, throughput, rng); survive != 1) {
-      if (survive == 0) {
-        visitor.onEnd(PhotonEnd::Roulette, throughput);
-        return;
-      }
-      throughput *= survive;
-    }
-    dir = normalize(scatter.wi);
-    fromSurface = true;
-  }
+  walk_detail::PhotonWalk<Visitor>(scene, embree, rng, ws, visitor, origin, dir, nm).run();
 }
 
 }  // namespace lampyris
