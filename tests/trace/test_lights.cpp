@@ -1,6 +1,5 @@
 // The light interface (light.h) against independent answers: a light's photons carry its flux
-// and colour; sampleLi's directions have the density pdfLi says (their mean 1/pdf is the solid
-// angle the die subtends, by Van Oosterom & Strackee's closed form); the direct illuminance of
+// and colour; the direct illuminance of
 // a Lambertian die is Lambert's polygon formula; the ray-file light's direct light agrees with
 // the intensity binned straight from its rays. Statistical checks at 5σ of their own Monte
 // Carlo error (fixed seeds): a false alarm has probability < 1e-6 per check.
@@ -59,19 +58,6 @@ std::vector<Vec3d> corners(const Source& s) {
   return c;
 }
 
-// Solid angle of a planar polygon seen from x (Van Oosterom & Strackee, by triangles).
-double solidAngle(const Vec3d& x, const std::vector<Vec3d>& poly) {
-  double omega = 0;
-  for (size_t i = 1; i + 1 < poly.size(); ++i) {
-    const Vec3d a = poly[0] - x, b = poly[i] - x, c = poly[i + 1] - x;
-    const double la = length(a), lb = length(b), lc = length(c);
-    const double num = dot(a, cross(b, c));
-    const double den = la * lb * lc + dot(a, b) * lc + dot(a, c) * lb + dot(b, c) * la;
-    omega += 2 * std::atan2(std::abs(num), den);
-  }
-  return omega;
-}
-
 // Illuminance at x on a plane of normal n from a Lambertian polygon of luminance L (Lambert's
 // formula: E = L/2 Σ θ_i (n · unit(v_i × v_{i+1})), vertices seen from x).
 double lambertPolygon(const Vec3d& x, const Vec3d& n, const std::vector<Vec3d>& poly, double L) {
@@ -92,7 +78,7 @@ TEST(Lights, AnLedsPhotonsCarryItsFluxAndColour) {
   Mean X, Y, Z;
   for (uint64_t i = 0; i < 400000; ++i) {
     Rng rng(3, 0, i);
-    const PhotonSample ph = light->sampleLe(rng);
+    const PhotonSample ph = light->sampleLe(drawEmissionNumbers(rng));
     const XYZ c = cmf(ph.nm) * ph.lumens;
     X.add(c.X);
     Y.add(c.Y);
@@ -104,27 +90,6 @@ TEST(Lights, AnLedsPhotonsCarryItsFluxAndColour) {
   EXPECT_NEAR(Y.mean(), 42, 5 * Y.sigma());
   EXPECT_NEAR(X.mean(), 42 * spectrum.X / spectrum.Y, 5 * X.sigma());
   EXPECT_NEAR(Z.mean(), 42 * spectrum.Z / spectrum.Y, 5 * Z.sigma() + 1e-12);
-}
-
-TEST(Lights, SampleLiDirectionsHaveTheDensityPdfLiStates) {
-  const Source s = lambertianLed(2.0, 1.0, 10);
-  const auto light = makeLight(s, {});
-  for (const Vec3d offset : {Vec3d{0, 0, 3}, Vec3d{1.5, -0.7, 2}, Vec3d{-4, 2, 1}}) {
-    const Vec3d x = s.position + s.frame.fromLocal(offset);
-    Mean inversePdf;
-    for (uint64_t i = 0; i < 200000; ++i) {
-      Rng rng(5, 0, i);
-      const LightSample ls = light->sampleLi(x, numbers(rng));
-      const double pdf = light->pdfLi(x, ls.wiWorld);
-      ASSERT_GT(pdf, 0) << "a direction sampleLi drew has density";
-      inversePdf.add(1 / pdf);
-    }
-    const double exact = solidAngle(x, corners(s));
-    EXPECT_NEAR(inversePdf.mean(), exact, 5 * inversePdf.sigma() + 1e-9 * exact)
-        << "at " << offset.x << ", " << offset.y << ", " << offset.z;
-  }
-  EXPECT_EQ(light->pdfLi(s.position + s.frame.z * 2.0, s.frame.z), 0) << "a direction away from the die";
-  EXPECT_EQ(makeLight(lambertianLed(0, 0, 1), {})->pdfLi(s.position + s.frame.z, -s.frame.z), 0) << "a point die";
 }
 
 TEST(Lights, DirectIlluminanceOfALambertianDieIsLambertsPolygonFormula) {

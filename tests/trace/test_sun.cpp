@@ -158,14 +158,14 @@ TEST(Sun, DirectLightGivesEnCosTheta) {
   for (int i = 0; i < n; ++i) {
     const LightSample ls = lights.sampleLi({0, 0, 0}, rng);
     EXPECT_FALSE(std::isfinite(ls.distanceMm));
-    EXPECT_GT(lights.pdfLi({0, 0, 0}, ls.wiWorld), 0);
+    EXPECT_GE(dot(-ls.wiWorld, s.scene.sources[0].frame.z), std::cos(s.scene.sources[0].sun->angularDiameterDeg / 2 * kPi / 180) - 1e-12)
+        << "within the disk";
     const double e = ls.weight * cmf(ls.nm).Y * std::max(0.0, dot(ls.wiWorld, normal));
     sum += e;
     sum2 += e * e;
   }
   const double mean = sum / n, se = std::sqrt(std::max(0.0, sum2 / n - mean * mean) / n);
   EXPECT_NEAR(mean, kSunLx * 0.5, 5 * se + 1e-9 * kSunLx);
-  EXPECT_EQ(lights.pdfLi({0, 0, 0}, {0, 0, -1}), 0) << "no sunlight from below";
 }
 
 // Sunlight along (sin 30°, 0, −cos 30°) on a flat mirror (ρ = 0.9) facing +z; orthographic

@@ -119,7 +119,7 @@ sources:
   const long n = 200000;
   for (long i = 0; i < n; ++i) {
     Rng rng(11, 0, uint64_t(i));
-    const PhotonSample ph = light->sampleLe(rng);
+    const PhotonSample ph = light->sampleLe(drawEmissionNumbers(rng));
     const double y = ph.lumens * cmf(ph.nm).Y;
     sum += y;
     sum2 += y * y;
@@ -155,7 +155,7 @@ sources:
   const long n = 200000;
   for (long i = 0; i < n; ++i) {
     Rng rng(17, 0, uint64_t(i));
-    const PhotonSample ph = light->sampleGuidedLe(rng, guide);
+    const PhotonSample ph = light->sampleGuidedLe(drawEmissionNumbers(rng), guide);
     ASSERT_GE(ph.guideCell, 0);
     const double y = ph.lumens * cmf(ph.nm).Y;
     sum += y;
@@ -356,9 +356,9 @@ detectors:
   }
 }
 
-// Direct light toward a disk: the mean of 1/pdfLi over sampleLi's directions is the solid angle
-// the disk subtends on its axis, 2π(1 − h/√(h² + r²)); the illuminance there πL·r²/(h² + r²).
-TEST(SurfaceLight, DirectLightTowardADiskHasItsSolidAngleAndIlluminance) {
+// Direct light toward a disk: the illuminance on its axis is πL·r²/(h² + r²), and every
+// direction drawn points into the disk (within its solid angle).
+TEST(SurfaceLight, DirectLightTowardADiskHasItsIlluminance) {
   const auto dir = dirWithLine("surface_disk_direct");
   auto s = testing::loadInline(dir, R"(version: 1
 sources:
@@ -369,25 +369,19 @@ sources:
   const auto light = makeLight(s.scene.sources[0], {});
   const double h = 8, r = 6;
   const Vec3d x{0, 0, h};
-  double inv = 0, inv2 = 0, e = 0, e2 = 0;
+  double e = 0, e2 = 0;
   const int n = 200000;
   for (int i = 0; i < n; ++i) {
     Rng rng(13, 0, uint64_t(i));
     const LightSample ls = light->sampleLi(x, {rng.uniform(), rng.uniform(), rng.uniform()});
-    const double pdf = light->pdfLi(x, ls.wiWorld);
-    ASSERT_GT(pdf, 0);
-    inv += 1 / pdf;
-    inv2 += 1 / (pdf * pdf);
+    ASSERT_LE(-ls.wiWorld.z, 1.0);
+    ASSERT_GE(-ls.wiWorld.z, h / std::hypot(h, r) - 1e-12) << "a direction inside the disk's cone";
     const double v = ls.weight * cmf(ls.nm).Y * std::max(0.0, -ls.wiWorld.z);
     e += v;
     e2 += v * v;
   }
-  const double mInv = inv / n, sInv = std::sqrt((inv2 / n - mInv * mInv) / n);
   const double mE = e / n, sE = std::sqrt((e2 / n - mE * mE) / n);
-  EXPECT_NEAR(mInv, 2 * kPi * (1 - h / std::hypot(h, r)), 5 * sInv + 1e-12);
   EXPECT_NEAR(mE, kPi * 1000 * r * r / (h * h + r * r), 5 * sE + 1e-9);
-  EXPECT_EQ(light->pdfLi(x, {0, 0, 1}), 0) << "away from the disk";
-  EXPECT_EQ(light->pdfLi(x, normalize(Vec3d{7, 0, -h})), 0) << "past its rim";
   EXPECT_EQ(light->sampleLi({0, 0, -h}, {0.3, 0.6, 0.5}).weight, 0) << "behind it: no light";
   EXPECT_FALSE(light->emittedAlong({0, 0, -h}, {0, 0, 1}, INFINITY, 0.5)) << "its back is dark";
   EXPECT_TRUE(light->emittedAlong(x, {0, 0, -1}, INFINITY, 0.5)) << "its front shines";

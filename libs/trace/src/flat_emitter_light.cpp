@@ -42,22 +42,20 @@ FlatEmitterLight::FlatEmitterLight(const Source& source)
       spectrum_(source.spectrum),
       emitter_{source.position, source.frame, source.emitterWidthMm, source.emitterHeightMm, source.emitterShape} {}
 
-PhotonSample FlatEmitterLight::sampleLe(Rng& rng) const {
+PhotonSample FlatEmitterLight::sampleLe(const EmissionNumbers& u) const {
   static const DirectionGuide unguided;  // built once, not per photon
-  return sampleGuidedLe(rng, unguided);
+  return sampleGuidedLe(u, unguided);
 }
 
-PhotonSample FlatEmitterLight::sampleGuidedLe(Rng& rng, const DirectionGuide& guide) const {
+PhotonSample FlatEmitterLight::sampleGuidedLe(const EmissionNumbers& u, const DirectionGuide& guide) const {
   const Source& s = source_;
   PhotonSample ph;
   double spectralWeight = 0;
-  ph.nm = spectrum_.sample(rng.uniform(), &spectralWeight);
-  const double p0 = rng.uniform(), p1 = rng.uniform();
-  ph.origin = emitter_.point(p0, p1);
+  ph.nm = spectrum_.sample(u.wavelength, &spectralWeight);
+  ph.origin = emitter_.point(u.point0, u.point1);
   double angularWeight = 0;
-  const double a = rng.uniform(), b = rng.uniform();
   double u1 = 0, u2 = 0;
-  const double guideWeight = guide.warp(a, b, u1, u2);
+  const double guideWeight = guide.warp(u.direction0, u.direction1, u1, u2);
   ph.direction = normalize(s.frame.fromLocal(s.profile->sample(u1, u2, &angularWeight)));
   ph.lumens = s.fluxLm * angularWeight * spectralWeight * guideWeight;
   ph.guideCell = DirectionGuide::cellOf(u1, u2);
@@ -78,12 +76,6 @@ LightSample FlatEmitterLight::sampleLi(const Vec3d& x, const LightNumbers& u) co
   const double density = s.profile->density(s.frame.toLocal(-out.wiWorld));
   out.weight = s.fluxLm * density * weightPerLumen * kMm2PerM2 / (out.distanceMm * out.distanceMm);
   return out;
-}
-
-double FlatEmitterLight::pdfLi(const Vec3d& x, const Vec3d& wi) const {
-  if (!(emitter_.area() > 0)) return 0;  // a point die: reached only by sampleLi's choice
-  const auto c = emitter_.cross(x, wi, INFINITY);
-  return c ? c->t * c->t / (emitter_.area() * std::abs(c->cosE)) : 0.0;
 }
 
 std::optional<Emission> FlatEmitterLight::emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax, double u) const {

@@ -40,10 +40,4 @@ LightSampler::LightSampler(const Scene& scene) {
   for (double f : flux) probability_.push_back(totalFlux_ > 0 ? f / totalFlux_ : 0.0);
 }
 
-double LightSampler::pdfLi(const Vec3d& x, const Vec3d& wiWorld) const {
-  double pdf = 0;
-  for (size_t i = 0; i < lights_.size(); ++i) pdf += probability_[i] * lights_[i]->pdfLi(x, wiWorld);
-  return pdf;
-}
-
 }  // namespace lampyris

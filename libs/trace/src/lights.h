@@ -34,10 +34,9 @@ class FlatEmitterLight final : public Light {
   explicit FlatEmitterLight(const Source& source);
   double fluxLm() const override { return source_.fluxLm; }
   const std::string& name() const override { return source_.name; }
-  PhotonSample sampleLe(Rng& rng) const override;
-  PhotonSample sampleGuidedLe(Rng& rng, const DirectionGuide& guide) const override;
+  PhotonSample sampleLe(const EmissionNumbers& u) const override;
+  PhotonSample sampleGuidedLe(const EmissionNumbers& u, const DirectionGuide& guide) const override;
   LightSample sampleLi(const Vec3d& x, const LightNumbers& u) const override;
-  double pdfLi(const Vec3d& x, const Vec3d& wiWorld) const override;
   std::optional<Emission> emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax, double u) const override;
   bool crossedBy(const Vec3d& o, const Vec3d& dir, double tMax) const override {
     return hasArea() && emitter_.cross(o, dir, tMax).has_value();
@@ -65,9 +64,8 @@ class RayFileLight final : public Light {
   explicit RayFileLight(const Source& source);
   double fluxLm() const override { return source_.fluxLm; }
   const std::string& name() const override { return source_.name; }
-  PhotonSample sampleLe(Rng& rng) const override;
+  PhotonSample sampleLe(const EmissionNumbers& u) const override;
   LightSample sampleLi(const Vec3d& x, const LightNumbers& u) const override;
-  double pdfLi(const Vec3d&, const Vec3d&) const override { return 0; }
   std::optional<Emission> emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax, double u) const override;
   bool crossedBy(const Vec3d& o, const Vec3d& dir, double tMax) const override {
     return hasArea() && footprint_.cross(o, dir, tMax).has_value();
@@ -104,9 +102,8 @@ class SunLight final : public Light {
   SunLight(const Source& source, const Bounds3d& sceneBounds);
   double fluxLm() const override { return fluxLm_; }
   const std::string& name() const override { return source_.name; }
-  PhotonSample sampleLe(Rng& rng) const override;
+  PhotonSample sampleLe(const EmissionNumbers& u) const override;
   LightSample sampleLi(const Vec3d& x, const LightNumbers& u) const override;
-  double pdfLi(const Vec3d& x, const Vec3d& wiWorld) const override;
   std::optional<Emission> emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax, double u) const override;
   // A ray that leaves the scene (no hit) within the disk's cone.
   bool crossedBy(const Vec3d&, const Vec3d& dir, double tMax) const override {

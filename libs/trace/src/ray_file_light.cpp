@@ -94,14 +94,14 @@ double RayFileLight::wavelength(int ray, double u, double* weightPerLumen) const
   return rays_.nm[size_t(ray)];
 }
 
-PhotonSample RayFileLight::sampleLe(Rng& rng) const {
+PhotonSample RayFileLight::sampleLe(const EmissionNumbers& u) const {
   int i = 0;
-  rays_.pick.sample(rng.uniform(), nullptr, &i);
+  rays_.pick.sample(u.point0, nullptr, &i);
   PhotonSample ph;
   ph.origin = source_.position + source_.frame.fromLocal(rays_.positionMm[size_t(i)]);
   ph.direction = normalize(source_.frame.fromLocal(rays_.direction[size_t(i)]));
   double weightPerLumen = 0;
-  ph.nm = rays_.nm.empty() ? wavelength(i, rng.uniform(), &weightPerLumen) : wavelength(i, 0, &weightPerLumen);
+  ph.nm = wavelength(i, u.wavelength, &weightPerLumen);
   ph.lumens = source_.fluxLm * weightPerLumen;
   return ph;
 }

@@ -25,15 +25,13 @@ SunLight::SunLight(const Source& source, const Bounds3d& b)
   fluxLm_ = source.sun->illuminanceLx * kPi * diskRadiusMm_ * diskRadiusMm_ * kM2PerMm2;
 }
 
-PhotonSample SunLight::sampleLe(Rng& rng) const {
+PhotonSample SunLight::sampleLe(const EmissionNumbers& u) const {
   PhotonSample ph;
   double spectralWeight = 0;
-  ph.nm = spectrum_.sample(rng.uniform(), &spectralWeight);
-  const double u1 = rng.uniform(), u2 = rng.uniform();
-  const Vec2d p = sampleUniformDisk(u1, u2);
+  ph.nm = spectrum_.sample(u.wavelength, &spectralWeight);
+  const Vec2d p = sampleUniformDisk(u.point0, u.point1);
   ph.origin = diskCenter_ + (source_.frame.x * p.x + source_.frame.y * p.y) * diskRadiusMm_;
-  const double u3 = rng.uniform(), u4 = rng.uniform();
-  ph.direction = normalize(source_.frame.fromLocal(sampleUniformCone(cosHalfAngle_, u3, u4)));
+  ph.direction = normalize(source_.frame.fromLocal(sampleUniformCone(cosHalfAngle_, u.direction0, u.direction1)));
   ph.lumens = fluxLm_ * spectralWeight;
   return ph;
 }
@@ -48,10 +46,6 @@ LightSample SunLight::sampleLi(const Vec3d&, const LightNumbers& u) const {
   // plane facing the sun receives E[w·cos θx] = Eₙ, as the photons give it.
   out.weight = source_.sun->illuminanceLx * 2 / (1 + cosHalfAngle_) * weightPerLumen;
   return out;
-}
-
-double SunLight::pdfLi(const Vec3d&, const Vec3d& wi) const {
-  return uniformConePdf(cosHalfAngle_, dot(-wi, source_.frame.z));
 }
 
 std::optional<Emission> SunLight::emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax, double u) const {

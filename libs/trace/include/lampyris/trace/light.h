@@ -3,16 +3,15 @@
 // direct light (after pbrt-v4's Light). Lengths in mm, flux in lm, luminance in cd/m².
 //
 // Every estimate carries one wavelength and a luminous weight w: the XYZ it adds is w·cmf(nm).
-//  - sampleLe: a photon leaving the light. E[w·cmf(nm)] over photons is the light's XYZ flux
-//    (lm), so a pass of N photons gives each photon w/N (the LightSampler divides by N and by
-//    the probability of having picked this light).
+//  - sampleLe: a photon leaving the light, from five uniform numbers (EmissionNumbers), as
+//    sampleLi takes three. E[w·cmf(nm)] over photons is the light's XYZ flux (lm), so a pass of
+//    N photons gives each photon w/N (the LightSampler divides by N and by the probability of
+//    having picked this light).
 //  - sampleLi: a point y of the light seen from x, for a shadow ray, from three uniform
 //    numbers (so camera paths can stratify them). w is such that the XYZ
 //    luminance a surface at x reflects toward the camera is w·f(ωo, ωi)·|cos θx|·cmf(nm) per
 //    unit BSDF f (1/sr): E[w·|cos θx|·cmf] is the illuminance at x (lx) when nothing occludes.
 //    w is zero when the light does not shine toward x.
-//  - pdfLi: the solid-angle density (1/sr) at x of the direction sampleLi draws; 0 for a
-//    light that sampleLi reaches by a discrete choice (a point die, the origins of a ray file).
 //  - emittedAlong: the luminance (w: cd/m² per cmf) of the light's emitting area crossed by the
 //    open segment [o, o + tMax·dir), seen along −dir, its wavelength from the number u: LED
 //    dies are not geometry, rays cross them. Nothing when the segment misses it.
@@ -50,6 +49,22 @@ struct LightSample {
 struct LightNumbers {
   double u0 = 0, u1 = 0, u2 = 0;
 };
+
+// The numbers of one photon's emission, in the order they are drawn: its wavelength, its point on
+// the emitter, its direction (a ray file picks its ray with `point0`).
+struct EmissionNumbers {
+  double wavelength = 0, point0 = 0, point1 = 0, direction0 = 0, direction1 = 0;
+};
+template <typename Random>
+EmissionNumbers drawEmissionNumbers(Random& rng) {
+  EmissionNumbers u;
+  u.wavelength = rng.uniform();
+  u.point0 = rng.uniform();
+  u.point1 = rng.uniform();
+  u.direction0 = rng.uniform();
+  u.direction1 = rng.uniform();
+  return u;
+}
 
 struct Emission {
   double nm = 0;
@@ -95,13 +110,14 @@ class Light {
   [[nodiscard]] virtual double fluxLm() const = 0;
   // The scene source's name.
   [[nodiscard]] virtual const std::string& name() const = 0;
-  [[nodiscard]] virtual PhotonSample sampleLe(Rng& rng) const = 0;
+  [[nodiscard]] virtual PhotonSample sampleLe(const EmissionNumbers& u) const = 0;
   // A photon whose two direction numbers follow `guide` (its weight divided by the guide's
   // density) and which names their cell; lights whose photons are not warped from two numbers
   // (ray files, the sun) draw as sampleLe does.
-  [[nodiscard]] virtual PhotonSample sampleGuidedLe(Rng& rng, const DirectionGuide&) const { return sampleLe(rng); }
+  [[nodiscard]] virtual PhotonSample sampleGuidedLe(const EmissionNumbers& u, const DirectionGuide&) const {
+    return sampleLe(u);
+  }
   [[nodiscard]] virtual LightSample sampleLi(const Vec3d& x, const LightNumbers& u) const = 0;
-  [[nodiscard]] virtual double pdfLi(const Vec3d& x, const Vec3d& wiWorld) const = 0;
   [[nodiscard]] virtual std::optional<Emission> emittedAlong(const Vec3d& o, const Vec3d& dir, double tMax,
                                                              double u) const = 0;
   // Does the segment cross the emitting area (would emittedAlong find it, its profile aside)?
@@ -139,7 +155,8 @@ class LightSampler final {
                                       const std::vector<DirectionGuide>* guides = nullptr) const {
     double p = 1;
     const size_t i = pick(rng, &p);
-    PhotonSample ph = guides ? lights_[i]->sampleGuidedLe(rng, (*guides)[i]) : lights_[i]->sampleLe(rng);
+    const EmissionNumbers u = drawEmissionNumbers(rng);
+    PhotonSample ph = guides ? lights_[i]->sampleGuidedLe(u, (*guides)[i]) : lights_[i]->sampleLe(u);
     ph.lumens /= p * photonsInPass;
     ph.light = uint32_t(i);
     return ph;
@@ -155,8 +172,6 @@ class LightSampler final {
     s.weight /= p;
     return s;
   }
-  // The density in solid angle of sampleLi's direction at x, over all lights.
-  [[nodiscard]] double pdfLi(const Vec3d& x, const Vec3d& wiWorld) const;
   // f(const Emission&) for every light whose emitting area the segment crosses, each with a
   // wavelength of its own: one number per light crossed, none for those missed, so that a camera
   // path's stratified numbers go to the decisions it takes (its lobes, the dies it sees).
