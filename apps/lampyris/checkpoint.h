@@ -6,8 +6,8 @@
 #include <string>
 #include <string_view>
 
-#include "lampyris/trace/far_field.h"
-#include "lampyris/trace/image_render.h"
+#include "lampyris/trace/far_field/far_field.h"
+#include "lampyris/trace/images/image_render.h"
 
 namespace lampyris::app {
 

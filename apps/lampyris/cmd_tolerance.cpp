@@ -18,7 +18,7 @@
 #include "command.h"
 #include "lampyris/core/text.h"
 #include "lampyris/regulation/report.h"
-#include "lampyris/trace/embree_scene.h"
+#include "lampyris/trace/path/embree_scene.h"
 #include "mpi_world.h"
 #include "run_pipeline.h"
 #include "scene_regulation.h"

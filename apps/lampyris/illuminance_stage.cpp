@@ -4,8 +4,8 @@
 #include <filesystem>
 
 #include "checkpoint.h"
-#include "lampyris/trace/illuminance_output.h"
-#include "lampyris/trace/receiver_camera_pass.h"
+#include "lampyris/trace/output/illuminance_output.h"
+#include "lampyris/trace/receivers/receiver_camera_pass.h"
 #include "mpi_world.h"
 #include "path_class_checkpoint.h"
 #include "run_pipeline.h"

@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "lampyris/core/json_writer.h"
-#include "lampyris/trace/embree_scene.h"
-#include "lampyris/trace/illuminance.h"
+#include "lampyris/trace/path/embree_scene.h"
+#include "lampyris/trace/receivers/illuminance.h"
 
 namespace lampyris::app {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "lampyris/trace/progressive.h"
+#include "lampyris/trace/path/progressive.h"
 
 namespace lampyris::app {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "checkpoint.h"
-#include "lampyris/trace/path_class.h"
+#include "lampyris/trace/path/path_class.h"
 
 namespace lampyris::app {
 

@@ -8,8 +8,8 @@
 #include <optional>
 #include <utility>
 
-#include "lampyris/trace/image_output.h"
-#include "lampyris/trace/image_preview.h"
+#include "lampyris/trace/output/image_output.h"
+#include "lampyris/trace/output/image_preview.h"
 
 namespace lampyris::app {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "lampyris/regulation/report.h"
-#include "lampyris/trace/image_render.h"
+#include "lampyris/trace/images/image_render.h"
 
 namespace lampyris::app {
 

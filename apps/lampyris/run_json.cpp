@@ -6,9 +6,9 @@
 
 #include "illuminance_stage.h"
 #include "lampyris/core/json_writer.h"
-#include "lampyris/trace/embree_scene.h"
-#include "lampyris/trace/image_output.h"
-#include "lampyris/trace/path_class_report.h"
+#include "lampyris/trace/path/embree_scene.h"
+#include "lampyris/trace/output/image_output.h"
+#include "lampyris/trace/path/path_class_report.h"
 #include "mpi_world.h"
 #include "version.h"
 

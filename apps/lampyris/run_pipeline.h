@@ -9,9 +9,9 @@
 #include "lampyris/photometry/intensity_grid.h"
 #include "lampyris/scene/run_plan.h"
 #include "lampyris/scene/scene.h"
-#include "lampyris/trace/far_field_estimate.h"
-#include "lampyris/trace/illuminance.h"
-#include "lampyris/trace/image_render.h"
+#include "lampyris/trace/far_field/far_field_estimate.h"
+#include "lampyris/trace/receivers/illuminance.h"
+#include "lampyris/trace/images/image_render.h"
 
 namespace lampyris::app {
 

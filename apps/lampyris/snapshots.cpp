@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "lampyris/core/text.h"
-#include "lampyris/trace/image_preview.h"
+#include "lampyris/trace/output/image_preview.h"
 
 namespace lampyris::app {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "lampyris/core/error.h"
-#include "lampyris/trace/image_render.h"
+#include "lampyris/trace/images/image_render.h"
 
 namespace lampyris::app {
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "lampyris/core/json_writer.h"
-#include "lampyris/trace/embree_scene.h"
+#include "lampyris/trace/path/embree_scene.h"
 
 namespace lampyris::app {
 

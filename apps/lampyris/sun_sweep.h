@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "lampyris/trace/part_irradiance.h"
+#include "lampyris/trace/receivers/part_irradiance.h"
 #include "run_pipeline.h"
 
 namespace lampyris::app {

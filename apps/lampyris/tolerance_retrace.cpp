@@ -4,7 +4,7 @@
 #include <chrono>
 
 #include "lampyris/core/transform.h"
-#include "lampyris/trace/embree_scene.h"
+#include "lampyris/trace/path/embree_scene.h"
 #include "tolerance_study.h"
 
 namespace lampyris::app {

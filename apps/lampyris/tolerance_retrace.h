@@ -12,7 +12,7 @@
 
 #include "lampyris/core/rng.h"
 #include "lampyris/scene/scene.h"
-#include "lampyris/trace/source_far_field.h"
+#include "lampyris/trace/far_field/source_far_field.h"
 
 namespace lampyris::app {
 

@@ -4,7 +4,7 @@
 
 #include "errors.h"
 #include "lampyris/regulation/report.h"
-#include "lampyris/trace/image_output.h"
+#include "lampyris/trace/output/image_output.h"
 #include "scene_regulation.h"
 
 namespace lampyris::python {

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "lampyris/scene/scene.h"
-#include "lampyris/trace/embree_scene.h"
+#include "lampyris/trace/path/embree_scene.h"
 #include "run_pipeline.h"
 
 namespace lampyris::python {

@@ -17,7 +17,7 @@
 #include <numbers>
 
 #include "lampyris/core/statistics.h"
-#include "lampyris/trace/image_render.h"
+#include "lampyris/trace/images/image_render.h"
 #include "sample_lamp.h"
 #include "trace_harness.h"
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "lambertian_over_plane.h"
-#include "lampyris/trace/illuminance.h"
+#include "lampyris/trace/receivers/illuminance.h"
 #include "trace_harness.h"
 
 namespace lampyris::testing {

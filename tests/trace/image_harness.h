@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "lampyris/core/statistics.h"
-#include "lampyris/trace/image_render.h"
+#include "lampyris/trace/images/image_render.h"
 #include "trace_harness.h"
 
 namespace lampyris::testing {

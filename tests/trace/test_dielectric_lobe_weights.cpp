@@ -13,7 +13,7 @@
 
 #include "lampyris/bsdf/models.h"
 #include "lampyris/core/sampling.h"
-#include "lampyris/trace/path_vertex.h"
+#include "lampyris/trace/path/path_vertex.h"
 
 namespace lampyris {
 

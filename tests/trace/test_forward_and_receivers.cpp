@@ -5,7 +5,7 @@
 #include <tbb/global_control.h>
 
 #include "illuminance_scenes.h"
-#include "lampyris/trace/forward_and_receivers.h"
+#include "lampyris/trace/far_field/forward_and_receivers.h"
 
 namespace lampyris {
 namespace {

@@ -13,7 +13,7 @@
 
 #include "ceiling_lit.h"
 #include "illuminance_scenes.h"
-#include "lampyris/trace/receiver_camera_pass.h"
+#include "lampyris/trace/receivers/receiver_camera_pass.h"
 
 namespace lampyris {
 

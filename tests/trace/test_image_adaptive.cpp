@@ -13,7 +13,7 @@
 #include "die_through_mirror.h"
 #include "image_harness.h"
 #include "lampyris/core/statistics.h"
-#include "lampyris/trace/pixel_samples.h"
+#include "lampyris/trace/images/pixel_samples.h"
 
 namespace lampyris {
 

@@ -10,8 +10,8 @@
 
 #include <fstream>
 
-#include "lampyris/trace/image_output.h"
-#include "lampyris/trace/image_preview.h"
+#include "lampyris/trace/output/image_output.h"
+#include "lampyris/trace/output/image_preview.h"
 #include "png_read.h"
 #include "trace_harness.h"
 

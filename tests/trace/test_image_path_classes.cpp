@@ -17,8 +17,8 @@
 #include <cstdio>
 #include <numbers>
 
-#include "lampyris/trace/image_render.h"
-#include "lampyris/trace/path_class.h"
+#include "lampyris/trace/images/image_render.h"
+#include "lampyris/trace/path/path_class.h"
 #include "fresnel_formula.h"
 #include "trace_harness.h"
 

@@ -10,7 +10,7 @@
 
 #include "lampyris/core/cie.h"
 #include "lampyris/photometry/ray_file.h"
-#include "lampyris/trace/light.h"
+#include "lampyris/trace/lights/light.h"
 #include "trace_harness.h"
 
 namespace lampyris {

@@ -7,8 +7,8 @@
 
 #include "lampyris/core/rng.h"
 #include "lampyris/core/sampling.h"
-#include "lampyris/trace/packed_spectrum.h"
-#include "lampyris/trace/packed_unit_vector.h"
+#include "lampyris/trace/path/packed_spectrum.h"
+#include "lampyris/trace/path/packed_unit_vector.h"
 
 namespace lampyris {
 

@@ -15,7 +15,7 @@
 
 #include "blackbody_efficacy.h"
 #include "lampyris/core/cie.h"
-#include "lampyris/trace/illuminance.h"
+#include "lampyris/trace/receivers/illuminance.h"
 #include "trace_harness.h"
 
 namespace lampyris {

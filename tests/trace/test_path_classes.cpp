@@ -12,8 +12,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "lampyris/trace/illuminance.h"
-#include "lampyris/trace/light.h"
+#include "lampyris/trace/receivers/illuminance.h"
+#include "lampyris/trace/lights/light.h"
 #include "fresnel_formula.h"
 #include "trace_harness.h"
 

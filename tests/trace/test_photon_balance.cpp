@@ -11,7 +11,7 @@
 
 #include "image_harness.h"
 #include "lampyris/core/statistics.h"
-#include "lampyris/trace/photon_balance.h"
+#include "lampyris/trace/images/photon_balance.h"
 #include "mirror_lit_diffuser.h"
 
 namespace lampyris {

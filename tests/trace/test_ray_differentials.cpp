@@ -13,8 +13,8 @@
 
 #include "image_harness.h"
 #include "lampyris/core/sobol.h"
-#include "lampyris/trace/camera_pass.h"
-#include "lampyris/trace/spectral_nodes.h"
+#include "lampyris/trace/path/camera_pass.h"
+#include "lampyris/trace/path/spectral_nodes.h"
 
 namespace lampyris {
 

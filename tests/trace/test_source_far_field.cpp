@@ -9,7 +9,7 @@
 
 #include "lampyris/core/cie.h"
 #include "lampyris/core/statistics.h"
-#include "lampyris/trace/source_far_field.h"
+#include "lampyris/trace/far_field/source_far_field.h"
 #include "trace_harness.h"
 
 namespace lampyris {

@@ -15,7 +15,7 @@
 
 #include "lampyris/core/cie.h"
 #include "lampyris/scene/scene.h"
-#include "lampyris/trace/spectral_nodes.h"
+#include "lampyris/trace/path/spectral_nodes.h"
 
 namespace lampyris {
 

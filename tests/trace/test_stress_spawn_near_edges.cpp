@@ -8,7 +8,7 @@
 
 #include "lampyris/core/rng.h"
 #include "lampyris/core/sampling.h"
-#include "lampyris/trace/surface_hit.h"
+#include "lampyris/trace/path/surface_hit.h"
 #include "walk_harness.h"
 
 namespace lampyris {

@@ -11,8 +11,8 @@
 #include <numbers>
 
 #include "illuminance_scenes.h"
-#include "lampyris/trace/image_render.h"
-#include "lampyris/trace/light.h"
+#include "lampyris/trace/images/image_render.h"
+#include "lampyris/trace/lights/light.h"
 
 namespace lampyris {
 

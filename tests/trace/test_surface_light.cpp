@@ -17,9 +17,9 @@
 #include "image_harness.h"
 #include "lampyris/core/statistics.h"
 #include "lampyris/photometry/ies.h"
-#include "lampyris/trace/direction_guide.h"
-#include "lampyris/trace/illuminance.h"
-#include "lampyris/trace/light.h"
+#include "lampyris/trace/lights/direction_guide.h"
+#include "lampyris/trace/receivers/illuminance.h"
+#include "lampyris/trace/lights/light.h"
 
 namespace lampyris {
 

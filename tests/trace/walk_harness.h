@@ -8,8 +8,8 @@
 #include <memory>
 #include <string>
 
-#include "lampyris/trace/embree_scene.h"
-#include "lampyris/trace/photon_walk.h"
+#include "lampyris/trace/path/embree_scene.h"
+#include "lampyris/trace/path/photon_walk.h"
 #include "trace_harness.h"
 
 namespace lampyris::testing {

@@ -11,7 +11,7 @@
 #include <fstream>
 
 #include "ceiling_lit.h"
-#include "lampyris/trace/illuminance.h"
+#include "lampyris/trace/receivers/illuminance.h"
 
 using namespace lampyris;
 

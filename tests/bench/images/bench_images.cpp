@@ -18,7 +18,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "lampyris/trace/image_render.h"
+#include "lampyris/trace/images/image_render.h"
 
 using namespace lampyris;
 

@@ -7,7 +7,7 @@
 #include <ctime>
 #include <string>
 
-#include "lampyris/trace/image_render.h"
+#include "lampyris/trace/images/image_render.h"
 
 using namespace lampyris;
 

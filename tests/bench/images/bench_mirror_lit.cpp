@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "lampyris/trace/image_render.h"
+#include "lampyris/trace/images/image_render.h"
 #include "mirror_lit_diffuser.h"
 
 using namespace lampyris;

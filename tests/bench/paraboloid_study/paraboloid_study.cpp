@@ -10,8 +10,8 @@
 #include <fstream>
 
 #include "lampyris/cad/step_writer.h"
-#include "lampyris/trace/far_field_estimate.h"
-#include "lampyris/trace/forward_tracer.h"
+#include "lampyris/trace/far_field/far_field_estimate.h"
+#include "lampyris/trace/far_field/forward_tracer.h"
 
 using namespace lampyris;
 

@@ -20,8 +20,8 @@
 #include <numbers>
 
 #include "../support/raw_embree.h"
-#include "lampyris/trace/forward_tracer.h"
-#include "lampyris/trace/visibility_points.h"
+#include "lampyris/trace/far_field/forward_tracer.h"
+#include "lampyris/trace/path/visibility_points.h"
 
 using namespace lampyris;
 

@@ -19,9 +19,9 @@
 #include <vector>
 
 #include "lampyris/core/rng.h"
-#include "lampyris/trace/forward_tracer.h"
-#include "lampyris/trace/light.h"
-#include "lampyris/trace/photon_walk.h"
+#include "lampyris/trace/far_field/forward_tracer.h"
+#include "lampyris/trace/lights/light.h"
+#include "lampyris/trace/path/photon_walk.h"
 
 namespace lampyris::bench {
 
