@@ -22,3 +22,9 @@ add_test(NAME RepositoryCheckFindsAnOutsidePath
   COMMAND ${CMAKE_COMMAND} -DROOT=${outside_fixture} -P ${CMAKE_CURRENT_SOURCE_DIR}/self_contained.cmake)
 set_tests_properties(RepositoryCheckFindsAnOutsidePath PROPERTIES
   PASS_REGULAR_EXPRESSION "tests/CMakeLists.txt:2: names a path outside the repository")
+
+# The size check CI runs (.ci/check-sizes, by .ci/check-conventions) on hand-made C++ snippets.
+if(NOT Python3_EXECUTABLE)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+endif()
+add_test(NAME ci_check_sizes_selftest COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ci/test_check_sizes.py)
