@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "lampyris/bsdf/measured.h"
+#include "lampyris/core/json_writer.h"
 #include "lampyris/core/text.h"
 
 namespace lampyris {
@@ -101,16 +102,8 @@ Result<std::string> describeBsdfFile(const std::string& path, bool json) {
   LAMPYRIS_ASSIGN_OR_RETURN(const MeasuredTable t, readMeasuredTable(path));
   std::ostringstream s;
   s << std::setprecision(6);
-  auto esc = [](const std::string& in) {
-    std::string o;
-    for (char c : in) {
-      if (c == '"' || c == '\\') o += '\\';
-      o += c;
-    }
-    return o;
-  };
   if (json) {
-    s << "{\"file\": \"" << esc(t.file) << "\", \"format\": \"" << t.format << "\", \"blocks\": [";
+    s << "{\"file\": " << jsonEscape(t.file) << ", \"format\": \"" << t.format << "\", \"blocks\": [";
     for (size_t i = 0; i < t.blocks.size(); ++i) {
       const auto& b = t.blocks[i];
       s << (i ? ", " : "") << "{\"type\": \"" << (b.transmission ? "BTDF" : "BRDF")
@@ -121,7 +114,7 @@ Result<std::string> describeBsdfFile(const std::string& path, bool json) {
     }
     s << "], \"klems_patches\": " << (t.klems ? std::to_string(t.klems->patches) : "null")
       << ", \"points\": " << t.points.size() << ", \"warnings\": [";
-    for (size_t i = 0; i < t.warnings.size(); ++i) s << (i ? ", " : "") << "\"" << esc(t.warnings[i]) << "\"";
+    for (size_t i = 0; i < t.warnings.size(); ++i) s << (i ? ", " : "") << jsonEscape(t.warnings[i]);
     s << "]}\n";
     return s.str();
   }

@@ -3,28 +3,13 @@
 #include <sstream>
 
 #include "lampyris/cad/import.h"
+#include "lampyris/core/json_writer.h"
 #include "lampyris/core/text.h"
 #include "part21_scan.h"
 
 namespace lampyris::cad {
 
 namespace {
-
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else
-      out += c;
-  }
-  return out + "\"";
-}
 
 std::string num(double v) {
   char buf[32];
@@ -34,7 +19,7 @@ std::string num(double v) {
 
 std::string jsonPoint(const Vec3d& p) { return "[" + num(p.x) + "," + num(p.y) + "," + num(p.z) + "]"; }
 
-std::string jsonOptional(const std::optional<std::string>& s) { return s ? jsonString(*s) : "null"; }
+std::string jsonOptional(const std::optional<std::string>& s) { return s ? jsonEscape(*s) : "null"; }
 
 // [{"color": "#C8C8C8", "faces": 12, "triangles": 3400}, ...]; `key` is "color" or "layer".
 std::string jsonFaceCounts(const std::vector<FaceAttributeCount>& counts, const char* key) {
@@ -80,7 +65,7 @@ std::string formatPartJson(const Model& model) {
     const Part& p = model.parts[i];
     const Bounds3d b = p.bounds();
     out += i ? ",\n " : "\n ";
-    out += "{\"name\":" + jsonString(p.name) + ",\"path\":" + jsonString(p.path) +
+    out += "{\"name\":" + jsonEscape(p.name) + ",\"path\":" + jsonEscape(p.path) +
            ",\"color\":" + jsonOptional(reportedColor(p)) + ",\"layer\":" + jsonOptional(reportedLayer(p)) +
            ",\"triangles\":" + std::to_string(p.triangles.size()) + ",\"closed\":" + (p.closed() ? "true" : "false") +
            ",\"bbox_mm\":[" + jsonPoint(b.lo) + "," + jsonPoint(b.hi) + "]" +
@@ -125,7 +110,7 @@ Result<std::string> describeStep(const std::string& path, bool json) {
   Bounds3d b;
   for (const Part& p : model.parts) b.extend(p.bounds());
   if (json) {
-    return "{\"type\":\"step\",\"schema\":" + jsonString(schema) + ",\"unit\":" + jsonString(model.sourceUnit) +
+    return "{\"type\":\"step\",\"schema\":" + jsonEscape(schema) + ",\"unit\":" + jsonEscape(model.sourceUnit) +
            ",\"entities\":" + std::to_string(header.entityCount) + ",\"parts\":" + std::to_string(model.parts.size()) +
            ",\"closed_parts\":" + std::to_string(closedCount(model)) +
            ",\"triangles_at_0.1mm\":" + std::to_string(triangles) + ",\"bbox_mm\":[" + jsonPoint(b.lo) + "," +

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "lampyris/core/json_writer.h"
 #include "lampyris/core/text.h"
 #include "lampyris/photometry/eulumdat.h"
 #include "lampyris/photometry/ies.h"
@@ -12,27 +13,6 @@
 namespace lampyris {
 
 namespace {
-
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (const char ch : s) {
-    const auto c = static_cast<unsigned char>(ch);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += ch;
-    } else if (c == '\n')
-      out += "\\n";
-    else if (c == '\t')
-      out += "\\t";
-    else if (c < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", c);
-      out += b;
-    } else
-      out += ch;
-  }
-  return out + "\"";
-}
 
 std::string num(double v) { return formatShortest(v); }
 
@@ -70,12 +50,12 @@ std::string describeJson(const PhotometricTable& t, const std::string& path) {
            ", \"last\": " + num(a.back()) + "}";
   };
   std::string out = "{\n";
-  out += "  \"file\": " + jsonString(path) + ",\n";
-  out += "  \"format\": " + jsonString(t.format) + ",\n";
-  out += "  \"photometric_type\": " + jsonString(toString(t.type)) + ",\n";
+  out += "  \"file\": " + jsonEscape(path) + ",\n";
+  out += "  \"format\": " + jsonEscape(t.format) + ",\n";
+  out += "  \"photometric_type\": " + jsonEscape(toString(t.type)) + ",\n";
   out += "  \"vertical_deg\": " + axis(t.verticalDeg) + ",\n";
   out += "  \"horizontal_deg\": " + axis(t.horizontalDeg) + ",\n";
-  out += "  \"symmetry\": " + jsonString(toString(t.symmetry())) + ",\n";
+  out += "  \"symmetry\": " + jsonEscape(toString(t.symmetry())) + ",\n";
   out += "  \"max_cd\": " + num(p.cd) + ",\n";
   out += "  \"max_at\": {\"h_deg\": " + num(p.h) + ", \"v_deg\": " + num(p.v) + "},\n";
   out += "  \"stated_lm\": " + (t.statedLumens < 0 ? std::string("null") : num(t.statedLumens)) + ",\n";
@@ -86,10 +66,10 @@ std::string describeJson(const PhotometricTable& t, const std::string& path) {
   out += "  \"keywords\": {";
   for (size_t i = 0; i < t.keywords.size(); ++i)
     out += std::string(i ? ", " : "") +
-           jsonString(t.keywords[i].first.empty() ? "_COMMENT" + std::to_string(i) : t.keywords[i].first) + ": " +
-           jsonString(t.keywords[i].second);
+           jsonEscape(t.keywords[i].first.empty() ? "_COMMENT" + std::to_string(i) : t.keywords[i].first) + ": " +
+           jsonEscape(t.keywords[i].second);
   out += "},\n  \"warnings\": [";
-  for (size_t i = 0; i < t.warnings.size(); ++i) out += std::string(i ? ", " : "") + jsonString(t.warnings[i]);
+  for (size_t i = 0; i < t.warnings.size(); ++i) out += std::string(i ? ", " : "") + jsonEscape(t.warnings[i]);
   return out + "]\n}\n";
 }
 

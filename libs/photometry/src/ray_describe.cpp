@@ -79,14 +79,13 @@ std::string jsonVec(const Vec3d& v) {
 
 std::string describeJson(const std::string& path, const RaySet& set, const RayStats& s) {
   using rayfile::jsonNumber;
-  using rayfile::jsonQuote;
   std::string o = "{\n";
-  auto field = [&o](const std::string& k, const std::string& v) { o += "  " + jsonQuote(k) + ": " + v + ",\n"; };
-  field("file", jsonQuote(path));
-  field("kind", jsonQuote("ray file"));
-  field("format", jsonQuote(set.format));
+  auto field = [&o](const std::string& k, const std::string& v) { o += "  " + jsonEscape(k) + ": " + v + ",\n"; };
+  field("file", jsonEscape(path));
+  field("kind", jsonEscape("ray file"));
+  field("format", jsonEscape(set.format));
   field("rays", std::to_string(set.rays.size()));
-  field("flux_unit", jsonQuote(set.fluxUnit()));
+  field("flux_unit", jsonEscape(set.fluxUnit()));
   field("total_flux", jsonNumber(set.totalFlux));
   field("ray_flux_sum", jsonNumber(set.rayFluxSum));
   field("stated_lm", set.statedLumens ? jsonNumber(*set.statedLumens) : "null");
@@ -104,10 +103,10 @@ std::string describeJson(const std::string& path, const RaySet& set, const RaySt
   field("mean_direction", jsonVec(s.meanDirection));
   std::string header = "{";
   for (size_t i = 0; i < set.header.size(); ++i)
-    header += (i ? ", " : "") + jsonQuote(set.header[i].first) + ": " + jsonQuote(set.header[i].second);
+    header += (i ? ", " : "") + jsonEscape(set.header[i].first) + ": " + jsonEscape(set.header[i].second);
   field("header", header + "}");
   std::string warnings = "[";
-  for (size_t i = 0; i < set.warnings.size(); ++i) warnings += (i ? ", " : "") + jsonQuote(set.warnings[i]);
+  for (size_t i = 0; i < set.warnings.size(); ++i) warnings += (i ? ", " : "") + jsonEscape(set.warnings[i]);
   o += "  \"warnings\": " + warnings + "]\n}\n";
   return o;
 }

@@ -1,5 +1,6 @@
 #pragma once
-// Private: the few JSON and table helpers the ray and spectrum `describe` functions share.
+// Private: the few JSON and table helpers the ray and spectrum `describe` functions share
+// (strings through core's jsonEscape).
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -10,10 +11,6 @@
 #include "lampyris/core/json_writer.h"
 
 namespace lampyris::rayfile {
-
-inline std::string jsonQuote(std::string_view s) {
-  return lampyris::jsonEscape(s);  // core's escaper: one definition of JSON strings
-}
 
 // Numbers with 9 significant digits; NaN and infinities (not JSON) become null.
 inline std::string jsonNumber(double v) {

@@ -67,27 +67,26 @@ std::string describeText(const std::string& path, const SpectrumTable& t) {
 
 std::string describeJson(const std::string& path, const SpectrumTable& t) {
   using rayfile::jsonNumber;
-  using rayfile::jsonQuote;
   std::string o = "{\n";
-  auto field = [&o](const std::string& k, const std::string& v) { o += "  " + jsonQuote(k) + ": " + v + ",\n"; };
-  field("file", jsonQuote(path));
-  field("kind", jsonQuote("spectrum"));
-  field("format", jsonQuote(t.format));
-  field("name", jsonQuote(t.name));
+  auto field = [&o](const std::string& k, const std::string& v) { o += "  " + jsonEscape(k) + ": " + v + ",\n"; };
+  field("file", jsonEscape(path));
+  field("kind", jsonEscape("spectrum"));
+  field("format", jsonEscape(t.format));
+  field("name", jsonEscape(t.name));
   field("samples", std::to_string(t.nm.size()));
   field("range_nm", "[" + jsonNumber(t.nm.front()) + ", " + jsonNumber(t.nm.back()) + "]");
   field("micrometres", t.micrometres ? "true" : "false");
   std::string cols = "[";
   for (size_t k = 0; k < t.columns.size(); ++k) {
     const ColumnStats s = statistics(t, k);
-    cols += std::string(k ? ", " : "") + "{\"name\": " + jsonQuote(t.columns[k]) +
+    cols += std::string(k ? ", " : "") + "{\"name\": " + jsonEscape(t.columns[k]) +
             ", \"peak_nm\": " + jsonNumber(s.peakNm) + ", \"peak_value\": " + jsonNumber(s.peakValue) +
             ", \"x\": " + jsonNumber(s.x) + ", \"y\": " + jsonNumber(s.y) +
             ", \"efficacy_lm_per_W\": " + jsonNumber(s.efficacy) + "}";
   }
   field("columns", cols + "]");
   std::string warnings = "[";
-  for (size_t i = 0; i < t.warnings.size(); ++i) warnings += (i ? ", " : "") + jsonQuote(t.warnings[i]);
+  for (size_t i = 0; i < t.warnings.size(); ++i) warnings += (i ? ", " : "") + jsonEscape(t.warnings[i]);
   o += "  \"warnings\": " + warnings + "]\n}\n";
   return o;
 }

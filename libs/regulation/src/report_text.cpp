@@ -1,15 +1,9 @@
 #include "report_text.h"
 
-#include "lampyris/core/json_writer.h"
-
 #include <cmath>
 #include <cstdio>
 
 namespace lampyris::regulation::detail {
-
-std::string jsonString(std::string_view s) {
-  return lampyris::jsonEscape(s);  // core's escaper: one definition of JSON strings
-}
 
 std::string jsonNumber(double v) {
   if (!std::isfinite(v)) return "null";

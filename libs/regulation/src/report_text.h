@@ -5,7 +5,6 @@
 
 namespace lampyris::regulation::detail {
 
-std::string jsonString(std::string_view s);  // quoted and escaped
 std::string jsonNumber(double v);            // %.10g, null when not finite
 std::string htmlEscape(std::string_view s);
 std::string base64(std::string_view bytes);

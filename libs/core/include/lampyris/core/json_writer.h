@@ -37,6 +37,8 @@ class JsonWriter {
   bool afterKey_ = false;
 };
 
+// s as a JSON string: quoted, with `"`, `\` and control characters escaped. Every JSON string
+// the program writes goes through it, JsonWriter's keys and values too.
 std::string jsonEscape(std::string_view s);
 
 }  // namespace lampyris
