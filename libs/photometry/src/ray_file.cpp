@@ -85,6 +85,27 @@ void finishRaySet(RaySet& set, const RayTally& tally) {
   }
 }
 
+Status readRayRecords(const BinaryView& file, const RayRecords& records, const RayDecoder& decode, RaySet& set) {
+  set.rays.resize(records.count);
+  RayTally tally;
+  for (size_t i = 0; i < records.count; ++i) {
+    const size_t at = records.first + i * records.stride;
+    Ray& r = set.rays[i];
+    decode(RayRecord(file, at), r);
+    if (std::string bad = checkRay(r, records.hasWavelength, i, tally); !bad.empty())
+      return file.error(at, "ray " + std::to_string(i + 1) + ": " + bad + std::string(records.errorNote));
+  }
+  finishRaySet(set, tally);
+  return {};
+}
+
+Status addTextRay(const std::string& path, int line, Ray ray, bool hasWavelength, RaySet& set, RayTally& tally) {
+  if (std::string bad = checkRay(ray, hasWavelength, set.rays.size(), tally); !bad.empty())
+    return makeError(path, line, "ray " + std::to_string(set.rays.size() + 1) + ": " + bad);
+  set.rays.push_back(ray);
+  return {};
+}
+
 int parseRow(std::string_view line, double* out, int max) {
   int n = 0;
   const char* p = line.data();

@@ -86,21 +86,14 @@ Result<RaySet> readLightToolsBinary(const BinaryView& f) {
                 std::to_string(partial) + " bytes (" + hexBytes(f.slice(at, 8)) +
                 "), expected whole rays followed by the 7-byte end marker 'LTRFEND': the file is truncated or garbled");
   }
-  set.rays.resize(count);
-  RayTally tally;
-  for (size_t i = 0; i < count; ++i) {
-    const size_t at = kLtHeaderBytes + i * stride;
-    auto item = [&](size_t k) { return double(f.at<float>(at + 4 * k)); };
-    Ray& r = set.rays[i];
-    r.positionMm = Vec3d{item(0), item(1), item(2)} * scale;
-    r.direction = {item(3), item(4), item(5)};
-    r.flux = item(6);
-    r.wavelengthNm = set.hasWavelengths ? item(7) : 0.0;
-    if (std::string bad = checkRay(r, set.hasWavelengths, i, tally); !bad.empty())
-      return f.error(at, "ray " + std::to_string(i + 1) + ": " + bad);
-  }
   if (count == 0) return f.error(kLtHeaderBytes, "found no rays, expected at least one before 'LTRFEND'");
-  finishRaySet(set, tally);
+  const bool wavelength = set.hasWavelengths;
+  LAMPYRIS_TRY(readRayRecords(f, {kLtHeaderBytes, stride, count, wavelength}, [&](const RayRecord& rec, Ray& r) {
+    r.positionMm = Vec3d{rec.item(0), rec.item(1), rec.item(2)} * scale;
+    r.direction = {rec.item(3), rec.item(4), rec.item(5)};
+    r.flux = rec.item(6);
+    r.wavelengthNm = wavelength ? rec.item(7) : 0.0;
+  }, set));
   return set;
 }
 
@@ -223,10 +216,8 @@ Result<RaySet> readLightToolsText(const std::string& path, std::string_view text
                            (n < 0 ? "'" + std::string(line.substr(0, 60)) + "'" : std::to_string(n) + " numbers") +
                            ", expected a ray of " + std::to_string(columns) + " numbers (x y z kx ky kz flux" +
                            (h.wavelength ? " wavelength)" : ")") + " or lt_endofdata");
-    Ray r{Vec3d{v[0], v[1], v[2]} * h.scaleMm, {v[3], v[4], v[5]}, v[6], h.wavelength ? v[7] : 0.0};
-    if (std::string bad = checkRay(r, h.wavelength, set.rays.size(), tally); !bad.empty())
-      return textError(path, lineNo, "ray " + std::to_string(set.rays.size() + 1) + ": " + bad);
-    set.rays.push_back(r);
+    const Ray r{Vec3d{v[0], v[1], v[2]} * h.scaleMm, {v[3], v[4], v[5]}, v[6], h.wavelength ? v[7] : 0.0};
+    LAMPYRIS_TRY(addTextRay(path, lineNo, r, h.wavelength, set, tally));
   }
   return textError(path, int(lines.size()),
                    "found the end of the file after " + std::to_string(set.rays.size()) +

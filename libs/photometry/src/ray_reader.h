@@ -4,6 +4,7 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -62,6 +63,38 @@ std::string checkRay(Ray& ray, bool hasWavelength, size_t index, RayTally& tally
 
 // Sums the fluxes and turns the tallies and the stated-versus-summed flux into warnings.
 void finishRaySet(RaySet& set, const RayTally& tally);
+
+// One fixed-size ray record of a binary file, read as float32 items.
+class RayRecord final {
+ public:
+  RayRecord(const BinaryView& file, size_t offset) : file_(file), offset_(offset) {}
+  // The k-th float32 of the record; the caller has checked that the file holds the record.
+  [[nodiscard]] double item(size_t k) const { return double(file_.at<float>(offset_ + 4 * k)); }
+
+ private:
+  const BinaryView& file_;
+  size_t offset_;
+};
+
+// Where a binary file's ray records are and how a bad one is reported.
+struct RayRecords {
+  size_t first = 0;   // byte offset of the first record
+  size_t stride = 0;  // bytes per record
+  size_t count = 0;   // the file holds them all: the format's reader has checked its size
+  bool hasWavelength = false;
+  std::string_view errorNote;  // appended to a bad ray's message
+};
+
+// A format's decoding of one record into a ray (positions in mm, wavelength in nm).
+using RayDecoder = std::function<void(const RayRecord&, Ray&)>;
+
+// The record loop every binary format shares: decodes the records into set.rays, checks each
+// (checkRay; a bad one fails as "byte N: ray i: ..."), then finishes the set (finishRaySet).
+Status readRayRecords(const BinaryView& file, const RayRecords& records, const RayDecoder& decode, RaySet& set);
+
+// The same for one ray of a text format, read on line `line` of `path`: checks it (a bad one
+// fails as "path:line: ray i: ...") and appends it to set.rays.
+Status addTextRay(const std::string& path, int line, Ray ray, bool hasWavelength, RaySet& set, RayTally& tally);
 
 // Parses the numbers of one text row (separated by blanks, tabs, commas or semicolons) into
 // out[0..max). Returns how many there are (stops counting past max), or -1 when a field is

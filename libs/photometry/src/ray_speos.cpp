@@ -38,21 +38,14 @@ Result<RaySet> readSpeosBinary(const BinaryView& f) {
   set.header = {{"radiant flux [W]", num(watts)},
                 {"header words 2-6 (undocumented)", words},
                 {"luminous flux [lm]", num(lumens)}};
-  set.rays.resize(count);
-  RayTally tally;
-  for (size_t i = 0; i < count; ++i) {
-    const size_t at = kHeader + i * kStride;
-    auto item = [&](size_t k) { return double(f.at<float>(at + 4 * k)); };
-    Ray& r = set.rays[i];
-    r.positionMm = {item(0), item(1), item(2)};
-    r.direction = {item(3), item(4), item(5)};
-    r.wavelengthNm = item(6);
-    r.flux = item(7);
-    if (std::string bad = checkRay(r, true, i, tally); !bad.empty())
-      return f.error(at, "ray " + std::to_string(i + 1) + ": " + bad +
-                             " (the file was recognised as a Speos .ray by its size alone)");
-  }
-  finishRaySet(set, tally);
+  const RayRecords records{kHeader, kStride, count, true,
+                           " (the file was recognised as a Speos .ray by its size alone)"};
+  LAMPYRIS_TRY(readRayRecords(f, records, [](const RayRecord& rec, Ray& r) {
+    r.positionMm = {rec.item(0), rec.item(1), rec.item(2)};
+    r.direction = {rec.item(3), rec.item(4), rec.item(5)};
+    r.wavelengthNm = rec.item(6);
+    r.flux = rec.item(7);
+  }, set));
   return set;
 }
 

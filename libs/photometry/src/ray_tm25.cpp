@@ -180,21 +180,12 @@ Status readRays(const BinaryView& f, size_t off, uint64_t count, const Columns& 
                                        std::to_string(count) +
                                        " rays the header declares, expected the end of the file");
   const int fluxCol = c.luminous >= 0 ? c.luminous : c.radiant;
-  set.rays.resize(size_t(count));
-  RayTally tally;
-  for (size_t i = 0; i < size_t(count); ++i) {
-    const size_t at = off + i * stride;
-    auto item = [&](size_t k) { return double(f.at<float>(at + 4 * k)); };
-    Ray& r = set.rays[i];
-    r.positionMm = {item(0), item(1), item(2)};
-    r.direction = {item(3), item(4), item(5)};
-    r.flux = item(size_t(fluxCol));
-    r.wavelengthNm = c.wavelength >= 0 ? item(size_t(c.wavelength)) : 0.0;
-    if (std::string bad = checkRay(r, c.wavelength >= 0, i, tally); !bad.empty())
-      return f.error(at, "ray " + std::to_string(i + 1) + ": " + bad);
-  }
-  finishRaySet(set, tally);
-  return {};
+  return readRayRecords(f, {off, stride, size_t(count), c.wavelength >= 0}, [&](const RayRecord& rec, Ray& r) {
+    r.positionMm = {rec.item(0), rec.item(1), rec.item(2)};
+    r.direction = {rec.item(3), rec.item(4), rec.item(5)};
+    r.flux = rec.item(size_t(fluxCol));
+    r.wavelengthNm = c.wavelength >= 0 ? rec.item(size_t(c.wavelength)) : 0.0;
+  }, set);
 }
 
 // 4.7.1 checks, each with its own message; the fixed blocks' size has been checked.

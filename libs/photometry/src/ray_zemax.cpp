@@ -112,20 +112,12 @@ Result<RaySet> readZemaxBinary(const BinaryView& f) {
   const uint32_t count = f.at<uint32_t>(4);
   const size_t stride = spectral ? 32 : 28;
   const double scale = zemaxUnitMm(unit);
-  set.rays.resize(count);
-  RayTally tally;
-  for (size_t i = 0; i < count; ++i) {
-    const size_t at = kZemaxHeaderBytes + i * stride;
-    auto item = [&](size_t k) { return double(f.at<float>(at + 4 * k)); };
-    Ray& r = set.rays[i];
-    r.positionMm = Vec3d{item(0), item(1), item(2)} * scale;
-    r.direction = {item(3), item(4), item(5)};
-    r.flux = item(6);
-    r.wavelengthNm = spectral ? item(7) * 1000 : 0.0;
-    if (std::string bad = checkRay(r, spectral, i, tally); !bad.empty())
-      return f.error(at, "ray " + std::to_string(i + 1) + ": " + bad);
-  }
-  finishRaySet(set, tally);
+  LAMPYRIS_TRY(readRayRecords(f, {kZemaxHeaderBytes, stride, count, spectral}, [&](const RayRecord& rec, Ray& r) {
+    r.positionMm = Vec3d{rec.item(0), rec.item(1), rec.item(2)} * scale;
+    r.direction = {rec.item(3), rec.item(4), rec.item(5)};
+    r.flux = rec.item(6);
+    r.wavelengthNm = spectral ? rec.item(7) * 1000 : 0.0;
+  }, set));
   return set;
 }
 
@@ -175,10 +167,8 @@ Result<RaySet> readRayTable(const std::string& path, std::string_view text) {
                        "found " +
                            (n < 0 ? "'" + std::string(line.substr(0, 60)) + "'" : std::to_string(n) + " numbers") +
                            ", expected a ray of " + std::to_string(columns) + " numbers like the first ray");
-    Ray r{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, v[6], set.hasWavelengths ? v[7] * wavelengthScale : 0.0};
-    if (std::string bad = checkRay(r, set.hasWavelengths, set.rays.size(), tally); !bad.empty())
-      return makeError(path, lineNo, "ray " + std::to_string(set.rays.size() + 1) + ": " + bad);
-    set.rays.push_back(r);
+    const Ray r{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, v[6], set.hasWavelengths ? v[7] * wavelengthScale : 0.0};
+    LAMPYRIS_TRY(addTextRay(path, lineNo, r, set.hasWavelengths, set, tally));
   }
   if (set.rays.empty())
     return makeError(path, 0, "found no ray rows, expected rows of 7 or 8 numbers (x y z l m n flux [wavelength])");
