@@ -1,5 +1,8 @@
 // materials: name → {type: absorber | lambert | mirror | dielectric | ...}
+#include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <string_view>
 
 #include "lampyris/bsdf/fit.h"
 #include "lampyris/bsdf/measured.h"
@@ -142,6 +145,55 @@ Status loadDielectric(LoadState& s, YamlMap& m, Material& mat) {
   return {};
 }
 
+Status readAbsorber(LoadState&, YamlMap&, Material&) { return {}; }
+
+Status readLambert(LoadState& s, YamlMap& m, Material& mat) {
+  return lambertParameters(s, m, mat.name, mat.parameters);
+}
+
+Status readMirror(LoadState& s, YamlMap& m, Material& mat) {
+  LAMPYRIS_ASSIGN_OR_RETURN(mat.parameters.reflectance, requiredFactor(s, m, mat.name, "reflectance"));
+  return {};
+}
+
+Status readAbg(LoadState&, YamlMap& m, Material& mat) { return abgParameters(m, mat.parameters); }
+
+Status readGgx(LoadState& s, YamlMap& m, Material& mat) {
+  LAMPYRIS_ASSIGN_OR_RETURN(mat.parameters.alpha, m.positive("alpha"));
+  LAMPYRIS_ASSIGN_OR_RETURN(mat.parameters.reflectance, requiredFactor(s, m, mat.name, "reflectance"));
+  return {};
+}
+
+// measured and fitted: the BSDF is the file's (a measured table or a .fit.yaml).
+Status readBsdfFile(LoadState& s, YamlMap& m, Material& mat) {
+  LAMPYRIS_ASSIGN_OR_RETURN(const std::string file, m.string("file"));
+  LAMPYRIS_ASSIGN_OR_RETURN(const std::string path, existingFile(s, m.node("file"), file));
+  LAMPYRIS_ASSIGN_OR_RETURN(mat.bsdf, mat.type == "measured" ? loadMeasuredBsdf(path) : loadFittedBsdf(path));
+  return {};
+}
+
+// The registry of material types: the scene file's `type:` → the reader of the type's keys
+// (rebuildMaterialBsdf then builds the analytic types' BSDFs), in the order the unknown-type
+// error lists them. A new type is one reader and one row.
+struct MaterialType {
+  std::string_view name;
+  Status (*read)(LoadState&, YamlMap&, Material&);
+};
+
+constexpr MaterialType kMaterialTypes[] = {
+    {"absorber", &readAbsorber}, {"lambert", &readLambert}, {"mirror", &readMirror}, {"dielectric", &loadDielectric},
+    {"abg", &readAbg},           {"ggx", &readGgx},         {"measured", &readBsdfFile}, {"fitted", &readBsdfFile},
+};
+
+// "absorber, lambert, ..., measured or fitted".
+std::string materialTypeList() {
+  std::string list;
+  const size_t n = std::size(kMaterialTypes);
+  for (size_t i = 0; i < n; ++i)
+    list += (i == 0 ? "" : i + 1 == n ? " or " : ", ") + std::string(kMaterialTypes[i].name);
+  return list;
+}
+
 // Every key of every material type: finish() refuses the ones the type does not use.
 const YamlKeys kMaterialKeys{"type",     "reflectance", "transmittance",          "ior",   "alpha", "A", "B", "g",
                              "specular", "file",        "internal_transmittance", "medium"};
@@ -152,27 +204,12 @@ Result<std::unique_ptr<Material>> loadMaterial(LoadState& s, const std::string& 
   auto mat = std::make_unique<Material>();
   mat->name = name;
   mat->type = type;
-  if (type == "absorber") {
-  } else if (type == "lambert") {
-    LAMPYRIS_TRY(lambertParameters(s, m, name, mat->parameters));
-  } else if (type == "mirror") {
-    LAMPYRIS_ASSIGN_OR_RETURN(mat->parameters.reflectance, requiredFactor(s, m, name, "reflectance"));
-  } else if (type == "abg") {
-    LAMPYRIS_TRY(abgParameters(m, mat->parameters));
-  } else if (type == "ggx") {
-    LAMPYRIS_ASSIGN_OR_RETURN(mat->parameters.alpha, m.positive("alpha"));
-    LAMPYRIS_ASSIGN_OR_RETURN(mat->parameters.reflectance, requiredFactor(s, m, name, "reflectance"));
-  } else if (type == "measured" || type == "fitted") {
-    LAMPYRIS_ASSIGN_OR_RETURN(const std::string file, m.string("file"));
-    LAMPYRIS_ASSIGN_OR_RETURN(const std::string path, existingFile(s, m.node("file"), file));
-    LAMPYRIS_ASSIGN_OR_RETURN(mat->bsdf, type == "measured" ? loadMeasuredBsdf(path) : loadFittedBsdf(path));
-  } else if (type == "dielectric") {
-    LAMPYRIS_TRY(loadDielectric(s, m, *mat));
-  } else {
+  const auto* kind = std::find_if(std::begin(kMaterialTypes), std::end(kMaterialTypes),
+                                  [&](const MaterialType& t) { return t.name == type; });
+  if (kind == std::end(kMaterialTypes))
     return s.ctx.error(m.node("type"),
-                       "material '" + name + "': found type '" + type +
-                           "', expected absorber, lambert, mirror, dielectric, abg, ggx, measured or fitted");
-  }
+                       "material '" + name + "': found type '" + type + "', expected " + materialTypeList());
+  LAMPYRIS_TRY(kind->read(s, m, *mat));
   m.finish();
   // The physical bounds that span keys (reflectance + transmittance ≤ 1, ...) are checked there.
   if (Status built = rebuildMaterialBsdf(*mat); !built) return s.ctx.error(node, built.error().message);

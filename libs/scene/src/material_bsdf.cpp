@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string_view>
 
 #include "lampyris/core/text.h"
 
@@ -77,24 +78,39 @@ Result<std::unique_ptr<Bsdf>> abg(const Material& m) {
   return makeAbg(p.A, p.B, p.g, p.specular);
 }
 
+Result<std::unique_ptr<Bsdf>> mirror(const Material& m) {
+  LAMPYRIS_TRY(checkFactor(m, m.parameters.reflectance, "reflectance"));
+  return makeMirror(m.parameters.reflectance);
+}
+
+Result<std::unique_ptr<Bsdf>> ggx(const Material& m) {
+  const MaterialParameters& p = m.parameters;
+  LAMPYRIS_TRY(checkAtLeast(m, p.alpha, 0, true, "alpha", "a roughness > 0"));
+  LAMPYRIS_TRY(checkFactor(m, p.reflectance, "reflectance"));
+  return makeGgxConductor(p.alpha, p.reflectance);
+}
+
+Result<std::unique_ptr<Bsdf>> dielectric(const Material& m) {
+  LAMPYRIS_TRY(checkDielectric(m));
+  const double alpha = m.parameters.alpha;
+  return alpha > 0 ? makeRoughDielectric(alpha, m.ior) : makeSmoothDielectric(m.ior);
+}
+
+// The registry of analytic types: the scene file's `type:` → the builder that checks the
+// parameters and makes the BSDF. A new analytic type is one builder and one row.
+struct AnalyticType {
+  std::string_view name;
+  Result<std::unique_ptr<Bsdf>> (*build)(const Material&);
+};
+
+constexpr AnalyticType kAnalyticTypes[] = {
+    {"lambert", &lambert}, {"abg", &abg}, {"mirror", &mirror}, {"ggx", &ggx}, {"dielectric", &dielectric},
+};
+
 // The BSDF of an analytic type; null (no error) for a type built elsewhere.
 Result<std::unique_ptr<Bsdf>> bsdfOf(const Material& m) {
-  const MaterialParameters& p = m.parameters;
-  if (m.type == "lambert") return lambert(m);
-  if (m.type == "abg") return abg(m);
-  if (m.type == "mirror") {
-    LAMPYRIS_TRY(checkFactor(m, p.reflectance, "reflectance"));
-    return makeMirror(p.reflectance);
-  }
-  if (m.type == "ggx") {
-    LAMPYRIS_TRY(checkAtLeast(m, p.alpha, 0, true, "alpha", "a roughness > 0"));
-    LAMPYRIS_TRY(checkFactor(m, p.reflectance, "reflectance"));
-    return makeGgxConductor(p.alpha, p.reflectance);
-  }
-  if (m.type == "dielectric") {
-    LAMPYRIS_TRY(checkDielectric(m));
-    return p.alpha > 0 ? makeRoughDielectric(p.alpha, m.ior) : makeSmoothDielectric(m.ior);
-  }
+  for (const AnalyticType& t : kAnalyticTypes)
+    if (m.type == t.name) return t.build(m);
   return std::unique_ptr<Bsdf>();
 }
 
