@@ -88,12 +88,15 @@ Result<RaySet> readLightToolsBinary(const BinaryView& f) {
   }
   if (count == 0) return f.error(kLtHeaderBytes, "found no rays, expected at least one before 'LTRFEND'");
   const bool wavelength = set.hasWavelengths;
-  LAMPYRIS_TRY(readRayRecords(f, {kLtHeaderBytes, stride, count, wavelength}, [&](const RayRecord& rec, Ray& r) {
-    r.positionMm = Vec3d{rec.item(0), rec.item(1), rec.item(2)} * scale;
-    r.direction = {rec.item(3), rec.item(4), rec.item(5)};
-    r.flux = rec.item(6);
-    r.wavelengthNm = wavelength ? rec.item(7) : 0.0;
-  }, set));
+  LAMPYRIS_TRY(readRayRecords(
+      f, {kLtHeaderBytes, stride, count, wavelength},
+      [&](const RayRecord& rec, Ray& r) {
+        r.positionMm = Vec3d{rec.item(0), rec.item(1), rec.item(2)} * scale;
+        r.direction = {rec.item(3), rec.item(4), rec.item(5)};
+        r.flux = rec.item(6);
+        r.wavelengthNm = wavelength ? rec.item(7) : 0.0;
+      },
+      set));
   return set;
 }
 

@@ -40,12 +40,15 @@ Result<RaySet> readSpeosBinary(const BinaryView& f) {
                 {"luminous flux [lm]", num(lumens)}};
   const RayRecords records{kHeader, kStride, count, true,
                            " (the file was recognised as a Speos .ray by its size alone)"};
-  LAMPYRIS_TRY(readRayRecords(f, records, [](const RayRecord& rec, Ray& r) {
-    r.positionMm = {rec.item(0), rec.item(1), rec.item(2)};
-    r.direction = {rec.item(3), rec.item(4), rec.item(5)};
-    r.wavelengthNm = rec.item(6);
-    r.flux = rec.item(7);
-  }, set));
+  LAMPYRIS_TRY(readRayRecords(
+      f, records,
+      [](const RayRecord& rec, Ray& r) {
+        r.positionMm = {rec.item(0), rec.item(1), rec.item(2)};
+        r.direction = {rec.item(3), rec.item(4), rec.item(5)};
+        r.wavelengthNm = rec.item(6);
+        r.flux = rec.item(7);
+      },
+      set));
   return set;
 }
 

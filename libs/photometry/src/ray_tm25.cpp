@@ -180,12 +180,15 @@ Status readRays(const BinaryView& f, size_t off, uint64_t count, const Columns& 
                                        std::to_string(count) +
                                        " rays the header declares, expected the end of the file");
   const int fluxCol = c.luminous >= 0 ? c.luminous : c.radiant;
-  return readRayRecords(f, {off, stride, size_t(count), c.wavelength >= 0}, [&](const RayRecord& rec, Ray& r) {
-    r.positionMm = {rec.item(0), rec.item(1), rec.item(2)};
-    r.direction = {rec.item(3), rec.item(4), rec.item(5)};
-    r.flux = rec.item(size_t(fluxCol));
-    r.wavelengthNm = c.wavelength >= 0 ? rec.item(size_t(c.wavelength)) : 0.0;
-  }, set);
+  return readRayRecords(
+      f, {off, stride, size_t(count), c.wavelength >= 0},
+      [&](const RayRecord& rec, Ray& r) {
+        r.positionMm = {rec.item(0), rec.item(1), rec.item(2)};
+        r.direction = {rec.item(3), rec.item(4), rec.item(5)};
+        r.flux = rec.item(size_t(fluxCol));
+        r.wavelengthNm = c.wavelength >= 0 ? rec.item(size_t(c.wavelength)) : 0.0;
+      },
+      set);
 }
 
 // 4.7.1 checks, each with its own message; the fixed blocks' size has been checked.

@@ -112,12 +112,15 @@ Result<RaySet> readZemaxBinary(const BinaryView& f) {
   const uint32_t count = f.at<uint32_t>(4);
   const size_t stride = spectral ? 32 : 28;
   const double scale = zemaxUnitMm(unit);
-  LAMPYRIS_TRY(readRayRecords(f, {kZemaxHeaderBytes, stride, count, spectral}, [&](const RayRecord& rec, Ray& r) {
-    r.positionMm = Vec3d{rec.item(0), rec.item(1), rec.item(2)} * scale;
-    r.direction = {rec.item(3), rec.item(4), rec.item(5)};
-    r.flux = rec.item(6);
-    r.wavelengthNm = spectral ? rec.item(7) * 1000 : 0.0;
-  }, set));
+  LAMPYRIS_TRY(readRayRecords(
+      f, {kZemaxHeaderBytes, stride, count, spectral},
+      [&](const RayRecord& rec, Ray& r) {
+        r.positionMm = Vec3d{rec.item(0), rec.item(1), rec.item(2)} * scale;
+        r.direction = {rec.item(3), rec.item(4), rec.item(5)};
+        r.flux = rec.item(6);
+        r.wavelengthNm = spectral ? rec.item(7) * 1000 : 0.0;
+      },
+      set));
   return set;
 }
 

@@ -181,8 +181,9 @@ struct MaterialType {
 };
 
 constexpr MaterialType kMaterialTypes[] = {
-    {"absorber", &readAbsorber}, {"lambert", &readLambert}, {"mirror", &readMirror}, {"dielectric", &loadDielectric},
-    {"abg", &readAbg},           {"ggx", &readGgx},         {"measured", &readBsdfFile}, {"fitted", &readBsdfFile},
+    {"absorber", &readAbsorber},     {"lambert", &readLambert}, {"mirror", &readMirror},
+    {"dielectric", &loadDielectric}, {"abg", &readAbg},         {"ggx", &readGgx},
+    {"measured", &readBsdfFile},     {"fitted", &readBsdfFile},
 };
 
 // "absorber, lambert, ..., measured or fitted".
