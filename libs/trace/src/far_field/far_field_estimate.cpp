@@ -38,9 +38,14 @@ PassBatches unpackBatches(const double* v, size_t bins) {
 
 FarFieldEstimate::FarFieldEstimate(const ForwardTracer& tracer, FarFieldAccumulator& acc, uint64_t seed,
                                    long photonsPerPass, EnergyBalance start)
-    : tracer_(tracer), acc_(acc), seed_(seed), photonsPerPass_(photonsPerPass), energy_(start) {
-  photons_ = acc.passes() * photonsPerPass;
-  noise_ = acc.noiseAtBrightest();
+    : tracer_(tracer), acc_(acc), seed_(seed), photonsPerPass_(photonsPerPass) {
+  resume(start);
+}
+
+void FarFieldEstimate::resume(const EnergyBalance& start) {
+  energy_ = start;
+  photons_ = acc_.passes() * photonsPerPass_;
+  noise_ = acc_.noiseAtBrightest();
 }
 
 PassTally FarFieldEstimate::trace(long pass) { return pack(tracer_.tracePass(seed_, pass, photonsPerPass_)); }

@@ -25,6 +25,9 @@ class FarFieldEstimate final : public ProgressiveEstimate {
   // `start`: the energy of the passes `acc` already holds (a resumed run's checkpoint).
   FarFieldEstimate(const ForwardTracer& tracer, FarFieldAccumulator& acc, uint64_t seed, long photonsPerPass,
                    EnergyBalance start = {});
+  // After the accumulator was restored from a checkpoint: continue from what it holds, with the
+  // energy balance of its passes.
+  void resume(const EnergyBalance& start);
   PassTally trace(long pass) override;
   // A pass traced elsewhere (a photon pass shared with the receivers) as this estimate's tallies.
   [[nodiscard]] PassTally pack(const ForwardPass& pass);

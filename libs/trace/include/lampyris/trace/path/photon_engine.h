@@ -57,7 +57,7 @@ struct ChunkInfo {
 template <typename D>
 concept PhotonDetector = requires(D& d, const D& cd, typename D::Chunk& c, const PhotonSample& ph, const ChunkInfo& i) {
   { cd.newChunk() } -> std::same_as<typename D::Chunk>;
-  cd.visitor(c, ph);
+  { cd.visitor(c, ph) } -> PhotonVisitor;
   d.reduce(c, i);
 };
 

@@ -36,6 +36,14 @@ namespace lampyris {
 
 enum class PhotonEnd { Escaped, Absorbed, BounceLimit, Roulette, Leaked };
 
+// The calls every visitor answers; the optional ones below are made only when declared.
+template <typename V>
+concept PhotonVisitor = requires(V& v, const Vec3d& d, const SurfaceHit& h) {
+  v.onEscape(d, 0.0);
+  v.onSurface(h, d, 0.0, 0);
+  v.onMediumScatter(d, d, 0.0, 0u);
+  v.onEnd(PhotonEnd::Escaped, 0.0);
+};
 template <typename V>
 concept SeesSegments = requires(V& v) { v.onSegment(Vec3d{}, Vec3d{}, 0.0, 0.0); };
 template <typename V>
@@ -180,7 +188,7 @@ class PhotonWalk {
 
 }  // namespace walk_detail
 
-template <typename Visitor>
+template <PhotonVisitor Visitor>
 void walkPhoton(const Scene& scene, const EmbreeScene& embree, Rng& rng, Vec3d origin, Vec3d dir, double nm,
                 const WalkSettings& ws, Visitor& visitor) {
   walk_detail::PhotonWalk<Visitor>(scene, embree, rng, ws, visitor, origin, dir, nm).run();
