@@ -64,6 +64,7 @@ endif()
 add_subdirectory(libs/scene)
 add_subdirectory(libs/trace)
 add_subdirectory(libs/regulation)
+add_subdirectory(libs/run)
 add_subdirectory(apps)
 
 if(LAMPYRIS_TESTS)

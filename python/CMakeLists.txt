@@ -1,10 +1,10 @@
-# The Python module `lampyris` (pybind11 over the libraries and the CLI's run pipeline), built
+# The Python module `lampyris` (pybind11 over the libraries and the run pipeline libs/run), built
 # into build/python: PYTHONPATH=build/python python3 -c "import lampyris".
 file(GLOB PYTHON_MODULE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(lampyris_python MODULE NO_EXTRAS ${PYTHON_MODULE_SOURCES})  # no LTO: the time is in the libraries
 set_target_properties(lampyris_python PROPERTIES OUTPUT_NAME lampyris
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-target_link_libraries(lampyris_python PRIVATE lampyris_run lampyris::warnings)
+target_link_libraries(lampyris_python PRIVATE lampyris::run lampyris::warnings)
 lampyris_precompile(lampyris_python <pybind11/pybind11.h> <pybind11/numpy.h> <pybind11/stl.h>)
 # The static libraries' symbols stay inside the module (no clash with another extension).
 target_link_options(lampyris_python PRIVATE -Wl,--exclude-libs,ALL)

@@ -31,9 +31,9 @@
 #include "lampyris/regulation/checker.h"
 #include "lampyris/regulation/measured.h"
 #include "lampyris/regulation/report.h"
+#include "lampyris/run/report_images.h"
+#include "lampyris/run/version.h"
 #include "lampyris/scene/scene.h"
-#include "report_images.h"
-#include "version.h"
 
 namespace lampyris::app {
 

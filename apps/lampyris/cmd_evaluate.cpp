@@ -8,8 +8,8 @@
 #include "command.h"
 #include "lampyris/regulation/checker.h"
 #include "lampyris/regulation/report.h"
-#include "run_pipeline.h"
-#include "scene_regulation.h"
+#include "lampyris/run/run_pipeline.h"
+#include "lampyris/run/scene_regulation.h"
 
 namespace lampyris::app {
 

@@ -2,7 +2,7 @@
 #include <cstdio>
 
 #include "command.h"
-#include "run_pipeline.h"
+#include "lampyris/run/run_pipeline.h"
 
 namespace lampyris::app {
 

@@ -8,8 +8,8 @@
 
 #include "command.h"
 #include "lampyris/core/text.h"
-#include "mpi_world.h"
-#include "sun_sweep.h"
+#include "lampyris/run/mpi_world.h"
+#include "lampyris/run/sun_sweep.h"
 
 namespace lampyris::app {
 

@@ -18,14 +18,16 @@
 #include "command.h"
 #include "lampyris/core/text.h"
 #include "lampyris/regulation/report.h"
+#include "lampyris/run/mpi_world.h"
+#include "lampyris/run/run_pipeline.h"
+#include "lampyris/run/scene_regulation.h"
+#include "lampyris/run/stage_runner.h"
+#include "lampyris/run/stop_signals.h"
+#include "lampyris/run/tolerance_output.h"
+#include "lampyris/run/tolerance_retrace.h"
+#include "lampyris/run/tolerance_study.h"
+#include "lampyris/run/version.h"
 #include "lampyris/trace/embree_scene.h"
-#include "mpi_world.h"
-#include "run_pipeline.h"
-#include "scene_regulation.h"
-#include "tolerance_output.h"
-#include "tolerance_retrace.h"
-#include "tolerance_study.h"
-#include "version.h"
 
 namespace lampyris::app {
 
@@ -47,21 +49,32 @@ Result<double> takeMinYield(std::vector<std::string>& args) {
   return minYield;
 }
 
-// The far field with every source apart, by the scene's trace settings and the run options.
-Result<ProgressiveSummary> traceSources(const Scene& scene, const RunOptions& o, SourceFarFieldAccumulator& acc) {
+// The far field with every source apart, by the scene's trace settings and the run options,
+// shared out over the MPI ranks; a stop request ends it after its current round.
+Result<ProgressiveSummary> traceSources(const Scene& scene, const RunOptions& o, SourceFarFieldAccumulator& acc,
+                                        const std::function<bool()>& stopRequested) {
   LAMPYRIS_ASSIGN_OR_RETURN(auto embree, EmbreeScene::build(scene));
   const FarFieldAccumulator binning(*scene.intensity);
   ForwardTracer tracer(scene, *embree, binning);
+  tracer.keepPerSource(true);
   const TraceSettings& t = scene.trace;
-  DriverOptions d;
-  d.minPasses = t.minPasses;
-  d.maxPasses = t.maxPasses;
-  d.targetNoise = o.targetNoise.value_or(t.targetNoise);
-  d.maxSeconds = o.maxSeconds.value_or(t.maxSeconds);
-  const MpiExchange exchange(MpiWorld::instance());
-  if (MpiWorld::instance().size() > 1) d.exchange = &exchange;
-  LAMPYRIS_TRY(d.validate());
-  return runSourceFarField(tracer, acc, o.seed.value_or(t.seed), t.photonsPerPass, d);
+  SourceFarFieldEstimate estimate(tracer, acc, o.seed.value_or(t.seed), t.photonsPerPass);
+  const StageOptions options{
+      {t.minPasses, t.maxPasses, o.targetNoise.value_or(t.targetNoise), o.maxSeconds.value_or(t.maxSeconds)}, {}};
+  StageContext context;
+  context.world = &MpiWorld::instance();
+  context.interrupted = stopRequested;
+  LAMPYRIS_ASSIGN_OR_RETURN(const DriverSummary s, runStage(estimate, {}, options, context));
+  return ProgressiveSummary{s.passes, s.photons, s.noise, s.seconds, s.reason, estimate.energy(), s.secondsToTarget};
+}
+
+// A SIGINT/SIGTERM stopped the study (rank 0's decides, so all ranks agree): rank 0 says where;
+// nothing is written (tolerance keeps no checkpoint). Returns 130 as run does.
+int reportInterrupted(const std::string& where) {
+  if (MpiWorld::instance().isRoot())
+    std::fprintf(stderr, "lampyris: interrupted in %s; nothing written (tolerance has no checkpoint to resume from)\n",
+                 where.c_str());
+  return kExitInterrupted;
 }
 
 // The samples' study: every sample recombined from `far`, or re-traced when the tolerances move
@@ -132,12 +145,18 @@ int toleranceCommand(const std::vector<std::string>& argsIn) {
   const int threads = options->threads.value_or(tbb::info::default_concurrency());
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
   SourceFarFieldAccumulator far(*scene->intensity, scene->sources.size());
-  auto run = traceSources(*scene, *options, far);
+  const StopSignalsCaught signals(true);
+  const std::function<bool()> stopRequested = stopRequestOr({});
+  auto run = traceSources(*scene, *options, far, stopRequested);
   if (!run) return fail(run.error());
+  if (run->reason == StopReason::Interrupted)
+    return reportInterrupted("the far field after pass " + std::to_string(run->passes));
   ToleranceRunInfo info;
   info.nominal = *run;
-  const SampleTraceBudget budget{options->seed.value_or(scene->trace.seed), run->passes, scene->trace.photonsPerPass};
+  const SampleTraceBudget budget{options->seed.value_or(scene->trace.seed), run->passes, scene->trace.photonsPerPass,
+                                 stopRequested};
   auto summary = study(*scene, *reg, far, budget, info);
+  if (MpiWorld::instance().broadcast(stopRequested() ? 1 : 0) != 0) return reportInterrupted("the samples");
   if (!summary) return fail(summary.error());
   info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   info.cpuSeconds = double(std::clock() - cpuStart) / CLOCKS_PER_SEC;

@@ -4,8 +4,8 @@
 
 #include "errors.h"
 #include "lampyris/regulation/report.h"
+#include "lampyris/run/scene_regulation.h"
 #include "lampyris/trace/image_output.h"
-#include "scene_regulation.h"
 
 namespace lampyris::python {
 

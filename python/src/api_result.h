@@ -7,7 +7,7 @@
 
 #include "api_scene.h"
 #include "lampyris/regulation/checker.h"
-#include "run_pipeline.h"
+#include "lampyris/run/run_pipeline.h"
 
 namespace lampyris::python {
 

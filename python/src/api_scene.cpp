@@ -7,8 +7,8 @@
 #include "api_result.h"
 #include "errors.h"
 #include "lampyris/regulation/checker.h"
+#include "lampyris/run/scene_regulation.h"
 #include "python_callbacks.h"
-#include "scene_regulation.h"
 
 namespace lampyris::python {
 

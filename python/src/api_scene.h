@@ -11,9 +11,9 @@
 #include <optional>
 #include <string>
 
+#include "lampyris/run/run_pipeline.h"
 #include "lampyris/scene/scene.h"
 #include "lampyris/trace/embree_scene.h"
-#include "run_pipeline.h"
 
 namespace lampyris::python {
 

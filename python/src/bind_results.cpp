@@ -8,8 +8,8 @@
 #include "api_result.h"
 #include "bindings.h"
 #include "conversions.h"
-#include "receiver_views.h"
 #include "lampyris/regulation/checker.h"
+#include "receiver_views.h"
 
 namespace lampyris::python {
 

@@ -3,7 +3,7 @@
 #include <pybind11/pybind11.h>
 
 #include "bindings.h"
-#include "version.h"
+#include "lampyris/run/version.h"
 
 PYBIND11_MODULE(lampyris, m) {
   using namespace lampyris::python;

@@ -9,7 +9,7 @@
 #include <functional>
 #include <optional>
 
-#include "run_pipeline.h"
+#include "lampyris/run/run_pipeline.h"
 
 namespace lampyris::python {
 

@@ -76,11 +76,11 @@ ImageResult lampImage(const testing::LoadedScene& s, double hDeg, double vDeg, l
   img.pixelMm = 1.0;
   ImageOptions o = imageOptionsFromScene(s.scene);
   o.method = ImageMethod::Auto;
-  o.minPasses = o.maxPasses = passes;
+  o.limits.minPasses = o.limits.maxPasses = passes;
   o.photonsPerPass = 100000;
   o.samplesPerPixel = 2;
-  o.targetNoise = 0;
-  o.maxSeconds = 1e9;
+  o.limits.targetNoise = 0;
+  o.limits.maxSeconds = 1e9;
   o.seed = seed;
   auto r = renderImage(s.scene, *s.embree, img, &*s.scene.intensity, o);
   if (!r) {

@@ -3,12 +3,19 @@
 // share of the bin table above the critical flux) within its 95 % interval; bad keys exit 2 with
 // file:line and no tolerance.json. Seeds fixed (tracer 3, tolerance samples 5); the interval's
 // nominal coverage is 95 % on each side, at these seeds a deterministic outcome.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <thread>
 
 #include "bad_tolerances.h"
 #include "cli.h"
@@ -176,6 +183,56 @@ TEST(Tolerance, BadKeysExitTwoWithFileLineAndNoOutput) {
       {"tolerances:\n  samples: 0\n", ":10:", "samples 0"},
   };
   testing::expectRefused(cases, [](const std::string& t) { return ledScene(t, 1000, 2); });
+}
+
+}  // namespace lampyris
+
+namespace lampyris {
+
+namespace {
+
+// Whether process `pid` catches SIGINT (its SigCgt mask in /proc), i.e. the run is under way.
+bool catchesSigint(pid_t pid) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("SigCgt:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> (SIGINT - 1)) & 1;
+  return false;
+}
+
+}  // namespace
+
+// Ctrl-C stops `tolerance` as it stops `run`: the nominal far field ends after its current pass,
+// one line on stderr says where, nothing is written (no checkpoint to resume from) and the exit
+// code is 130 (before, the signal killed the process).
+TEST(Tolerance, CtrlCStopsTheNominalRunAndExits130) {
+  const auto dir = testing::testDir("tolerance_sigint");
+  const std::string tolerances =
+      "tolerances:\n  samples: 10\n  seed: 5\n  sources:\n    led1:\n      flux_lm: {uniform: [180, 200]}\n";
+  const std::string scene = testing::writeText(dir / "scene.yaml", ledScene(tolerances, 20000, 1'000'000));
+  const fs::path out = dir / "out", err = dir / "bg_stderr.txt";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(e, 2);
+    ::execl(LAMPYRIS_EXE, LAMPYRIS_EXE, "tolerance", scene.c_str(), "--threads", "1", "--out", out.c_str(), nullptr);
+    ::_exit(127);
+  }
+  ASSERT_GT(pid, 0);
+  bool caught = false;
+  for (int i = 0; i < 18000 && !caught; ++i) {  // 3 minutes at most on a loaded machine
+    caught = catchesSigint(pid);
+    if (!caught) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  const std::string stderrText = testing::slurp(err);
+  ASSERT_TRUE(caught) << stderrText;
+  ASSERT_TRUE(WIFEXITED(status)) << "SIGINT killed tolerance instead of stopping it";
+  testing::failIfSanitizerStopped(WEXITSTATUS(status), "lampyris tolerance (SIGINT)", stderrText);
+  EXPECT_EQ(WEXITSTATUS(status), 130) << stderrText;
+  EXPECT_EQ(stderrText.rfind("lampyris: interrupted in the far field after pass ", 0), 0u) << stderrText;
+  EXPECT_FALSE(fs::exists(out / "tolerance.json"));
 }
 
 }  // namespace lampyris

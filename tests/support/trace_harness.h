@@ -57,9 +57,9 @@ inline TraceRun traceScene(const std::filesystem::path& dir, const std::string& 
   ProgressiveOptions o;
   o.seed = seed;
   o.photonsPerPass = photons;
-  o.minPasses = o.maxPasses = passes;
-  o.targetNoise = 1e-9;
-  o.maxSeconds = 1e9;
+  o.limits.minPasses = o.limits.maxPasses = passes;
+  o.limits.targetNoise = 1e-9;
+  o.limits.maxSeconds = 1e9;
   r.summary = runForwardProgressive(tracer, acc, o);
   r.grid = acc.result();
   r.colourNoise = acc.chromaticityNoise();

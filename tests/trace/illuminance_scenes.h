@@ -115,9 +115,9 @@ inline LoadedScene loadWithLine(const std::string& name, const std::string& yaml
 // Exactly `passes` passes on the one driver.
 inline void runPasses(IlluminanceEstimate& estimate, long passes) {
   DriverOptions d;
-  d.minPasses = d.maxPasses = passes;
-  d.targetNoise = 0;
-  d.maxSeconds = 1e9;
+  d.limits.minPasses = d.limits.maxPasses = passes;
+  d.limits.targetNoise = 0;
+  d.limits.maxSeconds = 1e9;
   runProgressive(estimate, d);
 }
 

@@ -17,11 +17,11 @@ namespace lampyris::testing {
 inline ImageOptions fixedPasses(ImageMethod method, long passes, long photons, int spp, uint64_t seed = 1) {
   ImageOptions o;
   o.method = method;
-  o.minPasses = o.maxPasses = passes;
+  o.limits.minPasses = o.limits.maxPasses = passes;
   o.photonsPerPass = photons;
   o.samplesPerPixel = spp;
-  o.targetNoise = 1e-9;
-  o.maxSeconds = 1e9;
+  o.limits.targetNoise = 1e-9;
+  o.limits.maxSeconds = 1e9;
   o.seed = seed;
   return o;
 }

@@ -296,9 +296,9 @@ TEST(ForwardPhysics, RelNoiseEqualsTheSpreadBetweenIndependentRuns) {
     ProgressiveOptions o;
     o.seed = uint64_t(1000 + run);
     o.photonsPerPass = 20000;
-    o.minPasses = o.maxPasses = 6;
-    o.targetNoise = 1e-9;
-    o.maxSeconds = 1e9;
+    o.limits.minPasses = o.limits.maxPasses = 6;
+    o.limits.targetNoise = 1e-9;
+    o.limits.maxSeconds = 1e9;
     runForwardProgressive(tracer, acc, o);
     const IntensityGrid g = acc.result();
     for (Bin& b : bins) {

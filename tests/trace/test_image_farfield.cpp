@@ -20,9 +20,9 @@ TEST(ImageFarField, OrthographicImageIntensityEqualsForwardFarField) {
   ForwardTracer tracer(*scene, **embree, acc);
   ProgressiveOptions fo;
   fo.photonsPerPass = 400000;
-  fo.minPasses = fo.maxPasses = 12;
-  fo.targetNoise = 1e-9;
-  fo.maxSeconds = 1e9;
+  fo.limits.minPasses = fo.limits.maxPasses = 12;
+  fo.limits.targetNoise = 1e-9;
+  fo.limits.maxSeconds = 1e9;
   fo.seed = 11;
   runForwardProgressive(tracer, acc, fo);
   const IntensityGrid grid = acc.result();

@@ -105,9 +105,9 @@ ImageOptions fixedPasses(const Scene& scene, ImageMethod method, long passes, lo
   o.seed = seed;
   o.photonsPerPass = photons;
   o.samplesPerPixel = samples;
-  o.minPasses = o.maxPasses = passes;
-  o.targetNoise = 0;
-  o.maxSeconds = 1e9;
+  o.limits.minPasses = o.limits.maxPasses = passes;
+  o.limits.targetNoise = 0;
+  o.limits.maxSeconds = 1e9;
   return o;
 }
 

@@ -200,9 +200,9 @@ TEST(PathClasses, ClassesAddUpToTheReceiversTotalInEveryPass) {
   }
   IlluminanceEstimate est(tracer, 9, 20000);
   DriverOptions d;
-  d.minPasses = d.maxPasses = 4;
-  d.targetNoise = 0;
-  d.maxSeconds = 1e9;
+  d.limits.minPasses = d.limits.maxPasses = 4;
+  d.limits.targetNoise = 0;
+  d.limits.maxSeconds = 1e9;
   runProgressive(est, d);
   for (size_t r = 0; r < rs.size(); ++r) {
     const IlluminanceMap m = illuminanceMap(rs, r, est.accumulators()[r]);

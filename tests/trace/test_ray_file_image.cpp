@@ -53,9 +53,9 @@ TEST(RayFileImage, ImageOfADiffuserLitByARayFileEqualsTheFarField) {
   ForwardTracer tracer(s.scene, *s.embree, acc);
   ProgressiveOptions fo;
   fo.photonsPerPass = 200000;
-  fo.minPasses = fo.maxPasses = 16;
-  fo.targetNoise = 1e-9;
-  fo.maxSeconds = 1e9;
+  fo.limits.minPasses = fo.limits.maxPasses = 16;
+  fo.limits.targetNoise = 1e-9;
+  fo.limits.maxSeconds = 1e9;
   fo.seed = 3;
   runForwardProgressive(tracer, acc, fo);
   const IntensityGrid grid = acc.result();

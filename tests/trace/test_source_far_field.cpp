@@ -53,9 +53,9 @@ PerSourceRun tracePerSource(const std::string& dir, const std::string& yaml) {
   ForwardTracer tracer(r.loaded.scene, *r.loaded.embree, binning);
   r.acc = std::make_unique<SourceFarFieldAccumulator>(*r.loaded.scene.intensity, r.loaded.scene.sources.size());
   DriverOptions d;
-  d.minPasses = d.maxPasses = kPasses;
-  d.targetNoise = 1e-9;
-  d.maxSeconds = 1e9;
+  d.limits.minPasses = d.limits.maxPasses = kPasses;
+  d.limits.targetNoise = 1e-9;
+  d.limits.maxSeconds = 1e9;
   runSourceFarField(tracer, *r.acc, kSeed, kPhotons, d);
   return r;
 }

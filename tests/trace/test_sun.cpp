@@ -191,8 +191,8 @@ TEST(Sun, SeenInAMirrorWithItsDisksLuminance) {
   for (size_t i = 0; i < 3; ++i) {
     ImageOptions o = imageOptionsFromScene(s.scene);
     o.samplesPerPixel = 4;
-    o.minPasses = o.maxPasses = 2;
-    o.targetNoise = 0;
+    o.limits.minPasses = o.limits.maxPasses = 2;
+    o.limits.targetNoise = 0;
     auto img = renderImage(s.scene, *s.embree, s.scene.images[i], &*s.scene.intensity, o);
     ASSERT_TRUE(img) << img.error().toString();
     for (double y : img->Y) EXPECT_NEAR(y, i < 2 ? expected : 0, 1e-5 * expected) << s.scene.images[i].name;

@@ -79,10 +79,7 @@ ProgressiveSummary runForwardProgressive(const ForwardTracer& tracer, FarFieldAc
                                          const ProgressiveOptions& o) {
   FarFieldEstimate estimate(tracer, acc, o.seed, o.photonsPerPass);
   DriverOptions d;
-  d.minPasses = o.minPasses;
-  d.maxPasses = o.maxPasses;
-  d.targetNoise = o.targetNoise;
-  d.maxSeconds = o.maxSeconds;
+  d.limits = o.limits;
   if (o.stopRule) d.stopRule = [&] { return o.stopRule(acc.result()); };
   const DriverSummary s = runProgressive(estimate, d);
   return {s.passes, s.photons, s.noise, s.seconds, s.reason, estimate.energy(), s.secondsToTarget};

@@ -60,10 +60,7 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 
 DriverOptions driverOptions(const ImageOptions& o) {
   DriverOptions d;
-  d.minPasses = o.minPasses;
-  d.maxPasses = o.maxPasses;
-  d.targetNoise = o.targetNoise;
-  d.maxSeconds = o.maxSeconds;
+  d.limits = o.limits;
   d.interrupted = o.interrupted;
   d.progress = o.progress;
   d.exchange = o.exchange;
@@ -109,7 +106,7 @@ Status ImageOptions::validate() const {
   if (maxBounces < 1) return optionOutOfRange("max_bounces", maxBounces, "≥ 1");
   if (!(forwardConeDeg > 0 && forwardConeDeg < 90))
     return optionOutOfRange("forward_cone_deg", forwardConeDeg, "in (0, 90)");
-  return driverOptions(*this).validate();
+  return limits.validate();
 }
 
 ImageOptions imageOptionsFromScene(const Scene& scene) {
@@ -122,10 +119,7 @@ ImageOptions imageOptionsFromScene(const Scene& scene) {
   o.seed = t.seed;
   o.photonsPerPass = t.photonsPerPass;
   o.imagePhotonsPerPass = t.imagePhotonsPerPass;
-  o.minPasses = t.minPasses;
-  o.maxPasses = t.maxPasses;
-  o.targetNoise = t.targetNoise;
-  o.maxSeconds = t.maxSeconds;
+  o.limits = {t.minPasses, t.maxPasses, t.targetNoise, t.maxSeconds};
   o.backwardDepth = t.backwardDepth;
   o.maxVisibilityPoints = t.maxVisibilityPoints;
   o.maxBounces = t.maxBounces;

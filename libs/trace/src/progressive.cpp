@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <optional>
+#include <utility>
 
 namespace lampyris {
 
@@ -31,7 +32,7 @@ double secondsLeftToTarget(double noise, double targetNoise, double elapsed, dou
   return std::max(0.0, toTarget);
 }
 
-Status DriverOptions::validate() const {
+Status StageLimits::validate() const {
   if (minPasses < 1) return optionOutOfRange("min_passes", double(minPasses), "≥ 1");
   if (maxPasses < minPasses) return optionOutOfRange("max_passes", double(maxPasses), "≥ min_passes");
   if (!(targetNoise >= 0)) return optionOutOfRange("target_noise", targetNoise, "≥ 0");
@@ -46,7 +47,7 @@ using Clock = std::chrono::steady_clock;
 // The loop's state and its one stop policy.
 class Run {
  public:
-  Run(ProgressiveEstimate& e, const DriverOptions& o) : est_(e), opt_(o), t0_(Clock::now()) {
+  Run(ProgressiveEstimate& e, const DriverOptions& o) : est_(e), opt_(o), lim_(o.limits), t0_(Clock::now()) {
     const int ranks = o.exchange ? o.exchange->ranks() : 1;
     summary_.passesPerRank.assign(size_t(ranks), 0);
     summary_.resumedFromPass = e.passes();
@@ -57,17 +58,17 @@ class Run {
     summary_.photons = est_.photons();
     summary_.noise = est_.noise();
     summary_.seconds = seconds();
-    const double ratio = std::isfinite(summary_.noise) ? summary_.noise / opt_.targetNoise : 0;
+    const double ratio = std::isfinite(summary_.noise) ? summary_.noise / lim_.targetNoise : 0;
     summary_.secondsToTarget = ratio > 0 ? summary_.seconds * ratio * ratio : 0;
     return summary_;
   }
   // Stops that depend on the tallies alone (every rank decides them alike, after any pass).
   std::optional<StopReason> reached() const {
-    if (est_.passes() >= std::max(1L, opt_.minPasses)) {
-      if (est_.noise() <= opt_.targetNoise) return StopReason::NoiseTarget;
+    if (est_.passes() >= std::max(1L, lim_.minPasses)) {
+      if (est_.noise() <= lim_.targetNoise) return StopReason::NoiseTarget;
       if (opt_.stopRule && opt_.stopRule()) return StopReason::VerdictsDecided;
     }
-    if (est_.passes() >= opt_.maxPasses) return StopReason::PassLimit;
+    if (est_.passes() >= lim_.maxPasses) return StopReason::PassLimit;
     return std::nullopt;
   }
   // Before a round: the tallies' stops (a resumed run that had reached them traces nothing
@@ -79,7 +80,7 @@ class Run {
       elapsed_ = seconds();
     }
     if (interrupted_) return StopReason::Interrupted;
-    if (est_.passes() >= opt_.minPasses && elapsed_ + roundSeconds_ > opt_.maxSeconds) return StopReason::TimeLimit;
+    if (est_.passes() >= lim_.minPasses && elapsed_ + roundSeconds_ > lim_.maxSeconds) return StopReason::TimeLimit;
     return std::nullopt;
   }
   // One round: this rank's pass, everyone's shares, added in pass order until a stop.
@@ -88,7 +89,7 @@ class Run {
     const int rank = opt_.exchange ? opt_.exchange->rank() : 0;
     RoundShare mine;
     const long pass = est_.passes() + rank;
-    if (pass < opt_.maxPasses) {
+    if (pass < lim_.maxPasses) {
       mine.pass = est_.trace(pass);
       mine.traced = true;
     }
@@ -121,14 +122,15 @@ class Run {
   }
   void report() const {
     if (!opt_.progress) return;
-    DriverProgress p{est_.passes(), est_.photons(), est_.noise(), opt_.targetNoise, elapsed_, 0};
-    p.secondsLeft = secondsLeftToTarget(p.noise, p.targetNoise, p.seconds, opt_.maxSeconds);
+    DriverProgress p{est_.passes(), est_.photons(), est_.noise(), lim_.targetNoise, elapsed_, 0};
+    p.secondsLeft = secondsLeftToTarget(p.noise, p.targetNoise, p.seconds, lim_.maxSeconds);
     opt_.progress(p);
   }
   [[nodiscard]] double seconds() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
 
   ProgressiveEstimate& est_;
   const DriverOptions& opt_;
+  const StageLimits& lim_;
   Clock::time_point t0_;
   DriverSummary summary_;
   double elapsed_ = 0, roundSeconds_ = 0;  // under MPI, the slowest rank's clock
@@ -138,6 +140,14 @@ class Run {
 }  // namespace
 
 DriverSummary runProgressive(ProgressiveEstimate& estimate, const DriverOptions& options) {
+  if (Status valid = options.validate(); !valid) {
+    DriverSummary refused;
+    refused.status = std::move(valid);
+    refused.passes = refused.resumedFromPass = estimate.passes();
+    refused.photons = estimate.photons();
+    refused.noise = estimate.noise();
+    return refused;
+  }
   Run run(estimate, options);
   while (true) {
     if (const auto stop = run.beforeRound()) return run.finish(*stop);

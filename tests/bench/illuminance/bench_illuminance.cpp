@@ -31,9 +31,9 @@ Outcome traceFor(const Scene& scene, const EmbreeScene& embree, ReceiverMethod m
   const auto t0 = std::chrono::steady_clock::now();
   IlluminanceEstimate est(tracer, scene.trace.seed, scene.trace.photonsPerPass);
   DriverOptions d;
-  d.minPasses = 2;
-  d.targetNoise = 0;
-  d.maxSeconds = seconds;
+  d.limits.minPasses = 2;
+  d.limits.targetNoise = 0;
+  d.limits.maxSeconds = seconds;
   runProgressive(est, d);
   Outcome o;
   o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -113,9 +113,9 @@ int main(int argc, char** argv) {
     o.radiusAlpha = alpha;
     o.method = m;
     o.seed = seed;
-    o.minPasses = 2;
-    o.targetNoise = 1e-9;
-    o.maxSeconds = seconds;
+    o.limits.minPasses = 2;
+    o.limits.targetNoise = 1e-9;
+    o.limits.maxSeconds = seconds;
     o.photonsPerPass = m == ImageMethod::ForwardOnly ? 200000 : 50000;
     o.samplesPerPixel = m == ImageMethod::BackwardOnly ? 64 : 16;
     return o;

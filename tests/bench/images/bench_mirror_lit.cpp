@@ -63,9 +63,9 @@ int main(int argc, char** argv) {
   for (const double alpha : {1.0, 2.0 / 3}) {
     ImageOptions o;
     o.method = ImageMethod::Bidirectional;
-    o.minPasses = 2;
-    o.targetNoise = 1e-9;
-    o.maxSeconds = seconds;
+    o.limits.minPasses = 2;
+    o.limits.targetNoise = 1e-9;
+    o.limits.maxSeconds = seconds;
     o.photonsPerPass = 200000;
     o.radiusAlpha = alpha;
     double reachedWall = INFINITY, reachedCpu = INFINITY, last = INFINITY;

@@ -62,9 +62,9 @@ int main(int argc, char** argv) {
       ForwardTracer tracer(*scene, **embree, acc);
       ProgressiveOptions o;
       o.photonsPerPass = photons;
-      o.minPasses = o.maxPasses = 4;
-      o.targetNoise = 1e-9;
-      o.maxSeconds = 1e9;
+      o.limits.minPasses = o.limits.maxPasses = 4;
+      o.limits.targetNoise = 1e-9;
+      o.limits.maxSeconds = 1e9;
       runForwardProgressive(tracer, acc, o);
       const IntensityGrid g = acc.result();
       const int c = g.h.binOf(0), cv = g.v.binOf(0);

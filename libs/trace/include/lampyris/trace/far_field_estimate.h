@@ -52,8 +52,7 @@ class FarFieldEstimate final : public ProgressiveEstimate {
 struct ProgressiveOptions {
   uint64_t seed = 1;
   long photonsPerPass = 1'000'000;
-  long minPasses = 4, maxPasses = 1'000'000;
-  double targetNoise = 0.01, maxSeconds = 120;
+  StageLimits limits;
   std::function<bool(const IntensityGrid&)> stopRule;  // optional: true = stop now
 };
 

@@ -28,8 +28,7 @@ struct ImageOptions {
   long photonsPerPass = 1'000'000;
   long imagePhotonsPerPass = 0;
   int samplesPerPixel = 0;  // ≥ 1, or 0 for the plan's choice (choosePixelSamples)
-  long minPasses = 4, maxPasses = 1'000'000;
-  double targetNoise = 0.01, maxSeconds = 120;
+  StageLimits limits;
   int backwardDepth = 1;
   double radiusScale = 1;  // integration spheres relative to the pixel footprint
   // Progressive radius reduction (SPPM's α, Knaus & Zwicker 2011): pass p's spheres have

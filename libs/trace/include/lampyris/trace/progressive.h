@@ -53,7 +53,7 @@ struct RoundShare {
   bool interrupted = false;
 };
 
-// Shares a round between processes (MPI lives in apps/). allGather is collective: every rank
+// Shares a round between processes (MPI lives in libs/run). allGather is collective: every rank
 // calls it once per round and gets every rank's share, in rank order.
 class PassExchange {
  public:
@@ -68,19 +68,29 @@ struct DriverProgress {
   double noise = INFINITY, targetNoise = 0, seconds = 0, secondsLeft = 0;
 };
 
-struct DriverOptions {
+// When a stage stops: its pass, noise and time limits (the driver's, an image's, the far
+// field's; a scene's trace settings hold the same four, read from the file).
+struct StageLimits {
   long minPasses = 4, maxPasses = 1'000'000;
   double targetNoise = 0.01, maxSeconds = 120;
+  // The first limit out of range, named with its value and bound.
+  [[nodiscard]] Status validate() const;
+};
+
+struct DriverOptions {
+  StageLimits limits;
   std::function<bool()> stopRule;                       // optional: true = the outside rule is met (after minPasses)
   std::function<bool()> interrupted;                    // optional: SIGINT/SIGTERM (or Ctrl-C in Python) seen
   std::function<void()> afterRound;                     // optional: a checkpoint of the estimate's tallies
   std::function<void(const DriverProgress&)> progress;  // optional: after every round
   const PassExchange* exchange = nullptr;               // null: one process
-  // The first option out of range, named with its value and bound.
-  [[nodiscard]] Status validate() const;
+  // The first option out of range, named with its value and bound (the limits').
+  [[nodiscard]] Status validate() const { return limits.validate(); }
 };
 
 struct DriverSummary {
+  // Not ok: the options were out of range (DriverOptions::validate) and nothing was traced.
+  Status status;
   long passes = 0, photons = 0;
   long resumedFromPass = 0;  // passes the estimate held when the driver started
   double noise = INFINITY, seconds = 0;
@@ -90,6 +100,7 @@ struct DriverSummary {
   double secondsToTarget = 0;
 };
 
+// Validates the options first: out of range, it traces nothing and says why in `status`.
 DriverSummary runProgressive(ProgressiveEstimate& estimate, const DriverOptions& options);
 
 // For progress lines: seconds until the noise target if the noise falls as 1/√time, at most

@@ -6,11 +6,11 @@
 
 #include "illuminance_stage.h"
 #include "lampyris/core/json_writer.h"
+#include "lampyris/run/mpi_world.h"
+#include "lampyris/run/version.h"
 #include "lampyris/trace/embree_scene.h"
 #include "lampyris/trace/image_output.h"
 #include "lampyris/trace/path_class_report.h"
-#include "mpi_world.h"
-#include "version.h"
 
 namespace lampyris::app {
 
@@ -61,6 +61,7 @@ std::string runJson(const RunOutcome& r, const RunOptions& o, int threads) {
   writeRunSetup(j, r, o, threads);
   const ProgressiveSummary& s = r.summary;
   j.field("resumed_from_pass", r.resumedFromPass);
+  j.field("resume_possible", r.checkpointWrites.resumePossible());
   j.key("segments_per_rank").beginArray();
   for (long n : r.segmentsPerRank) j.value(n);
   j.endArray();

@@ -8,6 +8,7 @@
 // Each sample keeps its per-source tallies, so the flux and colour draws of the sample still
 // recombine exactly. No perturbation shortcut: a reflectance scale is not linear in the far
 // field once a path meets the material twice, so materials are re-traced too.
+#include <functional>
 #include <vector>
 
 #include "lampyris/core/rng.h"
@@ -25,6 +26,9 @@ std::vector<ToleranceVariable> retracedVariables(const Tolerances& tol);
 struct SampleTraceBudget {
   uint64_t seed = 1;
   long passes = 1, photonsPerPass = 1;
+  // A stop request (Ctrl-C): a sample then ends after its current pass, and the caller drops
+  // the study. Null: never.
+  std::function<bool()> interrupted;
 };
 
 class SampleRetracer final {

@@ -1,4 +1,4 @@
-#include "tolerance_output.h"
+#include "lampyris/run/tolerance_output.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "lampyris/core/json_writer.h"
 #include "lampyris/core/text.h"
-#include "version.h"
+#include "lampyris/run/version.h"
 
 namespace lampyris::app {
 

@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "mpi_world.h"
-#include "run_pipeline.h"
+#include "lampyris/run/mpi_world.h"
+#include "lampyris/run/run_pipeline.h"
 
 namespace lampyris::app {
 

@@ -1,11 +1,12 @@
-#include "tolerance_retrace.h"
+#include "lampyris/run/tolerance_retrace.h"
 
 #include <algorithm>
 #include <chrono>
 
 #include "lampyris/core/transform.h"
+#include "lampyris/run/stage_runner.h"
+#include "lampyris/run/tolerance_study.h"
 #include "lampyris/trace/embree_scene.h"
-#include "tolerance_study.h"
 
 namespace lampyris::app {
 
@@ -162,11 +163,13 @@ Result<const SourceFarFieldAccumulator*> SampleRetracer::trace(Rng& rng, std::ve
   const FarFieldAccumulator binning(*scene_.intensity);
   ForwardTracer tracer(scene_, *embree, binning);
   far_.emplace(*scene_.intensity, scene_.sources.size());
-  DriverOptions d;
-  d.minPasses = d.maxPasses = budget_.passes;
-  d.targetNoise = 0;  // the budget alone stops the sample
-  d.maxSeconds = 1e12;
-  (void)runSourceFarField(tracer, *far_, budget_.seed, budget_.photonsPerPass, d);
+  tracer.keepPerSource(true);
+  SourceFarFieldEstimate estimate(tracer, *far_, budget_.seed, budget_.photonsPerPass);
+  // The budget alone stops the sample (no noise target, no time limit); one process, no checkpoint.
+  const StageOptions options{{budget_.passes, budget_.passes, 0, 1e12}, {}};
+  StageContext context;
+  context.interrupted = budget_.interrupted;
+  LAMPYRIS_TRY(runStage(estimate, {}, options, context));
   seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return &*far_;
 }

@@ -1,4 +1,4 @@
-#include "tolerance_study.h"
+#include "lampyris/run/tolerance_study.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,10 +1,10 @@
-#include "checkpoint.h"
+#include "lampyris/run/checkpoint.h"
 
 #include <cstdint>
 #include <cstring>
 
 #include "lampyris/core/text.h"
-#include "mpi_world.h"
+#include "lampyris/run/mpi_world.h"
 
 namespace lampyris::app {
 

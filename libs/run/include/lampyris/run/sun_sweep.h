@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "lampyris/run/run_pipeline.h"
 #include "lampyris/trace/part_irradiance.h"
-#include "run_pipeline.h"
 
 namespace lampyris::app {
 

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "checkpoint.h"
+#include "lampyris/run/checkpoint.h"
+#include "lampyris/run/mpi_world.h"
+#include "lampyris/run/run_pipeline.h"
 #include "lampyris/trace/illuminance_output.h"
 #include "lampyris/trace/receiver_camera_pass.h"
-#include "mpi_world.h"
 #include "path_class_checkpoint.h"
-#include "run_pipeline.h"
 
 namespace lampyris::app {
 
@@ -65,12 +65,30 @@ Status restore(IlluminanceEstimate& e, const IlluminanceTracer& tracer, const Ru
   return {};
 }
 
+// After every round: every receiver's checkpoint, part irradiance's and the path classes' (atomic
+// each: a killed run keeps its last round); the first failure.
+Status save(IlluminanceEstimate& e, const IlluminanceTracer& tracer, const RunOptions& o, uint64_t sceneHash,
+            uint64_t seed, long photonsPerPass) {
+  Status written;
+  for (size_t r = 0; r < e.accumulators().size(); ++r) {
+    const CheckpointOf c = checkpointOf(tracer, r, o, sceneHash, seed, photonsPerPass);
+    keepFirstFailure(written, writeImageCheckpoint(c.path, c.key, e.accumulators()[r].tallies()));
+  }
+  if (!e.pathClasses().empty()) {
+    const auto paths = pathsOf(e);
+    keepFirstFailure(written, writePathClassCheckpoint(
+                                  pathClassCheckpointPath(o.outDir, "illuminance"),
+                                  pathClassCheckpointKey("illuminance", tracer.receivers().size(), sceneHash, seed,
+                                                         photonsPerPass),
+                                  std::vector<const PathClassAccumulator*>(paths.begin(), paths.end())));
+  }
+  return written;
+}
+
 }  // namespace
 
 Result<IlluminanceStage> traceIlluminance(const Scene& scene, const RunOptions& o, const EmbreeScene& embree,
-                                          uint64_t sceneHash, double maxSeconds,
-                                          const std::function<void(const DriverProgress&)>& progress,
-                                          const std::function<bool()>& interrupted) {
+                                          uint64_t sceneHash, double maxSeconds, const StageContext& context) {
   const TraceSettings& t = scene.trace;
   const uint64_t seed = o.seed.value_or(t.seed);
   IlluminanceStage out;
@@ -90,40 +108,18 @@ Result<IlluminanceStage> traceIlluminance(const Scene& scene, const RunOptions& 
       if (const ImagePlan* plan = c->plan(r)) out.notes.insert(out.notes.end(), plan->notes.begin(), plan->notes.end());
     out.notes.insert(out.notes.end(), c->photonNotes().begin(), c->photonNotes().end());
   }
-  const MpiWorld& world = MpiWorld::instance();
-  if (o.resume && o.writeFiles) LAMPYRIS_TRY(restore(estimate, tracer, o, sceneHash, seed, t.photonsPerPass));
-  DriverOptions d;
-  d.minPasses = t.minPasses;
-  d.maxPasses = t.maxPasses;
-  d.targetNoise = o.targetNoise.value_or(t.targetNoise);
-  d.maxSeconds = maxSeconds;
-  d.afterRound = [&] {
-    if (!o.writeFiles || !world.isRoot()) return;
-    for (size_t r = 0; r < estimate.accumulators().size(); ++r) {  // atomic each: a killed run keeps its last round
-      const CheckpointOf c = checkpointOf(tracer, r, o, sceneHash, seed, t.photonsPerPass);
-      (void)writeImageCheckpoint(c.path, c.key, estimate.accumulators()[r].tallies());
-    }
-    if (!estimate.pathClasses().empty()) {
-      const auto paths = pathsOf(estimate);
-      (void)writePathClassCheckpoint(
-          pathClassCheckpointPath(o.outDir, "illuminance"),
-          pathClassCheckpointKey("illuminance", receivers.size(), sceneHash, seed, t.photonsPerPass),
-          std::vector<const PathClassAccumulator*>(paths.begin(), paths.end()));
-    }
-  };
-  d.progress = progress;
-  d.interrupted = interrupted;
-  const MpiExchange exchange(world);
-  if (world.size() > 1) d.exchange = &exchange;
-  LAMPYRIS_TRY(d.validate());
-  out.summary = runProgressive(estimate, d);
+  StageCheckpoint checkpoint;
+  checkpoint.restore = [&] { return restore(estimate, tracer, o, sceneHash, seed, t.photonsPerPass); };
+  checkpoint.save = [&] { return save(estimate, tracer, o, sceneHash, seed, t.photonsPerPass); };
+  const StageOptions so{{t.minPasses, t.maxPasses, o.targetNoise.value_or(t.targetNoise), maxSeconds}, {}};
+  LAMPYRIS_ASSIGN_OR_RETURN(out.summary, runStage(estimate, checkpoint, so, context));
   for (size_t r = 0; r < receivers.size(); ++r) {
     out.maps.push_back(illuminanceMap(receivers, r, estimate.accumulators()[r]));
     if (!estimate.pathClasses().empty() && receivers.binned(r))
       out.maps.back().pathClasses = pathClassReport(estimate.pathClasses()[r], scene, true);
   }
   if (parts) out.parts = partIrradiance(*parts, *estimate.partAccumulator());
-  out.segmentsPerRank = world.gather(estimate.ownSegments());
+  out.segmentsPerRank = MpiWorld::instance().gather(estimate.ownSegments());
   return out;
 }
 

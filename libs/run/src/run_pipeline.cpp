@@ -1,26 +1,26 @@
-#include "run_pipeline.h"
+#include "lampyris/run/run_pipeline.h"
 
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
-#include "checkpoint.h"
-#include "command.h"
 #include "illuminance_stage.h"
 #include "lampyris/core/text.h"
 #include "lampyris/photometry/ies.h"
+#include "lampyris/run/args.h"
+#include "lampyris/run/checkpoint.h"
+#include "lampyris/run/mpi_world.h"
+#include "lampyris/run/stage_runner.h"
+#include "lampyris/run/stop_signals.h"
 #include "lampyris/trace/embree_scene.h"
 #include "lampyris/trace/illuminance_output.h"
 #include "lampyris/trace/image_output.h"
 #include "lampyris/trace/light.h"
-#include "mpi_world.h"
 #include "path_class_checkpoint.h"
 #include "run_json.h"
 #include "snapshots.h"
@@ -28,33 +28,6 @@
 namespace lampyris::app {
 
 namespace {
-
-std::atomic<bool> gStopRequested{false};
-extern "C" void onStopSignal(int) { gStopRequested = true; }
-
-// The caller's stop request, else the process's SIGINT/SIGTERM.
-std::function<bool()> stopRequestOf(const RunOptions& o) {
-  if (o.interrupted) return o.interrupted;
-  return [] { return gStopRequested.load(); };
-}
-
-// SIGINT and SIGTERM ask the run to stop after its current pass while this lives (when
-// `catchThem`); the default handlers come back however the run ends.
-struct StopSignalsCaught {
-  explicit StopSignalsCaught(bool catchThem) : active(catchThem) {
-    if (!active) return;
-    std::signal(SIGINT, onStopSignal);
-    std::signal(SIGTERM, onStopSignal);
-  }
-  ~StopSignalsCaught() {
-    if (!active) return;
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
-  }
-  StopSignalsCaught(const StopSignalsCaught&) = delete;
-  StopSignalsCaught& operator=(const StopSignalsCaught&) = delete;
-  bool active;
-};
 
 // Progress goes to a terminal only, never into CI logs.
 bool showProgress() { return ::isatty(2) && std::getenv("CI") == nullptr; }
@@ -117,8 +90,9 @@ Result<ImageResult> traceImage(RunOutcome& r, const RunOptions& o, const EmbreeS
   }
   io.checkpoint = [&](const ImageTallies& t) {
     if (!o.writeFiles || !world.isRoot()) return;
-    (void)writeImageCheckpoint(path, key, t);  // atomic: a killed run keeps its last round
-    if (paths) (void)writePathClassCheckpoint(pathsPath, pathsKey, {&classes});
+    Status written = writeImageCheckpoint(path, key, t);  // atomic: a killed run keeps its last round
+    if (paths) keepFirstFailure(written, writePathClassCheckpoint(pathsPath, pathsKey, {&classes}));
+    r.checkpointWrites.record(written);
   };
   io.progress = progressLine("image '" + image.name + "'", o);
   SnapshotRecorder snapshots;
@@ -131,6 +105,37 @@ Result<ImageResult> traceImage(RunOutcome& r, const RunOptions& o, const EmbreeS
   return result;
 }
 
+// The far field's estimate, built again once its checkpoint is restored (it starts from what
+// the accumulator holds, and the checkpoint's energy balance).
+class FarFieldStage final : public ProgressiveEstimate {
+ public:
+  FarFieldStage(const ForwardTracer& tracer, FarFieldAccumulator& acc, uint64_t seed, long photonsPerPass)
+      : tracer_(tracer), acc_(acc), seed_(seed), photonsPerPass_(photonsPerPass) {
+    restart({});
+  }
+  void restart(const EnergyBalance& start) { e_.emplace(tracer_, acc_, seed_, photonsPerPass_, start); }
+  FarFieldEstimate& estimate() { return *e_; }
+  PassTally trace(long pass) override { return e_->trace(pass); }
+  void add(const PassTally& pass) override { e_->add(pass); }
+  [[nodiscard]] long passes() const override { return e_->passes(); }
+  [[nodiscard]] long photons() const override { return e_->photons(); }
+  [[nodiscard]] double noise() const override { return e_->noise(); }
+
+ private:
+  const ForwardTracer& tracer_;
+  FarFieldAccumulator& acc_;
+  uint64_t seed_;
+  long photonsPerPass_;
+  std::optional<FarFieldEstimate> e_;
+};
+
+// What every stage of this run shares: the MPI world, the stop request, its progress line and
+// the run's checkpoint writes (none without files).
+StageContext stageContext(RunOutcome& r, const RunOptions& o, const std::string& stage) {
+  return {&MpiWorld::instance(), stopRequestOr(o.interrupted), progressLine(stage, o), o.resume,
+          o.writeFiles ? &r.checkpointWrites : nullptr};
+}
+
 // The far field: forward photons pass after pass, checkpointed after each round.
 Status traceFarField(RunOutcome& r, const RunOptions& o, const EmbreeScene& embree, uint64_t sceneHash,
                      double maxSeconds) {
@@ -141,51 +146,44 @@ Status traceFarField(RunOutcome& r, const RunOptions& o, const EmbreeScene& embr
   const std::string checkpointPath = (std::filesystem::path(o.outDir) / "checkpoint.lampyris").string();
   const CheckpointKey key{sceneHash, seed, t.photonsPerPass, acc.binCount()};
   const MpiWorld& world = MpiWorld::instance();
-  EnergyBalance start;
-  if (o.resume && o.writeFiles) {
-    auto cp = readCheckpointOnRoot(checkpointPath, key, world);
-    if (!cp) return cp.error();
-    acc.restore(cp->far);
-    start = cp->energy;
-  }
-  FarFieldEstimate estimate(tracer, acc, seed, t.photonsPerPass, start);
+  FarFieldStage stage(tracer, acc, seed, t.photonsPerPass);
   const std::string pathsPath = pathClassCheckpointPath(o.outDir, "far_field");
   const ImageCheckpointKey pathsKey = pathClassCheckpointKey("far_field", 1, sceneHash, seed, t.photonsPerPass);
-  const bool paths = tracer.keepsPathClasses() && o.writeFiles;
-  if (paths && o.resume) LAMPYRIS_TRY(restorePathClasses(pathsPath, pathsKey, {&estimate.pathClasses()}, acc.passes()));
-  DriverOptions d;
-  d.minPasses = t.minPasses;
-  d.maxPasses = t.maxPasses;
-  d.targetNoise = o.targetNoise.value_or(t.targetNoise);
-  d.maxSeconds = maxSeconds;
-  if (o.stopRule) d.stopRule = [&] { return o.stopRule(acc.result()); };
-  // Written after every round, atomically: a killed run resumes from its last finished pass.
-  d.afterRound = [&] {
-    if (!o.writeFiles || !world.isRoot()) return;
-    (void)writeCheckpoint(checkpointPath, key, acc.state(), estimate.energy());
-    if (paths) (void)writePathClassCheckpoint(pathsPath, pathsKey, {&estimate.pathClasses()});
+  const bool paths = tracer.keepsPathClasses();
+  StageCheckpoint checkpoint;
+  checkpoint.restore = [&]() -> Status {
+    LAMPYRIS_ASSIGN_OR_RETURN(const Checkpoint cp, readCheckpointOnRoot(checkpointPath, key, world));
+    acc.restore(cp.far);
+    stage.restart(cp.energy);
+    if (paths) LAMPYRIS_TRY(restorePathClasses(pathsPath, pathsKey, {&stage.estimate().pathClasses()}, acc.passes()));
+    return {};
   };
-  d.progress = progressLine("far field", o);
-  d.interrupted = stopRequestOf(o);
-  const MpiExchange exchange(world);
-  if (world.size() > 1) d.exchange = &exchange;
-  LAMPYRIS_TRY(d.validate());
-  const DriverSummary s = runProgressive(estimate, d);
+  checkpoint.save = [&] {
+    Status written = writeCheckpoint(checkpointPath, key, acc.state(), stage.estimate().energy());
+    if (paths) keepFirstFailure(written, writePathClassCheckpoint(pathsPath, pathsKey, {&stage.estimate().pathClasses()}));
+    return written;
+  };
+  StageOptions so{{t.minPasses, t.maxPasses, o.targetNoise.value_or(t.targetNoise), maxSeconds}, {}};
+  if (o.stopRule) so.stopRule = [&] { return o.stopRule(acc.result()); };
+  auto run = runStage(stage, checkpoint, so, stageContext(r, o, "far field"));
   endProgressLine();
+  if (!run) return run.error();
+  const DriverSummary& s = *run;
+  const FarFieldEstimate& estimate = stage.estimate();
   r.summary = {s.passes, s.photons, s.noise, s.seconds, s.reason, estimate.energy(), s.secondsToTarget};
   r.resumedFromPass = s.resumedFromPass;
   r.intensity = acc.result();
-  if (tracer.keepsPathClasses()) r.farFieldPathClasses = pathClassReport(estimate.pathClasses(), r.scene, false);
+  if (paths) r.farFieldPathClasses = pathClassReport(estimate.pathClasses(), r.scene, false);
   r.segmentsPerRank = world.gather(estimate.ownSegments());
   return {};
 }
 
 // The illuminance receivers, with the far field's share of the time (what is left of it).
 Status traceReceivers(RunOutcome& r, const RunOptions& o, const EmbreeScene& embree, uint64_t sceneHash,
-                      const std::function<double()>& secondsLeft, const std::function<bool()>& stopRequested) {
+                      const std::function<double()>& secondsLeft) {
   const double seconds =
       MpiWorld::instance().broadcast(std::max(1.0, secondsLeft() / double(1 + r.scene.images.size())));
-  auto stage = traceIlluminance(r.scene, o, embree, sceneHash, seconds, progressLine("illuminance", o), stopRequested);
+  auto stage = traceIlluminance(r.scene, o, embree, sceneHash, seconds, stageContext(r, o, "illuminance"));
   endProgressLine();
   if (!stage) return stage.error();
   r.plan.notes.insert(r.plan.notes.end(), stage->notes.begin(), stage->notes.end());
@@ -265,8 +263,8 @@ Status traceImages(RunOutcome& r, const RunOptions& o, const EmbreeScene& embree
     io.seed = o.seed.value_or(r.scene.trace.seed);
     io.streamSalt = i;
     // Rank 0's time budget on every rank: the ranks' stop decisions must agree.
-    io.maxSeconds = world.broadcast(std::max(1.0, secondsLeft() / double(r.scene.images.size() - i)));
-    if (o.targetNoise) io.targetNoise = *o.targetNoise;
+    io.limits.maxSeconds = world.broadcast(std::max(1.0, secondsLeft() / double(r.scene.images.size() - i)));
+    if (o.targetNoise) io.limits.targetNoise = *o.targetNoise;
     io.interrupted = stopRequested;
     const MpiExchange exchange(world);
     if (world.size() > 1) io.exchange = &exchange;
@@ -327,7 +325,7 @@ Status runSceneInto(RunOutcome& r, const RunOptions& o) {
   LAMPYRIS_ASSIGN_OR_RETURN(const std::string sceneText,
                             o.writeFiles ? readWholeFile(o.scenePath) : Result<std::string>(std::string()));
   const uint64_t sceneHash = fingerprint(sceneText);
-  const std::function<bool()> stopRequested = stopRequestOf(o);
+  const std::function<bool()> stopRequested = stopRequestOr(o.interrupted);
   const StopSignalsCaught signals(!o.interrupted);
   if (r.plan.farField) {
     LAMPYRIS_TRY(traceFarField(r, o, *embree, sceneHash, share));
@@ -338,7 +336,7 @@ Status runSceneInto(RunOutcome& r, const RunOptions& o) {
   if (r.plan.farField && r.summary.reason == StopReason::Interrupted)
     r.interruptedIn = "the far field after pass " + std::to_string(r.summary.passes);
   if (receiverStages && !r.interrupted())
-    LAMPYRIS_TRY(traceReceivers(r, o, *embree, sceneHash, secondsLeft, stopRequested));
+    LAMPYRIS_TRY(traceReceivers(r, o, *embree, sceneHash, secondsLeft));
   LAMPYRIS_TRY(traceImages(r, o, *embree, sceneHash, secondsLeft, stopRequested));
   if (!r.writesOutputs || !o.writeFiles) return {};
   return writeResultFiles(r, o);

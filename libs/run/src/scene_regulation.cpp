@@ -1,10 +1,10 @@
-#include "scene_regulation.h"
+#include "lampyris/run/scene_regulation.h"
 
 #include <filesystem>
 
 #include "lampyris/regulation/checker.h"
-#include "report_images.h"
-#include "version.h"
+#include "lampyris/run/report_images.h"
+#include "lampyris/run/version.h"
 
 namespace lampyris::app {
 

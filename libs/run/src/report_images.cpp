@@ -1,4 +1,4 @@
-#include "report_images.h"
+#include "lampyris/run/report_images.h"
 
 #include <yaml-cpp/yaml.h>
 

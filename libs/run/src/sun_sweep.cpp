@@ -1,4 +1,4 @@
-#include "sun_sweep.h"
+#include "lampyris/run/sun_sweep.h"
 
 #include <chrono>
 #include <cmath>

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "lampyris/core/json_writer.h"
+#include "lampyris/run/stage_runner.h"
 #include "lampyris/trace/embree_scene.h"
 #include "lampyris/trace/illuminance.h"
 
@@ -31,10 +32,10 @@ struct IlluminanceStage {
   std::vector<long> segmentsPerRank;  // rank 0's copy
 };
 
+// Through the stage runner with the run's `context` (its MPI world, stop request, progress line
+// and checkpoint writes).
 Result<IlluminanceStage> traceIlluminance(const Scene& scene, const RunOptions& options, const EmbreeScene& embree,
-                                          uint64_t sceneHash, double maxSeconds,
-                                          const std::function<void(const DriverProgress&)>& progress,
-                                          const std::function<bool()>& interrupted);
+                                          uint64_t sceneHash, double maxSeconds, const StageContext& context);
 
 // run.json's "illuminance_stage" (passes, noise, stop), "illuminance" (the maps) and
 // "part_irradiance", for a run that had the stage.

@@ -5,7 +5,7 @@
 
 #include "lampyris/regulation/regulation.h"
 #include "lampyris/regulation/report.h"
-#include "run_pipeline.h"
+#include "lampyris/run/run_pipeline.h"
 
 namespace lampyris::app {
 

@@ -3,7 +3,7 @@
 // receiver and the far field with its noise method), written by runJson from the run's outcome.
 #include <string>
 
-#include "run_pipeline.h"
+#include "lampyris/run/run_pipeline.h"
 
 namespace lampyris::app {
 

@@ -1,4 +1,4 @@
-#include "mpi_world.h"
+#include "lampyris/run/mpi_world.h"
 
 #include <algorithm>
 #include <atomic>

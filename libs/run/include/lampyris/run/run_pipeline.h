@@ -7,6 +7,7 @@
 #include <string>
 
 #include "lampyris/photometry/intensity_grid.h"
+#include "lampyris/run/stage_runner.h"
 #include "lampyris/scene/run_plan.h"
 #include "lampyris/scene/scene.h"
 #include "lampyris/trace/far_field_estimate.h"
@@ -57,6 +58,7 @@ struct RunOutcome {
   // far field and return the same summary, without images).
   bool writesOutputs = true;
   long resumedFromPass = 0;                 // passes read from the checkpoint (--resume)
+  CheckpointWrites checkpointWrites;        // a failed one: run.json "resume_possible": false
   std::vector<long> segmentsPerRank;        // ray segments each rank traced (rank 0's copy)
   std::vector<IlluminanceMap> illuminance;  // the receivers' maps, in the scene's order
   DriverSummary illuminanceSummary;         // their stage's passes, noise, stop

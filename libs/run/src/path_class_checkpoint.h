@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "checkpoint.h"
+#include "lampyris/run/checkpoint.h"
 #include "lampyris/trace/path_class.h"
 
 namespace lampyris::app {

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "lampyris/regulation/report.h"
-#include "tolerance_study.h"
+#include "lampyris/run/tolerance_study.h"
 
 namespace lampyris::app {
 
