@@ -59,7 +59,8 @@ TEST(CheckpointWrite, AFailedFarFieldCheckpointIsReportedOnceAndRunJsonSaysNoRes
 
   const auto blocked = runBlocked(scene, dir, "blocked", "checkpoint.lampyris");
   ASSERT_EQ(blocked.exitCode, 0) << blocked.err;  // the run itself is unharmed
-  EXPECT_EQ(occurrences(blocked.err, "lampyris: warning: "), 1) << "three rounds failed, one warning expected:\n" << blocked.err;
+  EXPECT_EQ(occurrences(blocked.err, "lampyris: warning: "), 1) << "three rounds failed, one warning expected:\n"
+                                                                << blocked.err;
   EXPECT_EQ(occurrences(blocked.err, "\n"), 1) << blocked.err;
   EXPECT_NE(blocked.err.find((dir / "blocked" / "checkpoint.lampyris").string()), std::string::npos) << blocked.err;
   EXPECT_NE(blocked.err.find("Is a directory"), std::string::npos) << blocked.err;  // the OS error

@@ -36,11 +36,11 @@ struct StageCheckpoint {
 
 // What every stage of a run shares.
 struct StageContext {
-  const MpiWorld* world = nullptr;                       // null: one process
-  std::function<bool()> interrupted;                     // SIGINT/SIGTERM or the caller's stop; null: never
-  std::function<void(const DriverProgress&)> progress;   // after every round; null: none
-  bool resume = false;                                   // restore the checkpoint before the first round
-  CheckpointWrites* checkpoints = nullptr;               // null: no checkpoint written (nor restored)
+  const MpiWorld* world = nullptr;                      // null: one process
+  std::function<bool()> interrupted;                    // SIGINT/SIGTERM or the caller's stop; null: never
+  std::function<void(const DriverProgress&)> progress;  // after every round; null: none
+  bool resume = false;                                  // restore the checkpoint before the first round
+  CheckpointWrites* checkpoints = nullptr;              // null: no checkpoint written (nor restored)
 };
 
 // The stage's own options: its limits and an optional outside stop rule.
