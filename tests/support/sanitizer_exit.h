@@ -5,7 +5,7 @@
 // CLI's "a check fails", so a test expecting that verdict would pass on a child that an ASan,
 // LeakSanitizer or UBSan report stopped. One code for all three: in a build with both ASan and
 // UBSan they share one runtime whose exitcode is one flag (UBSAN_OPTIONS', read last, wins).
-// No CLI exit code is 86 (0, 1, 2, 130: apps/lampyris/command.h).
+// No CLI exit code is 86 (0, 1, 2, 130: libs/run/include/lampyris/run/args.h).
 #include <gtest/gtest.h>
 
 #include <string>
