@@ -102,9 +102,9 @@ TEST(ForwardAndReceivers, JointEstimateHoldsWhatEachEstimateAloneHolds) {
   IlluminanceEstimate litAlone(lit, seed, photons), litJoint(lit, seed, photons);
   ForwardAndReceiversEstimate joint(farJoint, litJoint);
   DriverOptions d;
-  d.minPasses = d.maxPasses = passes;
-  d.targetNoise = 0;
-  d.maxSeconds = 1e9;
+  d.limits.minPasses = d.limits.maxPasses = passes;
+  d.limits.targetNoise = 0;
+  d.limits.maxSeconds = 1e9;
   runProgressive(farAlone, d);
   runProgressive(litAlone, d);
   const DriverSummary js = runProgressive(joint, d);
