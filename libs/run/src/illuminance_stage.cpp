@@ -87,40 +87,54 @@ Status save(IlluminanceEstimate& e, const IlluminanceTracer& tracer, const RunOp
 
 }  // namespace
 
+IlluminanceSetup::IlluminanceSetup(const Scene& scene, const RunOptions& o, const EmbreeScene& embree,
+                                   uint64_t sceneHash)
+    : scene_(scene), options_(o), sceneHash_(sceneHash), seed_(o.seed.value_or(scene.trace.seed)) {
+  const TraceSettings& t = scene.trace;
+  std::vector<IlluminanceReceiver> resolved = scene.illuminance;
+  const auto choices = chooseReceiverMethods(scene, embree, seed_, std::min(t.photonsPerPass, kMethodPilotPhotons));
+  for (size_t r = 0; r < resolved.size(); ++r) {
+    resolved[r].method = choices[r].method;
+    notes_.push_back(choices[r].note);
+  }
+  receivers_.emplace(resolved);
+  if (scene.partIrradiance) parts_.emplace(scene, *scene.partIrradiance);
+  tracer_.emplace(scene, embree, *receivers_, parts_ ? &*parts_ : nullptr);
+  estimate_.emplace(*tracer_, seed_, t.photonsPerPass);
+  if (const ReceiverCameraPasses* c = estimate_->cameraPasses()) {
+    for (size_t r = 0; r < receivers_->size(); ++r)
+      if (const ImagePlan* plan = c->plan(r)) notes_.insert(notes_.end(), plan->notes.begin(), plan->notes.end());
+    notes_.insert(notes_.end(), c->photonNotes().begin(), c->photonNotes().end());
+  }
+}
+
+StageCheckpoint IlluminanceSetup::checkpoint() {
+  const long photons = scene_.trace.photonsPerPass;
+  return {[this, photons] { return restore(*estimate_, *tracer_, options_, sceneHash_, seed_, photons); },
+          [this, photons] { return save(*estimate_, *tracer_, options_, sceneHash_, seed_, photons); }};
+}
+
+IlluminanceStage IlluminanceSetup::results(const DriverSummary& summary) const {
+  IlluminanceStage out;
+  out.notes = notes_;
+  out.summary = summary;
+  for (size_t r = 0; r < receivers_->size(); ++r) {
+    out.maps.push_back(illuminanceMap(*receivers_, r, estimate_->accumulators()[r]));
+    if (!estimate_->pathClasses().empty() && receivers_->binned(r))
+      out.maps.back().pathClasses = pathClassReport(estimate_->pathClasses()[r], scene_, true);
+  }
+  if (parts_) out.parts = partIrradiance(*parts_, *estimate_->partAccumulator());
+  out.segmentsPerRank = MpiWorld::instance().gather(estimate_->ownSegments());
+  return out;
+}
+
 Result<IlluminanceStage> traceIlluminance(const Scene& scene, const RunOptions& o, const EmbreeScene& embree,
                                           uint64_t sceneHash, double maxSeconds, const StageContext& context) {
   const TraceSettings& t = scene.trace;
-  const uint64_t seed = o.seed.value_or(t.seed);
-  IlluminanceStage out;
-  std::vector<IlluminanceReceiver> resolved = scene.illuminance;
-  const auto choices = chooseReceiverMethods(scene, embree, seed, std::min(t.photonsPerPass, kMethodPilotPhotons));
-  for (size_t r = 0; r < resolved.size(); ++r) {
-    resolved[r].method = choices[r].method;
-    out.notes.push_back(choices[r].note);
-  }
-  const ReceiverSet receivers(resolved);
-  std::optional<PartPatches> parts;
-  if (scene.partIrradiance) parts.emplace(scene, *scene.partIrradiance);
-  const IlluminanceTracer tracer(scene, embree, receivers, parts ? &*parts : nullptr);
-  IlluminanceEstimate estimate(tracer, seed, t.photonsPerPass);
-  if (const ReceiverCameraPasses* c = estimate.cameraPasses()) {
-    for (size_t r = 0; r < receivers.size(); ++r)
-      if (const ImagePlan* plan = c->plan(r)) out.notes.insert(out.notes.end(), plan->notes.begin(), plan->notes.end());
-    out.notes.insert(out.notes.end(), c->photonNotes().begin(), c->photonNotes().end());
-  }
-  StageCheckpoint checkpoint;
-  checkpoint.restore = [&] { return restore(estimate, tracer, o, sceneHash, seed, t.photonsPerPass); };
-  checkpoint.save = [&] { return save(estimate, tracer, o, sceneHash, seed, t.photonsPerPass); };
+  IlluminanceSetup setup(scene, o, embree, sceneHash);
   const StageOptions so{{t.minPasses, t.maxPasses, o.targetNoise.value_or(t.targetNoise), maxSeconds}, {}};
-  LAMPYRIS_ASSIGN_OR_RETURN(out.summary, runStage(estimate, checkpoint, so, context));
-  for (size_t r = 0; r < receivers.size(); ++r) {
-    out.maps.push_back(illuminanceMap(receivers, r, estimate.accumulators()[r]));
-    if (!estimate.pathClasses().empty() && receivers.binned(r))
-      out.maps.back().pathClasses = pathClassReport(estimate.pathClasses()[r], scene, true);
-  }
-  if (parts) out.parts = partIrradiance(*parts, *estimate.partAccumulator());
-  out.segmentsPerRank = MpiWorld::instance().gather(estimate.ownSegments());
-  return out;
+  LAMPYRIS_ASSIGN_OR_RETURN(const DriverSummary summary, runStage(setup.estimate(), setup.checkpoint(), so, context));
+  return setup.results(summary);
 }
 
 void writeIlluminanceStageJson(JsonWriter& j, const RunOutcome& r) {

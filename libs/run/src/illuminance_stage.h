@@ -32,6 +32,32 @@ struct IlluminanceStage {
   std::vector<long> segmentsPerRank;  // rank 0's copy
 };
 
+// The stage's receivers (their methods resolved, `auto` by a pilot), part irradiance, tracer and
+// estimate, for the stage alone (traceIlluminance) or sharing the far field's photon passes
+// (the far-field stage with receivers).
+class IlluminanceSetup {
+ public:
+  IlluminanceSetup(const Scene& scene, const RunOptions& options, const EmbreeScene& embree, uint64_t sceneHash);
+  IlluminanceSetup(const IlluminanceSetup&) = delete;
+  IlluminanceSetup& operator=(const IlluminanceSetup&) = delete;
+  [[nodiscard]] IlluminanceEstimate& estimate() { return *estimate_; }
+  // Every receiver's, part irradiance's and the path classes' checkpoints, restored and written
+  // together.
+  [[nodiscard]] StageCheckpoint checkpoint();
+  // The maps, part irradiance, notes and segments once the passes are done.
+  [[nodiscard]] IlluminanceStage results(const DriverSummary& summary) const;
+
+ private:
+  const Scene& scene_;
+  const RunOptions& options_;
+  uint64_t sceneHash_, seed_;
+  std::vector<std::string> notes_;
+  std::optional<ReceiverSet> receivers_;
+  std::optional<PartPatches> parts_;
+  std::optional<IlluminanceTracer> tracer_;
+  std::optional<IlluminanceEstimate> estimate_;
+};
+
 // Through the stage runner with the run's `context` (its MPI world, stop request, progress line
 // and checkpoint writes).
 Result<IlluminanceStage> traceIlluminance(const Scene& scene, const RunOptions& options, const EmbreeScene& embree,

@@ -17,6 +17,7 @@
 #include "lampyris/run/mpi_world.h"
 #include "lampyris/run/stage_runner.h"
 #include "lampyris/run/stop_signals.h"
+#include "lampyris/trace/far_field/forward_and_receivers.h"
 #include "lampyris/trace/path/embree_scene.h"
 #include "lampyris/trace/output/illuminance_output.h"
 #include "lampyris/trace/output/image_output.h"
@@ -105,30 +106,6 @@ Result<ImageResult> traceImage(RunOutcome& r, const RunOptions& o, const EmbreeS
   return result;
 }
 
-// The far field's estimate, built again once its checkpoint is restored (it starts from what
-// the accumulator holds, and the checkpoint's energy balance).
-class FarFieldStage final : public ProgressiveEstimate {
- public:
-  FarFieldStage(const ForwardTracer& tracer, FarFieldAccumulator& acc, uint64_t seed, long photonsPerPass)
-      : tracer_(tracer), acc_(acc), seed_(seed), photonsPerPass_(photonsPerPass) {
-    restart({});
-  }
-  void restart(const EnergyBalance& start) { e_.emplace(tracer_, acc_, seed_, photonsPerPass_, start); }
-  FarFieldEstimate& estimate() { return *e_; }
-  PassTally trace(long pass) override { return e_->trace(pass); }
-  void add(const PassTally& pass) override { e_->add(pass); }
-  [[nodiscard]] long passes() const override { return e_->passes(); }
-  [[nodiscard]] long photons() const override { return e_->photons(); }
-  [[nodiscard]] double noise() const override { return e_->noise(); }
-
- private:
-  const ForwardTracer& tracer_;
-  FarFieldAccumulator& acc_;
-  uint64_t seed_;
-  long photonsPerPass_;
-  std::optional<FarFieldEstimate> e_;
-};
-
 // What every stage of this run shares: the MPI world, the stop request, its progress line and
 // the run's checkpoint writes (none without files).
 StageContext stageContext(RunOutcome& r, const RunOptions& o, const std::string& stage) {
@@ -136,9 +113,12 @@ StageContext stageContext(RunOutcome& r, const RunOptions& o, const std::string&
           o.writeFiles ? &r.checkpointWrites : nullptr};
 }
 
-// The far field: forward photons pass after pass, checkpointed after each round.
-Status traceFarField(RunOutcome& r, const RunOptions& o, const EmbreeScene& embree, uint64_t sceneHash,
-                     double maxSeconds) {
+// The far field: forward photons pass after pass, checkpointed after each round. With
+// `receivers` (illuminance receivers or part irradiance in the scene), the same photon passes
+// feed them too (ForwardAndReceiversEstimate): the stage runs until the far field's rules and
+// the receivers' noise target both hold, and checkpoints both.
+Result<DriverSummary> traceFarField(RunOutcome& r, const RunOptions& o, const EmbreeScene& embree,
+                                    uint64_t sceneHash, double maxSeconds, IlluminanceSetup* receivers) {
   FarFieldAccumulator acc(*r.scene.intensity);
   ForwardTracer tracer(r.scene, embree, acc);
   const TraceSettings& t = r.scene.trace;
@@ -146,39 +126,59 @@ Status traceFarField(RunOutcome& r, const RunOptions& o, const EmbreeScene& embr
   const std::string checkpointPath = (std::filesystem::path(o.outDir) / "checkpoint.lampyris").string();
   const CheckpointKey key{sceneHash, seed, t.photonsPerPass, acc.binCount()};
   const MpiWorld& world = MpiWorld::instance();
-  FarFieldStage stage(tracer, acc, seed, t.photonsPerPass);
+  FarFieldEstimate far(tracer, acc, seed, t.photonsPerPass);
   const std::string pathsPath = pathClassCheckpointPath(o.outDir, "far_field");
   const ImageCheckpointKey pathsKey = pathClassCheckpointKey("far_field", 1, sceneHash, seed, t.photonsPerPass);
   const bool paths = tracer.keepsPathClasses();
+  const StageCheckpoint theirs = receivers ? receivers->checkpoint() : StageCheckpoint{};
   StageCheckpoint checkpoint;
   checkpoint.restore = [&]() -> Status {
     LAMPYRIS_ASSIGN_OR_RETURN(const Checkpoint cp, readCheckpointOnRoot(checkpointPath, key, world));
     acc.restore(cp.far);
-    stage.restart(cp.energy);
-    if (paths) LAMPYRIS_TRY(restorePathClasses(pathsPath, pathsKey, {&stage.estimate().pathClasses()}, acc.passes()));
+    far.resume(cp.energy);
+    if (paths) LAMPYRIS_TRY(restorePathClasses(pathsPath, pathsKey, {&far.pathClasses()}, acc.passes()));
+    if (theirs.restore) LAMPYRIS_TRY(theirs.restore());
+    if (receivers && receivers->estimate().passes() != far.passes())
+      return Error{checkpointPath, 0, 0, "the receivers' checkpoints are at another pass than the far field's, expected the same to resume"};
     return {};
   };
   checkpoint.save = [&] {
-    Status written = writeCheckpoint(checkpointPath, key, acc.state(), stage.estimate().energy());
-    if (paths) keepFirstFailure(written, writePathClassCheckpoint(pathsPath, pathsKey, {&stage.estimate().pathClasses()}));
+    Status written = writeCheckpoint(checkpointPath, key, acc.state(), far.energy());
+    if (paths) keepFirstFailure(written, writePathClassCheckpoint(pathsPath, pathsKey, {&far.pathClasses()}));
+    if (theirs.save) keepFirstFailure(written, theirs.save());
     return written;
   };
   StageOptions so{{t.minPasses, t.maxPasses, o.targetNoise.value_or(t.targetNoise), maxSeconds}, {}};
-  if (o.stopRule) so.stopRule = [&] { return o.stopRule(acc.result()); };
-  auto run = runStage(stage, checkpoint, so, stageContext(r, o, "far field"));
+  std::optional<ForwardAndReceiversEstimate> joint;
+  if (receivers) joint.emplace(far, receivers->estimate());
+  if (o.stopRule)  // the verdicts decide the far field; the receivers still need their noise target
+    so.stopRule = [&] {
+      return o.stopRule(acc.result()) && (!receivers || receivers->estimate().noise() <= so.limits.targetNoise);
+    };
+  ProgressiveEstimate& estimate = joint ? static_cast<ProgressiveEstimate&>(*joint) : far;
+  auto run = runStage(estimate, checkpoint, so, stageContext(r, o, receivers ? "far field and receivers" : "far field"));
   endProgressLine();
   if (!run) return run.error();
   const DriverSummary& s = *run;
-  const FarFieldEstimate& estimate = stage.estimate();
-  r.summary = {s.passes, s.photons, s.noise, s.seconds, s.reason, estimate.energy(), s.secondsToTarget};
+  r.summary = {s.passes, s.photons, s.noise, s.seconds, s.reason, far.energy(), s.secondsToTarget};
   r.resumedFromPass = s.resumedFromPass;
   r.intensity = acc.result();
-  if (paths) r.farFieldPathClasses = pathClassReport(estimate.pathClasses(), r.scene, false);
-  r.segmentsPerRank = world.gather(estimate.ownSegments());
-  return {};
+  if (paths) r.farFieldPathClasses = pathClassReport(far.pathClasses(), r.scene, false);
+  r.segmentsPerRank = world.gather(far.ownSegments());  // the receivers walk the same photons
+  return s;
 }
 
-// The illuminance receivers, with the far field's share of the time (what is left of it).
+// A finished receivers' stage into the outcome.
+void keepReceivers(RunOutcome& r, IlluminanceStage stage) {
+  r.plan.notes.insert(r.plan.notes.end(), stage.notes.begin(), stage.notes.end());
+  r.illuminance = std::move(stage.maps);
+  r.partIrradiance = std::move(stage.parts);
+  r.illuminanceSummary = stage.summary;
+  if (stage.summary.reason == StopReason::Interrupted)
+    r.interruptedIn = "the illuminance receivers after pass " + std::to_string(stage.summary.passes);
+}
+
+// The illuminance receivers alone (no far field), with their share of the time left.
 Status traceReceivers(RunOutcome& r, const RunOptions& o, const EmbreeScene& embree, uint64_t sceneHash,
                       const std::function<double()>& secondsLeft) {
   const double seconds =
@@ -186,12 +186,7 @@ Status traceReceivers(RunOutcome& r, const RunOptions& o, const EmbreeScene& emb
   auto stage = traceIlluminance(r.scene, o, embree, sceneHash, seconds, stageContext(r, o, "illuminance"));
   endProgressLine();
   if (!stage) return stage.error();
-  r.plan.notes.insert(r.plan.notes.end(), stage->notes.begin(), stage->notes.end());
-  r.illuminance = std::move(stage->maps);
-  r.partIrradiance = std::move(stage->parts);
-  r.illuminanceSummary = stage->summary;
-  if (stage->summary.reason == StopReason::Interrupted)
-    r.interruptedIn = "the illuminance receivers after pass " + std::to_string(stage->summary.passes);
+  keepReceivers(r, std::move(*stage));
   return {};
 }
 
@@ -327,15 +322,24 @@ Status runSceneInto(RunOutcome& r, const RunOptions& o) {
   const uint64_t sceneHash = fingerprint(sceneText);
   const std::function<bool()> stopRequested = stopRequestOr(o.interrupted);
   const StopSignalsCaught signals(!o.interrupted);
-  if (r.plan.farField) {
-    LAMPYRIS_TRY(traceFarField(r, o, *embree, sceneHash, share));
+  if (r.plan.farField) {  // with receivers, they share the far field's photon passes and time
+    std::optional<IlluminanceSetup> receivers;
+    if (receiverStages) receivers.emplace(r.scene, o, *embree, sceneHash);
+    LAMPYRIS_ASSIGN_OR_RETURN(DriverSummary s, traceFarField(r, o, *embree, sceneHash, share * double(1 + receiverStages),
+                                                             receivers ? &*receivers : nullptr));
+    if (receivers) {  // the receivers' own photons and noise, the shared passes' stop
+      s.photons = receivers->estimate().photons();
+      s.noise = receivers->estimate().noise();
+      keepReceivers(r, receivers->results(s));
+    }
   }
   // Images share out their passes over the ranks (ImageOptions::allGather); rank 0 writes.
   // After a SIGINT/SIGTERM no stage starts (rank 0's signal decides, so all ranks agree): the
   // images not begun keep their checkpoints for --resume, and no empty image is written.
   if (r.plan.farField && r.summary.reason == StopReason::Interrupted)
-    r.interruptedIn = "the far field after pass " + std::to_string(r.summary.passes);
-  if (receiverStages && !r.interrupted())
+    r.interruptedIn = std::string(receiverStages ? "the far field and receivers" : "the far field") + " after pass " +
+                      std::to_string(r.summary.passes);
+  if (receiverStages && !r.plan.farField && !r.interrupted())
     LAMPYRIS_TRY(traceReceivers(r, o, *embree, sceneHash, secondsLeft));
   LAMPYRIS_TRY(traceImages(r, o, *embree, sceneHash, secondsLeft, stopRequested));
   if (!r.writesOutputs || !o.writeFiles) return {};
