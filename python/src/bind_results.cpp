@@ -50,8 +50,6 @@ std::vector<double> chromaticity(const IntensityGrid& g, bool wantX) {
   return out;
 }
 
-
-
 void bindIntensity(py::module_& m) {
   py::class_<IntensityView>(m, "Intensity", "The far field on its (H, V) grid: arrays indexed [v, h].")
       .def_property_readonly(

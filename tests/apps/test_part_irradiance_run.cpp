@@ -59,7 +59,8 @@ TEST(PartIrradianceRun, WritesTheTableAndItsFigures) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("Bezel: absorbed"), std::string::npos) << r.out;
   const std::string csv = testing::slurp(dir / "out" / "part_irradiance.csv");
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "part,absorbed_w,peak_w_m2,peak_x_mm,peak_y_mm,peak_z_mm,rel_noise,ci95_low_w,ci95_high_w");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "part,absorbed_w,peak_w_m2,peak_x_mm,peak_y_mm,peak_z_mm,rel_noise,ci95_low_w,ci95_high_w");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3);
   const YAML::Node run = YAML::LoadFile((dir / "out" / "run.json").string());
   const YAML::Node pi = run["part_irradiance"];
@@ -118,10 +119,12 @@ TEST(PartIrradianceRun, ResumesAndRunsUnderMpiBitIdentical) {
   EXPECT_EQ(testing::slurp(cut / "part_irradiance.csv"), expected);
   const std::string withReceiver = testing::writeText(
       dir / "receiver.yaml",
-      testing::replaceOnce(kScene, "detectors:\n",
-              "detectors:\n  illuminance:\n    - {name: r, rectangle: {center: [0, 0, 10], normal: [0, 0, 1], up: [0, "
-              "1, 0], size: [40, 40]}, pixels: [2, 2]}\n"));
-  const auto both = testing::runLampyris("run " + withReceiver + " --target-noise 0 --out " + (dir / "both").string(), dir);
+      testing::replaceOnce(
+          kScene, "detectors:\n",
+          "detectors:\n  illuminance:\n    - {name: r, rectangle: {center: [0, 0, 10], normal: [0, 0, 1], up: [0, "
+          "1, 0], size: [40, 40]}, pixels: [2, 2]}\n"));
+  const auto both =
+      testing::runLampyris("run " + withReceiver + " --target-noise 0 --out " + (dir / "both").string(), dir);
   ASSERT_EQ(both.exitCode, 0) << both.err;
   EXPECT_EQ(testing::slurp(dir / "both" / "part_irradiance.csv"), expected);
   EXPECT_TRUE(fs::exists(dir / "both" / "illuminance_r.csv"));
@@ -138,9 +141,10 @@ TEST(PartIrradianceRun, ResumesAndRunsUnderMpiBitIdentical) {
 // the plate absorbs Eₙ (A sin(el) − A⊥).
 TEST(PartIrradianceRun, SunSweepTabulatesEveryPosition) {
   const auto dir = testing::testDir("sun_sweep_run");
-  const std::string scene = testing::writeText(
-      dir / "scene.yaml", sixteenPasses(kScene, 20000) + "sun_sweep: {elevation_deg: [30, 90], azimuth_deg: [-45, 45], "
-                                                         "axis: [0, -1, 0], up: [0, 0, 1]}\n");
+  const std::string scene =
+      testing::writeText(dir / "scene.yaml", sixteenPasses(kScene, 20000) +
+                                                 "sun_sweep: {elevation_deg: [30, 90], azimuth_deg: [-45, 45], "
+                                                 "axis: [0, -1, 0], up: [0, 0, 1]}\n");
   const auto r = testing::runLampyris("sun-sweep " + scene + " --out " + (dir / "out").string(), dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const std::string csv = testing::slurp(dir / "out" / "sun_sweep.csv");

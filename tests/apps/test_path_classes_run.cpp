@@ -157,7 +157,8 @@ TEST(PathClassesRun, AnImageListsItsLightByClassAndResumesBitForBit) {
   }
   EXPECT_NEAR(sum, total, 1e-9 * total);
   // The image's intensity is the sum of its classes' (an orthographic image: I = Σ L·A).
-  EXPECT_NEAR(total * 256 * 3.75e-3 * 3.75e-3, img["intensity_cd"].as<double>(), 1e-9 * img["intensity_cd"].as<double>());
+  EXPECT_NEAR(total * 256 * 3.75e-3 * 3.75e-3, img["intensity_cd"].as<double>(),
+              1e-9 * img["intensity_cd"].as<double>());
   const std::string expected = imagePathClassesOf(dir / "whole");
   const auto cut = dir / "cut";
   ASSERT_EQ(testing::runLampyris("run " + scene + " --target-noise 0.9 --out " + cut.string(), dir).exitCode, 0);

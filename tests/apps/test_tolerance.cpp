@@ -174,8 +174,8 @@ TEST(Tolerance, BadKeysExitTwoWithFileLineAndNoOutput) {
        ":12:", "summing to 0.9"},
       {"tolerances:\n  sources:\n    led1:\n      position_mm: {normal_sigma: 5}\n", ":12:", "4 sigma within ±10"},
       {"tolerances:\n  sources:\n    led1:\n      tilt_deg: {uniform: [-20, 1]}\n", ":12:", "−10 ≤ lo < hi ≤ 10"},
-      {"tolerances:\n  parts:\n    Lens*:\n      translate_mm: {normal_sigma: 0.1}\n", ":11:",
-       "expected a name or glob matching a part (the scene has no parts)"},
+      {"tolerances:\n  parts:\n    Lens*:\n      translate_mm: {normal_sigma: 0.1}\n",
+       ":11:", "expected a name or glob matching a part (the scene has no parts)"},
       {"tolerances:\n  materials:\n    al:\n      reflectance: {uniform: [0.8, 0.9]}\n", ":11:", "material 'al'"},
       {"tolerances:\n  sources:\n    led1:\n      chromaticity: {quad: [[0.68, 0.30], [0.70, 0.30], [0.68, 0.28], "
        "[0.70, 0.28]]}\n",

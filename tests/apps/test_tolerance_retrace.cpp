@@ -42,8 +42,8 @@ std::string cupScene(const std::string& led, const std::string& tolerances, long
          "convention: vertical_polar}\n"
          "regulation: {standard: UN-R148, function: stop, category: S1, color: red}\n"
          "trace: {seed: 3, photons_per_pass: " +
-         std::to_string(photons) +
-         ", min_passes: 4, max_passes: 4, target_noise: 1e-9, max_seconds: 1e9}\n" + tolerances;
+         std::to_string(photons) + ", min_passes: 4, max_passes: 4, target_noise: 1e-9, max_seconds: 1e9}\n" +
+         tolerances;
 }
 
 // tolerance_samples.csv as columns by header name.
@@ -107,7 +107,8 @@ std::string xyz(double x, double y, double z) {
 // 4 σ of the two traces' noise, and the spread is many times that noise.
 TEST(ToleranceRetrace, PositionSpreadInTheCupMatchesRetracesAtTheExtremes) {
   const auto dir = testing::testDir("tolerance_position_cup");
-  const std::string tol = "tolerances:\n  samples: 10\n  seed: 7\n  sources:\n    led: {position_mm: {uniform: [-0.4, 0.4]}}\n";
+  const std::string tol =
+      "tolerances:\n  samples: 10\n  seed: 7\n  sources:\n    led: {position_mm: {uniform: [-0.4, 0.4]}}\n";
   const std::string path = testing::writeText(dir / "scene.yaml", cupScene("0, 0, 0", tol, 50'000));
   const auto r = testing::runLampyris("tolerance " + path + " --out " + (dir / "out").string(), dir);
   ASSERT_NE(r.exitCode, 2) << r.out << r.err;
@@ -120,9 +121,9 @@ TEST(ToleranceRetrace, PositionSpreadInTheCupMatchesRetracesAtTheExtremes) {
   }
   double sigma = 0;
   for (const size_t k : {lo, hi}) {
-    const std::string led = xyz(at(cols, "led dx_mm (mm along the source's x)", k),
-                                at(cols, "led dy_mm (mm along the source's y)", k),
-                                at(cols, "led dz_mm (mm along the source's z)", k));
+    const std::string led =
+        xyz(at(cols, "led dx_mm (mm along the source's x)", k), at(cols, "led dy_mm (mm along the source's y)", k),
+            at(cols, "led dz_mm (mm along the source's z)", k));
     const auto sub = dir / ("retrace_" + std::to_string(k));
     fs::create_directories(sub);
     const HvValue direct = runHv(sub, cupScene(led, "", 50'000), "--seed 11");
@@ -157,8 +158,8 @@ TEST(ToleranceRetrace, CommonRandomNumbersCancelTheNoiseOfSmallDifferences) {
   std::map<std::string, std::vector<std::string>> study[2];
   for (int i = 0; i < 2; ++i) {
     const auto out = dir / ("out" + std::to_string(i + 1));
-    const auto r = testing::runLampyris(
-        "tolerance " + path + " --seed " + std::to_string(i + 1) + " --out " + out.string(), dir);
+    const auto r =
+        testing::runLampyris("tolerance " + path + " --seed " + std::to_string(i + 1) + " --out " + out.string(), dir);
     ASSERT_NE(r.exitCode, 2) << r.out << r.err;
     study[i] = readSamples(out / "tolerance_samples.csv");
   }
@@ -186,10 +187,12 @@ namespace {
 // A Lambertian LED of 100 lm over a 400 mm mirror (R = 0.7) whose reflectance the tolerances
 // draw in [0.5, 0.9], 4 passes of `photons`; `tolerances` the block's other lines.
 std::string mirrorScene(long photons, const std::string& tolerances) {
-  return "version: 1\ngeometry:\n  - {name: Mirror, shape: {type: rectangle, center: [0, 0, -5], normal: [0, 0, 1], up: "
+  return "version: 1\ngeometry:\n  - {name: Mirror, shape: {type: rectangle, center: [0, 0, -5], normal: [0, 0, 1], "
+         "up: "
          "[0, 1, 0], size: [400, 400]}, material: mir}\n"
          "materials:\n  mir: {type: mirror, reflectance: 0.7}\n"
-         "sources:\n  - {name: led, type: led, position: [0, 0, 0], axis: [0, 0, -1], up: [0, 1, 0], emitter_mm: [1, 1], "
+         "sources:\n  - {name: led, type: led, position: [0, 0, 0], axis: [0, 0, -1], up: [0, 1, 0], emitter_mm: [1, "
+         "1], "
          "flux_lm: 100,\n     distribution: lambertian, spectrum: {peak_nm: 625, fwhm_nm: 18}}\n"
          "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], h_deg: [-45, 45, 5], v_deg: [-15, 15, 5], "
          "convention: vertical_polar}\n"
@@ -215,8 +218,8 @@ TEST(ToleranceRetrace, MirrorReflectanceToleranceIsProportional) {
   IntensityGrid g = loaded->intensity->grid;
   int ih = 0, iv = 0;
   ASSERT_TRUE(regulation::binCentredOn(g, {0, 0}, ih, iv));
-  const double cosMean = testing::binAverage(g, loaded->intensity->frame, ih, iv,
-                                             [](const Vec3d& d) { return std::max(0.0, d.z); });
+  const double cosMean =
+      testing::binAverage(g, loaded->intensity->frame, ih, iv, [](const Vec3d& d) { return std::max(0.0, d.z); });
   const double perR = 100 / std::numbers::pi * cosMean;  // cd per unit reflectance
   const double binShare = cosMean / std::numbers::pi * std::pow(5 * std::numbers::pi / 180, 2);  // of the photons
   const double relNoise = std::sqrt((1 - binShare) / (4e5 * binShare));
@@ -241,9 +244,11 @@ TEST(ToleranceRetrace, MpiRanksShareTheSamplesAndGiveTheOneProcessResult) {
   const std::string path = testing::writeText(dir / "scene.yaml", scene);
   const auto one = testing::runLampyris("tolerance " + path + " --threads 1 --out " + (dir / "one").string(), dir);
   ASSERT_NE(one.exitCode, 2) << one.out << one.err;
-  const auto two = testing::runLampyrisUnderMpi(2, "tolerance " + path + " --threads 1 --out " + (dir / "two").string(), dir);
+  const auto two =
+      testing::runLampyrisUnderMpi(2, "tolerance " + path + " --threads 1 --out " + (dir / "two").string(), dir);
   ASSERT_EQ(two.exitCode, one.exitCode) << two.out << two.err;
-  EXPECT_EQ(testing::slurp(dir / "two" / "tolerance_samples.csv"), testing::slurp(dir / "one" / "tolerance_samples.csv"));
+  EXPECT_EQ(testing::slurp(dir / "two" / "tolerance_samples.csv"),
+            testing::slurp(dir / "one" / "tolerance_samples.csv"));
   const YAML::Node a = YAML::LoadFile((dir / "one" / "tolerance.json").string());
   const YAML::Node b = YAML::LoadFile((dir / "two" / "tolerance.json").string());
   for (const char* key : {"yield", "points", "first_to_fail"}) {
@@ -257,23 +262,23 @@ TEST(ToleranceRetrace, MpiRanksShareTheSamplesAndGiveTheOneProcessResult) {
 // The re-traced keys' bad values: exit 2, the scene's file:line, what was found, no output.
 TEST(ToleranceRetrace, BadKeysExitTwoWithFileLine) {
   const std::vector<testing::BadTolerance> cases = {
-      {"tolerances:\n  parts:\n    Lens*: {translate_mm: {normal_sigma: 0.1}}\n", ":16:",
-       "found tolerances for parts 'Lens*', expected a name or glob matching a part (Reflector)"},
+      {"tolerances:\n  parts:\n    Lens*: {translate_mm: {normal_sigma: 0.1}}\n",
+       ":16:", "found tolerances for parts 'Lens*', expected a name or glob matching a part (Reflector)"},
       {"tolerances:\n  parts:\n    Reflector: {}\n", ":16:", "expected translate_mm or rotate_deg"},
-      {"tolerances:\n  parts:\n    Reflector: {rotate_deg: {normal_sigma: 0.1, uniform: [0, 1]}}\n", ":16:",
-       "found both of normal_sigma and uniform in 'rotate_deg'"},
+      {"tolerances:\n  parts:\n    Reflector: {rotate_deg: {normal_sigma: 0.1, uniform: [0, 1]}}\n",
+       ":16:", "found both of normal_sigma and uniform in 'rotate_deg'"},
       {"tolerances:\n  materials:\n    al: {reflectance: {uniform: [0.9, 1.2]}}\n", ":16:", "0 ≤ lo < hi ≤ 1"},
       {"tolerances:\n  materials:\n    al: {reflectance: {normal: [0.9, 0.05]}}\n", ":16:", "mean + 3·sigma ≤ 1"},
       {"tolerances:\n  materials:\n    al: {transmittance: {uniform: [0.1, 0.2]}}\n", ":16:", "a lambert diffuser"},
-      {"tolerances:\n  materials:\n    black: {reflectance: {uniform: [0.1, 0.2]}}\n", ":16:",
-       "material 'black' of type absorber"},
+      {"tolerances:\n  materials:\n    black: {reflectance: {uniform: [0.1, 0.2]}}\n",
+       ":16:", "material 'black' of type absorber"},
       {"tolerances:\n  materials:\n    steel: {reflectance: {uniform: [0.1, 0.2]}}\n", ":16:", "material 'steel'"},
       {"tolerances:\n  sources:\n    led: {tilt_deg: {normal_sigma: -1}}\n", ":16:", "found normal_sigma -1"},
       {"tolerances:\n  sources:\n    led: {position_mm: {sigma: 0.1}}\n", ":16:", "normal_sigma"},
-      {"tolerances:\n  sources:\n    led: {position_mm: {normal_sigma: 0.1, axes: [x, w]}}\n", ":16:",
-       "found axis 'w', expected a list of distinct axes out of [x, y, z]"},
-      {"tolerances:\n  sources:\n    led: {tilt_deg: {normal_sigma: 0.1, axes: [z]}}\n", ":16:",
-       "found axis 'z', expected a list of distinct axes out of [x, y]"},
+      {"tolerances:\n  sources:\n    led: {position_mm: {normal_sigma: 0.1, axes: [x, w]}}\n",
+       ":16:", "found axis 'w', expected a list of distinct axes out of [x, y, z]"},
+      {"tolerances:\n  sources:\n    led: {tilt_deg: {normal_sigma: 0.1, axes: [z]}}\n",
+       ":16:", "found axis 'z', expected a list of distinct axes out of [x, y]"},
   };
   testing::expectRefused(cases, [](const std::string& t) { return cupScene("0, 0, 0", t, 1000); });
 }

@@ -3,11 +3,11 @@
 // the printed corner points and the spectral locus of the embedded CIE table.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <tuple>
-#include <unistd.h>
 
 #include "grid_maker.h"
 #include "lampyris/core/cie.h"
@@ -202,7 +202,9 @@ void inward(const CitedLine& l, double& nx, double& ny) {
   nx = l.a / n;
   ny = l.b / n;
 }
-double citedDistance(const CitedLine& l, double x, double y) { return (l.a * x + l.b * y - l.c) / std::hypot(l.a, l.b); }
+double citedDistance(const CitedLine& l, double x, double y) {
+  return (l.a * x + l.b * y - l.c) / std::hypot(l.a, l.b);
+}
 struct Vec2 {
   double x, y;
 };
@@ -234,8 +236,8 @@ void corner(size_t k, double delta, const Expect& expect) {
   const double cosAngle = nix * njx + niy * njy, k1 = delta / (1 + cosAngle);
   const double inX = px + k1 * (nix + njx), inY = py + k1 * (niy + njy);  // delta inside both
   expect(inX, inY, true, name + ", just inside");
-  for (const auto& [n, t, line] : {std::tuple{Vec2{nix, niy}, Vec2{-njy, njx}, li.name},
-                                   std::tuple{Vec2{njx, njy}, Vec2{-niy, nix}, lj.name}}) {
+  for (const auto& [n, t, line] :
+       {std::tuple{Vec2{nix, niy}, Vec2{-njy, njx}, li.name}, std::tuple{Vec2{njx, njy}, Vec2{-niy, nix}, lj.name}}) {
     const double along = n.x * t.x + n.y * t.y;  // the other line's direction, against this one's normal
     const double s = -2 * delta / along;
     expect(inX + s * t.x, inY + s * t.y, false, name + ", just outside " + line);
@@ -274,13 +276,15 @@ TEST(SelectiveYellow, CornersAndLinesAgreeWithTheCitedLimits) {
     std::vector<size_t> ends;  // the corners on this line
     for (size_t k = 0; k < std::size(kSyCorners); ++k)
       if (kSyCornerLines[k][0] == int(i) || kSyCornerLines[k][1] == int(i)) {
-        EXPECT_LT(std::abs(citedDistance(l, kSyCorners[k][0], kSyCorners[k][1])), 6e-4) << "SY" << k + 1 << " " << l.name;
+        EXPECT_LT(std::abs(citedDistance(l, kSyCorners[k][0], kSyCorners[k][1])), 6e-4)
+            << "SY" << k + 1 << " " << l.name;
         ends.push_back(k);
       }
     ASSERT_EQ(ends.size(), 2u) << l.name;
     double nx, ny;
     inward(l, nx, ny);
-    double mx = (kSyCorners[ends[0]][0] + kSyCorners[ends[1]][0]) / 2, my = (kSyCorners[ends[0]][1] + kSyCorners[ends[1]][1]) / 2;
+    double mx = (kSyCorners[ends[0]][0] + kSyCorners[ends[1]][0]) / 2,
+           my = (kSyCorners[ends[0]][1] + kSyCorners[ends[1]][1]) / 2;
     const double d = citedDistance(l, mx, my);
     mx -= d * nx;  // onto the cited line
     my -= d * ny;

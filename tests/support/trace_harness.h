@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "lampyris/trace/path/embree_scene.h"
 #include "lampyris/trace/far_field/far_field_estimate.h"
+#include "lampyris/trace/path/embree_scene.h"
 #include "scene_files.h"
 
 namespace lampyris::testing {

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "lampyris/core/statistics.h"
-#include "lampyris/trace/receivers/illuminance.h"
 #include "lampyris/trace/lights/light.h"
+#include "lampyris/trace/receivers/illuminance.h"
 #include "trace_harness.h"
 
 namespace lampyris::cie171 {

@@ -133,9 +133,10 @@ inline NoiseHonesty spreadOverPredictedNoise(const LoadedScene& s, const ImageDe
 
 // Prints the measure and checks the ratio within its band.
 inline void expectHonestNoise(const NoiseHonesty& h) {
-  std::printf("observed spread / predicted standard error = %.3f; effective dof %.0f observed, %.0f predicted; "
-              "band at false alarm 1e-3 [%.3f, %.3f]\n",
-              h.ratio, h.dofObserved, h.dofPredicted, h.lower, h.upper);
+  std::printf(
+      "observed spread / predicted standard error = %.3f; effective dof %.0f observed, %.0f predicted; "
+      "band at false alarm 1e-3 [%.3f, %.3f]\n",
+      h.ratio, h.dofObserved, h.dofPredicted, h.lower, h.upper);
   EXPECT_GT(h.ratio, h.lower);
   EXPECT_LT(h.ratio, h.upper);
 }

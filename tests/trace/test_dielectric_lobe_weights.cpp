@@ -77,7 +77,7 @@ TEST(DielectricLobeWeights, TableOfIndicesGivesLobeWeightAtAtEveryNode) {
     mixed += anyZero && anyLobe;
   }
   EXPECT_GT(compared, 16 * 19000);
-  EXPECT_GT(mixed, 100);  // the lobe changes across the nodes in these cases: each node decided apart
+  EXPECT_GT(mixed, 100);                  // the lobe changes across the nodes in these cases: each node decided apart
   EXPECT_GT(refractedInRadiance, 10000);  // 1/η² weights compared, not only 0 and 1
 }
 

@@ -98,7 +98,7 @@ TEST(ImageAdaptive, PredictedNoiseEqualsSpreadOverSeeds) {
   auto s = testing::loadInline(testing::testDir("image_adaptive_seeds"), kImage.scene());
   ASSERT_TRUE(s.embree);
   const auto h = testing::spreadOverPredictedNoise(s, s.scene.images[0], 64, 6,
-                                                  [](int k) { return options(true, 6, 500 + uint64_t(k)); });
+                                                   [](int k) { return options(true, 6, 500 + uint64_t(k)); });
   // Pooled over the edge pixels (the only ones with variance: 63 dof each in the spread and
   // 64 × 5 in the prediction), the band an honest estimate stays in at false alarm 1e-3 comes
   // from the F distribution of the two pooled variances (image_harness.h's NoiseHonesty): about

@@ -7,8 +7,8 @@
 #include <numbers>
 
 #include "image_harness.h"
-#include "lit_plane.h"
 #include "lampyris/core/statistics.h"
+#include "lit_plane.h"
 
 namespace lampyris {
 

@@ -7,10 +7,10 @@
 // in closed form (lambertian_over_plane.h). The binning counts the flux leaving into the cone
 // over A_pixel · π sin²θc, the flux a Lambertian surface of luminance L sends into it, so the
 // image's expected value is L (the 10° cone used here bins 25 times the photons of the default
-// 2°; over Ω_cone instead it would read L · (1 + cos θc)/2, 0.76 % low). Checked within the image's own noise (the spread of its passes,
-// Student t with P − 1 dof): every pixel expecting ≥ 20 photons a pass, and the image's sum
-// (σ the root-sum-square of the pixels': a photon lands in one pixel only, so their covariances
-// are negative and the sum's true σ is at most that), at family-wise false alarm 1e-3. Fixed seed.
+// 2°; over Ω_cone instead it would read L · (1 + cos θc)/2, 0.76 % low). Checked within the image's own noise (the
+// spread of its passes, Student t with P − 1 dof): every pixel expecting ≥ 20 photons a pass, and the image's sum (σ
+// the root-sum-square of the pixels': a photon lands in one pixel only, so their covariances are negative and the sum's
+// true σ is at most that), at family-wise false alarm 1e-3. Fixed seed.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -93,9 +93,10 @@ TEST(ImageForward, LambertianPlaneUnderAnLedHasItsAnalyticLuminance) {
           << "pixel " << px << "," << py << ": " << r.Y[i] << " ± " << sigma << " cd/m², exact " << exact;
     }
   const double zSum = (sum - exactSum) / std::sqrt(var);
-  std::printf("%d pixels tested, worst |z| %.2f; the image's sum %.1f ± %.1f cd/m² (%.2f %%), exact %.1f, z = %.2f "
-              "(threshold %.2f)\n",
-              tested, worst, sum, std::sqrt(var), 100 * std::sqrt(var) / sum, exactSum, zSum, t);
+  std::printf(
+      "%d pixels tested, worst |z| %.2f; the image's sum %.1f ± %.1f cd/m² (%.2f %%), exact %.1f, z = %.2f "
+      "(threshold %.2f)\n",
+      tested, worst, sum, std::sqrt(var), 100 * std::sqrt(var) / sum, exactSum, zSum, t);
   EXPECT_LE(std::abs(zSum), t);
   EXPECT_LT(std::sqrt(var), 0.02 * exactSum) << "too noisy to tell a few per cent";
 }

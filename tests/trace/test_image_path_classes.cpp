@@ -17,9 +17,9 @@
 #include <cstdio>
 #include <numbers>
 
+#include "fresnel_formula.h"
 #include "lampyris/trace/images/image_render.h"
 #include "lampyris/trace/path/path_class.h"
-#include "fresnel_formula.h"
 #include "trace_harness.h"
 
 namespace lampyris {
@@ -62,9 +62,9 @@ TEST(ImagePathClasses, JoiningReadsTheCameraSideBackward) {
   EXPECT_EQ(visitEvents(direct, 0), "T");
   // A camera side that reflects off the bezel and then, inside the lens, meets the light: the
   // lens visit of the light and of the camera are one visit, in the light's order of events.
-  const PathClass inLens = joinPathClasses(follow(6, {{0, kTransmit}, {0, 0}}, true),
-                                           follow(6, {{2, kReflect}, {0, kReflect}, {0, 0}}, true),
-                                           VertexEvent::Transmitted, 6);
+  const PathClass inLens =
+      joinPathClasses(follow(6, {{0, kTransmit}, {0, 0}}, true),
+                      follow(6, {{2, kReflect}, {0, kReflect}, {0, 0}}, true), VertexEvent::Transmitted, 6);
   ASSERT_EQ(inLens.visits, 2);
   EXPECT_EQ(visitEvents(inLens, 0), "T T R");
   EXPECT_EQ(inLens.part[1], 2u);
@@ -83,7 +83,9 @@ constexpr double kSunLx = 100000, kSunDeg = 60, kIor = 1.5, kRho = 0.8;
 std::string plateUnderSlabScene() {
   char sun[120];
   std::snprintf(sun, sizeof sun, "[%.15f, 0, %.15f]", std::sin(kSunDeg * kPi / 180), -std::cos(kSunDeg * kPi / 180));
-  return std::string("version: 1\nmaterials:\n  glass: {type: dielectric, ior: 1.5}\n  white: {type: lambert, reflectance: 0.8}\n") +
+  return std::string(
+             "version: 1\nmaterials:\n  glass: {type: dielectric, ior: 1.5}\n  white: {type: lambert, reflectance: "
+             "0.8}\n") +
          "geometry:\n"
          "  - {name: Slab, shape: {type: box, min: [-100, -100, -10], max: [100, 100, 0]}, material: glass}\n"
          "  - {name: Plate, shape: {type: box, min: [-75, -75, -16], max: [75, 75, -15]}, material: white}\n"
@@ -92,7 +94,8 @@ std::string plateUnderSlabScene() {
          ", illuminance_lx: 100000, angular_diameter_deg: 0.01,\n     spectrum: {file: line.csv}}\n"
          "detectors:\n"
          "  intensity: {axis: [0, 0, 1], up: [0, 1, 0], right: [1, 0, 0], h_deg: [-1, 1, 1], v_deg: [-1, 1, 1]}\n"
-         "  images:\n    - {name: top, view: {h_deg: 0, v_deg: 0}, center: [0, 0, -15], pixels: [16, 16], pixel_mm: 3.75}\n"
+         "  images:\n    - {name: top, view: {h_deg: 0, v_deg: 0}, center: [0, 0, -15], pixels: [16, 16], pixel_mm: "
+         "3.75}\n"
          "trace: {path_classes: {max_visits: 6, top: 12}}\n";
 }
 
@@ -149,8 +152,8 @@ TEST(ImagePathClasses, PlateUnderASlabSeparatesBothGhostsByTheirFresnelShares) {
   auto expectClass = [&](const std::string& name, double expected) {
     const PathClassResult* c = findClass(r, name);
     ASSERT_NE(c, nullptr) << "no class " << name;
-    std::printf("  %-34s %10.4f ± %.4f cd/m² (expected %.4f, share %.5f)\n", name.c_str(), c->lm, c->sigmaLm,
-                expected, c->share);
+    std::printf("  %-34s %10.4f ± %.4f cd/m² (expected %.4f, share %.5f)\n", name.c_str(), c->lm, c->sigmaLm, expected,
+                c->share);
     EXPECT_NEAR(c->lm, expected, 5 * c->sigmaLm) << name << ": σ " << c->sigmaLm << " cd/m²";
     EXPECT_LT(c->sigmaLm, 0.1 * expected) << name << ": too noisy to tell";
     // The sunlit field is uniform: each class lands over the whole image, centred on it.
@@ -174,10 +177,11 @@ TEST(ImagePathClasses, PanelSeenThroughASlabIsClassedByTheCameraPaths) {
   testing::writeText(dir / "line.csv", "nm,value\n555,1\n555.25,1\n");
   std::string yaml = plateUnderSlabScene();
   yaml.replace(yaml.find("  - {name: Plate"), yaml.find("sources:") - yaml.find("  - {name: Plate"), "");
-  yaml.replace(yaml.find("sources:"), yaml.find("detectors:") - yaml.find("sources:"),
-               "sources:\n  - {name: panel, type: surface, luminance_cd_m2: 1000, distribution: lambertian,\n"
-               "     shape: {type: rectangle, center: [0, 0, -15], normal: [0, 0, 1], up: [0, 1, 0], size: [150, 150]},\n"
-               "     spectrum: {file: line.csv}}\n");
+  yaml.replace(
+      yaml.find("sources:"), yaml.find("detectors:") - yaml.find("sources:"),
+      "sources:\n  - {name: panel, type: surface, luminance_cd_m2: 1000, distribution: lambertian,\n"
+      "     shape: {type: rectangle, center: [0, 0, -15], normal: [0, 0, 1], up: [0, 1, 0], size: [150, 150]},\n"
+      "     spectrum: {file: line.csv}}\n");
   auto s = testing::loadInline(dir, yaml);
   ASSERT_TRUE(s.embree);
   const double R = testing::unpolarisedFresnel(0, kIor), T = 1 - R;

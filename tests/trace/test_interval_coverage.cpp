@@ -15,11 +15,11 @@
 #include <functional>
 #include <numbers>
 
+#include "blackbody_efficacy.h"
 #include "coverage_tally.h"
 #include "far_field_exact.h"
 #include "illuminance_scenes.h"
 #include "image_harness.h"
-#include "blackbody_efficacy.h"
 #include "lampyris/core/statistics.h"
 #include "lit_plane.h"
 #include "mirror_lit_diffuser.h"
@@ -77,8 +77,8 @@ CoverageTally receiverCoverage(const std::string& method, long passes, int seeds
       "materials:\n  black: {type: absorber}\n"
       "geometry:\n  - {name: ground, shape: {type: rectangle, center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0],"
       " size: [3000, 3000]}, material: black}\n";
-  auto s = testing::loadWithLine("coverage_receiver_" + method,
-                                 testing::ledScene(testing::floorReceiver(method), ground));
+  auto s =
+      testing::loadWithLine("coverage_receiver_" + method, testing::ledScene(testing::floorReceiver(method), ground));
   CoverageTally tally;
   if (!s.embree) return tally;
   const ReceiverSet rs(s.scene.illuminance);
@@ -114,8 +114,9 @@ CoverageTally partIrradianceCoverage(long passes, int seeds, long photons) {
     yaml += buf;
     exact.push_back(1e5 * std::cos(tilt) * 4e-4 / k);
   }
-  yaml += "sources:\n  - {name: sun, type: sun, direction: [0, 0, -1], illuminance_lx: 100000}\n"
-          "detectors:\n  part_irradiance: {parts: [\"plate*\"], patch_mm: 10}\n";
+  yaml +=
+      "sources:\n  - {name: sun, type: sun, direction: [0, 0, -1], illuminance_lx: 100000}\n"
+      "detectors:\n  part_irradiance: {parts: [\"plate*\"], patch_mm: 10}\n";
   auto s = testing::loadInline(testDir("coverage_part_irradiance"), yaml);
   CoverageTally tally;
   if (!s.embree) return tally;
@@ -215,7 +216,8 @@ CoverageTally bidirectionalImageCoverage(long passes, int seeds) {
   return imageCoverage(
       s,
       [&](int seed) { return testing::fixedPasses(ImageMethod::Bidirectional, passes, 40000, 1, uint64_t(50 + seed)); },
-      seeds, [](int px, int py) {
+      seeds,
+      [](int px, int py) {
         if (px == 0 || px == 13 || py == 0 || py == 4) return -1.0;
         return Lit::pixelLuminance(-7 + px, 6 - py, 1);
       });
@@ -296,8 +298,7 @@ TEST(IntervalCoverage, BidirectionalImagePerPixelAtTwoFourAndSixteenPasses) {
 // Backward images (camera paths and shadow rays alone): the same intervals as bidirectional ones.
 TEST(IntervalCoverage, BackwardImagePerPixelAtTwoFourAndSixteenPasses) {
   for (const long passes : {2L, 4L, 16L})
-    expectHonest(backwardImageCoverage(passes, 30),
-                 "backward image, " + std::to_string(passes) + " passes");
+    expectHonest(backwardImageCoverage(passes, 30), "backward image, " + std::to_string(passes) + " passes");
 }
 
 // Part irradiance: the absorbed powers' errors come from the photon batches.

@@ -92,8 +92,7 @@ TEST(PartIrradiance, ParaboloidFocusesRhoEnApertureOnTheReceiver) {
 
 // Absorbing plates 100 × 100 mm at 0°, 45° and 75° to sunlight along −z, apart from each other.
 TEST(PartIrradiance, TiltedPlatesAbsorbEnCosThetaA) {
-  std::string yaml =
-      "version: 1\nmaterials:\n  black: {type: absorber}\ngeometry:\n";
+  std::string yaml = "version: 1\nmaterials:\n  black: {type: absorber}\ngeometry:\n";
   const double angles[] = {0, 45, 75};
   for (int i = 0; i < 3; ++i) {
     const double t = angles[i] * kPi / 180;

@@ -12,9 +12,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "lampyris/trace/receivers/illuminance.h"
-#include "lampyris/trace/lights/light.h"
 #include "fresnel_formula.h"
+#include "lampyris/trace/lights/light.h"
+#include "lampyris/trace/receivers/illuminance.h"
 #include "trace_harness.h"
 
 namespace lampyris {
@@ -121,7 +121,8 @@ std::string slabScene() {
   std::snprintf(sun, sizeof sun, "[%.15f, 0, %.15f]", std::sin(kIncidenceDeg * kPi / 180),
                 -std::cos(kIncidenceDeg * kPi / 180));
   return std::string("version: 1\nmaterials:\n  glass: {type: dielectric, ior: 1.5}\n") +
-         "geometry:\n  - {name: Slab, shape: {type: box, min: [-100, -100, -10], max: [100, 100, 0]}, material: glass}\n"
+         "geometry:\n  - {name: Slab, shape: {type: box, min: [-100, -100, -10], max: [100, 100, 0]}, material: "
+         "glass}\n"
          "sources:\n  - {name: sun, type: sun, direction: " +
          sun +
          ", illuminance_lx: 100000, angular_diameter_deg: 0.01,\n"

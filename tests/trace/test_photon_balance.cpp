@@ -25,7 +25,8 @@ constexpr double kPixelMm = 0.5, kCentre = 3;
 
 // The analytic luminance of pixel (px, py) of sceneWithDirectLed(0)'s image, cd/m².
 double exactLuminance(int px, int py) {
-  const double x0 = kCentre - kPixels * kPixelMm / 2 + px * kPixelMm, y1 = kCentre + kPixels * kPixelMm / 2 - py * kPixelMm;
+  const double x0 = kCentre - kPixels * kPixelMm / 2 + px * kPixelMm,
+               y1 = kCentre + kPixels * kPixelMm / 2 - py * kPixelMm;
   return Lit::pixelLuminance(x0, y1 - kPixelMm, kPixelMm);
 }
 // Its brightest pixel's, about (the inner edge of the lit ring).
@@ -42,7 +43,6 @@ bool awayFromEdges(int px, int py) {
   return withinOuter && !meetsInner;
 }
 
-
 // Time to a noise target in the model, up to a constant: Q(N)·cost(N).
 double modelTime(const PhotonBalanceInput& in, double n) {
   const double q = in.shares.camera + in.shares.photons * double(in.pilotPhotons) / n;
@@ -54,9 +54,10 @@ double modelTime(const PhotonBalanceInput& in, double n) {
 std::string sceneWithDirectLed(double directLm) {
   std::string yaml = Lit::scene("top", kCentre, kCentre, kPixels, kPixels, kPixelMm);
   if (directLm <= 0) return yaml;
-  const std::string led = "  - {name: down, position: [8, 8, 20], axis: [0, 0, -1], up: [0, 1, 0], emitter_mm: [0, 0], "
-                          "flux_lm: " + std::to_string(directLm) +
-                          ", distribution: lambertian, spectrum: {peak_nm: 555, fwhm_nm: 20}}\n";
+  const std::string led =
+      "  - {name: down, position: [8, 8, 20], axis: [0, 0, -1], up: [0, 1, 0], emitter_mm: [0, 0], "
+      "flux_lm: " +
+      std::to_string(directLm) + ", distribution: lambertian, spectrum: {peak_nm: 555, fwhm_nm: 20}}\n";
   const size_t at = yaml.find("detectors:");
   return yaml.insert(at, led);
 }
@@ -75,7 +76,8 @@ TEST(PhotonBalance, ChoosesTheLeastTimeOfTheCostModel) {
     double camera, photons, cameraRays, photonRays;
   };
   const long n0 = 1'000'000;
-  for (const Case& c : {Case{1, 1e-3, 4e6, 5e6}, Case{1, 1, 4e6, 5e6}, Case{1, 0.05, 1e6, 8e6}, Case{3, 0.2, 2e7, 3e6}}) {
+  for (const Case& c :
+       {Case{1, 1e-3, 4e6, 5e6}, Case{1, 1, 4e6, 5e6}, Case{1, 0.05, 1e6, 8e6}, Case{3, 0.2, 2e7, 3e6}}) {
     PhotonBalanceInput in;
     in.shares = {c.camera, c.photons, 100};
     in.pilotPhotons = n0;
@@ -152,9 +154,10 @@ TEST(PhotonBalance, PilotHalvesMeasureThePhotonsShareOfTheNoise) {
       }
     const double measured = change / double(lit);
     const double predicted = q.photons / double(q.litPixels) * double(n0) * (1.0 / n1 - 1.0 / n2);
-    std::printf("%s samples, per-pass relative variance over %ld lit pixels: change from %ld to %ld photons %.4g, "
-                "predicted by the pilot's halves %.4g (ratio %.3f)\n",
-                adaptive ? "adaptive" : "uniform", lit, n1, n2, measured, predicted, measured / predicted);
+    std::printf(
+        "%s samples, per-pass relative variance over %ld lit pixels: change from %ld to %ld photons %.4g, "
+        "predicted by the pilot's halves %.4g (ratio %.3f)\n",
+        adaptive ? "adaptive" : "uniform", lit, n1, n2, measured, predicted, measured / predicted);
     EXPECT_NEAR(measured / predicted, 1, 0.3) << (adaptive ? "adaptive" : "uniform");
   }
 }
@@ -188,12 +191,14 @@ TEST(PhotonBalance, FollowsThePhotonsShareAndKeepsTheImageUnbiased) {
   const PhotonNoiseShares& q = withDirect.photonBalance->shares;
   const double predicted = (q.camera + q.photons) / double(q.litPixels);
   const double measured = atCap.noise * atCap.noise * double(passes);
-  std::printf("with a direct LED at %ld photons, per-pass relative variance over lit pixels: %.4g measured, %.4g "
-              "predicted (the photons' share %.4g)\n",
-              n0, measured, predicted, q.photons / double(q.litPixels));
+  std::printf(
+      "with a direct LED at %ld photons, per-pass relative variance over lit pixels: %.4g measured, %.4g "
+      "predicted (the photons' share %.4g)\n",
+      n0, measured, predicted, q.photons / double(q.litPixels));
   EXPECT_NEAR(measured / predicted, 1, 0.3);
   bool noted = false;
-  for (const auto& n : withDirect.plan.notes) noted = noted || n.find("photons per pass (the plan's choice") != std::string::npos;
+  for (const auto& n : withDirect.plan.notes)
+    noted = noted || n.find("photons per pass (the plan's choice") != std::string::npos;
   EXPECT_TRUE(noted) << "the plan says how many photons a pass takes";
 
   const int pixels = kPixels;

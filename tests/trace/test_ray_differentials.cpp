@@ -107,8 +107,7 @@ TEST(RayDifferentials, RadiusThroughAParaboloidMirrorIsTheMagnifiedFootprint) {
 TEST(RayDifferentials, ImageReportsTheRadiiAtItsVisibilityPoints) {
   auto s = testing::loadInline(testing::testDir("ray_differentials_report"), cupScene());
   ASSERT_TRUE(s.embree);
-  const auto r =
-      testing::render(s, s.scene.images[0], testing::fixedPasses(ImageMethod::Bidirectional, 2, 20000, 2));
+  const auto r = testing::render(s, s.scene.images[0], testing::fixedPasses(ImageMethod::Bidirectional, 2, 20000, 2));
   const double direct = kPixelMm / std::sqrt(std::numbers::pi);
   std::printf("radius at the points: mean %.4f mm, 95th percentile %.4f mm (direct view %.4f mm)\n",
               r.pointRadiusMeanMm, r.pointRadiusP95Mm, direct);

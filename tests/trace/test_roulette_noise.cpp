@@ -46,8 +46,7 @@ std::string beam() {
 std::string mirrorsScene(const std::string& beamFile) {
   char rho[32];
   std::snprintf(rho, sizeof rho, "%.2f", kRho);
-  return std::string("version: 1\n") +
-         "materials:\n  dim: {type: mirror, reflectance: " + rho +
+  return std::string("version: 1\n") + "materials:\n  dim: {type: mirror, reflectance: " + rho +
          "}\n"
          "geometry:\n"
          "  - {name: lower, shape: {type: rectangle, center: [30, 0, 0], normal: [0, 0, 1], up: [0, 1, 0], size: [60, "
@@ -82,8 +81,9 @@ TEST(RouletteNoise, ReportedSigmaMatchesTheSpreadOverSeedsAtReflectanceFivePerce
   double mean = 0;
   for (double v : values) mean += v / kSeeds;
   const double ratio = sampleVariance(values) / reportedVar;
-  std::printf("I exact %.6g cd, mean over seeds %.6g cd; spread %.4g cd, reported sigma %.4g cd (variance ratio %.3f)\n",
-              exact, mean, std::sqrt(sampleVariance(values)), std::sqrt(reportedVar), ratio);
+  std::printf(
+      "I exact %.6g cd, mean over seeds %.6g cd; spread %.4g cd, reported sigma %.4g cd (variance ratio %.3f)\n", exact,
+      mean, std::sqrt(sampleVariance(values)), std::sqrt(reportedVar), ratio);
   EXPECT_GT(ratio, 0.45);
   EXPECT_LT(ratio, 1.85);
   EXPECT_LE(std::abs(mean - exact), 3.5 * std::sqrt(sampleVariance(values) / kSeeds));

@@ -158,7 +158,8 @@ TEST(Sun, DirectLightGivesEnCosTheta) {
   for (int i = 0; i < n; ++i) {
     const LightSample ls = lights.sampleLi({0, 0, 0}, rng);
     EXPECT_FALSE(std::isfinite(ls.distanceMm));
-    EXPECT_GE(dot(-ls.wiWorld, s.scene.sources[0].frame.z), std::cos(s.scene.sources[0].sun->angularDiameterDeg / 2 * kPi / 180) - 1e-12)
+    EXPECT_GE(dot(-ls.wiWorld, s.scene.sources[0].frame.z),
+              std::cos(s.scene.sources[0].sun->angularDiameterDeg / 2 * kPi / 180) - 1e-12)
         << "within the disk";
     const double e = ls.weight * cmf(ls.nm).Y * std::max(0.0, dot(ls.wiWorld, normal));
     sum += e;
@@ -174,17 +175,19 @@ TEST(Sun, DirectLightGivesEnCosTheta) {
 // every camera path carries the same luminance: no noise to allow for, only the rounding of the
 // paths' single-precision throughputs (1e-5).
 TEST(Sun, SeenInAMirrorWithItsDisksLuminance) {
-  auto s = load("sun_in_a_mirror",
-                "version: 1\nmaterials:\n  chrome: {type: mirror, reflectance: 0.9}\n"
-                "geometry:\n  - {name: mirror, shape: {type: rectangle, center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0],"
-                " size: [100, 100]}, material: chrome}\n"
-                "sources:\n  - {name: sun, type: sun, direction: [0.5, 0, -0.866025403784439], illuminance_lx: 100000,"
-                " spectrum: {file: line.csv}}\n"
-                "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], right: [1, 0, 0], h_deg: [-1, 1, 1], v_deg: [-1, 1, 1]}\n"
-                "  images:\n"
-                "    - {name: on, view: {h_deg: 30, v_deg: 0}, center: [0, 0, 0], pixels: [8, 8], pixel_mm: 5}\n"
-                "    - {name: inside, view: {h_deg: 30.2, v_deg: 0}, center: [0, 0, 0], pixels: [8, 8], pixel_mm: 5}\n"
-                "    - {name: beside, view: {h_deg: 31, v_deg: 0}, center: [0, 0, 0], pixels: [8, 8], pixel_mm: 5}\n");
+  auto s =
+      load("sun_in_a_mirror",
+           "version: 1\nmaterials:\n  chrome: {type: mirror, reflectance: 0.9}\n"
+           "geometry:\n  - {name: mirror, shape: {type: rectangle, center: [0, 0, 0], normal: [0, 0, 1], up: [0, 1, 0],"
+           " size: [100, 100]}, material: chrome}\n"
+           "sources:\n  - {name: sun, type: sun, direction: [0.5, 0, -0.866025403784439], illuminance_lx: 100000,"
+           " spectrum: {file: line.csv}}\n"
+           "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], right: [1, 0, 0], h_deg: [-1, 1, 1], v_deg: [-1, "
+           "1, 1]}\n"
+           "  images:\n"
+           "    - {name: on, view: {h_deg: 30, v_deg: 0}, center: [0, 0, 0], pixels: [8, 8], pixel_mm: 5}\n"
+           "    - {name: inside, view: {h_deg: 30.2, v_deg: 0}, center: [0, 0, 0], pixels: [8, 8], pixel_mm: 5}\n"
+           "    - {name: beside, view: {h_deg: 31, v_deg: 0}, center: [0, 0, 0], pixels: [8, 8], pixel_mm: 5}\n");
   ASSERT_TRUE(s.embree);
   const double sinHalf = std::sin(0.53 / 2 * kPi / 180);
   const double expected = 0.9 * kSunLx / (kPi * sinHalf * sinHalf);

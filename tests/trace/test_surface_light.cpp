@@ -18,8 +18,8 @@
 #include "lampyris/core/statistics.h"
 #include "lampyris/photometry/ies.h"
 #include "lampyris/trace/lights/direction_guide.h"
-#include "lampyris/trace/receivers/illuminance.h"
 #include "lampyris/trace/lights/light.h"
+#include "lampyris/trace/receivers/illuminance.h"
 
 namespace lampyris {
 

@@ -94,8 +94,9 @@ Result<IntensityGrid> readIntensityCsv(const std::string& path, AngleConvention 
     for (auto s : f)
       if (auto x = parseDouble(s)) d.push_back(*x);
     if (f.size() != columns || d.size() != columns)
-      return makeError(path, int(i + 1),
-                       "found '" + std::string(lines[i]) + "', expected " + (withIntervals ? "eight" : "six") + " numbers");
+      return makeError(
+          path, int(i + 1),
+          "found '" + std::string(lines[i]) + "', expected " + (withIntervals ? "eight" : "six") + " numbers");
     rows.push_back({d[0], d[1], d[2], d[3], d[4], d[5], withIntervals ? d[7] : 0.0});
   }
   if (rows.empty()) return makeError(path, 2, "found no rows, expected a grid");

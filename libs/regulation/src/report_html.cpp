@@ -218,9 +218,11 @@ std::string confidenceLine(const Verdicts& v) {
     std::snprintf(conf, sizeof conf, "%g %% two-sided, z = %.4f (%s)", pct, v.z,
                   v.noiseMethod == NoiseMethod::None ? "no noise: measured values" : "normal quantile");
   else
-    std::snprintf(conf, sizeof conf, "%g %% two-sided, t = %.4f (Student t, %.0f degrees of freedom: σ = rel_noise × value from %s)",
-                  pct, v.z, v.noiseDof,
-                  v.noiseMethod == NoiseMethod::Batches ? "the photon batches of every pass" : "the spread of the passes");
+    std::snprintf(
+        conf, sizeof conf,
+        "%g %% two-sided, t = %.4f (Student t, %.0f degrees of freedom: σ = rel_noise × value from %s)", pct, v.z,
+        v.noiseDof,
+        v.noiseMethod == NoiseMethod::Batches ? "the photon batches of every pass" : "the spread of the passes");
   return conf;
 }
 

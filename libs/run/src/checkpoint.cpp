@@ -216,7 +216,8 @@ Result<ImageTallies> parseImageCheckpoint(const std::string& bytes, const std::s
     if (!r.getVector(*v, pixels)) return r.error("image checkpoint truncated or of another size");
   if (!r.getVector(t.samplesPerPixel, pixels, true)) return r.error("image checkpoint truncated or of another size");
   if (version3) return t;
-  if (!r.getVector(t.sumQ, pixels, true) || !r.get(t.sumQI)) return r.error("image checkpoint truncated in its batches");
+  if (!r.getVector(t.sumQ, pixels, true) || !r.get(t.sumQI))
+    return r.error("image checkpoint truncated in its batches");
   for (long* v : {&t.batchPhotons, &t.batches, &t.batchedPasses}) {
     int64_t n = 0;
     if (!r.get(n)) return r.error("image checkpoint truncated in its batches");

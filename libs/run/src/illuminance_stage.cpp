@@ -76,11 +76,11 @@ Status save(IlluminanceEstimate& e, const IlluminanceTracer& tracer, const RunOp
   }
   if (!e.pathClasses().empty()) {
     const auto paths = pathsOf(e);
-    keepFirstFailure(written, writePathClassCheckpoint(
-                                  pathClassCheckpointPath(o.outDir, "illuminance"),
-                                  pathClassCheckpointKey("illuminance", tracer.receivers().size(), sceneHash, seed,
-                                                         photonsPerPass),
-                                  std::vector<const PathClassAccumulator*>(paths.begin(), paths.end())));
+    keepFirstFailure(
+        written, writePathClassCheckpoint(
+                     pathClassCheckpointPath(o.outDir, "illuminance"),
+                     pathClassCheckpointKey("illuminance", tracer.receivers().size(), sceneHash, seed, photonsPerPass),
+                     std::vector<const PathClassAccumulator*>(paths.begin(), paths.end())));
   }
   return written;
 }

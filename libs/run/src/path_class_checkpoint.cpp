@@ -11,8 +11,8 @@ std::string pathClassCheckpointPath(const std::string& outDir, const std::string
   return (std::filesystem::path(outDir) / ("checkpoint_paths_" + stage + ".lampyris")).string();
 }
 
-ImageCheckpointKey pathClassCheckpointKey(const std::string& stage, size_t detectors, uint64_t sceneHash,
-                                          uint64_t seed, long photonsPerPass) {
+ImageCheckpointKey pathClassCheckpointKey(const std::string& stage, size_t detectors, uint64_t sceneHash, uint64_t seed,
+                                          long photonsPerPass) {
   return {sceneHash, seed, photonsPerPass, detectors, "path classes of " + stage};
 }
 

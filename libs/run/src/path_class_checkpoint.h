@@ -13,8 +13,8 @@ namespace lampyris::app {
 
 // checkpoint_paths_<stage>.lampyris in `outDir`, and its key (`pixels`: the detectors).
 std::string pathClassCheckpointPath(const std::string& outDir, const std::string& stage);
-ImageCheckpointKey pathClassCheckpointKey(const std::string& stage, size_t detectors, uint64_t sceneHash,
-                                          uint64_t seed, long photonsPerPass);
+ImageCheckpointKey pathClassCheckpointKey(const std::string& stage, size_t detectors, uint64_t sceneHash, uint64_t seed,
+                                          long photonsPerPass);
 
 Status writePathClassCheckpoint(const std::string& path, const ImageCheckpointKey& key,
                                 const std::vector<const PathClassAccumulator*>& detectors);

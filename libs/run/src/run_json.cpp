@@ -8,8 +8,8 @@
 #include "lampyris/core/json_writer.h"
 #include "lampyris/run/mpi_world.h"
 #include "lampyris/run/version.h"
-#include "lampyris/trace/path/embree_scene.h"
 #include "lampyris/trace/output/image_output.h"
+#include "lampyris/trace/path/embree_scene.h"
 #include "lampyris/trace/path/path_class_report.h"
 
 namespace lampyris::app {
@@ -98,8 +98,9 @@ std::string runJson(const RunOutcome& r, const RunOptions& o, int threads) {
         .field("chromaticity_sigma", r.intensity->chromaticitySigma)
         .field("noise_method", toString(r.intensity->noiseMethod))
         .field("noise_dof", r.intensity->noiseDof)
-        .field("interval", "ci95_low_cd, ci95_high_cd in intensity.csv: value -/+ t*rel_noise*value, t the Student "
-                           "quantile at 0.975 for noise_dof degrees of freedom");
+        .field("interval",
+               "ci95_low_cd, ci95_high_cd in intensity.csv: value -/+ t*rel_noise*value, t the Student "
+               "quantile at 0.975 for noise_dof degrees of freedom");
     if (r.farFieldPathClasses) writePathClassesJson(j, *r.farFieldPathClasses);
     j.endObject();
   }

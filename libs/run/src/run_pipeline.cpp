@@ -18,10 +18,10 @@
 #include "lampyris/run/stage_runner.h"
 #include "lampyris/run/stop_signals.h"
 #include "lampyris/trace/far_field/forward_and_receivers.h"
-#include "lampyris/trace/path/embree_scene.h"
+#include "lampyris/trace/lights/light.h"
 #include "lampyris/trace/output/illuminance_output.h"
 #include "lampyris/trace/output/image_output.h"
-#include "lampyris/trace/lights/light.h"
+#include "lampyris/trace/path/embree_scene.h"
 #include "path_class_checkpoint.h"
 #include "run_json.h"
 #include "snapshots.h"
@@ -77,7 +77,8 @@ Result<ImageResult> traceImage(RunOutcome& r, const RunOptions& o, const EmbreeS
   const bool paths = r.scene.trace.pathClasses.on;
   PathClassAccumulator classes;
   const std::string pathsPath = pathClassCheckpointPath(o.outDir, "image_" + image.name);
-  const ImageCheckpointKey pathsKey = pathClassCheckpointKey("image_" + image.name, 1, sceneHash, io.seed, io.photonsPerPass);
+  const ImageCheckpointKey pathsKey =
+      pathClassCheckpointKey("image_" + image.name, 1, sceneHash, io.seed, io.photonsPerPass);
   if (paths) io.pathClasses = &classes;
   ImageTallies restored;
   if (o.resume && o.writeFiles && world.broadcast(world.isRoot() && std::filesystem::exists(path) ? 1 : 0) == 1) {
@@ -117,8 +118,8 @@ StageContext stageContext(RunOutcome& r, const RunOptions& o, const std::string&
 // `receivers` (illuminance receivers or part irradiance in the scene), the same photon passes
 // feed them too (ForwardAndReceiversEstimate): the stage runs until the far field's rules and
 // the receivers' noise target both hold, and checkpoints both.
-Result<DriverSummary> traceFarField(RunOutcome& r, const RunOptions& o, const EmbreeScene& embree,
-                                    uint64_t sceneHash, double maxSeconds, IlluminanceSetup* receivers) {
+Result<DriverSummary> traceFarField(RunOutcome& r, const RunOptions& o, const EmbreeScene& embree, uint64_t sceneHash,
+                                    double maxSeconds, IlluminanceSetup* receivers) {
   FarFieldAccumulator acc(*r.scene.intensity);
   ForwardTracer tracer(r.scene, embree, acc);
   const TraceSettings& t = r.scene.trace;
@@ -139,7 +140,8 @@ Result<DriverSummary> traceFarField(RunOutcome& r, const RunOptions& o, const Em
     if (paths) LAMPYRIS_TRY(restorePathClasses(pathsPath, pathsKey, {&far.pathClasses()}, acc.passes()));
     if (theirs.restore) LAMPYRIS_TRY(theirs.restore());
     if (receivers && receivers->estimate().passes() != far.passes())
-      return Error{checkpointPath, 0, 0, "the receivers' checkpoints are at another pass than the far field's, expected the same to resume"};
+      return Error{checkpointPath, 0, 0,
+                   "the receivers' checkpoints are at another pass than the far field's, expected the same to resume"};
     return {};
   };
   checkpoint.save = [&] {
@@ -156,7 +158,8 @@ Result<DriverSummary> traceFarField(RunOutcome& r, const RunOptions& o, const Em
       return o.stopRule(acc.result()) && (!receivers || receivers->estimate().noise() <= so.limits.targetNoise);
     };
   ProgressiveEstimate& estimate = joint ? static_cast<ProgressiveEstimate&>(*joint) : far;
-  auto run = runStage(estimate, checkpoint, so, stageContext(r, o, receivers ? "far field and receivers" : "far field"));
+  auto run =
+      runStage(estimate, checkpoint, so, stageContext(r, o, receivers ? "far field and receivers" : "far field"));
   endProgressLine();
   if (!run) return run.error();
   const DriverSummary& s = *run;
@@ -325,8 +328,9 @@ Status runSceneInto(RunOutcome& r, const RunOptions& o) {
   if (r.plan.farField) {  // with receivers, they share the far field's photon passes and time
     std::optional<IlluminanceSetup> receivers;
     if (receiverStages) receivers.emplace(r.scene, o, *embree, sceneHash);
-    LAMPYRIS_ASSIGN_OR_RETURN(DriverSummary s, traceFarField(r, o, *embree, sceneHash, share * double(1 + receiverStages),
-                                                             receivers ? &*receivers : nullptr));
+    LAMPYRIS_ASSIGN_OR_RETURN(
+        DriverSummary s,
+        traceFarField(r, o, *embree, sceneHash, share * double(1 + receiverStages), receivers ? &*receivers : nullptr));
     if (receivers) {  // the receivers' own photons and noise, the shared passes' stop
       s.photons = receivers->estimate().photons();
       s.noise = receivers->estimate().noise();

@@ -104,7 +104,6 @@ std::string toleranceJson(const ToleranceSummary& s, const std::string& scenePat
   return j.str() + "\n";
 }
 
-
 std::string toleranceSamplesCsv(const ToleranceSummary& s) {
   std::string out = "sample";
   for (const auto& v : s.variables) out += "," + csvField(v.name + " (" + v.unit + ")");
@@ -124,11 +123,11 @@ std::string toleranceSamplesCsv(const ToleranceSummary& s) {
 ReportContext::ToleranceStudy toleranceReport(const ToleranceSummary& s, const ToleranceRunInfo& run) {
   ReportContext::ToleranceStudy t;
   t.summary = "Yield " + toShortString(s.yield()) + " (95 % interval " + toShortString(s.yieldLo) + " … " +
-              toShortString(s.yieldHi) + ") over " + std::to_string(s.samples) + " samples: " +
-              std::to_string(s.passed) + " pass, " + std::to_string(s.failed) + " fail, " +
+              toShortString(s.yieldHi) + ") over " + std::to_string(s.samples) +
+              " samples: " + std::to_string(s.passed) + " pass, " + std::to_string(s.failed) + " fail, " +
               std::to_string(s.undecided) + " undecided" +
               (s.firstToFail.empty() ? "." : "; first to fail: " + s.firstToFail + ".");
-  t.header = {"point",    "min (cd)",  "max (cd)",  "pass",     "fail",
+  t.header = {"point",     "min (cd)", "max (cd)",  "pass",      "fail",
               "undecided", "5 % (cd)", "50 % (cd)", "95 % (cd)", "driven by (spread, cd)"};
   const double n = double(std::max(1L, s.samples));
   std::vector<const PointSpread*> order;
@@ -154,8 +153,9 @@ ReportContext::ToleranceStudy toleranceReport(const ToleranceSummary& s, const T
                                 " of " + std::to_string(s.samples) + " samples; red: the regulation's limits",
                             p.valuesCd, p.point.minCd, p.point.maxCd < kNoMaximum ? p.point.maxCd : HUGE_VAL});
   }
-  t.note = "Yield interval: Wilson 95 %, undecided samples counted as fails for the lower bound and as passes for "
-           "the upper. Flux and colour recombined exactly from per-source tallies; ";
+  t.note =
+      "Yield interval: Wilson 95 %, undecided samples counted as fails for the lower bound and as passes for "
+      "the upper. Flux and colour recombined exactly from per-source tallies; ";
   t.note += run.retracedSamples > 0
                 ? std::to_string(run.retracedSamples) + " samples re-traced with common random numbers (" +
                       std::to_string(run.passesPerSample) + " passes of " + std::to_string(run.photonsPerPass) +

@@ -121,7 +121,8 @@ void SampleRetracer::movePart(const PartTolerance& t, const double*& v) {
     for (const Vec3d& p : partPositions_[i]) b.extend(p);
   const Vec3d c = b.center();
   const Vec3d shift = takeAxes(t.translateMm, v), angles = takeAxes(t.rotateDeg, v);
-  const Transform move = Transform::translate(c + shift) * Transform::rotateXYZDeg(angles) * Transform::translate(c * -1.0);
+  const Transform move =
+      Transform::translate(c + shift) * Transform::rotateXYZDeg(angles) * Transform::translate(c * -1.0);
   for (size_t i : t.parts) {
     Part& part = scene_.parts[i];
     for (size_t k = 0; k < part.positions.size(); ++k) part.positions[k] = move.point(partPositions_[i][k]);

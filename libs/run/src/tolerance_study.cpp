@@ -128,8 +128,7 @@ std::vector<Sensitivity> rankEffects(const std::vector<ToleranceVariable>& vars,
     }
     out.push_back(e);
   }
-  std::sort(out.begin(), out.end(),
-            [](const Sensitivity& a, const Sensitivity& b) { return a.spreadCd > b.spreadCd; });
+  std::sort(out.begin(), out.end(), [](const Sensitivity& a, const Sensitivity& b) { return a.spreadCd > b.spreadCd; });
   return out;
 }
 

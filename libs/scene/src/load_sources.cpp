@@ -247,8 +247,7 @@ Result<Source> loadSource(LoadState& s, const YAML::Node& n, size_t index) {
                               loadSourceSpectrum(s, m.node("spectrum"), src.spectrumText, src.wattsPerLumen));
   } else {
     src.spectrumText = src.rays->nm.empty() ? "the ray file's spectrum" : "the ray file's wavelengths";
-    src.wattsPerLumen =
-        src.rays->nm.empty() ? wattsPerLumen(src.spectrum) : 1 / (kLumensPerWatt * src.rays->meanYbar);
+    src.wattsPerLumen = src.rays->nm.empty() ? wattsPerLumen(src.spectrum) : 1 / (kLumensPerWatt * src.rays->meanYbar);
   }
   m.finish();
   return src;

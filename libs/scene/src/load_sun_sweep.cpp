@@ -36,7 +36,8 @@ Result<uint32_t> loadSweptSun(LoadState& s, YamlMap& m) {
     LAMPYRIS_ASSIGN_OR_RETURN(const std::string name, m.string("source"));
     for (uint32_t i : suns)
       if (s.scene.sources[i].name == name) return i;
-    return s.ctx.error(m.node("source"), "sun_sweep: found source '" + name + "', expected the name of a type: sun source");
+    return s.ctx.error(m.node("source"),
+                       "sun_sweep: found source '" + name + "', expected the name of a type: sun source");
   }
   if (suns.size() != 1)
     return s.ctx.error(m.self(), "sun_sweep: found " + std::to_string(suns.size()) +
@@ -55,8 +56,9 @@ Status loadSunSweep(LoadState& s, const YAML::Node& node) {
   LAMPYRIS_ASSIGN_OR_RETURN(sweep.azimuthDeg, loadAngles(s, m, "azimuth_deg", -180, 180));
   if (m.has("axis") || m.has("up") || !s.scene.intensity) {
     if (!m.has("axis") || !m.has("up"))
-      return s.ctx.error(m.self(), "sun_sweep: missing 'axis' and 'up' (no detectors.intensity to take them from), "
-                                   "expected the lamp's reference axis and its up");
+      return s.ctx.error(m.self(),
+                         "sun_sweep: missing 'axis' and 'up' (no detectors.intensity to take them from), "
+                         "expected the lamp's reference axis and its up");
     LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d axis, m.vec3("axis"));
     LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d up, m.vec3("up"));
     LAMPYRIS_ASSIGN_OR_RETURN(const Vec3d right, m.vec3("right", {0, 0, 0}));

@@ -181,8 +181,8 @@ Result<AxisTolerance> loadAxisTolerance(LoadState& s, const YAML::Node& n, const
                                         const std::string& unit, double limit, const std::string& allowed = "xyz") {
   LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "'" + what + "'", {"normal_sigma", "uniform", "axes"}));
   if (m.has("normal_sigma") == m.has("uniform"))
-    return s.ctx.error(n, "found " + std::string(m.has("uniform") ? "both" : "neither") + " of normal_sigma and uniform in '" +
-                              what + "', expected one of them");
+    return s.ctx.error(n, "found " + std::string(m.has("uniform") ? "both" : "neither") +
+                              " of normal_sigma and uniform in '" + what + "', expected one of them");
   AxisTolerance t;
   LAMPYRIS_TRY(loadAxes(s, m, allowed, t.axes));
   ScalarTolerance& d = t.perAxis;
@@ -211,8 +211,8 @@ Result<AxisTolerance> loadAxisTolerance(LoadState& s, const YAML::Node& n, const
 Result<ScalarTolerance> loadFactorTolerance(LoadState& s, const YAML::Node& n, const std::string& what) {
   LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "'" + what + "'", {"uniform", "normal"}));
   if (m.self().size() != 1)
-    return s.ctx.error(n, "found " + std::to_string(m.self().size()) + " keys in '" + what +
-                              "', expected one of uniform, normal");
+    return s.ctx.error(
+        n, "found " + std::to_string(m.self().size()) + " keys in '" + what + "', expected one of uniform, normal");
   ScalarTolerance t;
   const char* key = m.has("uniform") ? "uniform" : "normal";
   LAMPYRIS_ASSIGN_OR_RETURN(const auto v, m.numbers(key, 2));
@@ -241,8 +241,8 @@ Result<MaterialTolerance> loadMaterialTolerance(LoadState& s, const YAML::Node& 
   if (it == s.materialIndex.end()) {
     std::string names;
     for (const auto& [name, i] : s.materialIndex) names += (names.empty() ? "" : ", ") + name;
-    return s.ctx.error(key, "found tolerances for material '" + t.material + "', expected a material of the scene (" +
-                                names + ")");
+    return s.ctx.error(
+        key, "found tolerances for material '" + t.material + "', expected a material of the scene (" + names + ")");
   }
   t.materialIndex = it->second;
   const Material& mat = *s.scene.materials[t.materialIndex];
@@ -251,7 +251,8 @@ Result<MaterialTolerance> loadMaterialTolerance(LoadState& s, const YAML::Node& 
   if (m.has("reflectance")) {
     if (mat.type != "lambert" && mat.type != "mirror" && mat.type != "ggx")
       return s.ctx.error(m.node("reflectance"), "found a reflectance tolerance on material '" + t.material +
-                                                    "' of type " + mat.type + ", expected one of type lambert, mirror or ggx");
+                                                    "' of type " + mat.type +
+                                                    ", expected one of type lambert, mirror or ggx");
     LAMPYRIS_ASSIGN_OR_RETURN(t.reflectance, loadFactorTolerance(s, m.node("reflectance"), "reflectance"));
   }
   if (m.has("transmittance")) {
@@ -276,7 +277,8 @@ Result<PartTolerance> loadPartTolerance(LoadState& s, const YAML::Node& key, con
     std::string names;
     for (size_t i = 0; i < s.scene.parts.size() && i < 12; ++i) names += (i ? ", " : "") + s.scene.parts[i].name;
     if (s.scene.parts.size() > 12) names += ", …";
-    return s.ctx.error(key, "found tolerances for parts '" + t.pattern + "', expected a name or glob matching a part (" +
+    return s.ctx.error(key, "found tolerances for parts '" + t.pattern +
+                                "', expected a name or glob matching a part (" +
                                 (names.empty() ? "the scene has no parts" : names) + ")");
   }
   const std::string what = "the tolerances of parts '" + t.pattern + "'";

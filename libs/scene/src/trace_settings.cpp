@@ -100,11 +100,11 @@ Status loadPathClasses(LoadState& s, YamlMap& trace, TraceSettings::PathClasses&
 
 Status loadTrace(LoadState& s, const YAML::Node& node) {
   LAMPYRIS_ASSIGN_OR_RETURN(
-      auto m, YamlMap::from(node, s.ctx, "'trace'",
-                            {"method", "target_noise", "max_seconds", "seed", "photons_per_pass", "image_photons_per_pass", "min_passes",
-                             "max_passes", "max_bounces", "backward_depth", "samples_per_pixel",
-                             "max_visibility_points", "radius_alpha", "guide_photons", "adaptive_sampling",
-                             "path_classes"}));
+      auto m,
+      YamlMap::from(node, s.ctx, "'trace'",
+                    {"method", "target_noise", "max_seconds", "seed", "photons_per_pass", "image_photons_per_pass",
+                     "min_passes", "max_passes", "max_bounces", "backward_depth", "samples_per_pixel",
+                     "max_visibility_points", "radius_alpha", "guide_photons", "adaptive_sampling", "path_classes"}));
   TraceSettings& t = s.scene.trace;
   LAMPYRIS_ASSIGN_OR_RETURN(t.method, m.string("method", t.method));
   LAMPYRIS_ASSIGN_OR_RETURN(t.targetNoise, m.number("target_noise", t.targetNoise));
@@ -130,8 +130,10 @@ Status loadTrace(LoadState& s, const YAML::Node& node) {
   t.backwardDepth = int(depth);
   t.samplesPerPixel = int(spp);
   // Left out (0), the plan chooses; written, it must be a count.
-  for (const auto& [key, value] : {std::pair{"samples_per_pixel", spp}, {"image_photons_per_pass", t.imagePhotonsPerPass}})
-    if (const auto bad = m.has(key) ? below(key, value, 1) : std::nullopt) return s.ctx.error(m.node(key), bad->message);
+  for (const auto& [key, value] :
+       {std::pair{"samples_per_pixel", spp}, {"image_photons_per_pass", t.imagePhotonsPerPass}})
+    if (const auto bad = m.has(key) ? below(key, value, 1) : std::nullopt)
+      return s.ctx.error(m.node(key), bad->message);
   if (const auto bad = t.invalid()) return s.ctx.error(m.has(bad->key) ? m.node(bad->key) : node, bad->message);
   LAMPYRIS_TRY(loadPathClasses(s, m, t.pathClasses));
   m.finish();

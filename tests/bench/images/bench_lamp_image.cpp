@@ -40,7 +40,8 @@ int main(int argc, char** argv) {
   if (!embree) return std::fprintf(stderr, "%s\n", embree.error().toString().c_str()), 2;
   std::printf("image '%s' of %s, target %.3g %% over lit pixels\n\n", scene->images[0].name.c_str(), path.c_str(),
               100 * scene->trace.targetNoise);
-  std::printf("| photons a pass | passes | noise | image wall s | image cpu s | stopped by |\n|---|---|---|---|---|---|\n");
+  std::printf(
+      "| photons a pass | passes | noise | image wall s | image cpu s | stopped by |\n|---|---|---|---|---|---|\n");
   double wall[2] = {0, 0};
   const long fixed[2] = {scene->trace.photonsPerPass, 0};
   for (int k = 0; k < 2; ++k) {

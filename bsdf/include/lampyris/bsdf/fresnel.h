@@ -21,10 +21,10 @@ inline double fresnelDielectricFromCosines(double cosI, double cosT, double eta)
 // and index ior: what its two lobes are. The one definition sampleSpecularInterface and the
 // camera pass's per-node weights share, so that both choose the same lobe from the same numbers.
 struct DielectricFresnel {
-  double cosI = 0;   // |c|, at most 1
-  double eta = 1;    // n_transmitted / n_incident
-  double cosT = 0;   // the refracted direction's cosine (0 under total internal reflection)
-  double F = 1;      // the reflectance: 1 under total internal reflection
+  double cosI = 0;  // |c|, at most 1
+  double eta = 1;   // n_transmitted / n_incident
+  double cosT = 0;  // the refracted direction's cosine (0 under total internal reflection)
+  double F = 1;     // the reflectance: 1 under total internal reflection
   bool totalInternalReflection = false;
   // The refracted lobe's weight for radiance (1/η²: radiance is compressed into the denser medium).
   [[nodiscard]] double radianceScale() const {

@@ -6,11 +6,11 @@
 #include <cmath>
 #include <optional>
 
-#include "lampyris/core/cie.h"
-#include "lampyris/trace/path/batch_moments.h"
-#include "lampyris/trace/far_field/forward_tracer.h"
-#include "lampyris/trace/path/photon_engine.h"
 #include "far_field/source_batches.h"
+#include "lampyris/core/cie.h"
+#include "lampyris/trace/far_field/forward_tracer.h"
+#include "lampyris/trace/path/batch_moments.h"
+#include "lampyris/trace/path/photon_engine.h"
 
 namespace lampyris {
 

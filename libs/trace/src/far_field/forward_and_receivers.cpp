@@ -30,7 +30,6 @@ std::pair<ForwardPass, IlluminancePass> traceForwardAndReceivers(const ForwardTr
   return far.keepsPathClasses() ? traceBoth<true>(far, receivers, spec) : traceBoth<false>(far, receivers, spec);
 }
 
-
 ForwardAndReceiversEstimate::ForwardAndReceiversEstimate(FarFieldEstimate& far, IlluminanceEstimate& receivers)
     : far_(far), receivers_(receivers) {
   assert(far.seed() == receivers.seed() && far.photonsPerPass() == receivers.photonsPerPass());

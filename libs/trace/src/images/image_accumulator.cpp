@@ -73,9 +73,7 @@ std::vector<double> ImageAccumulator::relNoise() const {
   return r;
 }
 
-double ImageAccumulator::noise() const {
-  return noiseDof() > 0 ? imageNoise(meanY(), relNoise()) : double(INFINITY);
-}
+double ImageAccumulator::noise() const { return noiseDof() > 0 ? imageNoise(meanY(), relNoise()) : double(INFINITY); }
 
 void ImageAccumulator::fill(std::vector<double>& X, std::vector<double>& Y, std::vector<double>& Z,
                             std::vector<double>& rel, ImageIntensity& intensity) const {

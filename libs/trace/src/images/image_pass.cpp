@@ -1,6 +1,5 @@
 #include "images/image_pass.h"
 
-
 #include <algorithm>
 #include <cmath>
 
@@ -83,8 +82,8 @@ void PassRunner::traceRow(const CameraTracer& tracer, long pass, int row, std::v
 
 // A receiver's photons run even when its paths stored no point (a mirror may still light it),
 // and bin it in the first group only (each group traces the whole pass's photons again).
-long PassRunner::gather(long pass, const std::vector<VisibilityPoint>& points, bool firstGroup,
-                        std::vector<XYZ>& image, const std::vector<PathClass>* pointClasses, PathTally* classes) {
+long PassRunner::gather(long pass, const std::vector<VisibilityPoint>& points, bool firstGroup, std::vector<XYZ>& image,
+                        const std::vector<PathClass>* pointClasses, PathTally* classes) {
   const bool bins = receivers && firstGroup;
   if (!plan.photonPass || (points.empty() && !bins)) return 0;
   largestGroup = std::max(largestGroup, long(points.size()));

@@ -5,20 +5,20 @@
 #include <optional>
 #include <vector>
 
-#include "lampyris/trace/path/camera_pass.h"
-#include "lampyris/trace/lights/direction_guide.h"
+#include "images/camera_blocks.h"
 #include "lampyris/trace/images/image_render.h"
 #include "lampyris/trace/images/photon_balance.h"
 #include "lampyris/trace/images/pixel_samples.h"
-#include "lampyris/trace/receivers/receiver_set.h"
+#include "lampyris/trace/lights/direction_guide.h"
+#include "lampyris/trace/path/camera_pass.h"
 #include "lampyris/trace/path/rng_streams.h"
-#include "images/camera_blocks.h"
 #include "lampyris/trace/path/spectral_nodes.h"
+#include "lampyris/trace/receivers/receiver_set.h"
 
 namespace lampyris::image_pass {
 
-constexpr double kGuideFloor = 0.2;    // the share of photons that stay uniform in direction
-constexpr int kSampleBits = 16;        // a pixel's samples of a pass: at most 2^16 (stream index bits)
+constexpr double kGuideFloor = 0.2;  // the share of photons that stay uniform in direction
+constexpr int kSampleBits = 16;      // a pixel's samples of a pass: at most 2^16 (stream index bits)
 
 // The integration radii of the visibility points photons were gathered at: their mean, and
 // their distribution in bins 1 % wide in log radius (from 1 nm), for percentiles.

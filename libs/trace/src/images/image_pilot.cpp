@@ -11,8 +11,8 @@
 
 #include "images/image_pass.h"
 #include "lampyris/core/sobol.h"
-#include "lampyris/trace/images/photon_gather.h"
 #include "lampyris/trace/images/photon_balance.h"
+#include "lampyris/trace/images/photon_gather.h"
 
 namespace lampyris::image_pass {
 
@@ -95,8 +95,8 @@ void PassRunner::runPilot() {
     const VisibilityGrid volumes = plan.media ? VisibilityGrid(points, true) : VisibilityGrid();
     const PhotonGatherInput in{&points, &surfaces, &volumes, nullptr};
     if (guide) {
-      pilotUsefulness =
-          photonUsefulness(scene, embree, lights, nodes, in, seed, kPilotPass, opt.photonsPerPass, walk, &slot, measure);
+      pilotUsefulness = photonUsefulness(scene, embree, lights, nodes, in, seed, kPilotPass, opt.photonsPerPass, walk,
+                                         &slot, measure);
       const size_t cells = size_t(DirectionGuide::kCells);
       for (size_t l = 0; l < lights.size(); ++l)
         guides.emplace_back(std::span<const double>(pilotUsefulness).subspan(l * cells, cells), kGuideFloor);

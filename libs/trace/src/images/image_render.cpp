@@ -75,7 +75,8 @@ void choosePhotons(PassRunner& runner, ImagePlan& plan, const std::string& image
   if (!plan.photonPass && plan.method != ImageMethod::ForwardOnly) return;
   if (o.imagePhotonsPerPass >= 1) {
     runner.photonsPerPass = o.imagePhotonsPerPass;
-    plan.notes.push_back(who + ": " + std::to_string(o.imagePhotonsPerPass) + " photons per pass (image_photons_per_pass)");
+    plan.notes.push_back(who + ": " + std::to_string(o.imagePhotonsPerPass) +
+                         " photons per pass (image_photons_per_pass)");
   } else if (runner.balance) {
     runner.photonsPerPass = runner.balance->photonsPerPass;
     plan.notes.push_back(balanceNote(who, *runner.balance, o.photonsPerPass));
@@ -171,8 +172,7 @@ Result<ImageResult> renderImage(const Scene& scene, const EmbreeScene& embree, c
   }
   PathClassAccumulator ownClasses;
   PathClassAccumulator* classes = nullptr;
-  if (scene.trace.pathClasses.on)
-    classes = opt.pathClasses ? opt.pathClasses : &ownClasses;
+  if (scene.trace.pathClasses.on) classes = opt.pathClasses ? opt.pathClasses : &ownClasses;
   if (classes && classes->passes() != acc.passes())
     return Error{"", 0, 0,
                  who + "the path classes hold " + std::to_string(classes->passes()) + " passes, expected " +

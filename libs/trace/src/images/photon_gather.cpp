@@ -57,7 +57,9 @@ struct GatherVisitor {
       const double k = fr * nodes.interpolate(vp.throughput, nm) * kMm2PerM2 / (kPi * r * r);
       out.push_back({vp.pixel, flux * k});
       assert(isFinite(out.back().xyz) && "photon pass: a NaN or Inf reached an image deposit");
-      if (path) countClass(vp, out.back().xyz, wiLocal.z * vp.wo.unpack().z > 0 ? VertexEvent::Reflected : VertexEvent::Transmitted);
+      if (path)
+        countClass(vp, out.back().xyz,
+                   wiLocal.z * vp.wo.unpack().z > 0 ? VertexEvent::Reflected : VertexEvent::Transmitted);
     });
   }
   void onMediumSegment(const Vec3d& from, const Vec3d& dir, double len, double throughput, uint32_t medium,
@@ -160,9 +162,7 @@ struct PixelSink {
   PathTally* classes;
   PhotonPassProbe* probe;
   int pathVisits;
-  [[nodiscard]] PixelChunk newChunk() const {
-    return PixelChunk{.tracker = PathTracker(std::max(1, pathVisits))};
-  }
+  [[nodiscard]] PixelChunk newChunk() const { return PixelChunk{.tracker = PathTracker(std::max(1, pathVisits))}; }
   void reduce(PixelChunk& c, const ChunkInfo& info) {
     addChunk(info.index, c.deposits, pixelXyz, probe);
     if (probe) probe->rays += info.rays;
@@ -185,7 +185,7 @@ struct GatherDetector : PixelSink {
 
 // A photon pass's deposits by the cell of each photon's direction numbers (the guides' pilot).
 struct UsefulnessChunk {
-  std::vector<double> sums;               // [light · cells + cell]
+  std::vector<double> sums;                // [light · cells + cell]
   std::vector<PixelDeposit> photon, kept;  // this photon's deposits; all, when they are kept
 };
 struct UsefulnessDetector {
@@ -244,8 +244,7 @@ PhotonPassSpec imagePhotonPass(uint64_t seed, long pass, long photons, const std
 
 void gatherPhotons(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
                    const SpectralNodes& nodes, const PhotonGatherInput& in, uint64_t seed, long pass, long photons,
-                   const WalkSettings& walk, std::vector<XYZ>& pixelXyz, PathTally* classes,
-                   PhotonPassProbe* probe) {
+                   const WalkSettings& walk, std::vector<XYZ>& pixelXyz, PathTally* classes, PhotonPassProbe* probe) {
   const bool keepClasses = classes && in.pointClasses && in.pathVisits > 0;
   GatherDetector gather{{pixelXyz, keepClasses ? classes : nullptr, probe, in.pathVisits}, scene, nodes, in};
   PhotonEngine(scene, embree, lights, walk).trace(imagePhotonPass(seed, pass, photons, in.guides), gather);
@@ -259,7 +258,7 @@ std::vector<double> photonUsefulness(const Scene& scene, const EmbreeScene& embr
   const std::vector<DirectionGuide> uniform(lights.size());
   PhotonGatherInput unguided = in;
   unguided.guides = &uniform;  // uniform numbers, but each photon names its cell
-  UsefulnessDetector useful{scene, nodes, unguided, values, pixelXyz != nullptr, std::vector<double>(values, 0.0),
+  UsefulnessDetector useful{scene,    nodes, unguided, values, pixelXyz != nullptr, std::vector<double>(values, 0.0),
                             pixelXyz, probe};
   PhotonPassSpec spec = imagePhotonPass(seed, pass, photons, &uniform);
   spec.chunksInFlight = 0;
@@ -269,8 +268,7 @@ std::vector<double> photonUsefulness(const Scene& scene, const EmbreeScene& embr
 
 void binPhotonsIntoImage(const Scene& scene, const EmbreeScene& embree, const LightSampler& lights,
                          const ImageCamera& camera, double coneDeg, uint64_t seed, long pass, long photons,
-                         const WalkSettings& walk, std::vector<XYZ>& pixelXyz, PathTally* classes,
-                         int pathVisits) {
+                         const WalkSettings& walk, std::vector<XYZ>& pixelXyz, PathTally* classes, int pathVisits) {
   const double cosCone = std::cos(coneDeg * kPi / 180);
   const double scale = 1.0 / (camera.pixelAreaM2() * kPi * (1 - cosCone * cosCone));
   BinDetector bin{{pixelXyz, pathVisits > 0 ? classes : nullptr, nullptr, pathVisits}, camera, cosCone, scale};

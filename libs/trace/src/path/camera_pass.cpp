@@ -71,10 +71,10 @@ struct CameraTracer::Path {
   double pathMm = 0;
   RayDifferential rd;  // the pixel's footprint, while only specular bounces came before
   int nonDelta = 0, deltaSinceNonDelta = 0;
-  double weight = 1;  // the pixel's share this sample carries (T starts at it)
+  double weight = 1;        // the pixel's share this sample carries (T starts at it)
   double rouletteBase = 1;  // the throughput roulette measures losses from: weight × the split shares taken
   int bounce = 0;
-  PathTracker visits{1};                // the parts touched, eye first (with path classes)
+  PathTracker visits{1};                 // the parts touched, eye first (with path classes)
   CameraPathClasses* classes = nullptr;  // null: no path classes
   [[nodiscard]] bool diesCount(bool backward) const { return nonDelta == 0 || (backward && deltaSinceNonDelta > 0); }
 };

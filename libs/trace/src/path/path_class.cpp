@@ -210,7 +210,8 @@ std::vector<PathClassResult> PathClassAccumulator::results() const {
     r.key = key;
     r.lm = s.flux.lm / n;
     r.share = total > 0 ? r.lm / total : 0;
-    r.sigmaLm = passes_ > 1 ? std::sqrt(std::max(0.0, (s.lmLm - n * r.lm * r.lm) / (n - 1)) / n) : std::numeric_limits<double>::infinity();
+    r.sigmaLm = passes_ > 1 ? std::sqrt(std::max(0.0, (s.lmLm - n * r.lm * r.lm) / (n - 1)) / n)
+                            : std::numeric_limits<double>::infinity();
     if (s.flux.lm > 0) {
       r.uMm = s.flux.lmU / s.flux.lm;
       r.vMm = s.flux.lmV / s.flux.lm;

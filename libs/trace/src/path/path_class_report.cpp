@@ -43,7 +43,8 @@ void writeClassFigures(JsonWriter& j, const PathClassReport& r, const PathClassR
   if (r.measure == PathClassReport::Measure::ImageLuminance) {
     j.field("mean_luminance_cd_m2", c.lm).field("mean_luminance_sigma_cd_m2", c.sigmaLm);
     if (r.cdPerImageLuminance > 0)
-      j.field("intensity_cd", c.lm * r.cdPerImageLuminance).field("intensity_sigma_cd", c.sigmaLm * r.cdPerImageLuminance);
+      j.field("intensity_cd", c.lm * r.cdPerImageLuminance)
+          .field("intensity_sigma_cd", c.sigmaLm * r.cdPerImageLuminance);
   } else {
     j.field("flux_lm", c.lm).field("flux_sigma_lm", c.sigmaLm);
   }

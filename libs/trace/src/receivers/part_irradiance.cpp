@@ -127,7 +127,8 @@ long PartPatches::patchOf(uint32_t part, uint32_t triangle, const Vec3d& p) cons
   const Part& pt = scene_.parts[part];
   const auto& t = pt.triangles[triangle];
   const TriangleCells& tc = tri_[size_t(k)][triangle];
-  const size_t slot = tc.n == 1 ? 0 : slotOf(tc.n, barycentric(pt.positions[t[0]], pt.positions[t[1]], pt.positions[t[2]], p));
+  const size_t slot =
+      tc.n == 1 ? 0 : slotOf(tc.n, barycentric(pt.positions[t[0]], pt.positions[t[1]], pt.positions[t[2]], p));
   return long(cells_[tc.first + slot]);
 }
 

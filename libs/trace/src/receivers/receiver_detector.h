@@ -7,8 +7,8 @@
 
 #include "lampyris/core/cie.h"
 #include "lampyris/trace/path/batch_moments.h"
-#include "lampyris/trace/receivers/illuminance.h"
 #include "lampyris/trace/path/photon_engine.h"
+#include "lampyris/trace/receivers/illuminance.h"
 
 namespace lampyris {
 
@@ -75,8 +75,8 @@ class ReceiverDetector {
   [[nodiscard]] ReceiverVisitor visitor(Chunk& c, const PhotonSample& ph) const {
     const XYZ carried = cmf(ph.nm) * ph.lumens;
     c.tracker.reset();
-    return ReceiverVisitor{receivers_, parts_, c, carried, carried.Y * wattsPerLumen_[ph.light],
-                           keepClasses_ ? &c.tracker : nullptr};
+    return ReceiverVisitor{
+        receivers_, parts_, c, carried, carried.Y * wattsPerLumen_[ph.light], keepClasses_ ? &c.tracker : nullptr};
   }
   void endBatch(Chunk& c) const {
     c.cellEnds.push_back(uint32_t(c.cells.size()));

@@ -1,8 +1,8 @@
 // Each receiver's method: `auto` resolved by a pilot of binned photons (illuminance.h).
 #include <cstdio>
 
-#include "lampyris/trace/receivers/illuminance.h"
 #include "lampyris/trace/path/rng_streams.h"
+#include "lampyris/trace/receivers/illuminance.h"
 
 namespace lampyris {
 

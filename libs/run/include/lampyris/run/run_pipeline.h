@@ -11,8 +11,8 @@
 #include "lampyris/scene/run_plan.h"
 #include "lampyris/scene/scene.h"
 #include "lampyris/trace/far_field/far_field_estimate.h"
-#include "lampyris/trace/receivers/illuminance.h"
 #include "lampyris/trace/images/image_render.h"
+#include "lampyris/trace/receivers/illuminance.h"
 
 namespace lampyris::app {
 
@@ -57,11 +57,11 @@ struct RunOutcome {
   // This process writes the files: always, but under MPI only rank 0 (the others hold the same
   // far field and return the same summary, without images).
   bool writesOutputs = true;
-  long resumedFromPass = 0;                 // passes read from the checkpoint (--resume)
-  CheckpointWrites checkpointWrites;        // a failed one: run.json "resume_possible": false
-  std::vector<long> segmentsPerRank;        // ray segments each rank traced (rank 0's copy)
-  std::vector<IlluminanceMap> illuminance;  // the receivers' maps, in the scene's order
-  DriverSummary illuminanceSummary;         // their stage's passes, noise, stop
+  long resumedFromPass = 0;                            // passes read from the checkpoint (--resume)
+  CheckpointWrites checkpointWrites;                   // a failed one: run.json "resume_possible": false
+  std::vector<long> segmentsPerRank;                   // ray segments each rank traced (rank 0's copy)
+  std::vector<IlluminanceMap> illuminance;             // the receivers' maps, in the scene's order
+  DriverSummary illuminanceSummary;                    // their stage's passes, noise, stop
   std::optional<PartIrradianceResult> partIrradiance;  // the same stage's absorbed power on parts
 };
 

@@ -61,8 +61,8 @@ struct ToleranceSummary {
   double yieldLo = 0, yieldHi = 1;  // 95 %
   std::vector<ToleranceVariable> variables;
   std::vector<PointSpread> points;
-  std::vector<ItemCount> others;  // groups, rules, colour
-  std::string firstToFail;        // the item that passes least often ("" when all always pass)
+  std::vector<ItemCount> others;              // groups, rules, colour
+  std::string firstToFail;                    // the item that passes least often ("" when all always pass)
   std::vector<std::vector<double>> drawn;     // per sample, its values in `variables` order
   std::vector<regulation::Verdict> verdicts;  // per sample
   [[nodiscard]] double yield() const { return samples > 0 ? double(passed) / double(samples) : 0; }

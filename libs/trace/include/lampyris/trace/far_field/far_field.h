@@ -89,10 +89,10 @@ class FarFieldAccumulator {
   IntensityDetector detector_;
   std::vector<double> solidAngle_;
   [[nodiscard]] double varianceOfMean(size_t bin, double mean) const;  // cd²
-  std::vector<double> sumX_, sumY_, sumZ_, sumYY_;  // per-pass intensities and their squares
+  std::vector<double> sumX_, sumY_, sumZ_, sumYY_;                     // per-pass intensities and their squares
   TotalSums totals_{};
   long passes_ = 0;
-  std::vector<double> sumQ_;                       // per bin, the batches' Σ S_c²/n_c (cd²)
+  std::vector<double> sumQ_;                        // per bin, the batches' Σ S_c²/n_c (cd²)
   std::array<std::array<double, 3>, 3> totalsQ_{};  // the same of the grid totals (lm²)
   long photons_ = 0, batches_ = 0, batchedPasses_ = 0;
 };

@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "lampyris/trace/path/embree_scene.h"
 #include "lampyris/trace/images/image_accumulator.h"
 #include "lampyris/trace/images/image_plan.h"
-#include "lampyris/trace/path/path_class_report.h"
 #include "lampyris/trace/images/photon_balance.h"
+#include "lampyris/trace/path/embree_scene.h"
+#include "lampyris/trace/path/path_class_report.h"
 #include "lampyris/trace/path/progressive.h"
 
 namespace lampyris {

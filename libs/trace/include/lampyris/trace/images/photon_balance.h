@@ -24,7 +24,7 @@ namespace lampyris {
 
 // What the pilot measured, per lit pixel summed (any common normalisation).
 struct PhotonNoiseShares {
-  double camera = 0;  // Q_cam: Σ relative variance of a pass's camera part over lit pixels
+  double camera = 0;   // Q_cam: Σ relative variance of a pass's camera part over lit pixels
   double photons = 0;  // Q_ph: the same of its photon part, at the pilot's photons
   long litPixels = 0;
 };
@@ -38,7 +38,7 @@ struct PhotonNoiseShares {
 //     V_ph(k) = shared + alone/k,
 // and its camera variance the samples' spread less the photons' "alone" part, over k.
 struct PilotSlots {
-  int samplesPerPixel = 2;                  // ≥ 2
+  int samplesPerPixel = 2;                 // ≥ 2
   std::vector<float> cameraY, oddPhotonY;  // per slot, cd/m²
 };
 
@@ -50,7 +50,7 @@ PhotonNoiseShares measurePhotonNoiseShares(const PilotSlots& slots, const std::v
 
 struct PhotonBalanceInput {
   PhotonNoiseShares shares;
-  long pilotPhotons = 0;        // N₀
+  long pilotPhotons = 0;         // N₀
   double cameraRaysPerPass = 0;  // R_cam
   double pilotPhotonRays = 0;    // the rays of the pilot's N₀ photons
 };

@@ -1,8 +1,8 @@
 #pragma once
 // The photon pass of the bidirectional tracer, and the forward-only image estimate.
-// Photons are the photon engine's (photon_engine.h) on the image photon stream, from the same LightSampler as the far field's. A photon
-// that has had at least one interaction (so the primary luminance is not counted again) adds,
-// at every surface visibility point whose sphere holds its hit point (same side, same facing),
+// Photons are the photon engine's (photon_engine.h) on the image photon stream, from the same LightSampler as the far
+// field's. A photon that has had at least one interaction (so the primary luminance is not counted again) adds, at
+// every surface visibility point whose sphere holds its hit point (same side, same facing),
 //   ΔXYZ_pixel = T_cam(λ)·f(wo_cam, wi_photon, λ)·ΔΦ·cmf(λ) / (πR²)        [cd/m² with R in m]
 // and along every free flight inside a scattering medium, at every volume point whose sphere
 // the flight crosses (chord ℓ),
@@ -25,17 +25,17 @@
 #include "lampyris/trace/lights/light.h"
 #include "lampyris/trace/path/path_class.h"
 #include "lampyris/trace/path/photon_walk.h"
-#include "lampyris/trace/receivers/receiver_set.h"
 #include "lampyris/trace/path/visibility_points.h"
+#include "lampyris/trace/receivers/receiver_set.h"
 
 namespace lampyris {
 
 struct PhotonGatherInput {
   const std::vector<VisibilityPoint>* points = nullptr;
   const VisibilityGrid* surfaceGrid = nullptr;
-  const VisibilityGrid* volumeGrid = nullptr;           // null or empty: no media
-  const std::vector<DirectionGuide>* guides = nullptr;  // one per light; null: unguided photons
-  const ReceiverSet* receivers = nullptr;               // with bidirectional receivers; null: an image
+  const VisibilityGrid* volumeGrid = nullptr;            // null or empty: no media
+  const std::vector<DirectionGuide>* guides = nullptr;   // one per light; null: unguided photons
+  const ReceiverSet* receivers = nullptr;                // with bidirectional receivers; null: an image
   const std::vector<PathClass>* pointClasses = nullptr;  // with path classes: one per point
   int pathVisits = 0;                                    // with pointClasses: the visits kept
   int imageWidth = 1;                                    // with pointClasses: pixels per row

@@ -26,9 +26,9 @@
 #include <vector>
 
 #include "lampyris/core/cie.h"
-#include "lampyris/trace/path/embree_scene.h"
 #include "lampyris/trace/images/image_camera.h"
 #include "lampyris/trace/lights/light.h"
+#include "lampyris/trace/path/embree_scene.h"
 #include "lampyris/trace/path/path_class.h"
 #include "lampyris/trace/path/path_vertex.h"
 #include "lampyris/trace/path/ray_differential.h"
@@ -108,8 +108,7 @@ class CameraTracer final {
   double surfaceFraction(const SurfaceHit& hit, const Frame& f, double radius, Rng& rng) const;
   // The fraction of the ball of `radius` about x (in a medium) that lies inside it, by 16 probe rays.
   double insideFraction(const Vec3d& x, double radius, Rng& rng) const;
-  void directInMedium(const Path& path, const Vec3d& x, const Material& inside, PathSampler& rng,
-                      XYZ& primary) const;
+  void directInMedium(const Path& path, const Vec3d& x, const Material& inside, PathSampler& rng, XYZ& primary) const;
 
   const Scene& scene_;
   const EmbreeScene& embree_;

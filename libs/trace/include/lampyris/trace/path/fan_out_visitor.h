@@ -25,38 +25,29 @@ class FanOutVisitor {
   void onEnd(PhotonEnd why, double throughput) {
     each([&](auto& v) { v.onEnd(why, throughput); });
   }
-  void onSegment(const Vec3d& from, const Vec3d& dir, double lengthMm, double throughput)
-    requires(SeesSegments<V> || ...)
-  {
+  void onSegment(const Vec3d& from, const Vec3d& dir, double lengthMm,
+                 double throughput) requires(SeesSegments<V> || ...) {
     each([&]<typename X>(X& v) {
       if constexpr (SeesSegments<X>) v.onSegment(from, dir, lengthMm, throughput);
     });
   }
   void onMediumSegment(const Vec3d& from, const Vec3d& dir, double length, double throughput, uint32_t medium,
-                       int bounce)
-    requires(SeesMediumSegments<V> || ...)
-  {
+                       int bounce) requires(SeesMediumSegments<V> || ...) {
     each([&]<typename X>(X& v) {
       if constexpr (SeesMediumSegments<X>) v.onMediumSegment(from, dir, length, throughput, medium, bounce);
     });
   }
-  void onBsdfSample(unsigned lobeFlags)
-    requires(SeesBsdfSamples<V> || ...)
-  {
+  void onBsdfSample(unsigned lobeFlags) requires(SeesBsdfSamples<V> || ...) {
     each([&]<typename X>(X& v) {
       if constexpr (SeesBsdfSamples<X>) v.onBsdfSample(lobeFlags);
     });
   }
-  void onAbsorbed(double lost)
-    requires(SeesAbsorption<V> || ...)
-  {
+  void onAbsorbed(double lost) requires(SeesAbsorption<V> || ...) {
     each([&]<typename X>(X& v) {
       if constexpr (SeesAbsorption<X>) v.onAbsorbed(lost);
     });
   }
-  void onAbsorbedAt(const SurfaceHit& where, double lost)
-    requires(LocatesAbsorption<V> || ...)
-  {
+  void onAbsorbedAt(const SurfaceHit& where, double lost) requires(LocatesAbsorption<V> || ...) {
     each([&]<typename X>(X& v) {
       if constexpr (LocatesAbsorption<X>) v.onAbsorbedAt(where, lost);
     });

@@ -110,8 +110,8 @@ class PathClassAccumulator final {
 
  private:
   struct Sums {
-    PathFlux flux;      // Σ over passes
-    double lmLm = 0;    // Σ lm²
+    PathFlux flux;    // Σ over passes
+    double lmLm = 0;  // Σ lm²
   };
   std::map<PathClass, Sums> sums_;
   long passes_ = 0;

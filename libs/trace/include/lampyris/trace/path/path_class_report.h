@@ -20,8 +20,8 @@ struct PathClassReport {
   long passes = 0;
   double totalLm = 0;  // mean per pass, the detector's total
   struct Row {
-    std::string name;                // "Lens → Reflector → Lens"
-    std::vector<std::string> parts;  // one per visit
+    std::string name;                 // "Lens → Reflector → Lens"
+    std::vector<std::string> parts;   // one per visit
     std::vector<std::string> events;  // one per visit: "T R R T"
     PathClassResult result;
   };

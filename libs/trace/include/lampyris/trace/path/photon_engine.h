@@ -21,9 +21,9 @@
 #include <utility>
 #include <vector>
 
+#include "lampyris/trace/lights/light.h"
 #include "lampyris/trace/path/embree_scene.h"
 #include "lampyris/trace/path/fan_out_visitor.h"
-#include "lampyris/trace/lights/light.h"
 #include "lampyris/trace/path/photon_walk.h"
 
 namespace lampyris {

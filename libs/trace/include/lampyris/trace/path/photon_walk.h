@@ -45,15 +45,25 @@ concept PhotonVisitor = requires(V& v, const Vec3d& d, const SurfaceHit& h) {
   v.onEnd(PhotonEnd::Escaped, 0.0);
 };
 template <typename V>
-concept SeesSegments = requires(V& v) { v.onSegment(Vec3d{}, Vec3d{}, 0.0, 0.0); };
+concept SeesSegments = requires(V& v) {
+  v.onSegment(Vec3d{}, Vec3d{}, 0.0, 0.0);
+};
 template <typename V>
-concept SeesMediumSegments = requires(V& v) { v.onMediumSegment(Vec3d{}, Vec3d{}, 0.0, 0.0, 0u, 0); };
+concept SeesMediumSegments = requires(V& v) {
+  v.onMediumSegment(Vec3d{}, Vec3d{}, 0.0, 0.0, 0u, 0);
+};
 template <typename V>
-concept SeesBsdfSamples = requires(V& v) { v.onBsdfSample(0u); };
+concept SeesBsdfSamples = requires(V& v) {
+  v.onBsdfSample(0u);
+};
 template <typename V>
-concept SeesAbsorption = requires(V& v) { v.onAbsorbed(0.0); };
+concept SeesAbsorption = requires(V& v) {
+  v.onAbsorbed(0.0);
+};
 template <typename V>
-concept LocatesAbsorption = requires(V& v, const SurfaceHit& h) { v.onAbsorbedAt(h, 0.0); };
+concept LocatesAbsorption = requires(V& v, const SurfaceHit& h) {
+  v.onAbsorbedAt(h, 0.0);
+};
 
 namespace walk_detail {
 
@@ -63,7 +73,14 @@ class PhotonWalk {
  public:
   PhotonWalk(const Scene& scene, const EmbreeScene& embree, Rng& rng, const WalkSettings& ws, Visitor& visitor,
              Vec3d origin, Vec3d dir, double nm)
-      : scene_(scene), embree_(embree), rng_(rng), ws_(ws), visitor_(visitor), origin_(origin), dir_(dir), nm_(nm),
+      : scene_(scene),
+        embree_(embree),
+        rng_(rng),
+        ws_(ws),
+        visitor_(visitor),
+        origin_(origin),
+        dir_(dir),
+        nm_(nm),
         o_(origin) {}
 
   void run() {

@@ -7,8 +7,8 @@
 // path meets through mirrors and lenses, dpdx × dpdy is the pixel's footprint there: magnified
 // or shrunk by curved optics, where the path length alone would not know.
 #include "lampyris/core/vec.h"
-#include "lampyris/trace/path/embree_scene.h"
 #include "lampyris/trace/images/image_camera.h"
+#include "lampyris/trace/path/embree_scene.h"
 #include "lampyris/trace/path/surface_hit.h"
 
 namespace lampyris {

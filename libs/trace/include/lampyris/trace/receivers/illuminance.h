@@ -21,12 +21,12 @@
 #include <vector>
 
 #include "lampyris/core/statistics.h"
-#include "lampyris/trace/path/batch_moments.h"
 #include "lampyris/trace/far_field/forward_tracer.h"
 #include "lampyris/trace/images/image_accumulator.h"
-#include "lampyris/trace/receivers/part_irradiance.h"
+#include "lampyris/trace/path/batch_moments.h"
 #include "lampyris/trace/path/path_class_report.h"
 #include "lampyris/trace/path/progressive.h"
+#include "lampyris/trace/receivers/part_irradiance.h"
 #include "lampyris/trace/receivers/receiver_set.h"
 
 namespace lampyris {
@@ -95,7 +95,7 @@ class IlluminanceTracer final {
   const PartPatches* parts_;
   LightSampler lights_;
   WalkSettings walk_;
-  int pathVisits_ = 0;  // 0: no path classes
+  int pathVisits_ = 0;                            // 0: no path classes
   std::vector<uint32_t> cellOwner_, patchOwner_;  // the receiver of each cell, the part of each patch
 };
 
@@ -168,7 +168,7 @@ struct IlluminanceMap {
   // Cell i's interval at `confidence`: the photon-tally interval when binned, value ± t·σ when
   // bidirectional (its cells are camera estimates); [0, ∞] while the noise is unknown.
   [[nodiscard]] Interval interval(size_t i, double confidence = 0.95) const;
-  std::optional<PathClassReport> pathClasses;       // with `trace: path_classes`, binned receivers
+  std::optional<PathClassReport> pathClasses;  // with `trace: path_classes`, binned receivers
 };
 IlluminanceMap illuminanceMap(const ReceiverSet& receivers, size_t r, const ImageAccumulator& acc);
 

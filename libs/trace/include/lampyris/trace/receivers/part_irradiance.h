@@ -54,9 +54,9 @@ class PartPatches final {
   const Scene& scene_;
   std::vector<uint32_t> parts_;  // scene indices
   std::vector<std::string> names_;
-  std::vector<long> chosen_;                        // per scene part: index into parts_, or −1
-  std::vector<std::vector<TriangleCells>> tri_;     // per chosen part, per triangle
-  std::vector<uint32_t> cells_;                     // sub-triangle → patch
+  std::vector<long> chosen_;                     // per scene part: index into parts_, or −1
+  std::vector<std::vector<TriangleCells>> tri_;  // per chosen part, per triangle
+  std::vector<uint32_t> cells_;                  // sub-triangle → patch
   std::vector<double> areaM2_;
   std::vector<Vec3d> centre_;
   std::vector<size_t> first_;  // partCount() + 1 entries
