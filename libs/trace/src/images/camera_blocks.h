@@ -6,6 +6,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <type_traits>
 #include <vector>
 
 #include "lampyris/trace/path/embree_scene.h"
@@ -14,12 +15,14 @@ namespace lampyris {
 
 constexpr int kRowsPerBlock = 8;
 
-// traceRow(int row, RowTally&) on any thread; takeRow(RowTally&) in row order. Returns the rays
-// the rows cast.
+// traceRow(int row, RowTally&) on any thread; takeRow(RowTally&) in row order, and when it
+// returns a bool, false ends the loop after this block (a probe that has seen enough). Returns
+// the rays the rows cast.
 template <typename RowTally, typename TraceRow, typename TakeRow>
 long traceRowBlocks(int height, TraceRow&& traceRow, TakeRow&& takeRow) {
   long rays = 0;
-  for (int first = 0; first < height; first += kRowsPerBlock) {
+  bool more = true;
+  for (int first = 0; first < height && more; first += kRowsPerBlock) {
     const int rows = std::min(kRowsPerBlock, height - first);
     std::vector<RowTally> tallies(static_cast<size_t>(rows));
     std::vector<long> rowRays(static_cast<size_t>(rows), 0);
@@ -30,7 +33,10 @@ long traceRowBlocks(int height, TraceRow&& traceRow, TakeRow&& takeRow) {
     });
     for (size_t r = 0; r < tallies.size(); ++r) {
       rays += rowRays[r];
-      takeRow(tallies[r]);
+      if constexpr (std::is_same_v<decltype(takeRow(tallies[r])), bool>)
+        more = takeRow(tallies[r]) && more;
+      else
+        takeRow(tallies[r]);
     }
   }
   return rays;

@@ -4,6 +4,7 @@
 
 #include "lampyris/core/sobol.h"
 
+#include "images/camera_blocks.h"
 #include "lampyris/trace/path/camera_pass.h"
 #include "lampyris/trace/path/rng_streams.h"
 
@@ -43,6 +44,8 @@ bool indirectLightPossible(const Scene& scene) {
   return lit > 1 || (lit == 1 && !flat) || anyScatteringMedium(scene);
 }
 
+// Does the camera store visibility points (see a surface that is not purely specular)? A grid
+// of at most 64 × 64 pixels, row blocks at a time, until a block has found some.
 long probeVisibilityPoints(const Scene& scene, const EmbreeScene& embree, const ImageCamera& camera) {
   LightSampler lights(scene);
   SpectralNodes nodes(scene);
@@ -50,18 +53,23 @@ long probeVisibilityPoints(const Scene& scene, const EmbreeScene& embree, const 
   cs.depth = std::max(1, scene.trace.backwardDepth);
   cs.walk.maxBounces = std::max(1, std::min(scene.trace.maxBounces, 64));
   CameraTracer tracer(scene, embree, camera, nodes, lights, cs);
-  std::vector<VisibilityPoint> points;
   const int step = std::max(1, std::max(camera.width(), camera.height()) / 64);
-  for (int y = 0; y < camera.height(); y += step)
+  auto traceRow = [&](int i, std::vector<VisibilityPoint>& points) {
+    const int y = i * step;
     for (int x = 0; x < camera.width(); x += step) {
       Rng rng(scene.trace.seed, kProbeStream, uint64_t(y) * uint64_t(camera.width()) + uint64_t(x));
       PathSampler sampler(0, mixBits(scene.trace.seed, uint64_t(y), uint64_t(x)), rng);
       XYZ ignored;
-      const size_t before = points.size();
       tracer.tracePath(uint32_t(y * camera.width() + x), 1.0, sampler, points, ignored);
-      if (points.size() > before) return long(points.size());
     }
-  return long(points.size());
+  };
+  long seen = 0;
+  auto count = [&](std::vector<VisibilityPoint>& points) {
+    seen += long(points.size());
+    return seen == 0;
+  };
+  traceRowBlocks<std::vector<VisibilityPoint>>((camera.height() + step - 1) / step, traceRow, count);
+  return seen;
 }
 
 }  // namespace
