@@ -1,13 +1,14 @@
 #pragma once
 // The illuminance receivers' and part irradiance's stage of `lampyris run`: each receiver's
 // method resolved first (chooseReceiverMethods: `auto` by a pilot of photons), then forward
-// photons pass after pass (their own random streams; one pass feeds binned receivers and parts)
-// with, in the same passes, each bidirectional receiver's camera pass and photons
-// (receiver_camera_pass.h), until the noise target, the time share or an interrupt, shared out
-// over MPI ranks as the far field is. After every round each
-// receiver's tallies are checkpointed in checkpoint_illuminance_<name>.lampyris, part
-// irradiance's in checkpoint_part_irradiance.lampyris (the image checkpoint's format, keyed by
-// the receiver's name or "part irradiance" and the cell count); --resume continues from them.
+// photons pass after pass (the forward stream; one pass feeds binned receivers and parts, and in
+// a scene with a far field it is the far field's own pass: traceFarField) with, in the same
+// passes, each bidirectional receiver's camera pass and photons (receiver_camera_pass.h), until
+// the noise target, the time share or an interrupt, shared out over MPI ranks as the far field
+// is. After every round each receiver's tallies are checkpointed in
+// checkpoint_illuminance_<name>.lampyris, part irradiance's in checkpoint_part_irradiance.lampyris
+// (the image checkpoint's format, keyed by the receiver's name or "part irradiance" and the cell
+// count); --resume continues from them.
 #include <cstdint>
 #include <functional>
 #include <optional>
