@@ -5,6 +5,7 @@
 // that did not converge) go to stderr. A fit whose kept start did not converge is a check that
 // fails: its files are written (for inspection, termination recorded) and the exit code is 1.
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,11 @@ int runFit(const std::vector<std::string>& args) {
                   "', expected a whole number 1 … 1000000");
     options.maxIterations = int(*n);
   }
+  // The folder of --out first, so that a fit is never computed only to fail on writing it.
+  const std::filesystem::path folder = std::filesystem::path(parsed->get("--out")).parent_path();
+  std::error_code ec;
+  if (!folder.empty()) std::filesystem::create_directories(folder, ec);
+  if (ec) return fail("fit: --out: cannot create the folder '" + folder.string() + "': " + ec.message());
   auto table = readMeasuredTable(parsed->positional()[0]);
   if (!table) return fail(table.error());
   for (const auto& w : table->warnings) std::fprintf(stderr, "lampyris: warning: %s\n", w.c_str());
