@@ -28,6 +28,13 @@ TEST(Errors, UnknownStandardAndCategoryListWhatExists) {
   EXPECT_NE(c.error().message.find("found colour 'white'"), std::string::npos) << c.error().toString();
   auto d = loadRegulation({"UN-R148", "stop", "S1", ""}, "/nonexistent/regulations");
   ASSERT_FALSE(d.ok());
+  // No category asked of a function with several: the message says one is needed, not ''.
+  auto e = loadRegulation({"SAE-J585", "tail", "", ""}, dataDir());
+  ASSERT_FALSE(e.ok());
+  EXPECT_NE(e.error().message.find("found no category for SAE-J585 tail, expected one of 1, 2, 3 (--category"),
+            std::string::npos)
+      << e.error().toString();
+  EXPECT_EQ(e.error().message.find("''"), std::string::npos) << e.error().toString();
 }
 
 TEST(Errors, UnknownKeysAreReportedTogetherWithLines) {

@@ -75,6 +75,10 @@ Result<YamlMap> findCategory(YamlMap& root, const Colours& colours, Request& r) 
     return makeError(ctx.file(), 0,
                      "found colour '" + r.color + "' for " + r.standard + " " + r.function + " " + r.category +
                          ", expected one of " + colourOffer);
+  if (r.category.empty())  // nothing asked: say that one is needed (--category, or the scene's)
+    return makeError(ctx.file(), 0,
+                     "found no category for " + r.standard + " " + r.function + ", expected one of " + offered +
+                         " (--category, or regulation: category)");
   return makeError(
       ctx.file(), 0,
       "found no category '" + r.category + "' for " + r.standard + " " + r.function + ", expected one of " + offered);
