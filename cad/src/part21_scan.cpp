@@ -1,5 +1,6 @@
 #include "part21_scan.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 
@@ -131,9 +132,37 @@ bool isMechanicalStepSchema(const std::string& schema) {
   return false;
 }
 
+// A Part 21 file opens with 'ISO-10303-21;' (comments aside): anything else is not a STEP file,
+// said before its text is parsed as one (a scene's apostrophe is not an unclosed string).
+Status checkMagic(const std::string& file, std::string_view text) {
+  size_t i = text.starts_with("\xEF\xBB\xBF") ? 3 : 0;  // a UTF-8 byte-order mark
+  int line = 1;
+  while (i < text.size()) {
+    if (text[i] == '\n') ++line;
+    if (std::isspace(static_cast<unsigned char>(text[i]))) {
+      ++i;
+    } else if (text.substr(i, 2) == "/*" && text.find("*/", i + 2) != std::string_view::npos) {
+      const size_t end = text.find("*/", i + 2) + 2;
+      for (size_t k = i; k < end; ++k) line += text[k] == '\n';
+      i = end;
+    } else {
+      break;
+    }
+  }
+  const std::string_view head = text.substr(i, 12);
+  std::string upper(head);
+  for (char& c : upper) c = char(std::toupper(static_cast<unsigned char>(c)));
+  if (upper == "ISO-10303-21") return {};
+  const std::string_view firstLine = text.substr(i, std::min(text.find('\n', i), text.size()) - i);
+  return makeError(file, line,
+                   "found " + shortQuote(std::string(firstLine)) +
+                       " at the start, expected 'ISO-10303-21;': not a STEP Part 21 file");
+}
+
 Result<Part21Summary> scanPart21(const std::string& file, std::string_view text) {
   if (trim(text).empty()) return makeError(file, 0, "file is empty, expected an ISO 10303-21 STEP file");
   LAMPYRIS_TRY(checkText(file, text));
+  LAMPYRIS_TRY(checkMagic(file, text));
   std::string tail;
   LAMPYRIS_ASSIGN_OR_RETURN(const std::vector<Statement> st, splitStatements(file, text, tail));
   auto expectAt = [&](size_t i, const std::string& keyword, const std::string& expected) -> Status {

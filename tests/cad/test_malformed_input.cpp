@@ -46,6 +46,7 @@ std::vector<Malformed> makeMalformedFiles(const std::string& dir) {
   writeBytes(dir + "/broken_header.step", replaced(good, "HEADER;", "HEADR;"));
   writeBytes(dir + "/no_magic.step", replaced(good, "ISO-10303-21;", "ISO-10303-12;"));
   writeBytes(dir + "/no_schema.step", dropLineWith(good, "FILE_SCHEMA"));
+  writeBytes(dir + "/scene_as_step.step", "# the lamp's scene, given where its STEP was expected\nversion: 1\n");
   std::mt19937 rng(20240601);
   std::string junk(4096, '\0');
   for (char& c : junk) c = static_cast<char>(rng() & 0xff);
@@ -62,6 +63,7 @@ std::vector<Malformed> makeMalformedFiles(const std::string& dir) {
       {"broken_header.step", "found 'HEADR', expected 'HEADER;'"},
       {"no_magic.step", "expected 'ISO-10303-21;'"},
       {"no_schema.step", "no FILE_SCHEMA"},
+      {"scene_as_step.step", "at the start, expected 'ISO-10303-21;': not a STEP Part 21 file"},
       {"binary.step", "found binary byte"},
       {"binary_inside.step", "found binary byte 0x00"},
       {"no_solids.step", "found no solid, shell or face"},
