@@ -52,6 +52,18 @@ TEST(YamlReader, MalformedYamlNamesLineAndColumn) {
   EXPECT_NE(n.error().message.find("found malformed YAML"), std::string::npos) << n.error().toString();
 }
 
+// A tab where YAML wants spaces: said so at its line and column, not as a map yaml-cpp cannot
+// close; a tab inside a value is no error.
+TEST(YamlReader, ATabInTheIndentationIsNamedAtItsLine) {
+  auto n = parseYaml("version: 1\nsources:\n  - name: led\n\t  flux_lm: 6\n", "tabbed.yaml");
+  ASSERT_FALSE(n.ok());
+  EXPECT_EQ(n.error().line, 4) << n.error().toString();
+  EXPECT_EQ(n.error().column, 1);
+  EXPECT_NE(n.error().message.find("found a tab in the indentation, expected spaces"), std::string::npos)
+      << n.error().toString();
+  EXPECT_TRUE(parseYaml("name: \"a\tb\"\n", "ok.yaml").ok());
+}
+
 TEST(YamlReader, EveryKeyReadLeavesNothingToReport) {
   YamlContext ctx("t.yaml");
   auto m = YamlMap::from(parsed("a: 1\nb: two\n"), ctx, "test", {"a", "b", "c"});

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <utility>
 
 #include "lampyris/core/text.h"
 #include "lampyris/yaml/closest_key.h"
@@ -16,12 +17,28 @@ std::string joined(const YamlKeys& keys) {
   return out;
 }
 
+// The first line (1-based) whose indentation holds a tab, and its column; {0, 0} when none.
+std::pair<int, int> tabInIndentation(const std::string& text) {
+  int line = 1;
+  for (size_t start = 0; start < text.size(); ++line) {
+    const size_t end = std::min(text.find('\n', start), text.size());
+    for (size_t i = start; i < end && (text[i] == ' ' || text[i] == '\t'); ++i)
+      if (text[i] == '\t') return {line, int(i - start) + 1};
+    start = end + 1;
+  }
+  return {0, 0};
+}
+
 }  // namespace
 
 Result<YAML::Node> parseYaml(const std::string& text, const std::string& file) {
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
+    // yaml-cpp reports a tab in the indentation as a map or list it cannot close; say what it is.
+    if (const auto [line, column] = tabInIndentation(text); line > 0)
+      return Error{file, line, column,
+                   "found a tab in the indentation, expected spaces (YAML does not allow tabs there)"};
     return Error{file, oneBased(e.mark.line), oneBased(e.mark.column), "found malformed YAML: " + e.msg};
   }
 }
