@@ -49,6 +49,19 @@ Result<std::string> describeTextFile(const std::string& path, bool json) {
   return looksLikeRayFile(path) ? describeRayFile(path, json) : describeSpectrumFile(path, json);
 }
 
+// .csv holds BSDF tables (the contract's theta_i_deg, ... columns) as well as spectra: the
+// header of its first line that is not a comment says which.
+Result<std::string> describeCsvFile(const std::string& path, bool json) {
+  LAMPYRIS_ASSIGN_OR_RETURN(const std::string text, readWholeFile(path));
+  for (std::string_view line : splitLines(text)) {
+    line = trim(line);
+    if (line.empty() || line.front() == '#') continue;
+    if (toLower(std::string(line)).starts_with("theta_i")) return describeBsdfFile(path, json);
+    break;
+  }
+  return describeSpectrumFile(path, json);
+}
+
 struct InfoHandler {
   std::vector<std::string> extensions;  // lower case, with the dot
   Result<std::string> (*describe)(const std::string& path, bool json);
@@ -56,8 +69,11 @@ struct InfoHandler {
 
 const std::vector<InfoHandler>& handlers() {
   static const std::vector<InfoHandler> h = {
-      {{".ies", ".ldt"}, &describePhotometricFile},    {{".ray", ".tm25ray", ".dat", ".sdf"}, &describeRayFile},
-      {{".bsdf", ".xml"}, &describeBsdfFile},          {{".spectrum", ".txt"}, &describeTextFile},
+      {{".ies", ".ldt"}, &describePhotometricFile},
+      {{".ray", ".tm25ray", ".dat", ".sdf"}, &describeRayFile},
+      {{".bsdf", ".xml"}, &describeBsdfFile},
+      {{".spectrum", ".txt"}, &describeTextFile},
+      {{".csv"}, &describeCsvFile},
       {{".yaml", ".yml"}, &describeSceneFile},
 #ifdef LAMPYRIS_INFO_STEP
       {{".step", ".stp", ".p21"}, &cad::describeStep},
