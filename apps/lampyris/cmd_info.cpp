@@ -8,6 +8,7 @@
 
 #include "command.h"
 #include "lampyris/bsdf/measured.h"
+#include "lampyris/core/json_writer.h"
 #include "lampyris/core/text.h"
 #include "lampyris/photometry/describe.h"
 #include "lampyris/photometry/ray_file.h"
@@ -28,7 +29,7 @@ Result<std::string> describeSceneFile(const std::string& path, bool json) {
   size_t triangles = 0;
   for (const auto& p : scene.parts) triangles += p.triangles.size();
   if (json)
-    return "{\"scene\":\"" + path + "\",\"parts\":" + std::to_string(scene.parts.size()) +
+    return "{\"scene\":" + jsonEscape(path) + ",\"parts\":" + std::to_string(scene.parts.size()) +
            ",\"triangles\":" + std::to_string(triangles) + ",\"materials\":" + std::to_string(scene.materials.size()) +
            ",\"sources\":" + std::to_string(scene.sources.size()) +
            ",\"flux_lm\":" + std::to_string(scene.totalFluxLm()) + "}\n";
