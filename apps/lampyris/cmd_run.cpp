@@ -15,9 +15,12 @@ int runCommand(const std::vector<std::string>& args) {
   if (!outcome) return fail(outcome.error());
   const auto& s = outcome->summary;
   const bool photonStage = !outcome->illuminance.empty() || outcome->partIrradiance;
-  if (outcome->plan.farField || !photonStage)
+  if (outcome->plan.farField)  // a scene without a far field has no far-field line
     std::printf("%ld passes, %.4g photons, noise %.3g%% at the brightest bins, %.1f s (%s)\n", s.passes,
                 double(s.photons), s.noise * 100, s.seconds, toString(s.reason).c_str());
+  for (const auto& img : outcome->images)
+    std::printf("image '%s': %ld passes, noise %.3g%%, %.1f s (%s)\n", img.name.c_str(), img.passes, img.noise * 100,
+                img.seconds, toString(img.reason).c_str());
   if (photonStage) {
     const auto& i = outcome->illuminanceSummary;
     std::printf("%s: %ld passes, %.4g photons, noise %.3g%%, %.1f s (%s)\n",
