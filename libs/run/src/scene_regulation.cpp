@@ -22,7 +22,9 @@ Result<Regulation> loadRegulationOf(const RegulationRequest& b, const std::strin
   r.outboardSign = b.outboard == "left" ? -1 : +1;
   r.markedD = b.markedD;
   auto reg = loadRegulation(r, defaultRegulationsDir());
-  if (!reg) return reg.error().withContext(scenePath + ": regulation");
+  // The regulation file's error, said of the scene's line that asked for it.
+  const std::string where = b.line > 0 ? scenePath + ":" + std::to_string(b.line) : scenePath;
+  if (!reg) return reg.error().withContext(where + ": regulation");
   return reg;
 }
 

@@ -39,6 +39,7 @@ Status loadRegulation(LoadState& s, const YAML::Node& node) {
       auto m, YamlMap::from(node, s.ctx, "'regulation'",
                             {"standard", "function", "category", "color", "mounting", "outboard", "marked_d"}));
   RegulationRequest r;
+  r.line = node.Mark().line + 1;
   LAMPYRIS_ASSIGN_OR_RETURN(r.standard, m.string("standard"));
   LAMPYRIS_ASSIGN_OR_RETURN(r.function, m.string("function"));
   LAMPYRIS_ASSIGN_OR_RETURN(r.category, m.string("category", ""));

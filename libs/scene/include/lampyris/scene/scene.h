@@ -172,6 +172,7 @@ struct RegulationRequest {
   std::string mounting = "normal";  // normal | low (H plane below 750 mm) | high (above 2100 mm)
   std::string outboard = "right";   // which side +H (the detector's `right`) is: right | left
   bool markedD = false;             // UN "D" lamp
+  int line = 0;                     // the scene file's `regulation:` line (0: made in code)
 };
 
 // A setting outside its range: the scene-file key under `trace` and one line naming the field,
