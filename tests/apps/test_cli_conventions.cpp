@@ -34,7 +34,7 @@ TEST(CliConventions, EveryCommandAnswersHelpAndVersion) {
   ASSERT_EQ(version.exitCode, 0);
   EXPECT_TRUE(std::regex_match(version.out, std::regex("lampyris [0-9]+\\.[0-9]+\\.[0-9]+\n"))) << version.out;
   for (const std::string& name : names) {
-    for (const std::string& flag : {"--help", "-h"}) {
+    for (const char* flag : {"--help", "-h"}) {
       const auto h = testing::runLampyris(name + " " + flag, dir);
       EXPECT_EQ(h.exitCode, 0) << name << " " << flag << ": " << h.err;
       EXPECT_EQ(h.out.rfind("usage: lampyris " + name, 0), 0u) << name << " " << flag << ": " << h.out;
