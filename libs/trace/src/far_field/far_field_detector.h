@@ -132,7 +132,7 @@ class FarFieldDetector {
         squares_.add(size_t(e.bin), e.Y);
         total += XYZ{e.X, e.Y, e.Z};
       }
-      const long n = b + 1 < c.batchEnds.size() ? kBatchPhotons : photons - long(b) * kBatchPhotons;
+      const long n = batchPhotons(b, c.batchEnds.size(), photons);
       squares_.endChunk(n);
       const std::array<double, 3> t{total.X, total.Y, total.Z};
       for (size_t i = 0; i < 3; ++i)

@@ -46,7 +46,7 @@ void SourceBatches::addChunk(const std::vector<FarFieldDeposit>& deposits, const
       out.sourceBinLumens[e.source][size_t(e.bin)] += XYZ{e.X, e.Y, e.Z};
       add(e);
     }
-    endBatch(double(b + 1 < batchEnds.size() ? kBatchPhotons : photons - long(b) * kBatchPhotons), out);
+    endBatch(double(batchPhotons(b, batchEnds.size(), photons)), out);
   }
 }
 

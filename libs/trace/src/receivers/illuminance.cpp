@@ -58,7 +58,7 @@ void ReceiverDetector::addBatches(const ReceiverChunk& c, long photons) {
       patchSquares_.add(x.patch, x.watts);
       patchSquares_.add(patchCount + patchOwner_[x.patch], x.watts);
     }
-    const long n = b + 1 < c.cellEnds.size() ? kBatchPhotons : photons - long(b) * kBatchPhotons;
+    const long n = batchPhotons(b, c.cellEnds.size(), photons);
     cellSquares_.endChunk(n);
     patchSquares_.endChunk(n);
   }

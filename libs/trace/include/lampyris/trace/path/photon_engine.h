@@ -34,6 +34,12 @@ constexpr long kBatchPhotons = 256;
 constexpr long kForwardChunk = 4096;
 static_assert(kForwardChunk % kBatchPhotons == 0, "batches must not straddle chunks");
 
+// The photons of batch b of a chunk of `chunkPhotons` cut into `batches` (endBatch's calls): the
+// last one holds the rest.
+constexpr long batchPhotons(size_t b, size_t batches, long chunkPhotons) {
+  return b + 1 < batches ? kBatchPhotons : chunkPhotons - long(b) * kBatchPhotons;
+}
+
 struct PhotonPassSpec {
   uint64_t seed = 1, stream = 0;
   long pass = 0, photons = 0;

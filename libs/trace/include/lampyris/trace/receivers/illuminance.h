@@ -82,8 +82,6 @@ class IlluminanceTracer final {
   [[nodiscard]] int pathVisits() const { return pathVisits_; }
   // Whether a pass traces photons at all: a receiver is binned, or parts absorb.
   [[nodiscard]] bool tracesPhotons() const;
-  [[nodiscard]] const LightSampler& lights() const { return lights_; }
-  [[nodiscard]] const WalkSettings& walk() const { return walk_; }
   // The receiver of each flat cell, the part of each patch.
   [[nodiscard]] const std::vector<uint32_t>& cellOwners() const { return cellOwner_; }
   [[nodiscard]] const std::vector<uint32_t>& patchOwners() const { return patchOwner_; }
