@@ -11,8 +11,10 @@
 namespace lampyris {
 namespace {
 
-void expectDescribed(const std::string& file, const std::string& says) {
-  const auto dir = testing::testDir("info_csv");
+// `scratch`: a folder of the test's own (ctest runs the tests side by side, and a test folder is
+// emptied when it is made).
+void expectDescribed(const std::string& scratch, const std::string& file, const std::string& says) {
+  const auto dir = testing::testDir(scratch);
   const auto text = testing::runLampyris("info " + file, dir);
   ASSERT_EQ(text.exitCode, 0) << text.err;
   EXPECT_NE(text.out.find(says), std::string::npos) << text.out;
@@ -23,11 +25,13 @@ void expectDescribed(const std::string& file, const std::string& says) {
 }
 
 TEST(InfoCsv, ASpectrumCsvIsASpectrumTable) {
-  expectDescribed(std::string(LAMPYRIS_SOURCE_DIR) + "/data/materials/red_pmma_3mm.csv", "samples");
+  expectDescribed("info_csv_spectrum", std::string(LAMPYRIS_SOURCE_DIR) + "/data/materials/red_pmma_3mm.csv",
+                  "samples");
 }
 
 TEST(InfoCsv, ABsdfCsvIsABsdfTable) {
-  expectDescribed(std::string(LAMPYRIS_TEST_DATA_DIR) + "/closed_form_bsdf/abg.csv", "BRDF incidence 0°");
+  expectDescribed("info_csv_bsdf", std::string(LAMPYRIS_TEST_DATA_DIR) + "/closed_form_bsdf/abg.csv",
+                  "BRDF incidence 0°");
 }
 
 }  // namespace
