@@ -114,6 +114,21 @@ StageContext stageContext(RunOutcome& r, const RunOptions& o, const std::string&
           o.writeFiles ? &r.checkpointWrites : nullptr};
 }
 
+// With `functions:`, the far field keeps a tally per source group (FunctionFarFields), in
+// checkpoint_functions.lampyris beside the far field's.
+StageCheckpoint functionsCheckpoint(FunctionFarFields* f, const RunOptions& o, const ImageCheckpointKey& key) {
+  if (!f) return {};
+  const std::string path = (std::filesystem::path(o.outDir) / "checkpoint_functions.lampyris").string();
+  return {[f, path, key]() -> Status {
+            LAMPYRIS_ASSIGN_OR_RETURN(const std::string bytes, readBytesOnRoot(path, MpiWorld::instance()));
+            LAMPYRIS_ASSIGN_OR_RETURN(const std::vector<double> v, parseNumbersCheckpoint(bytes, path, key));
+            if (!f->tallies().restore(v))
+              return Error{path, 0, 0, "found tallies of another grid or other sources, expected this scene's"};
+            return {};
+          },
+          [f, path, key] { return writeNumbersCheckpoint(path, key, f->tallies().state()); }};
+}
+
 // The far field: forward photons pass after pass, checkpointed after each round. With
 // `receivers` (illuminance receivers or part irradiance in the scene), the same photon passes
 // feed them too (ForwardAndReceiversEstimate): the stage runs until the far field's rules and
@@ -131,6 +146,15 @@ Result<DriverSummary> traceFarField(RunOutcome& r, const RunOptions& o, const Em
   const std::string pathsPath = pathClassCheckpointPath(o.outDir, "far_field");
   const ImageCheckpointKey pathsKey = pathClassCheckpointKey("far_field", 1, sceneHash, seed, t.photonsPerPass);
   const bool paths = tracer.keepsPathClasses();
+  std::optional<FunctionFarFields> functions;
+  if (!r.scene.functions.empty()) {
+    functions.emplace(r.scene, *r.scene.intensity);
+    tracer.keepPerGroup(functions->groupOfSource(), functions->groupCount());
+    far.keepPerSource(&functions->tallies());
+  }
+  const StageCheckpoint fns = functionsCheckpoint(
+      functions ? &*functions : nullptr, o,
+      {sceneHash, seed, t.photonsPerPass, functions ? acc.binCount() * functions->groupCount() : 0, "functions"});
   const StageCheckpoint theirs = receivers ? receivers->checkpoint() : StageCheckpoint{};
   StageCheckpoint checkpoint;
   checkpoint.restore = [&]() -> Status {
@@ -139,6 +163,10 @@ Result<DriverSummary> traceFarField(RunOutcome& r, const RunOptions& o, const Em
     far.resume(cp.energy);
     if (paths) LAMPYRIS_TRY(restorePathClasses(pathsPath, pathsKey, {&far.pathClasses()}, acc.passes()));
     if (theirs.restore) LAMPYRIS_TRY(theirs.restore());
+    if (fns.restore) LAMPYRIS_TRY(fns.restore());
+    if (functions && functions->tallies().passes() != far.passes())
+      return Error{checkpointPath, 0, 0,
+                   "the functions' checkpoint is at another pass than the far field's, expected the same to resume"};
     if (receivers && receivers->estimate().passes() != far.passes())
       return Error{checkpointPath, 0, 0,
                    "the receivers' checkpoints are at another pass than the far field's, expected the same to resume"};
@@ -148,15 +176,18 @@ Result<DriverSummary> traceFarField(RunOutcome& r, const RunOptions& o, const Em
     Status written = writeCheckpoint(checkpointPath, key, acc.state(), far.energy());
     if (paths) keepFirstFailure(written, writePathClassCheckpoint(pathsPath, pathsKey, {&far.pathClasses()}));
     if (theirs.save) keepFirstFailure(written, theirs.save());
+    if (fns.save) keepFirstFailure(written, fns.save());
     return written;
   };
   StageOptions so{{t.minPasses, t.maxPasses, o.targetNoise.value_or(t.targetNoise), maxSeconds}, {}};
   std::optional<ForwardAndReceiversEstimate> joint;
   if (receivers) joint.emplace(far, receivers->estimate());
-  if (o.stopRule)  // the verdicts decide the far field; the receivers still need their noise target
-    so.stopRule = [&] {
-      return o.stopRule(acc.result()) && (!receivers || receivers->estimate().noise() <= so.limits.targetNoise);
-    };
+  // The verdicts decide the far field; the receivers still need their noise target.
+  auto receiversDone = [&] { return !receivers || receivers->estimate().noise() <= so.limits.targetNoise; };
+  if (functions && o.functionsStopRule)
+    so.stopRule = [&] { return o.functionsStopRule(*functions) && receiversDone(); };
+  else if (o.stopRule)
+    so.stopRule = [&] { return o.stopRule(acc.result()) && receiversDone(); };
   ProgressiveEstimate& estimate = joint ? static_cast<ProgressiveEstimate&>(*joint) : far;
   auto run =
       runStage(estimate, checkpoint, so, stageContext(r, o, receivers ? "far field and receivers" : "far field"));
@@ -166,6 +197,7 @@ Result<DriverSummary> traceFarField(RunOutcome& r, const RunOptions& o, const Em
   r.summary = {s.passes, s.photons, s.noise, s.seconds, s.reason, far.energy(), s.secondsToTarget};
   r.resumedFromPass = s.resumedFromPass;
   r.intensity = acc.result();
+  r.functions = std::move(functions);
   if (paths) r.farFieldPathClasses = pathClassReport(far.pathClasses(), r.scene, false);
   r.segmentsPerRank = world.gather(far.ownSegments());  // the receivers walk the same photons
   return s;
@@ -353,13 +385,20 @@ Status runSceneInto(RunOutcome& r, const RunOptions& o) {
 Status writeResultFiles(const RunOutcome& r, const RunOptions& o) {
   const int threads = o.threads.value_or(tbb::info::default_concurrency());
   const std::filesystem::path out(o.outDir);
+  const std::string title = std::filesystem::path(o.scenePath).filename().string();
   if (r.intensity) {
     LAMPYRIS_TRY(writeFileAtomically((out / "intensity.csv").string(), intensityCsv(*r.intensity)));
-    LAMPYRIS_TRY(writeFileAtomically(
-        (out / "intensity.ies").string(),
-        writeIesLm63_2019(*r.intensity,
-                          "Lampyris simulation of " + std::filesystem::path(o.scenePath).filename().string())));
+    LAMPYRIS_TRY(writeFileAtomically((out / "intensity.ies").string(),
+                                     writeIesLm63_2019(*r.intensity, "Lampyris simulation of " + title)));
   }
+  if (r.functions)
+    for (size_t f = 0; f < r.functions->size(); ++f) {
+      const std::string name = r.functions->name(f);
+      const IntensityGrid g = r.functions->grid(f);
+      LAMPYRIS_TRY(writeFileAtomically((out / ("intensity_" + name + ".csv")).string(), intensityCsv(g)));
+      LAMPYRIS_TRY(writeFileAtomically((out / ("intensity_" + name + ".ies")).string(),
+                                       writeIesLm63_2019(g, "Lampyris simulation of " + title + ", function " + name)));
+    }
   for (const auto& m : r.illuminance) LAMPYRIS_TRY(writeIlluminanceFiles(m, o.outDir));
   if (r.partIrradiance)
     LAMPYRIS_TRY(writeFileAtomically((out / "part_irradiance.csv").string(), partIrradianceCsv(*r.partIrradiance)));

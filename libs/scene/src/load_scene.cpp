@@ -34,10 +34,10 @@ Result<Spectrum> factorSpectrum(LoadState& s, const YAML::Node& n, const std::st
   return spec;
 }
 
-Status loadRegulation(LoadState& s, const YAML::Node& node) {
-  LAMPYRIS_ASSIGN_OR_RETURN(
-      auto m, YamlMap::from(node, s.ctx, "'regulation'",
-                            {"standard", "function", "category", "color", "mounting", "outboard", "marked_d"}));
+Result<RegulationRequest> loadRegulationRequest(LoadState& s, const YAML::Node& node) {
+  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(node, s.ctx, "'regulation'",
+                                                  {"standard", "function", "category", "color", "mounting", "outboard",
+                                                   "marked_d", "condition"}));
   RegulationRequest r;
   r.line = node.Mark().line + 1;
   LAMPYRIS_ASSIGN_OR_RETURN(r.standard, m.string("standard"));
@@ -51,8 +51,15 @@ Status loadRegulation(LoadState& s, const YAML::Node& node) {
   if (r.outboard != "right" && r.outboard != "left")
     return s.ctx.error(m.node("outboard"), "found outboard '" + r.outboard + "', expected right or left");
   LAMPYRIS_ASSIGN_OR_RETURN(r.markedD, m.boolean("marked_d", false));
+  LAMPYRIS_ASSIGN_OR_RETURN(r.condition, m.string("condition", ""));
+  if (r.condition != "" && r.condition != "day" && r.condition != "night")
+    return s.ctx.error(m.node("condition"), "found condition '" + r.condition + "', expected day or night");
   m.finish();
-  s.scene.regulation = r;
+  return r;
+}
+
+Status loadRegulation(LoadState& s, const YAML::Node& node) {
+  LAMPYRIS_ASSIGN_OR_RETURN(s.scene.regulation, loadRegulationRequest(s, node));
   return {};
 }
 
@@ -129,7 +136,12 @@ Status loadSections(detail::LoadState& s, YamlMap& top) {
   if (!top.has("sources")) return s.ctx.error(top.self(), "missing key 'sources'");
   LAMPYRIS_TRY(loadSources(s, top.node("sources")));
   if (top.has("detectors")) LAMPYRIS_TRY(loadDetectors(s, top.node("detectors")));
+  if (top.has("regulation") && top.has("functions"))
+    return s.ctx.error(top.node("functions"),
+                       "found both 'regulation' and 'functions', expected one: 'regulation' for a lamp of one "
+                       "function, 'functions' for several from one trace");
   if (top.has("regulation")) LAMPYRIS_TRY(loadRegulation(s, top.node("regulation")));
+  if (top.has("functions")) LAMPYRIS_TRY(loadFunctions(s, top.node("functions")));
   if (top.has("trace")) LAMPYRIS_TRY(loadTrace(s, top.node("trace")));
   if (top.has("tolerances")) LAMPYRIS_TRY(loadTolerances(s, top.node("tolerances")));
   if (top.has("sun_sweep")) LAMPYRIS_TRY(loadSunSweep(s, top.node("sun_sweep")));
@@ -144,9 +156,10 @@ Result<Scene> loadScene(const std::string& path) {
   detail::LoadState s(path);
   s.dir = std::filesystem::path(path).parent_path();
   s.scene.path = path;
-  LAMPYRIS_ASSIGN_OR_RETURN(auto top, YamlMap::from(root, s.ctx, "the scene",
-                                                    {"version", "units", "materials", "geometry", "sources",
-                                                     "detectors", "regulation", "trace", "tolerances", "sun_sweep"}));
+  LAMPYRIS_ASSIGN_OR_RETURN(
+      auto top, YamlMap::from(root, s.ctx, "the scene",
+                              {"version", "units", "materials", "geometry", "sources", "detectors", "regulation",
+                               "functions", "trace", "tolerances", "sun_sweep"}));
   // Unknown keys first: a misspelt key is reported as itself, not as the error it leads to.
   LAMPYRIS_TRY(s.ctx.check(loadSections(s, top)));
   return std::move(s.scene);

@@ -96,6 +96,11 @@ double FarFieldAccumulator::varianceOfMean(size_t i, double mean) const {
   return std::max(0.0, (sumYY_[i] - n * mean * mean) / (n - 1)) / n;
 }
 
+double FarFieldAccumulator::standardError(size_t bin) const {
+  if (!(noiseDof() > 0)) return INFINITY;
+  return std::sqrt(varianceOfMean(bin, sumY_[bin] / double(passes_)));
+}
+
 FarFieldAccumulator::State FarFieldAccumulator::state() const {
   State s{passes_, sumX_, sumY_, sumZ_, sumYY_, totals_};
   s.sumQ = sumQ_;

@@ -77,9 +77,11 @@ class FarFieldDetector {
     PathTally classes;
     PathTracker tracker{1};
   };
-  // `sources` > 0: tallies per source too (ForwardPass::sourceBinLumens).
-  FarFieldDetector(const FarFieldAccumulator& binning, size_t sources, long photons, int pathVisits)
-      : binning_(binning), squares_(binning.binCount()), pathVisits_(pathVisits) {
+  // `sources` > 0: tallies per source (or group: source s into groupOf[s]) too
+  // (ForwardPass::sourceBinLumens).
+  FarFieldDetector(const FarFieldAccumulator& binning, size_t sources, const std::vector<uint32_t>& groupOf,
+                   long photons, int pathVisits)
+      : binning_(binning), groupOf_(groupOf), squares_(binning.binCount()), pathVisits_(pathVisits) {
     out_.photons = photons;
     out_.binLumens.assign(binning.binCount(), XYZ{});
     if (sources > 0) {
@@ -95,7 +97,8 @@ class FarFieldDetector {
     return c;
   }
   [[nodiscard]] auto visitor(Chunk& c, const PhotonSample& ph) const {
-    FarFieldVisitor v{binning_, c.deposits, c.energy, cmf(ph.nm) * ph.lumens, ph.light};
+    const uint32_t tally = groupOf_.empty() ? ph.light : groupOf_[ph.light];
+    FarFieldVisitor v{binning_, c.deposits, c.energy, cmf(ph.nm) * ph.lumens, tally};
     c.energy.emitted += v.carried.Y;
     if constexpr (kPaths) {
       c.tracker.reset();
@@ -141,6 +144,7 @@ class FarFieldDetector {
   }
 
   const FarFieldAccumulator& binning_;
+  const std::vector<uint32_t>& groupOf_;  // empty: each source its own tally
   ForwardPass out_;
   BatchSquares squares_;
   std::optional<SourceBatches> sourceBatches_;

@@ -2,6 +2,8 @@
 
 #include <cassert>
 
+#include "lampyris/trace/far_field/source_far_field.h"
+
 namespace lampyris {
 
 void packEnergy(const EnergyBalance& e, std::vector<double>& v) {
@@ -58,6 +60,7 @@ PassTally FarFieldEstimate::pack(const ForwardPass& p) {
   for (const XYZ& b : p.binLumens) t.values.insert(t.values.end(), {b.X, b.Y, b.Z});
   packEnergy(p.energy, t.values);
   packBatches(p.batches, t.values);
+  if (perSource_) packSourceTallies(p, t.values);
   if (tracer_.keepsPathClasses()) packPathTally(p.classes, t.values);
   return t;
 }
@@ -70,8 +73,9 @@ void FarFieldEstimate::add(const PassTally& pass) {
   const PassBatches batches = unpackBatches(pass.values.data() + 3 * bins + kEnergyFields, bins);
   acc_.addPass(lumens, &batches);
   energy_ += unpackEnergy(pass.values.data() + 3 * bins);
+  size_t at = 3 * bins + kEnergyFields + batchFields(bins);
+  if (perSource_) at = size_t(addSourceTallies(pass.values.data() + at, *perSource_) - pass.values.data());
   if (tracer_.keepsPathClasses()) {
-    size_t at = 3 * bins + kEnergyFields + batchFields(bins);
     PathTally tally;
     [[maybe_unused]] const bool read = readPathTally(pass.values, at, tally);
     assert(read && "far field: a pass without the path classes it should carry");

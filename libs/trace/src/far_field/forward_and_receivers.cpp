@@ -13,7 +13,7 @@ namespace {
 template <bool kPaths>
 std::pair<ForwardPass, IlluminancePass> traceBoth(const ForwardTracer& t, const IlluminanceTracer& r,
                                                   const PhotonPassSpec& spec) {
-  FarFieldDetector<kPaths> far(t.binning(), t.keepsPerSource() ? t.sourceCount() : 0, spec.photons, t.pathVisits());
+  FarFieldDetector<kPaths> far(t.binning(), t.talliesKeptApart(), t.groupOfSource(), spec.photons, t.pathVisits());
   ReceiverDetector receivers(r, spec.photons);
   PhotonEngine(t.scene(), t.embree(), t.lights(), t.walk()).trace(spec, far, receivers);
   return {far.finish(), receivers.finish()};

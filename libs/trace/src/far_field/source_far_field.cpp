@@ -120,9 +120,80 @@ double SourceFarFieldAccumulator::noiseAtBrightest() const {
   return combined(std::vector<SourceScale>(sources_)).noiseAtBrightest();
 }
 
+std::vector<BinMean> SourceFarFieldAccumulator::meanAndError(const std::vector<SourceScale>& scales) const {
+  const FarFieldAccumulator acc = combined(scales);
+  std::vector<BinMean> out(binCount());
+  const double n = double(std::max(1L, passes_));
+  const FarFieldAccumulator::State st = acc.state();
+  for (size_t b = 0; b < out.size(); ++b) out[b] = {st.sumY[b] / n, acc.standardError(b)};
+  return out;
+}
+
+// The numbers in a fixed order: counts, then every sum of the members' declaration order.
+std::vector<double> SourceFarFieldAccumulator::state() const {
+  std::vector<double> v{double(sources_), double(binCount()), double(passes_),
+                        double(photons_), double(batches_),   double(batchedPasses_)};
+  for (const auto* table : {&sumX_, &sumY_, &sumZ_, &sumYY_, &totalProducts_, &sumQ_})
+    for (const auto& row : *table) v.insert(v.end(), row.begin(), row.end());
+  v.insert(v.end(), totalSum_.begin(), totalSum_.end());
+  v.insert(v.end(), totalQ_.begin(), totalQ_.end());
+  return v;
+}
+
+bool SourceFarFieldAccumulator::restore(const std::vector<double>& v) {
+  if (v.size() != state().size() || v[0] != double(sources_) || v[1] != double(binCount())) return false;
+  passes_ = long(v[2]);
+  photons_ = long(v[3]);
+  batches_ = long(v[4]);
+  batchedPasses_ = long(v[5]);
+  const double* at = v.data() + 6;
+  for (auto* table : {&sumX_, &sumY_, &sumZ_, &sumYY_, &totalProducts_, &sumQ_})
+    for (auto& row : *table) {
+      std::copy(at, at + row.size(), row.begin());
+      at += row.size();
+    }
+  std::copy(at, at + totalSum_.size(), totalSum_.begin());
+  at += totalSum_.size();
+  std::copy(at, at + totalQ_.size(), totalQ_.begin());
+  return true;
+}
+
 SourceFarFieldEstimate::SourceFarFieldEstimate(const ForwardTracer& tracer, SourceFarFieldAccumulator& acc,
                                                uint64_t seed, long photonsPerPass)
     : tracer_(tracer), acc_(acc), seed_(seed), photonsPerPass_(photonsPerPass) {}
+
+size_t sourceTallyFields(size_t sources, size_t bins) {
+  return 3 * bins * sources + 2 + sources * (sources + 1) / 2 * bins + 9 * sources * sources;
+}
+
+void packSourceTallies(const ForwardPass& p, std::vector<double>& v) {
+  auto append = [&](const std::vector<XYZ>& bins) {
+    for (const XYZ& b : bins) v.insert(v.end(), {b.X, b.Y, b.Z});
+  };
+  if (p.sourceBinLumens.empty()) append(p.binLumens);  // one source: the total is its tally
+  for (const auto& source : p.sourceBinLumens) append(source);
+  v.insert(v.end(), {double(p.batches.photons), double(p.batches.batches)});
+  if (p.sourceBinLumens.empty()) {  // one source: its pair is the total's
+    v.insert(v.end(), p.batches.binSquares.begin(), p.batches.binSquares.end());
+    for (const auto& row : p.batches.totalSquares) v.insert(v.end(), row.begin(), row.end());
+    return;
+  }
+  for (const auto& q : p.sourcePairSquares) v.insert(v.end(), q.begin(), q.end());
+  v.insert(v.end(), p.sourceTotalSquares.begin(), p.sourceTotalSquares.end());
+}
+
+const double* addSourceTallies(const double* v, SourceFarFieldAccumulator& acc) {
+  const size_t bins = acc.binCount(), sources = acc.sources(), pairs = sources * (sources + 1) / 2;
+  std::vector<std::vector<XYZ>> lumens(sources, std::vector<XYZ>(bins));
+  for (size_t s = 0; s < sources; ++s)
+    for (size_t b = 0; b < bins; ++b, v += 3) lumens[s][b] = XYZ{v[0], v[1], v[2]};
+  SourceFarFieldAccumulator::Batches batches{long(v[0]), long(v[1]), {}, {}};
+  v += 2;
+  for (size_t k = 0; k < pairs; ++k, v += bins) batches.pairSquares.emplace_back(v, v + bins);
+  batches.totalSquares.assign(v, v + 9 * sources * sources);
+  acc.addPass(lumens, &batches);
+  return v + 9 * sources * sources;
+}
 
 PassTally SourceFarFieldEstimate::trace(long pass) {
   const ForwardPass p = tracer_.tracePass(seed_, pass, photonsPerPass_);
@@ -130,39 +201,16 @@ PassTally SourceFarFieldEstimate::trace(long pass) {
          "source far field: the tracer keeps no per-source tallies");
   PassTally t;
   t.photons = p.photons;
-  t.values.reserve(3 * acc_.sources() * acc_.binCount() + kEnergyFields);
-  auto append = [&](const std::vector<XYZ>& bins) {
-    for (const XYZ& b : bins) t.values.insert(t.values.end(), {b.X, b.Y, b.Z});
-  };
-  if (p.sourceBinLumens.empty()) append(p.binLumens);  // one source: the total is its tally
-  for (const auto& source : p.sourceBinLumens) append(source);
+  t.values.reserve(sourceTallyFields(acc_.sources(), acc_.binCount()) + kEnergyFields);
+  packSourceTallies(p, t.values);
   packEnergy(p.energy, t.values);
-  t.values.insert(t.values.end(), {double(p.batches.photons), double(p.batches.batches)});
-  if (p.sourceBinLumens.empty()) {  // one source: its pair is the total's
-    t.values.insert(t.values.end(), p.batches.binSquares.begin(), p.batches.binSquares.end());
-    for (const auto& row : p.batches.totalSquares) t.values.insert(t.values.end(), row.begin(), row.end());
-    return t;
-  }
-  for (const auto& q : p.sourcePairSquares) t.values.insert(t.values.end(), q.begin(), q.end());
-  t.values.insert(t.values.end(), p.sourceTotalSquares.begin(), p.sourceTotalSquares.end());
   return t;
 }
 
 void SourceFarFieldEstimate::add(const PassTally& pass) {
-  const size_t bins = acc_.binCount(), sources = acc_.sources(), pairs = sources * (sources + 1) / 2;
-  assert(pass.values.size() == 3 * bins * sources + kEnergyFields + 2 + pairs * bins + 9 * sources * sources &&
+  assert(pass.values.size() == sourceTallyFields(acc_.sources(), acc_.binCount()) + kEnergyFields &&
          "source far field: a pass of another grid");
-  std::vector<std::vector<XYZ>> lumens(sources, std::vector<XYZ>(bins));
-  const double* v = pass.values.data();
-  for (size_t s = 0; s < sources; ++s)
-    for (size_t b = 0; b < bins; ++b, v += 3) lumens[s][b] = XYZ{v[0], v[1], v[2]};
-  energy_ += unpackEnergy(v);
-  v += kEnergyFields;
-  SourceFarFieldAccumulator::Batches batches{long(v[0]), long(v[1]), {}, {}};
-  v += 2;
-  for (size_t k = 0; k < pairs; ++k, v += bins) batches.pairSquares.emplace_back(v, v + bins);
-  batches.totalSquares.assign(v, v + 9 * sources * sources);
-  acc_.addPass(lumens, &batches);
+  energy_ += unpackEnergy(addSourceTallies(pass.values.data(), acc_));
   photons_ += pass.photons;
   noise_ = acc_.noiseAtBrightest();
 }

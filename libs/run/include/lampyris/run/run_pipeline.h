@@ -7,6 +7,7 @@
 #include <string>
 
 #include "lampyris/photometry/intensity_grid.h"
+#include "lampyris/run/function_far_fields.h"
 #include "lampyris/run/stage_runner.h"
 #include "lampyris/scene/run_plan.h"
 #include "lampyris/scene/scene.h"
@@ -33,6 +34,8 @@ struct RunOptions {
   bool snapshots = false;  // --snapshots: each image's convergence in OUT/snapshots/ (snapshots.h)
   // Optional outside stop rule (the regulation's "every verdict decided").
   std::function<bool(const IntensityGrid&)> stopRule;
+  // With `functions:` in the scene, the stop rule on every function's far field instead.
+  std::function<bool(const FunctionFarFields&)> functionsStopRule;
   // For a caller that keeps its scene between runs (the Python API):
   const EmbreeScene* embree = nullptr;               // built from this very scene; null: built here
   bool writeFiles = true;                            // false: no folder, files or checkpoints (writeResultFiles later)
@@ -45,7 +48,8 @@ struct RunOptions {
 struct RunOutcome {
   Scene scene;
   RunPlan plan;
-  std::optional<IntensityGrid> intensity;
+  std::optional<IntensityGrid> intensity;              // every source at its flux_lm
+  std::optional<FunctionFarFields> functions;          // with `functions:` in the scene: each one's far field
   std::optional<PathClassReport> farFieldPathClasses;  // with `trace: path_classes`
   ProgressiveSummary summary;
   // Where a SIGINT/SIGTERM stopped the run ("" when it finished): the far field, an image or

@@ -172,7 +172,25 @@ struct RegulationRequest {
   std::string mounting = "normal";  // normal | low (H plane below 750 mm) | high (above 2100 mm)
   std::string outboard = "right";   // which side +H (the detector's `right`) is: right | left
   bool markedD = false;             // UN "D" lamp
+  std::string condition;            // variable categories: "" | day | night (UN R148 4.8.3.4.2)
   int line = 0;                     // the scene file's `regulation:` line (0: made in code)
+};
+
+// One function of a lamp (`functions:`, shared DESIGN.md section 9): its regulation and a flux
+// factor per source, from one trace of the whole lamp. A function's sources are every source
+// lit while it is on (a stop lamp whose position light stays lit lists both).
+struct LampFunction {
+  std::string name;  // [A-Za-z0-9_-]+: it names intensity_<name>.csv
+  RegulationRequest regulation;
+  std::vector<double> fluxFactors;  // one per Scene::sources entry; 0: off
+  // A "D" lamp (regulation marked_d): the sources of each of its two lamps; the minima are
+  // checked with each of them failed (UN R148 4.8.3.2). Empty otherwise.
+  struct DLamp {
+    std::string pattern;
+    std::vector<uint32_t> sources;
+  };
+  std::vector<DLamp> dLamps;
+  int line = 0;  // the function's line in the scene file
 };
 
 // A setting outside its range: the scene-file key under `trace` and one line naming the field,
@@ -236,6 +254,7 @@ struct Scene {
   std::vector<IlluminanceReceiver> illuminance;
   std::optional<PartIrradianceDetector> partIrradiance;
   std::optional<RegulationRequest> regulation;
+  std::vector<LampFunction> functions;  // a scene has `regulation` or `functions`, not both
   TraceSettings trace;
   std::optional<Tolerances> tolerances;       // read by `lampyris tolerance`
   std::optional<SunSweep> sunSweep;           // read by `lampyris sun-sweep`

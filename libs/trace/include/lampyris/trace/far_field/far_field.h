@@ -37,6 +37,11 @@ struct PassBatches {
   std::array<std::array<double, 3>, 3> totalSquares{};  // Σ_c t_c t_cᵀ / n_c, t_c a chunk's grid totals X, Y, Z
 };
 
+// A bin's mean and its standard error, in the unit of what is binned (cd).
+struct BinMean {
+  double value = 0, sigma = 0;
+};
+
 class FarFieldAccumulator {
  public:
   explicit FarFieldAccumulator(const IntensityDetector& detector);
@@ -50,6 +55,9 @@ class FarFieldAccumulator {
   [[nodiscard]] bool batched() const { return passes_ > 0 && batchedPasses_ == passes_ && batches_ >= 2; }
   // Degrees of freedom of every bin's noise and of the chromaticity's.
   [[nodiscard]] double noiseDof() const;
+  // A bin's standard error of the mean Y intensity (cd), whatever its sign; infinite while
+  // the noise has no degree of freedom.
+  [[nodiscard]] double standardError(size_t bin) const;
   // Root mean square of rel_noise over the brightest 10% of lit bins (the stop criterion).
   [[nodiscard]] double noiseAtBrightest() const;
   [[nodiscard]] const IntensityDetector& detector() const { return detector_; }

@@ -10,6 +10,8 @@
 
 namespace lampyris {
 
+class SourceFarFieldAccumulator;
+
 // The energy balance as the last values of a pass's tallies.
 constexpr size_t kEnergyFields = 7;
 void packEnergy(const EnergyBalance& e, std::vector<double>& values);
@@ -28,6 +30,10 @@ class FarFieldEstimate final : public ProgressiveEstimate {
   // After the accumulator was restored from a checkpoint: continue from what it holds, with the
   // energy balance of its passes.
   void resume(const EnergyBalance& start);
+  // Also keeps the passes' per-source (or per-group) tallies in `perSource`, which must hold as
+  // many passes as the far field's accumulator; the tracer must keep them apart
+  // (ForwardTracer::keepPerSource or keepPerGroup). A pass carries them after its batches.
+  void keepPerSource(SourceFarFieldAccumulator* perSource) { perSource_ = perSource; }
   PassTally trace(long pass) override;
   // A pass traced elsewhere (a photon pass shared with the receivers) as this estimate's tallies.
   [[nodiscard]] PassTally pack(const ForwardPass& pass);
@@ -49,6 +55,7 @@ class FarFieldEstimate final : public ProgressiveEstimate {
   const ForwardTracer& tracer_;
   FarFieldAccumulator& acc_;
   PathClassAccumulator paths_;
+  SourceFarFieldAccumulator* perSource_ = nullptr;
   uint64_t seed_;
   long photonsPerPass_;
   long photons_ = 0, ownSegments_ = 0;

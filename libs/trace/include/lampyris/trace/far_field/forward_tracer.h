@@ -16,8 +16,8 @@ namespace lampyris {
 
 struct ForwardPass {
   std::vector<XYZ> binLumens;  // per bin of the grid
-  // Per source (the scene's order), per bin: only when the tracer keeps them
-  // (keepPerSource) and the scene has more than one source; binLumens is their sum.
+  // Per source (the scene's order), or per source group (keepPerGroup), per bin: only when the
+  // tracer keeps them and the scene has more than one source; binLumens is their sum.
   std::vector<std::vector<XYZ>> sourceBinLumens;
   EnergyBalance energy;
   long photons = 0;
@@ -40,14 +40,20 @@ class ForwardTracer final {
   [[nodiscard]] size_t sourceCount() const { return lights_.size(); }
   // Passes also tally each source's light apart (ForwardPass::sourceBinLumens). With one
   // source the total is that source's tally and nothing more is kept.
-  void keepPerSource(bool keep) { perSource_ = keep && lights_.size() > 1; }
+  void keepPerSource(bool keep);
+  // The same per group of sources: source s tallies into group groupOfSource[s] < groups (a
+  // lamp's functions need one tally per set of sources they all drive alike, not per source).
+  void keepPerGroup(std::vector<uint32_t> groupOfSource, size_t groups);
+  // Tallies kept apart: 0 when none (ForwardPass::sourceBinLumens is empty then).
+  [[nodiscard]] size_t talliesKeptApart() const { return groups_; }
+  [[nodiscard]] const std::vector<uint32_t>& groupOfSource() const { return groupOf_; }
   [[nodiscard]] bool keepsPathClasses() const { return pathVisits_ > 0; }
   [[nodiscard]] const Scene& scene() const { return scene_; }
   [[nodiscard]] const EmbreeScene& embree() const { return embree_; }
   [[nodiscard]] const FarFieldAccumulator& binning() const { return binning_; }
   [[nodiscard]] const LightSampler& lights() const { return lights_; }
   [[nodiscard]] const WalkSettings& walk() const { return walk_; }
-  [[nodiscard]] bool keepsPerSource() const { return perSource_; }
+  [[nodiscard]] bool keepsPerSource() const { return groups_ > 0; }
   [[nodiscard]] int pathVisits() const { return pathVisits_; }
 
  private:
@@ -56,7 +62,8 @@ class ForwardTracer final {
   const FarFieldAccumulator& binning_;
   LightSampler lights_;
   WalkSettings walk_;
-  bool perSource_ = false;
+  std::vector<uint32_t> groupOf_;  // per source: its tally (empty: none kept apart)
+  size_t groups_ = 0;
   int pathVisits_ = 0;  // 0: no path classes
 };
 

@@ -16,6 +16,9 @@
 // correlated: per bin the products of every pair of sources' Y are kept (batch by batch, and
 // pass by pass), and the products of every pair of sources' grid totals (X, Y, Z), so that every
 // combination's noise is the one a run with those fluxes and the same photons would report.
+//
+// "Source" here is a tally: a scene source, or a group of them that every combination scales
+// alike (ForwardTracer::keepPerGroup; a lamp's functions).
 #include <vector>
 
 #include "lampyris/trace/far_field/far_field.h"
@@ -52,6 +55,14 @@ class SourceFarFieldAccumulator final {
   [[nodiscard]] IntensityGrid nominal() const { return combine(std::vector<SourceScale>(sources_)); }
   // As FarFieldAccumulator::noiseAtBrightest, of the nominal far field.
   [[nodiscard]] double noiseAtBrightest() const;
+  // Per bin, the combination's Y intensity and its standard error (cd), for any scales, also
+  // negative ones: the difference of two correlated combinations (a ratio rule's A − k·B) has
+  // the error of that difference, not of either part.
+  [[nodiscard]] std::vector<BinMean> meanAndError(const std::vector<SourceScale>& scales) const;
+  // Everything it holds as numbers (a checkpoint), and back: restore fails on numbers of
+  // another grid or source count.
+  [[nodiscard]] std::vector<double> state() const;
+  [[nodiscard]] bool restore(const std::vector<double>& numbers);
 
  private:
   [[nodiscard]] FarFieldAccumulator combined(const std::vector<SourceScale>& scales) const;
@@ -68,6 +79,13 @@ class SourceFarFieldAccumulator final {
   std::vector<double> totalQ_;                           // [(3s + c) · 3S + 3t + d]: the same of the totals, lm²
   long photons_ = 0, batches_ = 0, batchedPasses_ = 0;
 };
+
+// A pass's per-source tallies as values (bins, batches, totals' squares), appended; and the
+// same read back into `acc` from `v`, returning where they end.
+void packSourceTallies(const ForwardPass& pass, std::vector<double>& values);
+const double* addSourceTallies(const double* v, SourceFarFieldAccumulator& acc);
+// How many values packSourceTallies appends.
+size_t sourceTallyFields(size_t sources, size_t bins);
 
 // The far field by forward passes that keep every source apart. The tracer must keep per-source
 // tallies (ForwardTracer::keepPerSource) when the scene has more than one source.

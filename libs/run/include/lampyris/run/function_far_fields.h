@@ -1,0 +1,42 @@
+#pragma once
+// A lamp's functions from one trace (shared DESIGN.md section 9). The sources that every
+// function and every failed "D" lamp drive alike share one far-field tally (a source group: the
+// rear-combination lamp's LEDs are three tallies, red, amber and white, however many LEDs each
+// has). Each function's far field is those tallies recombined with its flux factors, with the
+// noise a run of that function alone on the same photons would report (source_far_field.h).
+#include <string>
+#include <vector>
+
+#include "lampyris/scene/scene.h"
+#include "lampyris/trace/far_field/source_far_field.h"
+
+namespace lampyris::app {
+
+class FunctionFarFields {
+ public:
+  FunctionFarFields(const Scene& scene, const IntensityDetector& detector);
+  // Per scene source, its tally; and how many tallies (ForwardTracer::keepPerGroup).
+  [[nodiscard]] const std::vector<uint32_t>& groupOfSource() const { return groupOf_; }
+  [[nodiscard]] size_t groupCount() const { return scales_.empty() ? 0 : scales_[0].size(); }
+  [[nodiscard]] SourceFarFieldAccumulator& tallies() { return tallies_; }
+  [[nodiscard]] const SourceFarFieldAccumulator& tallies() const { return tallies_; }
+  [[nodiscard]] size_t size() const { return names_.size(); }
+  [[nodiscard]] const std::string& name(size_t function) const { return names_[function]; }
+  // The function's far field (cd, colour, noise).
+  [[nodiscard]] IntensityGrid grid(size_t function) const;
+  // With the sources of its "D" lamp `lamp` off (LampFunction::dLamps).
+  [[nodiscard]] IntensityGrid failedLampGrid(size_t function, size_t lamp) const;
+  [[nodiscard]] size_t dLampCount(size_t function) const { return failed_[function].size(); }
+  // Per bin, numerator − k · denominator (Y, cd) and its standard error: the two functions come
+  // from the same photons, so this is the error of the difference, not of either.
+  [[nodiscard]] std::vector<BinMean> difference(size_t numerator, size_t denominator, double k) const;
+
+ private:
+  std::vector<std::string> names_;
+  std::vector<uint32_t> groupOf_;
+  std::vector<std::vector<SourceScale>> scales_;               // [function][group]
+  std::vector<std::vector<std::vector<SourceScale>>> failed_;  // [function][lamp][group]
+  SourceFarFieldAccumulator tallies_;
+};
+
+}  // namespace lampyris::app
