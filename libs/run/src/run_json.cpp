@@ -53,6 +53,27 @@ void writeRunSetup(JsonWriter& j, const RunOutcome& r, const RunOptions& o, int 
   j.endObject();
 }
 
+// With `functions:`: each function's far field (what its intensity_<name>.csv has no place for)
+// and the source groups the trace tallied apart.
+void writeFunctionsJson(JsonWriter& j, const FunctionFarFields& f, const std::vector<IntensityGrid>& grids) {
+  j.field("source_tallies", long(f.groupCount()));
+  j.key("functions").beginArray();
+  for (size_t i = 0; i < f.size(); ++i) {
+    const IntensityGrid& g = grids[i];
+    double peak = 0;
+    for (double y : g.Y) peak = std::max(peak, y);
+    j.beginObject()
+        .field("name", f.name(i))
+        .field("file", "intensity_" + f.name(i) + ".csv")
+        .field("max_cd", peak)
+        .field("chromaticity_sigma", g.chromaticitySigma)
+        .field("noise_method", toString(g.noiseMethod))
+        .field("noise_dof", g.noiseDof)
+        .endObject();
+  }
+  j.endArray();
+}
+
 }  // namespace
 
 std::string runJson(const RunOutcome& r, const RunOptions& o, int threads) {
@@ -104,6 +125,7 @@ std::string runJson(const RunOutcome& r, const RunOptions& o, int threads) {
     if (r.farFieldPathClasses) writePathClassesJson(j, *r.farFieldPathClasses);
     j.endObject();
   }
+  if (r.functions) writeFunctionsJson(j, *r.functions, r.functionGrids);
   j.endObject();
   return j.str() + "\n";
 }

@@ -198,6 +198,8 @@ Result<DriverSummary> traceFarField(RunOutcome& r, const RunOptions& o, const Em
   r.resumedFromPass = s.resumedFromPass;
   r.intensity = acc.result();
   r.functions = std::move(functions);
+  if (r.functions)
+    for (size_t f = 0; f < r.functions->size(); ++f) r.functionGrids.push_back(r.functions->grid(f));
   if (paths) r.farFieldPathClasses = pathClassReport(far.pathClasses(), r.scene, false);
   r.segmentsPerRank = world.gather(far.ownSegments());  // the receivers walk the same photons
   return s;
@@ -394,7 +396,7 @@ Status writeResultFiles(const RunOutcome& r, const RunOptions& o) {
   if (r.functions)
     for (size_t f = 0; f < r.functions->size(); ++f) {
       const std::string name = r.functions->name(f);
-      const IntensityGrid g = r.functions->grid(f);
+      const IntensityGrid& g = r.functionGrids[f];
       LAMPYRIS_TRY(writeFileAtomically((out / ("intensity_" + name + ".csv")).string(), intensityCsv(g)));
       LAMPYRIS_TRY(writeFileAtomically((out / ("intensity_" + name + ".ies")).string(),
                                        writeIesLm63_2019(g, "Lampyris simulation of " + title + ", function " + name)));
