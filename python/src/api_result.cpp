@@ -16,6 +16,7 @@ Scene summaryOf(const Scene& s) {
   out.intensity = s.intensity;
   out.images = s.images;
   out.regulation = s.regulation;
+  out.functions = s.functions;
   out.trace = s.trace;
   out.fileUnitMm = s.fileUnitMm;
   return out;

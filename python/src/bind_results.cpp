@@ -17,9 +17,13 @@ namespace {
 
 using ResultPtr = std::shared_ptr<ApiResult>;
 
+// The lamp's far field, or with `function` that function's (a `functions:` scene).
 struct IntensityView {
   ResultPtr result;
-  [[nodiscard]] const IntensityGrid& grid() const { return *result->outcome().intensity; }
+  std::optional<size_t> function;
+  [[nodiscard]] const IntensityGrid& grid() const {
+    return function ? result->outcome().functionGrids[*function] : *result->outcome().intensity;
+  }
   [[nodiscard]] py::array_t<double> table(const std::vector<double>& values) const {
     return toArray(values, {grid().v.count(), grid().h.count()});
   }
@@ -211,7 +215,7 @@ void bindResult(py::module_& m) {
           "intensity",
           [](const ResultPtr& r) -> py::object {
             if (!r->outcome().intensity) return py::none();
-            return py::cast(IntensityView{r});
+            return py::cast(IntensityView{r, std::nullopt});
           },
           "The far field (None without an intensity detector).")
       .def_property_readonly("images", &imagesOf, "The lit-appearance images by name.")

@@ -51,7 +51,9 @@ FunctionFarFields::FunctionFarFields(const Scene& scene, const IntensityDetector
     std::vector<SourceScale> scales;
     for (const uint32_t s : firstSource) scales.push_back(uniform(f.fluxFactors[s]));
     std::vector<std::vector<SourceScale>> lamps;
+    dLampNames_.emplace_back();
     for (const auto& lamp : f.dLamps) {
+      dLampNames_.back().push_back(lamp.pattern);
       std::vector<SourceScale> off = scales;
       for (const uint32_t s : lamp.sources) off[groupOf_[s]] = uniform(0);
       lamps.push_back(std::move(off));

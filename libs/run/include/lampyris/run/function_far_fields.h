@@ -27,6 +27,7 @@ class FunctionFarFields {
   // With the sources of its "D" lamp `lamp` off (LampFunction::dLamps).
   [[nodiscard]] IntensityGrid failedLampGrid(size_t function, size_t lamp) const;
   [[nodiscard]] size_t dLampCount(size_t function) const { return failed_[function].size(); }
+  [[nodiscard]] const std::string& dLampName(size_t function, size_t lamp) const { return dLampNames_[function][lamp]; }
   // Per bin, numerator − k · denominator (Y, cd) and its standard error: the two functions come
   // from the same photons, so this is the error of the difference, not of either.
   [[nodiscard]] std::vector<BinMean> difference(size_t numerator, size_t denominator, double k) const;
@@ -36,6 +37,7 @@ class FunctionFarFields {
   std::vector<uint32_t> groupOf_;
   std::vector<std::vector<SourceScale>> scales_;               // [function][group]
   std::vector<std::vector<std::vector<SourceScale>>> failed_;  // [function][lamp][group]
+  std::vector<std::vector<std::string>> dLampNames_;           // [function][lamp]: its glob
   SourceFarFieldAccumulator tallies_;
 };
 
