@@ -49,7 +49,8 @@ struct RunOutcome {
   Scene scene;
   RunPlan plan;
   std::optional<IntensityGrid> intensity;              // every source at its flux_lm
-  std::optional<FunctionFarFields> functions;          // with `functions:` in the scene: each one's far field
+  std::optional<FunctionFarFields> functions;          // with `functions:` in the scene: their tallies
+  std::vector<IntensityGrid> functionGrids;            // and each one's far field, in the scene's order
   std::optional<PathClassReport> farFieldPathClasses;  // with `trace: path_classes`
   ProgressiveSummary summary;
   // Where a SIGINT/SIGTERM stopped the run ("" when it finished): the far field, an image or
