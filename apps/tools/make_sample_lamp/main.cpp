@@ -1,10 +1,13 @@
-// make_sample_lamp OUT.step: writes the sample rear lamp (rear_lamp.h) as STEP AP214 and its LED
-// positions as OUT-dir/leds.json; prints the LEDs.
+// make_sample_lamp [--rear-combination] OUT.step: writes a sample lamp as STEP AP214 and its LED
+// positions as OUT-dir/leds.json; prints the LEDs. Without the flag, the sample rear lamp
+// (rear_lamp.h, data/lamps/rear-lamp/); with it, the rear combination lamp (rear_combination.h,
+// data/lamps/rear-combination/).
 #include <cstdio>
 #include <filesystem>
 #include <string>
 
 #include "lampyris/core/text.h"
+#include "rear_combination.h"
 #include "rear_lamp.h"
 
 namespace {
@@ -27,17 +30,19 @@ std::string ledsJson(const std::vector<lampyris::samplelamp::Led>& leds) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: make_sample_lamp OUT.step\n");
+  const bool combination = argc == 3 && std::string(argv[1]) == "--rear-combination";
+  if (argc != 2 && !combination) {
+    std::fprintf(stderr, "usage: make_sample_lamp [--rear-combination] OUT.step\n");
     return 2;
   }
-  const std::string out = argv[1];
-  auto lamp = lampyris::samplelamp::buildRearLamp();
+  const std::string out = argv[argc - 1];
+  auto lamp = combination ? lampyris::samplelamp::buildRearCombination() : lampyris::samplelamp::buildRearLamp();
   if (!lamp) {
     std::fprintf(stderr, "make_sample_lamp: %s\n", lamp.error().toString().c_str());
     return 2;
   }
-  if (auto s = lampyris::cad::writeStepAssembly(out, "RearLamp", lamp->parts); !s.ok()) {
+  if (auto s = lampyris::cad::writeStepAssembly(out, combination ? "RearCombination" : "RearLamp", lamp->parts);
+      !s.ok()) {
     std::fprintf(stderr, "make_sample_lamp: %s\n", s.error().toString().c_str());
     return 2;
   }
