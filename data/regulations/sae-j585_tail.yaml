@@ -33,7 +33,7 @@ groups: &groups
   - {name: "5", points: [10U-5R, 10D-5R, 5U-20R, 5D-20R]}
 not_checked:
   - {rule: "Between test points: not less than the lower minimum of the two nearest points (table footnote)", reason: "not checked"}
-  - {rule: "Stop / turn vs taillamp ratios when optically combined (S7.3.12.1, S7.1.2.12.1)", reason: "needs two intensity grids"}
+  - {rule: "Stop / turn vs taillamp ratios when optically combined (S7.3.12.1, S7.1.2.12.1)", reason: "needs two intensity grids", covered_by: ratio}
   - {rule: "Lighted sections: which column applies (section spacing)", reason: "chosen by the category: 1, 2 or 3 sections"}
   - {rule: "Maximum for 2 and 3 sections: at H and above, or everywhere", reason: "[U] the reference states 'at H and above' for the one-section column only; 20 and 25 cd are checked at every test point"}
 categories:

@@ -31,8 +31,21 @@ groups:
   - {name: "5", points: [10U-5R, 10D-5R, 5U-20R, 5D-20R]}
 not_checked:
   - {rule: "Maximum spot rule: the maximum not over an area larger than a 0.5 degree radius", reason: "not checked; the maximum is checked at the test points"}
-  - {rule: "Stop vs taillamp ratio 5 / 3 when optically combined (S7.3.12.1)", reason: "needs two intensity grids"}
+  - {rule: "Stop vs taillamp ratio 5 / 3 when optically combined (S7.3.12.1)", reason: "needs two intensity grids", covered_by: ratio}
+  - {rule: "Stop vs taillamp ratio: H-5L 3 on wide vehicles (Table IX footnote 6, 2011 amendment)", reason: "the ratio 5 is checked at H-5L (the stricter value)"}
+  - {rule: "Stop vs taillamp ratio: the taillamp's lowest value within 0.5 degree of a point when its maximum lies below H there (Table IX)", reason: "not applied: the ratio is checked with the taillamp's value at the test point's bin"}
   - {rule: "Between test points (table footnote)", reason: "not checked"}
+# S7.3.12.1 and Table IX [S] (SOURCES.md section 3.4): a taillamp optically combined with the stop
+# lamp; the stop grid is the lamp with the stop on (the taillamp light included), the tail grid
+# the taillamp alone.
+ratios:
+  - name: stop_to_tail
+    cite: "49 CFR 571.108 S7.3.12.1 and Table IX, pp. 469-470 (CUT-FMVSS)"
+    status: S
+    when: "optically combined"
+    denominator: {functions: [tail, rear_position], standards: [SAE-J585, FMVSS-108]}
+    points_min_ratio: {"5U-V": 5, "H-5L": 5, "H-V": 5, "H-5R": 5}
+    other_points_min_ratio: 3    # every other test point of Table IX
 categories:
   - category: "1"
     colours: [red]

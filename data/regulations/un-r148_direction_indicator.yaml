@@ -24,10 +24,10 @@ field_of_visibility: &di_field
   step_deg: 5
   low_mount: {inboard_below_h_deg: 20, down_deg: 5}
 not_checked:
-  - {rule: "2b night maximum 500 cd and night field minimum 0.07 cd (section 4.8.3.4.2)", reason: "check the night grid as 2a"}
+  - {rule: "2b night maximum 500 cd and night field minimum 0.07 cd (section 4.8.3.4.2)", reason: "check the night grid with condition night", covered_by: night}
   - {rule: "Flashing measurement, maximum value reported (section 5.6.4)", reason: "the grid is taken as the steady (maximum) value"}
   - {rule: "Sequential activation (section 5.6.5)", reason: "a time behaviour, not in the grid"}
-  - {rule: "D lamps: minimum with either lamp failed (section 4.8.3.2)", reason: "needs a grid per failed lamp"}
+  - {rule: "D lamps: minimum with either lamp failed (section 4.8.3.2)", reason: "needs a grid per failed lamp", covered_by: failed_lamp}
   - {rule: "Between grid points (Annex 3 section 1.2)", reason: "not checked; Figure A3-IV is sparse"}
   - {rule: "Coordinate tolerance 0.25 degrees (section 4.8.1.8.3)", reason: "applies only if results are challenged"}
 categories:
@@ -72,7 +72,8 @@ categories:
       step_deg: 5
       low_mount: {inboard_below_h_deg: 20, down_deg: 5}
       high_mount: {up_deg: 5, down_deg: 15}
-  - {category: "2b", colours: [amber], cite: "Table 8 (Suppl. 2), rear variable (day field minimum 0.3 cd)", status: S, hv_min_cd: 50, max_cd: 1000, max_d_cd: 500, distribution: A3-I, low_mount_points: true, field_of_visibility: *di_rear_field}
+  - {category: "2b", colours: [amber], cite: "Table 8 (Suppl. 2), rear variable (day field minimum 0.3 cd)", status: S, hv_min_cd: 50, max_cd: 1000, max_d_cd: 500, distribution: A3-I, low_mount_points: true, field_of_visibility: *di_rear_field,
+     night: {steady_category: "2a", field_min_cd: 0.07, cite: "section 4.8.3.4.2; Table 8 (Suppl. 2) (night maximum 500 cd as 2a, D 250 cd; night field minimum 0.07 cd)", status: S}}
   - category: "5"
     # No grid: the minimum applies over the Table A2-2 field. Set the lamp frame's axis
     # rearward parallel to the vehicle side and `right` outward. The field's outer edge is 60

@@ -24,7 +24,7 @@ field_of_visibility: &position_field
   low_mount: {inboard_below_h_deg: 20, down_deg: 5}
   high_mount: {up_deg: 5, down_deg: 15}
 not_checked:
-  - {rule: "D lamps: minimum with either lamp failed (section 4.8.3.2)", reason: "needs a grid per failed lamp; the D maximum is checked when the request says marked_d"}
+  - {rule: "D lamps: minimum with either lamp failed (section 4.8.3.2)", reason: "needs a grid per failed lamp; the D maximum is checked when the request says marked_d", covered_by: failed_lamp}
   - {rule: "Between grid points (Annex 3 section 1.2)", reason: "not checked: only the test points and the field lattice are checked"}
   - {rule: "Red to the front / white to the rear (section 4.8.3.1.1)", reason: "on request only; needs directions 165-180 degrees outboard"}
   - {rule: "Coordinate tolerance 0.25 degrees (section 4.8.1.8.3)", reason: "applies only if results are challenged"}

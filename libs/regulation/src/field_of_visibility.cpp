@@ -66,7 +66,7 @@ Result<Extent> readExtent(YamlMap& n, const Request& r) {
 
 }  // namespace
 
-Result<Field> fieldOf(YamlMap& cat, const Request& r) {
+Result<Field> fieldOf(YamlMap& cat, const Request& r, std::optional<double> minCd) {
   LAMPYRIS_ASSIGN_OR_RETURN(
       auto n,
       cat.map("field_of_visibility", {"cite", "status", "min_cd", "inboard_deg", "outboard_deg", "h_outboard_range_deg",
@@ -75,6 +75,7 @@ Result<Field> fieldOf(YamlMap& cat, const Request& r) {
   LAMPYRIS_ASSIGN_OR_RETURN(field.cite, n.string("cite", ""));
   LAMPYRIS_ASSIGN_OR_RETURN(field.status, n.string("status", ""));
   LAMPYRIS_ASSIGN_OR_RETURN(field.minCd, n.number("min_cd"));
+  if (minCd) field.minCd = *minCd;
   LAMPYRIS_ASSIGN_OR_RETURN(const Extent e, readExtent(n, r));
   LAMPYRIS_ASSIGN_OR_RETURN(const double step, n.number("step_deg"));
   if (!(step > 0)) return n.context().error(n.self(), "found step_deg <= 0, expected a positive step");

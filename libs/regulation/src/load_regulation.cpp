@@ -34,7 +34,23 @@ std::string Regulation::title() const {
   std::string t = request.standard + " " + request.function;
   if (!request.category.empty()) t += " " + request.category;
   if (!request.color.empty()) t += " (" + request.color + ")";
+  if (!request.condition.empty()) t += ", " + request.condition;
+  if (!variant.empty()) t += ", " + variant;
   return t;
+}
+
+std::string toString(CoveredBy c) {
+  switch (c) {
+    case CoveredBy::Nothing:
+      return "";
+    case CoveredBy::Ratio:
+      return "ratio";
+    case CoveredBy::Night:
+      return "night";
+    case CoveredBy::FailedLamp:
+      return "failed_lamp";
+  }
+  return "?";
 }
 
 std::string defaultRegulationsDir() {
@@ -102,15 +118,21 @@ Status applyLowMounting(YamlMap& root, YamlMap& cat, Regulation& reg) {
   return {};
 }
 
-Status buildCategory(const std::string& dir, YamlMap& root, YamlMap& cat, Regulation& reg) {
+// The category's limits; for condition night (night_condition.cpp) its steady category's maxima
+// and the night field minimum.
+Status buildCategory(const std::string& dir, YamlMap& root, YamlMap& cat, const Colours& colours, Regulation& reg) {
   YamlContext& ctx = root.context();
   LAMPYRIS_ASSIGN_OR_RETURN(reg.categoryCite, cat.string("cite", ""));
   LAMPYRIS_ASSIGN_OR_RETURN(reg.categoryStatus, cat.string("status", reg.status));
+  LAMPYRIS_ASSIGN_OR_RETURN(const Night night, readNight(root, cat, colours, reg));
+  reg.steadyCategory = night.steadyCategory;
+  if (night.applies) reg.categoryCite += "; at night " + night.cite + " [" + night.status + "]";
   if (cat.has("distribution"))
     LAMPYRIS_TRY(pointsFromFigure(dir, root, cat, reg));
   else if (cat.has("minima_cd"))
     LAMPYRIS_TRY(pointsFromMinima(root, cat, reg));
-  LAMPYRIS_ASSIGN_OR_RETURN(const auto bands, maxBands(cat, reg.request.markedD));
+  LAMPYRIS_ASSIGN_OR_RETURN(const auto ownBands, maxBands(cat, reg.request.markedD));
+  const std::vector<MaxBand>& bands = night.applies ? night.steadyBands : ownBands;
   LAMPYRIS_ASSIGN_OR_RETURN(const std::string applies, root.string("maximum_applies", ""));
   if (applies != "everywhere" && applies != "test_points")
     return ctx.error(root.self(), "found maximum_applies '" + applies + "', expected everywhere or test_points");
@@ -118,7 +140,9 @@ Status buildCategory(const std::string& dir, YamlMap& root, YamlMap& cat, Regula
   if (reg.request.mounting == Mounting::Low) LAMPYRIS_TRY(applyLowMounting(root, cat, reg));
   for (auto& p : reg.points) p.maxCd = maxAt(bands, p.at.vDeg);
   if (cat.has("field_of_visibility")) {
-    LAMPYRIS_ASSIGN_OR_RETURN(reg.field, fieldOf(cat, reg.request));
+    const auto nightMin = night.applies ? night.fieldMinCd : std::nullopt;
+    LAMPYRIS_ASSIGN_OR_RETURN(reg.field, fieldOf(cat, reg.request, nightMin));
+    if (nightMin) reg.field.cite += "; night minimum: " + night.cite;
     reg.hasField = true;
     if (reg.points.empty() && applies == "test_points")
       return ctx.error(cat.self(), "found no test points, expected some");
@@ -129,6 +153,21 @@ Status buildCategory(const std::string& dir, YamlMap& root, YamlMap& cat, Regula
     return ctx.error(cat.self(), "found no high-mounted variant of category '" + reg.request.category +
                                      "' (it has no field of visibility), expected a field with high_mount");
   return {};
+}
+
+// A rule not checked, with what of a lamp's checks may cover it (`covered_by`, lamp.h).
+Result<NotChecked> notCheckedEntry(YamlContext& ctx, const YAML::Node& item) {
+  LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(item, ctx, "a rule not checked", {"rule", "reason", "covered_by"}));
+  NotChecked n;
+  LAMPYRIS_ASSIGN_OR_RETURN(n.rule, m.string("rule", ""));
+  LAMPYRIS_ASSIGN_OR_RETURN(n.reason, m.string("reason", ""));
+  LAMPYRIS_ASSIGN_OR_RETURN(const std::string by, m.string("covered_by", ""));
+  for (const CoveredBy c : {CoveredBy::Nothing, CoveredBy::Ratio, CoveredBy::Night, CoveredBy::FailedLamp})
+    if (by == toString(c)) {
+      n.coveredBy = c;
+      return n;
+    }
+  return ctx.error(m.node("covered_by"), "found covered_by '" + by + "', expected ratio, night or failed_lamp");
 }
 
 // The file-wide settings: citation, convention, point rule, the rules not checked.
@@ -157,10 +196,7 @@ Status readFileSettings(YamlMap& root, Regulation& reg) {
     return ctx.error(root.self(), "found point_rule '" + rule + "', expected full, floor_60 or group_alternative");
   if (const YAML::Node nc = root.node("not_checked"))
     for (const auto& item : nc) {
-      LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(item, ctx, "a rule not checked", {"rule", "reason"}));
-      NotChecked n;
-      LAMPYRIS_ASSIGN_OR_RETURN(n.rule, m.string("rule", ""));
-      LAMPYRIS_ASSIGN_OR_RETURN(n.reason, m.string("reason", ""));
+      LAMPYRIS_ASSIGN_OR_RETURN(auto n, notCheckedEntry(ctx, item));
       reg.notChecked.push_back(n);
     }
   return {};
@@ -175,7 +211,10 @@ Status applyRequirements(const std::string& dir, const RequirementFile& f, YamlC
   LAMPYRIS_ASSIGN_OR_RETURN(Colours colours, loadColours(dir, colourFile));
   LAMPYRIS_ASSIGN_OR_RETURN(auto cat, findCategory(root, colours, reg.request));
   reg.request.standard = f.standard;
-  LAMPYRIS_TRY(buildCategory(dir, root, cat, reg));
+  LAMPYRIS_TRY(buildCategory(dir, root, cat, colours, reg));
+  LAMPYRIS_ASSIGN_OR_RETURN(reg.ratios, ratioRules(root, reg));
+  if (reg.request.condition == "night")  // this grid checks the night limits
+    std::erase_if(reg.notChecked, [](const NotChecked& n) { return n.coveredBy == CoveredBy::Night; });
   LAMPYRIS_ASSIGN_OR_RETURN(reg.color, colourRegion(colours, reg.request.color));
   return {};
 }

@@ -32,15 +32,16 @@ const YamlKeys& requirementKeys() {
                              "source",      "reference",       "sae_text",         "status",
                              "convention",  "figures",         "colour_file",      "point_rule",
                              "rounding",    "maximum_applies", "low_mount_rule",   "field_of_visibility",
-                             "not_checked", "categories",      "point_classes",    "groups"};
+                             "not_checked", "categories",      "point_classes",    "groups",
+                             "ratios"};
   return keys;
 }
 
 const YamlKeys& categoryKeys() {
   static const YamlKeys keys{
-      "category",       "colours", "cite",         "status",           "hv_min_cd",           "max_cd",
-      "max_d_cd",       "maxima",  "distribution", "low_mount_points", "field_of_visibility", "minima_cd",
-      "group_totals_cd"};
+      "category",        "colours", "cite",         "status",           "hv_min_cd",           "max_cd",
+      "max_d_cd",        "maxima",  "distribution", "low_mount_points", "field_of_visibility", "minima_cd",
+      "group_totals_cd", "night"};
   return keys;
 }
 

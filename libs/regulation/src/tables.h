@@ -2,6 +2,7 @@
 // Shared between the readers of the regulation tables (not a public header): the requirement
 // files of a folder, the colour file, and one reader per subject of a category entry (UN
 // figures, US minima and groups, maxima, field of visibility). All read through lampyris::yaml.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,25 @@ Status pointsFromMinima(YamlMap& root, YamlMap& cat, Regulation& reg);
 
 // ---- field of visibility (field_of_visibility.cpp) -------------------------------------------
 
-Result<Field> fieldOf(YamlMap& cat, const Request& r);
+// `minCd`, when given, replaces the field's own minimum (the night minimum of a variable category).
+Result<Field> fieldOf(YamlMap& cat, const Request& r, std::optional<double> minCd = std::nullopt);
+
+// ---- operating condition (night_condition.cpp) ---------------------------------------------
+
+// A variable category's `night:` key: its steady category with that category's maxima, and the
+// night field minimum when the file gives one. `applies` when the request's condition is night.
+struct Night {
+  bool applies = false;
+  std::string steadyCategory, cite, status;
+  std::optional<double> fieldMinCd;
+  std::vector<MaxBand> steadyBands;
+};
+// Errors: a condition other than "", day, night; a condition on a category without `night`.
+Result<Night> readNight(YamlMap& root, YamlMap& cat, const Colours& colours, const Regulation& reg);
+
+// ---- ratios between functions (ratio_rules.cpp) ------------------------------------------------
+
+// The file's `ratios:` that apply to reg's category, resolved against its test points.
+Result<std::vector<RatioRule>> ratioRules(YamlMap& root, const Regulation& reg);
 
 }  // namespace lampyris::regulation::detail

@@ -14,6 +14,7 @@
 #include "lampyris/core/error.h"
 #include "lampyris/photometry/goniometer.h"
 #include "lampyris/regulation/color_region.h"
+#include "lampyris/regulation/ratio_rule.h"
 
 namespace lampyris::regulation {
 
@@ -61,8 +62,19 @@ struct Field {
   std::string description;  // "H -45..80, V -15..15 every 5 deg"
 };
 
+// What a lamp's other checks can cover of a rule a single grid cannot check (`covered_by` in the
+// data files; lamp.h drops the entry when the lamp checks it).
+enum class CoveredBy {
+  Nothing,     // no check of the lamp covers it
+  Ratio,       // a ratio result involving this function (ratio.h)
+  Night,       // a function of the same standard, function and category with condition night
+  FailedLamp,  // this function checked with one lamp failed (minimaOnly)
+};
+std::string toString(CoveredBy c);  // "", "ratio", "night", "failed_lamp"
+
 struct NotChecked {
   std::string rule, reason;
+  CoveredBy coveredBy = CoveredBy::Nothing;
 };
 
 enum class Mounting { Normal, Low, High };  // Low: H plane below 750 mm; High: above 2100 mm
@@ -76,6 +88,12 @@ struct Request {
   int outboardSign = +1;  // +1: outboard is +H (the lamp frame's `right`); -1: outboard is -H
   Mounting mounting = Mounting::Normal;
   bool markedD = false;  // UN "D" lamp: the D maximum applies
+  // The operating condition of a variable-intensity category (S2, S4, R2, RM2, 2b, F2; UN R148
+  // section 4.8.3.4.2): "" or "day" as the category's table; "night" applies its steady
+  // category's maxima (S2 → S1: the maximum everywhere, the D maximum, every point maximum) and
+  // the night field minimum where the file gives one; the minima stay the category's own.
+  // A condition on a category that is not variable is an error.
+  std::string condition;
 };
 
 struct Regulation {
@@ -95,7 +113,11 @@ struct Regulation {
   std::vector<MaxBand> maxEverywhere;
   ColorRegion color;  // the boundary of request.color
   std::vector<NotChecked> notChecked;
-  [[nodiscard]] std::string title() const;  // "UN-R148 stop S1 (red)"
+  std::vector<RatioRule> ratios;  // the ratios this function (the numerator) must keep
+  std::string steadyCategory;     // a variable category's steady one ("S1" for S2), else ""
+  std::string variant;            // what the check is of, in the title: "with one lamp failed"
+  // "UN-R148 stop S1 (red)", then ", night" for a condition and ", <variant>" when set.
+  [[nodiscard]] std::string title() const;
 };
 
 // Loads the requirements for `request` from the data files in `regulationsDir`. The file is
