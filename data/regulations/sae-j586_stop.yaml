@@ -32,8 +32,6 @@ groups:
 not_checked:
   - {rule: "Maximum spot rule: the maximum not over an area larger than a 0.5 degree radius", reason: "not checked; the maximum is checked at the test points"}
   - {rule: "Stop vs taillamp ratio 5 / 3 when optically combined (S7.3.12.1)", reason: "needs two intensity grids", covered_by: ratio}
-  - {rule: "Stop vs taillamp ratio: H-5L 3 on wide vehicles (Table IX footnote 6, 2011 amendment)", reason: "the ratio 5 is checked at H-5L (the stricter value)"}
-  - {rule: "Stop vs taillamp ratio: the taillamp's lowest value within 0.5 degree of a point when its maximum lies below H there (Table IX)", reason: "not applied: the ratio is checked with the taillamp's value at the test point's bin"}
   - {rule: "Between test points (table footnote)", reason: "not checked"}
 # S7.3.12.1 and Table IX [S] (SOURCES.md section 3.4): a taillamp optically combined with the stop
 # lamp; the stop grid is the lamp with the stop on (the taillamp light included), the tail grid
@@ -46,6 +44,7 @@ ratios:
     denominator: {functions: [tail, rear_position], standards: [SAE-J585, FMVSS-108]}
     points_min_ratio: {"5U-V": 5, "H-5L": 5, "H-V": 5, "H-5R": 5}
     other_points_min_ratio: 3    # every other test point of Table IX
+    note: "H-5L is 3 on wide vehicles (footnote 6, 2011 amendment): 5 is checked there, the stricter value; the taillamp's lowest value within 0.5 deg of a point where its maximum lies below H (Table IX) is not used: its value at the point's bin is"
 categories:
   - category: "1"
     colours: [red]

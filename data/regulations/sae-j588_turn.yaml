@@ -31,9 +31,7 @@ groups:
   - {name: "5", points: [10U-5R, 10D-5R, 5U-20R, 5D-20R]}
 not_checked:
   - {rule: "Front turn multipliers 1.5 / 2.0 / 2.5 near headlamps, fog lamps or DRLs (S7.1.1.10.4, S7.10.10.1)", reason: "depend on the lamp's spacing on the vehicle; the base Table VI-a values are checked"}
-  - {rule: "Rear turn vs taillamp ratio 5 / 3 when optically combined (S7.1.2.12.1)", reason: "needs two intensity grids", covered_by: ratio}
-  - {rule: "Front turn vs parking / clearance lamp ratios when optically combined", reason: "not in this file's ratios: only the rear turn vs taillamp ratio is checked"}
-  - {rule: "Rear turn vs taillamp ratio: the taillamp's lowest value within 0.5 degree (1.0 on wide vehicles) of a point when its maximum lies below H there (Table VII)", reason: "not applied: the ratio is checked with the taillamp's value at the test point's bin"}
+  - {rule: "Turn vs taillamp / parking / clearance lamp ratios when optically combined (S7.1.2.12.1)", reason: "need two intensity grids", covered_by: ratio}
   - {rule: "Maximum spot rule: the maximum not over an area larger than a 0.5 degree radius (Table VII)", reason: "not checked; the maximum is checked at the test points"}
   - {rule: "Between test points (table footnote)", reason: "not checked"}
 # S7.1.2.12.1 and Table VII [S] (SOURCES.md section 3.4): a taillamp optically combined with the
@@ -48,6 +46,7 @@ ratios:
     denominator: {functions: [tail, rear_position], standards: [SAE-J585, FMVSS-108]}
     points_min_ratio: {"5U-V": 5, "H-5L": 5, "H-V": 5, "H-5R": 5}
     other_points_min_ratio: 3    # every other test point of Table VII
+    note: "the taillamp's lowest value within 0.5 deg (1.0 on wide vehicles) of a point where its maximum lies below H (Table VII) is not used: its value at the point's bin is"
 categories:
   - category: front_1
     colours: [amber]

@@ -24,7 +24,7 @@ field_of_visibility: &di_field
   step_deg: 5
   low_mount: {inboard_below_h_deg: 20, down_deg: 5}
 not_checked:
-  - {rule: "2b night maximum 500 cd and night field minimum 0.07 cd (section 4.8.3.4.2)", reason: "check the night grid with condition night", covered_by: night}
+  - {rule: "2b night maximum 500 cd and night field minimum 0.07 cd (section 4.8.3.4.2)", reason: "check the night grid as 2a", covered_by: night}
   - {rule: "Flashing measurement, maximum value reported (section 5.6.4)", reason: "the grid is taken as the steady (maximum) value"}
   - {rule: "Sequential activation (section 5.6.5)", reason: "a time behaviour, not in the grid"}
   - {rule: "D lamps: minimum with either lamp failed (section 4.8.3.2)", reason: "needs a grid per failed lamp", covered_by: failed_lamp}

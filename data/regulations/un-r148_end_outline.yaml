@@ -26,7 +26,7 @@ field_of_visibility: &end_outline_field
 not_checked:
   - {rule: "Figure A3-I 'on request, V-V outboard only' for RM1/RM2 (section 5.2.4)", reason: "the full grid is checked; the on-request reduction is not applied"}
   - {rule: "Stop / position ratio 5:1 (section 4.8.3.5)", reason: "needs two intensity grids", covered_by: ratio}
-  - {rule: "RM2 night-time maximum 17 cd (section 4.8.3.4.2)", reason: "check that condition's grid with condition night", covered_by: night}
+  - {rule: "RM2 night-time maximum 17 cd (section 4.8.3.4.2)", reason: "check that condition's grid as RM1", covered_by: night}
   - {rule: "D lamps: minimum with either lamp failed (section 4.8.3.2)", reason: "needs a grid per failed lamp", covered_by: failed_lamp}
   - {rule: "Between grid points (Annex 3 section 1.2)", reason: "not checked"}
   - {rule: "Coordinate tolerance 0.25 degrees (section 4.8.1.8.3)", reason: "applies only if results are challenged"}

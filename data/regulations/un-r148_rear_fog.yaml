@@ -15,7 +15,7 @@ maximum_applies: everywhere
 not_checked:
   - {rule: "75 cd inside the rhombus +-10 H, +-5 V off the axes (Annex 3 section 2.6)", reason: "only if local variations are suspected; not checked"}
   - {rule: "Apparent surface at most 140 cm2", reason: "a property of the lamp geometry, not of the grid"}
-  - {rule: "F2 night maximum 300 cd (section 4.8.3.4.2)", reason: "check the night grid with condition night", covered_by: night}
+  - {rule: "F2 night maximum 300 cd (section 4.8.3.4.2)", reason: "check the night grid as F1", covered_by: night}
   - {rule: "Coordinate tolerance 0.25 degrees (section 4.8.1.8.3)", reason: "applies only if results are challenged"}
 categories:
   - {category: F1, colours: [red], cite: "Table 11, p. 26; no field of geometric visibility (section 5.9.2)", status: S, hv_min_cd: 150, max_cd: 300, distribution: A3-VI}

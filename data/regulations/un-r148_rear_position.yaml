@@ -27,7 +27,7 @@ field_of_visibility: &position_field
 not_checked:
   - {rule: "Stop / position ratio 5:1 (section 4.8.3.5)", reason: "needs the stop and the position function of the same lamp: two intensity grids", covered_by: ratio}
   - {rule: "60 cd allowance below 5 D when incorporated with a stop lamp (section 5.2.1)", reason: "depends on the lamp's other functions; not a single-lamp rule"}
-  - {rule: "R2 night-time / standard-condition maximum 17 cd (section 4.8.3.4.2)", reason: "the grid does not say which operating condition it was traced for; check that condition's grid with condition night", covered_by: night}
+  - {rule: "R2 night-time / standard-condition maximum 17 cd (section 4.8.3.4.2)", reason: "the grid does not say which operating condition it was traced for; check that condition's grid as R1", covered_by: night}
   - {rule: "D lamps: minimum with either lamp failed (section 4.8.3.2)", reason: "needs a grid per failed lamp; the D maximum is checked when the request says marked_d", covered_by: failed_lamp}
   - {rule: "Between grid points (Annex 3 section 1.2)", reason: "not checked: only the test points and the field lattice are checked"}
   - {rule: "Red to the front / white to the rear (section 4.8.3.1.1)", reason: "on request only; needs directions 165-180 degrees outboard"}

@@ -24,7 +24,7 @@ field_of_visibility: &stop_field
   low_mount: {inboard_below_h_deg: 20, down_deg: 5}
   high_mount: {up_deg: 5, down_deg: 15}
 not_checked:
-  - {rule: "S2 / S4 night maximum 260 / 110 cd and night field minimum 0.07 cd (section 4.8.3.4.2)", reason: "the grid does not say which operating condition it was traced for; the day field minimum 0.3 cd is checked; check the night grid with condition night", covered_by: night}
+  - {rule: "S2 / S4 night maximum 260 / 110 cd and night field minimum 0.07 cd (section 4.8.3.4.2)", reason: "the grid does not say which operating condition it was traced for; the day field minimum 0.3 cd is checked; check the night grid as S1 / S3", covered_by: night}
   - {rule: "Stop / position ratio 5:1 (section 4.8.3.5)", reason: "needs two intensity grids", covered_by: ratio}
   - {rule: "S3 / S4 tested behind the rear window (section 4.8.1.10)", reason: "a property of the traced scene, not of the grid"}
   - {rule: "D lamps: minimum with either lamp failed (section 4.8.3.2)", reason: "needs a grid per failed lamp", covered_by: failed_lamp}

@@ -22,7 +22,8 @@ const YamlKeys& ratioKeys() {
                              "field",
                              "min_ratio",
                              "points_min_ratio",
-                             "other_points_min_ratio"};
+                             "other_points_min_ratio",
+                             "note"};
   return keys;
 }
 
@@ -109,7 +110,8 @@ std::string describe(const RatioRule& r) {
     s += pointsText(r);
   }
   if (!r.when.empty()) s += ", when " + r.when;
-  return s + " (" + r.cite + ") [" + r.status + "]";
+  s += " (" + r.cite + ") [" + r.status + "]";
+  return r.note.empty() ? s : s + "; " + r.note;
 }
 
 Result<RatioRule> readRule(YamlMap& m, const Regulation& reg) {
@@ -119,6 +121,7 @@ Result<RatioRule> readRule(YamlMap& m, const Regulation& reg) {
   LAMPYRIS_ASSIGN_OR_RETURN(rule.cite, m.string("cite"));
   LAMPYRIS_ASSIGN_OR_RETURN(rule.status, m.string("status", reg.status));
   LAMPYRIS_ASSIGN_OR_RETURN(rule.when, m.string("when", ""));
+  LAMPYRIS_ASSIGN_OR_RETURN(rule.note, m.string("note", ""));
   rule.numeratorFunction = reg.request.function;
   rule.convention = reg.convention;
   LAMPYRIS_ASSIGN_OR_RETURN(auto den, m.map("denominator", {"functions", "standards"}));

@@ -34,8 +34,9 @@ struct RatioRule {
   std::string name;         // "stop_to_position"
   std::string description;  // what is required, with its citation and status
   std::string cite, status;
-  std::string when;                                             // "reciprocally incorporated", "optically combined"
-  std::string numeratorFunction;                                // the file's function as requested: "stop"
+  std::string when;               // "reciprocally incorporated", "optically combined"
+  std::string note;               // how the check departs from the text (a stricter value used), "" when it does not
+  std::string numeratorFunction;  // the file's function as requested: "stop"
   std::vector<std::string> denominatorFunctions;                // "rear_position", "end_outline" (case-insensitive)
   std::vector<std::string> denominatorStandards;                // "UN-R148"; "SAE-J585", "FMVSS-108"
   AngleConvention convention = AngleConvention::VerticalPolar;  // the file's, of points and field
