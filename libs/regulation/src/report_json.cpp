@@ -1,4 +1,6 @@
-// report.json (layout in report.h).
+// report.json (layout in report.h), from pieces the lamp report shares (report_json_parts.h).
+#include "report_json_parts.h"
+
 #include <cmath>
 #include <string>
 
@@ -8,9 +10,7 @@
 
 namespace lampyris::regulation {
 
-using detail::jsonNumber;
-
-namespace {
+namespace detail {
 
 std::string field(const std::string& key, const std::string& value) { return jsonEscape(key) + ": " + value; }
 
@@ -74,49 +74,51 @@ std::string colorJson(const ColorResult& c) {
                  field("verdict", jsonEscape(toString(c.verdict))), field("lines", list)});
 }
 
-template <typename T, typename F>
-std::string array(const std::vector<T>& items, F toJson) {
-  if (items.empty()) return "[]";
-  std::vector<std::string> out;
-  for (const auto& i : items) out.push_back(toJson(i));
-  return "[\n" + join(out, "    ") + "  ]";
+std::string regulationJson(const Regulation& r) {
+  return object({field("standard", jsonEscape(r.request.standard)), field("function", jsonEscape(r.request.function)),
+                 field("category", jsonEscape(r.request.category)), field("color", jsonEscape(r.request.color)),
+                 field("file", jsonEscape(r.file)), field("source", jsonEscape(r.source)),
+                 field("status", jsonEscape(r.status)), field("category_source", jsonEscape(r.categoryCite)),
+                 field("note", jsonEscape(r.note)), field("convention", jsonEscape(lampyris::toString(r.convention))),
+                 field("point_rule", jsonEscape(toString(r.pointRule)))});
 }
 
-}  // namespace
+std::string notCheckedJson(const NotChecked& n) {
+  return object({field("rule", jsonEscape(n.rule)), field("reason", jsonEscape(n.reason))});
+}
+
+std::string contextJson(const ReportContext& ctx) {
+  std::vector<std::string> context;
+  for (const auto& [k, val] : ctx.info) context.push_back(field(k, jsonEscape(val)));
+  return object(context);
+}
+
+const char* const kMarginDefinition =
+    "value/min - 1 for a minimum, 1 - value/max for a maximum (positive passes); half widths are "
+    "z*sigma, z the Student t quantile of the confidence for noise_dof degrees of freedom (null: "
+    "the normal quantile), sigma = rel_noise*value, group sigma root-sum-square";
+
+}  // namespace detail
+
+using namespace detail;
 
 std::string reportJson(const Verdicts& v, const ReportContext& ctx) {
   const Regulation& r = v.regulation;
-  const std::string regulation =
-      object({field("standard", jsonEscape(r.request.standard)), field("function", jsonEscape(r.request.function)),
-              field("category", jsonEscape(r.request.category)), field("color", jsonEscape(r.request.color)),
-              field("file", jsonEscape(r.file)), field("source", jsonEscape(r.source)),
-              field("status", jsonEscape(r.status)), field("category_source", jsonEscape(r.categoryCite)),
-              field("note", jsonEscape(r.note)), field("convention", jsonEscape(lampyris::toString(r.convention))),
-              field("point_rule", jsonEscape(toString(r.pointRule)))});
-  std::vector<std::string> context;
-  for (const auto& [k, val] : ctx.info) context.push_back(field(k, jsonEscape(val)));
   std::vector<std::string> top = {
       field("verdict", jsonEscape(toString(v.verdict))),
       field("title", jsonEscape(ctx.title.empty() ? r.title() : ctx.title)),
-      field("regulation", regulation),
+      field("regulation", regulationJson(r)),
       field("confidence", jsonNumber(v.options.confidence)),
       field("z", jsonNumber(v.z)),
       field("noise_method", jsonEscape(lampyris::toString(v.noiseMethod))),
       field("noise_dof", std::isfinite(v.noiseDof) ? jsonNumber(v.noiseDof) : "null"),
-      field("margin_definition",
-            jsonEscape("value/min - 1 for a minimum, 1 - value/max for a maximum (positive passes); half widths are "
-                       "z*sigma, z the Student t quantile of the confidence for noise_dof degrees of freedom (null: "
-                       "the normal quantile), sigma = rel_noise*value, group sigma root-sum-square")),
+      field("margin_definition", jsonEscape(kMarginDefinition)),
       field("points", array(v.points, pointJson)),
       field("zones", array(v.groups, zoneJson)),
       field("rules", array(v.rules, ruleJson)),
-      field("not_checked",
-            array(r.notChecked,
-                  [](const NotChecked& n) {
-                    return object({field("rule", jsonEscape(n.rule)), field("reason", jsonEscape(n.reason))});
-                  })),
+      field("not_checked", array(r.notChecked, notCheckedJson)),
       field("color", colorJson(v.color)),
-      field("context", object(context)),
+      field("context", contextJson(ctx)),
   };
   return "{\n" + join(top, "  ") + "}\n";
 }
