@@ -13,7 +13,7 @@ target_compile_definitions(test_regulation_report PRIVATE CHROMIUM_PATH="/usr/bi
 # A lamp's functions: ratios between them, the night condition, "D" lamps with one lamp failed,
 # the not-checked entries the lamp covers, and the lamp's report.
 lampyris_test(test_regulation_lamp
-  SOURCES test_ratio.cpp test_lamp.cpp test_report_unchanged.cpp grid_maker.cpp
+  SOURCES test_ratio.cpp test_lamp.cpp test_report_unchanged.cpp test_lamp_report.cpp grid_maker.cpp
   LIBS lampyris::regulation yaml-cpp)
 if(TARGET lampyris)
   lampyris_test(test_regulation_cli SOURCES test_cli.cpp grid_maker.cpp LIBS lampyris::regulation lampyris::photometry yaml-cpp)

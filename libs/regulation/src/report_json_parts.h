@@ -30,6 +30,9 @@ std::string ruleJson(const RuleResult& r);
 std::string colorJson(const ColorResult& c);
 std::string notCheckedJson(const NotChecked& n);
 std::string contextJson(const ReportContext& ctx);
-extern const char* const kMarginDefinition;  // margin_definition of a single-function report
+extern const char* const kMarginDefinition;
+// The lamp report's title: the context's, else "Lamp: stop, tail, turn".
+std::string lampTitle(const LampVerdicts& lamp,
+                      const ReportContext& ctx);  // margin_definition of a single-function report
 
 }  // namespace lampyris::regulation::detail

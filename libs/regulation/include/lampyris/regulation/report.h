@@ -31,6 +31,7 @@
 #include "lampyris/core/error.h"
 #include "lampyris/photometry/intensity_grid.h"
 #include "lampyris/regulation/checker.h"
+#include "lampyris/regulation/lamp.h"
 
 namespace lampyris::regulation {
 
@@ -77,5 +78,29 @@ Result<std::string> reportHtml(const Verdicts& verdicts, const IntensityGrid& gr
 // Writes DIR/report.json and DIR/report.html, each whole or not at all.
 Status writeReports(const std::string& dir, const Verdicts& verdicts, const IntensityGrid& grid,
                     const ReportContext& context);
+
+// A lamp of several functions (DESIGN.md section 9; lamp.h).
+//
+// report.json: {"verdict", "title", "confidence", "z", "noise_method", "noise_dof" (of the first
+// function: one trace, the same for all), "margin_definition", "functions": [{name, verdict,
+// regulation, points, zones, rules, not_checked (the entries the lamp does not cover), color (as
+// the single-function report), and failed_lamps: [{lamp, verdict, points, zones, rules}] when the
+// function was checked with one lamp failed}], "ratios": [{rule, description, cite, status,
+// numerator, denominator, directions, worst_point, worst_h_deg, worst_v_deg, numerator_cd,
+// denominator_cd, ratio, required_ratio, margin, margin_half_width, failed, undecided,
+// verdict}], "context"}.
+//
+// report.html: one self-contained page: the lamp verdict at the top with a line per function and
+// ratio, a <section id='ratios'> table, then per function a <section class='function'
+// id='function-<name>'> with its verdict, isocandela plot, points, zones and rules tables, its
+// failed-lamp checks, its not-checked list and its colour diagram (the ids inside prefixed
+// with "<name>-": id='stop-points'); the images once, the tolerance study, the run details.
+// `grids` are the functions' grids in the order of lamp.functions.
+std::string lampReportJson(const LampVerdicts& lamp, const ReportContext& context);
+Result<std::string> lampReportHtml(const LampVerdicts& lamp, const std::vector<IntensityGrid>& grids,
+                                   const ReportContext& context);
+// Writes DIR/report.json and DIR/report.html, each whole or not at all.
+Status writeLampReports(const std::string& dir, const LampVerdicts& lamp, const std::vector<IntensityGrid>& grids,
+                        const ReportContext& context);
 
 }  // namespace lampyris::regulation
