@@ -7,7 +7,9 @@
 
 #include "command.h"
 #include "lampyris/regulation/checker.h"
+#include "lampyris/regulation/lamp.h"
 #include "lampyris/regulation/report.h"
+#include "lampyris/run/lamp_check.h"
 #include "lampyris/run/run_pipeline.h"
 #include "lampyris/run/scene_regulation.h"
 
@@ -17,11 +19,46 @@ namespace {
 
 using namespace lampyris::regulation;
 
+// One line per function and per ratio: its verdict and what governs it.
+void printLamp(const LampVerdicts& lamp) {
+  for (const FunctionVerdicts& f : lamp.functions) {
+    std::printf("  %s (%s): %s\n", f.name.c_str(), f.verdicts.regulation.title().c_str(), toString(f.verdict).c_str());
+    if (f.verdict != Verdict::Pass) {
+      std::printf("%s", f.verdicts.toString().c_str());
+      for (const auto& [lampName, v] : f.failedLamps)
+        if (v.verdict != Verdict::Pass) std::printf("    with '%s' failed: %s", lampName.c_str(), v.toString().c_str());
+    }
+  }
+  for (const RatioResult& r : lamp.ratios) std::printf("  %s\n", r.toString().c_str());
+}
+
+// A `functions:` scene: one trace, every function and ratio judged, one report.
+int evaluateLamp(RunOptions options, Scene scene) {
+  auto regs = lampRegulationsOf(scene);
+  if (!regs) return fail(regs.error());
+  options.functionsStopRule = makeLampStopRule(*regs);
+  auto outcome = runScene(options, std::move(scene));
+  if (!outcome) return fail(outcome.error());
+  if (outcome->interrupted()) return reportInterrupted(*outcome);
+  auto lamp = checkLamp(*regs, *outcome->functions);
+  if (!lamp) return fail(lamp.error());
+  const ProgressiveSummary& s = outcome->summary;
+  const ReportContext ctx = reportContextOf(*outcome, options.scenePath);
+  if (outcome->writesOutputs)
+    if (Status w = writeLampReports(options.outDir, *lamp, outcome->functionGrids, ctx); !w) return fail(w.error());
+  std::printf("%s: %s (%zu functions, %zu ratios; %ld passes, %.1f s, stopped by %s)\n", ctx.title.c_str(),
+              toString(lamp->verdict).c_str(), lamp->functions.size(), lamp->ratios.size(), s.passes, s.seconds,
+              toString(s.reason).c_str());
+  printLamp(*lamp);
+  return lamp->verdict == Verdict::Pass ? kExitOk : kExitCheckFailed;
+}
+
 int evaluateCommand(const std::vector<std::string>& args) {
   auto options = parseRunOptions(args);
   if (!options) return fail(options.error());
   auto scene = loadScene(options->scenePath);
   if (!scene) return fail(scene.error());
+  if (!scene->functions.empty()) return evaluateLamp(std::move(*options), std::move(*scene));
   auto reg = regulationOf(*scene);
   if (!reg) return fail(reg.error());
   if (Status s = gridCoversRegulation(*scene, *reg); !s) return fail(s.error());

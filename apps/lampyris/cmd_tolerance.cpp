@@ -79,16 +79,19 @@ int reportInterrupted(const std::string& where) {
 
 // The samples' study: every sample recombined from `far`, or re-traced when the tolerances move
 // anything (the scene is moved per sample and put back).
+// With `fluxFactors`, of one lamp function (its sources scaled by them).
 Result<ToleranceSummary> study(Scene& scene, const regulation::Regulation& reg, const SourceFarFieldAccumulator& far,
-                               const SampleTraceBudget& budget, ToleranceRunInfo& info) {
+                               const SampleTraceBudget& budget, ToleranceRunInfo& info,
+                               const std::vector<double>* fluxFactors = nullptr) {
   const MpiWorld& world = MpiWorld::instance();
   SampleSplit split{world.rank(), world.size(), [&](const std::vector<double>& v) { return world.allGather(v); }};
-  if (!scene.tolerances->retraces()) return studyTolerances(scene, far, reg, split);
-  LAMPYRIS_ASSIGN_OR_RETURN(const regulation::Verdicts nominal, regulation::check(reg, far.nominal()));
+  if (!scene.tolerances->retraces()) return studyTolerances(scene, far, reg, split, fluxFactors);
+  LAMPYRIS_ASSIGN_OR_RETURN(const regulation::Verdicts nominal,
+                            regulation::check(reg, far.combine(functionScales(far.sources(), fluxFactors))));
   SampleRetracer retracer(scene, budget);
   auto s = studyTolerances(
       scene, reg, [&](Rng& rng, std::vector<double>& values) { return retracer.trace(rng, values); },
-      retracedVariables(*scene.tolerances), nominal, split);
+      retracedVariables(*scene.tolerances), nominal, split, fluxFactors);
   // Every rank's share of the re-tracing: samples summed, the slowest rank's seconds.
   for (const auto& r : world.allGather({double(retracer.samplesTraced()), retracer.seconds()})) {
     info.retracedSamples += long(r[0]);

@@ -21,6 +21,7 @@ Result<Regulation> loadRegulationOf(const RegulationRequest& b, const std::strin
   r.mounting = b.mounting == "low" ? Mounting::Low : b.mounting == "high" ? Mounting::High : Mounting::Normal;
   r.outboardSign = b.outboard == "left" ? -1 : +1;
   r.markedD = b.markedD;
+  r.condition = b.condition;
   auto reg = loadRegulation(r, defaultRegulationsDir());
   // The regulation file's error, said of the scene's line that asked for it.
   const std::string where = b.line > 0 ? scenePath + ":" + std::to_string(b.line) : scenePath;

@@ -40,21 +40,21 @@ double closeness(const PointSpread& p) {
 
 }  // namespace
 
-std::string toleranceJson(const ToleranceSummary& s, const std::string& scenePath, const ToleranceRunInfo& info) {
-  const ProgressiveSummary& run = info.nominal;
-  const double n = double(std::max(1L, s.samples));
-  JsonWriter j;
-  j.beginObject();
-  j.field("lampyris_version", kLampyrisVersion).field("scene", scenePath);
+namespace {
+
+// The yield and its interval: the lamp's, or one function's.
+void writeYield(JsonWriter& j, const ToleranceSummary& s) {
   j.field("samples", s.samples).field("passed", s.passed).field("failed", s.failed).field("undecided", s.undecided);
   j.field("yield", s.yield());
   j.key("yield_ci95").beginArray().value(s.yieldLo).value(s.yieldHi).endArray();
   j.field("yield_interval",
           "Wilson 95 %; undecided samples count as fails for the lower bound, as passes for the upper");
   j.field("first_to_fail", s.firstToFail);
-  j.key("variables").beginArray();
-  for (const auto& v : s.variables) j.beginObject().field("name", v.name).field("unit", v.unit).endObject();
-  j.endArray();
+}
+
+// Per test point, group, rule and colour: how often each passes, and what drives the points.
+void writeItems(JsonWriter& j, const ToleranceSummary& s) {
+  const double n = double(std::max(1L, s.samples));
   j.key("points").beginArray();
   for (const auto& p : s.points) {
     j.beginObject().field("name", p.point.name).field("h_deg", p.point.at.hDeg).field("v_deg", p.point.at.vDeg);
@@ -90,6 +90,10 @@ std::string toleranceJson(const ToleranceSummary& s, const std::string& scenePat
     j.endArray().endObject();
   }
   j.endArray();
+}
+
+void writeRunInfo(JsonWriter& j, const ToleranceRunInfo& info) {
+  const ProgressiveSummary& run = info.nominal;
   j.key("far_field").beginObject().field("passes", run.passes).field("photons", run.photons);
   j.field("noise_reached", run.noise)
       .field("seconds", run.seconds)
@@ -100,21 +104,59 @@ std::string toleranceJson(const ToleranceSummary& s, const std::string& scenePat
   j.field("random_numbers", "common: every sample traces the nominal run's seed, passes and photons");
   j.field("seconds", info.retraceSeconds).endObject();
   j.field("seconds", info.seconds).field("cpu_seconds", info.cpuSeconds);
+}
+
+}  // namespace
+
+std::string toleranceJson(const ToleranceSummary& s, const std::string& scenePath, const ToleranceRunInfo& info,
+                          const std::vector<FunctionTolerance>* functions) {
+  JsonWriter j;
+  j.beginObject();
+  j.field("lampyris_version", kLampyrisVersion).field("scene", scenePath);
+  writeYield(j, s);
+  j.key("variables").beginArray();
+  for (const auto& v : s.variables) j.beginObject().field("name", v.name).field("unit", v.unit).endObject();
+  j.endArray();
+  if (functions) {
+    j.key("functions").beginArray();
+    for (const FunctionTolerance& f : *functions) {
+      j.beginObject().field("name", f.name);
+      writeYield(j, f.summary);
+      writeItems(j, f.summary);
+      j.endObject();
+    }
+    j.endArray();
+  } else {
+    writeItems(j, s);
+  }
+  writeRunInfo(j, info);
   j.endObject();
   return j.str() + "\n";
 }
 
-std::string toleranceSamplesCsv(const ToleranceSummary& s) {
+std::string toleranceSamplesCsv(const ToleranceSummary& s, const std::vector<FunctionTolerance>* functions) {
   std::string out = "sample";
   for (const auto& v : s.variables) out += "," + csvField(v.name + " (" + v.unit + ")");
   out += ",verdict";
-  for (const auto& p : s.points) out += "," + csvField(p.point.name + " (cd)");
+  // One function's columns, or each function's prefixed by its name.
+  std::vector<std::pair<std::string, const ToleranceSummary*>> parts;
+  if (functions)
+    for (const FunctionTolerance& f : *functions) parts.emplace_back(f.name + " ", &f.summary);
+  else
+    parts.emplace_back("", &s);
+  for (const auto& [prefix, f] : parts) {
+    if (!prefix.empty()) out += "," + csvField(prefix + "verdict");
+    for (const auto& p : f->points) out += "," + csvField(prefix + p.point.name + " (cd)");
+  }
   out += "\n";
   for (size_t k = 0; k < s.drawn.size(); ++k) {
     out += std::to_string(k);
     for (double v : s.drawn[k]) out += "," + g9(v);
     out += "," + toString(s.verdicts[k]);
-    for (const auto& p : s.points) out += "," + g9(p.valuesCd[k]);
+    for (const auto& [prefix, f] : parts) {
+      if (!prefix.empty()) out += "," + toString(f->verdicts[k]);
+      for (const auto& p : f->points) out += "," + g9(p.valuesCd[k]);
+    }
     out += "\n";
   }
   return out;

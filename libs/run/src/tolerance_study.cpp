@@ -217,13 +217,16 @@ namespace {
 
 // This rank's samples (k ≡ rank mod ranks), each checked and encoded.
 Result<std::vector<double>> studyShare(const Scene& scene, const Regulation& reg, const SampleFarField& farOf,
-                                       const SampleSplit& split) {
+                                       const SampleSplit& split, const std::vector<double>* fluxFactors) {
+  const std::vector<SourceScale> lit = functionScales(scene.sources.size(), fluxFactors);
   std::vector<double> out;
   std::vector<SourceScale> scales;
   std::vector<double> values;
   for (long k = split.rank; k < scene.tolerances->samples; k += split.ranks) {
     Rng rng(scene.tolerances->seed, kToleranceStream, uint64_t(k));
     drawSample(scene, rng, scales, values);
+    for (size_t i = 0; i < scales.size(); ++i)
+      scales[i] = {scales[i].x * lit[i].x, scales[i].y * lit[i].y, scales[i].z * lit[i].z};
     LAMPYRIS_ASSIGN_OR_RETURN(const SourceFarFieldAccumulator* far, farOf(rng, values));
     LAMPYRIS_ASSIGN_OR_RETURN(const Verdicts v, check(reg, far->combine(scales)));
     encodeSample(k, values, v, out);
@@ -261,7 +264,7 @@ Result<std::vector<DecodedSample>> gatherSamples(const Result<std::vector<double
 
 Result<ToleranceSummary> studyTolerances(const Scene& scene, const Regulation& reg, const SampleFarField& farOf,
                                          const std::vector<ToleranceVariable>& extra, const Verdicts& nominal,
-                                         const SampleSplit& split) {
+                                         const SampleSplit& split, const std::vector<double>* fluxFactors) {
   if (!scene.tolerances) return Error{scene.path, 0, 0, "found no `tolerances:` block, expected one for tolerance"};
   LAMPYRIS_TRY(checkChromaticityMovable(scene));
   ToleranceSummary s;
@@ -271,7 +274,7 @@ Result<ToleranceSummary> studyTolerances(const Scene& scene, const Regulation& r
   for (const auto& p : reg.points) s.points.push_back({p});
   s.others = othersOf(nominal);
   LAMPYRIS_ASSIGN_OR_RETURN(const std::vector<DecodedSample> samples,
-                            gatherSamples(studyShare(scene, reg, farOf, split), split));
+                            gatherSamples(studyShare(scene, reg, farOf, split, fluxFactors), split));
   for (const DecodedSample& d : samples) {
     s.drawn.push_back(d.values);
     count(d.verdict, s.passed, s.failed, s.undecided);
@@ -296,11 +299,46 @@ Result<ToleranceSummary> studyTolerances(const Scene& scene, const Regulation& r
 }
 
 Result<ToleranceSummary> studyTolerances(const Scene& scene, const SourceFarFieldAccumulator& far,
-                                         const Regulation& reg, const SampleSplit& split) {
-  LAMPYRIS_ASSIGN_OR_RETURN(const Verdicts nominal, check(reg, far.nominal()));
+                                         const Regulation& reg, const SampleSplit& split,
+                                         const std::vector<double>* fluxFactors) {
+  LAMPYRIS_ASSIGN_OR_RETURN(const Verdicts nominal,
+                            check(reg, far.combine(functionScales(far.sources(), fluxFactors))));
   return studyTolerances(
       scene, reg, [&](Rng&, std::vector<double>&) -> Result<const SourceFarFieldAccumulator*> { return &far; }, {},
-      nominal, split);
+      nominal, split, fluxFactors);
+}
+
+std::vector<SourceScale> functionScales(size_t sources, const std::vector<double>* f) {
+  std::vector<SourceScale> scales(sources);
+  if (f)
+    for (size_t i = 0; i < sources; ++i) scales[i] = {(*f)[i], (*f)[i], (*f)[i]};
+  return scales;
+}
+
+ToleranceSummary lampTolerance(const std::vector<std::string>& names, const std::vector<ToleranceSummary>& fs) {
+  ToleranceSummary lamp;
+  if (fs.empty()) return lamp;
+  lamp.samples = fs[0].samples;
+  lamp.variables = fs[0].variables;
+  lamp.drawn = fs[0].drawn;
+  for (size_t k = 0; k < fs[0].verdicts.size(); ++k) {
+    Verdict v = Verdict::Pass;
+    for (const ToleranceSummary& f : fs) {
+      if (f.verdicts[k] == Verdict::Fail) v = Verdict::Fail;
+      if (f.verdicts[k] != Verdict::Pass && v == Verdict::Pass) v = Verdict::Undecided;
+    }
+    lamp.verdicts.push_back(v);
+    count(v, lamp.passed, lamp.failed, lamp.undecided);
+  }
+  lamp.yieldLo = wilsonLower(lamp.passed, lamp.samples, kZ95);
+  lamp.yieldHi = wilsonUpper(lamp.passed + lamp.undecided, lamp.samples, kZ95);
+  long least = lamp.samples;
+  for (size_t i = 0; i < fs.size(); ++i)
+    if (fs[i].passed < least) {
+      least = fs[i].passed;
+      lamp.firstToFail = names[i] + (fs[i].firstToFail.empty() ? "" : ": " + fs[i].firstToFail);
+    }
+  return lamp;
 }
 
 }  // namespace lampyris::app

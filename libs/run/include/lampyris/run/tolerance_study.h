@@ -85,12 +85,23 @@ struct SampleSplit {
 };
 
 // Draws the samples of scene.tolerances and checks each recombination of its far field;
-// `nominal` (the nominal lamp's check) names the groups and rules the samples count.
+// `nominal` (the nominal lamp's check) names the groups and rules the samples count. With
+// `fluxFactors` (one per source: a lamp function's, scene.functions), each sample's sources are
+// also scaled by them: the function's yield over the same samples as every other function's.
 Result<ToleranceSummary> studyTolerances(const Scene& scene, const regulation::Regulation& reg,
                                          const SampleFarField& farOf, const std::vector<ToleranceVariable>& extra,
-                                         const regulation::Verdicts& nominal, const SampleSplit& split = {});
+                                         const regulation::Verdicts& nominal, const SampleSplit& split = {},
+                                         const std::vector<double>* fluxFactors = nullptr);
 // Every sample recombined from one far field (flux and colour only).
 Result<ToleranceSummary> studyTolerances(const Scene& scene, const SourceFarFieldAccumulator& far,
-                                         const regulation::Regulation& reg, const SampleSplit& split = {});
+                                         const regulation::Regulation& reg, const SampleSplit& split = {},
+                                         const std::vector<double>* fluxFactors = nullptr);
+// The per-source scales of a function's flux factors (all 1 without).
+std::vector<SourceScale> functionScales(size_t sources, const std::vector<double>* fluxFactors);
+
+// The whole lamp over the same samples as its functions' studies: a sample passes when every
+// function passes, fails when any fails, else is undecided; the yield and its interval as one
+// function's. Its points are empty; `firstToFail` names the function that passes least often.
+ToleranceSummary lampTolerance(const std::vector<std::string>& names, const std::vector<ToleranceSummary>& functions);
 
 }  // namespace lampyris::app
