@@ -17,7 +17,9 @@
 
 #include "command.h"
 #include "lampyris/core/text.h"
+#include "lampyris/regulation/lamp.h"
 #include "lampyris/regulation/report.h"
+#include "lampyris/run/lamp_check.h"
 #include "lampyris/run/mpi_world.h"
 #include "lampyris/run/run_pipeline.h"
 #include "lampyris/run/scene_regulation.h"
@@ -102,19 +104,55 @@ Result<ToleranceSummary> study(Scene& scene, const regulation::Regulation& reg, 
   return s;
 }
 
-// tolerance.json, tolerance_samples.csv, report.json and report.html (the nominal lamp's check
-// with the tolerance section), each whole or not at all.
-Status writeOutputs(const std::string& dir, const std::string& scenePath, const ToleranceSummary& s,
-                    const ToleranceRunInfo& info, const regulation::Regulation& reg,
-                    const SourceFarFieldAccumulator& far) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) return Error{dir, 0, 0, "cannot create the output folder: " + ec.message()};
-  const std::filesystem::path out(dir);
-  LAMPYRIS_TRY(writeFileAtomically((out / "tolerance.json").string(), toleranceJson(s, scenePath, info)));
-  LAMPYRIS_TRY(writeFileAtomically((out / "tolerance_samples.csv").string(), toleranceSamplesCsv(s)));
-  const IntensityGrid nominal = far.nominal();
-  LAMPYRIS_ASSIGN_OR_RETURN(const auto verdicts, regulation::check(reg, nominal));
+// What the samples are judged against: the scene's regulation, or each of its functions' (the
+// function's name and flux factors).
+struct Judged {
+  std::string name;
+  regulation::Regulation reg;
+  const std::vector<double>* fluxFactors = nullptr;
+};
+
+Result<std::vector<Judged>> judgedOf(const Scene& scene) {
+  std::vector<Judged> out;
+  if (scene.functions.empty()) {
+    LAMPYRIS_ASSIGN_OR_RETURN(regulation::Regulation reg, regulationOf(scene));
+    LAMPYRIS_TRY(gridCoversRegulation(scene, reg));
+    out.push_back({"", std::move(reg), nullptr});
+    return out;
+  }
+  LAMPYRIS_ASSIGN_OR_RETURN(LampRegulations regs, lampRegulationsOf(scene));
+  for (size_t f = 0; f < regs.functions.size(); ++f)
+    out.push_back({regs.functions[f].name, std::move(regs.functions[f].regulation), &scene.functions[f].fluxFactors});
+  return out;
+}
+
+// The lamp's tolerance section: its yield, a row per function, each function's first histogram.
+regulation::ReportContext::ToleranceStudy lampToleranceReport(const ToleranceSummary& lamp,
+                                                              const std::vector<FunctionTolerance>& studies,
+                                                              const ToleranceRunInfo& info) {
+  regulation::ReportContext::ToleranceStudy t = toleranceReport(lamp, info);
+  t.summary = "Lamp (every function passes): " + t.summary;
+  t.header = {"function", "yield", "95 % interval", "pass", "fail", "undecided", "first to fail"};
+  t.rows.clear();
+  t.histograms.clear();
+  for (const FunctionTolerance& f : studies) {
+    const ToleranceSummary& s = f.summary;
+    t.rows.push_back({f.name, toShortString(s.yield()), toShortString(s.yieldLo) + " … " + toShortString(s.yieldHi),
+                      std::to_string(s.passed), std::to_string(s.failed), std::to_string(s.undecided),
+                      s.firstToFail.empty() ? "–" : s.firstToFail});
+    auto own = toleranceReport(s, info);
+    if (own.histograms.empty()) continue;
+    own.histograms[0].title = f.name + " " + own.histograms[0].title;
+    t.histograms.push_back(own.histograms[0]);
+  }
+  return t;
+}
+
+// report.json and report.html: the nominal lamp's check with the tolerance section; for a
+// `functions:` scene, every function's (the ratios are not judged over the samples).
+Status writeToleranceReports(const std::string& dir, const std::string& scenePath, const ToleranceSummary& s,
+                             const std::vector<Judged>& judged, const std::vector<FunctionTolerance>& studies,
+                             const ToleranceRunInfo& info, const SourceFarFieldAccumulator& far) {
   regulation::ReportContext ctx;
   ctx.title = std::filesystem::path(scenePath).filename().string() + " (nominal) and its tolerances";
   ctx.info = {{"scene", scenePath},
@@ -124,8 +162,35 @@ Status writeOutputs(const std::string& dir, const std::string& scenePath, const 
               {"seconds", std::to_string(info.seconds)},
               {"CPU seconds", std::to_string(info.cpuSeconds)},
               {"lampyris", kLampyrisVersion}};
-  ctx.tolerance = toleranceReport(s, info);
-  return regulation::writeReports(dir, verdicts, nominal, ctx);
+  std::vector<IntensityGrid> grids;
+  std::vector<regulation::FunctionVerdicts> functions;
+  for (const Judged& j : judged) {
+    grids.push_back(far.combine(functionScales(far.sources(), j.fluxFactors)));
+    LAMPYRIS_ASSIGN_OR_RETURN(regulation::Verdicts v, regulation::check(j.reg, grids.back()));
+    functions.push_back({j.name, std::move(v), {}, {}, regulation::Verdict::Undecided});
+  }
+  if (judged.size() == 1 && judged[0].name.empty()) {
+    ctx.tolerance = toleranceReport(s, info);
+    return regulation::writeReports(dir, functions[0].verdicts, grids[0], ctx);
+  }
+  ctx.tolerance = lampToleranceReport(s, studies, info);
+  return regulation::writeLampReports(dir, regulation::combineLamp(std::move(functions), {}), grids, ctx);
+}
+
+// tolerance.json, tolerance_samples.csv, report.json and report.html, each whole or not at all.
+Status writeOutputs(const std::string& dir, const std::string& scenePath, const ToleranceSummary& s,
+                    const std::vector<Judged>& judged, const std::vector<FunctionTolerance>& studies,
+                    const ToleranceRunInfo& info, const SourceFarFieldAccumulator& far) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return Error{dir, 0, 0, "cannot create the output folder: " + ec.message()};
+  const std::filesystem::path out(dir);
+  const bool lamp = !judged[0].name.empty();
+  LAMPYRIS_TRY(writeFileAtomically((out / "tolerance.json").string(),
+                                   toleranceJson(s, scenePath, info, lamp ? &studies : nullptr)));
+  LAMPYRIS_TRY(
+      writeFileAtomically((out / "tolerance_samples.csv").string(), toleranceSamplesCsv(s, lamp ? &studies : nullptr)));
+  return writeToleranceReports(dir, scenePath, s, judged, studies, info, far);
 }
 
 int toleranceCommand(const std::vector<std::string>& argsIn) {
@@ -141,9 +206,8 @@ int toleranceCommand(const std::vector<std::string>& argsIn) {
   if (!scene) return fail(scene.error());
   if (!scene->tolerances)
     return fail(Error{scene->path, 0, 0, "found no `tolerances:` block, expected one for tolerance"});
-  auto reg = regulationOf(*scene);
-  if (!reg) return fail(reg.error());
-  if (Status s = gridCoversRegulation(*scene, *reg); !s) return fail(s.error());
+  auto judged = judgedOf(*scene);
+  if (!judged) return fail(judged.error());
 
   const int threads = options->threads.value_or(tbb::info::default_concurrency());
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
@@ -158,15 +222,27 @@ int toleranceCommand(const std::vector<std::string>& argsIn) {
   info.nominal = *run;
   const SampleTraceBudget budget{options->seed.value_or(scene->trace.seed), run->passes, scene->trace.photonsPerPass,
                                  stopRequested};
-  auto summary = study(*scene, *reg, far, budget, info);
-  if (MpiWorld::instance().broadcast(stopRequested() ? 1 : 0) != 0) return reportInterrupted("the samples");
-  if (!summary) return fail(summary.error());
+  std::vector<FunctionTolerance> studies;
+  for (const Judged& j : *judged) {
+    auto summary = study(*scene, j.reg, far, budget, info, j.fluxFactors);
+    if (MpiWorld::instance().broadcast(stopRequested() ? 1 : 0) != 0) return reportInterrupted("the samples");
+    if (!summary) return fail(summary.error());
+    studies.push_back({j.name, std::move(*summary)});
+  }
+  std::vector<std::string> names;
+  std::vector<ToleranceSummary> summaries;
+  for (const auto& f : studies) {
+    names.push_back(f.name);
+    summaries.push_back(f.summary);
+  }
+  const std::optional<ToleranceSummary> summary =
+      studies.size() == 1 && names[0].empty() ? studies[0].summary : lampTolerance(names, summaries);
   info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   info.cpuSeconds = double(std::clock() - cpuStart) / CLOCKS_PER_SEC;
   const ToleranceSummary& s = *summary;
   const int exitCode = s.yieldLo >= *minYield ? kExitOk : kExitCheckFailed;
   if (!MpiWorld::instance().isRoot()) return exitCode;
-  if (Status w = writeOutputs(options->outDir, options->scenePath, *summary, info, *reg, far); !w)
+  if (Status w = writeOutputs(options->outDir, options->scenePath, *summary, *judged, studies, info, far); !w)
     return fail(w.error());
   std::printf("%s: yield %.4f (95 %% interval %.4f … %.4f) over %ld samples: %ld pass, %ld fail, %ld undecided%s%s\n",
               std::filesystem::path(options->scenePath).filename().string().c_str(), s.yield(), s.yieldLo, s.yieldHi,
