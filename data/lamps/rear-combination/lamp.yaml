@@ -105,6 +105,6 @@ functions:                           # DESIGN.md section 9: one trace, a far fie
 trace:
   method: auto
   target_noise: 0.02
-  max_seconds: 40                    # caps the image too (its noise stays above the target)
+  max_seconds: 120
   seed: 1
   photons_per_pass: 500000

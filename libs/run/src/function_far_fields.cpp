@@ -75,4 +75,15 @@ std::vector<BinMean> FunctionFarFields::difference(size_t numerator, size_t deno
   return tallies_.meanAndError(d);
 }
 
+double FunctionFarFields::worstNoise() const {
+  double worst = 0;
+  for (const auto& scales : scales_) worst = std::max(worst, tallies_.noiseAtBrightest(scales));
+  return worst;
+}
+
+// Computed when asked (a resumed stage has its passes before any add).
+double WorstFunctionNoise::noise() const {
+  return passes() > 0 ? std::max(inner_.noise(), functions_.worstNoise()) : INFINITY;
+}
+
 }  // namespace lampyris::app

@@ -188,7 +188,10 @@ Result<DriverSummary> traceFarField(RunOutcome& r, const RunOptions& o, const Em
     so.stopRule = [&] { return o.functionsStopRule(*functions) && receiversDone(); };
   else if (o.stopRule)
     so.stopRule = [&] { return o.stopRule(acc.result()) && receiversDone(); };
-  ProgressiveEstimate& estimate = joint ? static_cast<ProgressiveEstimate&>(*joint) : far;
+  ProgressiveEstimate& traced = joint ? static_cast<ProgressiveEstimate&>(*joint) : far;
+  std::optional<WorstFunctionNoise> worst;
+  if (functions) worst.emplace(traced, *functions);
+  ProgressiveEstimate& estimate = worst ? static_cast<ProgressiveEstimate&>(*worst) : traced;
   auto run =
       runStage(estimate, checkpoint, so, stageContext(r, o, receivers ? "far field and receivers" : "far field"));
   endProgressLine();

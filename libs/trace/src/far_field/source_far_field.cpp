@@ -120,6 +120,10 @@ double SourceFarFieldAccumulator::noiseAtBrightest() const {
   return combined(std::vector<SourceScale>(sources_)).noiseAtBrightest();
 }
 
+double SourceFarFieldAccumulator::noiseAtBrightest(const std::vector<SourceScale>& scales) const {
+  return combined(scales).noiseAtBrightest();
+}
+
 std::vector<BinMean> SourceFarFieldAccumulator::meanAndError(const std::vector<SourceScale>& scales) const {
   const FarFieldAccumulator acc = combined(scales);
   std::vector<BinMean> out(binCount());

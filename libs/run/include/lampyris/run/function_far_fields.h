@@ -9,6 +9,7 @@
 
 #include "lampyris/scene/scene.h"
 #include "lampyris/trace/far_field/source_far_field.h"
+#include "lampyris/trace/path/progressive.h"
 
 namespace lampyris::app {
 
@@ -31,6 +32,9 @@ class FunctionFarFields {
   // Per bin, numerator − k · denominator (Y, cd) and its standard error: the two functions come
   // from the same photons, so this is the error of the difference, not of either.
   [[nodiscard]] std::vector<BinMean> difference(size_t numerator, size_t denominator, double k) const;
+  // The noise target's measure for the lamp: the largest of the functions' (each the rms
+  // relative error at its brightest 10 % of bins).
+  [[nodiscard]] double worstNoise() const;
 
  private:
   std::vector<std::string> names_;
@@ -39,6 +43,23 @@ class FunctionFarFields {
   std::vector<std::vector<std::vector<SourceScale>>> failed_;  // [function][lamp][group]
   std::vector<std::vector<std::string>> dLampNames_;           // [function][lamp]: its glob
   SourceFarFieldAccumulator tallies_;
+};
+
+// A stage's estimate whose noise is also the functions' worst: a lamp reaches its noise target
+// when every function has, not when the lamp with every source at its flux_lm has.
+class WorstFunctionNoise final : public ProgressiveEstimate {
+ public:
+  WorstFunctionNoise(ProgressiveEstimate& inner, const FunctionFarFields& functions)
+      : inner_(inner), functions_(functions) {}
+  PassTally trace(long pass) override { return inner_.trace(pass); }
+  void add(const PassTally& pass) override { inner_.add(pass); }
+  [[nodiscard]] long passes() const override { return inner_.passes(); }
+  [[nodiscard]] long photons() const override { return inner_.photons(); }
+  [[nodiscard]] double noise() const override;
+
+ private:
+  ProgressiveEstimate& inner_;
+  const FunctionFarFields& functions_;
 };
 
 }  // namespace lampyris::app

@@ -53,8 +53,9 @@ class SourceFarFieldAccumulator final {
   // chromaticity sigma from the spread between passes.
   [[nodiscard]] IntensityGrid combine(const std::vector<SourceScale>& scales) const;
   [[nodiscard]] IntensityGrid nominal() const { return combine(std::vector<SourceScale>(sources_)); }
-  // As FarFieldAccumulator::noiseAtBrightest, of the nominal far field.
+  // As FarFieldAccumulator::noiseAtBrightest, of the nominal far field, or of a combination.
   [[nodiscard]] double noiseAtBrightest() const;
+  [[nodiscard]] double noiseAtBrightest(const std::vector<SourceScale>& scales) const;
   // Per bin, the combination's Y intensity and its standard error (cd), for any scales, also
   // negative ones: the difference of two correlated combinations (a ratio rule's A − k·B) has
   // the error of that difference, not of either part.
