@@ -4,6 +4,7 @@
 
 #include "errors.h"
 #include "lampyris/regulation/report.h"
+#include "lampyris/run/lamp_check.h"
 #include "lampyris/run/scene_regulation.h"
 #include "lampyris/trace/output/image_output.h"
 
@@ -44,8 +45,37 @@ regulation::Verdicts ApiResult::check(const CheckArgs& a) const {
   return valueOrRaise(regulation::check(reg, *outcome_.intensity, options));
 }
 
+namespace {
+
+regulation::CheckOptions optionsAt(double confidence) {
+  if (!(confidence > 0 && confidence < 1))
+    raiseInputError("check: found confidence " + std::to_string(confidence) + ", expected a probability in (0, 1)");
+  regulation::CheckOptions o;
+  o.confidence = confidence;
+  return o;
+}
+
+}  // namespace
+
+regulation::LampVerdicts ApiResult::checkLamp(double confidence) const {
+  if (!outcome_.functions)
+    raiseInputError(Error{outcome_.scene.path, 0, 0,
+                          "found no far field of the functions in this result, expected a "
+                          "finished run of a scene with functions: and an intensity grid"});
+  const app::LampRegulations regs = valueOrRaise(app::lampRegulationsOf(outcome_.scene));
+  return valueOrRaise(app::checkLamp(regs, *outcome_.functions, optionsAt(confidence)));
+}
+
+regulation::Verdicts ApiResult::checkFunction(size_t f, double confidence) const {
+  const lampyris::LampFunction& function = outcome_.scene.functions.at(f);
+  auto reg = valueOrRaise(app::loadRegulationOf(function.regulation, outcome_.scene.path));
+  return valueOrRaise(regulation::check(reg, outcome_.functionGrids.at(f), optionsAt(confidence)));
+}
+
 void ApiResult::save(const std::string& dir, std::optional<bool> report) {
-  const bool withReport = report.value_or(outcome_.scene.regulation && outcome_.intensity && !outcome_.interrupted());
+  const bool lamp = !outcome_.scene.functions.empty();
+  const bool withReport =
+      report.value_or((outcome_.scene.regulation || lamp) && outcome_.intensity && !outcome_.interrupted());
   if (withReport && outcome_.interrupted())
     raiseInputError(
         "save: found an interrupted run, expected a finished one for a report (report=False saves the rest)");
@@ -61,9 +91,13 @@ void ApiResult::save(const std::string& dir, std::optional<bool> report) {
   o.outDir = dir;
   throwIfError(app::writeResultFiles(outcome_, o));
   if (!withReport) return;
+  const regulation::ReportContext context = app::reportContextOf(outcome_, options_.scenePath);
+  if (lamp) {
+    throwIfError(regulation::writeLampReports(dir, checkLamp(0.95), outcome_.functionGrids, context));
+    return;
+  }
   const regulation::Verdicts verdicts = check({});
-  throwIfError(
-      regulation::writeReports(dir, verdicts, *outcome_.intensity, app::reportContextOf(outcome_, options_.scenePath)));
+  throwIfError(regulation::writeReports(dir, verdicts, *outcome_.intensity, context));
 }
 
 }  // namespace lampyris::python

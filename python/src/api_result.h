@@ -7,6 +7,7 @@
 
 #include "api_scene.h"
 #include "lampyris/regulation/checker.h"
+#include "lampyris/regulation/lamp.h"
 #include "lampyris/run/run_pipeline.h"
 
 namespace lampyris::python {
@@ -28,6 +29,10 @@ class ApiResult final {
   [[nodiscard]] const std::string& scenePath() const { return options_.scenePath; }
 
   [[nodiscard]] regulation::Verdicts check(const CheckArgs& args) const;
+  // A `functions:` scene: every function, its failed lamps and the ratios at `confidence`.
+  [[nodiscard]] regulation::LampVerdicts checkLamp(double confidence) const;
+  // One function against its own regulation.
+  [[nodiscard]] regulation::Verdicts checkFunction(size_t function, double confidence) const;
   // Writes into `dir` what `lampyris run` writes (image_<name>.exr/.png, intensity.csv/.ies,
   // run.json) and, with a report, what `evaluate` adds (report.json/.html). report: default
   // when the scene has a regulation and a far field and the run was not interrupted.

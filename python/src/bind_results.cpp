@@ -191,6 +191,41 @@ void bindImage(py::module_& m) {
       });
 }
 
+// One function of a `functions:` scene: its far field and its check.
+struct FunctionView {
+  ResultPtr result;
+  size_t index = 0;
+};
+
+void bindFunction(py::module_& m) {
+  py::class_<FunctionView>(m, "Function", "One function of a lamp: its far field and its regulation's check.")
+      .def_property_readonly("name",
+                             [](const FunctionView& f) { return f.result->outcome().scene.functions[f.index].name; })
+      .def_property_readonly(
+          "intensity",
+          [](const FunctionView& f) {
+            return IntensityView{f.result, f.index};
+          },
+          "The function's far field: the traced tallies recombined with its flux factors.")
+      .def(
+          "check",
+          [](const FunctionView& f, double confidence) { return f.result->checkFunction(f.index, confidence); },
+          py::arg("confidence") = 0.95, "The function against its own regulation; returns Verdicts.")
+      .def_property_readonly(
+          "verdicts", [](const FunctionView& f) { return f.result->checkFunction(f.index, 0.95); }, "check() at 95 %.")
+      .def("__repr__", [](const FunctionView& f) {
+        return "Function('" + f.result->outcome().scene.functions[f.index].name + "')";
+      });
+}
+
+py::dict functionsOf(const ResultPtr& r) {
+  py::dict d;
+  if (r->outcome().functionGrids.empty()) return d;
+  for (size_t i = 0; i < r->outcome().scene.functions.size(); ++i)
+    d[py::str(r->outcome().scene.functions[i].name)] = FunctionView{r, i};
+  return d;
+}
+
 py::dict imagesOf(const ResultPtr& r) {
   py::dict d;
   for (size_t i = 0; i < r->outcome().images.size(); ++i) d[py::str(r->outcome().images[i].name)] = ImageView{r, i};
@@ -219,6 +254,8 @@ void bindResult(py::module_& m) {
           },
           "The far field (None without an intensity detector).")
       .def_property_readonly("images", &imagesOf, "The lit-appearance images by name.")
+      .def_property_readonly("functions", &functionsOf,
+                             "With functions: in the scene, each function by name (Function: .intensity, .check()).")
       .def_property_readonly("illuminance", &illuminanceOf, "The illuminance receivers' maps by name.")
       .def_property_readonly(
           "part_irradiance", &partIrradianceOf,
@@ -255,14 +292,17 @@ void bindResult(py::module_& m) {
           "check",
           [](const ResultPtr& r, double confidence, std::optional<std::string> standard,
              std::optional<std::string> function, std::optional<std::string> category,
-             std::optional<std::string> color) {
-            return r->check(
-                {confidence, std::move(standard), std::move(function), std::move(category), std::move(color)});
+             std::optional<std::string> color) -> py::object {
+            if (!r->outcome().scene.functions.empty() && !standard && !function && !category && !color)
+              return py::cast(r->checkLamp(confidence));
+            return py::cast(r->check(
+                {confidence, std::move(standard), std::move(function), std::move(category), std::move(color)}));
           },
           py::arg("confidence") = 0.95, py::arg("standard") = py::none(), py::arg("function") = py::none(),
           py::arg("category") = py::none(), py::arg("color") = py::none(),
           "Checks the far field against the scene's regulation (or the one named here, fields overriding the "
-          "scene's block) at the given two-sided confidence; returns Verdicts.")
+          "scene's block) at the given two-sided confidence; returns Verdicts. With functions: in the scene and no "
+          "regulation named, checks every function and ratio; returns LampVerdicts.")
       .def(
           "save", [](const ResultPtr& r, const std::string& dir, std::optional<bool> report) { r->save(dir, report); },
           py::arg("dir"), py::arg("report") = py::none(),
@@ -281,6 +321,7 @@ void bindResult(py::module_& m) {
 
 void bindResults(py::module_& m) {
   bindIntensity(m);
+  bindFunction(m);
   bindImage(m);
   bindResult(m);
   py::class_<app::RunProgress>(m, "Progress", "What a progress callback is given after every pass.")

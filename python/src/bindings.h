@@ -12,6 +12,7 @@ void bindMaterials(py::module_& m);  // bind_materials.cpp: Material, Materials,
 void bindReceivers(py::module_& m);  // bind_receivers.cpp: Illuminance
 void bindResults(py::module_& m);    // bind_results.cpp: Result, Intensity, Image, Timing, Progress
 void bindVerdicts(py::module_& m);   // bind_verdicts.cpp: Verdicts and their points
+void bindLamp(py::module_& m);       // bind_lamp.cpp: LampVerdicts, FunctionVerdicts, RatioVerdict
 void bindScene(py::module_& m);      // bind_scene.cpp: Scene
 
 }  // namespace lampyris::python

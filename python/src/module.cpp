@@ -19,6 +19,7 @@ PYBIND11_MODULE(lampyris, m) {
   bindSources(m);
   bindMaterials(m);
   bindVerdicts(m);
+  bindLamp(m);
   bindReceivers(m);
   bindResults(m);
   bindScene(m);
