@@ -1,7 +1,7 @@
 # Sample rear combination lamp: STEP from apps/tools/make_sample_lamp --rear-combination (housing
 # with three sections, 24 metallised paraboloid cups, LED board, PMMA lenses with pillow optics on
 # their inner faces). Tail and stop share 12 red LEDs behind Lens_Red (red PMMA), driven at two
-# currents: the flux factors of `functions` (stop 1.0, tail 0.1 of the nominal flux_lm). The turn
+# currents: the flux factors of `functions` (stop 1.0, tail 0.12 of the nominal flux_lm). The turn
 # signal has 6 amber LEDs and the reversing lamp 6 white ones, each in its own cups behind a clear
 # PMMA lens. The lamp looks rearward along -y; up is +z; +x is the vehicle's right (outboard for a
 # right lamp). Regenerate the STEP and leds.json: make_sample_lamp --rear-combination
@@ -95,7 +95,7 @@ functions:                           # DESIGN.md section 9: one trace, a far fie
     sources: {"red*": 1.0}
   - name: tail
     regulation: {standard: UN-R148, function: rear_position, category: R1, color: red}
-    sources: {"red*": 0.1}           # the same LEDs at a tenth of the stop flux: stop/tail 10:1
+    sources: {"red*": 0.12}          # the same LEDs at 12 % of the stop flux: stop/tail 8.3:1
   - name: turn
     regulation: {standard: UN-R148, function: direction_indicator, category: "2a", color: amber}
     sources: {"amber*": 1.0}
