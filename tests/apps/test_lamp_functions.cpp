@@ -4,7 +4,8 @@
 // its stated noise, with the exact far field (Σ f·Φ/π)·cos θ and with a separate run of only
 // those fluxes (grid_compare.h: family-wise α = 1e-3 over the lit bins); the stop function at
 // factor 1 everywhere is bit for bit intensity.csv; a stopped run resumes to the same files.
-// Bad `functions:` keys exit 2 naming file:line. Seeds fixed (3 and 11).
+// Each function has its own image. Bad `functions:` keys exit 2 naming file:line. Seeds fixed
+// (3 and 11).
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -113,6 +114,29 @@ TEST(LampFunctions, AStoppedRunResumesToTheSameFunctions) {
   EXPECT_GT(YAML::LoadFile(partOut + "/run.json")["resumed_from_pass"].as<long>(), 0);
   for (const char* f : {"intensity_stop.csv", "intensity_tail.csv"})
     EXPECT_EQ(testing::slurp(whole / f), testing::slurp(fs::path(partOut) / f)) << f;
+}
+
+// With an image, each function has its own, its sources at the function's fluxes: an
+// orthographic image's intensity Σ L·A on the axis is Σ f·Φ/π (the LEDs seen directly), within
+// 4 of its standard errors.
+TEST(LampFunctions, EachFunctionHasItsImage) {
+  const auto dir = testing::testDir("lamp_functions_images");
+  std::string text = scene(led("led1", 0, 190) + led("led2", 10, 100), kFunctions);
+  const std::string grid = "convention: vertical_polar}\n";
+  text.replace(text.find(grid), grid.size(),
+               grid + "  images:\n    - {name: hv, view: {h_deg: 0, v_deg: 0}, pixels: [40, 20], pixel_mm: 0.5}\n");
+  const fs::path out = run(dir, "lamp", text);
+  const YAML::Node images = YAML::LoadFile((out / "run.json").string())["images"];
+  ASSERT_EQ(images.size(), 2u);
+  const std::vector<std::pair<std::string, double>> expected{{"stop", 290}, {"tail", 11.5}};
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(images[i]["name"].as<std::string>(), "hv_" + expected[i].first);
+    EXPECT_EQ(images[i]["function"].as<std::string>(), expected[i].first);
+    const double cd = images[i]["intensity_cd"].as<double>(), sigma = images[i]["intensity_sigma_cd"].as<double>();
+    EXPECT_NEAR(cd, expected[i].second / std::numbers::pi, 4 * sigma) << expected[i].first;
+    EXPECT_TRUE(fs::exists(out / ("image_hv_" + expected[i].first + ".png")));
+  }
+  EXPECT_FALSE(fs::exists(out / "image_hv.png")) << "a functions: scene has no image of every source at once";
 }
 
 struct BadFunctions {

@@ -70,14 +70,23 @@ std::string failedLamps(const FunctionVerdicts& f) {
   return s;
 }
 
-std::string functionSection(const FunctionVerdicts& f, const IntensityGrid& g) {
+// The images of one function ("": the lamp's own, every source at its flux).
+std::vector<const ReportContext::Image*> imagesOf(const ReportContext& ctx, const std::string& function) {
+  std::vector<const ReportContext::Image*> out;
+  for (const auto& im : ctx.images)
+    if (im.function == function) out.push_back(&im);
+  return out;
+}
+
+std::string functionSection(const FunctionVerdicts& f, const IntensityGrid& g, const std::string& images) {
   const Verdicts& v = f.verdicts;
   std::string s = "<h2>" + htmlEscape(f.name) + " " + badge(f.verdict) + "</h2>\n<p class='small'>" +
                   htmlEscape(v.regulation.title()) + " — " + htmlEscape(v.regulation.source) + " [" +
                   htmlEscape(v.regulation.status) + "]; " + htmlEscape(confidenceLine(v)) + "</p>\n";
   if (!v.regulation.note.empty()) s += "<p class='small'>" + htmlEscape(v.regulation.note) + "</p>\n";
   s += "<h3>Isocandela plot</h3>\n" + isocandelaSvg(g, v);
-  s += pointTable(v) + groupTable(v) + ruleTable(v) + failedLamps(f) + notCheckedList(f.notChecked) + colourSection(v);
+  s += pointTable(v) + groupTable(v) + ruleTable(v) + failedLamps(f) + notCheckedList(f.notChecked) + colourSection(v) +
+       images;
   return "<section class='function' id='function-" + htmlEscape(f.name) + "'>\n" + prefixIds(s, f.name + "-") +
          "</section>\n";
 }
@@ -114,12 +123,16 @@ Result<std::string> lampReportHtml(const LampVerdicts& lamp, const std::vector<I
     return Error{"", 0, 0,
                  "found " + std::to_string(grids.size()) + " intensity grids for a lamp of " +
                      std::to_string(lamp.functions.size()) + " functions, expected one per function in their order"};
-  LAMPYRIS_ASSIGN_OR_RETURN(auto images, imagesSection(ctx));
+  LAMPYRIS_ASSIGN_OR_RETURN(auto images, imagesSection(imagesOf(ctx, ""), "<h2>Lit appearance</h2>"));
   std::string s = "<!DOCTYPE html>\n<html lang='en'>\n<head>\n<meta charset='utf-8'>\n<title>" +
                   htmlEscape(lampTitle(lamp, ctx)) + " — " + toString(lamp.verdict) + "</title>\n<style>" + kStyle +
                   "</style>\n</head>\n<body>\n";
   s += lampSummary(lamp, ctx) + ratioSection(lamp);
-  for (size_t i = 0; i < lamp.functions.size(); ++i) s += functionSection(lamp.functions[i], grids[i]);
+  for (size_t i = 0; i < lamp.functions.size(); ++i) {
+    const std::string& name = lamp.functions[i].name;
+    LAMPYRIS_ASSIGN_OR_RETURN(auto own, imagesSection(imagesOf(ctx, name), "<h3>Lit appearance</h3>"));
+    s += functionSection(lamp.functions[i], grids[i], own);
+  }
   s += images + toleranceSection(ctx) + contextSection(lamp, grids, ctx);
   return s + "</body>\n</html>\n";
 }

@@ -126,9 +126,16 @@ Result<std::string> embeddedPng(const ReportContext::ImageView& view) {
 }  // namespace
 
 Result<std::string> imagesSection(const ReportContext& ctx) {
-  if (ctx.images.empty()) return std::string();
-  std::string s = "<h2>Lit appearance</h2>\n";
-  for (const auto& im : ctx.images) {
+  std::vector<const ReportContext::Image*> all;
+  for (const auto& im : ctx.images) all.push_back(&im);
+  return imagesSection(all, "<h2>Lit appearance</h2>");
+}
+
+Result<std::string> imagesSection(const std::vector<const ReportContext::Image*>& images, const std::string& heading) {
+  if (images.empty()) return std::string();
+  std::string s = heading + "\n";
+  for (const ReportContext::Image* image : images) {
+    const ReportContext::Image& im = *image;
     s += "<section class='image'>\n<h3>" + htmlEscape(im.title) + "</h3>\n";
     for (const auto& view : im.views) {
       LAMPYRIS_ASSIGN_OR_RETURN(auto figure, embeddedPng(view));

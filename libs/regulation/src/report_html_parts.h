@@ -20,7 +20,9 @@ std::string ruleTable(const Verdicts& v);   // "" without rules
 std::string notCheckedList(const std::vector<NotChecked>& list);  // "" when empty
 std::string colourSection(const Verdicts& v);                     // with the CIE diagram
 Result<std::string> imagesSection(const ReportContext& ctx);      // "" without images; a bad PNG is an error
-std::string toleranceSection(const ReportContext& ctx);           // "" without a study
+// The same of some images, under `heading` (an <h2> or <h3>).
+Result<std::string> imagesSection(const std::vector<const ReportContext::Image*>& images, const std::string& heading);
+std::string toleranceSection(const ReportContext& ctx);  // "" without a study
 
 // `html` with `prefix` put before every id and every url(#…) reference, so that one page can
 // hold several functions' sections, each with the single page's ids (id='stop-points').

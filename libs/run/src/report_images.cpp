@@ -57,7 +57,8 @@ std::string luminanceCaption(const ImagePreview& p) {
 regulation::ReportContext::Image reportImage(const ImageResult& img, const ImagePreview& p, const ImageFiles& files) {
   const ImageStats& s = img.stats;
   regulation::ReportContext::Image out;
-  out.title = "image '" + img.name + "'";
+  out.title = "image '" + img.name + "'" + (img.function.empty() ? "" : " (function " + img.function + ")");
+  out.function = img.function;
   out.views = {{trueColourCaption(p), files.png}, {luminanceCaption(p), files.luminancePng}};
   out.figures = {
       {"size", std::to_string(img.width) + " × " + std::to_string(img.height) + " pixels" +

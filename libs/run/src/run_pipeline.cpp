@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "illuminance_stage.h"
+#include "image_stage.h"
 #include "lampyris/core/text.h"
 #include "lampyris/photometry/ies.h"
 #include "lampyris/run/args.h"
@@ -23,34 +24,13 @@
 #include "lampyris/trace/output/image_output.h"
 #include "lampyris/trace/path/embree_scene.h"
 #include "path_class_checkpoint.h"
+#include "progress_line.h"
 #include "run_json.h"
 #include "snapshots.h"
 
 namespace lampyris::app {
 
 namespace {
-
-// Progress goes to a terminal only, never into CI logs.
-bool showProgress() { return ::isatty(2) && std::getenv("CI") == nullptr; }
-
-// After every round of a stage ("far field", "image 'hv'"): the caller's callback, and one
-// updating line on stderr, ended when the stage ends.
-std::function<void(const DriverProgress&)> progressLine(const std::string& stage, const RunOptions& o) {
-  const bool terminal = showProgress() && MpiWorld::instance().isRoot();
-  if (!terminal && !o.progress) return {};
-  return [stage, terminal, callback = o.progress](const DriverProgress& p) {
-    if (callback) callback({stage, p.passes, p.photons, p.noise, p.seconds});
-    if (!terminal) return;
-    std::fprintf(stderr, "\r\033[K%s: pass %ld, %.3g photons, noise %.2f%% (target %.2f%%), %.0f s, ~%.0f s left",
-                 stage.c_str(), p.passes, double(p.photons), p.noise * 100, p.targetNoise * 100, p.seconds,
-                 p.secondsLeft);
-    std::fflush(stderr);
-  };
-}
-
-void endProgressLine() {
-  if (showProgress() && MpiWorld::instance().isRoot()) std::fprintf(stderr, "\n");
-}
 
 Result<double> parseNumber(const std::string& flag, const std::string& text, double lo) {
   auto v = parseDouble(text);
@@ -60,51 +40,6 @@ Result<double> parseNumber(const std::string& flag, const std::string& text, dou
     return Error{"", 0, 0, "option " + flag + ": found '" + text + "', expected a number ≥ " + bound};
   }
   return *v;
-}
-
-// One image, checkpointed after every round in checkpoint_image_<name>.lampyris. With --resume
-// it continues from that file; an image the stopped run had not begun starts from pass 0.
-Result<ImageResult> traceImage(RunOutcome& r, const RunOptions& o, const EmbreeScene& embree, uint64_t sceneHash,
-                               size_t index, ImageOptions io) {
-  const ImageDetector& image = r.scene.images[index];
-  const IntensityDetector* frame = r.scene.intensity ? &*r.scene.intensity : nullptr;
-  const MpiWorld& world = MpiWorld::instance();
-  const ImageCheckpointKey key{sceneHash, io.seed, io.photonsPerPass, size_t(image.width) * size_t(image.height),
-                               image.name};
-  const std::string path =
-      (std::filesystem::path(o.outDir) / ("checkpoint_image_" + image.name + ".lampyris")).string();
-  // With path classes, theirs beside it (checkpoint_paths_image_<name>.lampyris).
-  const bool paths = r.scene.trace.pathClasses.on;
-  PathClassAccumulator classes;
-  const std::string pathsPath = pathClassCheckpointPath(o.outDir, "image_" + image.name);
-  const ImageCheckpointKey pathsKey =
-      pathClassCheckpointKey("image_" + image.name, 1, sceneHash, io.seed, io.photonsPerPass);
-  if (paths) io.pathClasses = &classes;
-  ImageTallies restored;
-  if (o.resume && o.writeFiles && world.broadcast(world.isRoot() && std::filesystem::exists(path) ? 1 : 0) == 1) {
-    auto bytes = readBytesOnRoot(path, world);
-    if (!bytes) return bytes.error();
-    auto t = parseImageCheckpoint(*bytes, path, key);
-    if (!t) return t.error();
-    restored = std::move(*t);
-    io.resumeFrom = &restored;
-    if (paths) LAMPYRIS_TRY(restorePathClasses(pathsPath, pathsKey, {&classes}, restored.passes));
-  }
-  io.checkpoint = [&](const ImageTallies& t) {
-    if (!o.writeFiles || !world.isRoot()) return;
-    Status written = writeImageCheckpoint(path, key, t);  // atomic: a killed run keeps its last round
-    if (paths) keepFirstFailure(written, writePathClassCheckpoint(pathsPath, pathsKey, {&classes}));
-    r.checkpointWrites.record(written);
-  };
-  io.progress = progressLine("image '" + image.name + "'", o);
-  SnapshotRecorder snapshots;
-  const bool withSnapshots = o.snapshots && o.writeFiles && world.isRoot();
-  if (withSnapshots)
-    io.afterPass = [&](long passes, double, const std::vector<double>& Y) { snapshots.afterPass(passes, Y); };
-  auto result = renderImage(r.scene, embree, image, frame, io);
-  endProgressLine();
-  if (result && withSnapshots && result->passes > 0) LAMPYRIS_TRY(snapshots.write(*result, o.outDir));
-  return result;
 }
 
 // What every stage of this run shares: the MPI world, the stop request, its progress line and
@@ -222,7 +157,7 @@ void keepReceivers(RunOutcome& r, IlluminanceStage stage) {
 Status traceReceivers(RunOutcome& r, const RunOptions& o, const EmbreeScene& embree, uint64_t sceneHash,
                       const std::function<double()>& secondsLeft) {
   const double seconds =
-      MpiWorld::instance().broadcast(std::max(1.0, secondsLeft() / double(1 + r.scene.images.size())));
+      MpiWorld::instance().broadcast(std::max(1.0, secondsLeft() / double(1 + imageJobs(r.scene).size())));
   auto stage = traceIlluminance(r.scene, o, embree, sceneHash, seconds, stageContext(r, o, "illuminance"));
   endProgressLine();
   if (!stage) return stage.error();
@@ -282,41 +217,6 @@ Result<RunOutcome> runScene(const RunOptions& o, Scene scene) {
   return r;
 }
 
-namespace {
-
-// The images, one after another, each with its share of the time left.
-Status traceImages(RunOutcome& r, const RunOptions& o, const EmbreeScene& embree, uint64_t sceneHash,
-                   const std::function<double()>& secondsLeft, const std::function<bool()>& stopRequested) {
-  const MpiWorld& world = MpiWorld::instance();
-  for (size_t i = 0; i < r.scene.images.size() && !r.interrupted(); ++i) {
-    const std::string& name = r.scene.images[i].name;
-    if (world.broadcast(stopRequested() ? 1 : 0) != 0) {
-      r.interruptedIn = "before image '" + name + "'";
-      break;
-    }
-    ImageOptions io = imageOptionsFromScene(r.scene);
-    io.seed = o.seed.value_or(r.scene.trace.seed);
-    io.streamSalt = i;
-    // Rank 0's time budget on every rank: the ranks' stop decisions must agree.
-    io.limits.maxSeconds = world.broadcast(std::max(1.0, secondsLeft() / double(r.scene.images.size() - i)));
-    if (o.targetNoise) io.limits.targetNoise = *o.targetNoise;
-    io.interrupted = stopRequested;
-    const MpiExchange exchange(world);
-    if (world.size() > 1) io.exchange = &exchange;
-    LAMPYRIS_ASSIGN_OR_RETURN(ImageResult img, traceImage(r, o, embree, sceneHash, i, io));
-    if (img.reason == StopReason::Interrupted)
-      r.interruptedIn = "image '" + name + "' after pass " + std::to_string(img.passes);
-    if (r.interrupted() && img.passes == 0) break;  // stopped before its first pass: nothing to write
-    if (r.writesOutputs && o.writeFiles) LAMPYRIS_TRY(writeImageFiles(img, o.outDir));
-    if (o.writeFiles)
-      r.imagePngs.push_back((std::filesystem::path(o.outDir) / ("image_" + img.name + ".png")).string());
-    r.images.push_back(std::move(img));
-  }
-  return {};
-}
-
-}  // namespace
-
 Status runSceneInto(RunOutcome& r, const RunOptions& o) {
   r.writesOutputs = MpiWorld::instance().isRoot();
   r.plan = planRun(r.scene);
@@ -343,7 +243,7 @@ Status runSceneInto(RunOutcome& r, const RunOptions& o) {
   const IntensityDetector* frame = r.scene.intensity ? &*r.scene.intensity : nullptr;
   const LightSampler lights(r.scene);
   for (size_t i = 0; i < lights.size(); ++i) r.plan.notes.push_back(lights.light(i).describe());
-  for (const auto& img : r.scene.images) {
+  for (const auto& img : r.scene.images) {  // the plan of each image (a function's is the same)
     const ImagePlan ip = planImage(r.scene, *embree, img, frame, ImageMethod::Auto);
     r.plan.notes.insert(r.plan.notes.end(), ip.notes.begin(), ip.notes.end());  // each names its image
   }
@@ -355,7 +255,8 @@ Status runSceneInto(RunOutcome& r, const RunOptions& o) {
   auto secondsLeft = [&] {
     return maxSeconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - runStart).count();
   };
-  const double share = maxSeconds / double((r.plan.farField ? 1 : 0) + receiverStages + r.scene.images.size());
+  const std::vector<ImageJob> images = imageJobs(r.scene);
+  const double share = maxSeconds / double((r.plan.farField ? 1 : 0) + receiverStages + images.size());
   // The scene file's fingerprint keys every checkpoint of this run (read once).
   LAMPYRIS_ASSIGN_OR_RETURN(const std::string sceneText,
                             o.writeFiles ? readWholeFile(o.scenePath) : Result<std::string>(std::string()));
@@ -382,7 +283,7 @@ Status runSceneInto(RunOutcome& r, const RunOptions& o) {
                       std::to_string(r.summary.passes);
   if (receiverStages && !r.plan.farField && !r.interrupted())
     LAMPYRIS_TRY(traceReceivers(r, o, *embree, sceneHash, secondsLeft));
-  LAMPYRIS_TRY(traceImages(r, o, *embree, sceneHash, secondsLeft, stopRequested));
+  LAMPYRIS_TRY(traceImages(r, o, images, *embree, sceneHash, secondsLeft, stopRequested));
   if (!r.writesOutputs || !o.writeFiles) return {};
   return writeResultFiles(r, o);
 }

@@ -71,7 +71,9 @@ void writeCameraSamplesJson(JsonWriter& j, const ImageResult& r) {
 
 void writeImageJson(JsonWriter& j, const ImageResult& r) {
   j.beginObject();
-  j.field("name", r.name).field("method", toString(r.plan.method)).field("photon_pass", r.plan.photonPass);
+  j.field("name", r.name);
+  if (!r.function.empty()) j.field("function", r.function);
+  j.field("method", toString(r.plan.method)).field("photon_pass", r.plan.photonPass);
   j.field("width", r.width).field("height", r.height).field("pixel_mm", r.pixelMm);
   j.field("passes", r.passes).field("photons", r.photons).field("photons_per_pass", r.photonsPerPass);
   j.field("visibility_points", r.visibilityPoints);

@@ -48,7 +48,8 @@ struct ReportContext {
     std::string caption, pngPath;
   };
   struct Image {
-    std::string title;  // "image 'hv'"
+    std::string title;     // "image 'hv'"
+    std::string function;  // a lamp's function it shows (its report section); "": the lamp's
     std::vector<ImageView> views;
     std::vector<std::pair<std::string, std::string>> figures;
   };

@@ -64,6 +64,7 @@ ImageOptions imageOptionsFromScene(const Scene& scene);
 
 struct ImageResult {
   std::string name;
+  std::string function;  // the lamp function it shows (a `functions:` scene); "": every source at its flux_lm
   int width = 0, height = 0;
   double pixelMm = 0;            // orthographic; 0 for perspective
   std::vector<double> X, Y, Z;   // cd/m², row-major from the top-left pixel
