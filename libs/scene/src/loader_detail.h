@@ -30,7 +30,7 @@ Status loadTrace(LoadState& s, const YAML::Node& node);
 Status loadRegulation(LoadState& s, const YAML::Node& node);
 // A `regulation:` block (the scene's, or a function's).
 Result<RegulationRequest> loadRegulationRequest(LoadState& s, const YAML::Node& node);
-Status loadFunctions(LoadState& s, const YAML::Node& node);  // after the sources: it names them
+Status loadFunctions(LoadState& s, const YAML::Node& node);   // after the sources: it names them
 Status loadTolerances(LoadState& s, const YAML::Node& node);  // after the sources: it names them
 Status loadSunSweep(LoadState& s, const YAML::Node& node);    // after the sources and detectors
 // {ies: FILE} / {ldt: FILE} / {rayfile: FILE} distributions; `m` is the distribution mapping.
