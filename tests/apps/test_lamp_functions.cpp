@@ -13,8 +13,8 @@
 #include <numbers>
 
 #include "cli.h"
-#include "far_field_exact.h"
 #include "grid_compare.h"
+#include "lambertian_grid.h"
 #include "lampyris/scene/scene.h"
 #include "test_dir.h"
 
@@ -62,20 +62,6 @@ IntensityGrid readGrid(const fs::path& file) {
   return g.ok() ? *g : IntensityGrid{};
 }
 
-// The exact far field of Lambertian LEDs of `fluxLm` in all, as binned (no noise).
-IntensityGrid exactGrid(const IntensityGrid& shape, const Scene& s, double fluxLm) {
-  IntensityGrid g = shape;
-  for (int iv = 0; iv < g.v.count(); ++iv)
-    for (int ih = 0; ih < g.h.count(); ++ih) {
-      const size_t i = g.index(ih, iv);
-      g.Y[i] = testing::binAverage(g, s.intensity->frame, ih, iv,
-                                   [&](const Vec3d& d) { return std::max(0.0, d.z) * fluxLm / std::numbers::pi; });
-      g.X[i] = g.Z[i] = 0;
-      g.relNoise[i] = 0;
-    }
-  return g;
-}
-
 TEST(LampFunctions, EachFunctionIsItsFluxesTracedAloneWithinNoise) {
   const auto dir = testing::testDir("lamp_functions_grids");
   const fs::path lamp = run(dir, "lamp", scene(led("led1", 0, 190) + led("led2", 10, 100), kFunctions));
@@ -87,8 +73,11 @@ TEST(LampFunctions, EachFunctionIsItsFluxesTracedAloneWithinNoise) {
   EXPECT_EQ(testing::slurp(lamp / "intensity_stop.csv"), testing::slurp(lamp / "intensity.csv"))
       << "every factor 1: the function is the lamp as traced";
   const int bins = stop.h.count() * stop.v.count();
-  EXPECT_EQ(testing::expectGridsAgreeWithinNoise(stop, exactGrid(stop, *loaded, 290), kPasses, "stop", "exact"), bins);
-  EXPECT_EQ(testing::expectGridsAgreeWithinNoise(tail, exactGrid(tail, *loaded, 11.5), kPasses, "tail", "exact"), bins);
+  EXPECT_EQ(testing::expectGridsAgreeWithinNoise(stop, testing::lambertianGrid(*loaded, 290), kPasses, "stop", "exact"),
+            bins);
+  EXPECT_EQ(
+      testing::expectGridsAgreeWithinNoise(tail, testing::lambertianGrid(*loaded, 11.5), kPasses, "tail", "exact"),
+      bins);
   EXPECT_EQ(testing::expectGridsAgreeWithinNoise(tail, readGrid(tailAlone / "intensity.csv"), kPasses, "tail",
                                                  "tail traced alone"),
             bins);

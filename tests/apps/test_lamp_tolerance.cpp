@@ -14,7 +14,7 @@
 #include <numbers>
 
 #include "cli.h"
-#include "far_field_exact.h"
+#include "lambertian_grid.h"
 #include "lampyris/core/cie.h"
 #include "lampyris/regulation/checker.h"
 #include "lampyris/scene/scene.h"
@@ -46,27 +46,11 @@ tolerances:
     led1: {flux_lm: {uniform: [150, 230]}}
 )";
 
-// The exact far field of the LED at `fluxLm` (no noise), its colour the spectrum's.
-IntensityGrid exactGrid(const Scene& scene, double fluxLm) {
-  IntensityGrid g = scene.intensity->grid;
-  g.resize();
-  const XYZ c = spectrumToXYZ(scene.sources[0].spectrum);
-  for (int iv = 0; iv < g.v.count(); ++iv)
-    for (int ih = 0; ih < g.h.count(); ++ih) {
-      const size_t i = g.index(ih, iv);
-      g.Y[i] = testing::binAverage(g, scene.intensity->frame, ih, iv,
-                                   [&](const Vec3d& d) { return std::max(0.0, d.z) * fluxLm / std::numbers::pi; });
-      g.X[i] = g.Y[i] * c.X / c.Y;
-      g.Z[i] = g.Y[i] * c.Z / c.Y;
-      g.relNoise[i] = 0;
-    }
-  g.chromaticitySigma = 0;
-  return g;
-}
-
 // The flux at which the exact lamp's verdict changes between `lo` (verdict `atLo`) and `hi`.
 double flip(const Regulation& reg, const Scene& scene, double factor, double lo, double hi) {
-  auto passes = [&](double phi) { return check(reg, exactGrid(scene, factor * phi))->verdict == Verdict::Pass; };
+  auto passes = [&](double phi) {
+    return check(reg, testing::lambertianGrid(scene, factor * phi))->verdict == Verdict::Pass;
+  };
   const bool atLo = passes(lo);
   EXPECT_NE(atLo, passes(hi)) << reg.title() << ": no change of verdict in [" << lo << ", " << hi << "] lm";
   for (int i = 0; i < 40; ++i) {

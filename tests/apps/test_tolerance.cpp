@@ -19,7 +19,7 @@
 
 #include "bad_tolerances.h"
 #include "cli.h"
-#include "far_field_exact.h"
+#include "lambertian_grid.h"
 #include "lampyris/core/cie.h"
 #include "lampyris/regulation/checker.h"
 #include "lampyris/scene/scene.h"
@@ -49,28 +49,9 @@ trace: {seed: 3, photons_per_pass: )" +
          ", max_passes: " + std::to_string(passes) + ", target_noise: 1e-9, max_seconds: 1e9}\n" + tolerances;
 }
 
-// The exact far field of the LED at `fluxLm`: bin means of (Φ/π) cos θ, XYZ of the spectrum, no
-// noise.
-IntensityGrid exactGrid(const Scene& scene, double fluxLm) {
-  IntensityGrid g = scene.intensity->grid;
-  g.resize();
-  const XYZ c = spectrumToXYZ(scene.sources[0].spectrum);
-  for (int iv = 0; iv < g.v.count(); ++iv)
-    for (int ih = 0; ih < g.h.count(); ++ih) {
-      const size_t i = g.index(ih, iv);
-      g.Y[i] = testing::binAverage(g, scene.intensity->frame, ih, iv,
-                                   [&](const Vec3d& d) { return std::max(0.0, d.z) * fluxLm / std::numbers::pi; });
-      g.X[i] = g.Y[i] * c.X / c.Y;
-      g.Z[i] = g.Y[i] * c.Z / c.Y;
-      g.relNoise[i] = 0;
-    }
-  g.chromaticitySigma = 0;
-  return g;
-}
-
 // The smallest flux that meets every point minimum and group total, I ∝ Φ.
 double criticalFlux(const Scene& scene, const Regulation& reg) {
-  const IntensityGrid unit = exactGrid(scene, 1);
+  const IntensityGrid unit = testing::lambertianGrid(scene, 1);
   auto at = [&](const HV& hv) {
     int ih = 0, iv = 0;
     EXPECT_TRUE(binCentredOn(unit, hv, ih, iv));
@@ -98,9 +79,9 @@ TEST(Tolerance, FluxBinsStraddlingTheHVMinimumGiveTheAnalyticYield) {
   const double phiC = criticalFlux(*scene, *reg);
   // The critical flux is the whole story: just above it the exact lamp passes, just below fails
   // (no maximum, rule or colour binds in this flux range).
-  EXPECT_EQ(check(*reg, exactGrid(*scene, phiC * 1.0001))->verdict, Verdict::Pass);
-  EXPECT_EQ(check(*reg, exactGrid(*scene, phiC * 0.9999))->verdict, Verdict::Fail);
-  EXPECT_EQ(check(*reg, exactGrid(*scene, 1.4 * phiC))->verdict, Verdict::Pass);
+  EXPECT_EQ(check(*reg, testing::lambertianGrid(*scene, phiC * 1.0001))->verdict, Verdict::Pass);
+  EXPECT_EQ(check(*reg, testing::lambertianGrid(*scene, phiC * 0.9999))->verdict, Verdict::Fail);
+  EXPECT_EQ(check(*reg, testing::lambertianGrid(*scene, 1.4 * phiC))->verdict, Verdict::Pass);
 
   // Three bins: the middle one [0.9, 1.1]·Φc straddles it; analytic yield 0.3 + 0.5 · 0.5.
   char bins[256];
