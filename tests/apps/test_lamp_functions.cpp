@@ -3,7 +3,8 @@
 // tail with factors 0.05 and 0.02. Each intensity_<function>.csv must agree bin by bin, within
 // its stated noise, with the exact far field (Σ f·Φ/π)·cos θ and with a separate run of only
 // those fluxes (grid_compare.h: family-wise α = 1e-3 over the lit bins); the stop function at
-// factor 1 everywhere is bit for bit intensity.csv; a stopped run resumes to the same files.
+// factor 1 everywhere is bit for bit intensity.csv; a stopped run resumes to the same files, and
+// two MPI ranks write them as one process.
 // Each function has its own image. Bad `functions:` keys exit 2 naming file:line. Seeds fixed
 // (3 and 11).
 #include <gtest/gtest.h>
@@ -103,6 +104,21 @@ TEST(LampFunctions, AStoppedRunResumesToTheSameFunctions) {
   EXPECT_GT(YAML::LoadFile(partOut + "/run.json")["resumed_from_pass"].as<long>(), 0);
   for (const char* f : {"intensity_stop.csv", "intensity_tail.csv"})
     EXPECT_EQ(testing::slurp(whole / f), testing::slurp(fs::path(partOut) / f)) << f;
+}
+
+// Under mpirun the ranks share the photon passes and their per-group tallies: two ranks write
+// every function's file bit for bit as one process.
+TEST(LampFunctions, TwoRanksWriteTheOneProcessFunctions) {
+  if (!testing::builtWithMpi()) GTEST_SKIP() << "built without MPI (CMake found no MPI): mpirun tests not run";
+  const auto dir = testing::testDir("lamp_functions_mpi");
+  const std::string file =
+      testing::writeText(dir / "lamp.yaml", scene(led("led1", 0, 190) + led("led2", 10, 100), kFunctions));
+  const std::string args = "run " + file + " --threads 1 --out ";
+  ASSERT_EQ(testing::runLampyris(args + (dir / "one").string(), dir).exitCode, 0);
+  const auto two = testing::runLampyrisUnderMpi(2, args + (dir / "two").string(), dir);
+  ASSERT_EQ(two.exitCode, 0) << two.err;
+  for (const char* f : {"intensity_stop.csv", "intensity_tail.csv"})
+    EXPECT_EQ(testing::slurp(dir / "one" / f), testing::slurp(dir / "two" / f)) << f;
 }
 
 // With an image, each function has its own, its sources at the function's fluxes: an
