@@ -1,6 +1,7 @@
 #include "lampyris/core/statistics.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -103,7 +104,21 @@ double studentQuantile(double p, double dof) {
   return p > 0.5 ? t : -t;
 }
 
-double intervalFactor(double confidence, double dof) { return studentQuantile(0.5 + 0.5 * confidence, dof); }
+// The checker asks for the same (confidence, dof) once per bin of a grid, and the quantile is a
+// bisection over the incomplete beta function: the last few answers are kept, per thread.
+double intervalFactor(double confidence, double dof) {
+  struct Entry {
+    double confidence = NAN, dof = NAN, factor = 0;
+  };
+  thread_local std::array<Entry, 4> recent;
+  thread_local size_t next = 0;
+  for (const Entry& e : recent)
+    if (e.confidence == confidence && (e.dof == dof || (std::isinf(e.dof) && std::isinf(dof)))) return e.factor;
+  const double factor = studentQuantile(0.5 + 0.5 * confidence, dof);
+  recent[next] = {confidence, dof, factor};
+  next = (next + 1) % recent.size();
+  return factor;
+}
 
 double dofOfIntervalFactor(double factor, double confidence) {
   if (!(factor > intervalFactor(confidence, INFINITY) * (1 + 1e-9))) return INFINITY;
