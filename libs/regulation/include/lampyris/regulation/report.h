@@ -48,10 +48,10 @@ struct ReportContext {
     std::string caption, pngPath;
   };
   struct Image {
-    std::string title;     // "image 'hv'"
-    std::string function;  // a lamp's function it shows (its report section); "": the lamp's
+    std::string title;  // "image 'hv'"
     std::vector<ImageView> views;
     std::vector<std::pair<std::string, std::string>> figures;
+    std::string function = {};  // a lamp's function it shows (its report section); "": the lamp's
   };
   std::vector<Image> images;
   // A tolerance study (`lampyris tolerance`): text is escaped by the page.
