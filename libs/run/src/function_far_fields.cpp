@@ -37,12 +37,42 @@ std::vector<uint32_t> groupSources(const Scene& scene, std::vector<std::vector<d
 
 SourceScale uniform(double f) { return {f, f, f}; }
 
+// Per source: its group's largest share of a function's flux (or of the lamp's), over the
+// group's share of the lamp's flux.
+std::vector<double> emphasisOf(const Scene& scene, const std::vector<uint32_t>& groupOf, size_t groups) {
+  std::vector<double> groupFlux(groups, 0.0);
+  double lampFlux = 0;
+  for (size_t s = 0; s < groupOf.size(); ++s) {
+    groupFlux[groupOf[s]] += scene.sources[s].fluxLm;
+    lampFlux += scene.sources[s].fluxLm;
+  }
+  std::vector<double> share(groups, 0.0);
+  for (size_t g = 0; g < groups; ++g) share[g] = lampFlux > 0 ? groupFlux[g] / lampFlux : 0;
+  for (const LampFunction& f : scene.functions) {
+    std::vector<double> lit(groups, 0.0);
+    double total = 0;
+    for (size_t s = 0; s < groupOf.size(); ++s) {
+      lit[groupOf[s]] += f.fluxFactors[s] * scene.sources[s].fluxLm;
+      total += f.fluxFactors[s] * scene.sources[s].fluxLm;
+    }
+    for (size_t g = 0; g < groups; ++g)
+      if (total > 0) share[g] = std::max(share[g], lit[g] / total);
+  }
+  std::vector<double> emphasis;
+  for (size_t s = 0; s < groupOf.size(); ++s) {
+    const size_t g = groupOf[s];
+    emphasis.push_back(groupFlux[g] > 0 && lampFlux > 0 ? share[g] / (groupFlux[g] / lampFlux) : 1.0);
+  }
+  return emphasis;
+}
+
 }  // namespace
 
 FunctionFarFields::FunctionFarFields(const Scene& scene, const IntensityDetector& detector) : tallies_(detector, 1) {
   std::vector<std::vector<double>> signatures;
   groupOf_ = groupSources(scene, signatures);
   tallies_ = SourceFarFieldAccumulator(detector, signatures.size());
+  emphasis_ = emphasisOf(scene, groupOf_, signatures.size());
   // A group's factor in a function is that of any of its sources (they are all alike).
   std::vector<uint32_t> firstSource(signatures.size());
   for (size_t s = groupOf_.size(); s-- > 0;) firstSource[groupOf_[s]] = uint32_t(s);

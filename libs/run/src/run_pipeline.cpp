@@ -85,6 +85,7 @@ Result<DriverSummary> traceFarField(RunOutcome& r, const RunOptions& o, const Em
   if (!r.scene.functions.empty()) {
     functions.emplace(r.scene, *r.scene.intensity);
     tracer.keepPerGroup(functions->groupOfSource(), functions->groupCount());
+    tracer.emphasiseSources(functions->sourceEmphasis());
     far.keepPerSource(&functions->tallies());
   }
   const StageCheckpoint fns = functionsCheckpoint(

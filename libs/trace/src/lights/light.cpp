@@ -1,6 +1,7 @@
 #include "lampyris/trace/lights/light.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "lampyris/core/cie.h"
@@ -36,8 +37,20 @@ LightSampler::LightSampler(const Scene& scene) {
     if (lights_.back()->hasArea()) emitters_.push_back({lights_.back().get(), lights_.back()->emittingBall()});
   }
   anyArea_ = !emitters_.empty();
-  pick_ = Distribution1D(flux);
-  for (double f : flux) probability_.push_back(totalFlux_ > 0 ? f / totalFlux_ : 0.0);
+  emphasise(std::vector<double>(lights_.size(), 1.0));
+}
+
+void LightSampler::emphasise(const std::vector<double>& emphasis) {
+  assert(emphasis.size() == lights_.size() && "light sampler: one emphasis per light");
+  std::vector<double> weight;
+  double total = 0;
+  for (size_t i = 0; i < lights_.size(); ++i) {
+    weight.push_back(lights_[i]->fluxLm() * emphasis[i]);
+    total += weight.back();
+  }
+  pick_ = Distribution1D(weight);
+  probability_.clear();
+  for (double w : weight) probability_.push_back(total > 0 ? w / total : 0.0);
 }
 
 }  // namespace lampyris

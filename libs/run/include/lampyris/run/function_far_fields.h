@@ -19,6 +19,12 @@ class FunctionFarFields {
   // Per scene source, its tally; and how many tallies (ForwardTracer::keepPerGroup).
   [[nodiscard]] const std::vector<uint32_t>& groupOfSource() const { return groupOf_; }
   [[nodiscard]] size_t groupCount() const { return scales_.empty() ? 0 : scales_[0].size(); }
+  // How the photons are shared (ForwardTracer::emphasiseSources): a group's share is its
+  // largest share of any function's flux, or of the whole lamp's (so intensity.csv keeps at least
+  // its photons), not its share of the lamp's flux; within a group, by flux. A lamp of a red,
+  // an amber and a white group, each a function of its own, gives each a third of the photons,
+  // where by flux the red (the dimmest, and the tail's) would have had a quarter.
+  [[nodiscard]] const std::vector<double>& sourceEmphasis() const { return emphasis_; }
   [[nodiscard]] SourceFarFieldAccumulator& tallies() { return tallies_; }
   [[nodiscard]] const SourceFarFieldAccumulator& tallies() const { return tallies_; }
   [[nodiscard]] size_t size() const { return names_.size(); }
@@ -39,6 +45,7 @@ class FunctionFarFields {
  private:
   std::vector<std::string> names_;
   std::vector<uint32_t> groupOf_;
+  std::vector<double> emphasis_;                               // per source
   std::vector<std::vector<SourceScale>> scales_;               // [function][group]
   std::vector<std::vector<std::vector<SourceScale>>> failed_;  // [function][lamp][group]
   std::vector<std::vector<std::string>> dLampNames_;           // [function][lamp]: its glob

@@ -47,6 +47,8 @@ class ForwardTracer final {
   // Tallies kept apart: 0 when none (ForwardPass::sourceBinLumens is empty then).
   [[nodiscard]] size_t talliesKeptApart() const { return groups_; }
   [[nodiscard]] const std::vector<uint32_t>& groupOfSource() const { return groupOf_; }
+  // Photons pick source i ∝ flux_i · emphasis[i] (LightSampler::emphasise).
+  void emphasiseSources(const std::vector<double>& emphasis) { lights_.emphasise(emphasis); }
   [[nodiscard]] bool keepsPathClasses() const { return pathVisits_ > 0; }
   [[nodiscard]] const Scene& scene() const { return scene_; }
   [[nodiscard]] const EmbreeScene& embree() const { return embree_; }

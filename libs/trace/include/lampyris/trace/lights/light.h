@@ -184,6 +184,10 @@ class LightSampler final {
         if (const auto e = l.light->emittedAlong(o, dir, tMax, rng.uniform())) f(*e);
   }
   [[nodiscard]] bool anyArea() const { return anyArea_; }
+  // From now on photons (sampleLe) and shadow rays (sampleLi) pick light i with probability ∝
+  // flux_i · emphasis[i] (> 0 where the flux is) instead of ∝ flux_i. Every estimate stays
+  // unbiased (a sample is divided by its probability); the noise moves between the lights.
+  void emphasise(const std::vector<double>& emphasis);
 
  private:
   template <typename Random>
