@@ -23,6 +23,24 @@ namespace lampyris::app {
 
 namespace {
 
+// "  function tail: UN-R148 rear_position R1, 9.79 lm from 12 sources (red1 … red12 at 0.12)".
+std::string functionLine(const Scene& scene, const LampFunction& f) {
+  double lm = 0;
+  std::vector<std::string> lit;
+  for (size_t s = 0; s < scene.sources.size(); ++s)
+    if (f.fluxFactors[s] > 0) {
+      lm += f.fluxFactors[s] * scene.sources[s].fluxLm;
+      lit.push_back(scene.sources[s].name + " at " + toShortString(f.fluxFactors[s]));
+    }
+  const RegulationRequest& r = f.regulation;
+  std::string which = lit.size() <= 3 ? "" : lit.front() + " … " + lit.back();
+  if (which.empty())
+    for (const auto& l : lit) which += (which.empty() ? "" : ", ") + l;
+  return "  function " + f.name + ": " + r.standard + " " + r.function + (r.category.empty() ? "" : " " + r.category) +
+         (r.condition.empty() ? "" : " (" + r.condition + ")") + ", " + toShortString(lm) + " lm from " +
+         std::to_string(lit.size()) + " sources (" + which + ")\n";
+}
+
 // A scene: what it holds, or its first error.
 Result<std::string> describeSceneFile(const std::string& path, bool json) {
   LAMPYRIS_ASSIGN_OR_RETURN(const Scene scene, loadScene(path));
@@ -42,6 +60,7 @@ Result<std::string> describeSceneFile(const std::string& path, bool json) {
            (p.closed ? ", closed" : "") + "\n";
   for (const auto& s : scene.sources)
     out += "  source " + s.name + ": " + std::to_string(s.fluxLm) + " lm, " + s.spectrumText + "\n";
+  for (const auto& f : scene.functions) out += functionLine(scene, f);
   return out;
 }
 

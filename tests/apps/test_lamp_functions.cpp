@@ -86,6 +86,11 @@ TEST(LampFunctions, EachFunctionIsItsFluxesTracedAloneWithinNoise) {
   const size_t hv = size_t(stop.index(9, 3));
   EXPECT_NEAR(tail.relNoise[hv], stop.relNoise[hv], 0.5 * stop.relNoise[hv]);
   EXPECT_TRUE(fs::exists(lamp / "intensity_tail.ies"));
+  const auto info = testing::runLampyris("info " + (dir / "lamp.yaml").string(), dir);
+  EXPECT_NE(
+      info.out.find("function tail: UN-R148 rear_position R1, 11.5 lm from 2 sources (led1 at 0.05, led2 at 0.02)"),
+      std::string::npos)
+      << info.out;
 }
 
 TEST(LampFunctions, AStoppedRunResumesToTheSameFunctions) {
