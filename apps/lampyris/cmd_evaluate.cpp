@@ -2,11 +2,13 @@
 // regulation, then write report.json and report.html. Tracing may stop early, as soon as every
 // verdict is decided at the stated confidence. Exit 0 pass, 1 fail or undecided, 2 error, 130
 // interrupted (no report then).
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 
 #include "command.h"
 #include "lampyris/regulation/checker.h"
+#include "lampyris/regulation/governing.h"
 #include "lampyris/regulation/lamp.h"
 #include "lampyris/regulation/report.h"
 #include "lampyris/run/lamp_check.h"
@@ -18,6 +20,16 @@ namespace lampyris::app {
 namespace {
 
 using namespace lampyris::regulation;
+
+using Clock = std::chrono::steady_clock;
+
+// "(smallest margin … at …; 4 passes, 1.8 s far field, 25.3 s in all, stopped by …)".
+std::string summaryTail(const std::optional<Governing>& g, const ProgressiveSummary& s, Clock::time_point start) {
+  char text[160];
+  std::snprintf(text, sizeof text, "; %ld passes, %.1f s far field, %.1f s in all, stopped by %s)", s.passes, s.seconds,
+                std::chrono::duration<double>(Clock::now() - start).count(), toString(s.reason).c_str());
+  return " (" + marginText(g) + text;
+}
 
 // One line per function and per ratio: its verdict and what governs it.
 void printLamp(const LampVerdicts& lamp) {
@@ -33,7 +45,7 @@ void printLamp(const LampVerdicts& lamp) {
 }
 
 // A `functions:` scene: one trace, every function and ratio judged, one report.
-int evaluateLamp(RunOptions options, Scene scene) {
+int evaluateLamp(RunOptions options, Scene scene, Clock::time_point start) {
   auto regs = lampRegulationsOf(scene);
   if (!regs) return fail(regs.error());
   options.functionsStopRule = makeLampStopRule(*regs);
@@ -46,19 +58,19 @@ int evaluateLamp(RunOptions options, Scene scene) {
   const ReportContext ctx = reportContextOf(*outcome, options.scenePath);
   if (outcome->writesOutputs)
     if (Status w = writeLampReports(options.outDir, *lamp, outcome->functionGrids, ctx); !w) return fail(w.error());
-  std::printf("%s: %s (%zu functions, %zu ratios; %ld passes, %.1f s, stopped by %s)\n", ctx.title.c_str(),
-              toString(lamp->verdict).c_str(), lamp->functions.size(), lamp->ratios.size(), s.passes, s.seconds,
-              toString(s.reason).c_str());
+  std::printf("%s: %s, %zu functions and %zu ratios%s\n", ctx.title.c_str(), toString(lamp->verdict).c_str(),
+              lamp->functions.size(), lamp->ratios.size(), summaryTail(governing(*lamp), s, start).c_str());
   printLamp(*lamp);
   return lamp->verdict == Verdict::Pass ? kExitOk : kExitCheckFailed;
 }
 
 int evaluateCommand(const std::vector<std::string>& args) {
+  const Clock::time_point start = Clock::now();
   auto options = parseRunOptions(args);
   if (!options) return fail(options.error());
   auto scene = loadScene(options->scenePath);
   if (!scene) return fail(scene.error());
-  if (!scene->functions.empty()) return evaluateLamp(std::move(*options), std::move(*scene));
+  if (!scene->functions.empty()) return evaluateLamp(std::move(*options), std::move(*scene), start);
   auto reg = regulationOf(*scene);
   if (!reg) return fail(reg.error());
   if (Status s = gridCoversRegulation(*scene, *reg); !s) return fail(s.error());
@@ -74,8 +86,8 @@ int evaluateCommand(const std::vector<std::string>& args) {
   const ReportContext ctx = reportContextOf(*outcome, options->scenePath);
   if (outcome->writesOutputs)  // rank 0 only under mpirun
     if (Status w = writeReports(options->outDir, *verdicts, *outcome->intensity, ctx); !w) return fail(w.error());
-  std::printf("%s: %s (%ld passes, %.1f s, stopped by %s)\n", ctx.title.c_str(), toString(verdicts->verdict).c_str(),
-              s.passes, s.seconds, toString(s.reason).c_str());
+  std::printf("%s: %s%s\n", ctx.title.c_str(), toString(verdicts->verdict).c_str(),
+              summaryTail(governing(*verdicts), s, start).c_str());
   if (verdicts->verdict != Verdict::Pass) std::printf("%s", verdicts->toString().c_str());
   return verdicts->verdict == Verdict::Pass ? kExitOk : kExitCheckFailed;
 }

@@ -8,6 +8,7 @@
 #include "bindings.h"
 #include "conversions.h"
 #include "lampyris/regulation/checker.h"
+#include "lampyris/regulation/governing.h"
 
 namespace lampyris::python {
 
@@ -17,25 +18,18 @@ using namespace lampyris::regulation;
 
 py::object limitOrNone(double v) { return std::isfinite(v) ? py::object(py::float_(v)) : py::none(); }
 
-// The point, group or rule with the smallest margin: what governs the lamp's verdict.
-py::dict governing(const Verdicts& v) {
-  py::dict d;
-  double m = INFINITY;
-  auto consider = [&](const char* kind, const std::string& name, double margin, double halfWidth, Verdict verdict) {
-    if (!(margin < m)) return;
-    m = margin;
-    d = py::dict(py::arg("kind") = kind, py::arg("name") = name, py::arg("margin") = margin,
-                 py::arg("margin_half_width") = halfWidth, py::arg("verdict") = toString(verdict));
-  };
-  for (const auto& p : v.points) consider("point", p.point.name, p.margin, p.marginHalfWidth, p.verdict);
-  for (const auto& g : v.groups) consider("group", g.name, g.margin, g.marginHalfWidth, g.verdict);
-  for (const auto& r : v.rules) consider("rule", r.name, r.margin, r.marginHalfWidth, r.verdict);
-  return d;
+// The point, group or rule with the smallest margin and the limit it is against (governing.h).
+py::object governingOf(const Verdicts& v) {
+  const auto g = governing(v);
+  if (!g) return py::dict();
+  return py::dict(py::arg("kind") = g->kind, py::arg("name") = g->name, py::arg("limit") = g->limit,
+                  py::arg("margin") = g->margin, py::arg("margin_half_width") = g->marginHalfWidth,
+                  py::arg("verdict") = toString(g->verdict));
 }
 
 double smallestMargin(const Verdicts& v) {
-  const py::dict g = governing(v);
-  return g.contains("margin") ? g["margin"].cast<double>() : double(INFINITY);
+  const auto g = governing(v);
+  return g ? g->margin : double(INFINITY);
 }
 
 void bindPoint(py::module_& m) {
@@ -125,8 +119,8 @@ void bindVerdicts(py::module_& m) {
       .def_property_readonly("min_margin", &smallestMargin,
                              "The smallest margin over points, groups and rules (> 0: all pass).")
       .def_property_readonly(
-          "governing", &governing,
-          "The point, group or rule of the smallest margin: {kind, name, margin, margin_half_width, verdict}.")
+          "governing", &governingOf,
+          "The point, group or rule of the smallest margin: {kind, name, limit, margin, margin_half_width, verdict}.")
       .def(
           "point",
           [](const Verdicts& v, const std::string& name) {

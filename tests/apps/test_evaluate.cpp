@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -22,6 +23,32 @@ namespace {
 const fs::path kLamp = testing::kSampleLamp;
 using testing::lampWithoutImage;
 
+// The answer at a glance: report.json's summary names the item of smallest margin over its
+// points, zones and rules (found again here from those lists), the limit it is against, and the
+// summary line on stdout says the same with the command's total time.
+void expectSummaryGivesTheSmallestMargin(const YAML::Node& report, const std::string& out) {
+  const YAML::Node summary = report["summary"];
+  ASSERT_TRUE(summary && summary["governing"]) << "no summary in report.json";
+  double smallest = INFINITY;
+  std::string name;
+  for (const char* list : {"points", "zones", "rules"})
+    for (const auto& item : report[list])
+      if (item["margin"].IsScalar() && item["margin"].as<double>() < smallest) {
+        smallest = item["margin"].as<double>();
+        name = item["name"].as<std::string>();
+      }
+  EXPECT_EQ(summary["verdict"].as<std::string>(), report["verdict"].as<std::string>());
+  EXPECT_DOUBLE_EQ(summary["min_margin"].as<double>(), smallest);
+  EXPECT_EQ(summary["governing"]["name"].as<std::string>(), name);
+  const std::string limit = summary["governing"]["limit"].as<std::string>();
+  EXPECT_TRUE(limit.starts_with("min ") || limit.starts_with("max ")) << limit;
+  EXPECT_NE(out.find("smallest margin"), std::string::npos) << out;
+  EXPECT_NE(out.find("at " + summary["governing"]["kind"].as<std::string>() + " " + name + " (" + limit + ")"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find(" s in all"), std::string::npos) << out;
+}
+
 }  // namespace
 
 TEST(EvaluateSampleLamp, WritesEveryContractFileAndThePageShowsVerdictAndPoints) {
@@ -35,6 +62,7 @@ TEST(EvaluateSampleLamp, WritesEveryContractFileAndThePageShowsVerdictAndPoints)
   const YAML::Node report = YAML::LoadFile((out / "report.json").string());
   EXPECT_EQ(report["verdict"].as<std::string>(), "pass");
   ASSERT_GT(report["points"].size(), 10u);
+  expectSummaryGivesTheSmallestMargin(report, r.out);
   if (!fs::exists(testing::kChromium)) GTEST_SKIP() << "Debian's chromium is not installed: the page was not rendered";
   const auto page = testing::renderInChromium(out / "report.html", dir);
   ASSERT_EQ(page.status, 0) << page.log;

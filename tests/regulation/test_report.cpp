@@ -154,7 +154,7 @@ std::string percent(double margin) { return significant(100 * margin, 3) + " %";
 // interval of a photon tally with n = 1/rel_noise² effective photons, λ = n + z²/2 ± z√(n + z²/4)
 // times value/n (a noiseless point: [value, value]); a point at half its minimum shows −50 %,
 // one on its minimum with 5 % noise 0 % ± 9.81 % (z·σ·√(1 + (z·0.05/2)²)), the others
-// value/min − 1 or 1 − value/max, whichever is smaller. Group totals are the sums of their
+// value/min − 1 or 1 − value/max, whichever is smaller, and names that limit. Group totals are the sums of their
 // points' values; the lamp's chromaticity is the grid's.
 TEST(ReportHtml, TablesShowEveryValueMarginAndNoise) {
   const Fixture f = makeFixture();
@@ -170,7 +170,7 @@ TEST(ReportHtml, TablesShowEveryValueMarginAndNoise) {
                  mMax = std::isfinite(p.maxCd) ? 1 - value / p.maxCd : kNone;
     const double margin = std::min(mMin, mMax), limit = mMax < mMin ? p.maxCd : p.minCd;
     const auto cells = cellsOfRow(*html, "<tr id='point-" + std::to_string(i) + "'");
-    ASSERT_EQ(cells.size(), 11u) << p.name;
+    ASSERT_EQ(cells.size(), 12u) << p.name;
     EXPECT_EQ(cells[0], p.name);
     EXPECT_EQ(cells[3], p.minCd > 0 ? significant(p.minCd, 4) : "–") << p.name;
     EXPECT_EQ(cells[4], std::isfinite(p.maxCd) ? significant(p.maxCd, 4) : "–") << p.name;
@@ -181,7 +181,9 @@ TEST(ReportHtml, TablesShowEveryValueMarginAndNoise) {
     EXPECT_EQ(cells[6], significant(low, 4) + " – " + significant(high, 4)) << p.name;
     EXPECT_EQ(cells[7], percent(margin)) << p.name;
     EXPECT_EQ(cells[8], percent(0.5 * (high - low) / limit)) << p.name;
-    EXPECT_EQ(cells[9], toString(f.verdicts.points[i].verdict)) << p.name;
+    // The limit the margin is against, named beside it.
+    EXPECT_EQ(cells[9], (mMax < mMin ? "max " : "min ") + significant(limit, 4) + " cd") << p.name;
+    EXPECT_EQ(cells[10], toString(f.verdicts.points[i].verdict)) << p.name;
   }
   EXPECT_EQ(cellsOfRow(*html, "<tr id='point-0'")[7], "-50 %");
   EXPECT_EQ(cellsOfRow(*html, "<tr id='point-1'")[7], "0 %");

@@ -1,7 +1,8 @@
-// The single-function report.json and report.html are the same bytes as before the lamp report
-// shared their pieces: the JSON against a copy kept in golden/ (the data folder's path written
-// as <data>), the page against the FNV-1a hash of its bytes then. Regenerate only on purpose:
-// LAMPYRIS_WRITE_GOLDEN=1 writes the JSON and prints the hashes.
+// The single-function report.json and report.html stay the same bytes unless their contract
+// changes on purpose: the JSON against a copy kept in golden/ (the data folder's path written
+// as <data>), the page against the FNV-1a hash of its bytes. Regenerate only on purpose, and read
+// the diff: LAMPYRIS_WRITE_GOLDEN=1 writes the JSON and prints the hashes. (Last on purpose:
+// report.json's `summary` and the page's governing line and "against" column, issue 31.)
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -77,10 +78,10 @@ Request request(const char* standard, const char* function, const char* category
 }
 
 INSTANTIATE_TEST_SUITE_P(Reports, Unchanged,
-                         ::testing::Values(Case{"sae_stop_1", request("SAE-J586", "stop", "1"), 0xa8aacb3e69c22157ull},
-                                           Case{"un_stop_s2", request("UN-R148", "stop", "S2"), 0xa880e33e84b82ed8ull},
+                         ::testing::Values(Case{"sae_stop_1", request("SAE-J586", "stop", "1"), 0xc24277f3a77ea530ull},
+                                           Case{"un_stop_s2", request("UN-R148", "stop", "S2"), 0xf3beec96cf35a5eaull},
                                            Case{"un_rear_position_r1", request("UN-R148", "rear_position", "R1"),
-                                                0x9e5af585a949af13ull}),
+                                                0x810795f71fbcc02eull}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "lampyris/core/text.h"
+#include "lampyris/regulation/governing.h"
 #include "lampyris/regulation/report.h"
 #include "report_html_parts.h"
 #include "report_json_parts.h"
@@ -32,7 +33,8 @@ std::string lampSummary(const LampVerdicts& lamp, const ReportContext& ctx) {
   for (const auto& r : lamp.ratios)
     s += "<li><a href='#ratios'>ratio " + htmlEscape(r.rule) + "</a>: " + htmlEscape(r.numeratorName) + " / " +
          htmlEscape(r.denominatorName) + " " + badge(r.verdict) + "</li>\n";
-  return s + "</ul>\n<p class='small'>The lamp passes when every function, failed-lamp check and ratio passes.</p>\n";
+  return s + "</ul>\n<p id='governing'>" + htmlEscape(marginText(governing(lamp))) +
+         "</p>\n<p class='small'>The lamp passes when every function, failed-lamp check and ratio passes.</p>\n";
 }
 
 std::string ratioSection(const LampVerdicts& lamp) {

@@ -75,6 +75,7 @@ std::string lampReportJson(const LampVerdicts& lamp, const ReportContext& ctx) {
   const Verdicts first = lamp.functions.empty() ? Verdicts{} : lamp.functions.front().verdicts;
   std::vector<std::string> top = {
       field("verdict", jsonEscape(toString(lamp.verdict))),
+      field("summary", summaryJson(lamp.verdict, governing(lamp))),
       field("title", jsonEscape(lampTitle(lamp, ctx))),
       field("confidence", jsonNumber(first.options.confidence)),
       field("z", jsonNumber(first.z)),

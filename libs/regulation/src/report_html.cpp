@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "lampyris/core/text.h"
+#include "lampyris/regulation/governing.h"
 #include "lampyris/regulation/report.h"
 #include "report_html_parts.h"
 #include "report_text.h"
@@ -35,6 +36,7 @@ std::string summary(const Verdicts& v, const ReportContext& ctx) {
                 v.points.size(), counts[0], counts[1], counts[2], 100 * v.options.confidence, v.groups.size(),
                 v.rules.size(), toString(v.color.verdict).c_str());
   s += buf;
+  s += "<p id='governing'>" + htmlEscape(marginText(governing(v))) + "</p>\n";
   if (!v.regulation.note.empty()) s += "<p class='small'>" + htmlEscape(v.regulation.note) + "</p>\n";
   return s;
 }

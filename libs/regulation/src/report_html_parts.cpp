@@ -31,8 +31,13 @@ std::string pointTable(const Verdicts& v) {
   std::string s =
       "<h2>Test points</h2>\n<table id='points'><tr><th class='l'>point</th><th>H (deg)</th><th>V (deg)</th><th>min "
       "(cd)</th><th>max (cd)</th>"
-      "<th>value (cd)</th><th>interval (cd)</th><th>margin</th><th>±</th><th class='l'>verdict</th><th "
+      "<th>value (cd)</th><th>interval (cd)</th><th>margin</th><th>±</th><th class='l'>against</th><th "
+      "class='l'>verdict</th><th "
       "class='l'>basis</th></tr>\n";
+  // Which limit the margin is against: the point's governing one.
+  auto against = [](const PointResult& p) {
+    return p.governedByMax ? "max " + fmt(p.point.maxCd) + " cd" : "min " + fmt(p.point.minCd) + " cd";
+  };
   for (size_t i = 0; i < v.points.size(); ++i) {
     const auto& p = v.points[i];
     char attrs[120];
@@ -46,7 +51,8 @@ std::string pointTable(const Verdicts& v) {
          (p.point.minCd > 0 ? fmt(p.point.minCd) : "–") + "</td><td>" +
          (std::isfinite(p.point.maxCd) ? fmt(p.point.maxCd) : "–") + "</td><td>" + fmt(p.valueCd) + "</td><td>" +
          fmt(p.lowCd) + " – " + fmt(p.highCd) + "</td><td>" + pct(p.margin) + "</td><td>" + pct(p.marginHalfWidth) +
-         "</td><td class='l'>" + badge(p.verdict) + "</td><td class='l small'>" + htmlEscape(basis) + "</td></tr>\n";
+         "</td><td class='l'>" + against(p) + "</td><td class='l'>" + badge(p.verdict) + "</td><td class='l small'>" +
+         htmlEscape(basis) + "</td></tr>\n";
   }
   return s + "</table>\n";
 }

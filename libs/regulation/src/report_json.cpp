@@ -102,10 +102,25 @@ const char* const kMarginDefinition =
 
 using namespace detail;
 
+std::string detail::summaryJson(Verdict verdict, const std::optional<Governing>& g) {
+  auto number = [](double x) { return std::isfinite(x) ? jsonNumber(x) : std::string("null"); };
+  std::vector<std::string> fields{field("verdict", jsonEscape(toString(verdict)))};
+  fields.push_back(field("min_margin", g ? number(g->margin) : "null"));
+  fields.push_back(field("min_margin_half_width", g ? number(g->marginHalfWidth) : "null"));
+  fields.push_back(
+      field("governing", g ? object({field("kind", jsonEscape(g->kind)), field("name", jsonEscape(g->name)),
+                                     field("limit", jsonEscape(g->limit)), field("margin", number(g->margin)),
+                                     field("margin_half_width", number(g->marginHalfWidth)),
+                                     field("verdict", jsonEscape(toString(g->verdict)))})
+                           : "null"));
+  return object(fields);
+}
+
 std::string reportJson(const Verdicts& v, const ReportContext& ctx) {
   const Regulation& r = v.regulation;
   std::vector<std::string> top = {
       field("verdict", jsonEscape(toString(v.verdict))),
+      field("summary", summaryJson(v.verdict, governing(v))),
       field("title", jsonEscape(ctx.title.empty() ? r.title() : ctx.title)),
       field("regulation", regulationJson(r)),
       field("confidence", jsonNumber(v.options.confidence)),

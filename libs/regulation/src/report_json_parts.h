@@ -1,10 +1,12 @@
 #pragma once
 // The pieces of report.json shared by the single-function report and the lamp report
 // (internal): a field, an object, an array of items at an indentation, and each result's object.
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "lampyris/regulation/checker.h"
+#include "lampyris/regulation/governing.h"
 #include "lampyris/regulation/report.h"
 
 namespace lampyris::regulation::detail {
@@ -30,6 +32,8 @@ std::string ruleJson(const RuleResult& r);
 std::string colorJson(const ColorResult& c);
 std::string notCheckedJson(const NotChecked& n);
 std::string contextJson(const ReportContext& ctx);
+// "summary": the verdict, the smallest margin and what governs it (governing.h).
+std::string summaryJson(Verdict verdict, const std::optional<Governing>& g);
 extern const char* const kMarginDefinition;
 // The lamp report's title: the context's, else "Lamp: stop, tail, turn".
 std::string lampTitle(const LampVerdicts& lamp,
