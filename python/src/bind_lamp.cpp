@@ -16,8 +16,6 @@ namespace {
 
 using namespace lampyris::regulation;
 
-py::object finiteOr(double v) { return std::isfinite(v) ? py::object(py::float_(v)) : py::none(); }
-
 void bindRatio(py::module_& m) {
   py::class_<RatioResult>(m, "RatioVerdict",
                           "A ratio rule between two functions (e.g. UN R148 4.8.3.5 stop / position >= 5:1), "
@@ -32,10 +30,10 @@ void bindRatio(py::module_& m) {
       .def_property_readonly("worst_v_deg", [](const RatioResult& r) { return r.worst.vDeg; })
       .def_readonly("numerator_cd", &RatioResult::numeratorCd)
       .def_readonly("denominator_cd", &RatioResult::denominatorCd)
-      .def_property_readonly("ratio", [](const RatioResult& r) { return finiteOr(r.ratio); })
+      .def_property_readonly("ratio", [](const RatioResult& r) { return finiteOrNone(r.ratio); })
       .def_readonly("required_ratio", &RatioResult::requiredRatio)
-      .def_property_readonly("margin", [](const RatioResult& r) { return finiteOr(r.margin); })
-      .def_property_readonly("margin_half_width", [](const RatioResult& r) { return finiteOr(r.marginHalfWidth); })
+      .def_property_readonly("margin", [](const RatioResult& r) { return finiteOrNone(r.margin); })
+      .def_property_readonly("margin_half_width", [](const RatioResult& r) { return finiteOrNone(r.marginHalfWidth); })
       .def_property_readonly("verdict", [](const RatioResult& r) { return toString(r.verdict); })
       .def("__repr__", [](const RatioResult& r) { return "RatioVerdict(" + r.toString() + ")"; });
 }
