@@ -9,6 +9,6 @@ target_include_directories(lampyris_cad SYSTEM PUBLIC ${OpenCASCADE_INCLUDE_DIR}
 target_link_libraries(lampyris_cad
   PUBLIC lampyris::core
          TKernel TKMath TKG3d TKGeomBase TKBRep TKTopAlgo TKPrim TKBO TKShHealing TKMesh
-         TKGeomAlgo TKLCAF TKCAF TKXSBase TKSTEP TKSTEPBase TKXCAF TKXDESTEP
+         TKGeomAlgo TKOffset TKLCAF TKCAF TKXSBase TKSTEP TKSTEPBase TKXCAF TKXDESTEP
   PRIVATE OpenMeshCore lampyris::warnings)
 add_library(lampyris::cad ALIAS lampyris_cad)

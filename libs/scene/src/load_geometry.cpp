@@ -171,6 +171,10 @@ Status addPart(LoadState& s, ShapeMesh mesh, const std::string& name, uint32_t m
 }
 
 Status loadItem(LoadState& s, const YAML::Node& n, size_t index) {
+  if (n.IsMap() && n["generate"]) {  // built after the sources (load_generated.cpp)
+    s.generateItems.emplace_back(n, index);
+    return {};
+  }
   LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "a geometry item",
                                                   {"name", "shape", "mesh", "step", "material", "transform",
                                                    "tessellation", "assign", "cad_normals", "cache"}));
@@ -196,7 +200,7 @@ Status loadItem(LoadState& s, const YAML::Node& n, size_t index) {
   } else if (m.has("step")) {
     LAMPYRIS_TRY(loadStepItem(s, m, worldFromPart));
   } else {
-    return s.ctx.error(n, "found a geometry item without 'shape', 'mesh' or 'step'");
+    return s.ctx.error(n, "found a geometry item without 'shape', 'mesh', 'step' or 'generate'");
   }
   m.finish();
   return {};

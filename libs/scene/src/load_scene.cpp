@@ -13,6 +13,7 @@ Result<std::string> existingFile(LoadState& s, const YAML::Node& at, const std::
   std::error_code ec;
   if (!std::filesystem::is_regular_file(p, ec))
     return s.ctx.error(at, "file not found: '" + relative + "' (looked for " + p + ")");
+  s.scene.fileReferences.push_back({at.Mark().line, at.Mark().column, p});
   return p;
 }
 
@@ -135,6 +136,7 @@ Status loadSections(detail::LoadState& s, YamlMap& top) {
   if (top.has("geometry")) LAMPYRIS_TRY(loadGeometry(s, top.node("geometry")));
   if (!top.has("sources")) return s.ctx.error(top.self(), "missing key 'sources'");
   LAMPYRIS_TRY(loadSources(s, top.node("sources")));
+  LAMPYRIS_TRY(loadGeneratedParts(s));  // after the sources: a reflector is built around one
   if (top.has("detectors")) LAMPYRIS_TRY(loadDetectors(s, top.node("detectors")));
   if (top.has("regulation") && top.has("functions"))
     return s.ctx.error(top.node("functions"),

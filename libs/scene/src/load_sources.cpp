@@ -230,7 +230,7 @@ Result<Source> loadSource(LoadState& s, const YAML::Node& n, size_t index) {
   }
   LAMPYRIS_ASSIGN_OR_RETURN(auto m, YamlMap::from(n, s.ctx, "a source",
                                                   {"name", "type", "position", "axis", "up", "emitter_mm", "flux_lm",
-                                                   "distribution", "spectrum"}));
+                                                   "distribution", "spectrum", "package_mm", "package_reflectance"}));
   Source src;
   LAMPYRIS_ASSIGN_OR_RETURN(src.name, m.string("name", "source " + std::to_string(index + 1)));
   LAMPYRIS_ASSIGN_OR_RETURN(const std::string type, m.string("type", "led"));
@@ -249,6 +249,7 @@ Result<Source> loadSource(LoadState& s, const YAML::Node& n, size_t index) {
     src.spectrumText = src.rays->nm.empty() ? "the ray file's spectrum" : "the ray file's wavelengths";
     src.wattsPerLumen = src.rays->nm.empty() ? wattsPerLumen(src.spectrum) : 1 / (kLumensPerWatt * src.rays->meanYbar);
   }
+  LAMPYRIS_TRY(loadLedPackage(s, m, src));
   m.finish();
   return src;
 }

@@ -14,6 +14,7 @@ struct LoadState {
   std::filesystem::path dir;  // scene file's folder: paths are relative to it
   double unitMm = 1.0;        // length of one file unit in mm
   std::map<std::string, uint32_t> materialIndex;
+  std::vector<std::pair<YAML::Node, size_t>> generateItems;  // `generate:` items, built after the sources
   Scene scene;
   explicit LoadState(const std::string& file) : ctx(file) {}
   [[nodiscard]] std::string resolve(const std::string& relative) const {
@@ -25,6 +26,10 @@ struct LoadState {
 Status loadMaterials(LoadState& s, const YAML::Node& node);
 Status loadGeometry(LoadState& s, const YAML::Node& node);
 Status loadSources(LoadState& s, const YAML::Node& node);
+Status loadGeneratedParts(LoadState& s);
+// An LED's `package_mm` box (a part of its own); `m` is the source's mapping.
+Status loadLedPackage(LoadState& s, YamlMap& m,
+                      const Source& src);  // the `generate:` geometry items; after the sources
 Status loadDetectors(LoadState& s, const YAML::Node& node);
 Status loadTrace(LoadState& s, const YAML::Node& node);
 Status loadRegulation(LoadState& s, const YAML::Node& node);

@@ -2,6 +2,7 @@
 // The validated scene (docs/scene-file.md). Lengths are in millimetres whatever the file's
 // `units`: the loader converts once, so nothing downstream knows about units.
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -244,6 +245,21 @@ struct AssignRuleUse {
   size_t faces = 0, triangles = 0;
 };
 
+// A generated part (geometry `generate:`, DESIGN.md §8): traced like any part; `lampyris design`
+// writes it as STEP through `writeStep` and puts a `step:` item in its place.
+struct GeneratedPart {
+  std::string name, kind;    // kind: reflector | pillow_lens | light_guide
+  size_t geometryIndex = 0;  // its item in the file's `geometry` list
+  std::string material;
+  std::function<Status(const std::string& stepPath)> writeStep;
+};
+
+// Where the file names another file (a STEP, a table, a spectrum): 0-based, as yaml-cpp marks.
+struct FileReference {
+  int line = 0, column = 0;
+  std::string resolved;  // the path it names, resolved from the scene's folder
+};
+
 struct Scene {
   std::string path;  // the scene file
   std::vector<std::unique_ptr<Material>> materials;
@@ -260,6 +276,8 @@ struct Scene {
   std::optional<SunSweep> sunSweep;           // read by `lampyris sun-sweep`
   double fileUnitMm = 1.0;                    // 1 for mm, 1000 for m: what the file's lengths were scaled by
   std::vector<AssignRuleUse> assignRuleUses;  // of every `step:` item
+  std::vector<GeneratedPart> generated;       // the `generate:` items, in file order
+  std::vector<FileReference> fileReferences;  // every file the scene names
 
   // Parts, LED sources and illuminance receivers (the sun is everywhere).
   [[nodiscard]] Bounds3d bounds() const;
