@@ -55,8 +55,10 @@ YAML::Node stepItem(const YAML::Node& generated, const GeneratedPart& part, cons
   rule["default"] = part.material;
   rule.SetStyle(YAML::EmitterStyle::Flow);
   item["assign"].push_back(rule);
-  YAML::Node t = generated["tessellation"] ? YAML::Clone(generated["tessellation"]) : YAML::Node();
-  if (!t) {
+  YAML::Node t;
+  if (generated["tessellation"]) {
+    t = YAML::Clone(generated["tessellation"]);
+  } else {  // the generated default (load_generated.cpp)
     t["chordal_mm"] = 0.005;
     t["angular_deg"] = 2;
   }
@@ -88,6 +90,7 @@ Status writeDesign(const Scene& scene, const fs::path& outDir) {
     geometry[part.geometryIndex] = stepItem(geometry[part.geometryIndex], part, file);
   }
   YAML::Emitter out;
+  out.SetDoublePrecision(12);  // 0.005, not 0.0050000000000000001
   out << root;
   const std::string text = "# Written by `lampyris design` from " + fs::absolute(scene.path).string() +
                            ": each generated part is now a STEP file beside this one.\n" + out.c_str() + "\n";
