@@ -27,6 +27,7 @@ find_package(embree 3 REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(ZLIB REQUIRED)  # the PNG previews (libs/trace raster.cpp)
+find_package(NLopt REQUIRED)  # lampyris optimize (libs/run optimizer.cpp)
 # Optional: with MPI, `mpirun -n N lampyris run` splits photons across ranks; without, one process.
 set(MPI_CXX_SKIP_MPICXX ON)  # MPI's C API from C++, not the deprecated C++ bindings
 find_package(MPI COMPONENTS CXX)

@@ -13,7 +13,7 @@ PACKAGES=(
   libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-modeling-data-dev
   libocct-foundation-dev libocct-ocaf-dev libocct-visualization-dev
   libembree-dev libopenmesh-dev libopenexr-dev libceres-dev libeigen3-dev libtbb-dev
-  libyaml-cpp-dev zlib1g-dev libgtest-dev libgmock-dev libbenchmark-dev libopenmpi-dev openmpi-bin
+  libyaml-cpp-dev libnlopt-dev zlib1g-dev libgtest-dev libgmock-dev libbenchmark-dev libopenmpi-dev openmpi-bin
   clang libclang-rt-14-dev chromium
   python3-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
 )

@@ -6,6 +6,7 @@ lampyris_precompile(lampyris_run)
 target_include_directories(lampyris_run PUBLIC include PRIVATE src)
 target_link_libraries(lampyris_run PUBLIC lampyris::core lampyris::photometry lampyris::bsdf lampyris::scene lampyris::trace
                       lampyris::regulation yaml-cpp  # yaml-cpp: run.json is JSON, a YAML subset
+                      NLopt::nlopt  # lampyris optimize
                       PRIVATE lampyris::warnings)
 if(MPI_CXX_FOUND)  # the same binary runs as one process without mpirun
   target_link_libraries(lampyris_run PRIVATE MPI::MPI_CXX)

@@ -81,6 +81,29 @@ std::string toLower(std::string_view s) {
   return out;
 }
 
+std::string htmlEscape(std::string_view s) {
+  std::string out;
+  for (const char c : s) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
 std::string toShortString(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", v);

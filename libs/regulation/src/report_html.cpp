@@ -14,7 +14,6 @@
 namespace lampyris::regulation {
 
 using detail::fmt;
-using detail::htmlEscape;
 using namespace detail;  // the shared pieces (report_html_parts.h)
 
 namespace {

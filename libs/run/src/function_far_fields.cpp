@@ -93,6 +93,15 @@ FunctionFarFields::FunctionFarFields(const Scene& scene, const IntensityDetector
   }
 }
 
+void FunctionFarFields::scaleFluxes(double factor) {
+  auto scale = [&](std::vector<SourceScale>& groups) {
+    for (SourceScale& g : groups) g = {g.x * factor, g.y * factor, g.z * factor};
+  };
+  for (auto& f : scales_) scale(f);
+  for (auto& f : failed_)
+    for (auto& lamp : f) scale(lamp);
+}
+
 IntensityGrid FunctionFarFields::grid(size_t function) const { return tallies_.combine(scales_[function]); }
 
 IntensityGrid FunctionFarFields::failedLampGrid(size_t function, size_t lamp) const {

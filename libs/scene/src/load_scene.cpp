@@ -147,24 +147,38 @@ Status loadSections(detail::LoadState& s, YamlMap& top) {
   if (top.has("trace")) LAMPYRIS_TRY(loadTrace(s, top.node("trace")));
   if (top.has("tolerances")) LAMPYRIS_TRY(loadTolerances(s, top.node("tolerances")));
   if (top.has("sun_sweep")) LAMPYRIS_TRY(loadSunSweep(s, top.node("sun_sweep")));
+  if (top.has("optimize")) LAMPYRIS_TRY(loadOptimize(s, top.node("optimize")));
   top.finish();
   return {};
 }
 
 }  // namespace
 
-Result<Scene> loadScene(const std::string& path) {
-  LAMPYRIS_ASSIGN_OR_RETURN(const YAML::Node root, parseYamlFile(path));
+namespace {
+
+Result<Scene> loadSceneRoot(const YAML::Node& root, const std::string& path) {
   detail::LoadState s(path);
   s.dir = std::filesystem::path(path).parent_path();
   s.scene.path = path;
   LAMPYRIS_ASSIGN_OR_RETURN(
       auto top, YamlMap::from(root, s.ctx, "the scene",
                               {"version", "units", "materials", "geometry", "sources", "detectors", "regulation",
-                               "functions", "trace", "tolerances", "sun_sweep"}));
+                               "functions", "trace", "tolerances", "sun_sweep", "optimize"}));
   // Unknown keys first: a misspelt key is reported as itself, not as the error it leads to.
   LAMPYRIS_TRY(s.ctx.check(loadSections(s, top)));
   return std::move(s.scene);
+}
+
+}  // namespace
+
+Result<Scene> loadScene(const std::string& path) {
+  LAMPYRIS_ASSIGN_OR_RETURN(const YAML::Node root, parseYamlFile(path));
+  return loadSceneRoot(root, path);
+}
+
+Result<Scene> loadSceneText(const std::string& text, const std::string& path) {
+  LAMPYRIS_ASSIGN_OR_RETURN(const YAML::Node root, parseYaml(text, path));
+  return loadSceneRoot(root, path);
 }
 
 }  // namespace lampyris

@@ -37,7 +37,9 @@ Status loadRegulation(LoadState& s, const YAML::Node& node);
 Result<RegulationRequest> loadRegulationRequest(LoadState& s, const YAML::Node& node);
 Status loadFunctions(LoadState& s, const YAML::Node& node);   // after the sources: it names them
 Status loadTolerances(LoadState& s, const YAML::Node& node);  // after the sources: it names them
-Status loadSunSweep(LoadState& s, const YAML::Node& node);    // after the sources and detectors
+Status loadSunSweep(LoadState& s, const YAML::Node& node);
+Status loadOptimize(LoadState& s,
+                    const YAML::Node& node);  // after the detectors (its image)    // after the sources and detectors
 // {ies: FILE} / {ldt: FILE} / {rayfile: FILE} distributions; `m` is the distribution mapping.
 // `frontOnly`: the table's intensity behind the source's plane (z < 0) is left out.
 Result<std::shared_ptr<const EmissionProfile>> loadTableDistribution(LoadState& s, YamlMap& m, bool frontOnly = false);

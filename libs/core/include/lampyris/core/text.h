@@ -18,6 +18,8 @@ std::string_view trim(std::string_view s);
 std::vector<std::string_view> splitAny(std::string_view s, std::string_view delims, bool skipEmpty);
 std::vector<std::string_view> splitLines(std::string_view text);  // handles \n, \r\n, \r
 std::string toLower(std::string_view s);
+// Text for HTML: &, <, > and " escaped.
+std::string htmlEscape(std::string_view s);
 // A number as printf's %g writes it ("0.9", "1e-06"), for messages.
 std::string toShortString(double v);
 // Writes `content` to `path` through a temporary name and a rename: whole or not at all.

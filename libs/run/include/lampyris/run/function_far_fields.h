@@ -41,6 +41,8 @@ class FunctionFarFields {
   // The noise target's measure for the lamp: the largest of the functions' (each the rms
   // relative error at its brightest 10 % of bins).
   [[nodiscard]] double worstNoise() const;
+  // Every source's flux times `factor` (least_flux's scale: far fields are linear in flux).
+  void scaleFluxes(double factor);
 
  private:
   std::vector<std::string> names_;

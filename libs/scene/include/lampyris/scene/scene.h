@@ -14,6 +14,7 @@
 #include "lampyris/photometry/goniometer.h"
 #include "lampyris/photometry/intensity_grid.h"
 #include "lampyris/scene/emission.h"
+#include "lampyris/scene/optimize_spec.h"
 #include "lampyris/scene/tolerances.h"
 
 namespace lampyris {
@@ -278,6 +279,7 @@ struct Scene {
   std::vector<AssignRuleUse> assignRuleUses;  // of every `step:` item
   std::vector<GeneratedPart> generated;       // the `generate:` items, in file order
   std::vector<FileReference> fileReferences;  // every file the scene names
+  std::optional<OptimizeSpec> optimize;       // read by `lampyris optimize`
 
   // Parts, LED sources and illuminance receivers (the sun is everywhere).
   [[nodiscard]] Bounds3d bounds() const;
@@ -286,5 +288,8 @@ struct Scene {
 
 // Reads, validates and builds the scene. Every problem is an Error naming file, line, what.
 Result<Scene> loadScene(const std::string& path);
+// The same from the file's text (an edited copy of it): `path` names it in messages and its
+// folder resolves the files it names.
+Result<Scene> loadSceneText(const std::string& text, const std::string& path);
 
 }  // namespace lampyris
