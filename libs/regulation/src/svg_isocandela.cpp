@@ -128,12 +128,12 @@ std::string contour(const Field2D& f, const Frame& fr, double level) {
 
 }  // namespace
 
-std::string isocandelaSvg(const IntensityGrid& g, const Verdicts& verdicts) {
+std::string isocandelaSvg(const IntensityGrid& g, const Verdicts& verdicts, double peakCd) {
   const Field2D f = blockAverage(g, 160, 80);
   const double hs = g.h.step / 2, vs = g.v.step / 2;
   Frame fr{g.h.at(0) - hs, g.h.at(g.h.count() - 1) + hs, g.v.at(0) - vs, g.v.at(g.v.count() - 1) + vs, 60, 20, 640, 0};
   fr.hgt = std::clamp(fr.w * (fr.v1 - fr.v0) / (fr.h1 - fr.h0), 200.0, 420.0);
-  const double peak = *std::max_element(f.value.begin(), f.value.end());
+  const double peak = peakCd > 0 ? peakCd : *std::max_element(f.value.begin(), f.value.end());
   const double decades = 3;  // the map spans peak/1000 … peak
   std::string s = "<svg xmlns='http://www.w3.org/2000/svg' id='isocandela' width='" + num(fr.x0 + fr.w + 110) +
                   "' height='" + num(fr.y0 + fr.hgt + 50) + "' font-family='sans-serif' font-size='12'>\n";

@@ -12,6 +12,7 @@
 #include "illuminance_stage.h"
 #include "image_stage.h"
 #include "lampyris/core/text.h"
+#include "lampyris/photometry/eulumdat_grid.h"
 #include "lampyris/photometry/ies.h"
 #include "lampyris/run/args.h"
 #include "lampyris/run/checkpoint.h"
@@ -297,6 +298,8 @@ Status writeResultFiles(const RunOutcome& r, const RunOptions& o) {
     LAMPYRIS_TRY(writeFileAtomically((out / "intensity.csv").string(), intensityCsv(*r.intensity)));
     LAMPYRIS_TRY(writeFileAtomically((out / "intensity.ies").string(),
                                      writeIesLm63_2019(*r.intensity, "Lampyris simulation of " + title)));
+    LAMPYRIS_TRY(
+        writeEulumdatFileOfGrid((out / "intensity.ldt").string(), *r.intensity, "Lampyris simulation of " + title));
   }
   if (r.functions)
     for (size_t f = 0; f < r.functions->size(); ++f) {
@@ -305,6 +308,8 @@ Status writeResultFiles(const RunOutcome& r, const RunOptions& o) {
       LAMPYRIS_TRY(writeFileAtomically((out / ("intensity_" + name + ".csv")).string(), intensityCsv(g)));
       LAMPYRIS_TRY(writeFileAtomically((out / ("intensity_" + name + ".ies")).string(),
                                        writeIesLm63_2019(g, "Lampyris simulation of " + title + ", function " + name)));
+      LAMPYRIS_TRY(writeEulumdatFileOfGrid((out / ("intensity_" + name + ".ldt")).string(), g,
+                                           "Lampyris simulation of " + title + ", function " + name));
     }
   for (const auto& m : r.illuminance) LAMPYRIS_TRY(writeIlluminanceFiles(m, o.outDir));
   if (r.partIrradiance)
