@@ -81,8 +81,10 @@ const char* kRunDoc =
 }  // namespace
 
 void bindScene(py::module_& m) {
-  py::class_<ApiScene, ScenePtr>(
-      m, "Scene", "A scene file loaded once (STEP import, materials, LEDs), edited and run again without re-import.")
+  py::class_<ApiScene, ScenePtr> scene(
+      m, "Scene", "A scene file loaded once (STEP import, materials, LEDs), edited and run again without re-import.");
+  addOptimize(scene);
+  scene
       .def_static("load", &ApiScene::load, py::arg("path"),
                   "Reads a scene file; raises lampyris.InputError('file:line:col: ...').")
       .def_property_readonly("path", &ApiScene::path)

@@ -2,6 +2,8 @@
 // The module's parts, each binding one group of classes (module.cpp calls them in order).
 #include <pybind11/pybind11.h>
 
+#include <memory>
+
 namespace lampyris::python {
 
 namespace py = pybind11;
@@ -14,5 +16,7 @@ void bindResults(py::module_& m);    // bind_results.cpp: Result, Intensity, Ima
 void bindVerdicts(py::module_& m);   // bind_verdicts.cpp: Verdicts and their points
 void bindLamp(py::module_& m);       // bind_lamp.cpp: LampVerdicts, FunctionVerdicts, RatioVerdict
 void bindScene(py::module_& m);      // bind_scene.cpp: Scene
+class ApiScene;
+void addOptimize(py::class_<ApiScene, std::shared_ptr<ApiScene>>& scene);  // bind_optimize.cpp: Scene.optimize
 
 }  // namespace lampyris::python

@@ -1,6 +1,6 @@
 # Benchmarks and studies: their own programs, never run by ctest (no timing in tests).
 find_package(benchmark REQUIRED)
-foreach(dir forward bsdf cad images illuminance paraboloid_study scaling)
+foreach(dir forward bsdf cad images illuminance paraboloid_study scaling optimize)
   if(dir STREQUAL "cad" AND NOT TARGET lampyris_cad)
     continue()
   endif()

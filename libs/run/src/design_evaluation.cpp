@@ -193,10 +193,16 @@ Result<DesignScore> DesignEvaluator::score(Scene scene, const EvaluationLimits& 
     d.governing = found.at.governing;
     const double halfWidth = d.governing ? d.governing->marginHalfWidth : 0;
     d.sigma = d.totalFluxLm * halfWidth / found.at.z;
-    // A design that cannot pass within the flux range: its flux at the scale nearest to passing,
-    // raised by how far it falls short, so the search is led toward passing designs.
-    const double shortfall = found.passes || !d.governing ? 0 : std::max(0.0, -d.governing->margin);
-    d.objective = d.totalFluxLm * (1 + 10 * shortfall) * (found.passes ? 1 : 2);
+    // A design that cannot pass within the flux range scores above every one that can (the
+    // range's largest flux), raised by how far its best scale falls short: the search is led
+    // toward passing designs, and among failing ones toward the nearest to passing.
+    if (!found.passes) {
+      const double shortfall = d.governing ? std::max(0.0, -d.governing->margin) : 1;
+      d.objective = run.scene.totalFluxLm() * hi * (1 + shortfall);
+      d.sigma = run.scene.totalFluxLm() * hi * (d.governing ? d.governing->marginHalfWidth / found.at.z : 0);
+      return d;
+    }
+    d.objective = d.totalFluxLm;
     return d;
   }
   LAMPYRIS_ASSIGN_OR_RETURN(const Judgement j, judge(1));

@@ -3,6 +3,9 @@
 // as it would a STEP part. Lengths in keys ending _mm are millimetres; points (a plane's centre)
 // are in the file's units, as everywhere else.
 #include <cmath>
+#include <cstdio>
+#include <deque>
+#include <mutex>
 
 #include "loader_detail.h"
 
@@ -211,6 +214,49 @@ Result<std::optional<cad::Rgb8>> colorOf(LoadState& s, YamlMap& m) {
   return std::optional<cad::Rgb8>{c};
 }
 
+// What a generated part's mesh depends on: its item as written, the file's unit, its source's
+// placement (a reflector's focus and axis) and its material's index and absorption.
+std::string cacheKey(const LoadState& s, const YAML::Node& item, const cad::GeneratedPartSpec& spec,
+                     const Material& mat) {
+  YAML::Emitter e;
+  e << YAML::Flow << item;
+  char extra[256];
+  std::snprintf(extra, sizeof extra, "|unit %.17g|ior %.17g|abs %.17g", s.unitMm, mat.ior(kDesignNm),
+                mat.medium.absorptionPerMm(kDesignNm));
+  std::string key = std::string(e.c_str()) + extra;
+  if (const auto* r = std::get_if<cad::ReflectorSpec>(&spec.spec))
+    for (const Vec3d& v : {r->focus, r->axis, r->up}) {
+      std::snprintf(extra, sizeof extra, "|%.17g %.17g %.17g", v.x, v.y, v.z);
+      key += extra;
+    }
+  return key;
+}
+
+// The part's mesh, from the process's cache when this very part was meshed before (an optimiser
+// changing one part re-meshes that part only). The cache keeps the last few parts.
+Result<cad::Part> meshOnce(LoadState& s, const YAML::Node& n, const cad::GeneratedPartSpec& spec,
+                           const cad::TessellationSettings& t, const Material& mat) {
+  constexpr size_t kKept = 16;
+  static std::mutex mutex;
+  static std::deque<std::pair<std::string, cad::Part>> cache;
+  const std::string key = cacheKey(s, n, spec, mat);
+  {
+    const std::lock_guard lock(mutex);
+    for (const auto& [k, part] : cache)
+      if (k == key) return part;
+  }
+  auto meshed = cad::tessellateGenerated(spec, t);
+  if (!meshed) return s.ctx.error(n, meshed.error().message);
+  if (mat.isDielectric) {
+    Status closed = cad::requireClosed(*meshed);
+    if (!closed) return s.ctx.error(n, closed.error().message);
+  }
+  const std::lock_guard lock(mutex);
+  cache.emplace_back(key, *meshed);
+  if (cache.size() > kKept) cache.pop_front();
+  return meshed;
+}
+
 Status loadGeneratedItem(LoadState& s, const YAML::Node& n, size_t index) {
   const YAML::Node kindNode = n["generate"];
   LAMPYRIS_ASSIGN_OR_RETURN(const std::string kind, yamlText(kindNode, s.ctx, "'generate'"));
@@ -233,12 +279,8 @@ Status loadGeneratedItem(LoadState& s, const YAML::Node& n, size_t index) {
   }
   LAMPYRIS_ASSIGN_OR_RETURN(const cad::TessellationSettings t, tessellationOf(m));
   m.finish();
-  auto meshed = cad::tessellateGenerated(spec, t);
-  if (!meshed) return s.ctx.error(n, meshed.error().message);
-  if (mat.isDielectric) {
-    Status closed = cad::requireClosed(*meshed);
-    if (!closed) return s.ctx.error(n, closed.error().message);
-  }
+  auto meshed = meshOnce(s, n, spec, t, mat);
+  if (!meshed) return meshed.error();
   Part p;
   p.name = name;
   p.closed = meshed->closed();
