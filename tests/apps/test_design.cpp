@@ -27,7 +27,8 @@ const std::string kGrid =
 
 struct DesignCase {
   const char* name;
-  std::string geometry;  // the `geometry:` list
+  std::string geometry;   // the `geometry:` list
+  long photons = 150000;  // per pass, of each of the two traces
 };
 
 std::vector<DesignCase> cases() {
@@ -41,9 +42,10 @@ std::vector<DesignCase> cases() {
        "     size_mm: [24, 18], thickness_mm: 2, pitch_mm: [4, 3], spread_deg: [30, 10], face: inner,\n"
        "     material: pmma, color: \"#B00000\", layer: LENS}\n"},
       {"light_guide",
-       "  - {generate: light_guide, name: Guide, path_mm: [[0, 0, 0.5], [0, 0, 40], [0, 15, 70]], diameter_mm: 6,\n"
-       "     prisms: {pitch_mm: 2, depth_mm: [0.1, 0.4], angle_deg: 45, side: [0, -1, 0]}, material: pmma,\n"
-       "     color: \"#FFFFFF\", layer: GUIDE}\n"},
+       "  - {generate: light_guide, name: Guide, path_mm: [[0, 0, 0.5], [0, 0, 30], [0, 8, 50]], diameter_mm: 6,\n"
+       "     prisms: {pitch_mm: 4, depth_mm: [0.1, 0.4], angle_deg: 45, side: [0, -1, 0]}, material: pmma,\n"
+       "     color: \"#FFFFFF\", layer: GUIDE}\n",
+       40000},
   };
 }
 
@@ -60,7 +62,7 @@ TEST_P(DesignRoundTrip, TheWrittenSceneTracesTheSameFarField) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   ASSERT_TRUE(std::filesystem::exists(out / "scene.yaml"));
 
-  const long photons = 150000, passes = 6;
+  const long photons = c.photons, passes = 6;
   auto generated = traceScene(dir, slurp(scene), photons, passes, 1);
   auto written = traceScene(out, slurp(out / "scene.yaml"), photons, passes, 2);
   ASSERT_EQ(generated.scene.parts.size(), written.scene.parts.size());

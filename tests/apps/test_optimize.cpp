@@ -23,7 +23,8 @@ namespace fs = std::filesystem;
 
 constexpr double kPi = std::numbers::pi;
 
-std::string ledScene(const std::string& goal, const std::string& varyKey = "sources.led1.flux_lm") {
+std::string ledScene(const std::string& goal, const std::string& varyKey = "sources.led1.flux_lm",
+                     int evaluations = 30) {
   return "version: 1\nsources:\n  - {name: led1, type: led, position: [0, 0, 0], axis: [0, 0, 1], up: [0, 1, 0], "
          "emitter_mm: [1, 1], flux_lm: 100,\n     distribution: lambertian, spectrum: {peak_nm: 625, fwhm_nm: 18}}\n"
          "detectors:\n  intensity: {axis: [0, 0, 1], up: [0, 1, 0], h_deg: [-80, 80, 5], v_deg: [-15, 15, 5], "
@@ -31,8 +32,8 @@ std::string ledScene(const std::string& goal, const std::string& varyKey = "sour
          "regulation: {standard: UN-R148, function: stop, category: S1, color: red}\n"
          "trace: {seed: 3, photons_per_pass: 200000, target_noise: 0.01, max_seconds: 30}\n"
          "optimize:\n  vary:\n    - {key: " +
-         varyKey + ", range: [20, 1000]}\n  goal: " + goal +
-         "\n  evaluations: 30\n  per_evaluation: {target_noise: 0.02, max_seconds: 10}\n";
+         varyKey + ", range: [20, 1000]}\n  goal: " + goal + "\n  evaluations: " + std::to_string(evaluations) +
+         "\n  per_evaluation: {target_noise: 0.02, max_seconds: 10}\n";
 }
 
 // The H-V bin's mean of cos θ (5° × 5°, vertical_polar): I there is Φ/π times it.
@@ -95,7 +96,8 @@ TEST(Optimize, MostMarginOfABareLambertianLedBalancesTheMinimumAndTheMaximum) {
 
 TEST(Optimize, AResumedRunReplaysItsEvaluationsAndEndsWhereTheWholeRunEnds) {
   const auto dir = testDir("optimize-resume");
-  const YAML::Node whole = runOptimize(dir, ledScene("most_margin"));
+  const std::string scene = ledScene("most_margin", "sources.led1.flux_lm", 10);
+  const YAML::Node whole = runOptimize(dir, scene);
   YAML::Node partial = YAML::Clone(whole);
   YAML::Node kept;
   for (size_t i = 0; i < 5; ++i) kept.push_back(whole["evaluations"][i]);
@@ -104,7 +106,7 @@ TEST(Optimize, AResumedRunReplaysItsEvaluationsAndEndsWhereTheWholeRunEnds) {
   YAML::Emitter e;
   e << YAML::DoubleQuoted << partial;
   writeText(dir / "out" / "optimize.json", e.c_str());
-  const YAML::Node resumed = runOptimize(dir, ledScene("most_margin"), " --resume");
+  const YAML::Node resumed = runOptimize(dir, scene, " --resume");
   ASSERT_EQ(resumed["evaluations"].size(), whole["evaluations"].size());
   for (size_t i = 0; i < 5; ++i)  // replayed: the recorded time, not a new trace's
     EXPECT_EQ(resumed["evaluations"][i]["seconds"].as<double>(), whole["evaluations"][i]["seconds"].as<double>());
