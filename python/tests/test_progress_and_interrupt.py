@@ -59,7 +59,7 @@ def test_ctrl_c_stops_after_the_current_pass(long_scene, tmp_path):
     assert result.intensity.cd.max() > 0
     # What was traced can be saved, as the CLI writes it when interrupted; but not reported on.
     result.save(str(tmp_path / "partial"))
-    assert sorted(p.name for p in (tmp_path / "partial").iterdir()) == ["intensity.csv", "intensity.ies", "run.json"]
+    assert sorted(p.name for p in (tmp_path / "partial").iterdir()) == ["intensity.csv", "intensity.ies", "intensity.ldt", "run.json"]
     with pytest.raises(lampyris.InputError, match="found an interrupted run"):
         result.save(str(tmp_path / "report"), report=True)
     # The scene is intact: it runs again.

@@ -35,9 +35,11 @@ def test_save_writes_the_clis_files(runs):
     folder, _ = runs
     cli_files = {p.name for p in (folder / "cli").iterdir() if not p.name.startswith("checkpoint")}
     api_files = {p.name for p in (folder / "api").iterdir()}
-    assert api_files == cli_files == {"intensity.csv", "intensity.ies", "image_front.exr", "image_front.png",
-                                      "image_front_luminance.png", "run.json", "report.json", "report.html"}
-    for name in ["intensity.csv", "intensity.ies", "image_front.exr", "image_front.png", "image_front_luminance.png"]:
+    assert api_files == cli_files == {"intensity.csv", "intensity.ies", "intensity.ldt", "image_front.exr",
+                                      "image_front.png", "image_front_luminance.png", "run.json", "report.json",
+                                      "report.html"}
+    for name in ["intensity.csv", "intensity.ies", "intensity.ldt", "image_front.exr", "image_front.png",
+                 "image_front_luminance.png"]:
         assert (folder / "api" / name).read_bytes() == (folder / "cli" / name).read_bytes(), name
 
 

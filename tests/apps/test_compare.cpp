@@ -4,6 +4,7 @@
 // region's bins and points and 1 elsewhere; a turned file is read at the turned angles; the run's
 // own intensity.ldt holds the grid's values on the axes; bad input exits 2 with file:line.
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -46,7 +47,8 @@ struct Evaluated {
 
 const Evaluated& evaluated() {
   static const Evaluated e = [] {
-    Evaluated r{testing::testDir("compare_shared"), {}};
+    // One folder per process: ctest runs these tests in parallel processes, each evaluating once.
+    Evaluated r{testing::testDir("compare_shared_" + std::to_string(::getpid())), {}};
     r.results = r.dir / "results";
     const std::string scene = testing::writeText(r.dir / "lamp.yaml", kScene);
     const auto run = testing::runLampyris("evaluate " + scene + " --seed 7 --out " + r.results.string(), r.dir);

@@ -165,7 +165,7 @@ TEST(SceneKeys, AKeyWithNothingCloseListsTheMapsKeys) {
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().message,
             "unknown key 'colour', expected one of name, type, position, axis, up, emitter_mm, flux_lm, distribution, "
-            "spectrum");
+            "spectrum, package_mm, package_reflectance");
   EXPECT_EQ(s.error().line, lineOf(text, "colour"));
 }
 

@@ -152,9 +152,12 @@ Result<cad::PrismSpec> loadPrisms(LoadState& s, YamlMap& m) {
       p.depthMm.push_back(v);
     }
   }
-  if (p.uniform == !p.depthMm.empty())
-    return s.ctx.error(pm.self(), "found prisms with " + std::string(p.uniform ? "both" : "neither") +
-                                      " 'depth_mm' and 'uniform: true', expected one of them");
+  if (!p.uniform && p.depthMm.empty())
+    return s.ctx.error(pm.self(), "found prisms with neither 'depth_mm' nor 'uniform: true', expected one of them");
+  if (p.uniform && p.depthMm.size() > 1)
+    return s.ctx.error(pm.node("depth_mm"),
+                       "found 'uniform: true' with several depths, expected at most one "
+                       "(the last prism's depth; the others are designed)");
   pm.finish();
   return p;
 }

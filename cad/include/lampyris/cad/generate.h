@@ -58,9 +58,10 @@ struct PillowLensSpec {
 };
 
 // Prisms cut into the guide along one side, every `pitchMm` along the curve, their faces at
-// `angleDeg` to the guide's axis. Depths: one value (all alike), two (a linear ramp from the
-// first prism to the last), one per prism, or designed (`uniform`) so that every prism sends
-// out the same flux, from a flux model of the guide (its absorption, the prisms' capture).
+// `angleDeg` to the guide's axis. Depths: one value (all alike), control depths spread evenly
+// from the first prism to the last and linear between them (two: a ramp; one per prism), or
+// designed (`uniform`, with at most one depth: the last prism's) so that every prism sends out the
+// same flux, from a flux model of the guide (its absorption, the prisms' capture).
 struct PrismSpec {
   double pitchMm = 0;
   double angleDeg = 45;
