@@ -131,9 +131,10 @@ DesignScore DesignEvaluator::evaluate(const YAML::Node& design, const Evaluation
     return score;
   }
   // Only the image most_uniform reads is traced: the others cost time and change nothing.
-  std::erase_if(scene->images, [&](const ImageDetector& im) {
-    return !(spec_.goal == OptimizeGoal::MostUniform && im.name == spec_.image);
-  });
+  const bool uniform = spec_.goal == OptimizeGoal::MostUniform;
+  std::erase_if(scene->images, [&](const ImageDetector& im) { return !(uniform && im.name == spec_.image); });
+  std::erase_if(scene->illuminance,
+                [&](const IlluminanceReceiver& r) { return !(uniform && r.name == spec_.receiver); });
   const uint64_t hash = geometryHash(*scene);
   const bool rebuild = !embree_ || hash != geometryHash_;
   if (rebuild) {
@@ -171,7 +172,8 @@ Result<DesignScore> DesignEvaluator::score(Scene scene, const EvaluationLimits& 
   d.passes = run.summary.passes;
   d.totalFluxLm = run.scene.totalFluxLm();
   if (spec_.goal == OptimizeGoal::MostUniform) {
-    LAMPYRIS_ASSIGN_OR_RETURN(const Uniformity u, imageUniformity(run.images.at(0)));
+    LAMPYRIS_ASSIGN_OR_RETURN(const Uniformity u, spec_.receiver.empty() ? imageUniformity(run.images.at(0))
+                                                                         : receiverUniformity(run.illuminance.at(0)));
     d.uniformity = u.value;
     d.uniformitySigma = u.sigma;
     d.objective = -u.value;

@@ -55,4 +55,15 @@ Result<Uniformity> imageUniformity(const ImageResult& image) {
   return u;
 }
 
+Result<Uniformity> receiverUniformity(const IlluminanceMap& map) {
+  if (map.Y.empty() || !(map.maxLx > 0)) return makeError("", 0, "receiver '" + map.name + "' is dark");
+  const auto [lo, hi] = std::minmax_element(map.Y.begin(), map.Y.end());
+  const size_t a = size_t(lo - map.Y.begin()), b = size_t(hi - map.Y.begin());
+  Uniformity u;
+  u.value = *lo / *hi;
+  u.sigma = u.value * std::hypot(map.relNoise[a], map.relNoise[b]);
+  u.cells = int(map.Y.size());
+  return u;
+}
+
 }  // namespace lampyris::app

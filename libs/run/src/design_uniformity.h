@@ -6,6 +6,7 @@
 // min / max a measure of the noise. Its standard error from the pixels' (taken independent).
 #include "lampyris/core/error.h"
 #include "lampyris/trace/images/image_render.h"
+#include "lampyris/trace/receivers/illuminance.h"
 
 namespace lampyris::app {
 
@@ -15,5 +16,8 @@ struct Uniformity {
 };
 
 Result<Uniformity> imageUniformity(const ImageResult& image);
+// A receiver's cells as they are (the receiver is placed over the lit area): min / max of their
+// illuminance, its standard error from the two cells'.
+Result<Uniformity> receiverUniformity(const IlluminanceMap& map);
 
 }  // namespace lampyris::app

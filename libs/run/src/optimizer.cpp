@@ -102,7 +102,7 @@ double objective(unsigned n, const double* normalised, double*, void* data) {
   const EvaluationLimits limits{s.spec->targetNoise, s.spec->maxSeconds};
   const double value = record(s, fullX(s, normalised), limits, false).score.objective;
   if (!s.interrupted) updateBest(s, index);
-  if (s.interrupted || long(s.out->evaluations.size()) >= s.spec->evaluations) nlopt_force_stop(s.opt);
+  if (s.opt && (s.interrupted || long(s.out->evaluations.size()) >= s.spec->evaluations)) nlopt_force_stop(s.opt);
   return std::isfinite(value) ? value : 1e300;
 }
 
@@ -112,20 +112,58 @@ nlopt_algorithm algorithmOf(const std::string& method) {
   return NLOPT_LN_BOBYQA;
 }
 
-// NLopt over the searched parameters, normalised to [0, 1] each; returns why it stopped.
-std::string runNlopt(Search& s) {
-  const unsigned n = unsigned(s.searched.size());
-  s.opt = nlopt_create(algorithmOf(s.spec->method), n);
-  std::vector<double> x0, lo(n, 0.0), hi(n, 1.0), step(n, kInitialStep);
+// The radical inverse of i in `base`: the i-th Halton coordinate, in [0, 1).
+double halton(unsigned i, unsigned base) {
+  double f = 1, r = 0;
+  for (; i > 0; i /= base) {
+    f /= base;
+    r += f * (i % base);
+  }
+  return r;
+}
+
+std::vector<double> normalisedOf(const Search& s, const std::vector<double>& x) {
+  std::vector<double> out;
   for (size_t k : s.searched) {
     const DesignParameter& p = s.parameters->parameters()[k];
-    x0.push_back((p.start - p.low) / (p.high - p.low));
+    out.push_back((x[k] - p.low) / (p.high - p.low));
   }
+  return out;
+}
+
+// A look over the whole space before the local search: the start, then Halton points (bases 2,
+// 3, 5, 7, ...) over the normalised ranges, a quarter of the evaluations in all. A local method
+// stays in the basin it starts from, and a lamp's objective has several (a wide spread and a
+// narrow one may both pass); the local search starts from the best design found here.
+std::vector<double> scout(Search& s, std::vector<double> x0) {
+  static constexpr unsigned kBases[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37};
+  const unsigned n = unsigned(s.searched.size());
+  const int points = s.spec->evaluations / 4;
+  objective(n, x0.data(), nullptr, &s);
+  for (int i = 1; i < points && !s.interrupted && n <= std::size(kBases); ++i) {
+    std::vector<double> x(n);
+    for (unsigned k = 0; k < n; ++k) x[k] = halton(unsigned(i), kBases[k]);
+    objective(n, x.data(), nullptr, &s);
+  }
+  if (s.out->best >= 0) x0 = normalisedOf(s, s.out->evaluations[size_t(s.out->best)].x);
+  return x0;
+}
+
+// NLopt over the searched parameters, normalised to [0, 1] each, after the scout; returns why it
+// stopped.
+std::string runNlopt(Search& s) {
+  const unsigned n = unsigned(s.searched.size());
+  std::vector<double> x0 = normalisedOf(s, s.parameters->start()), lo(n, 0.0), hi(n, 1.0), step(n, kInitialStep);
+  x0 = scout(s, x0);
+  const int left = s.spec->evaluations - int(s.out->evaluations.size());
+  if (s.interrupted) return "interrupted";
+  if (left <= 0) return "evaluations";
+  s.opt = nlopt_create(algorithmOf(s.spec->method), n);
   nlopt_set_lower_bounds(s.opt, lo.data());
   nlopt_set_upper_bounds(s.opt, hi.data());
   nlopt_set_initial_step(s.opt, step.data());
   nlopt_set_min_objective(s.opt, objective, &s);
-  nlopt_set_maxeval(s.opt, s.spec->evaluations);
+  nlopt_set_maxeval(s.opt, left);
   nlopt_set_xtol_abs1(s.opt, 1e-3);
   double best = 0;
   const nlopt_result r = nlopt_optimize(s.opt, x0.data(), &best);

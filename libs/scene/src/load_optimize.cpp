@@ -86,12 +86,29 @@ Status loadPerEvaluation(LoadState& s, YamlMap& m, OptimizeSpec& o) {
   return {};
 }
 
+// most_uniform's target: one image or one illuminance receiver of the scene.
+Status checkUniformityTarget(LoadState& s, YamlMap& m, const YAML::Node& node, const OptimizeSpec& o) {
+  if (o.image.empty() == o.receiver.empty())
+    return s.ctx.error(node, "most_uniform: found " + std::string(o.image.empty() ? "neither" : "both") +
+                                 " 'image' and 'receiver', expected one: what the uniformity is measured on");
+  if (!o.image.empty()) {
+    for (const ImageDetector& im : s.scene.images)
+      if (im.name == o.image) return {};
+    return s.ctx.error(m.node("image"),
+                       "most_uniform: found image '" + o.image + "', expected the name of an image under 'detectors'");
+  }
+  for (const IlluminanceReceiver& r : s.scene.illuminance)
+    if (r.name == o.receiver) return {};
+  return s.ctx.error(m.node("receiver"), "most_uniform: found receiver '" + o.receiver +
+                                             "', expected the name of an illuminance receiver under 'detectors'");
+}
+
 }  // namespace
 
 Status loadOptimize(LoadState& s, const YAML::Node& node) {
   LAMPYRIS_ASSIGN_OR_RETURN(
-      auto m,
-      YamlMap::from(node, s.ctx, "'optimize'", {"vary", "goal", "image", "method", "evaluations", "per_evaluation"}));
+      auto m, YamlMap::from(node, s.ctx, "'optimize'",
+                            {"vary", "goal", "image", "receiver", "method", "evaluations", "per_evaluation"}));
   OptimizeSpec o;
   o.line = node.Mark().line + 1;
   const YAML::Node vary = m.node("vary");
@@ -103,14 +120,8 @@ Status loadOptimize(LoadState& s, const YAML::Node& node) {
   }
   LAMPYRIS_ASSIGN_OR_RETURN(o.goal, goalOf(s, m));
   LAMPYRIS_ASSIGN_OR_RETURN(o.image, m.string("image", ""));
-  if (o.goal == OptimizeGoal::MostUniform) {
-    bool found = false;
-    for (const ImageDetector& im : s.scene.images) found = found || im.name == o.image;
-    if (!found)
-      return s.ctx.error(
-          m.has("image") ? m.node("image") : node,
-          "most_uniform: found image '" + o.image + "', expected the name of an image under 'detectors'");
-  }
+  LAMPYRIS_ASSIGN_OR_RETURN(o.receiver, m.string("receiver", ""));
+  if (o.goal == OptimizeGoal::MostUniform) LAMPYRIS_TRY(checkUniformityTarget(s, m, node, o));
   LAMPYRIS_ASSIGN_OR_RETURN(o.method, m.string("method", o.method));
   if (o.method != "bobyqa" && o.method != "cobyla" && o.method != "neldermead")
     return s.ctx.error(m.node("method"), "found method '" + o.method + "', expected bobyqa, cobyla or neldermead");

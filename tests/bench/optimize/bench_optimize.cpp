@@ -5,7 +5,8 @@
 // flux-only change (nothing re-meshed or rebuilt) and after a change to one cup (that cup
 // re-meshed, the BVH rebuilt). Times are measured in this run; the grid and the optimiser use the
 // same evaluator (same seed, same per-evaluation noise).
-// Run: bench_optimize [GRID_STEPS (10)]
+// Run: bench_optimize [GRID_STEPS (10)]; bench_optimize at H V: one design's least flux at the
+// scene's own target noise (as the optimiser's best is reported), to compare the grid's best alike.
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -63,18 +64,32 @@ void gridSearch(const DesignParameters& params, const OptimizeSpec& spec, int st
   const DesignScore& o = opt.evaluations[size_t(opt.best)].score;
   std::printf("grid %dx%d: best %.2f lm at spread [%.1f, %.1f] in %d evaluations, %.0f s\n", steps, steps, best,
               bestX.empty() ? NAN : bestX[0], bestX.empty() ? NAN : bestX[1], steps * steps, seconds);
-  std::printf("optimiser (%s): best %.2f lm at spread [%.1f, %.1f] in %zu evaluations (%.2f of the grid's); "
-              "best / grid = %.3f; at the run's target noise %.2f lm (%s)\n",
-              spec.method.c_str(), o.objective, opt.evaluations[size_t(opt.best)].x[0],
-              opt.evaluations[size_t(opt.best)].x[1], opt.evaluations.size(),
-              double(opt.evaluations.size()) / (steps * steps), o.objective / best, opt.bestFinal.objective,
-              regulation::toString(opt.bestFinal.verdict).c_str());
+  std::printf(
+      "optimiser (%s): best %.2f lm at spread [%.1f, %.1f] in %zu evaluations (%.2f of the grid's); "
+      "best / grid = %.3f; at the run's target noise %.2f lm (%s)\n",
+      spec.method.c_str(), o.objective, opt.evaluations[size_t(opt.best)].x[0], opt.evaluations[size_t(opt.best)].x[1],
+      opt.evaluations.size(), double(opt.evaluations.size()) / (steps * steps), o.objective / best,
+      opt.bestFinal.objective, regulation::toString(opt.bestFinal.verdict).c_str());
 }
 
 }  // namespace
 
+// The least passing flux of spread [h, v] at the scene's trace target noise.
+void leastFluxAt(const DesignParameters& params, const Scene& scene, double h, double v) {
+  RunOptions run;
+  run.scenePath = kScene;
+  DesignEvaluator evaluator(kScene, *scene.optimize, run, 1.0 / 15, 60.0 / 15);
+  std::vector<double> x = params.start();
+  x[0] = h;
+  x[1] = v;
+  const DesignScore d = evaluator.evaluate(params.apply(x), {scene.trace.targetNoise, scene.trace.maxSeconds});
+  std::printf("spread [%g, %g] at target noise %g: %.2f ± %.2f lm, %s (%.1f s)\n", h, v, scene.trace.targetNoise,
+              d.objective, d.sigma, regulation::toString(d.verdict).c_str(), d.seconds);
+}
+
 int main(int argc, char** argv) {
-  const int steps = argc > 1 ? std::atoi(argv[1]) : 10;
+  const bool at = argc == 4 && std::string(argv[1]) == "at";
+  const int steps = argc > 1 && !at ? std::atoi(argv[1]) : 10;
   auto scene = loadScene(kScene);
   auto root = parseYamlFile(kScene);
   if (!scene || !root || !scene->optimize) {
@@ -85,6 +100,10 @@ int main(int argc, char** argv) {
   if (!params) {
     std::fprintf(stderr, "%s\n", params.error().toString().c_str());
     return 2;
+  }
+  if (at) {
+    leastFluxAt(*params, *scene, std::atof(argv[2]), std::atof(argv[3]));
+    return 0;
   }
   evaluationTimes(*params, *scene->optimize);
   OptimizeOptions options;

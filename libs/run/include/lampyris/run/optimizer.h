@@ -1,11 +1,13 @@
 #pragma once
-// `lampyris optimize` (DESIGN.md §8) as a function: NLopt (BOBYQA, COBYLA or Nelder–Mead, within
-// the ranges) over the `vary` parameters, each design traced with the same seed (common random
-// numbers) and scored by its goal (design_evaluation.h). A design counts as better than the best
-// so far only beyond their noise (z·√(σ₁² + σ₂²)); within it, both are traced again at half the
-// noise and the lower mean wins. With least_flux the varied fluxes are not searched: far fields
-// are linear in flux, so each geometry's least passing flux comes from its one trace. The best
-// design is traced again at the run's own target noise before it is reported.
+// `lampyris optimize` (DESIGN.md §8) as a function: a look over the whole space first (the
+// start and Halton points, a quarter of the evaluations), then NLopt (BOBYQA, COBYLA or
+// Nelder–Mead, within the ranges) from the best of them, over the `vary` parameters. Each design
+// is traced with the same seed (common random numbers) and scored by its goal
+// (design_evaluation.h). A design counts as better than the best so far only beyond their noise
+// (z·√(σ₁² + σ₂²)); within it, both are traced again at half the noise and the lower mean wins.
+// With least_flux the varied fluxes are not searched: far fields are linear in flux, so each
+// geometry's least passing flux comes from its one trace. The best design is traced again at the
+// run's own target noise before it is reported.
 #include <functional>
 #include <memory>
 #include <string>

@@ -22,7 +22,8 @@ std::string toString(OptimizeGoal g);  // "least_flux", "most_margin", "most_uni
 struct OptimizeSpec {
   std::vector<OptimizeVary> vary;
   OptimizeGoal goal = OptimizeGoal::MostMargin;
-  std::string image;              // most_uniform: the image whose lit-pixel uniformity rises
+  std::string image;              // most_uniform: the image whose lit-pixel uniformity rises, or
+  std::string receiver;           // the illuminance receiver whose cells' min / max rises
   std::string method = "bobyqa";  // bobyqa | cobyla | neldermead
   int evaluations = 40;
   double targetNoise = 0.02, maxSeconds = 10;  // of each evaluation
