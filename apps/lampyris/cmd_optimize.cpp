@@ -42,16 +42,17 @@ int optimizeCommand(const std::vector<std::string>& args) {
   OptimizeOptions options;
   options.run = *run;
   options.run.interrupted = [] { return stopSignalSeen(); };
+  auto root = parseYamlFile(run->scenePath);
+  if (!root) return fail(root.error());
+  auto parameters = DesignParameters::resolve(*root, spec, run->scenePath);
+  if (!parameters) return fail(parameters.error());
   if (run->resume) {
-    auto root = parseYamlFile(run->scenePath);
-    if (!root) return fail(root.error());
-    auto parameters = DesignParameters::resolve(*root, spec, run->scenePath);
-    if (!parameters) return fail(parameters.error());
     auto resumed = readOptimizeProgress(run->outDir, parameters->parameters());
     if (!resumed) return fail(resumed.error());
     options.resumed = std::move(*resumed);
   }
   OptimizeOutcome progress;  // what optimize.json holds while the search runs
+  progress.parameters = parameters->parameters();
   options.progress = [&](const OptimizeEvaluation& e, long index) {
     progressLine(e, index, spec);
     progress.evaluations.push_back(e);

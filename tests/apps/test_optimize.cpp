@@ -113,6 +113,27 @@ TEST(Optimize, AResumedRunReplaysItsEvaluationsAndEndsWhereTheWholeRunEnds) {
   EXPECT_NEAR(resumed["best"]["objective"].as<double>(), whole["best"]["objective"].as<double>(), 1e-9);
 }
 
+// most_uniform on a receiver of two cells, each lit by one LED below its centre: by symmetry the
+// cells are equal, U = min/max = 1, when the second LED has the first's 10 lm.
+TEST(Optimize, MostUniformMakesTwoSymmetricCellsEqual) {
+  const auto dir = testDir("optimize-most-uniform");
+  const std::string led = "distribution: lambertian, spectrum: {peak_nm: 555, fwhm_nm: 10}}\n";
+  const YAML::Node o = runOptimize(
+      dir, "version: 1\nsources:\n  - {name: a, position: [-5, 0, 0], axis: [0, 0, 1], flux_lm: 10, " + led +
+               "  - {name: b, position: [5, 0, 0], axis: [0, 0, 1], flux_lm: 3, " + led +
+               "detectors:\n  illuminance:\n    - {name: pair, rectangle: {center: [0, 0, 4], normal: [0, 0, -1], "
+               "up: [0, 1, 0], size: [10, 5]}, pixels: [2, 1], method: photons}\n"
+               "trace: {seed: 5, photons_per_pass: 100000, target_noise: 0.005, max_seconds: 30}\n"
+               "optimize:\n  vary:\n    - {key: sources.b.flux_lm, range: [1, 30]}\n  goal: most_uniform\n"
+               "  receiver: pair\n  evaluations: 16\n  per_evaluation: {target_noise: 0.01, max_seconds: 10}\n");
+  const double flux = o["best"]["parameters"]["sources.b.flux_lm"].as<double>();
+  const double u = o["best"]["uniformity"].as<double>(), sigma = o["best"]["uniformity_sigma"].as<double>();
+  // Each cell's noise is 1 % per evaluation: the equal point is found to about 2 % of the flux.
+  EXPECT_NEAR(flux, 10, 0.4) << "uniformity " << u << " ± " << sigma;
+  EXPECT_GT(u, 1 - 0.04 - 3 * sigma);
+  EXPECT_LE(u, 1.0);
+}
+
 TEST(Optimize, BadKeysExitTwoWithTheirLine) {
   const auto dir = testDir("optimize-bad");
   writeText(dir / "scene.yaml", ledScene("least_flux", "sources.led9.flux_lm"));

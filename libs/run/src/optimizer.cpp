@@ -86,6 +86,11 @@ void updateBest(Search& s, size_t index) {
     out.best = long(index);
     return;
   }
+  // Within noise, with no room in the budget to trace both again: the lower mean wins.
+  if (long(out.evaluations.size()) + 2 > s.spec->evaluations) {
+    out.best = long(index);
+    return;
+  }
   const EvaluationLimits finer{s.spec->targetNoise / 2, s.spec->maxSeconds * 4};
   const std::vector<double> xNow = out.evaluations[index].x, xBest = out.evaluations[size_t(out.best)].x;
   const size_t again = out.evaluations.size();
@@ -132,13 +137,14 @@ std::vector<double> normalisedOf(const Search& s, const std::vector<double>& x) 
 }
 
 // A look over the whole space before the local search: the start, then Halton points (bases 2,
-// 3, 5, 7, ...) over the normalised ranges, a quarter of the evaluations in all. A local method
+// 3, 5, 7, ...) over the normalised ranges, 2n + 1 designs in all (as many as BOBYQA's own first
+// model takes), at most a quarter of the evaluations. A local method
 // stays in the basin it starts from, and a lamp's objective has several (a wide spread and a
 // narrow one may both pass); the local search starts from the best design found here.
 std::vector<double> scout(Search& s, std::vector<double> x0) {
   static constexpr unsigned kBases[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37};
   const unsigned n = unsigned(s.searched.size());
-  const int points = s.spec->evaluations / 4;
+  const int points = std::min(s.spec->evaluations / 4, int(2 * n + 1));
   objective(n, x0.data(), nullptr, &s);
   for (int i = 1; i < points && !s.interrupted && n <= std::size(kBases); ++i) {
     std::vector<double> x(n);

@@ -1,6 +1,6 @@
 #pragma once
 // `lampyris optimize` (DESIGN.md §8) as a function: a look over the whole space first (the
-// start and Halton points, a quarter of the evaluations), then NLopt (BOBYQA, COBYLA or
+// start and Halton points, 2n + 1 designs, at most a quarter of the evaluations), then NLopt (BOBYQA, COBYLA or
 // Nelder–Mead, within the ranges) from the best of them, over the `vary` parameters. Each design
 // is traced with the same seed (common random numbers) and scored by its goal
 // (design_evaluation.h). A design counts as better than the best so far only beyond their noise
