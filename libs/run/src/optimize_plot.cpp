@@ -32,7 +32,8 @@ std::pair<double, double> yRange(const OptimizeOutcome& o) {
 }
 
 std::string plotSvg(const OptimizeOutcome& o, const OptimizeSpec& spec) {
-  const auto [lo, hi] = yRange(o);
+  const auto range = yRange(o);  // not a structured binding: clang 14 cannot capture one
+  const double lo = range.first, hi = range.second;
   const double n = std::max<double>(1, double(o.evaluations.size()));
   auto X = [&](double i) { return kLeft + (i + 0.5) / n * (kW - kLeft - kRight); };
   auto Y = [&](double v) { return kTop + (hi - v) / (hi - lo) * (kH - kTop - kBottom); };
