@@ -12,7 +12,6 @@
 #include "lampyris/core/text.h"
 #include "lampyris/run/optimize_output.h"
 #include "lampyris/run/stop_signals.h"
-#include "lampyris/yaml/yaml_reader.h"
 
 namespace lampyris::app {
 
@@ -33,34 +32,18 @@ void progressLine(const OptimizeEvaluation& e, long index, const OptimizeSpec& s
 int optimizeCommand(const std::vector<std::string>& args) {
   auto run = parseRunOptions(args);
   if (!run) return fail(run.error());
-  auto scene = loadScene(run->scenePath);
-  if (!scene) return fail(scene.error());
-  if (!scene->optimize)
-    return fail(makeError(run->scenePath, 0, "found no 'optimize:' block, expected one saying what to vary"));
-  const OptimizeSpec spec = *scene->optimize;
   const StopSignalsCaught signals(true);
   OptimizeOptions options;
   options.run = *run;
   options.run.interrupted = [] { return stopSignalSeen(); };
-  auto root = parseYamlFile(run->scenePath);
-  if (!root) return fail(root.error());
-  auto parameters = DesignParameters::resolve(*root, spec, run->scenePath);
-  if (!parameters) return fail(parameters.error());
-  if (run->resume) {
-    auto resumed = readOptimizeProgress(run->outDir, parameters->parameters());
-    if (!resumed) return fail(resumed.error());
-    options.resumed = std::move(*resumed);
-  }
-  OptimizeOutcome progress;  // what optimize.json holds while the search runs
-  progress.parameters = parameters->parameters();
-  options.progress = [&](const OptimizeEvaluation& e, long index) {
-    progressLine(e, index, spec);
-    progress.evaluations.push_back(e);
-    if (Status s = writeOptimizeProgress(run->outDir, progress, spec, run->scenePath); !s)
+  options.progress = [&](const OptimizeOutcome& soFar) {
+    progressLine(soFar.evaluations.back(), long(soFar.evaluations.size()) - 1, soFar.spec);
+    if (Status s = writeOptimizeProgress(run->outDir, soFar, soFar.spec, run->scenePath); !s)
       std::fprintf(stderr, "lampyris: %s\n", s.error().toString().c_str());
   };
   auto outcome = optimizeScene(options);
   if (!outcome) return fail(outcome.error());
+  const OptimizeSpec& spec = outcome->spec;
   if (outcome->stoppedBy == "interrupted") {
     if (Status s = writeOptimizeProgress(run->outDir, *outcome, spec, run->scenePath); !s) return fail(s.error());
     std::fprintf(stderr, "lampyris: interrupted after %zu evaluations; optimize.json written; continue with --resume\n",
@@ -73,9 +56,8 @@ int optimizeCommand(const std::vector<std::string>& args) {
               toString(spec.goal).c_str(), toShortString(best.objective).c_str(), toShortString(best.sigma).c_str(),
               outcome->evaluations.size(), outcome->stoppedBy.c_str(), regulation::toString(best.verdict).c_str(),
               regulation::marginText(best.governing).c_str());
-  const bool judged = scene->regulation || !scene->functions.empty();
   if (outcome->best < 0) return kExitCheckFailed;
-  return !judged || best.verdict == regulation::Verdict::Pass ? kExitOk : kExitCheckFailed;
+  return !outcome->judged || best.verdict == regulation::Verdict::Pass ? kExitOk : kExitCheckFailed;
 }
 
 const CommandRegistration registration{

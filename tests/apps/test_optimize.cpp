@@ -80,6 +80,32 @@ TEST(Optimize, LeastFluxOfABareLambertianLedIsSixtyPiPlusItsNoiseMargin) {
   EXPECT_EQ(under.exitCode, 1) << under.out;
 }
 
+// The least flux "passes with confidence": the lamp at it truly meets 60 cd at H-V (found ≥ the
+// analytic flux) for at least the one-sided 97.5 % of seeds the checker's two-sided 95 % intervals
+// promise, at the fewest passes a run can stop at (2: one degree of freedom, the widest Student
+// factor). Over 100 seeds 2.5 misses are expected; more than 8 has probability below 1e-3 when the
+// coverage holds, so the test fails only when it does not.
+TEST(Optimize, TheLeastFluxCoversTheTrueLeastFluxAtTwoPasses) {
+  const auto dir = testDir("optimize-least-flux-coverage");
+  std::string yaml = ledScene("least_flux", "sources.led1.flux_lm", 1);
+  yaml.replace(yaml.find("trace: {seed: 3, photons_per_pass: 200000, target_noise: 0.01, max_seconds: 30}"), 79,
+               "trace: {photons_per_pass: 20000, min_passes: 2, max_passes: 2, max_seconds: 30}");
+  writeText(dir / "scene.yaml", yaml);
+  const double analytic = 60 * kPi / hvBinCosine();
+  int misses = 0, seeds = 100;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const auto out = dir / ("out" + std::to_string(seed));
+    const CliResult r = runLampyris(
+        "optimize " + (dir / "scene.yaml").string() + " --seed " + std::to_string(seed) + " --out " + out.string(),
+        dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const YAML::Node o = YAML::LoadFile((out / "optimize.json").string());
+    ASSERT_EQ(o["best"]["passes"].as<long>(), 2);
+    misses += o["best"]["total_flux_lm"].as<double>() < analytic;
+  }
+  EXPECT_LE(misses, 8) << "of " << seeds << " seeds";
+}
+
 TEST(Optimize, MostMarginOfABareLambertianLedBalancesTheMinimumAndTheMaximum) {
   const auto dir = testDir("optimize-most-margin");
   const YAML::Node o = runOptimize(dir, ledScene("most_margin"));

@@ -25,6 +25,11 @@ std::string GridAxis::toString() const {
   return "[" + toShortString(start) + ", " + toShortString(stop) + ", " + toShortString(step) + "] deg";
 }
 
+void IntensityGrid::scaleFlux(double factor) {
+  for (auto* channel : {&X, &Y, &Z})
+    for (double& value : *channel) value *= factor;
+}
+
 void IntensityGrid::resize() {
   const size_t n = size_t(h.count()) * size_t(v.count());
   X.assign(n, 0);

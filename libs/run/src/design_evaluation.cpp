@@ -54,8 +54,7 @@ Result<Judge> judgeOf(const RunOutcome& run) {
   LAMPYRIS_ASSIGN_OR_RETURN(regulation::Regulation reg, regulationOf(scene));
   return Judge([reg, &run](double s) -> Result<Judgement> {
     IntensityGrid g = *run.intensity;
-    for (auto* channel : {&g.X, &g.Y, &g.Z})
-      for (double& v : *channel) v *= s;
+    g.scaleFlux(s);
     LAMPYRIS_ASSIGN_OR_RETURN(auto verdicts, regulation::check(reg, g));
     return Judgement{verdicts.verdict, regulation::governing(verdicts), verdicts.z};
   });
@@ -161,6 +160,7 @@ DesignScore DesignEvaluator::evaluate(const YAML::Node& design, const Evaluation
 Result<DesignScore> DesignEvaluator::score(Scene scene, const EvaluationLimits& limits) {
   RunOptions o = base_;
   o.writeFiles = false;
+  o.resume = false;  // a design is traced afresh; --resume replays whole evaluations (optimizer.cpp)
   o.embree = embree_.get();
   o.targetNoise = limits.targetNoise;
   o.maxSeconds = limits.maxSeconds;

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "lampyris/core/statistics.h"
+#include "lampyris/run/optimize_output.h"
 #include "lampyris/yaml/yaml_reader.h"
 
 namespace lampyris::app {
@@ -24,7 +25,8 @@ struct Search {
   const OptimizeOptions* options = nullptr;
   std::vector<size_t> searched;  // the parameters NLopt moves (least_flux: not the fluxes)
   OptimizeOutcome* out = nullptr;
-  size_t replayed = 0;  // resumed evaluations used so far
+  std::vector<OptimizeEvaluation> resumed;  // from an interrupted run's optimize.json
+  size_t replayed = 0;                      // resumed evaluations used so far
   bool interrupted = false;
   nlopt_opt opt = nullptr;
 };
@@ -49,8 +51,8 @@ bool sameDesign(const std::vector<double>& a, const std::vector<double>& b) {
 // One evaluation (or its replay from a resumed run) recorded in the outcome.
 OptimizeEvaluation record(Search& s, const std::vector<double>& x, const EvaluationLimits& limits, bool retrace) {
   OptimizeEvaluation e;
-  if (s.replayed < s.options->resumed.size() && sameDesign(s.options->resumed[s.replayed].x, x)) {
-    e = s.options->resumed[s.replayed++];
+  if (s.replayed < s.resumed.size() && sameDesign(s.resumed[s.replayed].x, x)) {
+    e = s.resumed[s.replayed++];
   } else {
     e.x = x;
     e.retrace = retrace;
@@ -64,7 +66,7 @@ OptimizeEvaluation record(Search& s, const std::vector<double>& x, const Evaluat
     }
   }
   s.out->evaluations.push_back(e);
-  if (s.options->progress) s.options->progress(e, long(s.out->evaluations.size()) - 1);
+  if (s.options->progress) s.options->progress(*s.out);
   return s.out->evaluations.back();
 }
 
@@ -183,12 +185,8 @@ std::string runNlopt(Search& s) {
 // The run as if every LED had `factor` times its flux: far fields are linear in flux.
 void scaleFluxes(RunOutcome& run, double factor) {
   for (Source& src : run.scene.sources) src.fluxLm *= factor;
-  auto scaleGrid = [&](IntensityGrid& g) {
-    for (auto* channel : {&g.X, &g.Y, &g.Z})
-      for (double& v : *channel) v *= factor;
-  };
-  if (run.intensity) scaleGrid(*run.intensity);
-  for (IntensityGrid& g : run.functionGrids) scaleGrid(g);
+  if (run.intensity) run.intensity->scaleFlux(factor);
+  for (IntensityGrid& g : run.functionGrids) g.scaleFlux(factor);
   if (run.functions) run.functions->scaleFluxes(factor);
 }
 
@@ -238,8 +236,13 @@ Result<OptimizeOutcome> optimizeScene(const OptimizeOptions& options) {
   const bool leastFlux = spec.goal == OptimizeGoal::LeastFlux;
   DesignEvaluator evaluator(path, spec, options.run, leastFlux ? minScale : 1, leastFlux ? maxScale : 1);
   OptimizeOutcome out;
+  out.spec = spec;
+  out.judged = scene.regulation || !scene.functions.empty();
   out.parameters = parameters.parameters();
   Search s{&spec, &parameters, &evaluator, &options, {}, &out};
+  if (options.run.resume) {
+    LAMPYRIS_ASSIGN_OR_RETURN(s.resumed, readOptimizeProgress(options.run.outDir, out.parameters));
+  }
   for (size_t k = 0; k < parameters.size(); ++k)
     if (!(leastFlux && parameters.parameters()[k].isFlux)) s.searched.push_back(k);
   if (s.searched.empty()) {

@@ -42,6 +42,9 @@ struct IntensityGrid {
   NoiseMethod noiseMethod = NoiseMethod::None;
 
   void resize();
+  // The far field of the same lamp with every source's flux times `factor` (intensity is linear
+  // in flux; relative noise and colour stay).
+  void scaleFlux(double factor);
   [[nodiscard]] size_t index(int ih, int iv) const { return size_t(iv) * size_t(h.count()) + size_t(ih); }
   [[nodiscard]] double binSolidAngle(int ih, int iv) const;
   [[nodiscard]] double intensity(int ih, int iv) const { return Y[index(ih, iv)]; }

@@ -25,6 +25,8 @@ struct OptimizeEvaluation {
 };
 
 struct OptimizeOutcome {
+  OptimizeSpec spec;    // the scene's optimize: block
+  bool judged = false;  // the scene has a regulation or functions: a best design passes or not
   std::vector<DesignParameter> parameters;
   std::vector<OptimizeEvaluation> evaluations;
   long best = -1;             // index into evaluations
@@ -38,9 +40,10 @@ struct OptimizeOutcome {
 };
 
 struct OptimizeOptions {
-  RunOptions run;  // threads, seed, and the final evaluation's target noise and time
-  std::function<void(const OptimizeEvaluation&, long index)> progress;  // after every evaluation
-  std::vector<OptimizeEvaluation> resumed;                              // from an interrupted run: replayed, not traced
+  // threads, seed, the final evaluation's target noise and time; with `resume`, the evaluations of
+  // outDir/optimize.json are replayed (not traced) and the search goes on from them.
+  RunOptions run;
+  std::function<void(const OptimizeOutcome& soFar)> progress;  // after every evaluation
 };
 
 // The optimisation of the scene at options.run.scenePath (its `optimize:` block).
